@@ -1,0 +1,222 @@
+//! The robot description (JSON) of CONVENTIONS.md: reading with errors that name the field, and
+//! writing it back so that a description round-trips through `Robot`.
+//!
+//! ```json
+//! { "name": "Puma 560", "convention": "standard",
+//!   "links": [ { "joint": "R", "a": 0, "alpha": 1.5708, "d": 0.672, "theta": 0, "qlim": [-2.79, 2.79] } ],
+//!   "base": [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]], "tool": "16 numbers column-major also work",
+//!   "configurations": { "qz": [0] }, "source": "citation" }
+//! ```
+
+use crate::chain::link::{Convention, Joint, Link};
+use crate::chain::robot::Robot;
+use crate::error::{Error, Result};
+use nalgebra::Matrix4;
+use serde_json::{json, Map, Value};
+
+fn number(v: &Value, arg: &str) -> Result<f64> {
+    match v.as_f64() {
+        Some(x) if x.is_finite() => Ok(x),
+        Some(x) => Err(Error::new(arg, format!("is {x} (must be a finite number)"))),
+        None => Err(Error::new(arg, format!("must be a number, got {}", kind(v)))),
+    }
+}
+
+fn kind(v: &Value) -> String {
+    match v {
+        Value::Null => "null".into(),
+        Value::Bool(b) => format!("the boolean {b}"),
+        Value::Number(n) => format!("the number {n}"),
+        Value::String(s) => format!("the string {s:?}"),
+        Value::Array(a) => format!("an array of {}", a.len()),
+        Value::Object(_) => "an object".into(),
+    }
+}
+
+fn numbers(v: &Value, arg: &str) -> Result<Vec<f64>> {
+    let a = v.as_array().ok_or_else(|| Error::new(arg, format!("must be an array of numbers, got {}", kind(v))))?;
+    a.iter().enumerate().map(|(i, x)| number(x, &format!("{arg}[{i}]"))).collect()
+}
+
+/// A 4x4 from nested rows (`[[r11, r12, r13, px], ...]`) or 16 numbers column-major.
+pub fn matrix4_from_value(v: &Value, arg: &str) -> Result<Matrix4<f64>> {
+    let a = v.as_array().ok_or_else(|| Error::new(arg, format!("must be a 4x4 matrix (nested rows or 16 numbers column-major), got {}", kind(v))))?;
+    if a.len() == 4 && a.iter().all(|r| r.is_array()) {
+        let mut m = Matrix4::zeros();
+        for (i, row) in a.iter().enumerate() {
+            let r = numbers(row, &format!("{arg}[{i}]"))?;
+            if r.len() != 4 {
+                return Err(Error::new(format!("{arg}[{i}]"), format!("a row of a 4x4 matrix has 4 numbers, got {}", r.len())));
+            }
+            for (j, x) in r.iter().enumerate() {
+                m[(i, j)] = *x;
+            }
+        }
+        return Ok(m);
+    }
+    let flat = numbers(v, arg)?;
+    if flat.len() != 16 {
+        return Err(Error::new(arg, format!("a 4x4 matrix is 4 rows or 16 numbers column-major, got {} numbers", flat.len())));
+    }
+    Ok(Matrix4::from_column_slice(&flat))
+}
+
+fn rows(m: &Matrix4<f64>) -> Value {
+    Value::Array((0..4).map(|i| json!([m[(i, 0)], m[(i, 1)], m[(i, 2)], m[(i, 3)]])).collect())
+}
+
+fn link_from_value(v: &Value) -> Result<Link> {
+    let o = v.as_object().ok_or_else(|| Error::new("", format!("a link must be an object like {{\"joint\": \"R\", \"a\": 0, \"alpha\": 0, \"d\": 0, \"theta\": 0}}, got {}", kind(v))))?;
+    for key in o.keys() {
+        if !["joint", "a", "alpha", "d", "theta", "qlim"].contains(&key.as_str()) {
+            return Err(Error::new(key.as_str(), "unknown link field (want joint, a, alpha, d, theta, qlim)"));
+        }
+    }
+    let joint = match o.get("joint") {
+        None | Some(Value::Null) => Joint::Revolute,
+        Some(Value::String(s)) if s == "R" || s == "r" => Joint::Revolute,
+        Some(Value::String(s)) if s == "P" || s == "p" => Joint::Prismatic,
+        Some(other) => return Err(Error::new("joint", format!("unknown joint type {} (want \"R\" for revolute or \"P\" for prismatic)", kind(other)))),
+    };
+    let get = |k: &str| -> Result<f64> {
+        match o.get(k) {
+            None | Some(Value::Null) => Ok(0.0),
+            Some(x) => number(x, k),
+        }
+    };
+    let qlim = match o.get("qlim") {
+        None | Some(Value::Null) => None,
+        Some(x) => {
+            let l = numbers(x, "qlim")?;
+            if l.len() != 2 {
+                return Err(Error::new("qlim", format!("must be [lo, hi], got {} numbers", l.len())));
+            }
+            Some([l[0], l[1]])
+        }
+    };
+    let link = Link { joint, a: get("a")?, alpha: get("alpha")?, d: get("d")?, theta: get("theta")?, qlim };
+    link.validate()?;
+    Ok(link)
+}
+
+impl Robot {
+    /// Reads a description; every error names the field (`links[2].joint`, `base[1]`, ...).
+    pub fn from_value(v: &Value) -> Result<Robot> {
+        let o = v.as_object().ok_or_else(|| Error::new("description", format!("must be an object with name, convention and links, got {}", kind(v))))?;
+        for key in o.keys() {
+            if !["name", "convention", "links", "base", "tool", "configurations", "source"].contains(&key.as_str()) {
+                return Err(Error::new(key.as_str(), "unknown description field (want name, convention, links, base, tool, configurations, source)"));
+            }
+        }
+        let name = match o.get("name") {
+            None | Some(Value::Null) => "robot".to_string(),
+            Some(Value::String(s)) => s.clone(),
+            Some(other) => return Err(Error::new("name", format!("must be a string, got {}", kind(other)))),
+        };
+        let convention = match o.get("convention") {
+            None | Some(Value::Null) => return Err(Error::new("convention", "missing: say \"standard\" or \"modified\" (the two DH conventions give different arms)")),
+            Some(Value::String(s)) if s == "standard" => Convention::Standard,
+            Some(Value::String(s)) if s == "modified" => Convention::Modified,
+            Some(other) => return Err(Error::new("convention", format!("must be \"standard\" or \"modified\", got {}", kind(other)))),
+        };
+        let links_v = o.get("links").ok_or_else(|| Error::new("links", "missing: a robot needs an array of links"))?;
+        let arr = links_v.as_array().ok_or_else(|| Error::new("links", format!("must be an array of links, got {}", kind(links_v))))?;
+        let links = arr.iter().enumerate().map(|(i, l)| link_from_value(l).map_err(|e| e.within(&format!("links[{i}]")))).collect::<Result<Vec<_>>>()?;
+        let mat = |k: &str| -> Result<Matrix4<f64>> {
+            match o.get(k) {
+                None | Some(Value::Null) => Ok(Matrix4::identity()),
+                Some(x) => matrix4_from_value(x, k),
+            }
+        };
+        let mut robot = Robot::new(&name, convention, links, mat("base")?, mat("tool")?)?;
+        if let Some(c) = o.get("configurations").filter(|c| !c.is_null()) {
+            let map = c.as_object().ok_or_else(|| Error::new("configurations", "must be an object mapping names to joint vectors"))?;
+            for (k, q) in map {
+                let q = numbers(q, &format!("configurations.{k}"))?;
+                robot = robot.with_configuration(k, &q)?;
+            }
+        }
+        robot.source = match o.get("source") {
+            Some(Value::String(s)) => Some(s.clone()),
+            _ => None,
+        };
+        Ok(robot)
+    }
+
+    /// Parses a JSON text description (see [`Robot::from_value`]).
+    pub fn from_json(text: &str) -> Result<Robot> {
+        let v: Value = serde_json::from_str(text).map_err(|e| Error::new("description", format!("not valid JSON: {e}")))?;
+        Robot::from_value(&v)
+    }
+
+    /// The description object; `Robot::from_value(&r.to_value())` gives back the same robot.
+    pub fn to_value(&self) -> Value {
+        let links: Vec<Value> = self
+            .links
+            .iter()
+            .map(|l| {
+                let mut m = Map::new();
+                m.insert("joint".into(), json!(l.joint.as_str()));
+                m.insert("a".into(), json!(l.a));
+                m.insert("alpha".into(), json!(l.alpha));
+                m.insert("d".into(), json!(l.d));
+                m.insert("theta".into(), json!(l.theta));
+                if let Some(q) = l.qlim {
+                    m.insert("qlim".into(), json!(q));
+                }
+                Value::Object(m)
+            })
+            .collect();
+        let mut o = Map::new();
+        o.insert("name".into(), json!(self.name));
+        o.insert("convention".into(), json!(self.convention.as_str()));
+        o.insert("links".into(), Value::Array(links));
+        o.insert("base".into(), rows(&self.base));
+        o.insert("tool".into(), rows(&self.tool));
+        if !self.configurations.is_empty() {
+            let c: Map<String, Value> = self.configurations.iter().map(|(k, q)| (k.clone(), json!(q))).collect();
+            o.insert("configurations".into(), Value::Object(c));
+        }
+        if let Some(s) = &self.source {
+            o.insert("source".into(), json!(s));
+        }
+        Value::Object(o)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn description_round_trips() {
+        let text = r#"{"name":"t","convention":"modified","links":[{"joint":"R","a":0.1,"alpha":0.2,"d":0.3,"theta":0.4,"qlim":[-1,1]},{"joint":"P","a":0,"alpha":0,"d":0,"theta":0}],
+            "tool":[1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0.1,1], "configurations":{"qz":[0,0]}}"#;
+        let r = Robot::from_json(text).unwrap();
+        assert!((r.tool[(2, 3)] - 0.1).abs() < 1e-15);
+        let again = Robot::from_value(&r.to_value()).unwrap();
+        assert_eq!(again, r);
+    }
+
+    #[test]
+    fn errors_name_the_field() {
+        let cases = [
+            (r#"{"convention":"standard","links":[{"joint":"X"}]}"#, "links[0].joint"),
+            (r#"{"convention":"standard","links":[{"a":"long"}]}"#, "links[0].a"),
+            (r#"{"convention":"standard","links":[{"qlim":[1,-1]}]}"#, "links[0].qlim"),
+            (r#"{"convention":"standard","links":[]}"#, "links"),
+            (r#"{"convention":"standard"}"#, "links"),
+            (r#"{"convention":"craig","links":[{}]}"#, "convention"),
+            (r#"{"links":[{}]}"#, "convention"),
+            (r#"{"convention":"standard","links":[{}],"base":[[1,0,0],[0,1,0]]}"#, "base[0]"),
+            (r#"{"convention":"standard","links":[{}],"tool":[[2,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]}"#, "tool"),
+            (r#"{"convention":"standard","links":[{"lenght":1}]}"#, "links[0].lenght"),
+            (r#"{"convention":"standard","links":[{}],"configurations":{"qz":[0,0]}}"#, "configurations.qz"),
+            (r#"[1,2]"#, "description"),
+        ];
+        for (text, arg) in cases {
+            let e = Robot::from_json(text).unwrap_err();
+            assert_eq!(e.arg, arg, "{text}: {e}");
+        }
+    }
+}

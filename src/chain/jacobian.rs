@@ -1,0 +1,249 @@
+//! The geometric Jacobian, manipulability, conditioning, and singularity diagnosis.
+//!
+//! Rows are `[vx, vy, vz, wx, wy, wz]` (linear velocity of the tool point first, then angular
+//! velocity; the Robotics Toolbox's order, Modern Robotics uses the opposite). Column j is joint j:
+//! revolute `[z_j x (p - o_j); z_j]`, prismatic `[z_j; 0]`, with `z_j`, `o_j` the joint's axis and a
+//! point on it, and `p` the tool point, all in the world frame.
+
+use crate::chain::robot::{affine_from, affine_mul, Robot};
+use crate::chain::Joint;
+use crate::error::Result;
+use nalgebra::{DMatrix, Matrix4, Vector3};
+
+/// A joint axis as a line in the world frame.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct JointAxis {
+    /// A point on the axis (the joint frame's origin).
+    pub origin: Vector3<f64>,
+    /// Unit direction.
+    pub direction: Vector3<f64>,
+}
+
+impl Robot {
+    /// The world-frame axis of every joint at `q` and the tool pose (as a 3x4 affine block).
+    pub fn joint_axes(&self, q: &[f64]) -> Result<(Vec<JointAxis>, Matrix4<f64>)> {
+        self.check_q(q)?;
+        let mut axes = Vec::with_capacity(self.dof());
+        let mut m = affine_from(&self.base);
+        self.chain_joints_into(q, self.dof(), &mut m, |_, f| axes.push(axis_of(f)), |_, _| {});
+        Ok((axes, self.finish(&m)))
+    }
+
+    fn finish(&self, m: &[f64; 12]) -> Matrix4<f64> {
+        let t = affine_mul(m, &affine_from(&self.tool));
+        let mut o = [0.0; 16];
+        crate::chain::robot::write_homogeneous(&t, &mut o);
+        Matrix4::from_column_slice(&o)
+    }
+
+    /// Writes the tool pose (column-major 4x4) and the world-frame Jacobian (6n, column-major) for
+    /// an unchecked `q` of length `dof()`: the allocation-free kernel of `jacob0` and of IK.
+    pub fn fkine_jacob0_into(&self, q: &[f64], t_out: &mut [f64; 16], j_out: &mut [f64]) {
+        let n = self.dof();
+        let mut m = affine_from(&self.base);
+        // first pass stores axis and origin in the Jacobian's columns, second fills them in
+        self.chain_joints_into(
+            q,
+            n,
+            &mut m,
+            |i, f| {
+                j_out[6 * i..6 * i + 3].copy_from_slice(&f[9..12]);
+                j_out[6 * i + 3..6 * i + 6].copy_from_slice(&f[6..9]);
+            },
+            |_, _| {},
+        );
+        let t = affine_mul(&m, &affine_from(&self.tool));
+        crate::chain::robot::write_homogeneous(&t, t_out);
+        let p = [t[9], t[10], t[11]];
+        for (i, l) in self.links.iter().enumerate() {
+            let c = &mut j_out[6 * i..6 * i + 6];
+            let (o, z) = ([c[0], c[1], c[2]], [c[3], c[4], c[5]]);
+            match l.joint {
+                Joint::Revolute => {
+                    let r = [p[0] - o[0], p[1] - o[1], p[2] - o[2]];
+                    c[0] = z[1] * r[2] - z[2] * r[1];
+                    c[1] = z[2] * r[0] - z[0] * r[2];
+                    c[2] = z[0] * r[1] - z[1] * r[0];
+                }
+                Joint::Prismatic => {
+                    c[0..3].copy_from_slice(&z);
+                    c[3..6].fill(0.0);
+                }
+            }
+        }
+    }
+
+    /// Geometric Jacobian of the tool point in the world frame, 6 x n.
+    pub fn jacob0(&self, q: &[f64]) -> Result<DMatrix<f64>> {
+        self.check_q(q)?;
+        let mut t = [0.0; 16];
+        let mut j = vec![0.0; 6 * self.dof()];
+        self.fkine_jacob0_into(q, &mut t, &mut j);
+        Ok(DMatrix::from_vec(6, self.dof(), j))
+    }
+
+    /// The same Jacobian expressed in the tool frame: both halves rotated by `R_tool^T`.
+    pub fn jacobe(&self, q: &[f64]) -> Result<DMatrix<f64>> {
+        self.check_q(q)?;
+        let mut t = [0.0; 16];
+        let mut j = vec![0.0; 6 * self.dof()];
+        self.fkine_jacob0_into(q, &mut t, &mut j);
+        let r = Matrix4::from_column_slice(&t).fixed_view::<3, 3>(0, 0).transpose();
+        let mut je = DMatrix::from_vec(6, self.dof(), j);
+        for mut col in je.column_iter_mut() {
+            let v = r * Vector3::new(col[0], col[1], col[2]);
+            let w = r * Vector3::new(col[3], col[4], col[5]);
+            col.copy_from_slice(&[v.x, v.y, v.z, w.x, w.y, w.z]);
+        }
+        Ok(je)
+    }
+
+    /// Yoshikawa's manipulability `sqrt(det(J J^T))` over all six rows; 0 for fewer than six joints
+    /// (J J^T is then singular by construction).
+    pub fn manipulability(&self, q: &[f64]) -> Result<f64> {
+        let j = self.jacob0(q)?;
+        Ok(manipulability_of(&j))
+    }
+
+    /// What the Jacobian says about `q`: singular values, rank, condition number, manipulability,
+    /// and in words which joint axes have lost independence.
+    pub fn singularity(&self, q: &[f64]) -> Result<SingularityReport> {
+        let j = self.jacob0(q)?;
+        let (axes, t) = self.joint_axes(q)?;
+        Ok(diagnose(self, &j, &axes, &t))
+    }
+}
+
+/// `sqrt(det(J J^T))` for a 6 x n Jacobian (0 when n < 6).
+pub fn manipulability_of(j: &DMatrix<f64>) -> f64 {
+    if j.ncols() < j.nrows() {
+        return 0.0;
+    }
+    (j * j.transpose()).determinant().max(0.0).sqrt()
+}
+
+fn axis_of(f: &[f64; 12]) -> JointAxis {
+    JointAxis { origin: Vector3::new(f[9], f[10], f[11]), direction: Vector3::new(f[6], f[7], f[8]) }
+}
+
+/// Relative threshold on singular values (times the largest) below which a direction is lost.
+pub const RANK_TOLERANCE: f64 = 1e-8;
+
+/// The result of [`Robot::singularity`].
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct SingularityReport {
+    /// True when the Jacobian has rank below `min(6, n)`.
+    pub singular: bool,
+    /// Numerical rank (singular values above `RANK_TOLERANCE` times the largest).
+    pub rank: usize,
+    /// Singular values, largest first.
+    pub singular_values: Vec<f64>,
+    /// `sigma_max / sigma_min` over the `min(6, n)` largest; infinite at a singularity.
+    pub condition: f64,
+    /// Yoshikawa's measure.
+    pub manipulability: f64,
+    /// `det J` for a square (6-joint) Jacobian.
+    pub determinant: Option<f64>,
+    /// Joint-space motions that move the tool not at all (unit vectors, one per lost direction
+    /// for square or wide Jacobians), with the joints that take part in each.
+    pub null_motions: Vec<Vec<f64>>,
+    /// Human-readable causes, e.g. "joints 4 and 6 axes are collinear (wrist singularity)".
+    pub causes: Vec<String>,
+}
+
+fn diagnose(robot: &Robot, j: &DMatrix<f64>, axes: &[JointAxis], tool: &Matrix4<f64>) -> SingularityReport {
+    let n = j.ncols();
+    let full = n.min(6);
+    let svd = j.clone().svd(false, true);
+    let mut idx: Vec<usize> = (0..svd.singular_values.len()).collect();
+    idx.sort_by(|&a, &b| svd.singular_values[b].partial_cmp(&svd.singular_values[a]).unwrap_or(std::cmp::Ordering::Equal));
+    let sv: Vec<f64> = idx.iter().map(|&i| svd.singular_values[i]).collect();
+    let smax = sv.first().copied().unwrap_or(0.0);
+    let rank = sv.iter().filter(|s| **s > RANK_TOLERANCE * smax.max(1e-300)).count();
+    let smin = sv.get(full - 1).copied().unwrap_or(0.0);
+    let condition = if smin > RANK_TOLERANCE * smax { smax / smin } else { f64::INFINITY };
+    let singular = rank < full;
+    let mut null_motions = Vec::new();
+    let mut causes = Vec::new();
+    if let Some(v_t) = &svd.v_t {
+        // rows of V^T for the directions lost among the first min(6, n)
+        for &row in idx.iter().take(full).skip(rank) {
+            let v: Vec<f64> = v_t.row(row).iter().copied().collect();
+            let joints: Vec<String> = v.iter().enumerate().filter(|(_, c)| c.abs() > 0.05).map(|(i, _)| (i + 1).to_string()).collect();
+            causes.push(format!("joints {} can move together without moving the tool (a lost direction)", joints.join(", ")));
+            null_motions.push(v);
+        }
+    }
+    if singular {
+        causes.splice(0..0, geometric_causes(robot, axes, tool));
+    }
+    let determinant = if n == 6 { Some(j.determinant()) } else { None };
+    SingularityReport { singular, rank, singular_values: sv, condition, manipulability: manipulability_of(j), determinant, null_motions, causes }
+}
+
+fn lines_collinear(a: &JointAxis, b: &JointAxis) -> bool {
+    let parallel = a.direction.cross(&b.direction).norm() < 1e-6;
+    let offset = (b.origin - a.origin).cross(&a.direction).norm();
+    parallel && offset < 1e-6
+}
+
+/// The point where the last three revolute axes meet, if they do (a spherical wrist).
+pub fn wrist_centre(axes: &[JointAxis]) -> Option<Vector3<f64>> {
+    let n = axes.len();
+    if n < 6 {
+        return None;
+    }
+    let (a, b, c) = (&axes[n - 3], &axes[n - 2], &axes[n - 1]);
+    let p = closest_point(a, b)?;
+    let on = |l: &JointAxis| (p - l.origin).cross(&l.direction).norm() < 1e-6;
+    (on(a) && on(b) && on(c)).then_some(p)
+}
+
+fn closest_point(a: &JointAxis, b: &JointAxis) -> Option<Vector3<f64>> {
+    let w = a.origin - b.origin;
+    let (d1, d2) = (a.direction, b.direction);
+    let (bb, d, e) = (d1.dot(&d2), d1.dot(&w), d2.dot(&w));
+    let den = 1.0 - bb * bb;
+    if den < 1e-12 {
+        return None;
+    }
+    let s = (bb * e - d) / den;
+    Some(a.origin + d1 * s)
+}
+
+fn geometric_causes(robot: &Robot, axes: &[JointAxis], tool: &Matrix4<f64>) -> Vec<String> {
+    let mut out = Vec::new();
+    let revolute: Vec<usize> = (0..axes.len()).filter(|&i| robot.links[i].joint == Joint::Revolute).collect();
+    for (ai, &i) in revolute.iter().enumerate() {
+        for &k in &revolute[ai + 1..] {
+            if lines_collinear(&axes[i], &axes[k]) {
+                let kind = if i + 3 >= axes.len() { " (wrist singularity)" } else { "" };
+                out.push(format!("joints {} and {} axes are collinear{kind}: they turn the tool about the same line", i + 1, k + 1));
+            }
+        }
+    }
+    let point = wrist_centre(axes).unwrap_or_else(|| Vector3::new(tool[(0, 3)], tool[(1, 3)], tool[(2, 3)]));
+    let label = if wrist_centre(axes).is_some() { "wrist centre" } else { "tool point" };
+    // elbow: two consecutive parallel revolute axes (the arm's plane) with the point in their plane
+    for w in 0..axes.len().saturating_sub(1).min(3) {
+        let (a, b) = (&axes[w], &axes[w + 1]);
+        if robot.links[w].joint != Joint::Revolute || robot.links[w + 1].joint != Joint::Revolute {
+            continue;
+        }
+        if a.direction.cross(&b.direction).norm() < 1e-6 {
+            let normal = a.direction.cross(&(b.origin - a.origin));
+            if normal.norm() > 1e-9 && (point - a.origin).dot(&normal.normalize()).abs() < 1e-6 {
+                out.push(format!("elbow singularity: the {label} lies in the plane of the parallel axes of joints {} and {} (arm fully stretched or folded)", w + 1, w + 2));
+            }
+        }
+    }
+    // shoulder: the point lies in the plane through joint 1's axis spanned by joints 1 and 2 axes
+    if axes.len() >= 3 && robot.links[0].joint == Joint::Revolute {
+        let (a, b) = (&axes[0], &axes[1]);
+        let normal = a.direction.cross(&b.direction);
+        if normal.norm() > 1e-6 && (point - a.origin).dot(&normal.normalize()).abs() < 1e-6 {
+            out.push(format!("shoulder singularity: the {label} lies in the plane of joint 1's axis and joint 2's axis, so joint 1 cannot move it sideways"));
+        }
+    }
+    out
+}

@@ -1,0 +1,23 @@
+//! # Armature: robot-arm kinematics for the browser
+//!
+//! The layers, each a module: [`orientation`] (SO(3): matrices, Euler and fixed angles,
+//! roll-pitch-yaw, quaternions, direction cosines, axis-angle) -> [`transform`] (SE(3),
+//! homogeneous coordinates, twists and screws, the transformation groups) -> [`chain`] (DH links
+//! and robots, forward kinematics, Jacobians, presets) -> [`binding`] (the JS API; it only converts).
+//!
+//! Conventions, stated once (CONVENTIONS.md is the contract):
+//! - Angles in radians, lengths in the robot's own units (metres for the presets).
+//! - Matrices cross the JS boundary column-major; in Rust they are nalgebra types.
+//! - Quaternions `[w, x, y, z]`, Hamilton product, returned with `w >= 0`.
+//! - Euler sequences: UPPER = intrinsic (moving axes), lower = extrinsic (fixed axes),
+//!   `angles[i]` about `seq[i]`.
+//! - Twists and Jacobian rows `[vx, vy, vz, wx, wy, wz]` (linear first).
+//! - DH: standard `Rz(theta) Tz(d) Tx(a) Rx(alpha)`, modified `Rx(alpha_{i-1}) Tx(a_{i-1}) Rz(theta) Tz(d)`.
+//!
+//! No function panics on bad input: errors are [`error::Error`] values naming the argument.
+
+pub mod binding;
+pub mod chain;
+pub mod error;
+pub mod orientation;
+pub mod transform;
