@@ -1,0 +1,217 @@
+//! The `Robot` class: a handle to a Rust [`crate::chain::Robot`].
+
+use super::input::numbers;
+use super::{f64_array, js_error, to_js};
+use crate::chain::{presets, Convention, Robot as CoreRobot};
+use crate::error::Error;
+use js_sys::Float64Array;
+use wasm_bindgen::prelude::*;
+
+/// A serial robot from a DH description. `fkine(q) = base A1(q1) ... An(qn) tool`.
+/// Matrices come back as `Float64Array`, column-major; Jacobians are 6 x n column-major with rows
+/// `[vx, vy, vz, wx, wy, wz]`. Angles in radians, lengths in the description's units.
+#[wasm_bindgen(js_name = Robot)]
+pub struct JsRobot {
+    inner: CoreRobot,
+    q: Vec<f64>,
+}
+
+impl JsRobot {
+    pub(crate) fn from_core(inner: CoreRobot) -> JsRobot {
+        let n = inner.dof();
+        JsRobot { inner, q: vec![0.0; n] }
+    }
+
+    pub(crate) fn core(&self) -> &CoreRobot {
+        &self.inner
+    }
+
+    /// Reads `q` (one finite number per joint) into the scratch buffer.
+    pub(crate) fn read_q(&mut self, q: &JsValue) -> Result<(), JsError> {
+        let n = self.inner.dof();
+        if let Some(f) = q.dyn_ref::<Float64Array>() {
+            if f.length() as usize == n {
+                f.copy_to(&mut self.q);
+                return crate::error::check_finite("q", &self.q).map_err(js_error);
+            }
+        }
+        let v = numbers("q", q).map_err(js_error)?;
+        self.inner.check_q(&v).map_err(js_error)?;
+        self.q.copy_from_slice(&v);
+        Ok(())
+    }
+}
+
+#[wasm_bindgen(js_class = Robot)]
+impl JsRobot {
+    /// Builds a robot from a description `{ name, convention: "standard" | "modified", links:
+    /// [{ joint: "R" | "P", a, alpha, d, theta, qlim: [lo, hi] }], base, tool, configurations }`.
+    /// Throws an Error naming the bad field (e.g. `links[2].qlim: lower limit ... above upper`).
+    #[wasm_bindgen(constructor)]
+    pub fn new(description: JsValue) -> Result<JsRobot, JsError> {
+        if description.is_undefined() || description.is_null() {
+            return Err(js_error(Error::new("description", "missing: pass an object with convention and links")));
+        }
+        let v: serde_json::Value = serde_wasm_bindgen::from_value(description)
+            .map_err(|e| js_error(Error::new("description", format!("is not a plain JSON-like object: {e}"))))?;
+        Ok(JsRobot::from_core(CoreRobot::from_value(&v).map_err(js_error)?))
+    }
+
+    /// A ready-made robot: see `Robot.presets()` for the names.
+    pub fn preset(name: &str) -> Result<JsRobot, JsError> {
+        Ok(JsRobot::from_core(presets::preset(name).map_err(js_error)?))
+    }
+
+    /// The preset names (`"puma560"`, `"puma560_modified"`, `"panda"`, `"ur5"`, ...).
+    pub fn presets() -> Vec<String> {
+        presets::preset_names().iter().map(|s| s.to_string()).collect()
+    }
+
+    /// Number of joints.
+    #[wasm_bindgen(getter)]
+    pub fn dof(&self) -> usize {
+        self.inner.dof()
+    }
+
+    /// The robot's name.
+    #[wasm_bindgen(getter)]
+    pub fn name(&self) -> String {
+        self.inner.name.clone()
+    }
+
+    /// `"standard"` or `"modified"`.
+    #[wasm_bindgen(getter)]
+    pub fn convention(&self) -> String {
+        self.inner.convention.as_str().to_string()
+    }
+
+    /// The description object; `new Robot(r.description())` is the same robot.
+    pub fn description(&self) -> Result<JsValue, JsError> {
+        to_js(&self.inner.to_value())
+    }
+
+    /// `base A1 ... An tool` (16 numbers, column-major).
+    pub fn fkine(&mut self, q: JsValue) -> Result<Float64Array, JsError> {
+        self.read_q(&q)?;
+        let mut out = [0.0; 16];
+        self.inner.fkine_into(&self.q, &mut out);
+        Ok(Float64Array::from(&out[..]))
+    }
+
+    /// The fastest path for many poses: `qs` holds k configurations back to back (k * dof
+    /// numbers), `out` receives k poses (16 k numbers, column-major each). Nothing is allocated.
+    #[wasm_bindgen(js_name = fkineBatch)]
+    pub fn fkine_batch(&self, qs: &[f64], out: &mut [f64]) -> Result<(), JsError> {
+        let n = self.inner.dof();
+        if qs.len() % n != 0 {
+            return Err(js_error(Error::new("qs", format!("length {} is not a multiple of dof = {n}", qs.len()))));
+        }
+        let k = qs.len() / n;
+        if out.len() < 16 * k {
+            return Err(js_error(Error::new("out", format!("needs {} numbers for {k} poses, has {}", 16 * k, out.len()))));
+        }
+        crate::error::check_finite("qs", qs).map_err(js_error)?;
+        let mut pose = [0.0; 16];
+        for i in 0..k {
+            self.inner.fkine_into(&qs[i * n..(i + 1) * n], &mut pose);
+            out[16 * i..16 * i + 16].copy_from_slice(&pose);
+        }
+        Ok(())
+    }
+
+    /// The n + 1 frames `base, base A1, ..., base A1 ... An` (no tool), 16 (n + 1) numbers.
+    #[wasm_bindgen(js_name = fkineAll)]
+    pub fn fkine_all(&mut self, q: JsValue) -> Result<Float64Array, JsError> {
+        self.read_q(&q)?;
+        let frames = self.inner.fkine_all(&self.q).map_err(js_error)?;
+        let flat: Vec<f64> = frames.iter().flat_map(|m| m.as_slice().iter().copied()).collect();
+        Ok(f64_array(&flat))
+    }
+
+    /// The link transforms `A1(q1), ..., An(qn)` back to back (16 n numbers).
+    #[wasm_bindgen(js_name = linkTransforms)]
+    pub fn link_transforms(&mut self, q: JsValue) -> Result<Float64Array, JsError> {
+        self.read_q(&q)?;
+        let flat: Vec<f64> = (0..self.inner.dof()).flat_map(|i| self.inner.link_transform(i, self.q[i]).as_slice().to_vec()).collect();
+        Ok(f64_array(&flat))
+    }
+
+    /// Geometric Jacobian of the tool point in the world frame: 6n numbers, column j = joint j,
+    /// rows `[vx, vy, vz, wx, wy, wz]`.
+    pub fn jacob0(&mut self, q: JsValue) -> Result<Float64Array, JsError> {
+        self.read_q(&q)?;
+        Ok(f64_array(self.inner.jacob0(&self.q).map_err(js_error)?.as_slice()))
+    }
+
+    /// The same Jacobian in the tool frame.
+    pub fn jacobe(&mut self, q: JsValue) -> Result<Float64Array, JsError> {
+        self.read_q(&q)?;
+        Ok(f64_array(self.inner.jacobe(&self.q).map_err(js_error)?.as_slice()))
+    }
+
+    /// Yoshikawa's manipulability `sqrt(det(J J^T))` (0 for fewer than 6 joints).
+    pub fn manipulability(&mut self, q: JsValue) -> Result<f64, JsError> {
+        self.read_q(&q)?;
+        self.inner.manipulability(&self.q).map_err(js_error)
+    }
+
+    /// `{ singular, rank, singularValues, condition, manipulability, determinant, nullMotions,
+    /// causes }`: causes in words, e.g. "joints 4 and 6 axes are collinear (wrist singularity)".
+    /// `condition` is `null` when infinite.
+    pub fn singularity(&mut self, q: JsValue) -> Result<JsValue, JsError> {
+        self.read_q(&q)?;
+        let r = self.inner.singularity(&self.q).map_err(js_error)?;
+        #[derive(serde::Serialize)]
+        #[serde(rename_all = "camelCase")]
+        struct Out<'a> {
+            singular: bool,
+            rank: usize,
+            singular_values: &'a [f64],
+            condition: Option<f64>,
+            manipulability: f64,
+            determinant: Option<f64>,
+            null_motions: &'a [Vec<f64>],
+            causes: &'a [String],
+        }
+        to_js(&Out {
+            singular: r.singular,
+            rank: r.rank,
+            singular_values: &r.singular_values,
+            condition: r.condition.is_finite().then_some(r.condition),
+            manipulability: r.manipulability,
+            determinant: r.determinant,
+            null_motions: &r.null_motions,
+            causes: &r.causes,
+        })
+    }
+
+    /// True if every joint of `q` is within its limits.
+    #[wasm_bindgen(js_name = withinLimits)]
+    pub fn within_limits(&mut self, q: JsValue) -> Result<bool, JsError> {
+        self.read_q(&q)?;
+        Ok(self.inner.within_limits(&self.q, 0.0))
+    }
+
+    /// Joint limits as 2n numbers `[lo1, hi1, lo2, hi2, ...]` (`-Infinity, Infinity` where none).
+    pub fn qlim(&self) -> Float64Array {
+        let flat: Vec<f64> = self.inner.links.iter().flat_map(|l| l.qlim.unwrap_or([f64::NEG_INFINITY, f64::INFINITY])).collect();
+        f64_array(&flat)
+    }
+
+    /// The named configurations as `{ qz: [...], qr: [...], ... }`.
+    pub fn configurations(&self) -> Result<JsValue, JsError> {
+        let m: serde_json::Map<String, serde_json::Value> = self.inner.configurations.iter().map(|(k, q)| (k.clone(), serde_json::json!(q))).collect();
+        to_js(&m)
+    }
+
+    /// The same arm in the other DH convention (`"standard"` or `"modified"`): fkine agrees for
+    /// every q; the leftover factors move into base or tool.
+    pub fn converted(&self, convention: &str) -> Result<JsRobot, JsError> {
+        let c = match convention {
+            "standard" => Convention::Standard,
+            "modified" => Convention::Modified,
+            other => return Err(js_error(Error::new("convention", format!("must be \"standard\" or \"modified\", got {other:?}")))),
+        };
+        Ok(JsRobot::from_core(self.inner.converted(c)))
+    }
+}
