@@ -3,7 +3,11 @@
 //! The layers, each a module: [`orientation`] (SO(3): matrices, Euler and fixed angles,
 //! roll-pitch-yaw, quaternions, direction cosines, axis-angle) -> [`transform`] (SE(3),
 //! homogeneous coordinates, twists and screws, the transformation groups) -> [`chain`] (DH links
-//! and robots, forward kinematics, Jacobians, presets) -> [`binding`] (the JS API; it only converts).
+//! and robots, forward kinematics, Jacobians, presets) -> [`ik`] (closed-form and numerical inverse
+//! kinematics) -> [`binding`] (the JS API; it only converts) -> [`render`] (camera, projection and
+//! draw lists for the page's canvas). Beyond the serial arm: [`parallel`] (Delta, five-bar),
+//! [`frames`] (frame trees on mobile platforms), [`tendon`] (pulley transmissions), [`symbolic`]
+//! (closed-form forward kinematics as expressions), [`workspace`] (reachable-set sampling).
 //!
 //! Conventions, stated once (CONVENTIONS.md is the contract):
 //! - Angles in radians, lengths in the robot's own units (metres for the presets).
@@ -19,5 +23,12 @@
 pub mod binding;
 pub mod chain;
 pub mod error;
+pub mod frames;
+pub mod ik;
 pub mod orientation;
+pub mod parallel;
+pub mod render;
+pub mod symbolic;
+pub mod tendon;
 pub mod transform;
+pub mod workspace;

@@ -119,3 +119,17 @@ pub fn number(arg: &str, v: f64) -> Result<f64> {
         Err(Error::new(arg, format!("is {v} (must be a finite number)")))
     }
 }
+
+/// A string argument (anything else is an error naming `arg`).
+pub fn string(arg: &str, v: &JsValue) -> Result<String> {
+    v.as_string().ok_or_else(|| Error::new(arg, format!("must be a string, got {}", describe(v))))
+}
+
+/// An optional string argument: `undefined` / `null` give `None`.
+pub fn optional_string(arg: &str, v: &JsValue) -> Result<Option<String>> {
+    if v.is_undefined() || v.is_null() {
+        Ok(None)
+    } else {
+        string(arg, v).map(Some)
+    }
+}

@@ -6,8 +6,11 @@
 //!   also be nested rows (`[[r11, r12, r13], ...]`).
 //! - Descriptions, options and reports cross as plain objects (serde-wasm-bindgen).
 
+pub mod extras;
+pub mod ik;
 pub mod input;
 pub mod orientation;
+pub mod render;
 pub mod robot;
 pub mod transform;
 

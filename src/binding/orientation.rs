@@ -1,7 +1,7 @@
 //! JS functions for orientation: rotation matrices, Euler / fixed angles, roll-pitch-yaw,
 //! quaternions `[w, x, y, z]`, axis-angle, direction cosines, so(3).
 
-use super::input::{matrix3, number, numbers_n, rotation, vector3};
+use super::input::{matrix3, number, numbers_n, optional_string, rotation, string, vector3};
 use super::{f64_array, js_error, to_js};
 use crate::orientation as o;
 use js_sys::Float64Array;
@@ -29,8 +29,8 @@ fn unit_in(arg: &str, q: &JsValue) -> Result<UnitQuaternion<f64>, JsError> {
 /// from x/y/z, UPPER = intrinsic (moving axes), lower = extrinsic (fixed axes); `angles[i]` (radians)
 /// is about `seq[i]`. `eulerToMatrix("ZYX", [a, b, c]) = Rz(a) Ry(b) Rx(c) = eulerToMatrix("xyz", [c, b, a])`.
 #[wasm_bindgen(js_name = eulerToMatrix)]
-pub fn euler_to_matrix(seq: &str, angles: JsValue) -> Result<Float64Array, JsError> {
-    let s = o::EulerSequence::parse(seq).map_err(js_error)?;
+pub fn euler_to_matrix(seq: JsValue, angles: JsValue) -> Result<Float64Array, JsError> {
+    let s = o::EulerSequence::parse(&string("seq", &seq).map_err(js_error)?).map_err(js_error)?;
     let a = numbers_n("angles", &angles, 3).map_err(js_error)?;
     Ok(rot_out(&o::euler_to_rotation(s, [a[0], a[1], a[2]])))
 }
@@ -39,8 +39,8 @@ pub fn euler_to_matrix(seq: &str, angles: JsValue) -> Result<Float64Array, JsErr
 /// sequence `seq`: first and third in (-pi, pi], second in [-pi/2, pi/2] (Tait-Bryan) or [0, pi]
 /// (proper Euler). At gimbal lock the third is 0 (see `matrixToEulerInfo` for the flag).
 #[wasm_bindgen(js_name = matrixToEuler)]
-pub fn matrix_to_euler(seq: &str, r: JsValue) -> Result<Float64Array, JsError> {
-    let s = o::EulerSequence::parse(seq).map_err(js_error)?;
+pub fn matrix_to_euler(seq: JsValue, r: JsValue) -> Result<Float64Array, JsError> {
+    let s = o::EulerSequence::parse(&string("seq", &seq).map_err(js_error)?).map_err(js_error)?;
     let r = rotation("R", &r).map_err(js_error)?;
     Ok(f64_array(&o::rotation_to_euler(s, &r).angles))
 }
@@ -48,8 +48,8 @@ pub fn matrix_to_euler(seq: &str, r: JsValue) -> Result<Float64Array, JsError> {
 /// Like `matrixToEuler` but returns `{ angles: [a, b, c], gimbalLock: boolean }`: at gimbal lock
 /// only the sum (or difference) of the first and third angle is determined.
 #[wasm_bindgen(js_name = matrixToEulerInfo)]
-pub fn matrix_to_euler_info(seq: &str, r: JsValue) -> Result<JsValue, JsError> {
-    let s = o::EulerSequence::parse(seq).map_err(js_error)?;
+pub fn matrix_to_euler_info(seq: JsValue, r: JsValue) -> Result<JsValue, JsError> {
+    let s = o::EulerSequence::parse(&string("seq", &seq).map_err(js_error)?).map_err(js_error)?;
     let r = rotation("R", &r).map_err(js_error)?;
     let e = o::rotation_to_euler(s, &r);
     #[derive(serde::Serialize)]
@@ -65,16 +65,16 @@ pub fn matrix_to_euler_info(seq: &str, r: JsValue) -> Result<JsValue, JsError> {
 /// `"zyx"` (vehicle: Rz(yaw) Ry(pitch) Rx(roll)), `"xyz"` (arm: Rx(yaw) Ry(pitch) Rz(roll)),
 /// `"yxz"` (camera: Ry(yaw) Rx(pitch) Rz(roll)).
 #[wasm_bindgen(js_name = rpyToMatrix)]
-pub fn rpy_to_matrix(rpy: JsValue, order: Option<String>) -> Result<Float64Array, JsError> {
-    let ord = o::RpyOrder::parse(order.as_deref().unwrap_or("zyx")).map_err(js_error)?;
+pub fn rpy_to_matrix(rpy: JsValue, order: JsValue) -> Result<Float64Array, JsError> {
+    let ord = o::RpyOrder::parse(optional_string("order", &order).map_err(js_error)?.as_deref().unwrap_or("zyx")).map_err(js_error)?;
     let a = numbers_n("rpy", &rpy, 3).map_err(js_error)?;
     Ok(rot_out(&o::rpy_to_rotation(ord, [a[0], a[1], a[2]])))
 }
 
 /// `[roll, pitch, yaw]` of a rotation in the named order (default `"zyx"`).
 #[wasm_bindgen(js_name = matrixToRpy)]
-pub fn matrix_to_rpy(r: JsValue, order: Option<String>) -> Result<Float64Array, JsError> {
-    let ord = o::RpyOrder::parse(order.as_deref().unwrap_or("zyx")).map_err(js_error)?;
+pub fn matrix_to_rpy(r: JsValue, order: JsValue) -> Result<Float64Array, JsError> {
+    let ord = o::RpyOrder::parse(optional_string("order", &order).map_err(js_error)?.as_deref().unwrap_or("zyx")).map_err(js_error)?;
     let r = rotation("R", &r).map_err(js_error)?;
     Ok(f64_array(&o::rotation_to_rpy(ord, &r).angles))
 }
@@ -128,7 +128,10 @@ pub fn direction_cosine_matrix(a_axes: JsValue, b_axes: JsValue) -> Result<Float
         Ok([0, 1, 2].map(|i| t.column(i).into_owned()))
     };
     let (a, b) = (read("aAxes", &a_axes)?, read("bAxes", &b_axes)?);
-    let r = o::rotation_from_direction_cosines(&a, &b).map_err(|e| js_error(e))?;
+    let r = o::rotation_from_direction_cosines(&a, &b).map_err(|mut e| {
+        e.arg = if e.arg == "a_axes" { "aAxes".into() } else { "bAxes".into() };
+        js_error(e)
+    })?;
     Ok(rot_out(&r))
 }
 

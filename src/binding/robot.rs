@@ -1,6 +1,6 @@
 //! The `Robot` class: a handle to a Rust [`crate::chain::Robot`].
 
-use super::input::numbers;
+use super::input::{numbers, string};
 use super::{f64_array, js_error, to_js};
 use crate::chain::{presets, Convention, Robot as CoreRobot};
 use crate::error::Error;
@@ -22,6 +22,7 @@ impl JsRobot {
         JsRobot { inner, q: vec![0.0; n] }
     }
 
+    #[allow(dead_code)]
     pub(crate) fn core(&self) -> &CoreRobot {
         &self.inner
     }
@@ -58,8 +59,9 @@ impl JsRobot {
     }
 
     /// A ready-made robot: see `Robot.presets()` for the names.
-    pub fn preset(name: &str) -> Result<JsRobot, JsError> {
-        Ok(JsRobot::from_core(presets::preset(name).map_err(js_error)?))
+    pub fn preset(name: JsValue) -> Result<JsRobot, JsError> {
+        let name = string("name", &name).map_err(js_error)?;
+        Ok(JsRobot::from_core(presets::preset(&name).map_err(js_error)?))
     }
 
     /// The preset names (`"puma560"`, `"puma560_modified"`, `"panda"`, `"ur5"`, ...).
@@ -206,8 +208,9 @@ impl JsRobot {
 
     /// The same arm in the other DH convention (`"standard"` or `"modified"`): fkine agrees for
     /// every q; the leftover factors move into base or tool.
-    pub fn converted(&self, convention: &str) -> Result<JsRobot, JsError> {
-        let c = match convention {
+    pub fn converted(&self, convention: JsValue) -> Result<JsRobot, JsError> {
+        let convention = string("convention", &convention).map_err(js_error)?;
+        let c = match convention.as_str() {
             "standard" => Convention::Standard,
             "modified" => Convention::Modified,
             other => return Err(js_error(Error::new("convention", format!("must be \"standard\" or \"modified\", got {other:?}")))),

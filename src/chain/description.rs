@@ -80,7 +80,9 @@ fn link_from_value(v: &Value) -> Result<Link> {
     };
     let get = |k: &str| -> Result<f64> {
         match o.get(k) {
-            None | Some(Value::Null) => Ok(0.0),
+            None => Ok(0.0),
+            // NaN and Infinity arrive from JS as null: refuse rather than read them as 0
+            Some(Value::Null) => Err(Error::new(k, "is null or not finite (must be a finite number; leave the field out for 0)")),
             Some(x) => number(x, k),
         }
     };
@@ -213,6 +215,7 @@ mod tests {
             (r#"{"convention":"standard","links":[{"lenght":1}]}"#, "links[0].lenght"),
             (r#"{"convention":"standard","links":[{}],"configurations":{"qz":[0,0]}}"#, "configurations.qz"),
             (r#"[1,2]"#, "description"),
+            (r#"{"convention":"standard","links":[{"d":null}]}"#, "links[0].d"),
         ];
         for (text, arg) in cases {
             let e = Robot::from_json(text).unwrap_err();

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Installs what building and testing need, skipping whatever is already there:
+# the wasm32 target, wasm-pack, wasm-bindgen-cli at the version pinned in Cargo.toml, and npm's
+# binaryen (wasm-opt) and playwright-core. With --browser also Debian's chromium.
+# Source it (". scripts/setup.sh") so that node_modules/.bin lands on PATH.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+export PATH="$HOME/.cargo/bin:$root/node_modules/.bin:$PATH"
+say() { printf '\033[1m[setup]\033[0m %s\n' "$*"; }
+
+if ! rustup target list --installed | grep -qx wasm32-unknown-unknown; then
+  say "adding the wasm32-unknown-unknown target"; rustup target add wasm32-unknown-unknown
+fi
+
+if ! command -v wasm-pack >/dev/null; then
+  say "installing wasm-pack (about 2.5 minutes)"; cargo install wasm-pack --locked
+fi
+
+# wasm-pack looks for the wasm-bindgen CLI matching the crate exactly; it cannot download one here.
+want=$(grep -E '^wasm-bindgen = "=' "$root/Cargo.toml" | sed -E 's/.*"=([0-9.]+)".*/\1/')
+have=$(wasm-bindgen --version 2>/dev/null | awk '{print $2}' || true)
+if [ "$have" != "$want" ]; then
+  say "installing wasm-bindgen-cli $want (about 7 minutes)"
+  # --locked fails when a locked dependency is missing from the registry mirror; then resolve afresh.
+  cargo install wasm-bindgen-cli --version "$want" --locked || cargo install wasm-bindgen-cli --version "$want"
+fi
+
+if [ ! -x "$root/node_modules/.bin/wasm-opt" ] || [ ! -d "$root/node_modules/playwright-core" ]; then
+  say "installing npm dev tools (binaryen's wasm-opt, playwright-core)"
+  (cd "$root" && npm ci --no-audit --no-fund)
+fi
+
+if [ "${1:-}" = "--browser" ] && [ ! -x /usr/bin/chromium ]; then
+  say "installing Debian's chromium for the browser tests"
+  sudo_cmd=""; [ "$(id -u)" -ne 0 ] && sudo_cmd="sudo"
+  $sudo_cmd apt-get install -y chromium || { $sudo_cmd apt-get update && $sudo_cmd apt-get install -y chromium; }
+fi

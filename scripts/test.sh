@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Runs every test: native cargo tests (unit, doc, reference vectors), the core through the wasm
+# boundary in node (wasm-pack test --node), the shared reference check against a --target nodejs
+# build, node-side API tests, and the page in headless Chromium. Installs what is missing first.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+. "$root/scripts/setup.sh" --browser
+cd "$root"
+shared="${ARMATURE_SHARED:-$root/../shared}"
+step() { printf '\n\033[1m== %s\033[0m\n' "$*"; }
+
+step "native: cargo test"
+cargo test --all-targets --quiet
+cargo test --doc --quiet
+
+step "wasm: wasm-pack test --node"
+log=$(mktemp)
+wasm-pack test --node --release 2>&1 | tee "$log"
+ran=$(grep -Eo 'test result: ok\. [0-9]+ passed' "$log" | awk '{s += $4} END {print s + 0}')
+declared=$(grep -rhoE '^\s*#\[wasm_bindgen_test\]' tests src | wc -l)
+echo "wasm tests that ran: $ran of $declared declared"
+if [ "$ran" -lt "$declared" ] || [ "$ran" -eq 0 ]; then echo "wasm-pack test skipped tests (a run_in_browser configuration?)" >&2; exit 1; fi
+
+step "reference vectors through the nodejs package"
+scripts/build.sh nodejs
+node "$shared/checks/vectors.js" "$root/target/pkg-node/armature.js" "$shared/vectors"
+
+step "node: API tests through the generated JS"
+for t in tests/node/*.test.cjs; do node "$t"; done
+
+step "browser: the page in headless Chromium"
+scripts/build.sh web
+node tests/browser/run.mjs
+
+echo; echo "all tests passed"

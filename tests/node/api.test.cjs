@@ -1,0 +1,110 @@
+// The public JS API through the generated CommonJS package (the real wasm-bindgen glue):
+// bad input throws Error objects naming the argument, never a RuntimeError (trap), and the same
+// instance keeps answering correctly. usage: node tests/node/api.test.cjs [path/to/armature.js]
+'use strict';
+const assert = require('assert');
+const path = require('path');
+const fs = require('fs');
+const pkg = require(process.argv[2] ? path.resolve(process.argv[2]) : path.join(__dirname, '../../target/pkg-node/armature.js'));
+const shared = process.env.ARMATURE_SHARED || path.join(__dirname, '../../../shared');
+const robots = JSON.parse(fs.readFileSync(path.join(shared, 'vectors/robots.json'), 'utf8'));
+
+let checks = 0;
+const cm = (M) => { const o = []; for (let j = 0; j < M[0].length; j++) for (let i = 0; i < M.length; i++) o.push(M[i][j]); return o; };
+const maxdiff = (a, b) => { assert.strictEqual(a.length, b.length); let m = 0; for (let i = 0; i < a.length; i++) m = Math.max(m, Math.abs(a[i] - b[i])); return m; };
+
+function throwsNaming(fn, arg, what) {
+  let err = null;
+  try { fn(); } catch (e) { err = e; }
+  assert.ok(err, `${what}: expected an Error naming ${arg}`);
+  assert.ok(err instanceof Error, `${what}: threw a non-Error ${err}`);
+  assert.ok(!(err instanceof WebAssembly.RuntimeError), `${what}: trapped: ${err.message}`);
+  assert.ok(err.message.startsWith(arg), `${what}: message "${err.message}" does not start with "${arg}"`);
+  checks++;
+}
+
+const puma = pkg.Robot.preset('puma560');
+const I3 = [[1, 0, 0], [0, 1, 0], [0, 0, 1]];
+const bad = [
+  [() => pkg.eulerToMatrix('XXY', [1, 2, 3]), 'seq', 'repeated axis'],
+  [() => pkg.eulerToMatrix('ABC', [1, 2, 3]), 'seq', 'unknown letters'],
+  [() => pkg.eulerToMatrix(undefined, [1, 2, 3]), 'seq', 'undefined sequence'],
+  [() => pkg.eulerToMatrix('ZYX', [1, 2]), 'angles', 'two angles'],
+  [() => pkg.eulerToMatrix('ZYX', [1, NaN, 2]), 'angles', 'NaN angle'],
+  [() => pkg.eulerToMatrix('ZYX', ['1', 2, 3]), 'angles', 'string angle'],
+  [() => pkg.eulerToMatrix('ZYX', 5), 'angles', 'number for angles'],
+  [() => pkg.eulerToMatrix('ZYX'), 'angles', 'missing angles'],
+  [() => pkg.matrixToEuler('ZYX', [[2, 0, 0], [0, 1, 0], [0, 0, 1]]), 'R', 'scaled R'],
+  [() => pkg.matrixToEuler('ZYX', new Float64Array(8)), 'R', '8 numbers'],
+  [() => pkg.matrixToQuaternion([[1, 0, 0], [0, 1, 0], [0, 0, -1]]), 'R', 'reflection'],
+  [() => pkg.quaternionToMatrix([0, 0, 0, 0]), 'q', 'zero quaternion'],
+  [() => pkg.quaternionToMatrix([1, 0, 0, 0, 0]), 'q', 'five numbers'],
+  [() => pkg.quaternionToMatrix([3, 0, 0, 0]), 'q', 'not unit'],
+  [() => pkg.quaternionMultiply([1, 0, 0, 0], null), 'b', 'null b'],
+  [() => pkg.axisAngleToMatrix([0, 0, 0], 1), 'axis', 'zero axis'],
+  [() => pkg.axisAngleToMatrix([0, 0, 1], Infinity), 'angle', 'infinite angle'],
+  [() => pkg.matrixToAxisAngle({}), 'R', 'object for R'],
+  [() => pkg.expSE3([1, 2, 3, 4, 5]), 'twist', 'five-number twist'],
+  [() => pkg.logSE3(new Float64Array(16)), 'T', 'zero matrix'],
+  [() => pkg.transformInverse([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [1, 0, 0, 1]]), 'T', 'bad bottom row'],
+  [() => new pkg.Robot(), 'description', 'no description'],
+  [() => new pkg.Robot('puma'), 'description', 'string description'],
+  [() => new pkg.Robot({ convention: 'standard', links: [] }), 'links', 'empty links'],
+  [() => new pkg.Robot({ convention: 'standard', links: [{ joint: 'Q' }] }), 'links[0].joint', 'unknown joint'],
+  [() => new pkg.Robot({ convention: 'standard', links: [{ joint: 'R', qlim: [2, 1] }] }), 'links[0].qlim', 'reversed qlim'],
+  [() => new pkg.Robot({ convention: 'standard', links: [{ joint: 'R', d: NaN }] }), 'links[0].d', 'NaN d'],
+  [() => new pkg.Robot({ convention: 'standard', links: [{}], base: I3 }), 'base', '3x3 base'],
+  [() => new pkg.Robot({ links: [{}] }), 'convention', 'missing convention'],
+  [() => pkg.Robot.preset('nope'), 'name', 'unknown preset'],
+  [() => puma.fkine([0, 0, 0]), 'q', 'short q'],
+  [() => puma.fkine([0, 0, 0, 0, 0, 0, 0]), 'q', 'long q'],
+  [() => puma.fkine([0, 0, 0, 0, 0, NaN]), 'q', 'NaN q'],
+  [() => puma.fkine('000000'), 'q', 'string q'],
+  [() => puma.fkine(), 'q', 'missing q'],
+  [() => puma.jacob0([0, 0, 0, 0, 0, undefined]), 'q', 'undefined in q'],
+  [() => puma.fkineAll(new Float64Array(2)), 'q', 'short typed q'],
+  [() => puma.manipulability(null), 'q', 'null q'],
+  [() => puma.converted('craig'), 'convention', 'bad convention'],
+  [() => puma.fkineBatch(new Float64Array(7), new Float64Array(32)), 'qs', 'batch length'],
+];
+for (const [fn, arg, what] of bad) throwsNaming(fn, arg, what);
+
+// the same instance still answers, and agrees with roboticstoolbox-python
+const ref = robots.find((e) => e.robot.name === 'Puma 560');
+for (const c of ref.cases) {
+  assert.ok(maxdiff(puma.fkine(c.q), cm(c.T)) < 1e-9); checks++;
+  assert.ok(maxdiff(puma.jacob0(new Float64Array(c.q)), cm(c.jacob0)) < 1e-9); checks++;
+}
+
+// batch path equals single calls
+const qs = new Float64Array(ref.cases.flatMap((c) => c.q));
+const out = new Float64Array(16 * ref.cases.length);
+puma.fkineBatch(qs, out);
+ref.cases.forEach((c, i) => { assert.ok(maxdiff(out.subarray(16 * i, 16 * i + 16), cm(c.T)) < 1e-9); checks++; });
+
+// description round-trips; conversion keeps fkine for every preset; named configurations exist
+for (const name of pkg.Robot.presets()) {
+  const r = pkg.Robot.preset(name);
+  const again = new pkg.Robot(r.description());
+  const other = r.converted(r.convention === 'standard' ? 'modified' : 'standard');
+  const configs = r.configurations();
+  assert.ok(Array.isArray(configs.qz), `${name} has qz`);
+  for (let k = 0; k < 10; k++) {
+    const q = Array.from({ length: r.dof }, (_, i) => Math.sin(1.3 * k + 0.7 * i));
+    assert.ok(maxdiff(again.fkine(q), r.fkine(q)) < 1e-15, `${name} round-trip`);
+    assert.ok(maxdiff(other.fkine(q), r.fkine(q)) < 1e-12, `${name} conversion`);
+    checks += 2;
+  }
+}
+
+// Puma 560 golden values (roboticstoolbox-python): fkine(qn) position and manipulability
+const qn = puma.configurations().qn;
+const T = puma.fkine(qn);
+assert.ok(maxdiff([T[12], T[13], T[14]], [0.5963, -0.15005, 0.65748]) < 5e-5);
+assert.ok(Math.abs(puma.manipulability(qn) - 0.0786) < 5e-5);
+assert.strictEqual(puma.singularity(puma.configurations().qr).rank, 5);
+const wrist = puma.singularity([0.1, 0.5, -0.3, 0.4, 0, 0.2]);
+assert.ok(wrist.singular && wrist.causes.some((c) => /joints 4 and 6 .*collinear/.test(c)), JSON.stringify(wrist.causes));
+checks += 4;
+
+console.log(`api.test: ${checks} checks passed (${bad.length} bad inputs rejected by name, no traps)`);
