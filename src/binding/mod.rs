@@ -21,9 +21,76 @@ pub(crate) fn js_error(e: crate::error::Error) -> JsError {
     JsError::new(&e.to_string())
 }
 
+// Two tiny JS helpers that cross the boundary once per array instead of several times.
+//
+// Results up to 128 numbers are handed out as views into a shared 16 KiB ArrayBuffer pool, the
+// way Node's Buffer pools small allocations: V8 allocates a typed array over 64 bytes outside its
+// heap, which costs ~0.6-0.9 us here, more than a whole Puma fkine. Each result is its own
+// non-overlapping view (writing to one never changes another); only `result.buffer` is shared,
+// so code that needs an own ArrayBuffer should call `result.slice()`.
+#[wasm_bindgen::prelude::wasm_bindgen(inline_js = "
+const POOL_BYTES = 16384;
+let pool = null, used = POOL_BYTES, heap = null;
+export function armatureCopyOut(memory, ptr, len) {
+  if (heap === null || heap.buffer !== memory.buffer) heap = new Float64Array(memory.buffer);
+  const at = ptr / 8;
+  if (len > 128) return heap.slice(at, at + len);
+  if (used + 8 * len > POOL_BYTES) { pool = new ArrayBuffer(POOL_BYTES); used = 0; }
+  const out = new Float64Array(pool, used, len);
+  used += 8 * len;
+  for (let i = 0; i < len; i++) out[i] = heap[at + i];
+  return out;
+}
+export function armatureReadInto(src, memory, ptr, len) {
+  if (src === null || typeof src !== 'object' || typeof src.length !== 'number') return -1;
+  if (src.length !== len) return src.length;
+  if (!ArrayBuffer.isView(src)) {
+    for (let i = 0; i < len; i++) if (typeof src[i] !== 'number') return -2 - i;
+  }
+  if (heap === null || heap.buffer !== memory.buffer) heap = new Float64Array(memory.buffer);
+  const at = ptr / 8;
+  for (let i = 0; i < len; i++) heap[at + i] = src[i];
+  return len;
+}
+")]
+extern "C" {
+    #[wasm_bindgen::prelude::wasm_bindgen(js_name = armatureCopyOut)]
+    fn copy_out(memory: &wasm_bindgen::JsValue, ptr: *const f64, len: usize) -> js_sys::Float64Array;
+    #[wasm_bindgen::prelude::wasm_bindgen(js_name = armatureReadInto)]
+    fn read_into(src: &wasm_bindgen::JsValue, memory: &wasm_bindgen::JsValue, ptr: *mut f64, len: usize) -> i32;
+}
+
+thread_local! {
+    // The Memory object stays the same when memory grows (only its buffer changes).
+    static MEMORY: wasm_bindgen::JsValue = wasm_bindgen::memory();
+}
+
 /// A `Float64Array` copy of `values`.
 pub(crate) fn f64_array(values: &[f64]) -> js_sys::Float64Array {
-    js_sys::Float64Array::from(values)
+    MEMORY.with(|m| copy_out(m, values.as_ptr(), values.len()))
+}
+
+/// Reads exactly `dst.len()` numbers from a JS array-like into `dst`, in one call into JS.
+/// The caller words the error (see [`ReadError`]); finiteness is checked by the caller too.
+pub(crate) fn read_numbers_into(src: &wasm_bindgen::JsValue, dst: &mut [f64]) -> Result<(), ReadError> {
+    let r = MEMORY.with(|m| read_into(src, m, dst.as_mut_ptr(), dst.len()));
+    match r {
+        -1 => Err(ReadError::NotArray),
+        r if r <= -2 => Err(ReadError::NotNumber((-2 - r) as usize)),
+        r if r as usize != dst.len() => Err(ReadError::Length(r as usize)),
+        _ => Ok(()),
+    }
+}
+
+/// Why [`read_numbers_into`] failed.
+#[allow(dead_code)]
+pub(crate) enum ReadError {
+    /// Not an array or typed array.
+    NotArray,
+    /// This many numbers instead of the expected count.
+    Length(usize),
+    /// Element i is not a number.
+    NotNumber(usize),
 }
 
 /// A serialisable value as a plain JS object (maps become objects, not `Map`s).

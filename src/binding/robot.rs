@@ -14,12 +14,13 @@ use wasm_bindgen::prelude::*;
 pub struct JsRobot {
     inner: CoreRobot,
     q: Vec<f64>,
+    jacobian: Vec<f64>,
 }
 
 impl JsRobot {
     pub(crate) fn from_core(inner: CoreRobot) -> JsRobot {
         let n = inner.dof();
-        JsRobot { inner, q: vec![0.0; n] }
+        JsRobot { inner, q: vec![0.0; n], jacobian: vec![0.0; 6 * n] }
     }
 
     #[allow(dead_code)]
@@ -29,17 +30,15 @@ impl JsRobot {
 
     /// Reads `q` (one finite number per joint) into the scratch buffer.
     pub(crate) fn read_q(&mut self, q: &JsValue) -> Result<(), JsError> {
-        let n = self.inner.dof();
-        if let Some(f) = q.dyn_ref::<Float64Array>() {
-            if f.length() as usize == n {
-                f.copy_to(&mut self.q);
-                return crate::error::check_finite("q", &self.q).map_err(js_error);
+        match super::read_numbers_into(q, &mut self.q) {
+            Ok(()) => crate::error::check_finite("q", &self.q).map_err(js_error),
+            // the slow path only to word the error
+            Err(_) => {
+                let v = numbers("q", q).map_err(js_error)?;
+                self.inner.check_q(&v).map_err(js_error)?;
+                Err(js_error(Error::new("q", "could not be read")))
             }
         }
-        let v = numbers("q", q).map_err(js_error)?;
-        self.inner.check_q(&v).map_err(js_error)?;
-        self.q.copy_from_slice(&v);
-        Ok(())
     }
 }
 
@@ -97,7 +96,7 @@ impl JsRobot {
         self.read_q(&q)?;
         let mut out = [0.0; 16];
         self.inner.fkine_into(&self.q, &mut out);
-        Ok(Float64Array::from(&out[..]))
+        Ok(f64_array(&out))
     }
 
     /// The fastest path for many poses: `qs` holds k configurations back to back (k * dof
@@ -142,7 +141,9 @@ impl JsRobot {
     /// rows `[vx, vy, vz, wx, wy, wz]`.
     pub fn jacob0(&mut self, q: JsValue) -> Result<Float64Array, JsError> {
         self.read_q(&q)?;
-        Ok(f64_array(self.inner.jacob0(&self.q).map_err(js_error)?.as_slice()))
+        let mut pose = [0.0; 16];
+        self.inner.fkine_jacob0_into(&self.q, &mut pose, &mut self.jacobian);
+        Ok(f64_array(&self.jacobian))
     }
 
     /// The same Jacobian in the tool frame.

@@ -14,6 +14,7 @@ pub mod jacobian;
 pub mod link;
 pub mod presets;
 pub mod robot;
+pub mod sincos;
 
 pub use dof::*;
 pub use jacobian::*;

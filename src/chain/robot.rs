@@ -157,7 +157,7 @@ impl Robot {
             let (ct, st, d) = if l.prismatic {
                 (l.ct, l.st, l.d + q[i])
             } else {
-                let (s, c) = (l.theta + q[i]).sin_cos();
+                let (s, c) = crate::chain::sincos::sin_cos(l.theta + q[i]);
                 (c, s, l.d)
             };
             match self.convention {
