@@ -135,3 +135,18 @@ fn robot_vectors_from_the_robotics_toolbox() {
     }
     assert_eq!(cases, 196);
 }
+
+#[test]
+fn presets_match_the_toolbox_models_in_the_vectors() {
+    let v = load("robots.json");
+    let pairs = [("Puma 560", "puma560"), ("Puma 560", "puma560_modified"), ("Panda", "panda"), ("Stanford arm", "stanford"), ("Planar 3 link", "planar3"), ("Cobra600", "cobra600")];
+    for (vector_name, preset_name) in pairs {
+        let entry = v.as_array().unwrap().iter().find(|e| e["robot"]["name"] == vector_name).unwrap();
+        let r = armature::chain::presets::preset(preset_name).unwrap();
+        for c in entry["cases"].as_array().unwrap() {
+            let q = nums(&c["q"]);
+            assert!((r.fkine(&q).unwrap() - rows4(&c["T"])).abs().max() < 1e-10, "{preset_name}");
+            assert!((r.jacob0(&q).unwrap() - rows(&c["jacob0"])).abs().max() < 1e-10, "{preset_name}");
+        }
+    }
+}

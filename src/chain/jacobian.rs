@@ -116,10 +116,16 @@ impl Robot {
 
 /// `sqrt(det(J J^T))` for a 6 x n Jacobian (0 when n < 6).
 pub fn manipulability_of(j: &DMatrix<f64>) -> f64 {
-    if j.ncols() < j.nrows() {
+    if j.ncols() < j.nrows() || j.nrows() != 6 {
         return 0.0;
     }
-    (j * j.transpose()).determinant().max(0.0).sqrt()
+    // J J^T as a sum of outer products of the columns: fixed-size, no general matrix product
+    let mut jjt = nalgebra::Matrix6::<f64>::zeros();
+    for c in j.column_iter() {
+        let v = nalgebra::Vector6::from_iterator(c.iter().copied());
+        jjt += v * v.transpose();
+    }
+    jjt.determinant().max(0.0).sqrt()
 }
 
 fn axis_of(f: &[f64; 12]) -> JointAxis {

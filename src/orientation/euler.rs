@@ -200,7 +200,7 @@ pub fn all_sequences() -> Vec<String> {
                 for c in 0..3 {
                     if a != b && b != c {
                         let s: String = [a, b, c].iter().map(|&i| ['X', 'Y', 'Z'][i]).collect();
-                        out.push(if upper { s } else { s.to_lowercase() });
+                        out.push(if upper { s } else { s.to_ascii_lowercase() });
                     }
                 }
             }

@@ -74,13 +74,14 @@ pub fn nearest_rotation(m: &Matrix3<f64>) -> Result<Rotation3<f64>> {
     if m.iter().any(|v| !v.is_finite()) {
         return Err(Error::new("R", "contains a non-finite number"));
     }
-    let svd = m.svd(true, true);
+    // the dynamic SVD shares its code with the Jacobian's (one instantiation keeps wasm small)
+    let svd = nalgebra::DMatrix::from_column_slice(3, 3, m.as_slice()).svd(true, true);
     let (u, v_t) = match (svd.u, svd.v_t) {
-        (Some(u), Some(v_t)) => (u, v_t),
+        (Some(u), Some(v_t)) => (Matrix3::from_column_slice(u.as_slice()), Matrix3::from_column_slice(v_t.as_slice())),
         _ => return Err(Error::new("R", "SVD failed to converge")),
     };
     let sv = svd.singular_values;
-    if sv.min() <= 1e-12 * sv.max() && sv.iter().filter(|x| **x > 1e-12 * sv.max()).count() < 2 {
+    if sv.iter().filter(|x| **x > 1e-12 * sv.max()).count() < 2 {
         return Err(Error::new("R", "rank below 2: no unique nearest rotation"));
     }
     // nalgebra returns singular values unsorted; a reflection is fixed on the smallest one.

@@ -74,7 +74,7 @@ pub fn classify_transform(h: &DMatrix<f64>, tolerance: f64) -> Result<TransformC
         let a = h.view((0, 0), (d, d)) / last;
         let det = a.determinant();
         reflection = det < 0.0;
-        let ata = a.transpose() * &a;
+        let ata = DMatrix::from_fn(d, d, |i, j| a.column(i).dot(&a.column(j)));
         let s2 = ata.trace() / d as f64;
         let off = (&ata - DMatrix::<f64>::identity(d, d) * s2).abs().max();
         if off <= tolerance * s2 {
