@@ -1,0 +1,424 @@
+// The page in real headless Chromium (Debian's /usr/bin/chromium driven by playwright-core).
+// Serves www/ itself, runs every check, saves screenshots into tests/browser/screenshots/, prints
+// what it checked and the measured frame times, and exits non-zero on any failure.
+// Frame times are measured and printed, never asserted.
+//
+// usage: node tests/browser/run.mjs   (after scripts/build.sh web)
+
+import { chromium } from 'playwright-core';
+import fs from 'node:fs';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { serve } from '../../scripts/serve.mjs';
+
+const here = path.dirname(fileURLToPath(import.meta.url));
+const root = path.resolve(here, '../..');
+const shots = path.join(here, 'screenshots');
+fs.mkdirSync(shots, { recursive: true });
+if (!fs.existsSync(path.join(root, 'www/pkg/armature.js'))) {
+  console.error('www/pkg/armature.js is missing: run scripts/build.sh web first');
+  process.exit(1);
+}
+
+const PORT = 8000 + Math.floor(Math.random() * 900) + 100;
+const server = await serve(path.join(root, 'www'), PORT);
+const BASE = `http://127.0.0.1:${PORT}/`;
+const browser = await chromium.launch({
+  executablePath: '/usr/bin/chromium',
+  args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'],
+});
+
+const results = [];
+const consoleProblems = [];
+const measurements = [];
+
+async function check(name, fn) {
+  try {
+    const detail = await fn();
+    results.push({ name, ok: true });
+    console.log(`  ok    ${name}${detail ? ` — ${detail}` : ''}`);
+  } catch (e) {
+    results.push({ name, ok: false });
+    console.log(`  FAIL  ${name}\n        ${String(e && e.stack || e).split('\n').slice(0, 3).join('\n        ')}`);
+  }
+}
+function assert(cond, message) {
+  if (!cond) throw new Error(message);
+}
+
+async function openPage(url = '', viewport = { width: 1280, height: 900 }) {
+  const page = await browser.newPage({ viewport, deviceScaleFactor: 2 });
+  page.on('console', (m) => { if (m.type() === 'error' || m.type() === 'warning') consoleProblems.push(`${url || '/'}: console ${m.type()}: ${m.text()}`); });
+  page.on('pageerror', (e) => consoleProblems.push(`${url || '/'}: page error: ${e.message}`));
+  await page.goto(BASE + url);
+  await page.waitForSelector('body[data-ready=true]', { timeout: 10000 });
+  await settle(page);
+  return page;
+}
+/** Waits for two animation frames (the page renders on requestAnimationFrame). */
+const settle = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+const shot = (page, name, opts = {}) => page.screenshot({ path: path.join(shots, `${name}.png`), ...opts });
+
+/** Counts canvas pixels that are not background (the arm, grid excluded by a saturation test). */
+const armPixels = (page) => page.evaluate(() => {
+  const c = document.getElementById('canvas');
+  // Read through a copy made for reading, so that the page's own context stays fast.
+  const copy = document.createElement('canvas');
+  copy.width = c.width; copy.height = c.height;
+  const cc = copy.getContext('2d', { willReadFrequently: true });
+  cc.drawImage(c, 0, 0);
+  const d = cc.getImageData(0, 0, c.width, c.height).data;
+  let n = 0, hash = 0;
+  for (let i = 0; i < d.length; i += 4) {
+    const mx = Math.max(d[i], d[i + 1], d[i + 2]), mn = Math.min(d[i], d[i + 1], d[i + 2]);
+    if (mx - mn > 60) n++; // coloured: joints, links are grey but joints and triads are saturated
+    hash = (hash * 31 + d[i] + 7 * d[i + 1] + 13 * d[i + 2]) >>> 0;
+  }
+  return { n, hash };
+});
+const matrixText = (page, key) => page.$eval(`#transforms figure[data-key="${key}"] table`, (t) => t.innerText);
+const toolPose = (page) => page.evaluate(() => Array.from(window.__armature.lastT));
+const maxDiff = (a, b) => Math.max(...a.map((x, i) => Math.abs(x - b[i])));
+
+console.log(`browser tests: Chromium at /usr/bin/chromium, page served from www/ on port ${PORT}`);
+
+// --- the default page ---------------------------------------------------------------------------
+const t0 = Date.now();
+const page = await openPage();
+const loadWall = Date.now() - t0;
+
+await check('the page loads: Puma 560 at qn in the spatial view', async () => {
+  const s = await page.evaluate(() => ({ name: window.__armature.desc.name, q: Array.from(window.__armature.q), mode: window.__armature.cam.mode, preset: window.__armature.presetName }));
+  assert(s.name === 'Puma 560' && s.preset === 'puma560', `robot ${s.name}`);
+  assert(maxDiff(s.q, [0, Math.PI / 4, Math.PI, 0, Math.PI / 4, 0]) < 1e-15, `q ${s.q}`);
+  assert(s.mode === '3d', `view ${s.mode}`);
+  const firstDraw = await page.evaluate(() => performance.getEntriesByName('armature-first-draw')[0]?.startTime);
+  measurements.push(`time to first drawing: ${firstDraw.toFixed(0)} ms after navigation start (page ready in ${loadWall} ms wall clock, from localhost)`);
+  return `first drawing ${firstDraw.toFixed(0)} ms after navigation start`;
+});
+await shot(page, '01-default-puma', { fullPage: true });
+await shot(page, '01-default-puma-view');
+
+await check('the canvas shows an arm', async () => {
+  const { n } = await armPixels(page);
+  assert(n > 20000, `only ${n} coloured pixels`);
+  return `${n} coloured pixels`;
+});
+
+await check('the tool pose matches the toolbox value at qn (0.5963, -0.1501, 0.6575)', async () => {
+  const T = await toolPose(page);
+  assert(maxDiff([T[12], T[13], T[14]], [0.5963, -0.15005, 0.65748]) < 5e-5, `p = ${T.slice(12, 15)}`);
+  const text = await page.$eval('#pose-p', (e) => e.textContent);
+  assert(text.includes('0.5963') && text.includes('−0.1501') && text.includes('0.6575'), text);
+  return text;
+});
+
+await check('every panel states its convention', async () => {
+  const text = await page.evaluate(() => document.body.innerText);
+  for (const s of ['Aᵢ = Rz(θᵢ) · Tz(dᵢ) · Tx(aᵢ) · Rx(αᵢ)', 'quaternion [w, x, y, z]', '[vx, vy, vz, ωx, ωy, ωz]', 'R = Rz(yaw)·Ry(pitch)·Rx(roll)', 'Euler ZYZ', 'dᵢ (m)', 'θᵢ (°)']) assert(text.includes(s), `missing "${s}"`);
+});
+
+await check('moving a slider changes the drawing and the matrices', async () => {
+  const before = await armPixels(page);
+  const A2 = await matrixText(page, 'A2');
+  const T = await matrixText(page, 'T');
+  await page.focus('#q-range-1');
+  for (let k = 0; k < 50; k++) await page.keyboard.press('ArrowRight');
+  await settle(page);
+  const after = await armPixels(page);
+  assert(after.hash !== before.hash, 'canvas unchanged');
+  assert((await matrixText(page, 'A2')) !== A2, 'A2 unchanged');
+  assert((await matrixText(page, 'T')) !== T, 'T unchanged');
+  const q2 = await page.evaluate(() => window.__armature.q[1]);
+  assert(Math.abs(q2 - 50 * Math.PI / 180) < 1e-9, `q2 = ${q2}`);
+  return `q₂ ${(q2 * 180 / Math.PI).toFixed(1)}°`;
+});
+await shot(page, '02-slider-moved-view');
+
+await check('editing a DH cell changes the matrices', async () => {
+  const A2 = await matrixText(page, 'A2');
+  const T = await toolPose(page);
+  await page.fill('#dh-body input[data-row="1"][data-field="a"]', '0.5');
+  await settle(page);
+  assert((await matrixText(page, 'A2')) !== A2, 'A2 unchanged');
+  const a = await page.evaluate(() => window.__armature.desc.links[1].a);
+  assert(a === 0.5, `a2 = ${a}`);
+  assert(maxDiff(await toolPose(page), T) > 0.01, 'T unchanged');
+  await page.fill('#dh-body input[data-row="1"][data-field="a"]', '0.4318');
+  await settle(page);
+  assert(maxDiff(await toolPose(page), T) < 1e-15, 'restoring the cell does not restore the pose');
+});
+
+await check('a bad cell is flagged and loses nothing', async () => {
+  const T = await toolPose(page);
+  const sel = '#dh-body input[data-row="2"][data-field="d"]';
+  await page.fill(sel, '0.15x');
+  await settle(page);
+  const st = await page.$eval(sel, (el) => ({ invalid: el.getAttribute('aria-invalid'), value: el.value, msg: document.getElementById(el.getAttribute('aria-describedby')).textContent, shown: !document.getElementById(el.getAttribute('aria-describedby')).hidden }));
+  assert(st.invalid === 'true', 'no aria-invalid');
+  assert(st.value === '0.15x', `typed text lost: ${st.value}`);
+  assert(st.shown && st.msg.length > 3, 'no visible message');
+  assert(!(await page.$eval('#table-error', (e) => e.hidden)), 'no table message');
+  assert(maxDiff(await toolPose(page), T) === 0, 'arm changed');
+  await shot(page, '03-bad-cell', { clip: await page.$eval('#panel-table', (e) => { const r = e.getBoundingClientRect(); return { x: r.x, y: r.y + window.scrollY, width: r.width, height: Math.min(r.height, 700) }; }), fullPage: true });
+  // the core rejects a limit pair with lo > hi: flagged the same way, arm unchanged
+  const lo = '#dh-body input[data-row="0"][data-field="qlo"]';
+  await page.fill(lo, '170');
+  await settle(page);
+  const core = await page.$eval(lo, (el) => ({ invalid: el.getAttribute('aria-invalid'), value: el.value, table: document.getElementById('table-error').textContent }));
+  assert(core.invalid === 'true' && core.value === '170' && /qlim/.test(core.table), `core error not shown: ${core.table}`);
+  assert(maxDiff(await toolPose(page), T) === 0, 'arm changed');
+  await page.fill(lo, '-160');
+  await page.fill(sel, '0.15005');
+  await settle(page);
+  assert(await page.$eval(sel, (el) => !el.hasAttribute('aria-invalid')), 'still invalid after fixing');
+  assert(await page.$eval('#table-error', (e) => e.hidden), 'message stays after fixing');
+  return `message: "${st.msg}"; core: "${core.table.slice(0, 80)}…"`;
+});
+
+await check('standard/modified convert keeps the pose; headers change meaning', async () => {
+  const T = await toolPose(page);
+  await page.click('#convert');
+  await settle(page);
+  const s = await page.evaluate(() => ({ c: window.__armature.desc.convention, head: document.getElementById('dh-head').innerText }));
+  assert(s.c === 'modified', `convention ${s.c}`);
+  assert(s.head.includes('aᵢ₋₁') && s.head.includes('αᵢ₋₁'), `headers ${s.head}`);
+  assert(maxDiff(await toolPose(page), T) < 1e-12, 'pose changed');
+  await shot(page, '04-converted-modified', { fullPage: true });
+  await page.click('#convert');
+  await settle(page);
+  assert(maxDiff(await toolPose(page), T) < 1e-12, 'pose changed converting back');
+  // the switch alone reinterprets the same numbers: a different arm
+  await page.check('input[name=convention][value=modified]');
+  await settle(page);
+  const moved = maxDiff(await toolPose(page), T);
+  assert(moved > 1e-3, 'reinterpreting the table did not change the arm');
+  await page.check('input[name=convention][value=standard]');
+  await settle(page);
+  assert(maxDiff(await toolPose(page), T) < 1e-12, 'switching back did not restore');
+  return `reinterpreting moves the tool by up to ${moved.toFixed(3)}; convert keeps it within 1e-12`;
+});
+
+await check('IK: dragging the target reaches a reachable target', async () => {
+  await page.click('button[data-config="qn"]');
+  await settle(page);
+  const start = await page.evaluate(() => {
+    const app = window.__armature;
+    const c = document.getElementById('canvas').getBoundingClientRect();
+    return { p: app.targetPoint(), c: { x: c.x, y: c.y } };
+  });
+  const screen = await page.evaluate(async (p) => {
+    const { projector } = await import('./js/camera.js');
+    const c = document.getElementById('canvas').getBoundingClientRect();
+    const s = projector(window.__armature.cam, c.width, c.height).project(p);
+    return [s[0] + c.x, s[1] + c.y];
+  }, start.p);
+  await page.mouse.move(screen[0], screen[1]);
+  await page.mouse.down();
+  for (let k = 1; k <= 10; k++) await page.mouse.move(screen[0] - 4 * k, screen[1] + 3 * k);
+  await page.mouse.up();
+  await settle(page);
+  const r = await page.evaluate(() => ({ target: window.__armature.target, T: Array.from(window.__armature.lastT), status: document.getElementById('ik-status').textContent }));
+  assert(r.target && r.target.reachable, `not reached: ${r.status}`);
+  const moved = Math.hypot(r.target.p[0] - start.p[0], r.target.p[1] - start.p[1], r.target.p[2] - start.p[2]);
+  assert(moved > 0.02, `target moved only ${moved}`);
+  const err = Math.hypot(r.T[12] - r.target.p[0], r.T[13] - r.target.p[1], r.T[14] - r.target.p[2]);
+  assert(err < 1e-6, `tool is ${err} from the target`);
+  assert(/Reached/.test(r.status), r.status);
+  await shot(page, '05-ik-reached-view');
+  // far away: honest failure, target red, reason shown, arm keeps a valid state
+  await page.mouse.move(screen[0] - 40, screen[1] + 30);
+  const cur = await page.evaluate(async () => {
+    const { projector } = await import('./js/camera.js');
+    const c = document.getElementById('canvas').getBoundingClientRect();
+    const s = projector(window.__armature.cam, c.width, c.height).project(window.__armature.targetPoint());
+    return [s[0] + c.x, s[1] + c.y];
+  });
+  await page.mouse.move(cur[0], cur[1]);
+  await page.mouse.down();
+  for (let k = 1; k <= 10; k++) await page.mouse.move(cur[0] + 60 * k, cur[1] - 10 * k);
+  await page.mouse.up();
+  await settle(page);
+  const f = await page.evaluate(() => ({ target: window.__armature.target, status: document.getElementById('ik-status').textContent }));
+  assert(f.target && f.target.reachable === false, 'far target reported reachable');
+  assert(/not reached/.test(f.status), f.status);
+  await shot(page, '06-ik-unreachable-view');
+  return `moved ${(moved * 1000).toFixed(0)} mm, residual ${(err * 1e9).toFixed(2)} nm; far target: "${f.status.slice(0, 90)}…"`;
+});
+
+await check('IK: a typed pose is solved', async () => {
+  // A pose reachable by construction: the tool pose of a nearby configuration.
+  await page.evaluate(() => window.__armature.setQ([0.3, 0.6, 2.9, 0.2, 0.6, 0.1]));
+  await settle(page);
+  await page.click('#ik-current');
+  const want = await toolPose(page);
+  await page.click('button[data-config="qn"]');
+  await settle(page);
+  await page.click('#ik-solve');
+  await settle(page);
+  const r = await page.evaluate(() => ({ T: Array.from(window.__armature.lastT), status: document.getElementById('ik-status').textContent }));
+  // the typed fields hold 6 decimals, so the pose is reproduced to about 1e-6
+  assert(maxDiff(r.T, want) < 1e-5, `pose off by ${maxDiff(r.T, want)}: ${r.status}`);
+  return r.status.slice(0, 80);
+});
+
+await check('a shared URL reproduces the state', async () => {
+  await page.selectOption('#preset', 'ur5');
+  await page.focus('#q-range-2');
+  for (let k = 0; k < 7; k++) await page.keyboard.press('ArrowLeft');
+  await page.fill('#dh-body input[data-row="3"][data-field="d"]', '0.2');
+  await page.selectOption('#frames-shown', 'all');
+  await page.check('input[name=units][value=rad]');
+  await page.focus('#canvas');
+  for (let k = 0; k < 5; k++) await page.keyboard.press('ArrowLeft');
+  await page.waitForTimeout(400); // the fragment is written 250 ms after the last change
+  const url = page.url();
+  const want = await page.evaluate(() => ({ desc: window.__armature.desc, q: Array.from(window.__armature.q), cam: window.__armature.cam, units: window.__armature.units, frames: window.__armature.frames, T: Array.from(window.__armature.lastT) }));
+  const other = await openPage(url.slice(BASE.length));
+  const got = await other.evaluate(() => ({ desc: window.__armature.desc, q: Array.from(window.__armature.q), cam: window.__armature.cam, units: window.__armature.units, frames: window.__armature.frames, T: Array.from(window.__armature.lastT) }));
+  assert(JSON.stringify(got.desc) === JSON.stringify(want.desc), 'description differs');
+  assert(maxDiff(got.q, want.q) === 0, `q differs ${got.q} vs ${want.q}`);
+  assert(maxDiff(got.T, want.T) === 0, 'pose differs');
+  assert(got.units === 'rad' && got.frames === 'all', 'settings differ');
+  assert(Math.abs(got.cam.yaw - want.cam.yaw) < 1e-5 && got.cam.mode === want.cam.mode, 'camera differs');
+  await shot(other, '07-shared-url', { fullPage: true });
+  await other.close();
+  return `${url.length} characters`;
+});
+
+await check('a bad URL fragment falls back to the default with a message', async () => {
+  const bad = await openPage('#robot=puma999&q=1,2');
+  const s = await bad.evaluate(() => ({ name: window.__armature.desc.name, msg: document.getElementById('message').textContent, hidden: document.getElementById('message').hidden }));
+  assert(s.name === 'Puma 560' && !s.hidden && /puma999/.test(s.msg), JSON.stringify(s));
+  const bad2 = await openPage('#desc=%7B%22links%22%3A5%7D');
+  const s2 = await bad2.evaluate(() => ({ name: window.__armature.desc.name, msg: document.getElementById('message').textContent }));
+  assert(s2.name === 'Puma 560' && /could not be used/.test(s2.msg), JSON.stringify(s2));
+  await shot(bad2, '08-bad-fragment');
+  await bad.close(); await bad2.close();
+  return s2.msg.slice(0, 100);
+});
+
+await check('every preset loads and draws', async () => {
+  const names = await page.evaluate(() => [...document.querySelectorAll('#preset option')].map((o) => o.value).filter(Boolean));
+  assert(names.length >= 10, `only ${names.length} presets`);
+  const out = [];
+  for (const name of names) {
+    await page.selectOption('#preset', name);
+    await settle(page);
+    const s = await page.evaluate(() => ({ rows: document.querySelectorAll('#dh-body tr').length, dof: window.__armature.robot.dof, sliders: document.querySelectorAll('#joints input[type=range]').length }));
+    assert(s.rows === s.dof && s.sliders === s.dof, `${name}: ${JSON.stringify(s)}`);
+    const { n } = await armPixels(page);
+    assert(n > 3000, `${name}: only ${n} coloured pixels`);
+    await shot(page, `09-preset-${name}`, { clip: await page.$eval('#panel-view', (e) => { const r = e.getBoundingClientRect(); return { x: r.x, y: r.y, width: r.width, height: r.height }; }) });
+    out.push(`${name} (${s.dof})`);
+  }
+  return out.join(', ');
+});
+
+await check('a singular configuration is named in the Jacobian panel', async () => {
+  await page.selectOption('#preset', 'puma560');
+  await page.click('button[data-config="qz"]');
+  await settle(page);
+  const w = await page.$eval('#singular-warning', (e) => ({ hidden: e.hidden, text: e.textContent }));
+  assert(!w.hidden && /Singular/.test(w.text) && /joints/.test(w.text), JSON.stringify(w));
+  return w.text.slice(0, 110);
+});
+
+await check('rows can be added, moved and removed', async () => {
+  await page.selectOption('#preset', 'planar2');
+  await settle(page);
+  await page.click('#add-row');
+  await settle(page);
+  assert((await page.evaluate(() => window.__armature.robot.dof)) === 3, 'add');
+  await page.fill('#dh-body input[data-row="2"][data-field="a"]', '0.5');
+  await page.click('#dh-body tr[data-row="2"] button[data-action="up"]');
+  await settle(page);
+  const a = await page.evaluate(() => window.__armature.desc.links.map((l) => l.a));
+  assert(a[1] === 0.5 && a[2] === 1, `moved: ${a}`);
+  await page.click('#dh-body tr[data-row="0"] button[data-action="remove"]');
+  await settle(page);
+  assert((await page.evaluate(() => window.__armature.robot.dof)) === 2, 'remove');
+});
+
+await check('JSON export and import round-trip the description', async () => {
+  await page.selectOption('#preset', 'stanford');
+  await page.evaluate(() => { document.getElementById('json-io').open = true; });
+  await page.click('#json-export');
+  const text = await page.$eval('#json-text', (e) => e.value);
+  const parsed = JSON.parse(text);
+  assert(parsed.links.length === 6 && parsed.links[2].joint === 'P', 'export');
+  parsed.name = 'Imported arm';
+  parsed.links[0].d = 0.5;
+  await page.fill('#json-text', JSON.stringify(parsed));
+  await page.click('#json-import');
+  await settle(page);
+  const s = await page.evaluate(() => ({ name: window.__armature.desc.name, d: window.__armature.desc.links[0].d }));
+  assert(s.name === 'Imported arm' && s.d === 0.5, JSON.stringify(s));
+  await page.fill('#json-text', '{"convention":"standard","links":[{"joint":"X"}]}');
+  await page.click('#json-import');
+  const err = await page.$eval('#json-error', (e) => ({ hidden: e.hidden, text: e.textContent }));
+  assert(!err.hidden && /links\[0\]\.joint/.test(err.text), JSON.stringify(err));
+  assert((await page.evaluate(() => window.__armature.desc.name)) === 'Imported arm', 'bad import changed the arm');
+  return `bad import: "${err.text.slice(0, 70)}…"`;
+});
+
+await check('frame time: a slider move on the 7-DOF Panda (measured, not asserted)', async () => {
+  await page.selectOption('#preset', 'panda');
+  await page.selectOption('#frames-shown', 'all');
+  await settle(page);
+  await page.evaluate(() => { window.__armature.timings.length = 0; });
+  await page.focus('#q-range-3');
+  for (let k = 0; k < 80; k++) {
+    await page.keyboard.press(k < 40 ? 'ArrowRight' : 'ArrowLeft');
+    await settle(page);
+  }
+  const t = await page.evaluate(() => window.__armature.timings.slice());
+  assert(t.length >= 60, `only ${t.length} frames rendered`);
+  const stat = (key) => {
+    const v = t.map((x) => x[key]).sort((a, b) => a - b);
+    return { median: v[Math.floor(v.length / 2)], p95: v[Math.floor(v.length * 0.95)], max: v[v.length - 1] };
+  };
+  const f = (s) => `median ${s.median.toFixed(2)} ms, 95th percentile ${s.p95.toFixed(2)} ms, max ${s.max.toFixed(2)} ms`;
+  measurements.push(`7-DOF Panda slider move, ${t.length} frames (kinematics + canvas drawing + all panels): ${f(stat('total'))}`);
+  measurements.push(`   of which kinematics (5 core calls): ${f(stat('kinematics'))}; drawing: ${f(stat('draw'))}; panels: ${f(stat('panels'))}`);
+  await shot(page, '10-panda-all-frames-view');
+  return `${t.length} frames, total ${f(stat('total'))}`;
+});
+
+await page.close();
+
+// --- narrow screens and embedding --------------------------------------------------------------
+await check('usable at 360 px wide: nothing wider than the screen', async () => {
+  const p = await openPage('', { width: 360, height: 740 });
+  const s = await p.evaluate(() => ({ doc: document.documentElement.scrollWidth, canvas: document.getElementById('canvas').getBoundingClientRect().width }));
+  await shot(p, '11-narrow-360');
+  await shot(p, '11-narrow-360-full', { fullPage: true });
+  await p.close();
+  assert(s.doc <= 360, `page is ${s.doc} px wide`);
+  assert(s.canvas > 300, `canvas only ${s.canvas} px`);
+  return `canvas ${s.canvas.toFixed(0)} px wide`;
+});
+
+await check('embed mode shows only the chosen panels', async () => {
+  const p = await openPage('?embed&panels=view,joints#robot=planar2&q=0.5,0.5', { width: 640, height: 480 });
+  const s = await p.evaluate(() => ({ table: document.getElementById('panel-table').hidden, view: document.getElementById('panel-view').hidden, joints: document.getElementById('panel-joints').hidden, name: window.__armature.desc.name, mode: window.__armature.cam.mode }));
+  await shot(p, '12-embed-planar2');
+  await p.close();
+  assert(s.table && !s.view && !s.joints, JSON.stringify(s));
+  assert(s.name === 'Planar 2R' && s.mode === 'xy', JSON.stringify(s));
+  return `${s.name}, planar ${s.mode} view`;
+});
+
+await check('no console errors or warnings on any page', async () => {
+  assert(consoleProblems.length === 0, consoleProblems.join('\n'));
+});
+
+await browser.close();
+server.close();
+
+console.log('\nmeasured:');
+for (const m of measurements) console.log(`  ${m}`);
+console.log(`screenshots in ${path.relative(process.cwd(), shots) || shots}`);
+const failed = results.filter((r) => !r.ok);
+console.log(`\n${results.length - failed.length} of ${results.length} browser checks passed`);
+process.exit(failed.length ? 1 : 0);

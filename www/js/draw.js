@@ -1,0 +1,323 @@
+// Drawing the arm on a 2D canvas. `buildScene` turns the kinematics (frames from the core) into a
+// list of world-space primitives; `drawScene` projects them with a camera, orders them back to
+// front and paints them. Nothing here computes kinematics: every frame comes from the wasm core.
+
+import { projector, depthOrder, dot } from './camera.js';
+
+const SUB = '₀₁₂₃₄₅₆₇₈₉';
+export const subscript = (n) => String(n).split('').map((c) => SUB[+c] ?? c).join('');
+
+const COLOURS = { x: '#d62728', y: '#2ca02c', z: '#1f5fd6', link: [120, 128, 140], revolute: [70, 130, 200], prismatic: [230, 140, 40], base: [90, 90, 100] };
+
+const add = (a, b) => [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
+const sub = (a, b) => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+const mul = (a, s) => [a[0] * s, a[1] * s, a[2] * s];
+const len = (a) => Math.hypot(a[0], a[1], a[2]);
+
+/** Origin and axes of the column-major 4x4 at `o` in `m`. */
+export function frameAt(m, o = 0) {
+  return { p: [m[o + 12], m[o + 13], m[o + 14]], x: [m[o], m[o + 1], m[o + 2]], y: [m[o + 4], m[o + 5], m[o + 6]], z: [m[o + 8], m[o + 9], m[o + 10]] };
+}
+
+/** A characteristic length of the arm (metres): the sum of its offsets, for sizing the drawing. */
+export function armSize(desc) {
+  let s = 0;
+  for (const l of desc.links) {
+    s += Math.abs(l.a) + Math.abs(l.d);
+    if (l.joint === 'P' && l.qlim) s += Math.max(Math.abs(l.qlim[0]), Math.abs(l.qlim[1]));
+  }
+  const t = desc.tool;
+  if (t) s += Math.hypot(t[0][3], t[1][3], t[2][3]);
+  return Math.max(s, 0.1);
+}
+
+/** Eigen-decomposition of a symmetric 3x3 (rows) by Jacobi rotations: { values, vectors (columns) }. */
+export function symmetricEigen3(a) {
+  const m = a.map((r) => r.slice());
+  const v = [[1, 0, 0], [0, 1, 0], [0, 0, 1]];
+  for (let sweep = 0; sweep < 30; sweep++) {
+    const off = m[0][1] ** 2 + m[0][2] ** 2 + m[1][2] ** 2;
+    if (off < 1e-30) break;
+    for (const [p, q] of [[0, 1], [0, 2], [1, 2]]) {
+      if (Math.abs(m[p][q]) < 1e-300) continue;
+      const theta = (m[q][q] - m[p][p]) / (2 * m[p][q]);
+      const t = Math.sign(theta || 1) / (Math.abs(theta) + Math.sqrt(theta * theta + 1));
+      const c = 1 / Math.sqrt(t * t + 1), s = t * c;
+      for (let k = 0; k < 3; k++) {
+        const mkp = m[k][p], mkq = m[k][q];
+        m[k][p] = c * mkp - s * mkq; m[k][q] = s * mkp + c * mkq;
+      }
+      for (let k = 0; k < 3; k++) {
+        const mpk = m[p][k], mqk = m[q][k];
+        m[p][k] = c * mpk - s * mqk; m[q][k] = s * mpk + c * mqk;
+      }
+      for (let k = 0; k < 3; k++) {
+        const vkp = v[k][p], vkq = v[k][q];
+        v[k][p] = c * vkp - s * vkq; v[k][q] = s * vkp + c * vkq;
+      }
+    }
+  }
+  return { values: [m[0][0], m[1][1], m[2][2]], vectors: [0, 1, 2].map((j) => [v[0][j], v[1][j], v[2][j]]) };
+}
+
+/**
+ * The world-space primitives of one picture:
+ *  - `frames`: fkineAll (base, base A1, ..., base A1..An), `tool`: fkine (with the tool transform)
+ *  - `desc`: the description (joint types, a, d, convention), `q`: joint values
+ *  - `opts`: { frames: 'none' | 'ends' | 'all', selected: row index or -1, jacobian: 6n column-major
+ *    or null (draws the velocity ellipsoid), target: { p, reachable } or null, size }
+ */
+export function buildScene(frames, tool, desc, q, opts) {
+  const n = desc.links.length;
+  const L = opts.size;
+  const items = [];
+  const F = (k) => frameAt(frames, 16 * k);
+  const modified = desc.convention === 'modified';
+  const linkWidth = 0.022 * L;
+
+  const segment = (a, b, width, colour) => {
+    // Long segments are split so that depth order stays right against nearby joints.
+    const pieces = Math.max(1, Math.ceil(len(sub(b, a)) / (0.08 * L)));
+    for (let k = 0; k < pieces; k++) {
+      items.push({ kind: 'line', a: add(a, mul(sub(b, a), k / pieces)), b: add(a, mul(sub(b, a), (k + 1) / pieces)), width, colour });
+    }
+  };
+
+  // Base pedestal: a flat disc under frame 0.
+  const f0 = F(0);
+  cylinder(items, f0.p, f0.x, f0.y, f0.z, 0.06 * L, 0.008 * L, COLOURS.base, -0.008 * L);
+
+  for (let i = 1; i <= n; i++) {
+    const link = desc.links[i - 1];
+    const prev = F(i - 1), cur = F(i);
+    const di = link.joint === 'P' ? link.d + q[i - 1] : link.d;
+    // The DH path from frame i-1 to frame i: standard goes along z_{i-1} by d_i then x_i by a_i;
+    // modified goes along x_{i-1} by a_{i-1} then z_i by d_i.
+    const mid = modified ? add(prev.p, mul(prev.x, link.a)) : sub(cur.p, mul(cur.x, link.a));
+    segment(prev.p, mid, linkWidth, COLOURS.link);
+    segment(mid, cur.p, linkWidth, COLOURS.link);
+    // Joint i moves about / along z_{i-1} at frame i-1 (standard) or z_i at frame i (modified).
+    const jf = modified ? cur : prev;
+    const colour = link.joint === 'P' ? COLOURS.prismatic : COLOURS.revolute;
+    if (link.joint === 'P') {
+      const start = modified ? sub(cur.p, mul(cur.z, di)) : prev.p;
+      const centre = add(start, mul(jf.z, di / 2));
+      box(items, centre, jf.x, jf.y, jf.z, 0.03 * L, Math.max(Math.abs(di) / 2, 0.02 * L), colour);
+    } else {
+      cylinder(items, jf.p, jf.x, jf.y, jf.z, 0.032 * L, 0.05 * L, colour, 0);
+    }
+    items.push({ kind: 'label', p: add(jf.p, mul(jf.z, 0.07 * L)), text: `J${i}`, colour: '#333', strong: false });
+  }
+  const fn = F(n), ft = frameAt(tool);
+  if (len(sub(ft.p, fn.p)) > 1e-9) segment(fn.p, ft.p, linkWidth * 0.7, COLOURS.link);
+
+  const triadLength = 0.12 * L;
+  const show = (k) => opts.frames === 'all' || (opts.frames === 'ends' && (k === 0 || k === n));
+  for (let k = 0; k <= n; k++) {
+    const highlighted = opts.selected >= 0 && opts.selected + 1 === k;
+    if (show(k) || highlighted) triad(items, F(k), subscript(k), triadLength * (highlighted ? 1.35 : 1), highlighted);
+    if (highlighted) items.push({ kind: 'halo', p: F(k).p, text: `frame ${k} (row ${k})` });
+  }
+  // The tool frame gets its own triad only where it differs from frame n.
+  const toolDiffers = len(sub(ft.p, fn.p)) > 1e-9 || len(sub(ft.z, fn.z)) > 1e-9 || len(sub(ft.x, fn.x)) > 1e-9;
+  if (opts.frames !== 'none' && toolDiffers) triad(items, ft, 'ₜ', triadLength * 0.8, false);
+
+  if (opts.jacobian) ellipsoid(items, ft.p, opts.jacobian, n, opts.ellipsoidScale);
+  if (opts.target) items.push({ kind: 'target', p: opts.target.p, reachable: opts.target.reachable });
+  return items;
+}
+
+function triad(items, f, sub_, length, strong) {
+  for (const [axis, name] of [[f.x, 'x'], [f.y, 'y'], [f.z, 'z']]) {
+    const tip = add(f.p, mul(axis, length));
+    items.push({ kind: 'arrow', a: f.p, b: tip, colour: COLOURS[name], width: 0, px: strong ? 3.5 : 2 });
+    items.push({ kind: 'label', p: add(f.p, mul(axis, length * 1.12)), text: name + sub_, colour: COLOURS[name], strong });
+  }
+}
+
+/** Side faces and caps of a cylinder along `z` (faces carry outward normals for culling). */
+function cylinder(items, c, x, y, z, radius, half, rgb, shift) {
+  const N = 14;
+  const centre = add(c, mul(z, shift));
+  const ring = [];
+  for (let k = 0; k < N; k++) {
+    const t = (2 * Math.PI * k) / N;
+    ring.push(add(mul(x, Math.cos(t)), mul(y, Math.sin(t))));
+  }
+  const bottom = ring.map((r) => add(add(centre, mul(z, -half)), mul(r, radius)));
+  const top = ring.map((r) => add(add(centre, mul(z, half)), mul(r, radius)));
+  for (let k = 0; k < N; k++) {
+    const k2 = (k + 1) % N;
+    const normal = mul(add(ring[k], ring[k2]), 0.5);
+    items.push({ kind: 'face', pts: [bottom[k], bottom[k2], top[k2], top[k]], normal, rgb });
+  }
+  items.push({ kind: 'face', pts: top, normal: z, rgb });
+  items.push({ kind: 'face', pts: bottom.slice().reverse(), normal: mul(z, -1), rgb });
+}
+
+function box(items, c, x, y, z, w, half, rgb) {
+  const corner = (sx, sy, sz) => add(add(add(c, mul(x, sx * w)), mul(y, sy * w)), mul(z, sz * half));
+  const faces = [
+    [[1, -1, -1], [1, 1, -1], [1, 1, 1], [1, -1, 1], x],
+    [[-1, 1, -1], [-1, -1, -1], [-1, -1, 1], [-1, 1, 1], mul(x, -1)],
+    [[1, 1, -1], [-1, 1, -1], [-1, 1, 1], [1, 1, 1], y],
+    [[-1, -1, -1], [1, -1, -1], [1, -1, 1], [-1, -1, 1], mul(y, -1)],
+    [[-1, -1, 1], [1, -1, 1], [1, 1, 1], [-1, 1, 1], z],
+    [[-1, 1, -1], [1, 1, -1], [1, -1, -1], [-1, -1, -1], mul(z, -1)],
+  ];
+  for (const f of faces) items.push({ kind: 'face', pts: f.slice(0, 4).map((s) => corner(...s)), normal: f[4], rgb });
+}
+
+/** The translational velocity ellipsoid {Jv qdot : |qdot| = 1}, drawn as its three principal ellipses. */
+function ellipsoid(items, centre, J, n, k) {
+  const A = [[0, 0, 0], [0, 0, 0], [0, 0, 0]];
+  for (let i = 0; i < 3; i++) for (let j = 0; j < 3; j++) for (let c = 0; c < n; c++) A[i][j] += J[6 * c + i] * J[6 * c + j];
+  const { values, vectors } = symmetricEigen3(A);
+  const axes = vectors.map((v, i) => mul(v, Math.sqrt(Math.max(values[i], 0)) * k));
+  const S = 36;
+  for (const [a, b] of [[0, 1], [0, 2], [1, 2]]) {
+    let prev = add(centre, axes[a]);
+    for (let s = 1; s <= S; s++) {
+      const t = (2 * Math.PI * s) / S;
+      const p = add(centre, add(mul(axes[a], Math.cos(t)), mul(axes[b], Math.sin(t))));
+      items.push({ kind: 'line', a: prev, b: p, width: 0, px: 1.5, colour: [160, 40, 170], alpha: 0.8 });
+      prev = p;
+    }
+  }
+}
+
+const rgbText = (c, s = 1, alpha = 1) => (typeof c === 'string' ? c : `rgba(${Math.round(c[0] * s)},${Math.round(c[1] * s)},${Math.round(c[2] * s)},${alpha})`);
+
+/** The ground grid: the z = 0 plane in the spatial view, the projection plane in planar views. */
+function grid(ctx, P, mode, size) {
+  const step = 10 ** Math.floor(Math.log10(size / 4));
+  const lines = Math.ceil((size * 1.2) / step);
+  const ext = lines * step;
+  const point = (u, v) => (mode === 'xz' ? [u, 0, v] : mode === 'yz' ? [0, u, v] : [u, v, 0]);
+  ctx.lineWidth = 1;
+  for (let k = -lines; k <= lines; k++) {
+    ctx.strokeStyle = k === 0 ? 'rgba(80,80,90,0.45)' : 'rgba(120,120,130,0.18)';
+    for (const [a, b] of [[point(k * step, -ext), point(k * step, ext)], [point(-ext, k * step), point(ext, k * step)]]) {
+      const pa = P.project(a), pb = P.project(b);
+      ctx.beginPath(); ctx.moveTo(pa[0], pa[1]); ctx.lineTo(pb[0], pb[1]); ctx.stroke();
+    }
+  }
+  return step;
+}
+
+/** Paints `items` with camera `cam` on a context sized `width` x `height` CSS pixels. */
+export function drawScene(ctx, width, height, cam, items, size) {
+  const P = projector(cam, width, height);
+  ctx.clearRect(0, 0, width, height);
+  ctx.fillStyle = '#fbfbfd';
+  ctx.fillRect(0, 0, width, height);
+  const step = grid(ctx, P, cam.mode, size);
+  const light = [-0.4 * P.basis.forward[0] + 0.5 * P.basis.up[0] + 0.3 * P.basis.right[0], -0.4 * P.basis.forward[1] + 0.5 * P.basis.up[1] + 0.3 * P.basis.right[1], -0.4 * P.basis.forward[2] + 0.5 * P.basis.up[2] + 0.3 * P.basis.right[2]];
+  const ll = Math.hypot(...light); light[0] /= ll; light[1] /= ll; light[2] /= ll;
+
+  const drawable = [];
+  const overlay = [];
+  for (const it of items) {
+    if (it.kind === 'label' || it.kind === 'halo' || it.kind === 'target') { overlay.push(it); continue; }
+    if (it.kind === 'face') {
+      const c = it.pts.reduce((s, p) => add(s, p), [0, 0, 0]).map((v) => v / it.pts.length);
+      if (dot(it.normal, P.toViewer(c)) <= 0) continue; // back face
+      const pts = it.pts.map(P.project);
+      drawable.push({ it, pts, depth: pts.reduce((s, p) => s + p[2], 0) / pts.length });
+    } else {
+      const a = P.project(it.a), b = P.project(it.b);
+      drawable.push({ it, pts: [a, b], depth: (a[2] + b[2]) / 2 });
+    }
+  }
+  ctx.lineCap = 'round';
+  ctx.lineJoin = 'round';
+  for (const d of depthOrder(drawable)) {
+    const it = d.it;
+    if (it.kind === 'face') {
+      const shade = 0.55 + 0.45 * Math.max(0, dot(it.normal, light));
+      ctx.fillStyle = rgbText(it.rgb, shade);
+      ctx.strokeStyle = rgbText(it.rgb, shade * 0.8);
+      ctx.lineWidth = 0.6;
+      ctx.beginPath();
+      d.pts.forEach((p, k) => (k ? ctx.lineTo(p[0], p[1]) : ctx.moveTo(p[0], p[1])));
+      ctx.closePath();
+      ctx.fill();
+      ctx.stroke();
+    } else {
+      const px = it.px ?? Math.max(1.5, it.width * P.pxPerMetre(d.depth));
+      ctx.strokeStyle = rgbText(it.colour, 1, it.alpha ?? 1);
+      ctx.lineWidth = px;
+      ctx.beginPath(); ctx.moveTo(d.pts[0][0], d.pts[0][1]); ctx.lineTo(d.pts[1][0], d.pts[1][1]); ctx.stroke();
+      if (it.kind === 'arrow') arrowHead(ctx, d.pts[0], d.pts[1], it.colour, px);
+    }
+  }
+  drawOverlay(ctx, P, overlay, width, height);
+  return { step };
+}
+
+function arrowHead(ctx, a, b, colour, width) {
+  const dx = b[0] - a[0], dy = b[1] - a[1];
+  const l = Math.hypot(dx, dy);
+  if (l < 6) return;
+  const ux = dx / l, uy = dy / l, s = 5 + width;
+  ctx.fillStyle = colour;
+  ctx.beginPath();
+  ctx.moveTo(b[0] + ux * s * 0.6, b[1] + uy * s * 0.6);
+  ctx.lineTo(b[0] - uy * s * 0.5, b[1] + ux * s * 0.5);
+  ctx.lineTo(b[0] + uy * s * 0.5, b[1] - ux * s * 0.5);
+  ctx.closePath();
+  ctx.fill();
+}
+
+/** Labels, the highlight halo and the IK target, on top, placed so that labels do not overlap. */
+function drawOverlay(ctx, P, overlay, width, height) {
+  const placed = [];
+  const overlaps = (r) => placed.some((q) => r.x < q.x + q.w && q.x < r.x + r.w && r.y < q.y + q.h && q.y < r.y + r.h);
+  const place = (x, y, w, h) => {
+    const offsets = [[0, 0], [0, -h], [0, h], [w * 0.7, 0], [-w * 0.7, 0], [w * 0.7, -h], [-w * 0.7, h], [0, -2 * h], [0, 2 * h]];
+    for (const [ox, oy] of offsets) {
+      const r = { x: x + ox - w / 2, y: y + oy - h / 2, w, h };
+      if (!overlaps(r)) { placed.push(r); return r; }
+    }
+    return null; // no room: the label is left out rather than drawn over another
+  };
+  for (const it of overlay) {
+    const [x, y] = P.project(it.p);
+    if (it.kind === 'target') {
+      ctx.lineWidth = 2.5;
+      if (it.reachable) {
+        ctx.strokeStyle = '#0a7d32';
+        ctx.beginPath(); ctx.arc(x, y, 9, 0, 2 * Math.PI); ctx.stroke();
+        ctx.beginPath(); ctx.moveTo(x - 13, y); ctx.lineTo(x + 13, y); ctx.moveTo(x, y - 13); ctx.lineTo(x, y + 13); ctx.stroke();
+      } else {
+        ctx.strokeStyle = '#c81e1e';
+        ctx.fillStyle = 'rgba(200,30,30,0.25)';
+        ctx.beginPath(); ctx.arc(x, y, 10, 0, 2 * Math.PI); ctx.fill(); ctx.stroke();
+        ctx.beginPath(); ctx.moveTo(x - 6, y - 6); ctx.lineTo(x + 6, y + 6); ctx.moveTo(x + 6, y - 6); ctx.lineTo(x - 6, y + 6); ctx.stroke();
+      }
+      placed.push({ x: x - 12, y: y - 12, w: 24, h: 24 });
+    } else if (it.kind === 'halo') {
+      ctx.strokeStyle = 'rgba(240,170,0,0.95)';
+      ctx.lineWidth = 3;
+      ctx.setLineDash([5, 3]);
+      ctx.beginPath(); ctx.arc(x, y, 14, 0, 2 * Math.PI); ctx.stroke();
+      ctx.setLineDash([]);
+    }
+  }
+  ctx.textBaseline = 'middle';
+  ctx.textAlign = 'center';
+  const ordered = overlay.filter((it) => it.kind === 'halo').concat(overlay.filter((it) => it.kind === 'label' && it.strong), overlay.filter((it) => it.kind === 'label' && !it.strong));
+  for (const it of ordered) {
+    const [x, y] = P.project(it.p);
+    if (x < -20 || y < -20 || x > width + 20 || y > height + 20) continue;
+    const halo = it.kind === 'halo';
+    ctx.font = halo || it.strong ? 'bold 13px system-ui, sans-serif' : '12px system-ui, sans-serif';
+    const w = ctx.measureText(it.text).width + 6, h = 16;
+    const r = place(x, halo ? y - 26 : y, w, h);
+    if (!r) continue;
+    ctx.fillStyle = halo ? 'rgba(255,236,170,0.95)' : 'rgba(251,251,253,0.8)';
+    ctx.fillRect(r.x, r.y, r.w, r.h);
+    ctx.fillStyle = halo ? '#5a3d00' : it.colour;
+    ctx.fillText(it.text, r.x + r.w / 2, r.y + r.h / 2 + 0.5);
+  }
+}

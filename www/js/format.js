@@ -1,0 +1,87 @@
+// Number and matrix formatting for the page: fixed decimals, values that would print as zero shown
+// as "0" (no "-0.0000"), units always beside the number.
+
+export const DEG = Math.PI / 180;
+
+/** `x` with `decimals` fixed decimals; anything that would round to zero prints as "0". */
+export function fmt(x, decimals = 4) {
+  if (x === null || x === undefined || Number.isNaN(x)) return '—';
+  if (x === Infinity) return '∞';
+  if (x === -Infinity) return '−∞';
+  if (Math.abs(x) < 0.5 * 10 ** -decimals) return '0';
+  return x.toFixed(decimals).replace('-', '−');
+}
+
+/** An angle (radians in) in the page's display unit. */
+export function fmtAngle(rad, units, decimals) {
+  return units === 'deg' ? `${fmt(rad / DEG, decimals ?? 2)}°` : `${fmt(rad, decimals ?? 4)} rad`;
+}
+
+/** A number in scientific notation when it is very large or very small (condition numbers, det). */
+export function fmtSci(x, digits = 3) {
+  if (x === null || x === undefined || Number.isNaN(x)) return '—';
+  if (!Number.isFinite(x)) return '∞';
+  if (x === 0) return '0';
+  const a = Math.abs(x);
+  if (a >= 1e-3 && a < 1e5) return fmt(x, digits + 1);
+  return x.toExponential(digits - 1).replace('-', '−');
+}
+
+/** A number as the text of an editable cell: short, exact enough to read back (6 decimals). */
+export function cellText(x) {
+  if (!Number.isFinite(x)) return String(x);
+  const s = String(+x.toFixed(6));
+  return s === '-0' ? '0' : s;
+}
+
+/**
+ * Reads the text of a numeric cell. Accepts numbers and simple arithmetic with `pi`
+ * ("pi/2", "-3*pi/4", "0.4318", "1e-3"). Returns { value } or { error } (never throws).
+ */
+export function parseNumber(text) {
+  const src = String(text).trim().toLowerCase().replace(/π/g, 'pi').replace(/−/g, '-');
+  if (src === '') return { error: 'empty: type a number' };
+  let i = 0;
+  const peek = () => src[i];
+  const skip = () => { while (src[i] === ' ') i++; };
+  const fail = (msg) => { throw new Error(msg); };
+  function atom() {
+    skip();
+    if (peek() === '(') { i++; const v = sum(); skip(); if (peek() !== ')') fail('missing ")"'); i++; return v; }
+    if (peek() === '-') { i++; return -atom(); }
+    if (peek() === '+') { i++; return atom(); }
+    if (src.startsWith('pi', i)) { i += 2; return Math.PI; }
+    const m = /^(\d+\.?\d*|\.\d+)(e[-+]?\d+)?/.exec(src.slice(i));
+    if (!m) fail(`not a number: "${text.trim()}"`);
+    i += m[0].length;
+    return Number(m[0]);
+  }
+  function product() {
+    let v = atom();
+    for (;;) {
+      skip();
+      if (peek() === '*') { i++; v *= atom(); } else if (peek() === '/') { i++; v /= atom(); } else if (src.startsWith('pi', i)) { v *= atom(); } else return v;
+    }
+  }
+  function sum() {
+    let v = product();
+    for (;;) {
+      skip();
+      if (peek() === '+') { i++; v += product(); } else if (peek() === '-') { i++; v -= product(); } else return v;
+    }
+  }
+  try {
+    const v = sum();
+    skip();
+    if (i < src.length) fail(`not a number: "${text.trim()}"`);
+    if (!Number.isFinite(v)) fail('must be finite');
+    return { value: v };
+  } catch (e) {
+    return { error: e.message };
+  }
+}
+
+/** Element (row i, column j) of a column-major 4x4 at `offset` in `m`. */
+export function at4(m, i, j, offset = 0) {
+  return m[offset + 4 * j + i];
+}

@@ -1,0 +1,115 @@
+// Joint controls: per joint a labelled range slider within its limits plus a number field, and
+// the robot's named configurations (qz, qr, qn, ...) as buttons.
+
+import { DEG, parseNumber } from './format.js';
+import { subscript } from './draw.js';
+import { markInvalid } from './dh-table.js';
+
+/** Slider bounds of a joint in radians or metres (a joint without limits gets ±180° / ±1 m). */
+export function sliderBounds(link) {
+  if (link.qlim && Number.isFinite(link.qlim[0]) && Number.isFinite(link.qlim[1])) return link.qlim;
+  return link.joint === 'P' ? [-1, 1] : [-Math.PI, Math.PI];
+}
+
+export function createJoints(els, app) {
+  let rows = [];
+
+  const display = (x, link) => (link.joint === 'R' && app.units === 'deg' ? x / DEG : x);
+  const internal = (x, link) => (link.joint === 'R' && app.units === 'deg' ? x * DEG : x);
+  const decimals = (link) => (link.joint === 'R' && app.units === 'deg' ? 2 : 4);
+  const unit = (link) => (link.joint === 'P' ? 'm' : app.units === 'deg' ? '°' : 'rad');
+
+  function render() {
+    const desc = app.desc;
+    els.joints.textContent = '';
+    rows = desc.links.map((link, i) => {
+      const [lo, hi] = sliderBounds(link);
+      const div = document.createElement('div');
+      div.className = 'joint';
+      const id = `q-range-${i}`;
+      const label = document.createElement('label');
+      label.htmlFor = id;
+      label.textContent = `q${subscript(i + 1)} ${link.joint}`;
+      label.title = link.joint === 'R' ? 'revolute joint' : 'prismatic joint';
+      const range = document.createElement('input');
+      range.type = 'range';
+      range.id = id;
+      range.min = String(display(lo, link));
+      range.max = String(display(hi, link));
+      range.step = link.joint === 'R' && app.units === 'deg' ? '0.1' : '0.001';
+      range.setAttribute('aria-label', `Joint ${i + 1} (${link.joint === 'R' ? 'revolute' : 'prismatic'}) in ${link.joint === 'P' ? 'metres' : app.units === 'deg' ? 'degrees' : 'radians'}`);
+      const num = document.createElement('input');
+      num.type = 'text';
+      num.inputMode = 'decimal';
+      num.setAttribute('aria-label', `Joint ${i + 1} value in ${link.joint === 'P' ? 'metres' : app.units === 'deg' ? 'degrees' : 'radians'}`);
+      const msg = document.createElement('span');
+      msg.className = 'cell-msg';
+      msg.hidden = true;
+      msg.id = `q-msg-${i}`;
+      num.setAttribute('aria-describedby', msg.id);
+      const numWrap = document.createElement('span');
+      numWrap.className = 'num';
+      numWrap.append(num, msg);
+      const ends = document.createElement('div');
+      ends.className = 'range-ends';
+      ends.innerHTML = `<span>${(+display(lo, link).toFixed(decimals(link))).toString()} ${unit(link)}</span><span>${(+display(hi, link).toFixed(decimals(link))).toString()} ${unit(link)}</span>`;
+      range.addEventListener('input', () => {
+        const q = Float64Array.from(app.q);
+        q[i] = internal(Number(range.value), link);
+        app.setQ(q);
+      });
+      num.addEventListener('input', () => {
+        const r = parseNumber(num.value);
+        if (r.error) { markInvalid(num, msg, r.error); return; }
+        markInvalid(num, msg, null);
+        const q = Float64Array.from(app.q);
+        q[i] = internal(r.value, link);
+        app.setQ(q);
+      });
+      num.addEventListener('change', () => { if (!num.hasAttribute('aria-invalid')) update(); });
+      div.append(label, range, numWrap, ends);
+      els.joints.appendChild(div);
+      return { range, num, link };
+    });
+    renderConfigs();
+  }
+
+  function renderConfigs() {
+    els.configs.textContent = '';
+    const configs = app.robot.configurations();
+    const names = Object.keys(configs);
+    if (!names.length) return;
+    const span = document.createElement('span');
+    span.className = 'muted';
+    span.textContent = 'Named configurations:';
+    els.configs.appendChild(span);
+    for (const name of names) {
+      const b = document.createElement('button');
+      b.type = 'button';
+      b.textContent = name;
+      b.dataset.config = name;
+      b.title = `q = [${configs[name].map((x) => +x.toFixed(4)).join(', ')}] (rad / m)`;
+      b.addEventListener('click', () => app.setQ(Float64Array.from(configs[name]), { config: name }));
+      els.configs.appendChild(b);
+    }
+  }
+
+  /** Brings the sliders and fields to app.q (leaving a field alone while the user types in it). */
+  function update() {
+    rows.forEach((r, i) => {
+      const v = display(app.q[i], r.link);
+      const rv = String(v);
+      if (r.range.value !== rv && document.activeElement !== r.range) r.range.value = rv;
+      if (document.activeElement !== r.num) {
+        const text = (+v.toFixed(decimals(r.link))).toString();
+        if (r.num.value !== text) r.num.value = text;
+        r.num.removeAttribute('aria-invalid');
+      }
+    });
+    const outside = rows.map((r, i) => [r, i]).filter(([r, i]) => r.link.qlim && (app.q[i] < r.link.qlim[0] - 1e-12 || app.q[i] > r.link.qlim[1] + 1e-12));
+    els.limits.hidden = outside.length === 0;
+    els.limits.textContent = outside.length ? `Outside its limits: ${outside.map(([, i]) => `q${subscript(i + 1)}`).join(', ')}.` : '';
+  }
+
+  return { render, update };
+}

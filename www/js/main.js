@@ -1,0 +1,346 @@
+// The page's wiring: the state (robot, q, view), loading presets and links, and one render per
+// animation frame that asks the wasm core for the kinematics and hands the numbers to the
+// drawing and the panels.
+
+import init, * as core from '../pkg/armature.js';
+import { defaultCamera } from './camera.js';
+import { buildScene, drawScene, armSize, frameAt } from './draw.js';
+import { createView } from './view.js';
+import { createDhTable, FORMULA } from './dh-table.js';
+import { createJoints } from './joints.js';
+import { createTransformsPanel, createPosePanel, createJacobianPanel } from './panels.js';
+import { createIkPanel, solveIk } from './ik.js';
+import { encodeState, decodeState, embedOptions } from './url-state.js';
+
+const DEFAULT_PRESET = 'puma560';
+const PRESET_LABELS = {
+  puma560: 'Puma 560 (standard DH)', puma560_modified: 'Puma 560 (modified DH)', panda: 'Franka Panda (7 DOF)', ur5: 'UR5', irb140: 'ABB IRB 140',
+  stanford: 'Stanford arm (RRPRRR)', cobra600: 'SCARA: Adept Cobra 600', planar2: 'Planar 2R', planar3: 'Planar 3R', rrp: 'RRP (planar + slider)',
+};
+const $ = (id) => document.getElementById(id);
+
+const app = {
+  core, robot: null, desc: null, presetName: null, q: new Float64Array(0),
+  units: 'deg', cam: null, frames: 'ends', ellipsoid: true, selected: -1, rpyOrder: 'zyx',
+  target: null, ikPositionOnly: false, lastT: null, size: 1,
+  timings: [], firstDrawMs: null,
+};
+window.__armature = app; // for the browser tests and for curious students in the console
+
+let view, table, joints, transforms, pose, jacobian, ik;
+let renderQueued = false;
+let urlTimer = 0;
+
+function showMessage(text) {
+  const m = $('message');
+  m.hidden = !text;
+  m.textContent = text || '';
+}
+
+/** True for an arm whose joint axes are all vertical and offsets in the plane (planar 2R, 3R). */
+function isPlanar(desc) {
+  return desc.links.every((l) => l.joint === 'R' && Math.abs(Math.sin(l.alpha)) < 1e-12 && l.d === 0);
+}
+
+/**
+ * Makes `desc` the robot (through the core). Returns null, or the core's error message (the
+ * previous robot then stays). Options: q (joint values), presetName, keepTable, resetView.
+ */
+app.applyDescription = function applyDescription(desc, opts = {}) {
+  let robot;
+  try {
+    robot = new core.Robot(desc);
+  } catch (e) {
+    return e.message;
+  }
+  const old = app.robot;
+  app.robot = robot;
+  old?.free();
+  app.desc = robot.description();
+  app.presetName = opts.presetName ?? null;
+  const n = robot.dof;
+  let q = opts.q ? Float64Array.from(opts.q) : Float64Array.from(app.q);
+  if (q.length !== n) { const r = new Float64Array(n); r.set(q.subarray(0, Math.min(n, q.length))); q = r; }
+  app.q = q;
+  app.size = armSize(app.desc);
+  if (app.selected >= n) app.selected = -1;
+  if (!opts.keepTable) table.render();
+  syncConventionControls();
+  joints.render();
+  transforms.rebuild(app.desc);
+  jacobian.rebuild(app.desc);
+  app.target = null;
+  if (opts.resetView || !app.cam) resetCamera(opts.mode);
+  ik.render();
+  $('robot-name').textContent = `— ${app.desc.name}`;
+  renderNow();
+  ik.render();
+  scheduleUrl();
+  return null;
+};
+
+function resetCamera(mode) {
+  const m = mode ?? (isPlanar(app.desc) ? 'xy' : '3d');
+  // Fit the arm as it stands now: the box around its frames and tool.
+  const frames = app.robot.fkineAll(app.q);
+  const pts = [];
+  for (let k = 0; k < frames.length / 16; k++) pts.push(frameAt(frames, 16 * k).p);
+  pts.push(frameAt(app.robot.fkine(app.q)).p);
+  const lo = [0, 1, 2].map((i) => Math.min(...pts.map((p) => p[i])));
+  const hi = [0, 1, 2].map((i) => Math.max(...pts.map((p) => p[i])));
+  const centre = lo.map((l, i) => (l + hi[i]) / 2);
+  const radius = Math.max(Math.hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]) / 2, 0.35 * app.size);
+  app.cam = { ...defaultCamera(m, app.size, centre), dist: view.fitDistance(radius) };
+  $('view-mode').value = m;
+}
+
+function loadPreset(name, opts = {}) {
+  const robot = core.Robot.preset(name);
+  const desc = robot.description();
+  const configs = robot.configurations();
+  robot.free();
+  const q = opts.q ?? configs.qn ?? configs.qr ?? configs.qz ?? new Array(desc.links.length).fill(0);
+  table.reset();
+  app.selected = -1;
+  const err = app.applyDescription(desc, { q, presetName: name, resetView: true });
+  if (err) throw new Error(err);
+  $('preset').value = name;
+}
+
+function syncConventionControls() {
+  const c = app.desc.convention;
+  for (const r of document.querySelectorAll('input[name=convention]')) r.checked = r.value === c;
+  const other = c === 'standard' ? 'modified' : 'standard';
+  $('convert').textContent = `Convert to ${other} DH (same arm, same pose)`;
+  $('formula').textContent = FORMULA[c];
+  if (!app.presetName) $('preset').value = '';
+}
+
+app.setQ = function setQ(q, opts = {}) {
+  app.q = Float64Array.from(q);
+  if (!opts.keepTarget) app.target = null;
+  app.requestRender();
+  scheduleUrl();
+};
+app.setCam = function setCam(cam) { app.cam = cam; app.requestRender(); scheduleUrl(); };
+app.select = function select(i) {
+  if (app.selected === i) return;
+  app.selected = i;
+  table.select(i);
+  app.requestRender();
+  scheduleUrl();
+};
+app.setRpyOrder = function setRpyOrder(o) { app.rpyOrder = o; ik.render(); app.requestRender(); scheduleUrl(); };
+
+// IK target: shown at the tool until dragged; red when the solver cannot reach it.
+app.targetPoint = () => (app.target ? app.target.p : app.lastT ? [app.lastT[12], app.lastT[13], app.lastT[14]] : null);
+app.startTargetDrag = () => {
+  const T = app.lastT;
+  app.target = { p: [T[12], T[13], T[14]], R: [T[0], T[1], T[2], T[4], T[5], T[6], T[8], T[9], T[10]], reachable: true };
+};
+app.dragTarget = (p) => {
+  const R = app.target.R;
+  app.target.p = p;
+  const Tt = Float64Array.from([R[0], R[1], R[2], 0, R[3], R[4], R[5], 0, R[6], R[7], R[8], 0, p[0], p[1], p[2], 1]);
+  solveAndShow(Tt, false);
+};
+app.endTargetDrag = () => { if (app.target?.reachable) ik.branches(app.lastT); };
+app.solveTarget = (Tt) => {
+  app.target = { p: [Tt[12], Tt[13], Tt[14]], R: [Tt[0], Tt[1], Tt[2], Tt[4], Tt[5], Tt[6], Tt[8], Tt[9], Tt[10]], reachable: true };
+  solveAndShow(Tt, true);
+};
+
+function solveAndShow(Tt, listBranches) {
+  const positionOnly = app.ikPositionOnly || app.robot.dof < 6;
+  const r = solveIk(app, Tt, positionOnly);
+  app.target.reachable = !!r.success;
+  app.target.reason = r.reason;
+  if (r.success) app.q = Float64Array.from(r.q);
+  ik.report(r);
+  app.requestRender();
+  scheduleUrl();
+  if (listBranches) ik.branches(Tt);
+}
+
+app.requestRender = function requestRender() {
+  if (renderQueued) return;
+  renderQueued = true;
+  requestAnimationFrame(() => { renderQueued = false; renderNow(); });
+};
+
+/** One frame: kinematics from the core, the drawing, the panels; times each part. */
+function renderNow() {
+  if (!app.robot || !view) return;
+  const t0 = performance.now();
+  const robot = app.robot, q = app.q;
+  const T = robot.fkine(q);
+  const frames = robot.fkineAll(q);
+  const A = robot.linkTransforms(q);
+  const J = robot.jacob0(q);
+  const sing = robot.singularity(q);
+  app.lastT = T;
+  const t1 = performance.now();
+  const [w, h] = view.size();
+  const target = app.target ? { p: app.target.p, reachable: app.target.reachable } : { p: [T[12], T[13], T[14]], reachable: true };
+  const items = buildScene(frames, T, app.desc, q, { frames: app.frames, selected: app.selected, jacobian: app.ellipsoid ? J : null, ellipsoidScale: 0.25, target, size: app.size });
+  drawScene(view.ctx, w, h, app.cam, items, app.size);
+  const t2 = performance.now();
+  joints.update();
+  transforms.update({ A, frames, T, base: rowsToColumnMajor(app.desc.base), tool: rowsToColumnMajor(app.desc.tool) });
+  pose.update(T, core, app.units);
+  jacobian.update(J, sing);
+  $('canvas').setAttribute('aria-label', `${app.desc.name}, ${app.cam.mode === '3d' ? 'spatial view' : `planar ${app.cam.mode.toUpperCase()} view`}; tool at x ${T[12].toFixed(3)}, y ${T[13].toFixed(3)}, z ${T[14].toFixed(3)} m${app.target && !app.target.reachable ? '; IK target out of reach' : ''}`);
+  const t3 = performance.now();
+  app.timings.push({ kinematics: t1 - t0, draw: t2 - t1, panels: t3 - t2, total: t3 - t0 });
+  if (app.timings.length > 600) app.timings.splice(0, 300);
+  if (app.firstDrawMs === null) { app.firstDrawMs = t2; performance.mark('armature-first-draw'); }
+}
+
+function rowsToColumnMajor(rows) {
+  const m = new Float64Array(16);
+  for (let i = 0; i < 4; i++) for (let j = 0; j < 4; j++) m[4 * j + i] = rows[i][j];
+  return m;
+}
+
+function scheduleUrl() {
+  clearTimeout(urlTimer);
+  urlTimer = setTimeout(writeUrl, 250);
+}
+function writeUrl() {
+  if (!app.robot) return;
+  const frag = encodeState(app);
+  history.replaceState(null, '', `${location.pathname}${location.search}#${frag}`);
+  $('open-full').href = `${location.pathname}#${frag}`;
+}
+
+/** Applies a link's fragment; on any problem falls back to the default arm and says why. */
+function loadFromFragment(fragment) {
+  let s;
+  try {
+    s = decodeState(fragment);
+    if (!s) { loadPreset(DEFAULT_PRESET); return; }
+    if (s.units) app.units = s.units;
+    if (s.frames) app.frames = s.frames;
+    if (s.ellipsoid !== undefined) app.ellipsoid = s.ellipsoid;
+    if (s.rpyOrder) app.rpyOrder = s.rpyOrder;
+    syncSettingControls();
+    if (s.presetName) {
+      if (!core.Robot.presets().includes(s.presetName)) throw new Error(`robot: unknown preset "${s.presetName}"`);
+      if (s.q && s.q.length !== core.Robot.preset(s.presetName).dof) throw new Error(`q: ${s.q.length} values for a ${s.presetName} arm`);
+      loadPreset(s.presetName, { q: s.q });
+    } else {
+      table.reset();
+      const n = s.desc && Array.isArray(s.desc.links) ? s.desc.links.length : 0;
+      if (s.q && s.q.length !== n) throw new Error(`q: ${s.q.length} values for a ${n}-link arm`);
+      const err = app.applyDescription(s.desc, { q: s.q, resetView: true, mode: s.cam?.mode ?? s.mode });
+      if (err) throw new Error(`desc: ${err}`);
+    }
+    if (s.cam) { app.cam = s.cam; $('view-mode').value = s.cam.mode; }
+    else if (s.mode && s.mode !== app.cam.mode) { resetCamera(s.mode); }
+    if (s.selected !== undefined && s.selected < app.robot.dof) { app.selected = s.selected; table.render(); }
+    app.requestRender();
+  } catch (e) {
+    showMessage(`This link's state could not be used (${e.message}); showing the default ${PRESET_LABELS[DEFAULT_PRESET]} at qn instead.`);
+    app.units = 'deg'; app.frames = 'ends'; app.ellipsoid = true; app.rpyOrder = 'zyx'; app.selected = -1;
+    syncSettingControls();
+    loadPreset(DEFAULT_PRESET);
+  }
+}
+
+function syncSettingControls() {
+  for (const r of document.querySelectorAll('input[name=units]')) r.checked = r.value === app.units;
+  $('frames-shown').value = app.frames;
+  $('show-ellipsoid').checked = app.ellipsoid;
+}
+
+function wireControls() {
+  const sel = $('preset');
+  const custom = document.createElement('option');
+  custom.value = '';
+  custom.textContent = '(edited arm)';
+  custom.disabled = true;
+  sel.appendChild(custom);
+  for (const name of core.Robot.presets()) {
+    const o = document.createElement('option');
+    o.value = name;
+    o.textContent = PRESET_LABELS[name] ?? name;
+    sel.appendChild(o);
+  }
+  sel.addEventListener('change', () => { if (sel.value) { showMessage(''); loadPreset(sel.value); } });
+  for (const r of document.querySelectorAll('input[name=units]')) {
+    r.addEventListener('change', () => { app.units = r.value; table.render(); joints.render(); ik.render(); app.requestRender(); scheduleUrl(); });
+  }
+  for (const r of document.querySelectorAll('input[name=convention]')) {
+    r.addEventListener('change', () => {
+      const desc = structuredClone(app.desc);
+      desc.convention = r.value;
+      table.reset();
+      const err = app.applyDescription(desc);
+      if (err) showMessage(err);
+    });
+  }
+  $('convert').addEventListener('click', () => {
+    const other = app.desc.convention === 'standard' ? 'modified' : 'standard';
+    let converted;
+    try { converted = app.robot.converted(other); } catch (e) { showMessage(e.message); return; }
+    const desc = converted.description();
+    converted.free();
+    table.reset();
+    const err = app.applyDescription(desc);
+    showMessage(err ? err : `Converted to ${other} DH: the same arm, the same tool pose; the joint frames in between moved, and leftover factors went into the ${other === 'modified' ? 'tool' : 'base'} transform.`);
+  });
+  $('view-mode').addEventListener('change', () => { resetCamera($('view-mode').value); app.requestRender(); scheduleUrl(); });
+  $('view-reset').addEventListener('click', () => { resetCamera(app.cam.mode); app.requestRender(); scheduleUrl(); });
+  $('frames-shown').addEventListener('change', () => { app.frames = $('frames-shown').value; app.requestRender(); scheduleUrl(); });
+  $('show-ellipsoid').addEventListener('change', () => { app.ellipsoid = $('show-ellipsoid').checked; app.requestRender(); scheduleUrl(); });
+  $('ellipsoid-note').textContent = 'Velocity ellipsoid (purple): tool speeds {J_v q̇ : |q̇| = 1}, drawn at 0.25 m per m/s.';
+  $('share').addEventListener('click', async () => {
+    writeUrl();
+    try { await navigator.clipboard.writeText(location.href); showMessage('Link copied: it reproduces this arm, pose and view.'); } catch { showMessage(`Copy this link: ${location.href}`); }
+  });
+  $('json-export').addEventListener('click', () => { $('json-text').value = JSON.stringify(app.desc, null, 2); });
+  $('json-download').addEventListener('click', () => {
+    const blob = new Blob([JSON.stringify(app.desc, null, 2)], { type: 'application/json' });
+    const a = document.createElement('a');
+    a.href = URL.createObjectURL(blob);
+    a.download = `${app.desc.name.replace(/[^a-z0-9]+/gi, '_')}.json`;
+    a.click();
+    URL.revokeObjectURL(a.href);
+  });
+  $('json-import').addEventListener('click', () => {
+    const box = $('json-error');
+    let desc;
+    try { desc = JSON.parse($('json-text').value); } catch (e) { box.hidden = false; box.textContent = `Not valid JSON: ${e.message}`; $('json-text').setAttribute('aria-invalid', 'true'); return; }
+    table.reset();
+    const err = app.applyDescription(desc, { resetView: true });
+    box.hidden = !err;
+    box.textContent = err ? `${err}. The arm is unchanged.` : '';
+    if (err) $('json-text').setAttribute('aria-invalid', 'true'); else $('json-text').removeAttribute('aria-invalid');
+  });
+  window.addEventListener('hashchange', () => { showMessage(''); loadFromFragment(location.hash.slice(1)); });
+}
+
+async function boot() {
+  const opts = embedOptions(location.search);
+  if (opts.embed) {
+    document.body.classList.add('embed');
+    for (const s of document.querySelectorAll('[data-panel]')) s.hidden = !opts.panels.has(s.dataset.panel);
+  }
+  await init();
+  view = createView($('canvas'), app);
+  table = createDhTable({ head: $('dh-head'), body: $('dh-body'), caption: $('dh-caption'), error: $('table-error'), add: $('add-row'), baseTool: $('base-tool-fields') }, app);
+  joints = createJoints({ joints: $('joints'), configs: $('configs'), limits: $('limits-note') }, app);
+  transforms = createTransformsPanel($('transforms'), $('tf-note'));
+  pose = createPosePanel($('pose'), app);
+  jacobian = createJacobianPanel({ table: $('jacobian'), stats: $('jac-stats'), warning: $('singular-warning') });
+  ik = createIkPanel({ form: $('ik-form'), status: $('ik-status'), branches: $('ik-branches') }, app);
+  wireControls();
+  view.resize();
+  loadFromFragment(location.hash.slice(1));
+  document.body.dataset.ready = 'true';
+}
+
+boot().catch((e) => {
+  showMessage(`The page could not start: ${e.message}`);
+  console.error(e);
+});

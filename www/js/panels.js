@@ -1,0 +1,187 @@
+// The read-only panels: every link transform and the chain's product as 4x4 matrices, the tool
+// pose in several orientation conventions, and the Jacobian with its singularity report. Each
+// panel builds its DOM once per robot and then only rewrites the text that changed.
+
+import { fmt, fmtAngle, fmtSci } from './format.js';
+import { subscript } from './draw.js';
+
+const SUP = '⁰¹²³⁴⁵⁶⁷⁸⁹';
+const superscript = (n) => String(n).split('').map((c) => SUP[+c]).join('');
+
+/** Writes `text` into `el` only if it differs (keeps per-frame DOM work small). */
+function setText(el, text) {
+  if (el.textContent !== text) el.textContent = text;
+}
+
+/** A 4x4 (or r x c) matrix <table> whose cells can be rewritten; returns { table, cells }. */
+function matrixTable(rows, cols, label, rowHeads) {
+  const table = document.createElement('table');
+  table.className = 'matrix';
+  table.setAttribute('aria-label', label);
+  const cells = [];
+  for (let i = 0; i < rows; i++) {
+    const tr = table.insertRow();
+    if (rowHeads) {
+      const th = document.createElement('th');
+      th.scope = 'row';
+      th.textContent = rowHeads[i];
+      tr.appendChild(th);
+    }
+    for (let j = 0; j < cols; j++) {
+      const td = tr.insertCell();
+      if (cols === 4 && j === 3 && i < 3) td.className = 'translation';
+      cells.push(td);
+    }
+  }
+  return { table, cells };
+}
+
+/** Fills the cells of a 4x4 made by matrixTable from column-major `m` at `offset`. */
+function fill4(cells, m, offset = 0) {
+  for (let i = 0; i < 4; i++) for (let j = 0; j < 4; j++) setText(cells[4 * i + j], fmt(m[offset + 4 * j + i], 4));
+}
+
+function isIdentity(rows) {
+  return rows.every((r, i) => r.every((x, j) => Math.abs(x - (i === j ? 1 : 0)) < 1e-15));
+}
+
+export function createTransformsPanel(container, note) {
+  let figures = [];
+  return {
+    /** Rebuilds the figures for robot description `desc`. */
+    rebuild(desc) {
+      container.textContent = '';
+      const n = desc.links.length;
+      const formula = desc.convention === 'modified' ? 'Aᵢ = Rx(αᵢ₋₁)·Tx(aᵢ₋₁)·Rz(θᵢ)·Tz(dᵢ) (modified DH)' : 'Aᵢ = Rz(θᵢ)·Tz(dᵢ)·Tx(aᵢ)·Rx(αᵢ) (standard DH)';
+      setText(note, `${formula}; Aᵢ = ⁱ⁻¹Tᵢ maps frame i coordinates to frame i−1. Rows of each matrix: [R | p; 0 0 0 1], p (shaded) in metres.`);
+      const specs = [];
+      if (!isIdentity(desc.base)) specs.push({ key: 'base', caption: 'base (world ← frame 0)' });
+      for (let i = 1; i <= n; i++) specs.push({ key: `A${i}`, i, caption: `A${subscript(i)} = ${superscript(i - 1)}T${subscript(i)}` });
+      specs.push({ key: '0Tn', caption: `${superscript(0)}T${subscript(n)} = base·A${subscript(1)}⋯A${subscript(n)}` });
+      if (!isIdentity(desc.tool)) specs.push({ key: 'tool', caption: 'tool (frame n ← tool)' });
+      specs.push({ key: 'T', caption: `T = ${superscript(0)}T${subscript(n)}·tool = fkine(q)` });
+      figures = specs.map((s) => {
+        const fig = document.createElement('figure');
+        fig.className = 'mat';
+        fig.dataset.key = s.key;
+        const cap = document.createElement('figcaption');
+        cap.textContent = s.caption;
+        const { table, cells } = matrixTable(4, 4, s.caption);
+        fig.append(cap, table);
+        container.appendChild(fig);
+        return { ...s, cells, cap };
+      });
+    },
+    /** `k` = { A (16n), frames (16(n+1)), T (16), base (16), tool (16) } column-major. */
+    update(k) {
+      const n = k.A.length / 16;
+      for (const f of figures) {
+        if (f.key === 'base') fill4(f.cells, k.base);
+        else if (f.key === 'tool') fill4(f.cells, k.tool);
+        else if (f.key === 'T') fill4(f.cells, k.T);
+        else if (f.key === '0Tn') fill4(f.cells, k.frames, 16 * n);
+        else fill4(f.cells, k.A, 16 * (f.i - 1));
+      }
+    },
+  };
+}
+
+const RPY_TEXT = {
+  zyx: 'R = Rz(yaw)·Ry(pitch)·Rx(roll) (zyx, vehicle)',
+  xyz: 'R = Rx(yaw)·Ry(pitch)·Rz(roll) (xyz, arm)',
+  yxz: 'R = Ry(yaw)·Rx(pitch)·Rz(roll) (yxz, camera)',
+};
+
+export function createPosePanel(container, app) {
+  container.innerHTML = `
+    <dl class="stats">
+      <dt>position [x, y, z]</dt><dd id="pose-p"></dd>
+      <dt><label for="rpy-order">roll-pitch-yaw</label></dt>
+      <dd><select id="rpy-order" aria-describedby="rpy-formula">
+        <option value="zyx">zyx</option><option value="xyz">xyz</option><option value="yxz">yxz</option></select>
+        <span id="pose-rpy"></span></dd>
+      <dt></dt><dd class="muted" id="rpy-formula"></dd>
+      <dt>Euler ZYZ [φ, θ, ψ]</dt><dd id="pose-zyz"></dd>
+      <dt></dt><dd class="muted">intrinsic: R = Rz(φ)·Ry′(θ)·Rz″(ψ), θ in [0, 180°]</dd>
+      <dt>quaternion [w, x, y, z]</dt><dd id="pose-quat"></dd>
+      <dt></dt><dd class="muted">scalar first, unit norm, w ≥ 0</dd>
+      <dt>axis-angle [x, y, z], θ</dt><dd id="pose-aa"></dd>
+    </dl>
+    <p class="muted">The pose of the tool frame in the world frame: T = fkine(q) (base, links and tool).</p>`;
+  const $ = (id) => container.querySelector(id);
+  const order = $('#rpy-order');
+  order.addEventListener('change', () => app.setRpyOrder(order.value));
+  return {
+    update(T, core, units) {
+      if (order.value !== app.rpyOrder) order.value = app.rpyOrder;
+      setText($('#rpy-formula'), RPY_TEXT[app.rpyOrder]);
+      const R = new Float64Array([T[0], T[1], T[2], T[4], T[5], T[6], T[8], T[9], T[10]]);
+      const a = (x) => fmtAngle(x, units);
+      setText($('#pose-p'), `[${fmt(T[12])}, ${fmt(T[13])}, ${fmt(T[14])}] m`);
+      const rpy = core.matrixToRpy(R, app.rpyOrder);
+      setText($('#pose-rpy'), ` [${a(rpy[0])}, ${a(rpy[1])}, ${a(rpy[2])}]`);
+      const zyz = core.matrixToEuler('ZYZ', R);
+      setText($('#pose-zyz'), `[${a(zyz[0])}, ${a(zyz[1])}, ${a(zyz[2])}]`);
+      const qt = core.matrixToQuaternion(R);
+      setText($('#pose-quat'), `[${fmt(qt[0], 5)}, ${fmt(qt[1], 5)}, ${fmt(qt[2], 5)}, ${fmt(qt[3], 5)}]`);
+      const aa = core.matrixToAxisAngle(R);
+      setText($('#pose-aa'), aa[3] < 1e-9 ? `no rotation (θ = 0)` : `[${fmt(aa[0])}, ${fmt(aa[1])}, ${fmt(aa[2])}], ${a(aa[3])}`);
+    },
+  };
+}
+
+const ROWS = ['vx', 'vy', 'vz', 'ωx', 'ωy', 'ωz'];
+
+export function createJacobianPanel(els) {
+  let cells = [];
+  let n = 0;
+  return {
+    rebuild(desc) {
+      n = desc.links.length;
+      els.table.textContent = '';
+      const head = els.table.createTHead().insertRow();
+      head.appendChild(document.createElement('th'));
+      for (let j = 0; j < n; j++) {
+        const th = document.createElement('th');
+        th.scope = 'col';
+        th.textContent = `q${subscript(j + 1)}${desc.links[j].joint === 'P' ? ' (P)' : ''}`;
+        head.appendChild(th);
+      }
+      const body = els.table.createTBody();
+      cells = [];
+      for (let i = 0; i < 6; i++) {
+        const tr = body.insertRow();
+        const th = document.createElement('th');
+        th.scope = 'row';
+        th.textContent = ROWS[i];
+        tr.appendChild(th);
+        for (let j = 0; j < n; j++) cells.push(tr.insertCell());
+      }
+    },
+    /** `J`: 6n column-major; `s`: the core's singularity report. */
+    update(J, s) {
+      for (let i = 0; i < 6; i++) for (let j = 0; j < n; j++) setText(cells[n * i + j], fmt(J[6 * j + i], 4));
+      const rows = [
+        ['rank', `${s.rank} of ${Math.min(6, n)}`],
+        ['det J', s.determinant === null || s.determinant === undefined ? `— (J is 6 × ${n}, not square)` : fmtSci(s.determinant)],
+        ['manipulability √det(J Jᵀ)', n < 6 ? '0 (fewer than 6 joints)' : fmtSci(s.manipulability)],
+        ['condition number σmax/σmin', s.condition === null ? '∞ (singular)' : fmtSci(s.condition)],
+        ['singular values', s.singularValues.map((x) => fmtSci(x)).join(', ')],
+      ];
+      const dl = els.stats;
+      if (dl.children.length !== rows.length * 2) {
+        dl.textContent = '';
+        for (const [k] of rows) {
+          const dt = document.createElement('dt'); dt.textContent = k;
+          dl.append(dt, document.createElement('dd'));
+        }
+      }
+      rows.forEach(([, v], i) => setText(dl.children[2 * i + 1], v));
+      let warning = '';
+      if (s.singular) warning = `Singular: the Jacobian has rank ${s.rank} < ${Math.min(6, n)}. ${s.causes.join('. ')}.`;
+      else if (s.condition !== null && s.condition > 1e3) warning = `Close to a singularity: condition number ${fmtSci(s.condition)} (small joint-space steps can need large joint speeds).`;
+      els.warning.hidden = warning === '';
+      setText(els.warning, warning);
+    },
+  };
+}

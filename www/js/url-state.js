@@ -1,0 +1,76 @@
+// The page state in the URL fragment, so that a link reproduces the exact arm and view:
+//   #robot=puma560&q=0,0.785,3.14,0,0.785,0&units=deg&view=3d&cam=yaw,pitch,dist,x,y,z&frames=ends&sel=-1&ell=1&rpy=zyx
+// `robot=` names an unmodified preset; an edited arm travels whole as `desc=<JSON description>`.
+// Numbers are written with String(x), which reads back to the same double.
+// The query string chooses embed mode: ?embed&panels=view,joints (for an <iframe>).
+
+export const PANELS = ['view', 'joints', 'table', 'pose', 'jacobian', 'ik', 'transforms'];
+
+/** The fragment text for `s` = { presetName, desc, q, units, cam, frames, selected, ellipsoid, rpyOrder }. */
+export function encodeState(s) {
+  const p = new URLSearchParams();
+  if (s.presetName) p.set('robot', s.presetName);
+  else p.set('desc', JSON.stringify(s.desc));
+  p.set('q', Array.from(s.q, String).join(','));
+  p.set('units', s.units);
+  p.set('view', s.cam.mode);
+  p.set('cam', [s.cam.yaw, s.cam.pitch, s.cam.dist, ...s.cam.target].map((x) => String(+x.toPrecision(6))).join(','));
+  p.set('frames', s.frames);
+  p.set('sel', String(s.selected));
+  p.set('ell', s.ellipsoid ? '1' : '0');
+  p.set('rpy', s.rpyOrder);
+  return p.toString();
+}
+
+function numberList(text, name) {
+  const parts = text.split(',');
+  const v = parts.map(Number);
+  if (text.trim() === '' || v.some((x) => !Number.isFinite(x))) throw new Error(`${name}: not a comma-separated list of numbers ("${text.slice(0, 40)}")`);
+  return v;
+}
+
+/**
+ * Reads a fragment (without '#'). Returns null for an empty fragment, otherwise the parts it holds
+ * ({ presetName | desc, q, units, cam, frames, selected, ellipsoid, rpyOrder }, each optional
+ * except the robot). Throws an Error naming the bad part; the robot itself is checked by the core.
+ */
+export function decodeState(fragment) {
+  if (!fragment) return null;
+  const p = new URLSearchParams(fragment);
+  const out = {};
+  if (p.has('robot')) out.presetName = p.get('robot');
+  else if (p.has('desc')) {
+    try { out.desc = JSON.parse(p.get('desc')); } catch (e) { throw new Error(`desc: not valid JSON (${e.message})`); }
+  } else throw new Error('the link names no robot (robot=... or desc=...)');
+  if (p.has('q')) out.q = numberList(p.get('q'), 'q');
+  if (p.has('units')) {
+    out.units = p.get('units');
+    if (!['deg', 'rad'].includes(out.units)) throw new Error(`units: "${out.units}" (want deg or rad)`);
+  }
+  const mode = p.get('view') ?? undefined;
+  if (mode !== undefined && !['3d', 'xy', 'xz', 'yz'].includes(mode)) throw new Error(`view: "${mode}" (want 3d, xy, xz or yz)`);
+  if (p.has('cam')) {
+    const c = numberList(p.get('cam'), 'cam');
+    if (c.length !== 6 || c[2] <= 0) throw new Error('cam: want yaw,pitch,distance,x,y,z with distance > 0');
+    out.cam = { mode: mode ?? '3d', yaw: c[0], pitch: c[1], dist: c[2], target: c.slice(3) };
+  } else out.mode = mode;
+  if (p.has('frames')) {
+    out.frames = p.get('frames');
+    if (!['none', 'ends', 'all'].includes(out.frames)) throw new Error(`frames: "${out.frames}" (want none, ends or all)`);
+  }
+  if (p.has('sel')) out.selected = Math.trunc(Number(p.get('sel'))) || -1;
+  if (p.has('ell')) out.ellipsoid = p.get('ell') !== '0';
+  if (p.has('rpy')) {
+    out.rpyOrder = p.get('rpy');
+    if (!['zyx', 'xyz', 'yxz'].includes(out.rpyOrder)) throw new Error(`rpy: "${out.rpyOrder}" (want zyx, xyz or yxz)`);
+  }
+  return out;
+}
+
+/** Embed mode from the query string: { embed: bool, panels: Set of panel names }. */
+export function embedOptions(search) {
+  const p = new URLSearchParams(search);
+  const embed = p.has('embed');
+  const requested = (p.get('panels') ?? 'view,joints').split(',').map((s) => s.trim()).filter((s) => PANELS.includes(s));
+  return { embed, panels: new Set(embed ? (requested.length ? requested : ['view', 'joints']) : PANELS) };
+}

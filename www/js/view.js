@@ -1,0 +1,106 @@
+// The canvas: sizing for high-DPI screens and window resizes, and the pointer / wheel / keyboard
+// controls (orbit, pan, zoom, drag the IK target). Drawing itself is in draw.js.
+
+import { orbit, pan, zoom, projector, unproject, FOV } from './camera.js';
+
+export function createView(canvas, app) {
+  const ctx = canvas.getContext('2d');
+  let cssW = 0, cssH = 0;
+
+  function resize() {
+    const r = canvas.getBoundingClientRect();
+    const dpr = window.devicePixelRatio || 1;
+    cssW = Math.max(1, r.width);
+    cssH = Math.max(1, r.height);
+    const w = Math.round(cssW * dpr), h = Math.round(cssH * dpr);
+    if (canvas.width !== w || canvas.height !== h) { canvas.width = w; canvas.height = h; }
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    app.requestRender();
+  }
+  new ResizeObserver(resize).observe(canvas);
+
+  /** Distance at which a sphere of radius `r` fits the canvas (the vertical FOV and the aspect). */
+  function fitDistance(r) {
+    const aspect = cssW && cssH ? Math.min(1, cssW / cssH) : 1;
+    return (r / Math.tan(FOV / 2) / aspect) * 1.15;
+  }
+
+  const pointers = new Map();
+  let drag = null;
+
+  function targetHit(x, y) {
+    const p = app.targetPoint();
+    if (!p) return false;
+    const [sx, sy] = projector(app.cam, cssW, cssH).project(p);
+    return Math.hypot(sx - x, sy - y) < 18;
+  }
+
+  const local = (e) => { const r = canvas.getBoundingClientRect(); return [e.clientX - r.left, e.clientY - r.top]; };
+
+  canvas.addEventListener('pointerdown', (e) => {
+    canvas.setPointerCapture(e.pointerId);
+    const [x, y] = local(e);
+    pointers.set(e.pointerId, [x, y]);
+    if (pointers.size === 2) {
+      const [a, b] = [...pointers.values()];
+      drag = { kind: 'pinch', d: Math.hypot(a[0] - b[0], a[1] - b[1]) };
+      return;
+    }
+    if (targetHit(x, y)) { drag = { kind: 'target', plane: app.targetPoint() }; app.startTargetDrag(); }
+    else if (e.shiftKey || e.button === 1 || e.button === 2 || app.cam.mode !== '3d') drag = { kind: 'pan' };
+    else drag = { kind: 'orbit' };
+    drag.x = x; drag.y = y;
+  });
+  canvas.addEventListener('pointermove', (e) => {
+    if (!pointers.has(e.pointerId) || !drag) return;
+    const [x, y] = local(e);
+    pointers.set(e.pointerId, [x, y]);
+    if (drag.kind === 'pinch') {
+      if (pointers.size < 2) return;
+      const [a, b] = [...pointers.values()];
+      const d = Math.hypot(a[0] - b[0], a[1] - b[1]);
+      if (d > 0 && drag.d > 0) app.setCam(zoom(app.cam, drag.d / d));
+      drag.d = d;
+      return;
+    }
+    const dx = x - drag.x, dy = y - drag.y;
+    drag.x = x; drag.y = y;
+    if (drag.kind === 'orbit') app.setCam(orbit(app.cam, dx, dy));
+    else if (drag.kind === 'pan') app.setCam(pan(app.cam, dx, dy, cssH));
+    else if (drag.kind === 'target') {
+      const p = unproject(app.cam, cssW, cssH, x, y, drag.plane);
+      if (p) app.dragTarget(p);
+    }
+  });
+  const end = (e) => {
+    pointers.delete(e.pointerId);
+    if (drag && drag.kind === 'target') app.endTargetDrag();
+    if (pointers.size === 0) drag = null;
+  };
+  canvas.addEventListener('pointerup', end);
+  canvas.addEventListener('pointercancel', end);
+  canvas.addEventListener('contextmenu', (e) => e.preventDefault());
+  canvas.addEventListener('wheel', (e) => {
+    e.preventDefault();
+    app.setCam(zoom(app.cam, Math.exp(e.deltaY * 0.0015)));
+  }, { passive: false });
+  canvas.addEventListener('keydown', (e) => {
+    const step = 12;
+    const planar = app.cam.mode !== '3d';
+    const moves = { ArrowLeft: [-step, 0], ArrowRight: [step, 0], ArrowUp: [0, -step], ArrowDown: [0, step] };
+    if (moves[e.key]) {
+      const [dx, dy] = moves[e.key];
+      app.setCam(planar || e.shiftKey ? pan(app.cam, dx, dy, cssH) : orbit(app.cam, dx, dy));
+    } else if (e.key === '+' || e.key === '=') app.setCam(zoom(app.cam, 1 / 1.15));
+    else if (e.key === '-' || e.key === '_') app.setCam(zoom(app.cam, 1.15));
+    else return;
+    e.preventDefault();
+  });
+
+  return {
+    ctx,
+    size: () => [cssW, cssH],
+    resize,
+    fitDistance,
+  };
+}
