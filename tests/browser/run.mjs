@@ -99,6 +99,39 @@ await check('the page loads: Puma 560 at qn in the spatial view', async () => {
 await shot(page, '01-default-puma', { fullPage: true });
 await shot(page, '01-default-puma-view');
 
+await check('camera: projection, inverse projection and depth order', async () => {
+  const r = await page.evaluate(async () => {
+    const { projector, unproject, depthOrder, defaultCamera, orbit } = await import('./js/camera.js');
+    const out = [];
+    for (const mode of ['3d', 'xy', 'xz', 'yz']) {
+      const cam = orbit({ ...defaultCamera(mode, 1, [0.1, 0.2, 0.3]) }, 37, -12);
+      const P = projector(cam, 800, 600);
+      const c = P.project(cam.target);
+      // the orbit target projects to the canvas centre, at the camera distance
+      out.push(Math.abs(c[0] - 400) < 1e-9 && Math.abs(c[1] - 300) < 1e-9 && Math.abs(c[2] - cam.dist) < 1e-9);
+      // unproject inverts project on the plane through the target facing the viewer
+      const p = unproject(cam, 800, 600, 123, 456, cam.target);
+      const back = P.project(p);
+      out.push(Math.abs(back[0] - 123) < 1e-6 && Math.abs(back[1] - 456) < 1e-6);
+      // a point moved towards the eye is nearer (smaller depth) and sorts after (drawn later)
+      const f = P.basis.forward;
+      const near = P.project([cam.target[0] - f[0] * 0.2, cam.target[1] - f[1] * 0.2, cam.target[2] - f[2] * 0.2]);
+      const order = depthOrder([{ depth: near[2], id: 'near' }, { depth: c[2], id: 'far' }]).map((x) => x.id).join();
+      out.push(near[2] < c[2] && order === 'far,near');
+    }
+    // world z is up on screen in the spatial and the two vertical planar views; x is right in XY
+    for (const mode of ['3d', 'xz', 'yz']) {
+      const P = projector(defaultCamera(mode, 1, [0, 0, 0]), 800, 600);
+      out.push(P.project([0, 0, 0.1])[1] < P.project([0, 0, 0])[1]);
+    }
+    const Pxy = projector(defaultCamera('xy', 1, [0, 0, 0]), 800, 600);
+    out.push(Pxy.project([0.1, 0, 0])[0] > 400 && Pxy.project([0, 0.1, 0])[1] < 300);
+    return out;
+  });
+  assert(r.every(Boolean), `failed property checks: ${r.map((x, i) => (x ? '' : i)).filter((x) => x !== '').join(', ')}`);
+  return `${r.length} properties`;
+});
+
 await check('the canvas shows an arm', async () => {
   const { n } = await armPixels(page);
   assert(n > 20000, `only ${n} coloured pixels`);
@@ -392,7 +425,9 @@ await check('usable at 360 px wide: nothing wider than the screen', async () => 
   const p = await openPage('', { width: 360, height: 740 });
   const s = await p.evaluate(() => ({ doc: document.documentElement.scrollWidth, canvas: document.getElementById('canvas').getBoundingClientRect().width }));
   await shot(p, '11-narrow-360');
-  await shot(p, '11-narrow-360-full', { fullPage: true });
+  for (const id of ['panel-joints', 'panel-table', 'panel-pose', 'panel-jacobian', 'panel-ik', 'panel-transforms']) {
+    await p.locator(`#${id}`).screenshot({ path: path.join(shots, `11-narrow-360-${id}.png`) });
+  }
   await p.close();
   assert(s.doc <= 360, `page is ${s.doc} px wide`);
   assert(s.canvas > 300, `canvas only ${s.canvas} px`);

@@ -7,7 +7,7 @@ import { projector, depthOrder, dot } from './camera.js';
 const SUB = '₀₁₂₃₄₅₆₇₈₉';
 export const subscript = (n) => String(n).split('').map((c) => SUB[+c] ?? c).join('');
 
-const COLOURS = { x: '#d62728', y: '#2ca02c', z: '#1f5fd6', link: [120, 128, 140], revolute: [70, 130, 200], prismatic: [230, 140, 40], base: [90, 90, 100] };
+const COLOURS = { x: '#d62728', y: '#2ca02c', z: '#1f5fd6', link: [120, 128, 140], revolute: [70, 130, 200], prismatic: [230, 140, 40], prismaticRod: [245, 190, 110], base: [90, 90, 100] };
 
 const add = (a, b) => [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
 const sub = (a, b) => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
@@ -101,8 +101,9 @@ export function buildScene(frames, tool, desc, q, opts) {
     const colour = link.joint === 'P' ? COLOURS.prismatic : COLOURS.revolute;
     if (link.joint === 'P') {
       const start = modified ? sub(cur.p, mul(cur.z, di)) : prev.p;
-      const centre = add(start, mul(jf.z, di / 2));
-      box(items, centre, jf.x, jf.y, jf.z, 0.03 * L, Math.max(Math.abs(di) / 2, 0.02 * L), colour);
+      // A fixed sleeve where the joint starts, and the sliding rod out to the current d_i.
+      box(items, start, jf.x, jf.y, jf.z, 0.036 * L, 0.045 * L, colour);
+      if (Math.abs(di) > 1e-9) box(items, add(start, mul(jf.z, di / 2)), jf.x, jf.y, jf.z, 0.018 * L, Math.abs(di) / 2, COLOURS.prismaticRod);
     } else {
       cylinder(items, jf.p, jf.x, jf.y, jf.z, 0.032 * L, 0.05 * L, colour, 0);
     }
@@ -191,7 +192,7 @@ const rgbText = (c, s = 1, alpha = 1) => (typeof c === 'string' ? c : `rgba(${Ma
 /** The ground grid: the z = 0 plane in the spatial view, the projection plane in planar views. */
 function grid(ctx, P, mode, size) {
   const step = 10 ** Math.floor(Math.log10(size / 4));
-  const lines = Math.ceil((size * 1.2) / step);
+  const lines = Math.ceil((size * (mode === '3d' ? 1.2 : 3)) / step);
   const ext = lines * step;
   const point = (u, v) => (mode === 'xz' ? [u, 0, v] : mode === 'yz' ? [0, u, v] : [u, v, 0]);
   ctx.lineWidth = 1;
