@@ -283,8 +283,21 @@ function drawOverlay(ctx, P, overlay, width, height) {
     return null; // no room: the label is left out rather than drawn over another
   };
   for (const it of overlay) {
-    const [x, y] = P.project(it.p);
+    let [x, y] = P.project(it.p);
     if (it.kind === 'target') {
+      // A target outside the picture is drawn at the edge, with an arrow towards where it is.
+      const m = 16;
+      const cx = Math.min(width - m, Math.max(m, x)), cy = Math.min(height - m, Math.max(m, y));
+      if (cx !== x || cy !== y) {
+        const a = Math.atan2(y - cy, x - cx);
+        ctx.fillStyle = it.reachable ? '#0a7d32' : '#c81e1e';
+        ctx.beginPath();
+        ctx.moveTo(cx + 14 * Math.cos(a), cy + 14 * Math.sin(a));
+        ctx.lineTo(cx + 6 * Math.cos(a + 2.2), cy + 6 * Math.sin(a + 2.2));
+        ctx.lineTo(cx + 6 * Math.cos(a - 2.2), cy + 6 * Math.sin(a - 2.2));
+        ctx.fill();
+        x = cx - 10 * Math.cos(a); y = cy - 10 * Math.sin(a);
+      }
       ctx.lineWidth = 2.5;
       if (it.reachable) {
         ctx.strokeStyle = '#0a7d32';

@@ -83,12 +83,16 @@ export function fallbackIkine(core, robot, Tt, q0, positionOnly, qlim) {
 export const hasCoreIk = (robot) => typeof robot.ikine === 'function';
 
 /** One IK solve with the best solver available. */
-export function solveIk(app, Tt, positionOnly) {
+export function solveIk(app, Tt, positionOnly, interactive = false) {
   const robot = app.robot;
   if (hasCoreIk(robot)) {
     const options = { q0: Array.from(app.q) };
     if (positionOnly) options.mask = [1, 1, 1, 0, 0, 0];
     try {
+      // While dragging, a few restarts keep the page responsive when the target is out of reach.
+      if (interactive) {
+        try { return robot.ikine(Tt, { ...options, maxRestarts: 3 }); } catch (e) { if (!/maxRestarts/.test(e.message)) throw e; }
+      }
       return robot.ikine(Tt, options);
     } catch (e) {
       return { q: app.q, success: false, iterations: 0, restarts: 0, residual: { position: NaN, orientation: NaN }, reason: e.message, method: 'core', branch: null };

@@ -108,7 +108,8 @@ export function createJoints(els, app) {
     });
     const outside = rows.map((r, i) => [r, i]).filter(([r, i]) => r.link.qlim && (app.q[i] < r.link.qlim[0] - 1e-12 || app.q[i] > r.link.qlim[1] + 1e-12));
     els.limits.hidden = outside.length === 0;
-    els.limits.textContent = outside.length ? `Outside its limits: ${outside.map(([, i]) => `q${subscript(i + 1)}`).join(', ')}.` : '';
+    const show = (x, link) => `${(+display(x, link).toFixed(decimals(link))).toString()}${link.joint === 'P' ? ' m' : app.units === 'deg' ? '°' : ' rad'}`;
+    els.limits.textContent = outside.length ? `Outside the joint limits (the slider stops at the limit): ${outside.map(([r, i]) => `q${subscript(i + 1)} = ${show(app.q[i], r.link)}, limits [${show(r.link.qlim[0], r.link)}, ${show(r.link.qlim[1], r.link)}]`).join('; ')}.` : '';
   }
 
   return { render, update };

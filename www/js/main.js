@@ -142,7 +142,7 @@ app.dragTarget = (p) => {
   const R = app.target.R;
   app.target.p = p;
   const Tt = Float64Array.from([R[0], R[1], R[2], 0, R[3], R[4], R[5], 0, R[6], R[7], R[8], 0, p[0], p[1], p[2], 1]);
-  solveAndShow(Tt, false);
+  solveAndShow(Tt, false, true);
 };
 app.endTargetDrag = () => { if (app.target?.reachable) ik.branches(app.lastT); };
 app.solveTarget = (Tt) => {
@@ -150,9 +150,9 @@ app.solveTarget = (Tt) => {
   solveAndShow(Tt, true);
 };
 
-function solveAndShow(Tt, listBranches) {
+function solveAndShow(Tt, listBranches, interactive = false) {
   const positionOnly = app.ikPositionOnly || app.robot.dof < 6;
-  const r = solveIk(app, Tt, positionOnly);
+  const r = solveIk(app, Tt, positionOnly, interactive);
   app.target.reachable = !!r.success;
   app.target.reason = r.reason;
   if (r.success) app.q = Float64Array.from(r.q);
@@ -189,11 +189,21 @@ function renderNow() {
   transforms.update({ A, frames, T, base: rowsToColumnMajor(app.desc.base), tool: rowsToColumnMajor(app.desc.tool) });
   pose.update(T, core, app.units);
   jacobian.update(J, sing);
+  viewStatus(sing);
   $('canvas').setAttribute('aria-label', `${app.desc.name}, ${app.cam.mode === '3d' ? 'spatial view' : `planar ${app.cam.mode.toUpperCase()} view`}; tool at x ${T[12].toFixed(3)}, y ${T[13].toFixed(3)}, z ${T[14].toFixed(3)} m${app.target && !app.target.reachable ? '; IK target out of reach' : ''}`);
   const t3 = performance.now();
   app.timings.push({ kinematics: t1 - t0, draw: t2 - t1, panels: t3 - t2, total: t3 - t0 });
   if (app.timings.length > 600) app.timings.splice(0, 300);
   if (app.firstDrawMs === null) { app.firstDrawMs = t2; performance.mark('armature-first-draw'); }
+}
+
+/** A one-line status over the canvas (so an embedded view alone still says what is wrong). */
+function viewStatus(sing) {
+  let text = '';
+  if (app.target && !app.target.reachable) text = `✖ IK target not reached: ${app.target.reason}`;
+  else if (sing.singular) text = `⚠ Singular: ${sing.causes[0] ?? `rank ${sing.rank}`}`;
+  const el = $('view-status');
+  if (el.textContent !== text) { el.textContent = text; el.hidden = !text; el.className = `view-status${app.target && !app.target.reachable ? ' fail' : ''}`; }
 }
 
 function rowsToColumnMajor(rows) {
