@@ -137,3 +137,87 @@ fn symbolic_link_matrices_of_the_lecture_puma_have_the_table_structure() {
     assert_eq!(armature::symbolic::latex(&fk.links[3][0][3]), "a_{3}");
     assert_eq!(armature::symbolic::latex(&fk.links[3][1][3]), "d_{4}");
 }
+
+// ---------------------------------------------------------------------------------------------
+// Parallel manipulators
+
+use armature::parallel::{Delta, DeltaParams, FiveBar, FiveBarParams};
+use nalgebra::{Vector2, Vector3};
+
+#[test]
+fn delta_fk_of_ik_is_the_identity_over_the_workspace() {
+    let d = Delta::new(DeltaParams::default()).unwrap();
+    let (points, measure) = d.workspace(400, 9).unwrap();
+    assert!(points.len() > 300, "only {} of 400 samples assembled", points.len());
+    let mut checked = 0;
+    for (p, m) in points.iter().zip(&measure) {
+        let ik = d.ikine(p).unwrap();
+        // workspace points come from motor angles within the limits, so the elbow-out branch may
+        // still be outside them only where the sample was an elbow-in pose; both are honest
+        let Some(th) = ik.angles else {
+            assert!(ik.reason.is_some());
+            continue;
+        };
+        // independent check 1: every forearm has its length (the loop-closure equations)
+        for i in 0..3 {
+            let attach = nalgebra::Rotation3::from_axis_angle(&Vector3::z_axis(), 2.0 * std::f64::consts::PI * i as f64 / 3.0) * Vector3::new(d.params.effector_radius, 0.0, 0.0);
+            assert!(((p + attach - d.elbow(i, th[i])).norm() - d.params.forearm).abs() < 1e-10);
+        }
+        // 2: forward kinematics of those angles gives the point back
+        let fk = d.fkine(&th).unwrap();
+        let back = fk.solutions[fk.chosen.unwrap()];
+        assert!((back - p).norm() < 1e-9 * (1.0 + 1.0 / m.max(1e-3)), "{p} -> {back}");
+        checked += 1;
+    }
+    assert!(checked > 200, "only {checked} points checked");
+}
+
+#[test]
+fn delta_reports_unreachable_points_and_the_two_fk_roots() {
+    let d = Delta::new(DeltaParams::default()).unwrap();
+    let ik = d.ikine(&Vector3::new(0.0, 0.0, 0.5)).unwrap();
+    assert!(!ik.reachable && ik.angles.is_none());
+    let fk = d.fkine(&[0.3, 0.4, 0.5]).unwrap();
+    assert_eq!(fk.solutions.len(), 2);
+    assert!(fk.solutions[0].z < fk.solutions[1].z && fk.chosen == Some(0));
+}
+
+#[test]
+fn five_bar_fk_of_ik_is_the_identity_over_its_workspace() {
+    let f = FiveBar::new(FiveBarParams::default()).unwrap();
+    let g = f.workspace(50).unwrap();
+    let mut checked = 0;
+    for iy in 0..g.ny {
+        for ix in 0..g.nx {
+            if g.cells[iy * g.nx + ix] == 0 {
+                continue;
+            }
+            let (x, y) = g.centre(ix, iy);
+            let p = Vector2::new(x, y);
+            let th = f.ikine(&p).unwrap().angles.unwrap();
+            // the loop closes: |P - E_i| = b_i
+            for i in 0..2 {
+                assert!(((p - f.elbow(i, th[i])).norm() - f.params.distal[i]).abs() < 1e-10);
+            }
+            let fk = f.fkine(&th).unwrap();
+            // the assembly mode may pick the other root where the working mode put P below the
+            // elbows; then FK(IK(x)) = x holds for the other root: both are listed
+            assert!(fk.solutions.iter().any(|s| (s - p).norm() < 1e-9), "{p}");
+            checked += 1;
+        }
+    }
+    assert!(checked > 500, "{checked}");
+}
+
+#[test]
+fn mechanism_counts_of_the_lecture() {
+    use armature::parallel::{gruebler_kutzbach, loops, parallel_connectivity_sum, symmetric_loops, MechanismSpace};
+    // Delta: per limb R (motor) + parallelogram (4 R) + 2 universal-like joints; counted the
+    // usual way as R-(4R loop)-... is special geometry; the lecture's symmetric count still holds:
+    // 3 limbs for 3 DOF gives L = 2 loops and connectivities summing to 7 * 3 - 6 = 15
+    assert_eq!(symmetric_loops(3), 2);
+    assert_eq!(parallel_connectivity_sum(MechanismSpace::Spatial, 3), 15);
+    // the five-bar by Gruebler-Kutzbach: 2 DOF, 1 loop
+    assert_eq!(gruebler_kutzbach(MechanismSpace::Planar, 5, &[1; 5]), 2);
+    assert_eq!(loops(5, 5), 1);
+}
