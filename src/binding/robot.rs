@@ -219,3 +219,34 @@ impl JsRobot {
         Ok(JsRobot::from_core(self.inner.converted(c)))
     }
 }
+
+/// Gruebler-Kutzbach mobility `lambda (N - 1 - J) + sum f_i` of a mechanism: `space` is
+/// `"spatial"` (lambda = 6) or `"planar"` (lambda = 3), `links` counts the ground as a link,
+/// `jointFreedoms` lists each joint's freedoms (1 for R or P, 3 for a ball joint).
+#[wasm_bindgen(js_name = grueblerKutzbach)]
+pub fn gruebler_kutzbach(space: JsValue, links: f64, joint_freedoms: JsValue) -> Result<f64, JsError> {
+    let sp = match string("space", &space).map_err(js_error)?.as_str() {
+        "spatial" => crate::chain::MechanismSpace::Spatial,
+        "planar" => crate::chain::MechanismSpace::Planar,
+        other => return Err(js_error(Error::new("space", format!("must be \"spatial\" or \"planar\", got {other:?}")))),
+    };
+    let n = count("links", links)?;
+    let f = numbers("jointFreedoms", &joint_freedoms).map_err(js_error)?;
+    let f = f.iter().enumerate().map(|(i, &x)| count(&format!("jointFreedoms[{i}]"), x).map(|v| v as u32)).collect::<Result<Vec<_>, _>>()?;
+    Ok(crate::chain::gruebler_kutzbach(sp, n, &f) as f64)
+}
+
+/// The lecture's `DOF = 6N - 5M`: N moving links (ground not counted), M one-DOF joints
+/// (ERRATA 7; equal to `grueblerKutzbach("spatial", N + 1, M ones)`).
+#[wasm_bindgen(js_name = lectureDof)]
+pub fn lecture_dof(moving_links: f64, one_dof_joints: f64) -> Result<f64, JsError> {
+    Ok(crate::chain::lecture_dof(count("movingLinks", moving_links)?, count("oneDofJoints", one_dof_joints)?) as f64)
+}
+
+fn count(arg: &str, x: f64) -> Result<usize, JsError> {
+    if x.is_finite() && x >= 0.0 && x.fract() == 0.0 && x < 1e6 {
+        Ok(x as usize)
+    } else {
+        Err(js_error(Error::new(arg, format!("must be a whole number >= 0, got {x}"))))
+    }
+}

@@ -253,3 +253,64 @@ fn geometric_causes(robot: &Robot, axes: &[JointAxis], tool: &Matrix4<f64>) -> V
     }
     out
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::chain::presets::preset;
+
+    /// Bisects det J along joint `k` (others fixed) for a sign change in `[lo, hi]`.
+    fn det_root(r: &Robot, mut q: Vec<f64>, k: usize, mut lo: f64, mut hi: f64) -> Vec<f64> {
+        let det = |q: &Vec<f64>| r.jacob0(q).unwrap().determinant();
+        q[k] = lo;
+        let dlo = det(&q);
+        for _ in 0..80 {
+            let mid = 0.5 * (lo + hi);
+            q[k] = mid;
+            if (det(&q) > 0.0) == (dlo > 0.0) {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        q[k] = 0.5 * (lo + hi);
+        q
+    }
+
+    #[test]
+    fn puma_wrist_singularity_names_joints_4_and_6() {
+        let r = preset("puma560").unwrap();
+        let rep = r.singularity(&[0.3, 0.6, -0.4, 0.7, 0.0, -0.2]).unwrap();
+        assert!(rep.singular && rep.rank == 5);
+        assert!(rep.causes.iter().any(|c| c.contains("joints 4 and 6") && c.contains("wrist")), "{:?}", rep.causes);
+        assert!(rep.condition.is_infinite() && rep.determinant.unwrap().abs() < 1e-12);
+        // the lost motion turns joints 4 and 6 against each other
+        let v = &rep.null_motions[0];
+        assert!((v[3] + v[5]).abs() < 1e-8 && v[3].abs() > 0.5);
+    }
+
+    #[test]
+    fn puma_elbow_and_shoulder_singularities_are_found_where_det_j_vanishes() {
+        let r = preset("puma560").unwrap();
+        // elbow: sweep joint 3 through the stretched arm (det J changes sign there)
+        let q = det_root(&r, vec![0.2, 0.5, 0.0, 0.4, 0.7, 0.1], 2, -2.5, 0.5);
+        let rep = r.singularity(&q).unwrap();
+        assert!(rep.singular, "{:?}", rep.singular_values);
+        assert!(rep.causes.iter().any(|c| c.starts_with("elbow")), "{:?}", rep.causes);
+        // shoulder: sweep joint 2 until the wrist centre passes over joint 1's axis plane
+        let q = det_root(&r, vec![0.2, 0.0, -2.0, 0.4, 0.7, 0.1], 1, 0.0, 3.0);
+        let rep = r.singularity(&q).unwrap();
+        assert!(rep.singular, "{:?}", rep.singular_values);
+        assert!(rep.causes.iter().any(|c| c.starts_with("shoulder")), "{:?}", rep.causes);
+    }
+
+    #[test]
+    fn a_regular_pose_is_not_singular() {
+        let r = preset("puma560").unwrap();
+        let qn = r.configuration("qn").unwrap().to_vec();
+        let rep = r.singularity(&qn).unwrap();
+        assert!(!rep.singular && rep.rank == 6 && rep.causes.is_empty());
+        assert!(rep.condition.is_finite() && rep.condition > 1.0);
+        assert!((rep.manipulability - r.manipulability(&qn).unwrap()).abs() < 1e-15);
+    }
+}
