@@ -16,6 +16,20 @@ pub mod transform;
 
 use wasm_bindgen::JsError;
 
+#[wasm_bindgen::prelude::wasm_bindgen(typescript_custom_section)]
+const TS_TYPES: &'static str = r#"
+/** A 3x3 matrix: 9 numbers column-major, or 3 nested rows. */
+export type Matrix3Like = ArrayLike<number> | ArrayLike<number>[];
+/** A 4x4 matrix: 16 numbers column-major, or 4 nested rows. */
+export type Matrix4Like = ArrayLike<number> | ArrayLike<number>[];
+/** A 3x3 (plane) or 4x4 (space) homogeneous matrix, flat column-major or nested rows. */
+export type MatrixLike = ArrayLike<number> | ArrayLike<number>[];
+/** One DH row. Standard: A = Rz(theta) Tz(d) Tx(a) Rx(alpha). Modified: a, alpha are a_{i-1}, alpha_{i-1} and A = Rx(alpha) Tx(a) Rz(theta) Tz(d). R: theta += q; P: d += q. Radians and metres. */
+export interface LinkDescription { joint?: "R" | "P"; a?: number; alpha?: number; d?: number; theta?: number; qlim?: [number, number]; }
+/** A robot description (CONVENTIONS.md); round-trips through `new Robot(d).description()`. */
+export interface RobotDescription { name?: string; convention: "standard" | "modified"; links: LinkDescription[]; base?: Matrix4Like; tool?: Matrix4Like; configurations?: Record<string, number[]>; source?: string; }
+"#;
+
 /// A core error as a JS `Error` (message `"arg: what is wrong"`).
 pub(crate) fn js_error(e: crate::error::Error) -> JsError {
     JsError::new(&e.to_string())

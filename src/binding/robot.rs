@@ -48,7 +48,7 @@ impl JsRobot {
     /// [{ joint: "R" | "P", a, alpha, d, theta, qlim: [lo, hi] }], base, tool, configurations }`.
     /// Throws an Error naming the bad field (e.g. `links[2].qlim: lower limit ... above upper`).
     #[wasm_bindgen(constructor)]
-    pub fn new(description: JsValue) -> Result<JsRobot, JsError> {
+    pub fn new(#[wasm_bindgen(unchecked_param_type = "RobotDescription")] description: JsValue) -> Result<JsRobot, JsError> {
         if description.is_undefined() || description.is_null() {
             return Err(js_error(Error::new("description", "missing: pass an object with convention and links")));
         }
@@ -58,7 +58,7 @@ impl JsRobot {
     }
 
     /// A ready-made robot: see `Robot.presets()` for the names.
-    pub fn preset(name: JsValue) -> Result<JsRobot, JsError> {
+    pub fn preset(#[wasm_bindgen(unchecked_param_type = "string")] name: JsValue) -> Result<JsRobot, JsError> {
         let name = string("name", &name).map_err(js_error)?;
         Ok(JsRobot::from_core(presets::preset(&name).map_err(js_error)?))
     }
@@ -92,7 +92,7 @@ impl JsRobot {
     }
 
     /// `base A1 ... An tool` (16 numbers, column-major).
-    pub fn fkine(&mut self, q: JsValue) -> Result<Float64Array, JsError> {
+    pub fn fkine(&mut self, #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue) -> Result<Float64Array, JsError> {
         self.read_q(&q)?;
         let mut out = [0.0; 16];
         self.inner.fkine_into(&self.q, &mut out);
@@ -122,7 +122,7 @@ impl JsRobot {
 
     /// The n + 1 frames `base, base A1, ..., base A1 ... An` (no tool), 16 (n + 1) numbers.
     #[wasm_bindgen(js_name = fkineAll)]
-    pub fn fkine_all(&mut self, q: JsValue) -> Result<Float64Array, JsError> {
+    pub fn fkine_all(&mut self, #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue) -> Result<Float64Array, JsError> {
         self.read_q(&q)?;
         let frames = self.inner.fkine_all(&self.q).map_err(js_error)?;
         let flat: Vec<f64> = frames.iter().flat_map(|m| m.as_slice().iter().copied()).collect();
@@ -131,7 +131,7 @@ impl JsRobot {
 
     /// The link transforms `A1(q1), ..., An(qn)` back to back (16 n numbers).
     #[wasm_bindgen(js_name = linkTransforms)]
-    pub fn link_transforms(&mut self, q: JsValue) -> Result<Float64Array, JsError> {
+    pub fn link_transforms(&mut self, #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue) -> Result<Float64Array, JsError> {
         self.read_q(&q)?;
         let flat: Vec<f64> = (0..self.inner.dof()).flat_map(|i| self.inner.link_transform(i, self.q[i]).as_slice().to_vec()).collect();
         Ok(f64_array(&flat))
@@ -139,7 +139,7 @@ impl JsRobot {
 
     /// Geometric Jacobian of the tool point in the world frame: 6n numbers, column j = joint j,
     /// rows `[vx, vy, vz, wx, wy, wz]`.
-    pub fn jacob0(&mut self, q: JsValue) -> Result<Float64Array, JsError> {
+    pub fn jacob0(&mut self, #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue) -> Result<Float64Array, JsError> {
         self.read_q(&q)?;
         let mut pose = [0.0; 16];
         self.inner.fkine_jacob0_into(&self.q, &mut pose, &mut self.jacobian);
@@ -147,13 +147,13 @@ impl JsRobot {
     }
 
     /// The same Jacobian in the tool frame.
-    pub fn jacobe(&mut self, q: JsValue) -> Result<Float64Array, JsError> {
+    pub fn jacobe(&mut self, #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue) -> Result<Float64Array, JsError> {
         self.read_q(&q)?;
         Ok(f64_array(self.inner.jacobe(&self.q).map_err(js_error)?.as_slice()))
     }
 
     /// Yoshikawa's manipulability `sqrt(det(J J^T))` (0 for fewer than 6 joints).
-    pub fn manipulability(&mut self, q: JsValue) -> Result<f64, JsError> {
+    pub fn manipulability(&mut self, #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue) -> Result<f64, JsError> {
         self.read_q(&q)?;
         self.inner.manipulability(&self.q).map_err(js_error)
     }
@@ -161,7 +161,7 @@ impl JsRobot {
     /// `{ singular, rank, singularValues, condition, manipulability, determinant, nullMotions,
     /// causes }`: causes in words, e.g. "joints 4 and 6 axes are collinear (wrist singularity)".
     /// `condition` is `null` when infinite.
-    pub fn singularity(&mut self, q: JsValue) -> Result<JsValue, JsError> {
+    pub fn singularity(&mut self, #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue) -> Result<JsValue, JsError> {
         self.read_q(&q)?;
         let r = self.inner.singularity(&self.q).map_err(js_error)?;
         #[derive(serde::Serialize)]
@@ -190,7 +190,7 @@ impl JsRobot {
 
     /// True if every joint of `q` is within its limits.
     #[wasm_bindgen(js_name = withinLimits)]
-    pub fn within_limits(&mut self, q: JsValue) -> Result<bool, JsError> {
+    pub fn within_limits(&mut self, #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue) -> Result<bool, JsError> {
         self.read_q(&q)?;
         Ok(self.inner.within_limits(&self.q, 0.0))
     }
@@ -209,7 +209,7 @@ impl JsRobot {
 
     /// The same arm in the other DH convention (`"standard"` or `"modified"`): fkine agrees for
     /// every q; the leftover factors move into base or tool.
-    pub fn converted(&self, convention: JsValue) -> Result<JsRobot, JsError> {
+    pub fn converted(&self, #[wasm_bindgen(unchecked_param_type = r#""standard" | "modified""#)] convention: JsValue) -> Result<JsRobot, JsError> {
         let convention = string("convention", &convention).map_err(js_error)?;
         let c = match convention.as_str() {
             "standard" => Convention::Standard,
@@ -224,7 +224,7 @@ impl JsRobot {
 /// `"spatial"` (lambda = 6) or `"planar"` (lambda = 3), `links` counts the ground as a link,
 /// `jointFreedoms` lists each joint's freedoms (1 for R or P, 3 for a ball joint).
 #[wasm_bindgen(js_name = grueblerKutzbach)]
-pub fn gruebler_kutzbach(space: JsValue, links: f64, joint_freedoms: JsValue) -> Result<f64, JsError> {
+pub fn gruebler_kutzbach(#[wasm_bindgen(unchecked_param_type = r#""spatial" | "planar""#)] space: JsValue, links: f64, #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] joint_freedoms: JsValue) -> Result<f64, JsError> {
     let sp = match string("space", &space).map_err(js_error)?.as_str() {
         "spatial" => crate::chain::MechanismSpace::Spatial,
         "planar" => crate::chain::MechanismSpace::Planar,

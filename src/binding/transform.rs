@@ -16,28 +16,28 @@ fn m4_out(m: &Matrix4<f64>) -> Float64Array {
 /// `exp` of twist `[vx, vy, vz, wx, wy, wz]` (linear first): a 4x4 rigid transform (16 numbers,
 /// column-major). Modern Robotics' `MatrixExp6` takes `[w, v]`: swap the halves.
 #[wasm_bindgen(js_name = expSE3)]
-pub fn exp_se3(twist: JsValue) -> Result<Float64Array, JsError> {
+pub fn exp_se3(#[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] twist: JsValue) -> Result<Float64Array, JsError> {
     let x = numbers_n("twist", &twist, 6).map_err(js_error)?;
     Ok(m4_out(&t::exp_se3(&Vector6::from_column_slice(&x))))
 }
 
 /// `log` of a rigid transform: the twist `[v, w]` with `|w|` in [0, pi].
 #[wasm_bindgen(js_name = logSE3)]
-pub fn log_se3(m: JsValue) -> Result<Float64Array, JsError> {
+pub fn log_se3(#[wasm_bindgen(unchecked_param_type = "Matrix4Like")] m: JsValue) -> Result<Float64Array, JsError> {
     let m = rigid("T", &m).map_err(js_error)?;
     Ok(f64_array(t::log_se3(&m).as_slice()))
 }
 
 /// Inverse of a rigid transform by parts: `[[R^T, -R^T p], [0, 1]]`.
 #[wasm_bindgen(js_name = transformInverse)]
-pub fn transform_inverse(m: JsValue) -> Result<Float64Array, JsError> {
+pub fn transform_inverse(#[wasm_bindgen(unchecked_param_type = "Matrix4Like")] m: JsValue) -> Result<Float64Array, JsError> {
     let m = rigid("T", &m).map_err(js_error)?;
     Ok(m4_out(&t::transform_inverse(&m)))
 }
 
 /// `[[R, p], [0, 0, 0, 1]]` from a rotation `R` and a translation `p`.
 #[wasm_bindgen(js_name = transformFromParts)]
-pub fn transform_from_parts(r: JsValue, p: JsValue) -> Result<Float64Array, JsError> {
+pub fn transform_from_parts(#[wasm_bindgen(unchecked_param_type = "Matrix3Like")] r: JsValue, #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] p: JsValue) -> Result<Float64Array, JsError> {
     let r = rotation("R", &r).map_err(js_error)?;
     let p = vector3("p", &p).map_err(js_error)?;
     let mut m = r.to_homogeneous();
@@ -80,7 +80,7 @@ pub fn compose(transforms: Vec<JsValue>) -> Result<Float64Array, JsError> {
 /// Point `p` (3 numbers, written in {B}) mapped by `T = A_B T` into {A}; or 4 numbers
 /// `[rho x, rho y, rho z, rho]` in homogeneous coordinates, the scale divided out (rho = 0 refused).
 #[wasm_bindgen(js_name = transformPoint)]
-pub fn transform_point(m: JsValue, p: JsValue) -> Result<Float64Array, JsError> {
+pub fn transform_point(#[wasm_bindgen(unchecked_param_type = "Matrix4Like")] m: JsValue, #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] p: JsValue) -> Result<Float64Array, JsError> {
     let m = matrix4("T", &m).map_err(js_error)?;
     let p = numbers("p", &p).map_err(js_error)?;
     let out = match p.len() {
@@ -94,7 +94,7 @@ pub fn transform_point(m: JsValue, p: JsValue) -> Result<Float64Array, JsError> 
 
 /// Free vector `v` (a direction) mapped by `T`: only the rotation acts.
 #[wasm_bindgen(js_name = transformVector)]
-pub fn transform_vector(m: JsValue, v: JsValue) -> Result<Float64Array, JsError> {
+pub fn transform_vector(#[wasm_bindgen(unchecked_param_type = "Matrix4Like")] m: JsValue, #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] v: JsValue) -> Result<Float64Array, JsError> {
     let m = rigid("T", &m).map_err(js_error)?;
     let v = vector3("v", &v).map_err(js_error)?;
     Ok(f64_array(t::transform_vector(&m, &v).as_slice()))
@@ -103,7 +103,7 @@ pub fn transform_vector(m: JsValue, v: JsValue) -> Result<Float64Array, JsError>
 /// The screw (Chasles) of a rigid displacement: `{ axis, point, angle, translation, pitch }`
 /// (pitch is `Infinity` for a pure translation, serialised as `null`).
 #[wasm_bindgen]
-pub fn screw(m: JsValue) -> Result<JsValue, JsError> {
+pub fn screw(#[wasm_bindgen(unchecked_param_type = "Matrix4Like")] m: JsValue) -> Result<JsValue, JsError> {
     let m = rigid("T", &m).map_err(js_error)?;
     let s = t::screw_from_transform(&m).map_err(js_error)?;
     #[derive(serde::Serialize)]
@@ -127,7 +127,7 @@ pub fn screw(m: JsValue) -> Result<JsValue, JsError> {
 /// the projective / affine / similarity / Euclidean group:
 /// `{ group, dimension, dof, scale, reflection, invariants }`.
 #[wasm_bindgen(js_name = classifyTransform)]
-pub fn classify_transform(h: JsValue, tolerance: Option<f64>) -> Result<JsValue, JsError> {
+pub fn classify_transform(#[wasm_bindgen(unchecked_param_type = "MatrixLike")] h: JsValue, tolerance: Option<f64>) -> Result<JsValue, JsError> {
     let flat = numbers("H", &h).ok();
     let m = match flat.as_ref().map(|f| f.len()) {
         Some(16) => DMatrix::from_column_slice(4, 4, flat.as_ref().unwrap()),
