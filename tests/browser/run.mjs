@@ -300,19 +300,19 @@ await check('a shared URL reproduces the state', async () => {
   await page.focus('#q-range-2');
   for (let k = 0; k < 7; k++) await page.keyboard.press('ArrowLeft');
   await page.fill('#dh-body input[data-row="3"][data-field="d"]', '0.2');
-  await page.selectOption('#frames-shown', 'all');
+  await page.check('#dh-body tr[data-row="2"] input[type=checkbox]');
   await page.check('input[name=units][value=rad]');
   await page.focus('#canvas');
   for (let k = 0; k < 5; k++) await page.keyboard.press('ArrowLeft');
   await page.waitForTimeout(400); // the fragment is written 250 ms after the last change
   const url = page.url();
-  const want = await page.evaluate(() => ({ desc: window.__armature.desc, q: Array.from(window.__armature.q), cam: window.__armature.cam, units: window.__armature.units, frames: window.__armature.frames, T: Array.from(window.__armature.lastT) }));
+  const want = await page.evaluate(() => ({ desc: window.__armature.desc, q: Array.from(window.__armature.q), cam: window.__armature.cam, units: window.__armature.units, frames: window.__armature.frames, shown: [...window.__armature.shownFrames], T: Array.from(window.__armature.lastT) }));
   const other = await openPage(url.slice(BASE.length));
-  const got = await other.evaluate(() => ({ desc: window.__armature.desc, q: Array.from(window.__armature.q), cam: window.__armature.cam, units: window.__armature.units, frames: window.__armature.frames, T: Array.from(window.__armature.lastT) }));
+  const got = await other.evaluate(() => ({ desc: window.__armature.desc, q: Array.from(window.__armature.q), cam: window.__armature.cam, units: window.__armature.units, frames: window.__armature.frames, shown: [...window.__armature.shownFrames], T: Array.from(window.__armature.lastT) }));
   assert(JSON.stringify(got.desc) === JSON.stringify(want.desc), 'description differs');
   assert(maxDiff(got.q, want.q) === 0, `q differs ${got.q} vs ${want.q}`);
   assert(maxDiff(got.T, want.T) === 0, 'pose differs');
-  assert(got.units === 'rad' && got.frames === 'all', 'settings differ');
+  assert(got.units === 'rad' && got.frames === want.frames && got.shown.join() === '3' && want.shown.join() === '3', `settings differ: ${JSON.stringify([got.shown, want.shown])}`);
   assert(Math.abs(got.cam.yaw - want.cam.yaw) < 1e-5 && got.cam.mode === want.cam.mode, 'camera differs');
   await shot(other, '07-shared-url', { fullPage: true });
   await other.close();

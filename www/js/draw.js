@@ -65,7 +65,8 @@ export function symmetricEigen3(a) {
  *  - `frames`: fkineAll (base, base A1, ..., base A1..An), `tool`: fkine (with the tool transform)
  *  - `desc`: the description (joint types, a, d, convention), `q`: joint values
  *  - `opts`: { frames: 'none' | 'ends' | 'all', selected: row index or -1, jacobian: 6n column-major
- *    or null (draws the velocity ellipsoid), target: { p, reachable } or null, size }
+ *    or null (draws the velocity ellipsoid), target: { p, reachable } or null, size,
+ *    shown: a Set of frame numbers whose triads are drawn whatever `frames` says }
  */
 export function buildScene(frames, tool, desc, q, opts) {
   const n = desc.links.length;
@@ -113,7 +114,7 @@ export function buildScene(frames, tool, desc, q, opts) {
   if (len(sub(ft.p, fn.p)) > 1e-9) segment(fn.p, ft.p, linkWidth * 0.7, COLOURS.link);
 
   const triadLength = 0.12 * L;
-  const show = (k) => opts.frames === 'all' || (opts.frames === 'ends' && (k === 0 || k === n));
+  const show = (k) => opts.frames === 'all' || (opts.frames === 'ends' && (k === 0 || k === n)) || (opts.shown && opts.shown.has(k));
   for (let k = 0; k <= n; k++) {
     const highlighted = opts.selected >= 0 && opts.selected + 1 === k;
     if (show(k) || highlighted) triad(items, F(k), subscript(k), triadLength * (highlighted ? 1.35 : 1), highlighted);

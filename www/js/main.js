@@ -22,7 +22,7 @@ const $ = (id) => document.getElementById(id);
 const app = {
   core, robot: null, desc: null, presetName: null, q: new Float64Array(0),
   units: 'deg', cam: null, frames: 'ends', ellipsoid: true, selected: -1, rpyOrder: 'zyx',
-  target: null, ikPositionOnly: false, lastT: null, size: 1,
+  target: null, ikPositionOnly: false, lastT: null, size: 1, shownFrames: new Set(),
   timings: [], firstDrawMs: null,
 };
 window.__armature = app; // for the browser tests and for curious students in the console
@@ -64,6 +64,7 @@ app.applyDescription = function applyDescription(desc, opts = {}) {
   app.q = q;
   app.size = armSize(app.desc);
   if (app.selected >= n) app.selected = -1;
+  for (const k of app.shownFrames) if (k > n) app.shownFrames.delete(k);
   if (!opts.keepTable) table.render();
   syncConventionControls();
   joints.render();
@@ -89,7 +90,7 @@ function resetCamera(mode) {
   const lo = [0, 1, 2].map((i) => Math.min(...pts.map((p) => p[i])));
   const hi = [0, 1, 2].map((i) => Math.max(...pts.map((p) => p[i])));
   const centre = lo.map((l, i) => (l + hi[i]) / 2);
-  const radius = Math.max(Math.hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]) / 2, 0.35 * app.size);
+  const radius = Math.max(Math.hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]) / 2, 0.35 * app.size) * 1.1;
   app.cam = { ...defaultCamera(m, app.size, centre), dist: view.fitDistance(radius) };
   $('view-mode').value = m;
 }
@@ -102,6 +103,7 @@ function loadPreset(name, opts = {}) {
   const q = opts.q ?? configs.qn ?? configs.qr ?? configs.qz ?? new Array(desc.links.length).fill(0);
   table.reset();
   app.selected = -1;
+  if (!opts.keepShown) app.shownFrames = new Set();
   const err = app.applyDescription(desc, { q, presetName: name, resetView: true });
   if (err) throw new Error(err);
   $('preset').value = name;
@@ -127,6 +129,11 @@ app.select = function select(i) {
   if (app.selected === i) return;
   app.selected = i;
   table.select(i);
+  app.requestRender();
+  scheduleUrl();
+};
+app.showFrame = function showFrame(k, on) {
+  if (on) app.shownFrames.add(k); else app.shownFrames.delete(k);
   app.requestRender();
   scheduleUrl();
 };
@@ -182,7 +189,7 @@ function renderNow() {
   const t1 = performance.now();
   const [w, h] = view.size();
   const target = app.target ? { p: app.target.p, reachable: app.target.reachable } : { p: [T[12], T[13], T[14]], reachable: true };
-  const items = buildScene(frames, T, app.desc, q, { frames: app.frames, selected: app.selected, jacobian: app.ellipsoid ? J : null, ellipsoidScale: 0.25, target, size: app.size });
+  const items = buildScene(frames, T, app.desc, q, { frames: app.frames, shown: app.shownFrames, selected: app.selected, jacobian: app.ellipsoid ? J : null, ellipsoidScale: 0.25, target, size: app.size });
   drawScene(view.ctx, w, h, app.cam, items, app.size);
   const t2 = performance.now();
   joints.update();
@@ -233,11 +240,12 @@ function loadFromFragment(fragment) {
     if (s.frames) app.frames = s.frames;
     if (s.ellipsoid !== undefined) app.ellipsoid = s.ellipsoid;
     if (s.rpyOrder) app.rpyOrder = s.rpyOrder;
+    app.shownFrames = new Set(s.shown ?? []);
     syncSettingControls();
     if (s.presetName) {
       if (!core.Robot.presets().includes(s.presetName)) throw new Error(`robot: unknown preset "${s.presetName}"`);
       if (s.q && s.q.length !== core.Robot.preset(s.presetName).dof) throw new Error(`q: ${s.q.length} values for a ${s.presetName} arm`);
-      loadPreset(s.presetName, { q: s.q });
+      loadPreset(s.presetName, { q: s.q, keepShown: true });
     } else {
       table.reset();
       const n = s.desc && Array.isArray(s.desc.links) ? s.desc.links.length : 0;

@@ -1,6 +1,6 @@
 // The page state in the URL fragment, so that a link reproduces the exact arm and view:
 //   #robot=puma560&q=0,0.785,3.14,0,0.785,0&units=deg&view=3d&cam=yaw,pitch,dist,x,y,z&frames=ends&sel=-1&ell=1&rpy=zyx
-// `robot=` names an unmodified preset; an edited arm travels whole as `desc=<JSON description>`.
+// `show=1,3` adds the triads of chosen frames. `robot=` names an unmodified preset; an edited arm travels whole as `desc=<JSON description>`.
 // Numbers are written with String(x), which reads back to the same double.
 // The query string chooses embed mode: ?embed&panels=view,joints (for an <iframe>).
 
@@ -19,6 +19,7 @@ export function encodeState(s) {
   p.set('sel', String(s.selected));
   p.set('ell', s.ellipsoid ? '1' : '0');
   p.set('rpy', s.rpyOrder);
+  if (s.shownFrames && s.shownFrames.size) p.set('show', [...s.shownFrames].sort((a, b) => a - b).join(','));
   return p.toString();
 }
 
@@ -63,6 +64,10 @@ export function decodeState(fragment) {
   if (p.has('rpy')) {
     out.rpyOrder = p.get('rpy');
     if (!['zyx', 'xyz', 'yxz'].includes(out.rpyOrder)) throw new Error(`rpy: "${out.rpyOrder}" (want zyx, xyz or yxz)`);
+  }
+  if (p.has('show')) {
+    out.shown = numberList(p.get('show'), 'show');
+    if (out.shown.some((k) => !Number.isInteger(k) || k < 0)) throw new Error('show: want frame numbers like 1,3');
   }
   return out;
 }
