@@ -132,6 +132,21 @@ await check('camera: projection, inverse projection and depth order', async () =
   return `${r.length} properties`;
 });
 
+await check('every control has an accessible name and is reachable by keyboard', async () => {
+  const r = await page.evaluate(() => {
+    const missing = [];
+    const controls = [...document.querySelectorAll('input, select, textarea, button, canvas')].filter((el) => el.offsetParent !== null);
+    for (const el of controls) {
+      const named = el.getAttribute('aria-label') || (el.labels && el.labels.length) || el.closest('label') || (el.tagName === 'BUTTON' && el.textContent.trim());
+      const focusable = el.tabIndex >= 0 && !el.disabled;
+      if (!named || !focusable) missing.push(el.outerHTML.slice(0, 80));
+    }
+    return { n: controls.length, missing };
+  });
+  assert(r.missing.length === 0, r.missing.join('\n'));
+  return `${r.n} controls`;
+});
+
 await check('the canvas shows an arm', async () => {
   const { n } = await armPixels(page);
   assert(n > 20000, `only ${n} coloured pixels`);
