@@ -32,12 +32,20 @@ const results = [];
 const consoleProblems = [];
 const measurements = [];
 
+/** Thrown by a check whose feature is not in this build: reported as skipped, not as passed. */
+class Skip extends Error {}
+
 async function check(name, fn) {
   try {
     const detail = await fn();
     results.push({ name, ok: true });
     console.log(`  ok    ${name}${detail ? ` — ${detail}` : ''}`);
   } catch (e) {
+    if (e instanceof Skip) {
+      results.push({ name, ok: true, skipped: true });
+      console.log(`  skip  ${name} — ${e.message}`);
+      return;
+    }
     results.push({ name, ok: false });
     console.log(`  FAIL  ${name}\n        ${String(e && e.stack || e).split('\n').slice(0, 3).join('\n        ')}`);
   }
@@ -310,6 +318,19 @@ await check('IK: a typed pose is solved', async () => {
   return r.status.slice(0, 80);
 });
 
+await check('IK: closed-form solutions are listed by branch and clicking one switches to it', async () => {
+  if (!(await page.evaluate(() => typeof window.__armature.robot.ikineAll === 'function'))) throw new Skip('robot.ikineAll is not in this build of the package');
+  const want = await toolPose(page);
+  const buttons = await page.$$('#ik-branches button');
+  assert(buttons.length >= 2, `only ${buttons.length} branches listed`);
+  const labels = await page.$$eval('#ik-branches button', (bs) => bs.map((b) => b.textContent));
+  await buttons[1].click();
+  await settle(page);
+  const T = await toolPose(page);
+  assert(maxDiff(T, want) < 1e-6, `branch ${labels[1]} moves the tool by ${maxDiff(T, want)}`);
+  return `${labels.length} branches: ${labels.join('; ')}`;
+});
+
 await check('a shared URL reproduces the state', async () => {
   await page.selectOption('#preset', 'ur5');
   await page.focus('#q-range-2');
@@ -470,5 +491,6 @@ console.log('\nmeasured:');
 for (const m of measurements) console.log(`  ${m}`);
 console.log(`screenshots in ${path.relative(process.cwd(), shots) || shots}`);
 const failed = results.filter((r) => !r.ok);
-console.log(`\n${results.length - failed.length} of ${results.length} browser checks passed`);
+const skipped = results.filter((r) => r.skipped);
+console.log(`\n${results.length - failed.length - skipped.length} of ${results.length} browser checks passed${skipped.length ? `, ${skipped.length} skipped` : ''}${failed.length ? `, ${failed.length} FAILED` : ''}`);
 process.exit(failed.length ? 1 : 0);

@@ -151,7 +151,15 @@ export function createIkPanel(els, app) {
     render() {
       const u = app.units === 'deg' ? '°' : 'rad';
       fields.forEach((f) => { f.span.textContent = `${f.name} (${f.angle ? u : 'm'})`; });
-      modeInputs.forEach((r) => { r.checked = (r.value === 'position') === app.ikPositionOnly; });
+      // Fewer than six joints cannot hold a full pose in general: position only, and say so.
+      const few = app.robot.dof < 6;
+      modeInputs.forEach((r) => {
+        r.checked = (r.value === 'position') === (app.ikPositionOnly || few);
+        if (r.value === 'pose') {
+          r.disabled = few;
+          r.parentElement.title = few ? `needs 6 joints (this arm has ${app.robot.dof})` : '';
+        }
+      });
       els.form.querySelector('#ik-solver').textContent = `Orientation typed as roll-pitch-yaw, order ${app.rpyOrder} (see Tool pose). Solver: ${hasCoreIk(app.robot) ? 'the core\'s robot.ikine' : 'page-side damped least squares on the core\'s fkine and jacob0 (robot.ikine is not in this build)'}.`;
       if (app.lastT) fillFromPose(app.lastT);
       els.branches.textContent = '';
