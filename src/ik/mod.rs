@@ -1,1 +1,375 @@
-//! (work in progress)
+//! Inverse kinematics: every closed-form solution where one exists, numerical solvers elsewhere,
+//! and an honest status always.
+//!
+//! - [`Robot::ikine_all`] returns every closed-form solution, each with its branch label, for
+//!   arms it recognises from their joint axes (so from a DH table in either convention):
+//!   planar arms with parallel axes ([`planar`]: 2R position, 3R pose `(x, y, phi)`, an optional
+//!   slider along the axes), 6-joint arms with a spherical wrist ([`spherical_wrist`]: Puma 560,
+//!   IRB 140, KR5, Stanford arm) and 6-joint arms with three consecutive parallel axes
+//!   ([`parallel_axes`]: the UR family). An arm that fits none gets an error saying which
+//!   condition failed.
+//! - [`Robot::ikine`] runs a numerical solver ([`numeric`]: Levenberg-Marquardt, Newton-Raphson
+//!   with the pseudo-inverse, Jacobian transpose, cyclic coordinate descent) with masks, joint
+//!   limits, seeded restarts and budgets, and reports `success` only for a q that reaches the
+//!   target within tolerance and limits (checked by forward kinematics of the returned q).
+//!
+//! Conventions: angles in radians, lengths in the robot's units; the target is the tool pose
+//! `fkine(q)` (base and tool included). Errors are `[position; orientation]` in the world frame:
+//! `p_target - p` and the rotation vector (axis times angle) of `R_target R^T`, so mask entries are
+//! `[x, y, z, rx, ry, rz]` in world axes. Revolute joints are never wrapped blindly: a solution is
+//! moved by whole turns only to bring it within limits or nearer the reference q; a prismatic
+//! joint keeps its true value.
+
+pub mod geometry;
+pub mod numeric;
+pub mod parallel_axes;
+pub mod planar;
+pub mod spherical_wrist;
+
+use crate::chain::{Joint, Robot};
+use crate::error::{Error, Result};
+use nalgebra::{Matrix3, Matrix4, Vector3};
+use std::f64::consts::TAU;
+
+pub use numeric::{IkMethod, IkOptions};
+
+/// Pose error of `q` against a target: position in length units, orientation in radians.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct Residual {
+    /// `|p_target - p|` over the position components the mask selects.
+    pub position: f64,
+    /// Rotation angle of `R_target R^T` (over the orientation components the mask selects).
+    pub orientation: f64,
+}
+
+/// One closed-form solution.
+#[derive(Debug, Clone, PartialEq)]
+pub struct IkSolution {
+    /// Joint values (radians / length units), moved by whole turns into limits when possible.
+    pub q: Vec<f64>,
+    /// Branch, e.g. `"right arm, elbow up, no flip"` (see the solver modules for the definitions).
+    pub branch: String,
+    /// True if every joint is within its limits.
+    pub within_limits: bool,
+    /// Pose error of `fkine(q)` against the target, recomputed by forward kinematics.
+    pub residual: Residual,
+}
+
+/// The result of [`Robot::ikine`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct IkReport {
+    /// The best joint values found (the solution when `success`).
+    pub q: Vec<f64>,
+    /// True only if `fkine(q)` reaches the target within tolerance (masked components) and q is
+    /// within the joint limits.
+    pub success: bool,
+    /// Solver iterations over all attempts.
+    pub iterations: usize,
+    /// Attempts after the first (random seeds).
+    pub restarts: usize,
+    /// Recomputed error of `fkine(q)`.
+    pub residual: Residual,
+    /// What happened, in words a student can act on.
+    pub reason: String,
+    /// `"lm"`, `"nr"`, `"jt"` or `"ccd"`.
+    pub method: IkMethod,
+    /// The closed-form branch of q when the arm has a closed form (see [`Robot::ikine_all`]).
+    pub branch: Option<String>,
+}
+
+/// The pose error `[p_t - p; log(R_t R^T)]` (world frame) between a 4x4 `t` (column-major, 16)
+/// and a target split into rotation and position.
+#[inline]
+pub(crate) fn pose_error(t: &[f64; 16], rt: &Matrix3<f64>, pt: &Vector3<f64>) -> [f64; 6] {
+    let r = Matrix3::new(t[0], t[4], t[8], t[1], t[5], t[9], t[2], t[6], t[10]);
+    let re = rt * r.transpose();
+    let w = rotation_vector(&re);
+    [pt.x - t[12], pt.y - t[13], pt.z - t[14], w.x, w.y, w.z]
+}
+
+/// The rotation vector (axis times angle, angle in [0, pi]) of a rotation matrix; exact near pi too.
+pub(crate) fn rotation_vector(r: &Matrix3<f64>) -> Vector3<f64> {
+    let v = Vector3::new(r[(2, 1)] - r[(1, 2)], r[(0, 2)] - r[(2, 0)], r[(1, 0)] - r[(0, 1)]) * 0.5;
+    let c = ((r.trace() - 1.0) * 0.5).clamp(-1.0, 1.0);
+    let s = v.norm();
+    if c > -0.99 {
+        let angle = s.atan2(c);
+        // angle / sin(angle) -> 1 as the angle goes to 0
+        return if s < 1e-12 { v } else { v * (angle / s) };
+    }
+    // near pi the antisymmetric part vanishes: read the axis from the symmetric part,
+    // (R + R^T)/2 - cos I = (1 - cos) a a^T, its largest column
+    let angle = s.atan2(c);
+    let b = (r + r.transpose()) * 0.5 - Matrix3::identity() * c;
+    let i = (0..3).max_by(|&i, &j| b[(i, i)].total_cmp(&b[(j, j)])).unwrap_or(0);
+    let col: Vector3<f64> = b.column(i).into_owned();
+    let n = col.norm();
+    if n < 1e-300 {
+        return Vector3::zeros();
+    }
+    let mut a = col / n;
+    if a.dot(&v) < 0.0 {
+        a = -a;
+    }
+    a * angle
+}
+
+/// Residual of `q` against `target`, by forward kinematics, over the masked components.
+pub(crate) fn residual_of(robot: &Robot, q: &[f64], target: &Matrix4<f64>, mask: &[f64; 6]) -> Residual {
+    let mut t = [0.0; 16];
+    robot.fkine_into(q, &mut t);
+    let (rt, pt) = crate::transform::split(target);
+    let e = pose_error(&t, &rt, &pt);
+    let m = |i: usize| if mask[i] != 0.0 { e[i] * e[i] } else { 0.0 };
+    Residual { position: (m(0) + m(1) + m(2)).sqrt(), orientation: (m(3) + m(4) + m(5)).sqrt() }
+}
+
+/// Every joint's value, revolute ones moved by whole turns to lie within limits (when some turn
+/// does) and as near `reference` as possible; prismatic joints unchanged. Returns whether all
+/// joints are then within limits.
+pub(crate) fn settle_turns(robot: &Robot, q: &mut [f64], reference: &[f64]) -> bool {
+    let mut ok = true;
+    for ((qi, l), &r) in q.iter_mut().zip(&robot.links).zip(reference) {
+        if l.joint == Joint::Prismatic {
+            ok &= l.within_limits(*qi, LIMIT_TOLERANCE);
+            continue;
+        }
+        let near = ((r - *qi) / TAU).round();
+        match l.qlim {
+            None => *qi += near * TAU,
+            Some([lo, hi]) => {
+                let kmin = ((lo - LIMIT_TOLERANCE - *qi) / TAU).ceil();
+                let kmax = ((hi + LIMIT_TOLERANCE - *qi) / TAU).floor();
+                if kmin <= kmax {
+                    *qi += near.clamp(kmin, kmax) * TAU;
+                } else {
+                    *qi += near * TAU;
+                    ok = false;
+                }
+            }
+        }
+    }
+    ok
+}
+
+/// A joint value this close outside its limit still counts as within (rounding).
+pub const LIMIT_TOLERANCE: f64 = 1e-12;
+
+/// The reference q when the caller gives none: the middle of each joint's range (0 if unlimited).
+pub(crate) fn default_reference(robot: &Robot) -> Vec<f64> {
+    robot.links.iter().map(|l| l.qlim.map_or(0.0, |[lo, hi]| if hi - lo < TAU { 0.5 * (lo + hi) } else { 0.0_f64.clamp(lo, hi) })).collect()
+}
+
+/// Weighted squared joint-space distance; revolute differences are taken as they are (call
+/// [`settle_turns`] first to pick the nearest turn).
+pub(crate) fn joint_distance(a: &[f64], b: &[f64], weights: Option<&[f64]>) -> f64 {
+    a.iter().zip(b).enumerate().map(|(i, (x, y))| weights.and_then(|w| w.get(i)).copied().unwrap_or(1.0) * (x - y) * (x - y)).sum()
+}
+
+/// How far the target's position lies from the shoulder and how far the links can reach from it
+/// (an upper bound: the sum of the distances between consecutive axes, plus slider travel).
+pub(crate) fn reach(robot: &Robot, target: &Vector3<f64>) -> (f64, f64) {
+    let home = geometry::Home::of(robot);
+    let axes = &home.axes;
+    let tool = Vector3::new(home.tool[(0, 3)], home.tool[(1, 3)], home.tool[(2, 3)]);
+    let Some(first) = axes.first() else { return (0.0, 0.0) };
+    // the shoulder: the point of joint 1's axis nearest joint 2's axis (or the tool point)
+    let next = axes.get(1).map_or(tool, |a| a.point);
+    let shoulder = match axes.get(1).and_then(|a| geometry::intersection(first, a)) {
+        Some(_) => {
+            let w = first.point - axes[1].point;
+            let k = first.dir.dot(&axes[1].dir);
+            let s = (k * axes[1].dir.dot(&w) - first.dir.dot(&w)) / (1.0 - k * k);
+            first.point + first.dir * s
+        }
+        None => first.point + first.dir * first.dir.dot(&(next - first.point)),
+    };
+    let mut total = 0.0;
+    let mut prev = shoulder;
+    for a in axes.iter().skip(1) {
+        total += (a.point - prev).norm();
+        prev = a.point;
+    }
+    total += (tool - prev).norm();
+    for (a, l) in axes.iter().zip(&robot.links) {
+        if a.prismatic {
+            total += l.qlim.map_or(f64::INFINITY, |[lo, hi]| lo.abs().max(hi.abs()));
+        }
+    }
+    if first.prismatic {
+        // a slider at the base moves the shoulder itself: distance along its axis is free
+        let d = target - shoulder;
+        return (perp_norm(&d, &first.dir), total);
+    }
+    ((target - shoulder).norm(), total)
+}
+
+fn perp_norm(v: &Vector3<f64>, k: &Vector3<f64>) -> f64 {
+    geometry::perp(v, k).norm()
+}
+
+/// A closed-form solver recognised from a robot's joint axes.
+#[derive(Debug, Clone)]
+pub enum ClosedForm {
+    /// All axes parallel (planar 2R / 3R, optionally one slider along the axes).
+    Planar(planar::Planar),
+    /// Six joints, the last three axes meeting in a point.
+    SphericalWrist(spherical_wrist::SphericalWrist),
+    /// Six joints, axes 2, 3, 4 parallel and axes 5, 6 meeting.
+    ParallelAxes(parallel_axes::ParallelAxes),
+}
+
+/// A raw closed-form candidate: joint values (any turn) and branch label.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Candidate {
+    pub q: [f64; 6],
+    /// Up to three parts (arm, elbow, wrist); empty parts are left out of the label.
+    pub branch: [&'static str; 3],
+}
+
+impl Candidate {
+    fn label(&self) -> String {
+        self.branch.iter().filter(|s| !s.is_empty()).copied().collect::<Vec<_>>().join(", ")
+    }
+}
+
+impl ClosedForm {
+    /// Recognises the arm; the error says which condition failed for each family.
+    pub fn new(robot: &Robot) -> Result<ClosedForm> {
+        let home = geometry::Home::of(robot);
+        let planar = match planar::Planar::new(robot, &home) {
+            Ok(p) => return Ok(ClosedForm::Planar(p)),
+            Err(e) => e,
+        };
+        if robot.dof() != 6 {
+            return Err(Error::new(
+                "robot",
+                format!(
+                    "no closed form for this {}-joint arm: closed forms cover planar arms ({planar}) and 6-joint arms with a spherical wrist or three consecutive parallel axes; use ikine (numerical)",
+                    robot.dof()
+                ),
+            ));
+        }
+        let wrist = match spherical_wrist::SphericalWrist::new(&home) {
+            Ok(s) => return Ok(ClosedForm::SphericalWrist(s)),
+            Err(e) => e,
+        };
+        let par = match parallel_axes::ParallelAxes::new(&home) {
+            Ok(p) => return Ok(ClosedForm::ParallelAxes(p)),
+            Err(e) => e,
+        };
+        Err(Error::new(
+            "robot",
+            format!("no closed form for this 6-joint arm: spherical wrist: {wrist}; three parallel axes: {par}; use ikine (numerical)"),
+        ))
+    }
+
+    /// The task the closed form solves, as a mask `[x, y, z, rx, ry, rz]` (all ones for 6 joints).
+    pub fn task_mask(&self) -> [f64; 6] {
+        match self {
+            ClosedForm::Planar(p) => p.task_mask(),
+            _ => [1.0; 6],
+        }
+    }
+
+    /// Raw candidates (no limit handling, no verification).
+    pub(crate) fn candidates(&self, target: &Matrix4<f64>, out: &mut Vec<Candidate>) {
+        match self {
+            ClosedForm::Planar(p) => p.solve(target, out),
+            ClosedForm::SphericalWrist(s) => s.solve(target, out),
+            ClosedForm::ParallelAxes(p) => p.solve(target, out),
+        }
+    }
+
+    /// Every solution for `target`, verified by forward kinematics (each kept only if it reaches
+    /// the target within [`CLOSED_FORM_TOLERANCE`] on the task components), revolute joints moved by whole
+    /// turns into limits and near `reference`, duplicates removed, sorted by weighted distance
+    /// to `current` when given.
+    pub fn solve(&self, robot: &Robot, target: &Matrix4<f64>, current: Option<&[f64]>, weights: Option<&[f64]>) -> Vec<IkSolution> {
+        let n = robot.dof();
+        let mut raw = Vec::with_capacity(8);
+        self.candidates(target, &mut raw);
+        let reference = current.map_or_else(|| default_reference(robot), |c| c.to_vec());
+        let mask = self.task_mask();
+        let mut out: Vec<IkSolution> = Vec::with_capacity(raw.len());
+        for c in &raw {
+            let mut q = c.q[..n].to_vec();
+            if q.iter().any(|v| !v.is_finite()) {
+                continue;
+            }
+            let mut res = residual_of(robot, &q, target, &mask);
+            if res.position > POLISH_ABOVE || res.orientation > POLISH_ABOVE {
+                // rounding near a singular configuration: a few Newton steps restore full accuracy
+                numeric::polish(robot, &mut q, target, &mask);
+                res = residual_of(robot, &q, target, &mask);
+            }
+            if !(res.position <= CLOSED_FORM_TOLERANCE && res.orientation <= CLOSED_FORM_TOLERANCE) {
+                continue;
+            }
+            let within = settle_turns(robot, &mut q, &reference);
+            let dup = out.iter().any(|s| s.q.iter().zip(&q).all(|(a, b)| (a - b).abs() < 1e-9));
+            if !dup {
+                out.push(IkSolution { q, branch: c.label(), within_limits: within, residual: res });
+            }
+        }
+        if let Some(cur) = current {
+            out.sort_by(|a, b| joint_distance(&a.q, cur, weights).total_cmp(&joint_distance(&b.q, cur, weights)));
+        }
+        out
+    }
+}
+
+/// A closed-form solution must reach the target this closely (length units / radians).
+pub const CLOSED_FORM_TOLERANCE: f64 = 1e-9;
+const POLISH_ABOVE: f64 = 1e-11;
+
+impl Robot {
+    /// Every closed-form inverse-kinematics solution of `target` (a rigid 4x4, the tool pose),
+    /// each with its branch, sorted by distance to `current` if given. Empty if the target is out
+    /// of reach. An arm with no closed form gets an error that says which condition failed.
+    ///
+    /// ```
+    /// use armature::chain::presets::preset;
+    /// let puma = preset("puma560").unwrap();
+    /// let q = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6];
+    /// let t = puma.fkine(&q).unwrap();
+    /// let sols = puma.ikine_all(&t, Some(&q)).unwrap();
+    /// assert_eq!(sols.len(), 8);
+    /// assert!(sols[0].q.iter().zip(&q).all(|(a, b)| (a - b).abs() < 1e-9));
+    /// ```
+    pub fn ikine_all(&self, target: &Matrix4<f64>, current: Option<&[f64]>) -> Result<Vec<IkSolution>> {
+        crate::transform::check_rigid("T", target)?;
+        if let Some(c) = current {
+            self.check_q(c)?;
+        }
+        let cf = ClosedForm::new(self)?;
+        Ok(cf.solve(self, target, current, None))
+    }
+
+    /// Numerical inverse kinematics of `target` (a rigid 4x4, the tool pose); see [`IkOptions`].
+    /// Never fails on an unreachable target: that is `success: false` with a reason.
+    pub fn ikine(&self, target: &Matrix4<f64>, options: &IkOptions) -> Result<IkReport> {
+        crate::transform::check_rigid("T", target)?;
+        options.validate(self)?;
+        Ok(numeric::solve(self, target, options))
+    }
+}
+
+/// The label of the closed-form branch nearest `q` (whole turns ignored), if the arm has a
+/// closed form and `q` is one of its solutions.
+pub(crate) fn branch_of(robot: &Robot, q: &[f64], target: &Matrix4<f64>) -> Option<String> {
+    let cf = ClosedForm::new(robot).ok()?;
+    let mut raw = Vec::with_capacity(8);
+    cf.candidates(target, &mut raw);
+    let n = robot.dof();
+    let diff = |c: &Candidate| -> f64 {
+        c.q[..n]
+            .iter()
+            .zip(q)
+            .zip(&robot.links)
+            .map(|((a, b), l)| if l.joint == Joint::Revolute { geometry::wrap(a - b).abs() } else { (a - b).abs() })
+            .fold(0.0, f64::max)
+    };
+    let best = raw.iter().min_by(|a, b| diff(a).total_cmp(&diff(b)))?;
+    (diff(best) < 1e-6).then(|| best.label())
+}

@@ -1,0 +1,272 @@
+//! The joint axes of a chain as lines in the world frame at `q = 0`, and the Paden-Kahan
+//! subproblems that the closed-form solvers are built from.
+//!
+//! Any DH chain, standard or modified, is a product of exponentials:
+//! `fkine(q) = E_1(q_1) ... E_n(q_n) M`, with `M = fkine(0)` and `E_i` a rotation by `q_i` about
+//! joint i's axis at `q = 0` (right-hand rule about the axis direction, the joint frame's z), or a
+//! translation by `q_i` along it. Working with these world-frame lines makes the closed forms
+//! independent of the DH convention and of where the frames sit: only the axes matter.
+//!
+//! Whether two consecutive axes intersect or are parallel does not depend on q (joint i moves
+//! axis i + 1 rigidly about or along axis i), so recognising a structure at `q = 0` holds for all q.
+
+use crate::chain::{Joint, Robot};
+use nalgebra::{Matrix3, Matrix4, Unit, Vector3};
+
+/// Two directions closer than this (sine of the angle) count as parallel; two lines closer than
+/// this many length units count as intersecting. Loose enough for tables given to 4 decimals,
+/// tight enough that a solver built on the assumption still meets 1e-9 (solutions are verified).
+pub(crate) const GEOMETRY_TOLERANCE: f64 = 1e-9;
+
+/// One joint axis at `q = 0`, world frame.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct HomeAxis {
+    /// A point on the axis (the joint frame's origin).
+    pub point: Vector3<f64>,
+    /// Unit direction; positive q turns about it by the right-hand rule (or slides along it).
+    pub dir: Vector3<f64>,
+    /// Prismatic joint.
+    pub prismatic: bool,
+}
+
+/// The chain at `q = 0`: axes and the tool pose `M`.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Home {
+    pub axes: Vec<HomeAxis>,
+    pub tool: Matrix4<f64>,
+}
+
+impl Home {
+    pub fn of(robot: &Robot) -> Home {
+        let zeros = vec![0.0; robot.dof()];
+        // joint_axes only fails on a bad q, and zeros of the right length are fine
+        match robot.joint_axes(&zeros) {
+            Ok((axes, tool)) => Home {
+                axes: axes
+                    .iter()
+                    .zip(&robot.links)
+                    .map(|(a, l)| HomeAxis { point: a.origin, dir: a.direction, prismatic: l.joint == Joint::Prismatic })
+                    .collect(),
+                tool,
+            },
+            Err(_) => Home { axes: Vec::new(), tool: Matrix4::identity() },
+        }
+    }
+}
+
+/// `R(k, theta)` for a unit axis `k` (Rodrigues).
+#[inline]
+pub(crate) fn rot(k: &Vector3<f64>, theta: f64) -> Matrix3<f64> {
+    *nalgebra::Rotation3::from_axis_angle(&Unit::new_unchecked(*k), theta).matrix()
+}
+
+/// The component of `v` perpendicular to unit `k`.
+#[inline]
+pub(crate) fn perp(v: &Vector3<f64>, k: &Vector3<f64>) -> Vector3<f64> {
+    v - k * k.dot(v)
+}
+
+/// True if unit directions `a` and `b` are parallel or antiparallel.
+pub(crate) fn parallel(a: &Vector3<f64>, b: &Vector3<f64>) -> bool {
+    a.cross(b).norm() < GEOMETRY_TOLERANCE
+}
+
+/// Distance between two lines (infinite for parallel ones that are apart: then it is the
+/// distance between them too).
+pub(crate) fn line_distance(a: &HomeAxis, b: &HomeAxis) -> f64 {
+    let n = a.dir.cross(&b.dir);
+    let w = b.point - a.point;
+    if n.norm() < GEOMETRY_TOLERANCE {
+        perp(&w, &a.dir).norm()
+    } else {
+        w.dot(&n).abs() / n.norm()
+    }
+}
+
+/// The point where two non-parallel lines meet (the midpoint of their common perpendicular).
+pub(crate) fn intersection(a: &HomeAxis, b: &HomeAxis) -> Option<Vector3<f64>> {
+    let w = a.point - b.point;
+    let k = a.dir.dot(&b.dir);
+    let den = 1.0 - k * k;
+    if den < GEOMETRY_TOLERANCE * GEOMETRY_TOLERANCE {
+        return None;
+    }
+    let (d, e) = (a.dir.dot(&w), b.dir.dot(&w));
+    let s = (k * e - d) / den;
+    let t = (e - k * d) / den;
+    Some(((a.point + a.dir * s) + (b.point + b.dir * t)) * 0.5)
+}
+
+/// Subproblem 1: the angle `theta` turning `p` onto `q` about unit `k`, `R(k, theta) p = q`
+/// (least squares on the parts perpendicular to k; 0 if either part vanishes).
+#[inline]
+pub(crate) fn sp1(k: &Vector3<f64>, p: &Vector3<f64>, q: &Vector3<f64>) -> f64 {
+    let (pp, qp) = (perp(p, k), perp(q, k));
+    k.dot(&pp.cross(&qp)).atan2(pp.dot(&qp))
+}
+
+/// Up to two angles, a fixed-capacity list (no heap).
+#[derive(Debug, Clone, Copy, Default)]
+pub(crate) struct Two {
+    pub v: [f64; 2],
+    pub n: usize,
+}
+
+impl Two {
+    fn one(a: f64) -> Two {
+        Two { v: [a, 0.0], n: 1 }
+    }
+    fn two(a: f64, b: f64) -> Two {
+        Two { v: [a, b], n: 2 }
+    }
+    pub fn iter(&self) -> impl Iterator<Item = f64> + '_ {
+        self.v.iter().take(self.n).copied()
+    }
+}
+
+/// Solves `A cos(theta) + B sin(theta) = C`: two roots `atan2(B, A) +- acos(C / sqrt(A^2 + B^2))`,
+/// none if `|C| > sqrt(A^2 + B^2)` beyond a rounding margin (then the target is out of reach).
+/// When `A = B = 0` every angle solves it if `C = 0`: 0 is returned (a singular configuration).
+pub(crate) fn cos_sin_eq(a: f64, b: f64, c: f64) -> Two {
+    let r = a.hypot(b);
+    if r < 1e-14 {
+        return if c.abs() < 1e-12 { Two::one(0.0) } else { Two::default() };
+    }
+    let kappa = c / r;
+    if kappa.abs() > 1.0 + 1e-12 {
+        return Two::default();
+    }
+    let base = b.atan2(a);
+    let off = kappa.clamp(-1.0, 1.0).acos();
+    if off < 1e-12 {
+        Two::one(base)
+    } else {
+        Two::two(base + off, base - off)
+    }
+}
+
+/// Subproblem 3 in the plane perpendicular to unit `k`: angles with
+/// `|perp(R(k, theta) p - q)| = delta`, p and q relative to a point on the axis. This is the
+/// lecture's `cos(theta_2) = kappa` for a planar 2R arm.
+pub(crate) fn sp3_planar(k: &Vector3<f64>, p: &Vector3<f64>, q: &Vector3<f64>, delta: f64) -> Two {
+    let (pp, qp) = (perp(p, k), perp(q, k));
+    let (a, b) = (pp.norm(), qp.norm());
+    if a * b < 1e-300 {
+        return Two::default();
+    }
+    // |R pp - qp|^2 = a^2 + b^2 - 2 a b cos(theta - theta0), theta0 the angle from pp to qp
+    let theta0 = sp1(k, &pp, &qp);
+    let kappa = (a * a + b * b - delta * delta) / (2.0 * a * b);
+    let t = cos_sin_eq(1.0, 0.0, kappa);
+    Two { v: [theta0 + t.v[0], theta0 + t.v[1]], n: t.n }
+}
+
+/// Subproblem 3 in space: angles with `|R(k, theta) p - q| = delta`.
+pub(crate) fn sp3(k: &Vector3<f64>, p: &Vector3<f64>, q: &Vector3<f64>, delta: f64) -> Two {
+    let axial = k.dot(&(p - q));
+    let d2 = delta * delta - axial * axial;
+    if d2 < -1e-12 * (1.0 + delta * delta) {
+        return Two::default();
+    }
+    sp3_planar(k, p, q, d2.max(0.0).sqrt())
+}
+
+/// Subproblem 4: angles with `h . R(k, theta) p = d`.
+pub(crate) fn sp4(h: &Vector3<f64>, k: &Vector3<f64>, p: &Vector3<f64>, d: f64) -> Two {
+    let kp = k.dot(p);
+    let a = h.dot(&(p - k * kp));
+    let b = h.dot(&k.cross(p));
+    cos_sin_eq(a, b, d - kp * h.dot(k))
+}
+
+/// Subproblem 2: pairs `(theta1, theta2)` with `R(k1, theta1) R(k2, theta2) p = q`, for
+/// non-parallel unit axes through a common point and vectors relative to it. Up to two pairs.
+pub(crate) fn sp2(k1: &Vector3<f64>, k2: &Vector3<f64>, p: &Vector3<f64>, q: &Vector3<f64>) -> ([(f64, f64); 2], usize) {
+    // z = R(k2, theta2) p = R(k1, -theta1) q satisfies k2.z = k2.p and k1.z = k1.q
+    let k12 = k1.dot(k2);
+    let den = 1.0 - k12 * k12;
+    let mut out = [(0.0, 0.0); 2];
+    if den < 1e-14 {
+        return (out, 0);
+    }
+    let (a1, a2) = (k1.dot(q), k2.dot(p));
+    let alpha = (a1 - k12 * a2) / den;
+    let beta = (a2 - k12 * a1) / den;
+    let c = k1.cross(k2);
+    let g2 = (p.norm_squared() - alpha * alpha - beta * beta - 2.0 * alpha * beta * k12) / c.norm_squared();
+    let scale = p.norm_squared().max(q.norm_squared()).max(1e-300);
+    if g2 < -1e-10 * scale {
+        return (out, 0);
+    }
+    let gamma = g2.max(0.0).sqrt();
+    let signs: &[f64] = if gamma * gamma < 1e-20 * scale { &[1.0] } else { &[1.0, -1.0] };
+    for (i, s) in signs.iter().enumerate() {
+        let z = k1 * alpha + k2 * beta + c * (s * gamma);
+        out[i] = (sp1(k1, &z, q), sp1(k2, p, &z));
+    }
+    (out, signs.len())
+}
+
+/// `theta` wrapped to `(-pi, pi]`.
+#[inline]
+pub(crate) fn wrap(theta: f64) -> f64 {
+    use std::f64::consts::{PI, TAU};
+    let mut t = theta.rem_euclid(TAU);
+    if t > PI {
+        t -= TAU;
+    }
+    t
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn v(x: f64, y: f64, z: f64) -> Vector3<f64> {
+        Vector3::new(x, y, z)
+    }
+
+    #[test]
+    fn subproblem_1_recovers_a_known_angle() {
+        let k = v(1.0, 2.0, -0.5).normalize();
+        let p = v(0.3, -1.0, 0.7);
+        let q = rot(&k, 2.3) * p;
+        assert!((sp1(&k, &p, &q) - 2.3).abs() < 1e-13);
+    }
+
+    #[test]
+    fn subproblem_2_finds_the_generating_pair_among_two() {
+        let (k1, k2) = (v(0.0, 0.0, 1.0), v(1.0, 0.5, 0.2).normalize());
+        let p = v(0.4, -0.3, 0.9);
+        let q = rot(&k1, -0.7) * rot(&k2, 1.9) * p;
+        let (sols, n) = sp2(&k1, &k2, &p, &q);
+        assert_eq!(n, 2);
+        for &(t1, t2) in &sols[..n] {
+            assert!((rot(&k1, t1) * rot(&k2, t2) * p - q).norm() < 1e-12);
+        }
+        assert!(sols[..n].iter().any(|&(t1, t2)| (wrap(t1 + 0.7)).abs() < 1e-12 && (wrap(t2 - 1.9)).abs() < 1e-12));
+    }
+
+    #[test]
+    fn subproblems_3_and_4_meet_their_equations() {
+        let k = v(0.2, -0.4, 1.0).normalize();
+        let (p, q) = (v(1.0, 0.3, -0.2), v(-0.5, 0.8, 0.4));
+        let want = (rot(&k, 0.9) * p - q).norm();
+        let t = sp3(&k, &p, &q, want);
+        assert_eq!(t.n, 2);
+        for th in t.iter() {
+            assert!(((rot(&k, th) * p - q).norm() - want).abs() < 1e-12);
+        }
+        assert!(t.iter().any(|th| wrap(th - 0.9).abs() < 1e-12));
+        let h = v(0.0, 1.0, 0.0);
+        let d = h.dot(&(rot(&k, -1.2) * p));
+        let t = sp4(&h, &k, &p, d);
+        assert!(t.iter().any(|th| wrap(th + 1.2).abs() < 1e-12));
+        for th in t.iter() {
+            assert!((h.dot(&(rot(&k, th) * p)) - d).abs() < 1e-12);
+        }
+        // out of reach: no roots, no NaN
+        assert_eq!(sp3(&k, &p, &q, 100.0).n, 0);
+        assert_eq!(sp4(&h, &k, &p, 100.0).n, 0);
+    }
+}

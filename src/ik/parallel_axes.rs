@@ -1,0 +1,93 @@
+//! Six-joint arms with three consecutive parallel axes, 2, 3 and 4 (the UR family), whose axes
+//! 5 and 6 meet. Recognised from the joint axes, not per model.
+//!
+//! Rotations about axes parallel to `z2` keep every point's offset along `z2`, so:
+//! 1. the point where axes 5 and 6 meet is fixed by the target; its offset along `z2` (turned by
+//!    joint 1) is that of the chain at home: joint 1 by subproblem 4 (right and left arm);
+//! 2. likewise `z2 . R1^T R z6 = z2 . R5 z6` gives joint 5 (subproblem 4: no flip and flip);
+//! 3. joint 6 by subproblem 1, then the sum `q2 + q3 + q4` (signed by the axis directions);
+//! 4. axis 4's point is then known, and joints 2 and 3 are a planar 2R problem (subproblem 3, the
+//!    lecture's kappa: elbow up and down); joint 4 is what remains of the sum.
+//!
+//! Branch labels as for the spherical wrist ([`super::spherical_wrist`]): `right arm` / `left arm`
+//! by where the axis-5/6 point lies relative to joint 1's axis; `elbow up` / `elbow down` by axis
+//! 3 relative to the line from axis 2 to axis 4; `no flip` when `(z4 x z5) . z6 >= 0`.
+
+use super::geometry::{intersection, line_distance, parallel, perp, rot, sp1, sp3_planar, sp4, Home, HomeAxis, GEOMETRY_TOLERANCE};
+use super::planar::{any_perpendicular, transform_point};
+use super::spherical_wrist::{elbow_label, forward_direction, side_label};
+use super::Candidate;
+use crate::error::{Error, Result};
+use nalgebra::{Matrix3, Matrix4, Vector3};
+
+/// A recognised arm with axes 2, 3, 4 parallel.
+#[derive(Debug, Clone)]
+pub struct ParallelAxes {
+    ax: [HomeAxis; 6],
+    c56: Vector3<f64>,
+    home_inv: Matrix4<f64>,
+    forward: Vector3<f64>,
+}
+
+impl ParallelAxes {
+    pub(crate) fn new(home: &Home) -> Result<ParallelAxes> {
+        let ax: [HomeAxis; 6] = home.axes.as_slice().try_into().map_err(|_| Error::new("robot", "needs 6 joints"))?;
+        if let Some(i) = ax.iter().position(|a| a.prismatic) {
+            return Err(Error::new("robot", format!("joint {} is prismatic (this closed form needs six revolute joints)", i + 1)));
+        }
+        for i in [2, 3] {
+            if !parallel(&ax[1].dir, &ax[i].dir) {
+                let angle = ax[1].dir.dot(&ax[i].dir).clamp(-1.0, 1.0).acos().to_degrees();
+                return Err(Error::new("robot", format!("axes 2 and {} are not parallel ({angle:.1} deg apart)", i + 1)));
+            }
+        }
+        if parallel(&ax[0].dir, &ax[1].dir) {
+            return Err(Error::new("robot", "axis 1 is parallel to axes 2, 3, 4 (four parallel axes leave the offset along them uncontrolled)"));
+        }
+        if parallel(&ax[4].dir, &ax[1].dir) {
+            return Err(Error::new("robot", "axis 5 is parallel to axes 2, 3, 4"));
+        }
+        if parallel(&ax[4].dir, &ax[5].dir) || line_distance(&ax[4], &ax[5]) > GEOMETRY_TOLERANCE {
+            return Err(Error::new("robot", format!("axes 5 and 6 do not intersect (they are {:.4} apart)", line_distance(&ax[4], &ax[5]))));
+        }
+        let c56 = intersection(&ax[4], &ax[5]).ok_or_else(|| Error::new("robot", "axes 5 and 6 do not intersect"))?;
+        Ok(ParallelAxes { ax, c56, home_inv: crate::transform::transform_inverse(&home.tool), forward: forward_direction(&ax[0], &ax[1], &c56) })
+    }
+
+    pub(crate) fn solve(&self, target: &Matrix4<f64>, out: &mut Vec<Candidate>) {
+        let ax = &self.ax;
+        let g = target * self.home_inv;
+        let rg: Matrix3<f64> = g.fixed_view::<3, 3>(0, 0).into_owned();
+        let p5 = transform_point(&g, &self.c56);
+        let [w1, w2, w3, w4, w5, w6] = [ax[0].dir, ax[1].dir, ax[2].dir, ax[3].dir, ax[4].dir, ax[5].dir];
+        let (r1, r2, r3, r4) = (ax[0].point, ax[1].point, ax[2].point, ax[3].point);
+        let (s3, s4) = (w3.dot(&w2), w4.dot(&w2));
+        let v2 = any_perpendicular(&w2);
+        for th in sp4(&w2, &w1, &(p5 - r1), w2.dot(&(self.c56 - r1))).iter() {
+            let q1 = -th;
+            let side = side_label(&ax[0], &self.forward, q1, &p5);
+            let r1m = rot(&w1, q1);
+            let a = r1m.transpose() * rg;
+            for q5 in sp4(&w2, &w5, &w6, w2.dot(&(a * w6))).iter() {
+                let r5 = rot(&w5, q5);
+                let q6 = sp1(&w6, &(a.transpose() * w2), &(r5.transpose() * w2));
+                let r234 = a * rot(&w6, q6).transpose() * r5.transpose();
+                let phi = sp1(&w2, &v2, &(r234 * v2));
+                let flip = w4.cross(&w5).dot(&(r5 * w6)) < 0.0;
+                let p4 = p5 - r1m * r234 * (self.c56 - r4);
+                let pp = r1 + rot(&w1, -q1) * (p4 - r1);
+                let delta = perp(&(pp - r2), &w2).norm();
+                for q3 in sp3_planar(&w3, &(r4 - r3), &(r2 - r3), delta).iter() {
+                    let y = r3 + rot(&w3, q3) * (r4 - r3);
+                    let q2 = sp1(&w2, &(y - r2), &(pp - r2));
+                    let q4 = s4 * (phi - q2 - s3 * q3);
+                    let elbow = r2 + rot(&w2, q2) * (r3 - r2);
+                    out.push(Candidate {
+                        q: [q1, q2, q3, q4, q5, q6],
+                        branch: [side, elbow_label(&w1, &w2, &r2, &elbow, &pp), if flip { "flip" } else { "no flip" }],
+                    });
+                }
+            }
+        }
+    }
+}
