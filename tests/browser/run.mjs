@@ -174,6 +174,45 @@ await check('every panel states its convention', async () => {
   for (const s of ['Aᵢ = Rz(θᵢ) · Tz(dᵢ) · Tx(aᵢ) · Rx(αᵢ)', 'quaternion [w, x, y, z]', '[vx, vy, vz, ωx, ωy, ωz]', 'R = Rz(yaw)·Ry(pitch)·Rx(roll)', 'Euler ZYZ', 'dᵢ (m)', 'θᵢ (°)']) assert(text.includes(s), `missing "${s}"`);
 });
 
+await check('view controls: orbit by drag, pan by shift-drag, zoom by wheel, reset, planar projections', async () => {
+  const cam = () => page.evaluate(() => structuredClone(window.__armature.cam));
+  const box = await page.$eval('#canvas', (c) => { const r = c.getBoundingClientRect(); return { x: r.x, y: r.y, w: r.width, h: r.height }; });
+  const c0 = await cam();
+  // drag from an empty corner (not the IK target)
+  await page.mouse.move(box.x + 40, box.y + 40);
+  await page.mouse.down();
+  await page.mouse.move(box.x + 140, box.y + 60, { steps: 5 });
+  await page.mouse.up();
+  const c1 = await cam();
+  assert(Math.abs(c1.yaw - c0.yaw) > 0.3 && c1.dist === c0.dist, `orbit: yaw ${c0.yaw} -> ${c1.yaw}`);
+  await page.keyboard.down('Shift');
+  await page.mouse.move(box.x + 40, box.y + 40);
+  await page.mouse.down();
+  await page.mouse.move(box.x + 90, box.y + 40, { steps: 3 });
+  await page.mouse.up();
+  await page.keyboard.up('Shift');
+  const c2 = await cam();
+  assert(Math.hypot(c2.target[0] - c1.target[0], c2.target[1] - c1.target[1], c2.target[2] - c1.target[2]) > 0.01 && c2.yaw === c1.yaw, 'pan');
+  await page.mouse.move(box.x + box.w / 2, box.y + box.h / 2);
+  await page.mouse.wheel(0, 300);
+  await settle(page);
+  const c3 = await cam();
+  assert(c3.dist > c2.dist * 1.2, `zoom: ${c2.dist} -> ${c3.dist}`);
+  await page.click('#view-reset');
+  const c4 = await cam();
+  assert(Math.abs(c4.yaw - c0.yaw) < 1e-12 && Math.abs(c4.dist - c0.dist) < 1e-9, 'reset');
+  for (const mode of ['xy', 'xz', 'yz']) {
+    await page.selectOption('#view-mode', mode);
+    await settle(page);
+    const { n } = await armPixels(page);
+    assert(n > 5000, `${mode}: only ${n} coloured pixels`);
+    await shot(page, `02-planar-${mode}-view`, { clip: await page.$eval('#panel-view', (e) => { const r = e.getBoundingClientRect(); return { x: r.x, y: r.y, width: r.width, height: r.height }; }) });
+  }
+  await page.selectOption('#view-mode', '3d');
+  await settle(page);
+  return `yaw ${(c0.yaw * 180 / Math.PI).toFixed(0)}° -> ${(c1.yaw * 180 / Math.PI).toFixed(0)}°, zoom ×${(c3.dist / c2.dist).toFixed(2)}`;
+});
+
 await check('moving a slider changes the drawing and the matrices', async () => {
   const before = await armPixels(page);
   const A2 = await matrixText(page, 'A2');

@@ -209,6 +209,7 @@ function grid(ctx, P, mode, size) {
 
 /** Paints `items` with camera `cam` on a context sized `width` x `height` CSS pixels. */
 export function drawScene(ctx, width, height, cam, items, size) {
+  const mode = cam.mode;
   const P = projector(cam, width, height);
   ctx.clearRect(0, 0, width, height);
   ctx.fillStyle = '#fbfbfd';
@@ -254,6 +255,13 @@ export function drawScene(ctx, width, height, cam, items, size) {
     }
   }
   drawOverlay(ctx, P, overlay, width, height);
+  // The grid spacing, so that the picture has a scale.
+  ctx.font = '12px system-ui, sans-serif';
+  ctx.textAlign = 'right';
+  ctx.textBaseline = 'top';
+  ctx.fillStyle = '#5b616e';
+  const plane = mode === 'xy' || mode === '3d' ? 'xy' : mode;
+  ctx.fillText(`grid: ${+step.toPrecision(3)} m squares (${plane} plane${mode === '3d' ? ', z = 0' : ''})`, width - 8, 8);
   return { step };
 }
 
