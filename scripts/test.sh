@@ -10,8 +10,8 @@ shared="${ARMATURE_SHARED:-$root/../shared}"
 step() { printf '\n\033[1m== %s\033[0m\n' "$*"; }
 
 step "native: cargo test"
-cargo test --all-targets --quiet
-cargo test --doc --quiet
+cargo test --quiet            # unit, integration and doc tests
+cargo bench --no-run --quiet  # the benchmarks compile (they are run by hand: see README)
 
 step "wasm: wasm-pack test --node"
 log=$(mktemp)
