@@ -91,7 +91,7 @@ export function solveIk(app, Tt, positionOnly, interactive = false) {
     try {
       // While dragging, a few restarts keep the page responsive when the target is out of reach.
       if (interactive) {
-        try { return robot.ikine(Tt, { ...options, maxRestarts: 3 }); } catch (e) { if (!/maxRestarts/.test(e.message)) throw e; }
+        try { return robot.ikine(Tt, { ...options, maxRestarts: 3, timeBudgetMs: 12 }); } catch (e) { if (!/maxRestarts|timeBudgetMs/.test(e.message)) throw e; }
       }
       return robot.ikine(Tt, options);
     } catch (e) {
@@ -182,6 +182,7 @@ export function createIkPanel(els, app) {
       try { list = app.robot.ikineAll(T, Array.from(app.q)); } catch (e) {
         const p = document.createElement('p'); p.className = 'muted'; p.textContent = `No closed form: ${e.message}`; els.branches.appendChild(p); return;
       }
+      const current = Array.from(app.q);
       const h = document.createElement('p');
       h.textContent = list.length ? `Closed-form solutions (${list.length}); choose one:` : 'The closed form finds no solution for this pose.';
       const box = document.createElement('div');
@@ -191,9 +192,14 @@ export function createIkPanel(els, app) {
       for (const s of list) {
         const b = document.createElement('button');
         b.type = 'button';
-        b.textContent = s.branch;
-        b.title = `q = [${Array.from(s.q, (x) => fmt(x, 3)).join(', ')}]`;
-        b.addEventListener('click', () => app.setQ(Float64Array.from(s.q), { keepTarget: true }));
+        const outside = s.withinLimits === false;
+        b.textContent = outside ? `${s.branch} (outside limits)` : s.branch;
+        b.title = `q = [${Array.from(s.q, (x) => fmt(x, 3)).join(', ')}] (rad / m)`;
+        b.setAttribute('aria-pressed', String(current !== null && s.q.every((x, i) => Math.abs(x - current[i]) < 1e-6)));
+        b.addEventListener('click', () => {
+          app.setQ(Float64Array.from(s.q), { keepTarget: true });
+          for (const o of box.children) o.setAttribute('aria-pressed', String(o === b));
+        });
         box.appendChild(b);
       }
       els.branches.append(h, box);
