@@ -82,7 +82,7 @@ fn craig_puma_expressions_themselves_match_numeric_fkine() {
     // Guards the hand transcription above: evaluated at random q it must be fkine.
     let robot = lecture_puma();
     let want = craig_puma_0t6();
-    let fk = symbolic_fkine(&robot);
+    let fk = symbolic_fkine(&robot).unwrap();
     for seed in 0..25 {
         let q = random_q(seed, 6);
         let numeric = robot.fkine(&q).unwrap();
@@ -93,7 +93,7 @@ fn craig_puma_expressions_themselves_match_numeric_fkine() {
 
 #[test]
 fn symbolic_puma_matches_craig_term_by_term() {
-    let fk = symbolic_fkine(&lecture_puma());
+    let fk = symbolic_fkine(&lecture_puma()).unwrap();
     let want = craig_puma_0t6();
     let names = [["n_x", "s_x", "a_x", "p_x"], ["n_y", "s_y", "a_y", "p_y"], ["n_z", "s_z", "a_z", "p_z"], ["0", "0", "0", "1"]];
     for r in 0..4 {
@@ -115,7 +115,7 @@ fn symbolic_puma_matches_craig_term_by_term() {
 #[test]
 fn symbolic_puma_evaluates_to_numeric_fkine_at_random_q() {
     let robot = lecture_puma();
-    let fk = symbolic_fkine(&robot);
+    let fk = symbolic_fkine(&robot).unwrap();
     for seed in 100..150 {
         let q = random_q(seed, 6);
         let sym = fk.evaluate(&fk.total, &q).unwrap();
@@ -127,7 +127,7 @@ fn symbolic_puma_evaluates_to_numeric_fkine_at_random_q() {
 fn symbolic_link_matrices_of_the_lecture_puma_have_the_table_structure() {
     // 1A2 of the table: Rx(-pi/2) Rz(theta_2): row 2 is [0, 0, 1, 0] (the lecture's printed 1A2
     // has a 1 in row 3 that belongs to row 2: ERRATA 6).
-    let fk = symbolic_fkine(&lecture_puma());
+    let fk = symbolic_fkine(&lecture_puma()).unwrap();
     let a2 = &fk.links[1];
     let txt: Vec<String> = a2[1].iter().map(armature::symbolic::latex).collect();
     assert_eq!(txt, ["0", "0", "1", "0"]);

@@ -78,7 +78,7 @@ pub fn symbolic_fkine(description: JsValue) -> Result<JsValue, JsError> {
     }
     let v: serde_json::Value = serde_wasm_bindgen::from_value(description).map_err(|e| js_error(Error::new("description", format!("is not a plain JSON-like object: {e}"))))?;
     let robot = crate::chain::Robot::from_value(&v).map_err(js_error)?;
-    symbolic_out(&symbolic::symbolic_fkine(&robot))
+    symbolic_out(&symbolic::symbolic_fkine(&robot).map_err(js_error)?)
 }
 
 #[wasm_bindgen(js_class = Robot)]
@@ -86,7 +86,7 @@ impl JsRobot {
     /// The closed-form forward kinematics of this robot; see the free function `symbolicFkine`.
     #[wasm_bindgen(js_name = symbolicFkine)]
     pub fn symbolic_fkine_method(&self) -> Result<JsValue, JsError> {
-        symbolic_out(&symbolic::symbolic_fkine(self.core()))
+        symbolic_out(&symbolic::symbolic_fkine(self.core()).map_err(js_error)?)
     }
 }
 
@@ -307,4 +307,429 @@ impl Default for JsMobileManipulator {
     fn default() -> Self {
         JsMobileManipulator::new()
     }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Shared helpers for the rest
+
+/// A plain JS object from `(key, value)` pairs (typed arrays stay typed arrays, which serde
+/// would turn into plain arrays).
+fn object(entries: &[(&str, JsValue)]) -> JsValue {
+    let o = js_sys::Object::new();
+    for (k, v) in entries {
+        // setting a data property on a fresh plain object cannot fail
+        let _ = js_sys::Reflect::set(&o, &JsValue::from_str(k), v);
+    }
+    o.into()
+}
+
+fn opt_str(s: &Option<String>) -> JsValue {
+    s.as_deref().map_or(JsValue::NULL, JsValue::from_str)
+}
+
+fn opt_index(i: Option<usize>) -> JsValue {
+    i.map_or(JsValue::NULL, |i| JsValue::from_f64(i as f64))
+}
+
+/// Flattens fixed-size rows into one `Float64Array`.
+fn flat<const N: usize>(rows: impl Iterator<Item = [f64; N]>) -> Float64Array {
+    let v: Vec<f64> = rows.flat_map(|r| r.into_iter()).collect();
+    f64_array(&v)
+}
+
+/// Reads an optional parameters object into a JSON value (`undefined` / `null` -> `{}`), checking
+/// that only `allowed` keys appear.
+fn params_value(arg: &str, v: JsValue, allowed: &[&str]) -> Result<serde_json::Value, JsError> {
+    if v.is_undefined() || v.is_null() {
+        return Ok(serde_json::Value::Object(Default::default()));
+    }
+    let value: serde_json::Value = serde_wasm_bindgen::from_value(v).map_err(|e| js_error(Error::new(arg, format!("must be a plain object: {e}"))))?;
+    let o = value.as_object().ok_or_else(|| js_error(Error::new(arg, "must be an object")))?;
+    if let Some(k) = o.keys().find(|k| !allowed.contains(&k.as_str())) {
+        return Err(js_error(Error::new(k.as_str(), format!("unknown parameter (want {})", allowed.join(", ")))));
+    }
+    Ok(value)
+}
+
+/// A number field of a parameters object, or `default` when absent.
+fn field(v: &serde_json::Value, key: &str, default: f64) -> Result<f64, JsError> {
+    match v.get(key) {
+        None | Some(serde_json::Value::Null) => Ok(default),
+        Some(x) => x.as_f64().filter(|x| x.is_finite()).ok_or_else(|| js_error(Error::new(key, format!("must be a finite number, got {x}")))),
+    }
+}
+
+/// `N` finite numbers from a JSON array; errors name `arg`.
+fn json_numbers<const N: usize>(x: &serde_json::Value, arg: &str) -> Result<[f64; N], JsError> {
+    let a = x.as_array().filter(|a| a.len() == N).ok_or_else(|| js_error(Error::new(arg, format!("must be {N} numbers, got {x}"))))?;
+    let mut out = [0.0; N];
+    for (i, e) in a.iter().enumerate() {
+        out[i] = e.as_f64().filter(|x| x.is_finite()).ok_or_else(|| js_error(Error::new(format!("{arg}[{i}]"), format!("must be a finite number, got {e}"))))?;
+    }
+    Ok(out)
+}
+
+/// A field of `N` numbers, or `default` when absent.
+fn field_n<const N: usize>(v: &serde_json::Value, key: &str, default: [f64; N]) -> Result<[f64; N], JsError> {
+    match v.get(key) {
+        None | Some(serde_json::Value::Null) => Ok(default),
+        Some(x) => json_numbers(x, key),
+    }
+}
+
+/// A count or seed: a finite, non-negative whole number.
+fn whole(arg: &str, x: f64) -> Result<u64, JsError> {
+    if x.is_finite() && x >= 0.0 && x.fract() == 0.0 && x < 9.007_199_254_740_992e15 {
+        Ok(x as u64)
+    } else {
+        Err(js_error(Error::new(arg, format!("is {x} (must be a whole number >= 0)"))))
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Delta
+
+use crate::parallel::{Delta as CoreDelta, DeltaParams, FiveBar as CoreFiveBar, FiveBarParams};
+use nalgebra::{Vector2, Vector3};
+
+/// A symmetric Delta robot. Base frame z up, the platform below (z < 0); arm i at azimuth
+/// 120 i degrees; motor angle 0 = upper arm horizontal outward, positive = elbow down (radians).
+#[wasm_bindgen(js_name = Delta)]
+pub struct JsDelta {
+    inner: CoreDelta,
+}
+
+#[wasm_bindgen(js_class = Delta)]
+impl JsDelta {
+    /// `new Delta({ baseRadius, effectorRadius, upperArm, forearm, limits: [lo, hi] })`; every
+    /// field optional (defaults: 0.2, 0.05, 0.3, 0.8, [-40 deg, 100 deg]). Throws naming the field.
+    #[wasm_bindgen(constructor)]
+    pub fn new(params: JsValue) -> Result<JsDelta, JsError> {
+        let v = params_value("params", params, &["baseRadius", "effectorRadius", "upperArm", "forearm", "limits"])?;
+        let d = DeltaParams::default();
+        let p = DeltaParams {
+            base_radius: field(&v, "baseRadius", d.base_radius)?,
+            effector_radius: field(&v, "effectorRadius", d.effector_radius)?,
+            upper_arm: field(&v, "upperArm", d.upper_arm)?,
+            forearm: field(&v, "forearm", d.forearm)?,
+            limits: field_n(&v, "limits", d.limits)?,
+        };
+        Ok(JsDelta { inner: CoreDelta::new(p).map_err(js_error)? })
+    }
+
+    /// The parameters `{ baseRadius, effectorRadius, upperArm, forearm, limits }`.
+    pub fn params(&self) -> JsValue {
+        let p = &self.inner.params;
+        object(&[
+            ("baseRadius", p.base_radius.into()),
+            ("effectorRadius", p.effector_radius.into()),
+            ("upperArm", p.upper_arm.into()),
+            ("forearm", p.forearm.into()),
+            ("limits", f64_array(&p.limits).into()),
+        ])
+    }
+
+    /// Motor angles for platform position `xyz`: `{ reachable, angles: Float64Array(3) | null,
+    /// reason: string | null }` (elbow-out branch; unreachable is not an error).
+    pub fn ikine(&self, xyz: JsValue) -> Result<JsValue, JsError> {
+        let p = vector3("xyz", &xyz).map_err(js_error)?;
+        let r = self.inner.ikine(&p).map_err(js_error)?;
+        Ok(object(&[
+            ("reachable", r.reachable.into()),
+            ("angles", r.angles.map_or(JsValue::NULL, |a| f64_array(&a).into())),
+            ("reason", opt_str(&r.reason)),
+        ]))
+    }
+
+    /// Platform positions for motor `angles`: `{ solutions: Float64Array(3k) (k = 0, 1, 2, lowest
+    /// first), chosen: index | null, position: Float64Array(3) | null, reason }`.
+    pub fn fkine(&self, angles: JsValue) -> Result<JsValue, JsError> {
+        let a = numbers_n("angles", &angles, 3).map_err(js_error)?;
+        let r = self.inner.fkine(&[a[0], a[1], a[2]]).map_err(js_error)?;
+        Ok(object(&[
+            ("solutions", flat(r.solutions.iter().map(|p| [p.x, p.y, p.z])).into()),
+            ("chosen", opt_index(r.chosen)),
+            ("position", r.chosen.map_or(JsValue::NULL, |i| f64_array(r.solutions[i].as_slice()).into())),
+            ("reason", opt_str(&r.reason)),
+        ]))
+    }
+
+    /// `{ inverse: Float64Array(3), direct, singular, jacobian: Float64Array(9) | null }` at a
+    /// consistent (`xyz`, `angles`) pair; measures in [0, 1], 0 = singular; `jacobian` is
+    /// dP/dtheta, column-major.
+    pub fn singularity(&self, xyz: JsValue, angles: JsValue) -> Result<JsValue, JsError> {
+        let p = vector3("xyz", &xyz).map_err(js_error)?;
+        let a = numbers_n("angles", &angles, 3).map_err(js_error)?;
+        let s = self.inner.singularity(&p, &[a[0], a[1], a[2]]).map_err(js_error)?;
+        Ok(object(&[
+            ("inverse", f64_array(&s.inverse).into()),
+            ("direct", s.direct.into()),
+            ("singular", s.singular.into()),
+            ("jacobian", s.jacobian.map_or(JsValue::NULL, |j| f64_array(j.as_slice()).into())),
+        ]))
+    }
+
+    /// `count` reachable platform positions from motor angles drawn within the limits
+    /// (reproducible by `seed`): `{ points: Float64Array(3k), measure: Float64Array(k) }`, measure =
+    /// the smallest singularity measure at each point (0 = singular).
+    pub fn workspace(&self, count: f64, seed: f64) -> Result<JsValue, JsError> {
+        let (count, seed) = (whole("count", count)?, whole("seed", seed)?);
+        let (pts, m) = self.inner.workspace(count as usize, seed).map_err(js_error)?;
+        Ok(object(&[("points", flat(pts.iter().map(|p| [p.x, p.y, p.z])).into()), ("measure", f64_array(&m).into())]))
+    }
+
+    /// Points for drawing at motor `angles`: `{ motors, elbows, attachments: Float64Array(9) each
+    /// (3 points), effector: Float64Array(3) | null }`; `attachments` (the forearm ends on the
+    /// platform) are only meaningful when `effector` is not null.
+    pub fn geometry(&self, angles: JsValue) -> Result<JsValue, JsError> {
+        let a = numbers_n("angles", &angles, 3).map_err(js_error)?;
+        let th = [a[0], a[1], a[2]];
+        let d = &self.inner;
+        let fk = d.fkine(&th).map_err(js_error)?;
+        let p = fk.chosen.map(|i| fk.solutions[i]);
+        Ok(object(&[
+            ("motors", flat((0..3).map(|i| d.motor(i).into())).into()),
+            ("elbows", flat((0..3).map(|i| d.elbow(i, th[i]).into())).into()),
+            ("attachments", flat((0..3).map(|i| (p.unwrap_or_else(Vector3::zeros) + d.attachment(i)).into())).into()),
+            ("effector", p.map_or(JsValue::NULL, |p| f64_array(p.as_slice()).into())),
+        ]))
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Five-bar
+
+/// A planar five-bar: motors at (-base/2, 0) and (base/2, 0), angles from +x counter-clockwise
+/// (radians). `workingMode` `[s1, s2]` picks the elbows (default `[1, -1]`, elbows out),
+/// `assemblyMode` the end point (default 1, above the elbows).
+#[wasm_bindgen(js_name = FiveBar)]
+pub struct JsFiveBar {
+    inner: CoreFiveBar,
+}
+
+#[wasm_bindgen(js_class = FiveBar)]
+impl JsFiveBar {
+    /// `new FiveBar({ base, proximal: [a1, a2], distal: [b1, b2], limits: [[lo, hi], [lo, hi]],
+    /// workingMode: [1, -1], assemblyMode: 1 })`, every field optional (defaults: 0.2, [0.2, 0.2],
+    /// [0.3, 0.3], unlimited). Throws naming the field.
+    #[wasm_bindgen(constructor)]
+    pub fn new(params: JsValue) -> Result<JsFiveBar, JsError> {
+        let v = params_value("params", params, &["base", "proximal", "distal", "limits", "workingMode", "assemblyMode"])?;
+        let d = FiveBarParams::default();
+        let limits = match v.get("limits") {
+            None | Some(serde_json::Value::Null) => d.limits,
+            Some(l) => {
+                let rows = l.as_array().filter(|a| a.len() == 2).ok_or_else(|| js_error(Error::new("limits", "must be [[lo1, hi1], [lo2, hi2]]")))?;
+                [json_numbers(&rows[0], "limits[0]")?, json_numbers(&rows[1], "limits[1]")?]
+            }
+        };
+        let mode = |m: f64, name: &str| -> Result<i8, JsError> {
+            if m == 1.0 || m == -1.0 {
+                Ok(m as i8)
+            } else {
+                Err(js_error(Error::new(name, format!("is {m} (must be +1 or -1)"))))
+            }
+        };
+        let wm = field_n(&v, "workingMode", [1.0, -1.0])?;
+        let p = FiveBarParams {
+            base: field(&v, "base", d.base)?,
+            proximal: field_n(&v, "proximal", d.proximal)?,
+            distal: field_n(&v, "distal", d.distal)?,
+            limits,
+            working_mode: [mode(wm[0], "workingMode[0]")?, mode(wm[1], "workingMode[1]")?],
+            assembly_mode: mode(field(&v, "assemblyMode", 1.0)?, "assemblyMode")?,
+        };
+        Ok(JsFiveBar { inner: CoreFiveBar::new(p).map_err(js_error)? })
+    }
+
+    /// Motor angles for end point `xy`: `{ reachable, angles: Float64Array(2) | null, solutions:
+    /// Float64Array(2k) (all k <= 4 real [t1, t2] pairs), reason }`.
+    pub fn ikine(&self, xy: JsValue) -> Result<JsValue, JsError> {
+        let p = numbers_n("xy", &xy, 2).map_err(js_error)?;
+        let r = self.inner.ikine(&Vector2::new(p[0], p[1])).map_err(js_error)?;
+        Ok(object(&[
+            ("reachable", r.reachable.into()),
+            ("angles", r.angles.map_or(JsValue::NULL, |a| f64_array(&a).into())),
+            ("solutions", flat(r.solutions.into_iter()).into()),
+            ("reason", opt_str(&r.reason)),
+        ]))
+    }
+
+    /// End points for motor `angles`: `{ solutions: Float64Array(2k), chosen, position:
+    /// Float64Array(2) | null, reason }`.
+    pub fn fkine(&self, angles: JsValue) -> Result<JsValue, JsError> {
+        let a = numbers_n("angles", &angles, 2).map_err(js_error)?;
+        let r = self.inner.fkine(&[a[0], a[1]]).map_err(js_error)?;
+        Ok(object(&[
+            ("solutions", flat(r.solutions.iter().map(|p| [p.x, p.y])).into()),
+            ("chosen", opt_index(r.chosen)),
+            ("position", r.chosen.map_or(JsValue::NULL, |i| f64_array(r.solutions[i].as_slice()).into())),
+            ("reason", opt_str(&r.reason)),
+        ]))
+    }
+
+    /// `{ inverse: Float64Array(2), direct, singular }` at a consistent (`xy`, `angles`) pair.
+    pub fn singularity(&self, xy: JsValue, angles: JsValue) -> Result<JsValue, JsError> {
+        let p = numbers_n("xy", &xy, 2).map_err(js_error)?;
+        let a = numbers_n("angles", &angles, 2).map_err(js_error)?;
+        let s = self.inner.singularity(&Vector2::new(p[0], p[1]), &[a[0], a[1]]).map_err(js_error)?;
+        Ok(object(&[("inverse", f64_array(&s.inverse).into()), ("direct", s.direct.into()), ("singular", s.singular.into())]))
+    }
+
+    /// The workspace of the working mode as a grid: see `planarWorkspace` for the layout.
+    pub fn workspace(&self, resolution: f64) -> Result<JsValue, JsError> {
+        let r = whole("resolution", resolution)?;
+        Ok(grid_out(&self.inner.workspace(r.min(1 << 20) as usize).map_err(js_error)?))
+    }
+
+    /// Points for drawing: `{ motors: Float64Array(4), elbows: Float64Array(4), end:
+    /// Float64Array(2) | null }`.
+    pub fn geometry(&self, angles: JsValue) -> Result<JsValue, JsError> {
+        let a = numbers_n("angles", &angles, 2).map_err(js_error)?;
+        let f = &self.inner;
+        let fk = f.fkine(&[a[0], a[1]]).map_err(js_error)?;
+        Ok(object(&[
+            ("motors", flat((0..2).map(|i| f.motor(i).into())).into()),
+            ("elbows", flat((0..2).map(|i| f.elbow(i, a[i]).into())).into()),
+            ("end", fk.chosen.map_or(JsValue::NULL, |i| f64_array(fk.solutions[i].as_slice()).into())),
+        ]))
+    }
+}
+
+fn grid_out(g: &crate::workspace::Grid2) -> JsValue {
+    object(&[
+        ("xmin", g.xmin.into()),
+        ("ymin", g.ymin.into()),
+        ("cell", g.cell.into()),
+        ("nx", (g.nx as f64).into()),
+        ("ny", (g.ny as f64).into()),
+        ("cells", js_sys::Uint8Array::from(g.cells.as_slice()).into()),
+    ])
+}
+
+// ---------------------------------------------------------------------------------------------
+// Mechanism counts
+
+fn space(v: &JsValue) -> Result<crate::chain::MechanismSpace, JsError> {
+    match text("space", v)?.as_str() {
+        "spatial" => Ok(crate::chain::MechanismSpace::Spatial),
+        "planar" => Ok(crate::chain::MechanismSpace::Planar),
+        other => Err(js_error(Error::new("space", format!("{other:?} is not \"spatial\" (lambda = 6) or \"planar\" (lambda = 3)")))),
+    }
+}
+
+/// Gruebler-Kutzbach mobility `lambda (N - 1 - J) + sum f_i`: `space` `"spatial"` | `"planar"`,
+/// `links` counting the ground, `jointFreedoms` one number per joint (1 for R or P, 3 for S, ...).
+#[wasm_bindgen(js_name = grueblerKutzbach)]
+pub fn gruebler_kutzbach(space_name: JsValue, links: f64, joint_freedoms: JsValue) -> Result<f64, JsError> {
+    let s = space(&space_name)?;
+    let n = whole("links", links)?;
+    let f = numbers("jointFreedoms", &joint_freedoms).map_err(js_error)?;
+    let f = f.iter().enumerate().map(|(i, &x)| whole(&format!("jointFreedoms[{i}]"), x).map(|x| x.min(6) as u32)).collect::<Result<Vec<u32>, JsError>>()?;
+    Ok(crate::chain::gruebler_kutzbach(s, n.min(1 << 30) as usize, &f) as f64)
+}
+
+/// Loops `L = J - N + 1` (N counts the ground); for a symmetric parallel manipulator L = m - 1.
+#[wasm_bindgen(js_name = mechanismLoops)]
+pub fn mechanism_loops(links: f64, joints: f64) -> Result<f64, JsError> {
+    Ok(crate::chain::loops(whole("links", links)?.min(1 << 30) as usize, whole("joints", joints)?.min(1 << 30) as usize) as f64)
+}
+
+/// The lecture's connectivity sum of a symmetric parallel manipulator: `(lambda + 1) F - lambda`.
+#[wasm_bindgen(js_name = parallelConnectivitySum)]
+pub fn parallel_connectivity_sum(space_name: JsValue, dof: f64) -> Result<f64, JsError> {
+    let s = space(&space_name)?;
+    Ok(crate::chain::parallel_connectivity_sum(s, whole("dof", dof)?.min(1 << 30) as i64) as f64)
+}
+
+// ---------------------------------------------------------------------------------------------
+// Tendons
+
+use crate::tendon::Routing;
+
+fn routing(v: JsValue) -> Result<Routing, JsError> {
+    if v.is_undefined() || v.is_null() {
+        return Err(js_error(Error::new("routing", "missing: pass [{ radii: [...], signs: [...] }, ...], one entry per tendon")));
+    }
+    let value: serde_json::Value = serde_wasm_bindgen::from_value(v).map_err(|e| js_error(Error::new("routing", format!("must be plain data: {e}"))))?;
+    Routing::from_value(&value).map_err(js_error)
+}
+
+/// Joint angles `q` (n numbers) to `{ displacements: Float64Array(m), pulleyAngles:
+/// Float64Array(m) }` for `routing` = `[{ radii: [r_1..r_n], signs: [+1 | -1, ...] }, ...]` (one
+/// entry per tendon; radius 0 = the tendon does not pass that joint; the driving pulley is on
+/// joint 1): `x_k = sum_i sign_ki r_ki q_i`, pulley angle `x_k / r_k1`.
+#[wasm_bindgen(js_name = tendonMap)]
+pub fn tendon_map(routing_value: JsValue, q: JsValue) -> Result<JsValue, JsError> {
+    let r = routing(routing_value)?;
+    let q = numbers("q", &q).map_err(js_error)?;
+    let (x, a) = r.map(&q).map_err(js_error)?;
+    Ok(object(&[("displacements", f64_array(&x).into()), ("pulleyAngles", f64_array(&a).into())]))
+}
+
+/// The inverse of `tendonMap`: joint angles (Float64Array(n)) from driving-pulley angles (m
+/// numbers). Throws if the routing cannot determine the joints, or the angles are inconsistent.
+#[wasm_bindgen(js_name = tendonInverse)]
+pub fn tendon_inverse(routing_value: JsValue, pulley_angles: JsValue) -> Result<Float64Array, JsError> {
+    let r = routing(routing_value)?;
+    let a = numbers("pulleyAngles", &pulley_angles).map_err(js_error)?;
+    Ok(f64_array(&r.inverse(&a).map_err(js_error)?))
+}
+
+/// `{ tendons, joints, rank, solvable, tensionControllable: bool | null, tensions:
+/// Float64Array | null, reason }` (throws only for malformed routings).
+#[wasm_bindgen(js_name = tendonValidate)]
+pub fn tendon_validate(routing_value: JsValue) -> Result<JsValue, JsError> {
+    let r = routing(routing_value)?.validate();
+    Ok(object(&[
+        ("tendons", (r.tendons as f64).into()),
+        ("joints", (r.joints as f64).into()),
+        ("rank", (r.rank as f64).into()),
+        ("solvable", r.solvable.into()),
+        ("tensionControllable", r.tension_controllable.map_or(JsValue::NULL, JsValue::from_bool)),
+        ("tensions", r.tensions.map_or(JsValue::NULL, |t| f64_array(&t).into())),
+        ("reason", opt_str(&r.reason)),
+    ]))
+}
+
+/// The structure matrix B (m x n, column-major, `B[k][i] = sign_ki r_ki`).
+#[wasm_bindgen(js_name = tendonStructureMatrix)]
+pub fn tendon_structure_matrix(routing_value: JsValue) -> Result<Float64Array, JsError> {
+    Ok(f64_array(routing(routing_value)?.structure_matrix().as_slice()))
+}
+
+// ---------------------------------------------------------------------------------------------
+// Workspaces
+
+/// `count` random joint vectors within the limits (revolute joints without limits: [-pi, pi];
+/// reproducible by `seed`): `{ points: Float64Array(3k) tool positions, manipulability:
+/// Float64Array(k), measure: "full" | "translational", rank, q: Float64Array(k dof) }`. `full` is
+/// Yoshikawa's measure (6+ joints); arms with fewer joints get the product of the `rank` largest
+/// singular values of the translational Jacobian. Low values mark the singular surfaces.
+#[wasm_bindgen(js_name = sampleWorkspace)]
+pub fn sample_workspace(robot: &JsRobot, count: f64, seed: f64) -> Result<JsValue, JsError> {
+    let (count, seed) = (whole("count", count)?, whole("seed", seed)?);
+    let s = crate::workspace::sample_workspace(robot.core(), count.min(usize::MAX as u64) as usize, seed).map_err(js_error)?;
+    let (measure, rank) = match s.measure {
+        crate::workspace::Measure::Full => ("full", 6),
+        crate::workspace::Measure::Translational { rank } => ("translational", rank),
+    };
+    Ok(object(&[
+        ("points", flat(s.points.iter().map(|p| [p.x, p.y, p.z])).into()),
+        ("manipulability", f64_array(&s.manipulability).into()),
+        ("measure", JsValue::from_str(measure)),
+        ("rank", (rank as f64).into()),
+        ("q", f64_array(&s.q).into()),
+    ]))
+}
+
+/// A planar arm's workspace as a filled region: `count` samples marked on a grid about
+/// `resolution` cells across: `{ xmin, ymin, cell, nx, ny, cells: Uint8Array(nx ny) }`, cell
+/// (ix, iy) at `cells[iy * nx + ix]`: 0 not reached, 1 reached, 2 reached and on the boundary.
+/// Throws (`robot`) if the arm is not planar.
+#[wasm_bindgen(js_name = planarWorkspace)]
+pub fn planar_workspace(robot: &JsRobot, count: f64, seed: f64, resolution: f64) -> Result<JsValue, JsError> {
+    let (count, seed, res) = (whole("count", count)?, whole("seed", seed)?, whole("resolution", resolution)?);
+    let g = crate::workspace::planar_workspace(robot.core(), count.min(usize::MAX as u64) as usize, seed, res.min(1 << 20) as usize).map_err(js_error)?;
+    Ok(grid_out(&g))
 }

@@ -127,8 +127,13 @@ impl Delta {
         azimuth(i) * Vector3::new(p.base_radius + p.upper_arm * theta.cos(), 0.0, -p.upper_arm * theta.sin())
     }
 
-    /// The platform's attachment offset of arm i, `Rz(phi_i) [r, 0, 0]`.
-    fn attachment(&self, i: usize) -> Vector3<f64> {
+    /// Motor i's position (where its axis meets the arm's plane), `Rz(phi_i) [R, 0, 0]`.
+    pub fn motor(&self, i: usize) -> Vector3<f64> {
+        azimuth(i) * Vector3::new(self.params.base_radius, 0.0, 0.0)
+    }
+
+    /// The platform's attachment offset of arm i from the platform centre, `Rz(phi_i) [r, 0, 0]`.
+    pub fn attachment(&self, i: usize) -> Vector3<f64> {
         azimuth(i) * Vector3::new(self.params.effector_radius, 0.0, 0.0)
     }
 
@@ -238,7 +243,9 @@ impl Delta {
             let h = h2.sqrt();
             vec![centre - unit * h, centre + unit * h]
         };
-        solutions.sort_by(|p, q| p.z.partial_cmp(&q.z).unwrap_or(std::cmp::Ordering::Equal));
+        if solutions.len() == 2 && solutions[1].z < solutions[0].z {
+            solutions.swap(0, 1);
+        }
         // the assembled robot hangs below its elbows; the mirror image above them is the other root
         let lowest_elbow = (0..3).map(|i| self.elbow(i, theta[i]).z).fold(f64::INFINITY, f64::min);
         let chosen = (solutions[0].z <= lowest_elbow + 1e-12).then_some(0);

@@ -14,81 +14,115 @@ use std::cmp::Ordering;
 /// coefficient this close to 0, 1 or -1 is snapped to it (cos(pi/2) is 6e-17 in floating point).
 pub const COEFFICIENT_TOLERANCE: f64 = 1e-12;
 
-/// A signed sum of joint angles, `sum_k n_k theta_{j_k}`: pairs (joint index, 1-based; multiple),
-/// sorted by joint, multiples non-zero. Kept with a positive first multiple (cos is even, sin odd),
-/// so `c_{A}` and `c_{-A}` are one factor.
-#[derive(Debug, Clone, PartialEq, Eq, PartialOrd, Ord, Hash)]
-pub struct Angle(pub Vec<(u8, i8)>);
+/// The most joints a symbolic chain may have (angles are fixed-size arrays, so factors are
+/// `Copy` and cheap to compare).
+pub const MAX_JOINTS: usize = 16;
+
+/// A signed sum of joint angles `sum_j n_j theta_j`: `self.0[j - 1]` is the multiple `n_j` of
+/// joint j (1-based). Kept with a positive first multiple (cos is even, sin odd), so `c_{A}` and
+/// `c_{-A}` are one factor.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct Angle(pub [i8; MAX_JOINTS]);
 
 impl Angle {
-    /// The single joint angle `theta_j` (j is 1-based).
+    /// The single joint angle `theta_j` (j is 1-based, at most [`MAX_JOINTS`]).
     pub fn joint(j: u8) -> Angle {
-        Angle(vec![(j, 1)])
+        Angle::sum(&[j])
     }
 
-    /// The sum of joint angles `theta_{j1} + theta_{j2} + ...`.
+    /// The sum of joint angles `theta_{j1} + theta_{j2} + ...` (1-based; others are ignored).
     pub fn sum(joints: &[u8]) -> Angle {
-        let mut a = Angle(Vec::new());
+        let mut a = [0i8; MAX_JOINTS];
         for &j in joints {
-            a = a.plus(&Angle::joint(j), 1);
-        }
-        a
-    }
-
-    /// `self + sign * other`, with zero multiples removed.
-    fn plus(&self, other: &Angle, sign: i8) -> Angle {
-        let mut out: Vec<(u8, i8)> = self.0.clone();
-        for &(j, n) in &other.0 {
-            match out.iter_mut().find(|(k, _)| *k == j) {
-                Some(e) => e.1 += sign * n,
-                None => out.push((j, sign * n)),
+            if j >= 1 && (j as usize) <= MAX_JOINTS {
+                a[j as usize - 1] += 1;
             }
         }
-        out.retain(|&(_, n)| n != 0);
-        out.sort();
-        Angle(out)
+        Angle(a)
+    }
+
+    /// `self + sign * other`.
+    fn plus(&self, other: &Angle, sign: i8) -> Angle {
+        let mut a = self.0;
+        for (x, y) in a.iter_mut().zip(other.0.iter()) {
+            *x += sign * y;
+        }
+        Angle(a)
     }
 
     /// True for the zero angle (an empty sum).
     pub fn is_zero(&self) -> bool {
-        self.0.is_empty()
+        self.0.iter().all(|&n| n == 0)
     }
 
     /// Whether the first multiple is negative (then cos(A) = cos(-A), sin(A) = -sin(-A)).
     fn is_negative(&self) -> bool {
-        self.0.first().map_or(false, |&(_, n)| n < 0)
+        self.0.iter().find(|&&n| n != 0).map_or(false, |&n| n < 0)
     }
 
     fn negated(&self) -> Angle {
-        Angle(self.0.iter().map(|&(j, n)| (j, -n)).collect())
+        Angle(self.0.map(|n| -n))
+    }
+
+    /// The joints with non-zero multiples, as (joint 1-based, multiple).
+    fn terms(&self) -> impl Iterator<Item = (usize, i8)> + '_ {
+        self.0.iter().enumerate().filter(|(_, &n)| n != 0).map(|(i, &n)| (i + 1, n))
     }
 
     /// The value for joint angles `theta` (`theta[j - 1]` is theta_j, radians).
     pub fn value(&self, theta: &[f64]) -> f64 {
-        self.0.iter().map(|&(j, n)| n as f64 * theta.get(j as usize - 1).copied().unwrap_or(0.0)).sum()
+        self.terms().map(|(j, n)| n as f64 * theta.get(j - 1).copied().unwrap_or(0.0)).sum()
     }
 
     /// The subscript as the lecture writes it: `23` for theta_2 + theta_3; joints from 10 on are
     /// separated by commas (`9,10`); other multiples are spelled out (`2-4`, `2\cdot1`).
     pub fn subscript(&self) -> String {
-        let simple = self.0.iter().all(|&(_, n)| n == 1);
-        if simple {
-            let sep = if self.0.iter().any(|&(j, _)| j >= 10) { "," } else { "" };
-            return self.0.iter().map(|(j, _)| j.to_string()).collect::<Vec<_>>().join(sep);
-        }
+        let simple = self.terms().all(|(_, n)| n == 1);
+        let wide = self.terms().any(|(j, _)| j >= 10);
         let mut s = String::new();
-        for (i, &(j, n)) in self.0.iter().enumerate() {
-            if n < 0 {
+        for (i, (j, n)) in self.terms().enumerate() {
+            if simple {
+                if wide && i > 0 {
+                    s.push(',');
+                }
+            } else if n < 0 {
                 s.push('-');
             } else if i > 0 {
                 s.push('+');
             }
-            if n.abs() != 1 {
-                s.push_str(&format!("{}", n.abs()));
+            if !simple && n.abs() != 1 {
+                s.push_str(&n.abs().to_string());
             }
             s.push_str(&j.to_string());
         }
         s
+    }
+}
+
+impl Ord for Angle {
+    /// The angle with the lowest joint first (`c_1` before `c_{23}`), as the lecture writes
+    /// products.
+    fn cmp(&self, other: &Self) -> Ordering {
+        let key = |a: &Angle| a.0.map(|n| -n);
+        key(self).cmp(&key(other))
+    }
+}
+
+impl PartialOrd for Angle {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+/// Sorts a short slice in place (insertion sort: the slices here hold a handful of factors or
+/// terms, and the standard library's sorts would add several KiB of wasm per element type).
+pub fn sort_small<T>(v: &mut [T], less: impl Fn(&T, &T) -> bool) {
+    for i in 1..v.len() {
+        let mut j = i;
+        while j > 0 && less(&v[j], &v[j - 1]) {
+            v.swap(j, j - 1);
+            j -= 1;
+        }
     }
 }
 
@@ -103,7 +137,7 @@ pub enum Length {
 
 /// One factor of a term. The derived order (lengths first, then trigonometric factors by their
 /// lowest joint) is the order in which the lecture and Craig write products: `a_2 c_1 c_{23}`.
-#[derive(Debug, Clone, PartialEq, Eq, PartialOrd, Ord, Hash)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum Factor {
     /// A DH length: `link` is the 0-based row of the DH table it comes from; `label` the
     /// subscript shown (`2` for a_2).
@@ -146,7 +180,7 @@ pub struct Term {
 
 impl Term {
     fn new(coefficient: f64, mut factors: Vec<Factor>) -> Term {
-        factors.sort();
+        sort_small(&mut factors, |a, b| a < b);
         Term { coefficient: snap(coefficient), factors }
     }
 }
@@ -261,7 +295,7 @@ impl Expr {
             }
             break;
         }
-        terms.sort_by(term_order);
+        sort_small(&mut terms, |a, b| term_order(a, b) == Ordering::Less);
         Expr { terms }
     }
 }
@@ -352,16 +386,16 @@ fn combine(t1: &Term, t2: &Term) -> Option<Term> {
     if x1.0 == y1.0 || x1.1 == x2.1 || y1.1 == y2.1 {
         return None;
     }
-    let (a, b) = (x1.0, y1.0);
+    let (a, b) = (*x1.0, *y1.0);
     let same_sign = t1.coefficient.signum() == t2.coefficient.signum();
     let new = if x1.1 == y1.1 {
         // cos case: one term has c_A c_B, the other s_A s_B.
         let k_cc = if x1.1 { t1.coefficient } else { t2.coefficient };
-        (k_cc, Factor::Cos(if same_sign { a.plus(b, -1) } else { a.plus(b, 1) }))
+        (k_cc, Factor::Cos(if same_sign { a.plus(&b, -1) } else { a.plus(&b, 1) }))
     } else {
         // sin case: t1 has s_A c_B or c_A s_B, t2 the other one.
         let k_sc = if !x1.1 { t1.coefficient } else { t2.coefficient };
-        (k_sc, Factor::Sin(if same_sign { a.plus(b, 1) } else { a.plus(b, -1) }))
+        (k_sc, Factor::Sin(if same_sign { a.plus(&b, 1) } else { a.plus(&b, -1) }))
     };
     let mut rest = difference(&t1.factors, &d1, usize::MAX)?;
     rest.push(new.1);
@@ -391,7 +425,10 @@ mod tests {
         let th = [0.3, 1.1];
         assert!((e.value(&th, &[], &[]) - (0.3f64 - 1.1).cos()).abs() < 1e-15);
         assert_eq!(e.terms.len(), 1);
-        assert_eq!(e.terms[0].factors, vec![Factor::Cos(Angle(vec![(1, 1), (2, -1)]))]);
+        let mut want = [0i8; MAX_JOINTS];
+        want[0] = 1;
+        want[1] = -1;
+        assert_eq!(e.terms[0].factors, vec![Factor::Cos(Angle(want))]);
         let f = Expr::s(&[1]).mul(&Expr::c(&[2])).sub(&Expr::c(&[1]).mul(&Expr::s(&[2])));
         assert!((f.value(&th, &[], &[]) - (0.3f64 - 1.1).sin()).abs() < 1e-15);
         // x - x = 0, and sin of a cancelled angle is 0

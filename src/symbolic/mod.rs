@@ -14,7 +14,7 @@
 //!
 //! ```
 //! use armature::chain::presets::preset;
-//! let fk = armature::symbolic::symbolic_fkine(&preset("planar2").unwrap());
+//! let fk = armature::symbolic::symbolic_fkine(&preset("planar2").unwrap()).unwrap();
 //! assert_eq!(armature::symbolic::latex(&fk.total[0][3]), "a_{1} c_{1} + a_{2} c_{12}");
 //! ```
 
@@ -113,8 +113,12 @@ pub fn multiply(x: &SymbolicMatrix, y: &SymbolicMatrix) -> SymbolicMatrix {
     [0, 1, 2, 3].map(|r| [0, 1, 2, 3].map(|c| entry(r, c)))
 }
 
-/// The symbolic forward kinematics of `robot` (see the module docs for the notation).
-pub fn symbolic_fkine(robot: &Robot) -> SymbolicFk {
+/// The symbolic forward kinematics of `robot` (see the module docs for the notation); at most
+/// [`expr::MAX_JOINTS`] joints.
+pub fn symbolic_fkine(robot: &Robot) -> Result<SymbolicFk> {
+    if robot.dof() > expr::MAX_JOINTS {
+        return Err(crate::error::Error::new("robot", format!("has {} joints; symbolic forward kinematics handles up to {}", robot.dof(), expr::MAX_JOINTS)));
+    }
     let links: Vec<SymbolicMatrix> = (0..robot.dof()).map(|i| link_matrix(robot, i)).collect();
     let mut total = links[0].clone();
     for m in &links[1..] {
@@ -134,7 +138,7 @@ pub fn symbolic_fkine(robot: &Robot) -> SymbolicFk {
             symbols.push(Symbol { name: format!("d_{j}"), latex: format!("d_{{{j}}}"), value: l.d, variable: l.joint == Joint::Prismatic });
         }
     }
-    SymbolicFk {
+    Ok(SymbolicFk {
         links,
         total,
         symbols,
@@ -143,7 +147,7 @@ pub fn symbolic_fkine(robot: &Robot) -> SymbolicFk {
         theta: robot.links.iter().map(|l| l.theta).collect(),
         a: robot.links.iter().map(|l| l.a).collect(),
         d: robot.links.iter().map(|l| l.d).collect(),
-    }
+    })
 }
 
 impl SymbolicFk {
@@ -197,7 +201,7 @@ mod tests {
     fn every_preset_evaluates_to_its_numeric_fkine() {
         for name in preset_names() {
             let r = preset(name).unwrap();
-            let fk = symbolic_fkine(&r);
+            let fk = symbolic_fkine(&r).unwrap();
             for k in 0..10 {
                 let q = q_at(k, r.dof());
                 // fkine includes base and tool; 0T_n does not
@@ -214,7 +218,7 @@ mod tests {
 
     #[test]
     fn planar_arm_shows_angle_sums() {
-        let fk = symbolic_fkine(&preset("planar3").unwrap());
+        let fk = symbolic_fkine(&preset("planar3").unwrap()).unwrap();
         assert_eq!(latex(&fk.total[0][0]), "c_{123}");
         assert_eq!(latex(&fk.total[1][3]), "a_{1} s_{1} + a_{2} s_{12} + a_{3} s_{123}");
         assert_eq!(latex(&fk.total[2][2]), "1");
@@ -224,7 +228,7 @@ mod tests {
     #[test]
     fn prismatic_joint_variable_is_its_d() {
         let r = preset("rrp").unwrap();
-        let fk = symbolic_fkine(&r);
+        let fk = symbolic_fkine(&r).unwrap();
         assert_eq!(latex(&fk.total[2][3]), "d_{3}");
         assert!(fk.symbols.iter().any(|s| s.name == "d_3" && s.variable));
         assert!(fk.values(&[0.0]).is_err());

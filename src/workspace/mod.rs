@@ -84,16 +84,26 @@ pub fn sampling_limits(robot: &Robot) -> Result<Vec<[f64; 2]>> {
         .collect()
 }
 
+/// Singular values of the translational (first three) rows of the Jacobian at `q`, unordered.
 fn translational_singular_values(robot: &Robot, q: &[f64]) -> Result<Vec<f64>> {
     let j = robot.jacob0(q)?;
     let jv: DMatrix<f64> = j.rows(0, 3).into_owned();
-    let mut sv: Vec<f64> = jv.svd(false, false).singular_values.iter().copied().collect();
-    sv.sort_by(|a, b| b.partial_cmp(a).unwrap_or(std::cmp::Ordering::Equal));
-    Ok(sv)
+    Ok(jv.svd(false, false).singular_values.iter().copied().collect())
+}
+
+/// The product of the `k` largest of `sv` (picked by selection: there are at most three).
+fn top_product(mut sv: Vec<f64>, k: usize) -> f64 {
+    let mut p = 1.0;
+    for _ in 0..k.min(sv.len()) {
+        let (i, &m) = sv.iter().enumerate().fold((0, &f64::NEG_INFINITY), |best, (i, s)| if *s > *best.1 { (i, s) } else { best });
+        p *= m;
+        sv.swap_remove(i);
+    }
+    p
 }
 
 fn rank_of(sv: &[f64]) -> usize {
-    let top = sv.first().copied().unwrap_or(0.0);
+    let top = sv.iter().copied().fold(0.0, f64::max);
     sv.iter().filter(|&&s| s > 1e-9 * top.max(1e-300)).count()
 }
 
@@ -126,7 +136,7 @@ pub fn sample_workspace(robot: &Robot, count: usize, seed: u64) -> Result<Worksp
         out.points.push(Vector3::new(t[(0, 3)], t[(1, 3)], t[(2, 3)]));
         out.manipulability.push(match measure {
             Measure::Full => robot.manipulability(&q)?,
-            Measure::Translational { rank } => translational_singular_values(robot, &q)?.iter().take(rank).product(),
+            Measure::Translational { rank } => top_product(translational_singular_values(robot, &q)?, rank),
         });
         out.q.extend_from_slice(&q);
     }

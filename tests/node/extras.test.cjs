@@ -136,6 +136,135 @@ test('vehicle: driving the base moves the arm and sensors with it', () => {
 });
 
 // ---------------------------------------------------------------------------------------------
+test('Delta: FK(IK(x)) = x over the workspace, loop closure checked in JS, honest statuses', () => {
+  const d = new pkg.Delta();
+  const P = d.params();
+  const ws = d.workspace(300, 4);
+  const k = ws.measure.length;
+  assert.ok(k > 200 && ws.points.length === 3 * k, `workspace gave ${k} points`);
+  let checked = 0;
+  for (let n = 0; n < k; n++) {
+    const p = Array.from(ws.points.subarray(3 * n, 3 * n + 3));
+    const ik = d.ikine(p);
+    if (!ik.reachable) { assert.ok(typeof ik.reason === 'string' && ik.angles === null); continue; }
+    // the loop-closure equations, written out here: |P + r_i - J_i| = l
+    for (let i = 0; i < 3; i++) {
+      const phi = (2 * Math.PI * i) / 3, t = ik.angles[i];
+      const rad = P.baseRadius + P.upperArm * Math.cos(t);
+      const J = [Math.cos(phi) * rad, Math.sin(phi) * rad, -P.upperArm * Math.sin(t)];
+      const E = [p[0] + Math.cos(phi) * P.effectorRadius, p[1] + Math.sin(phi) * P.effectorRadius, p[2]];
+      assert.ok(Math.abs(Math.hypot(E[0] - J[0], E[1] - J[1], E[2] - J[2]) - P.forearm) < 1e-9, 'forearm length');
+    }
+    const fk = d.fkine(ik.angles);
+    close(Array.from(fk.position), p, 1e-8, 'FK(IK(x))');
+    checked++;
+  }
+  assert.ok(checked > 150, `checked ${checked}`);
+  const far = d.ikine([0, 0, -5]);
+  assert.strictEqual(far.reachable, false);
+  assert.ok(/reach/.test(far.reason));
+  const two = d.fkine([0.3, 0.4, 0.5]);
+  assert.strictEqual(two.solutions.length, 6);
+  assert.strictEqual(two.chosen, 0);
+  const g = d.geometry([0.3, 0.4, 0.5]);
+  assert.strictEqual(g.elbows.length, 9);
+  const s = d.singularity(two.position, [0.3, 0.4, 0.5]);
+  assert.strictEqual(s.singular, false);
+  assert.strictEqual(s.jacobian.length, 9);
+  throwsNaming(() => new pkg.Delta({ forearm: -1 }), 'forearm', 'negative forearm');
+  throwsNaming(() => new pkg.Delta({ forarm: 1 }), 'forarm', 'misspelt field');
+  throwsNaming(() => d.ikine([0, 0]), 'xyz', 'short xyz');
+  throwsNaming(() => d.fkine([0, NaN, 0]), 'angles', 'NaN angle');
+  throwsNaming(() => d.workspace(-1, 0), 'count', 'negative count');
+});
+
+test('five-bar: FK(IK(x)) = x on the workspace grid, singular pose reported', () => {
+  const f = new pkg.FiveBar({ base: 0.2, proximal: [0.2, 0.2], distal: [0.3, 0.3] });
+  const g = f.workspace(30);
+  let checked = 0;
+  for (let iy = 0; iy < g.ny; iy++) for (let ix = 0; ix < g.nx; ix++) {
+    const c = g.cells[iy * g.nx + ix];
+    const x = g.xmin + (ix + 0.5) * g.cell, y = g.ymin + (iy + 0.5) * g.cell;
+    // independently: reachable iff both |P - A_i| in [|a - b|, a + b]
+    const ok = [-0.1, 0.1].every((ax) => { const r = Math.hypot(x - ax, y); return r >= 0.1 && r <= 0.5; });
+    assert.strictEqual(c !== 0, ok, `cell ${ix},${iy}`);
+    if (!ok) continue;
+    const ik = f.ikine([x, y]);
+    const fk = f.fkine(ik.angles);
+    let best = Infinity;
+    for (let k = 0; k < fk.solutions.length; k += 2) best = Math.min(best, Math.hypot(fk.solutions[k] - x, fk.solutions[k + 1] - y));
+    assert.ok(best < 1e-9, 'FK(IK(x))');
+    checked++;
+  }
+  assert.ok(checked > 100);
+  const aligned = f.fkine([Math.PI, 0]);
+  assert.strictEqual(aligned.solutions.length, 2);
+  assert.ok(f.singularity(aligned.position, [Math.PI, 0]).singular);
+  throwsNaming(() => new pkg.FiveBar({ workingMode: [1, 2] }), 'workingMode[1]', 'bad mode');
+  throwsNaming(() => new pkg.FiveBar({ limits: [[0, 1]] }), 'limits', 'bad limits');
+  throwsNaming(() => f.ikine([1]), 'xy', 'short xy');
+});
+
+test('mechanism counts', () => {
+  assert.strictEqual(pkg.grueblerKutzbach('planar', 5, [1, 1, 1, 1, 1]), 2);
+  assert.strictEqual(pkg.grueblerKutzbach('spatial', 7, [1, 1, 1, 1, 1, 1]), 6);
+  assert.strictEqual(pkg.mechanismLoops(14, 18), 5);
+  assert.strictEqual(pkg.parallelConnectivitySum('spatial', 6), 36);
+  checks += 4;
+  throwsNaming(() => pkg.grueblerKutzbach('curved', 5, [1]), 'space', 'unknown space');
+});
+
+test('tendons: map and inverse are the circuit equations; bad routings are clear errors', () => {
+  const routing = [
+    { radii: [0.01, 0.008], signs: [1, 1] },
+    { radii: [0.01, 0.008], signs: [1, -1] },
+    { radii: [0.012, 0], signs: [-1, 0] },
+  ];
+  const q = [0.4, -0.7];
+  const m = pkg.tendonMap(routing, q);
+  // the lecture: theta_{j,0} = theta_1 +- (r_{j+1} / r_j) theta_2
+  close(Array.from(m.pulleyAngles), [0.4 + 0.8 * -0.7, 0.4 - 0.8 * -0.7, -0.4], 1e-15, 'pulley angles');
+  close(Array.from(pkg.tendonInverse(routing, m.pulleyAngles)), q, 1e-12, 'inverse');
+  const v = pkg.tendonValidate(routing);
+  assert.ok(v.solvable && v.rank === 2 && v.tensionControllable === true);
+  const B = pkg.tendonStructureMatrix(routing);
+  // B^T f = 0: the tensions balance (column-major B, 3 x 2)
+  for (let i = 0; i < 2; i++) assert.ok(Math.abs([0, 1, 2].reduce((s, k) => s + B[3 * i + k] * v.tensions[k], 0)) < 1e-12);
+  const rank1 = [{ radii: [0.01, 0.01], signs: [1, 1] }, { radii: [0.02, 0.02], signs: [1, 1] }];
+  assert.strictEqual(pkg.tendonValidate(rank1).solvable, false);
+  throwsNaming(() => pkg.tendonInverse(rank1, [0, 0]), 'routing', 'unsolvable');
+  throwsNaming(() => pkg.tendonInverse(routing, [0.1, 0.2, 0.3]), 'pulleyAngles', 'inconsistent');
+  throwsNaming(() => pkg.tendonMap([{ radii: [0.01, -1], signs: [1, 1] }], q), 'routing[0].radii[1]', 'negative radius');
+  throwsNaming(() => pkg.tendonMap(routing, [1]), 'q', 'short q');
+  throwsNaming(() => pkg.tendonMap(undefined, q), 'routing', 'missing routing');
+});
+
+test('workspace sampling: points are fkine of their q, within limits; planar region', () => {
+  const robot = pkg.Robot.preset('puma560');
+  const s = pkg.sampleWorkspace(robot, 100, 3);
+  assert.strictEqual(s.measure, 'full');
+  const lim = robot.qlim();
+  for (let k = 0; k < 100; k++) {
+    const q = Array.from(s.q.subarray(6 * k, 6 * k + 6));
+    q.forEach((x, i) => assert.ok(x >= lim[2 * i] && x <= lim[2 * i + 1], 'within limits'));
+    const T = robot.fkine(q);
+    close(Array.from(s.points.subarray(3 * k, 3 * k + 3)), [T[12], T[13], T[14]], 1e-12, 'point');
+  }
+  const planar = pkg.Robot.preset('planar2');
+  const s2 = pkg.sampleWorkspace(planar, 50, 1);
+  assert.strictEqual(s2.measure, 'translational');
+  // 2R: |det J| = a1 a2 |sin q2|
+  for (let k = 0; k < 50; k++) assert.ok(Math.abs(s2.manipulability[k] - Math.abs(Math.sin(s2.q[2 * k + 1]))) < 1e-12);
+  checks++;
+  const g = pkg.planarWorkspace(planar, 20000, 2, 30);
+  assert.strictEqual(g.cells.length, g.nx * g.ny);
+  // the centre cell is reached, a corner is not (the disc of radius 2)
+  assert.ok(g.cells[Math.floor(g.ny / 2) * g.nx + Math.floor(g.nx / 2)] !== 0 && g.cells[0] === 0);
+  throwsNaming(() => pkg.planarWorkspace(robot, 100, 1, 20), 'robot', 'not planar');
+  throwsNaming(() => pkg.sampleWorkspace(robot, 1.5, 1), 'count', 'fractional count');
+});
+
+// ---------------------------------------------------------------------------------------------
 let failed = 0;
 for (const [name, err] of results) {
   if (err) {
