@@ -375,7 +375,7 @@ await check('a shared URL reproduces the state', async () => {
   await page.focus('#q-range-2');
   for (let k = 0; k < 7; k++) await page.keyboard.press('ArrowLeft');
   await page.fill('#dh-body input[data-row="3"][data-field="d"]', '0.2');
-  await page.check('#dh-body tr[data-row="2"] input[type=checkbox]');
+  await page.check('#dh-body tr[data-row="2"] th input[type=checkbox]');
   await page.check('input[name=units][value=rad]');
   await page.focus('#canvas');
   for (let k = 0; k < 5; k++) await page.keyboard.press('ArrowLeft');

@@ -176,7 +176,7 @@ export function createDhTable(els, app) {
     inputs = new Map();
     els.head.textContent = '';
     const hr = els.head.insertRow();
-    const heads = ['i', 'joint', ...cols.map((c) => c.head(u)), 'q min', 'q max', 'frame', 'row'];
+    const heads = ['i (show frame)', 'joint', ...cols.map((c) => c.head(u)), 'q min', 'q max', 'row'];
     for (const h of heads) {
       const th = document.createElement('th');
       th.scope = 'col';
@@ -209,14 +209,13 @@ export function createDhTable(els, app) {
       const lu = ang ? (app.units === 'deg' ? 'degrees' : 'radians') : 'metres';
       tr.appendChild(cellInput(i, 'qlo', link.qlim ? link.qlim[0] : null, ang, `Link ${i + 1} lower joint limit, ${lu}`));
       tr.appendChild(cellInput(i, 'qhi', link.qlim ? link.qlim[1] : null, ang, `Link ${i + 1} upper joint limit, ${lu}`));
-      const tdf = tr.insertCell();
       const show = document.createElement('input');
       show.type = 'checkbox';
       show.checked = app.shownFrames.has(i + 1);
       show.setAttribute('aria-label', `Show the triad of frame ${i + 1}`);
       show.title = show.getAttribute('aria-label');
       show.addEventListener('change', () => app.showFrame(i + 1, show.checked));
-      tdf.appendChild(show);
+      th.append(' ', show);
       const tda = tr.insertCell();
       for (const [action, text, label] of [['up', '↑', 'up'], ['down', '↓', 'down'], ['remove', '✕', 'remove']]) {
         const b = document.createElement('button');
