@@ -1,0 +1,95 @@
+//! Inverse-kinematics benchmarks, native. `cargo bench --bench ik`.
+//! Closed form: all solutions per call (recognition included, and with the solver recognised once).
+//! Numerical: Levenberg-Marquardt on random reachable targets within limits (median, mean,
+//! success rate, iterations).
+
+use armature::chain::presets::preset;
+use armature::chain::Robot;
+use armature::ik::{ClosedForm, IkOptions};
+use std::f64::consts::PI;
+use std::hint::black_box;
+use std::time::Instant;
+
+struct Rng(u64);
+impl Rng {
+    fn f(&mut self) -> f64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        (self.0 >> 11) as f64 / (1u64 << 53) as f64
+    }
+    fn q(&mut self, r: &Robot) -> Vec<f64> {
+        r.links
+            .iter()
+            .map(|l| {
+                let [lo, hi] = l.qlim.unwrap_or([-PI, PI]);
+                lo + self.f() * (hi - lo)
+            })
+            .collect()
+    }
+}
+
+fn stats(mut us: Vec<f64>) -> (f64, f64, f64) {
+    us.sort_by(f64::total_cmp);
+    let mean = us.iter().sum::<f64>() / us.len() as f64;
+    (us[us.len() / 2], mean, us[us.len() * 99 / 100])
+}
+
+fn main() {
+    let mut rng = Rng(0x5eed_0000_1234_5678);
+    println!("closed form, all solutions (us per call)");
+    for name in ["puma560", "puma560_modified", "ur5", "irb140", "stanford"] {
+        let r = preset(name).unwrap();
+        let targets: Vec<_> = (0..2000).map(|_| r.fkine(&rng.q(&r)).unwrap()).collect();
+        let cf = ClosedForm::new(&r).unwrap();
+        let mut n = 0;
+        // warm up
+        for t in &targets {
+            n += cf.solve(&r, t, None, None).len();
+        }
+        let reps = 5;
+        let start = Instant::now();
+        for _ in 0..reps {
+            for t in &targets {
+                n += black_box(cf.solve(&r, black_box(t), None, None)).len();
+            }
+        }
+        let pre = start.elapsed().as_secs_f64() * 1e6 / (reps * targets.len()) as f64;
+        let start = Instant::now();
+        for _ in 0..reps {
+            for t in &targets {
+                n += black_box(r.ikine_all(black_box(t), None).unwrap()).len();
+            }
+        }
+        let full = start.elapsed().as_secs_f64() * 1e6 / (reps * targets.len()) as f64;
+        println!("  {name:18} ikine_all {full:6.2} us   (solver recognised once: {pre:6.2} us)   mean solutions {:.2}", n as f64 / (2 * reps + 1) as f64 / targets.len() as f64);
+    }
+    println!("numerical, Levenberg-Marquardt, random reachable targets within limits");
+    for name in ["puma560", "ur5", "panda", "irb140", "stanford"] {
+        let r = preset(name).unwrap();
+        let count = 5000;
+        let targets: Vec<_> = (0..count).map(|_| r.fkine(&rng.q(&r)).unwrap()).collect();
+        let o = IkOptions::default();
+        let mut times = Vec::with_capacity(count);
+        let (mut ok, mut iters, mut restarts) = (0, 0, 0);
+        for t in &targets {
+            let start = Instant::now();
+            let rep = black_box(r.ikine(black_box(t), &o).unwrap());
+            times.push(start.elapsed().as_secs_f64() * 1e6);
+            // success is recomputed independently of the solver's own flag
+            let back = r.fkine(&rep.q).unwrap();
+            if rep.success && (back - t).abs().max() < 1e-9 && r.within_limits(&rep.q, 1e-12) {
+                ok += 1;
+            }
+            iters += rep.iterations;
+            restarts += rep.restarts;
+        }
+        let (median, mean, p99) = stats(times);
+        println!(
+            "  {name:10} median {median:6.2} us  mean {mean:6.2} us  p99 {p99:7.2} us  success {:.2}%  mean iterations {:.1}  mean restarts {:.2}",
+            100.0 * ok as f64 / count as f64,
+            iters as f64 / count as f64,
+            restarts as f64 / count as f64
+        );
+    }
+}

@@ -1,0 +1,165 @@
+// Inverse kinematics through the real wasm boundary (the generated CommonJS package):
+// robot.ikine and robot.ikineAll checked against robot.fkine of the returned q, against the
+// generating q, against roboticstoolbox-python's Puma 560 ikine_a, and for honest failures.
+// usage: node tests/node/ik.test.cjs [path/to/armature.js]
+'use strict';
+const assert = require('assert');
+const path = require('path');
+const pkg = require(process.argv[2] ? path.resolve(process.argv[2]) : path.join(__dirname, '../../target/pkg-node/armature.js'));
+const { Robot } = pkg;
+
+let checks = 0;
+const maxdiff = (a, b) => { assert.strictEqual(a.length, b.length); let m = 0; for (let i = 0; i < a.length; i++) m = Math.max(m, Math.abs(a[i] - b[i])); return m; };
+const wrapDiff = (d) => d - 2 * Math.PI * Math.round(d / (2 * Math.PI));
+// same q, revolute joints modulo 2 pi (the description tells which joints are prismatic)
+const sameQ = (robot, a, b, tol) => robot.description().links.every((l, i) => Math.abs(l.joint === 'P' ? a[i] - b[i] : wrapDiff(a[i] - b[i])) < tol);
+
+// xorshift: deterministic configurations within limits
+let state = 0x9e3779b9;
+const rand = () => { state ^= state << 13; state >>>= 0; state ^= state >>> 17; state ^= state << 5; state >>>= 0; return state / 4294967296; };
+const randomQ = (robot) => { const lim = robot.qlim(); const q = []; for (let i = 0; i < robot.dof; i++) { const lo = Math.max(lim[2 * i], -Math.PI), hi = Math.min(lim[2 * i + 1], Math.PI); q.push(lo + rand() * (hi - lo)); } return q; };
+const withinLimits = (robot, q) => { const lim = robot.qlim(); return q.every((v, i) => v >= lim[2 * i] - 1e-12 && v <= lim[2 * i + 1] + 1e-12); };
+
+function throwsNaming(fn, arg, what) {
+  let err = null;
+  try { fn(); } catch (e) { err = e; }
+  assert.ok(err, `${what}: expected an Error naming ${arg}`);
+  assert.ok(err instanceof Error && !(err instanceof WebAssembly.RuntimeError), `${what}: not a plain Error: ${err}`);
+  assert.ok(err.message.startsWith(arg), `${what}: message "${err.message}" does not start with "${arg}"`);
+  checks++;
+}
+
+// closed form: every solution reproduces T, the generating q is among them
+const closed = { puma560: 8, puma560_modified: 8, ur5: 8, irb140: 8, stanford: 8, planar3: 2, cobra600: 2 };
+for (const [name, most] of Object.entries(closed)) {
+  const r = Robot.preset(name);
+  let sawMost = false;
+  for (let k = 0; k < 100; k++) {
+    const q = randomQ(r);
+    const T = r.fkine(q);
+    const sols = r.ikineAll(T);
+    assert.ok(Array.isArray(sols));
+    sawMost ||= sols.length === most;
+    for (const s of sols) {
+      assert.ok(maxdiff(r.fkine(s.q), T) < 1e-9, `${name}: ${s.q} misses T by ${maxdiff(r.fkine(s.q), T)}`);
+      assert.strictEqual(typeof s.branch, 'string');
+      assert.strictEqual(s.withinLimits, withinLimits(r, s.q));
+      checks++;
+    }
+    assert.ok(sols.some((s) => sameQ(r, s.q, q, 1e-7)), `${name}: generating q ${q} not among the solutions`);
+  }
+  assert.ok(sawMost, `${name}: never ${most} solutions`);
+}
+
+// sorted by distance to the given q
+{
+  const r = Robot.preset('ur5');
+  const q = [0.3, -0.4, 0.5, 0.6, 0.7, -0.8];
+  const sols = r.ikineAll(new Float64Array(r.fkine(q)), q);
+  assert.strictEqual(sols.length, 8);
+  assert.ok(maxdiff(sols[0].q, q) < 1e-9);
+  assert.strictEqual(new Set(sols.map((s) => s.branch)).size, 8);
+  checks++;
+}
+
+// roboticstoolbox-python: Puma560().ikine_a(fkine([0.1, 0.2, 0.3, 0.4, 0.5, 0.6]), "lun")
+{
+  const r = Robot.preset('puma560');
+  const want = [2.1012, 1.1163, 0.3, 0.9528, -1.6505, -0.9860];
+  const sols = r.ikineAll(r.fkine([0.1, 0.2, 0.3, 0.4, 0.5, 0.6]));
+  const hit = sols.find((s) => sameQ(r, s.q, want, 1e-4));
+  assert.ok(hit, 'the toolbox\'s lun solution is among ours');
+  assert.ok(hit.branch.startsWith('left arm, elbow up'), hit.branch);
+  checks++;
+}
+
+// no closed form: an Error that says which condition failed
+throwsNaming(() => Robot.preset('panda').ikineAll(Robot.preset('panda').fkine([0, -0.3, 0, -2.2, 0, 2, 0.7])), 'robot', 'panda has no closed form');
+
+// numerical: random reachable targets within limits, success only when true
+for (const name of ['puma560', 'ur5', 'panda', 'irb140', 'stanford']) {
+  const r = Robot.preset(name);
+  let solved = 0;
+  const count = 300;
+  for (let k = 0; k < count; k++) {
+    const q = randomQ(r);
+    const T = r.fkine(q);
+    const rep = r.ikine(T);
+    assert.ok(rep.q.every(Number.isFinite) && Number.isFinite(rep.residual.position) && Number.isFinite(rep.residual.orientation));
+    assert.strictEqual(rep.method, 'lm');
+    if (rep.success) {
+      assert.ok(maxdiff(r.fkine(rep.q), T) < 1e-9 && withinLimits(r, rep.q), `${name}: false success`);
+      solved++;
+    }
+    checks++;
+  }
+  assert.ok(solved >= 0.995 * count, `${name}: ${solved}/${count}`);
+}
+
+// every method runs and never claims a false success; singular seeds give no NaN
+{
+  const r = Robot.preset('puma560');
+  const T = r.fkine([0.1, 0.2, 0.3, 0.4, 0.5, 0.6]);
+  const configs = r.configurations();
+  for (const method of ['lm', 'nr', 'jt', 'ccd']) {
+    for (const seed of ['qr', 'qz']) {
+      const rep = r.ikine(T, { method, q0: configs[seed], maxRestarts: 3 });
+      assert.ok(rep.q.every(Number.isFinite), `${method} from ${seed}`);
+      if (rep.success) assert.ok(maxdiff(r.fkine(rep.q), T) < 1e-9);
+      if (method === 'lm' || method === 'nr') assert.ok(rep.success, `${method} from ${seed}: ${rep.reason}`);
+      checks++;
+    }
+  }
+}
+
+// unreachable: success false with distances in the reason
+{
+  const r = Robot.preset('puma560');
+  const T = Array.from(r.fkine([0, 0, 0, 0, 0, 0]));
+  T[12] = 3.2;
+  const rep = r.ikine(T);
+  assert.strictEqual(rep.success, false);
+  assert.ok(/from the shoulder/.test(rep.reason) && /reach/.test(rep.reason), rep.reason);
+  assert.deepStrictEqual(r.ikineAll(T), []);
+  checks++;
+}
+
+// fewer than six joints with a full-pose target: honest failure, success with a mask
+{
+  const r = Robot.preset('planar3');
+  const T = r.fkine([0.3, 0.5, -0.4]);
+  const tilted = Array.from(T);
+  // rotate the target 0.3 rad about its x axis: out of the arm's plane
+  const c = Math.cos(0.3), s = Math.sin(0.3);
+  for (let i = 0; i < 3; i++) { const y = T[4 + i], z = T[8 + i]; tilted[4 + i] = c * y + s * z; tilted[8 + i] = -s * y + c * z; }
+  const rep = r.ikine(tilted, { maxRestarts: 2 });
+  assert.strictEqual(rep.success, false);
+  assert.ok(/mask/.test(rep.reason), rep.reason);
+  const ok = r.ikine(tilted, { mask: [1, 1, 0, 0, 0, 1] });
+  assert.ok(ok.success, ok.reason);
+  const back = r.fkine(ok.q);
+  assert.ok(Math.abs(back[12] - T[12]) < 1e-9 && Math.abs(back[13] - T[13]) < 1e-9);
+  checks++;
+}
+
+// options: named errors, unknown fields refused; bad T named; the instance keeps working
+{
+  const r = Robot.preset('puma560');
+  const T = r.fkine([0, 0, 0, 0, 0, 0]);
+  throwsNaming(() => r.ikine(T, { tolerence: 1e-9 }), 'options.tolerence', 'unknown option');
+  throwsNaming(() => r.ikine(T, { method: 'bfgs' }), 'options.method', 'unknown method');
+  throwsNaming(() => r.ikine(T, { tolerance: -1 }), 'options.tolerance', 'negative tolerance');
+  throwsNaming(() => r.ikine(T, { maxIterations: 2.5 }), 'options.maxIterations', 'fractional count');
+  throwsNaming(() => r.ikine(T, { q0: [0, 0] }), 'options.q0', 'short q0');
+  throwsNaming(() => r.ikine(T, { mask: [1, 1, 1] }), 'options.mask', 'short mask');
+  throwsNaming(() => r.ikine(T, { weights: [1, 1, 1, 1, 1, 0] }), 'options.weights', 'zero weight');
+  throwsNaming(() => r.ikine(T, 'fast'), 'options', 'a string');
+  throwsNaming(() => r.ikine([1, 2, 3]), 'T', 'short T');
+  throwsNaming(() => r.ikineAll(T, [0, 0]), 'q', 'short q');
+  const rep = r.ikine(T, { q0: new Float64Array(6), seed: 7, tolerance: 1e-10, maxRestarts: 5, timeBudgetMs: 100, mask: new Float64Array([1, 1, 1, 1, 1, 1]), weights: [1, 1, 1, 1, 1, 1] });
+  assert.ok(rep.success && maxdiff(r.fkine(rep.q), T) < 1e-9, rep.reason);
+  assert.ok(typeof rep.branch === 'string', 'branch reported for an arm with a closed form');
+  checks++;
+}
+
+console.log(`ik.test: ${checks} checks passed`);
