@@ -28,8 +28,10 @@ struct Preset {
     configurations: &'static [(&'static str, &'static [f64])],
 }
 
+// The toolbox's qn has q3 = pi, outside its own joint-3 limits [-225, 45] deg; -pi is the same pose
+// within them, so the page opens on qn without a limit warning.
 const PUMA_CONFIGS: &[(&str, &[f64])] =
-    &[("qz", &[0.0; 6]), ("qr", &[0.0, H, -H, 0.0, 0.0, 0.0]), ("qs", &[0.0, 0.0, -H, 0.0, 0.0, 0.0]), ("qn", &[0.0, PI / 4.0, PI, 0.0, PI / 4.0, 0.0])];
+    &[("qz", &[0.0; 6]), ("qr", &[0.0, H, -H, 0.0, 0.0, 0.0]), ("qs", &[0.0, 0.0, -H, 0.0, 0.0, 0.0]), ("qn", &[0.0, PI / 4.0, -PI, 0.0, PI / 4.0, 0.0])];
 
 const PRESETS: &[Preset] = &[
     Preset {
@@ -219,6 +221,7 @@ mod tests {
             assert!((t[(i, 3)] - want[i]).abs() < 5e-5, "{i}: {}", t[(i, 3)]);
         }
         assert!((r.manipulability(&qn).unwrap() - 0.0786).abs() < 5e-5);
+        assert!(r.within_limits(&qn, 0.0), "qn is within the joint limits");
         let qr = r.configuration("qr").unwrap().to_vec();
         assert_eq!(r.singularity(&qr).unwrap().rank, 5);
     }
