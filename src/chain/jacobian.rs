@@ -238,8 +238,16 @@ fn geometric_causes(robot: &Robot, axes: &[JointAxis], tool: &Matrix4<f64>) -> V
         }
         if a.direction.cross(&b.direction).norm() < 1e-6 {
             let normal = a.direction.cross(&(b.origin - a.origin));
-            if normal.norm() > 1e-9 && (point - a.origin).dot(&normal.normalize()).abs() < 1e-6 {
-                out.push(format!("elbow singularity: the {label} lies in the plane of the parallel axes of joints {} and {} (arm fully stretched or folded)", w + 1, w + 2));
+            // what the pair positions: the wrist centre if there is one, else the next joint's axis
+            // (a UR elbow, a planar arm's third joint), else the tool point
+            let p = match (wrist_centre(axes), axes.get(w + 2)) {
+                (Some(c), _) => c,
+                (None, Some(next)) => next.origin,
+                (None, None) => point,
+            };
+            if normal.norm() > 1e-9 && (p - a.origin).dot(&normal.normalize()).abs() < 1e-6 {
+                let what = if wrist_centre(axes).is_some() || w + 2 >= axes.len() { label.to_string() } else { format!("axis of joint {}", w + 3) };
+                out.push(format!("elbow singularity: the {what} lies in the plane of the parallel axes of joints {} and {} (arm fully stretched or folded)", w + 1, w + 2));
             }
         }
     }
@@ -302,6 +310,17 @@ mod tests {
         let rep = r.singularity(&q).unwrap();
         assert!(rep.singular, "{:?}", rep.singular_values);
         assert!(rep.causes.iter().any(|c| c.starts_with("shoulder")), "{:?}", rep.causes);
+    }
+
+    #[test]
+    fn stretched_ur5_and_planar_arms_are_elbow_singular() {
+        let ur5 = preset("ur5").unwrap();
+        let rep = ur5.singularity(&[0.3, -0.7, 0.0, 0.4, 1.1, 0.2]).unwrap();
+        assert!(rep.singular);
+        assert!(rep.causes.iter().any(|c| c.starts_with("elbow") && c.contains("joints 2 and 3")), "{:?}", rep.causes);
+        let planar = preset("planar3").unwrap();
+        let rep = planar.singularity(&[0.4, 0.0, 0.9]).unwrap();
+        assert!(rep.singular && rep.causes.iter().any(|c| c.starts_with("elbow") && c.contains("joints 1 and 2")), "{:?}", rep.causes);
     }
 
     #[test]
