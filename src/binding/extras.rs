@@ -25,8 +25,6 @@ struct SymbolicMatrixOut {
     mathml: String,
     /// Rows of LaTeX entries.
     entries: Vec<Vec<String>>,
-    /// Rows of plain-text entries (`c1*c23 - s1*s4`).
-    plain: Vec<Vec<String>>,
 }
 
 #[derive(Serialize)]
@@ -51,7 +49,6 @@ fn matrix_out(name: &str, pre: usize, post: usize, m: &SymbolicMatrix) -> Symbol
         latex: symbolic::render::latex_matrix(name, pre, post, m),
         mathml: symbolic::render::mathml_matrix(name, pre, post, m),
         entries: m.iter().map(|r| r.iter().map(symbolic::latex).collect()).collect(),
-        plain: m.iter().map(|r| r.iter().map(symbolic::plain).collect()).collect(),
     }
 }
 
@@ -66,9 +63,9 @@ fn symbolic_out(fk: &SymbolicFk) -> Result<JsValue, JsError> {
 }
 
 /// Closed-form forward kinematics of a robot description (the object `new Robot` takes):
-/// `{ convention, links: [{ name, latex, mathml, entries, plain }], total: {...}, symbols:
-/// [{ name, latex, value, variable }] }`. `entries` and `plain` are 4 rows of 4 strings (LaTeX and
-/// plain text); `latex` and `mathml` the whole matrix (`mathml` a `<math display="block">`).
+/// `{ convention, links: [{ name, latex, mathml, entries }], total: {...}, symbols: [{ name,
+/// latex, value, variable }] }`. `entries` are 4 rows of 4 LaTeX strings; `latex` and `mathml`
+/// the whole matrix (`mathml` a `<math display="block">` element).
 /// Notation: `c1 = cos(theta_1)`, `s23 = sin(theta_2 + theta_3)`, lengths `a_i`, `d_i` (modified DH:
 /// `a_{i-1}`); `total` is `0T_n = A_1 ... A_n` without the robot's base and tool.
 #[wasm_bindgen(js_name = symbolicFkine)]
@@ -271,35 +268,11 @@ impl JsMobileManipulator {
         JsRobot::from_core(self.inner.robot().clone())
     }
 
-    /// `to_T_from` (16 numbers).
-    pub fn transform(&self, from: JsValue, to: JsValue) -> Result<Float64Array, JsError> {
-        let (from, to) = (text("from", &from)?, text("to", &to)?);
-        Ok(iso_out(&self.inner.tree().transform(&from, &to).map_err(js_error)?))
-    }
-
-    /// Point `p` written in `from`, re-expressed in `to`, e.g. a lidar return into the world.
-    #[wasm_bindgen(js_name = transformPoint)]
-    pub fn transform_point(&self, from: JsValue, to: JsValue, p: JsValue) -> Result<Float64Array, JsError> {
-        let (from, to) = (text("from", &from)?, text("to", &to)?);
-        transform_point_out(self.inner.tree(), &from, &to, &p)
-    }
-
-    /// Free vector `v` written in `from`, re-expressed in `to`.
-    #[wasm_bindgen(js_name = transformVector)]
-    pub fn transform_vector(&self, from: JsValue, to: JsValue, v: JsValue) -> Result<Float64Array, JsError> {
-        let (from, to) = (text("from", &from)?, text("to", &to)?);
-        transform_vector_out(self.inner.tree(), &from, &to, &v)
-    }
-
-    /// `[{ name, parent }]`.
-    pub fn frames(&self) -> Result<JsValue, JsError> {
-        frames_out(self.inner.tree())
-    }
-
-    /// `world_T_frame` of every frame in `frames()` order, 16 numbers each.
-    #[wasm_bindgen(js_name = worldTransforms)]
-    pub fn world_transforms(&self) -> Float64Array {
-        world_transforms_out(self.inner.tree())
+    /// A snapshot of the frame tree (a `FrameTree`: `transform`, `transformPoint`,
+    /// `transformVector`, `frames`, `worldTransforms`), e.g. `m.tree().transformPoint("lidar",
+    /// "world", p)`. Take a new one after driving or moving the arm.
+    pub fn tree(&self) -> JsFrameTree {
+        JsFrameTree { inner: self.inner.tree().clone() }
     }
 }
 
@@ -331,9 +304,21 @@ fn opt_index(i: Option<usize>) -> JsValue {
     i.map_or(JsValue::NULL, |i| JsValue::from_f64(i as f64))
 }
 
-/// Flattens fixed-size rows into one `Float64Array`.
-fn flat<const N: usize>(rows: impl Iterator<Item = [f64; N]>) -> Float64Array {
-    let v: Vec<f64> = rows.flat_map(|r| r.into_iter()).collect();
+/// 3D points back to back in one `Float64Array` (3 numbers each).
+fn points3(points: &[Vector3<f64>]) -> Float64Array {
+    let mut v = Vec::with_capacity(3 * points.len());
+    for p in points {
+        v.extend_from_slice(p.as_slice());
+    }
+    f64_array(&v)
+}
+
+/// 2D points back to back (2 numbers each).
+fn points2(points: &[Vector2<f64>]) -> Float64Array {
+    let mut v = Vec::with_capacity(2 * points.len());
+    for p in points {
+        v.extend_from_slice(p.as_slice());
+    }
     f64_array(&v)
 }
 
@@ -355,16 +340,16 @@ fn params_value(arg: &str, v: JsValue, allowed: &[&str]) -> Result<serde_json::V
 fn field(v: &serde_json::Value, key: &str, default: f64) -> Result<f64, JsError> {
     match v.get(key) {
         None | Some(serde_json::Value::Null) => Ok(default),
-        Some(x) => x.as_f64().filter(|x| x.is_finite()).ok_or_else(|| js_error(Error::new(key, format!("must be a finite number, got {x}")))),
+        Some(x) => x.as_f64().filter(|x| x.is_finite()).ok_or_else(|| js_error(Error::new(key, "must be a finite number"))),
     }
 }
 
 /// `N` finite numbers from a JSON array; errors name `arg`.
 fn json_numbers<const N: usize>(x: &serde_json::Value, arg: &str) -> Result<[f64; N], JsError> {
-    let a = x.as_array().filter(|a| a.len() == N).ok_or_else(|| js_error(Error::new(arg, format!("must be {N} numbers, got {x}"))))?;
+    let a = x.as_array().filter(|a| a.len() == N).ok_or_else(|| js_error(Error::new(arg, format!("must be an array of {N} numbers"))))?;
     let mut out = [0.0; N];
     for (i, e) in a.iter().enumerate() {
-        out[i] = e.as_f64().filter(|x| x.is_finite()).ok_or_else(|| js_error(Error::new(format!("{arg}[{i}]"), format!("must be a finite number, got {e}"))))?;
+        out[i] = e.as_f64().filter(|x| x.is_finite()).ok_or_else(|| js_error(Error::new(format!("{arg}[{i}]"), "must be a finite number")))?;
     }
     Ok(out)
 }
@@ -447,7 +432,7 @@ impl JsDelta {
         let a = numbers_n("angles", &angles, 3).map_err(js_error)?;
         let r = self.inner.fkine(&[a[0], a[1], a[2]]).map_err(js_error)?;
         Ok(object(&[
-            ("solutions", flat(r.solutions.iter().map(|p| [p.x, p.y, p.z])).into()),
+            ("solutions", points3(&r.solutions).into()),
             ("chosen", opt_index(r.chosen)),
             ("position", r.chosen.map_or(JsValue::NULL, |i| f64_array(r.solutions[i].as_slice()).into())),
             ("reason", opt_str(&r.reason)),
@@ -475,7 +460,7 @@ impl JsDelta {
     pub fn workspace(&self, count: f64, seed: f64) -> Result<JsValue, JsError> {
         let (count, seed) = (whole("count", count)?, whole("seed", seed)?);
         let (pts, m) = self.inner.workspace(count as usize, seed).map_err(js_error)?;
-        Ok(object(&[("points", flat(pts.iter().map(|p| [p.x, p.y, p.z])).into()), ("measure", f64_array(&m).into())]))
+        Ok(object(&[("points", points3(&pts).into()), ("measure", f64_array(&m).into())]))
     }
 
     /// Points for drawing at motor `angles`: `{ motors, elbows, attachments: Float64Array(9) each
@@ -487,10 +472,14 @@ impl JsDelta {
         let d = &self.inner;
         let fk = d.fkine(&th).map_err(js_error)?;
         let p = fk.chosen.map(|i| fk.solutions[i]);
+        let centre = p.unwrap_or_else(Vector3::zeros);
+        let motors = [d.motor(0), d.motor(1), d.motor(2)];
+        let elbows = [d.elbow(0, th[0]), d.elbow(1, th[1]), d.elbow(2, th[2])];
+        let attachments = [centre + d.attachment(0), centre + d.attachment(1), centre + d.attachment(2)];
         Ok(object(&[
-            ("motors", flat((0..3).map(|i| d.motor(i).into())).into()),
-            ("elbows", flat((0..3).map(|i| d.elbow(i, th[i]).into())).into()),
-            ("attachments", flat((0..3).map(|i| (p.unwrap_or_else(Vector3::zeros) + d.attachment(i)).into())).into()),
+            ("motors", points3(&motors).into()),
+            ("elbows", points3(&elbows).into()),
+            ("attachments", points3(&attachments).into()),
             ("effector", p.map_or(JsValue::NULL, |p| f64_array(p.as_slice()).into())),
         ]))
     }
@@ -550,7 +539,7 @@ impl JsFiveBar {
         Ok(object(&[
             ("reachable", r.reachable.into()),
             ("angles", r.angles.map_or(JsValue::NULL, |a| f64_array(&a).into())),
-            ("solutions", flat(r.solutions.into_iter()).into()),
+            ("solutions", f64_array(&r.solutions.concat()).into()),
             ("reason", opt_str(&r.reason)),
         ]))
     }
@@ -561,7 +550,7 @@ impl JsFiveBar {
         let a = numbers_n("angles", &angles, 2).map_err(js_error)?;
         let r = self.inner.fkine(&[a[0], a[1]]).map_err(js_error)?;
         Ok(object(&[
-            ("solutions", flat(r.solutions.iter().map(|p| [p.x, p.y])).into()),
+            ("solutions", points2(&r.solutions).into()),
             ("chosen", opt_index(r.chosen)),
             ("position", r.chosen.map_or(JsValue::NULL, |i| f64_array(r.solutions[i].as_slice()).into())),
             ("reason", opt_str(&r.reason)),
@@ -589,8 +578,8 @@ impl JsFiveBar {
         let f = &self.inner;
         let fk = f.fkine(&[a[0], a[1]]).map_err(js_error)?;
         Ok(object(&[
-            ("motors", flat((0..2).map(|i| f.motor(i).into())).into()),
-            ("elbows", flat((0..2).map(|i| f.elbow(i, a[i]).into())).into()),
+            ("motors", points2(&[f.motor(0), f.motor(1)]).into()),
+            ("elbows", points2(&[f.elbow(0, a[0]), f.elbow(1, a[1])]).into()),
             ("end", fk.chosen.map_or(JsValue::NULL, |i| f64_array(fk.solutions[i].as_slice()).into())),
         ]))
     }
@@ -608,7 +597,7 @@ fn grid_out(g: &crate::workspace::Grid2) -> JsValue {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Mechanism counts
+// Mechanism counts (`grueblerKutzbach` and `lectureDof` are in binding/robot.rs)
 
 fn space(v: &JsValue) -> Result<crate::chain::MechanismSpace, JsError> {
     match text("space", v)?.as_str() {
@@ -616,17 +605,6 @@ fn space(v: &JsValue) -> Result<crate::chain::MechanismSpace, JsError> {
         "planar" => Ok(crate::chain::MechanismSpace::Planar),
         other => Err(js_error(Error::new("space", format!("{other:?} is not \"spatial\" (lambda = 6) or \"planar\" (lambda = 3)")))),
     }
-}
-
-/// Gruebler-Kutzbach mobility `lambda (N - 1 - J) + sum f_i`: `space` `"spatial"` | `"planar"`,
-/// `links` counting the ground, `jointFreedoms` one number per joint (1 for R or P, 3 for S, ...).
-#[wasm_bindgen(js_name = grueblerKutzbach)]
-pub fn gruebler_kutzbach(space_name: JsValue, links: f64, joint_freedoms: JsValue) -> Result<f64, JsError> {
-    let s = space(&space_name)?;
-    let n = whole("links", links)?;
-    let f = numbers("jointFreedoms", &joint_freedoms).map_err(js_error)?;
-    let f = f.iter().enumerate().map(|(i, &x)| whole(&format!("jointFreedoms[{i}]"), x).map(|x| x.min(6) as u32)).collect::<Result<Vec<u32>, JsError>>()?;
-    Ok(crate::chain::gruebler_kutzbach(s, n.min(1 << 30) as usize, &f) as f64)
 }
 
 /// Loops `L = J - N + 1` (N counts the ground); for a symmetric parallel manipulator L = m - 1.
@@ -715,7 +693,7 @@ pub fn sample_workspace(robot: &JsRobot, count: f64, seed: f64) -> Result<JsValu
         crate::workspace::Measure::Translational { rank } => ("translational", rank),
     };
     Ok(object(&[
-        ("points", flat(s.points.iter().map(|p| [p.x, p.y, p.z])).into()),
+        ("points", points3(&s.points).into()),
         ("manipulability", f64_array(&s.manipulability).into()),
         ("measure", JsValue::from_str(measure)),
         ("rank", (rank as f64).into()),

@@ -135,9 +135,10 @@ pub enum Length {
     D,
 }
 
-/// One factor of a term. The derived order (lengths first, then trigonometric factors by their
-/// lowest joint) is the order in which the lecture and Craig write products: `a_2 c_1 c_{23}`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+/// One factor of a term. Ordered as the lecture and Craig write products: lengths first, then
+/// trigonometric factors by their lowest joint, cos before sin of the same angle
+/// (`a_2 c_1 s_{23} s_5 c_6`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Factor {
     /// A DH length: `link` is the 0-based row of the DH table it comes from; `label` the
     /// subscript shown (`2` for a_2).
@@ -147,6 +148,30 @@ pub enum Factor {
     /// `sin(A)`.
     Sin(Angle),
 }
+
+impl Ord for Factor {
+    fn cmp(&self, other: &Self) -> Ordering {
+        match (self, other) {
+            (Factor::Param { kind: k1, label: l1, .. }, Factor::Param { kind: k2, label: l2, .. }) => (k1, l1).cmp(&(k2, l2)),
+            (Factor::Param { .. }, _) => Ordering::Less,
+            (_, Factor::Param { .. }) => Ordering::Greater,
+            (a, b) => {
+                let (x, cx) = a.trig_angle().unwrap_or((&ZERO, true));
+                let (y, cy) = b.trig_angle().unwrap_or((&ZERO, true));
+                // cos (true) before sin (false) of the same angle
+                x.cmp(y).then(cy.cmp(&cx))
+            }
+        }
+    }
+}
+
+impl PartialOrd for Factor {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+const ZERO: Angle = Angle([0; MAX_JOINTS]);
 
 impl Factor {
     fn trig_angle(&self) -> Option<(&Angle, bool)> {

@@ -21,7 +21,7 @@
 //! gives zero joint torque `B^T f = 0` (Tsai's condition).
 
 use crate::error::{Error, Result};
-use nalgebra::{DMatrix, DVector};
+use nalgebra::DMatrix;
 use serde_json::Value;
 
 /// Tolerance for ranks and consistency (relative to the largest radius).
@@ -57,7 +57,7 @@ pub struct RoutingReport {
 }
 
 fn number(v: &Value, arg: &str) -> Result<f64> {
-    v.as_f64().filter(|x| x.is_finite()).ok_or_else(|| Error::new(arg, format!("must be a finite number, got {v}")))
+    v.as_f64().filter(|x| x.is_finite()).ok_or_else(|| Error::new(arg, "must be a finite number"))
 }
 
 impl Routing {
@@ -137,21 +137,28 @@ impl Routing {
         self.radii.iter().flatten().fold(0.0, |m: f64, &r| m.max(r))
     }
 
+    /// `B theta` (m numbers) for `theta` of length n (by loops: B is tiny, and a general
+    /// matrix product would pull a whole GEMM kernel into the wasm).
+    fn apply(&self, theta: &[f64]) -> Vec<f64> {
+        let b = self.structure_matrix();
+        (0..self.tendons()).map(|k| (0..self.joints()).map(|i| b[(k, i)] * theta[i]).sum()).collect()
+    }
+
     /// Tendon displacements `x = B theta` and driving-pulley angles `x_k / r_{k,1}` for joint
     /// angles `theta`.
     pub fn map(&self, theta: &[f64]) -> Result<(Vec<f64>, Vec<f64>)> {
         crate::error::check_len("q", theta, self.joints())?;
-        let x = self.structure_matrix() * DVector::from_column_slice(theta);
+        let x = self.apply(theta);
         let angles = x.iter().enumerate().map(|(k, xk)| xk / self.radii[k][0]).collect();
-        Ok((x.iter().copied().collect(), angles))
+        Ok((x, angles))
     }
 
     /// Rank, solvability and (for n + 1 tendons) tension controllability.
     pub fn validate(&self) -> RoutingReport {
         let (m, n) = (self.tendons(), self.joints());
-        let b = self.structure_matrix();
-        let sv = b.clone().svd(false, false).singular_values;
-        let rank = sv.iter().filter(|&&s| s > TOLERANCE * self.scale()).count();
+        let b = self.rows();
+        let mut echelon = b.clone();
+        let rank = row_reduce(&mut echelon, n, TOLERANCE * self.scale()).len();
         let solvable = rank == n;
         let mut report = RoutingReport { tendons: m, joints: n, rank, solvable, tension_controllable: None, tensions: None, reason: None };
         if !solvable {
@@ -163,52 +170,89 @@ impl Routing {
             return report;
         }
         if m == n + 1 {
-            // the left null space of B is one-dimensional: the eigenvector of B B^T for its zero
-            // eigenvalue, i.e. the last left singular vector of the square m x m matrix B B^T
-            let bbt = &b * b.transpose();
-            let svd = bbt.svd(true, false);
-            let (mut at, mut smallest) = (0, f64::INFINITY);
-            for (i, &s) in svd.singular_values.iter().enumerate() {
-                if s < smallest {
-                    smallest = s;
-                    at = i;
-                }
+            // B^T f = 0 has a one-dimensional solution space (rank n, m = n + 1 unknowns): in
+            // reduced row-echelon form of B^T one column is free; set that tension to 1
+            let mut bt: Vec<Vec<f64>> = (0..n).map(|i| (0..m).map(|k| b[k][i]).collect()).collect();
+            let pivots = row_reduce(&mut bt, m, TOLERANCE * self.scale());
+            let free = (0..m).find(|c| !pivots.contains(c)).unwrap_or(m - 1);
+            let mut f = vec![0.0; m];
+            f[free] = 1.0;
+            for (r, &c) in pivots.iter().enumerate() {
+                f[c] = -bt[r][free];
             }
-            if let Some(u) = svd.u {
-                let f: Vec<f64> = u.column(at).iter().copied().collect();
-                let sign = if f.iter().sum::<f64>() < 0.0 { -1.0 } else { 1.0 };
-                let f: Vec<f64> = f.iter().map(|x| x * sign).collect();
-                let positive = f.iter().all(|&x| x > TOLERANCE);
-                report.tension_controllable = Some(positive);
-                if positive {
-                    report.tensions = Some(f);
-                } else {
-                    report.reason = Some("not tension-controllable: no all-positive tendon tensions give zero joint torque, so some joint cannot be held by pulling alone".into());
-                }
+            let norm = f.iter().map(|x| x * x).sum::<f64>().sqrt();
+            let sign = if f.iter().sum::<f64>() < 0.0 { -1.0 } else { 1.0 };
+            f.iter_mut().for_each(|x| *x *= sign / norm);
+            let positive = f.iter().all(|&x| x > TOLERANCE);
+            report.tension_controllable = Some(positive);
+            if positive {
+                report.tensions = Some(f);
+            } else {
+                report.reason = Some("not tension-controllable: no all-positive tendon tensions give zero joint torque, so some joint cannot be held by pulling alone".into());
             }
         }
         report
     }
 
-    /// Joint angles from driving-pulley angles (the inverse of [`Routing::map`]). An unsolvable
-    /// routing, or pulley angles no joint angles produce (with more tendons than joints), is an
-    /// error that says so.
+    /// Joint angles from driving-pulley angles (the inverse of [`Routing::map`]): Gaussian
+    /// elimination on `[B | x]`. An unsolvable routing, or pulley angles no joint angles produce
+    /// (possible with more tendons than joints), is an error that says so.
     pub fn inverse(&self, pulley_angles: &[f64]) -> Result<Vec<f64>> {
         crate::error::check_len("pulleyAngles", pulley_angles, self.tendons())?;
         let report = self.validate();
         if !report.solvable {
             return Err(Error::new("routing", report.reason.unwrap_or_default()));
         }
-        let x = DVector::from_iterator(self.tendons(), pulley_angles.iter().enumerate().map(|(k, a)| a * self.radii[k][0]));
-        let b = self.structure_matrix();
-        let svd = b.clone().svd(true, true);
-        let theta = svd.solve(&x, TOLERANCE * self.scale()).map_err(|e| Error::new("routing", format!("could not be inverted: {e}")))?;
-        let residual = (&b * &theta - &x).norm();
-        if residual > 1e-9 * (1.0 + x.norm()) {
-            return Err(Error::new("pulleyAngles", format!("are inconsistent with the routing: no joint angles produce them (residual {residual:.3e} in tendon displacement); with more tendons than joints the pulleys are coupled")));
+        let n = self.joints();
+        let mut aug = self.rows();
+        for (k, row) in aug.iter_mut().enumerate() {
+            row.push(pulley_angles[k] * self.radii[k][0]);
         }
-        Ok(theta.iter().copied().collect())
+        let pivots = row_reduce(&mut aug, n + 1, TOLERANCE * self.scale());
+        // rank B = n, so the first n pivots are the joints; a pivot in the x column means the
+        // tendon displacements contradict each other
+        if pivots.len() > n {
+            return Err(Error::new("pulleyAngles", "are inconsistent with the routing: no joint angles produce them (with more tendons than joints the pulleys are coupled)"));
+        }
+        Ok((0..n).map(|r| aug[r][n]).collect())
     }
+
+    /// B as rows.
+    fn rows(&self) -> Vec<Vec<f64>> {
+        let b = self.structure_matrix();
+        (0..self.tendons()).map(|k| (0..self.joints()).map(|i| b[(k, i)]).collect()).collect()
+    }
+}
+
+/// Reduced row-echelon form of the first `cols` columns of `a` (rows of equal length), in place,
+/// with partial pivoting; entries below `tol` count as zero. Returns the pivot columns, by row.
+/// (The matrices here are a few tendons by a few joints: elimination is exact enough and far
+/// smaller in wasm than a general decomposition.)
+fn row_reduce(a: &mut [Vec<f64>], cols: usize, tol: f64) -> Vec<usize> {
+    let mut pivots = Vec::new();
+    let mut r = 0;
+    for c in 0..cols {
+        if r == a.len() {
+            break;
+        }
+        let best = (r..a.len()).fold(r, |b, i| if a[i][c].abs() > a[b][c].abs() { i } else { b });
+        if a[best][c].abs() <= tol {
+            continue;
+        }
+        a.swap(r, best);
+        let p = a[r][c];
+        a[r].iter_mut().for_each(|x| *x /= p);
+        let pivot_row = a[r].clone();
+        for (i, row) in a.iter_mut().enumerate() {
+            if i != r && row[c] != 0.0 {
+                let k = row[c];
+                row.iter_mut().zip(&pivot_row).for_each(|(x, y)| *x -= k * y);
+            }
+        }
+        pivots.push(c);
+        r += 1;
+    }
+    pivots
 }
 
 #[cfg(test)]
@@ -252,7 +296,9 @@ mod tests {
         // B^T f = 0 for the reported tensions (independent: the torque balance itself)
         let f = rep.tensions.unwrap();
         let b = finger().structure_matrix();
-        assert!((b.transpose() * DVector::from_vec(f)).norm() < 1e-12);
+        for i in 0..2 {
+            assert!((0..3).map(|k| b[(k, i)] * f[k]).sum::<f64>().abs() < 1e-12);
+        }
         // two tendons on the same side of both joints: rank 1, not solvable
         let same = Routing::new(vec![vec![0.01, 0.01], vec![0.02, 0.02]], vec![vec![1, 1], vec![1, 1]]).unwrap();
         let rep = same.validate();

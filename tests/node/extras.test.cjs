@@ -43,37 +43,41 @@ let seed = 12345;
 const rand = () => { seed = (seed * 1103515245 + 12345) % 2147483648; return seed / 2147483648; };
 
 // ---------------------------------------------------------------------------------------------
-test('symbolic fkine evaluates to numeric fkine (plain-JS evaluator of the plain strings)', () => {
-  // evaluate the `plain` strings ourselves: c1 -> cos(theta_1), s23 -> sin(theta_2 + theta_3), a2, d4
-  for (const name of ['puma560', 'puma560_modified', 'stanford', 'planar3', 'ur5']) {
+test('symbolic fkine evaluates to numeric fkine (a plain-JS evaluator of the LaTeX entries)', () => {
+  // evaluate the LaTeX ourselves: c_{1} -> cos(theta_1), s_{23} -> sin(theta_2 + theta_3), a_{2}, d_{4}
+  for (const name of ['puma560', 'puma560_modified', 'stanford', 'planar3', 'ur5', 'cobra600', 'panda']) {
     const robot = pkg.Robot.preset(name);
     const desc = robot.description();
     const sym = pkg.symbolicFkine(desc);
     const viaMethod = robot.symbolicFkine();
-    assert.deepStrictEqual(viaMethod.total.plain, sym.total.plain);
+    assert.deepStrictEqual(viaMethod.total.entries, sym.total.entries);
     assert.strictEqual(sym.links.length, robot.dof);
     const modified = desc.convention === 'modified';
     for (let k = 0; k < 5; k++) {
       const q = desc.links.map(() => (rand() - 0.5) * 4);
       const theta = desc.links.map((l, i) => (l.joint === 'P' ? 0 : l.theta + q[i]));
+      const angle = (sub) => {
+        // "23" = theta_2 + theta_3, "9,10" for joints from 10 on, "1+2-4" with explicit signs
+        if (/^[0-9,]+$/.test(sub)) return (sub.includes(',') ? sub.split(',') : sub.split('')).reduce((s, j) => s + theta[Number(j) - 1], 0);
+        return (sub.match(/[+-]?\d+/g) || []).reduce((s, t) => s + Math.sign(Number(t) || 1) * theta[Math.abs(Number(t)) - 1], 0);
+      };
       const value = (tok) => {
-        const m = /^([csad])(\d+)$/.exec(tok);
-        if (!m) return Number(tok);
-        const idx = m[2].split('').map(Number);
-        if (m[1] === 'c') return Math.cos(idx.reduce((s, j) => s + theta[j - 1], 0));
-        if (m[1] === 's') return Math.sin(idx.reduce((s, j) => s + theta[j - 1], 0));
+        const m = /^([csad])_\{([^}]*)\}$/.exec(tok);
+        if (!m) { assert.ok(/^[0-9.]+$/.test(tok), `token ${tok}`); return Number(tok); }
+        if (m[1] === 'c') return Math.cos(angle(m[2]));
+        if (m[1] === 's') return Math.sin(angle(m[2]));
         const j = Number(m[2]);
         if (m[1] === 'a') return desc.links[modified ? j : j - 1].a;
         const l = desc.links[j - 1];
         return l.d + (l.joint === 'P' ? q[j - 1] : 0);
       };
-      const evalPlain = (s) => s.replace(/ - /g, ' + -').split(' + ').reduce((acc, term) => {
+      const evalLatex = (s) => s.replace(/ - /g, ' + -').split(' + ').reduce((acc, term) => {
         let sign = 1;
         if (term.startsWith('-')) { sign = -1; term = term.slice(1); }
-        return acc + sign * term.split('*').reduce((p, f) => p * value(f), 1);
+        return acc + sign * term.split(' ').reduce((p, f) => p * value(f), 1);
       }, 0);
       const T = [];
-      for (let c = 0; c < 4; c++) for (let r = 0; r < 4; r++) T.push(evalPlain(sym.total.plain[r][c]));
+      for (let c = 0; c < 4; c++) for (let r = 0; r < 4; r++) T.push(evalLatex(sym.total.entries[r][c]));
       // fkine = base * 0T_n * tool
       const base = pkg.transformInverse(desc.base), tool = pkg.transformInverse(desc.tool);
       const want = mul4(mul4(base, Array.from(robot.fkine(q))), tool);
@@ -128,8 +132,11 @@ test('vehicle: driving the base moves the arm and sensors with it', () => {
   // world_T_tool = world_T_base * base_T_mount * fkine(q), mount = Trans(0.25, 0, 0.40)
   const arm = m.robot();
   const want = mul4(mul4(mul4(transl(x, y, 0), rotz(h)), transl(0.25, 0, 0.4)), Array.from(arm.fkine(q)));
-  close(Array.from(m.transform('tool', 'world')), want, 1e-12, 'tool in world');
-  const names = m.frames().map((f) => f.name);
+  close(Array.from(m.tree().transform('tool', 'world')), want, 1e-12, 'tool in world');
+  // a lidar return 4 m ahead, into the world: world_T_base * Trans(-0.2, 0, 0.8) * p
+  const lidar = mul4(mul4(transl(x, y, 0), rotz(h)), transl(-0.2, 0, 0.8));
+  close(Array.from(m.tree().transformPoint('lidar', 'world', [4, 0, 0])), apply(lidar, [4, 0, 0]), 1e-12, 'lidar point');
+  const names = m.tree().frames().map((f) => f.name);
   for (const n of ['base', 'lidar', 'imu', 'camera', 'link6', 'tool']) assert.ok(names.includes(n), n);
   throwsNaming(() => m.setJoints([1, 2]), 'q', 'short q');
   throwsNaming(() => m.drive(NaN, 0, 1), 'v', 'NaN v');
