@@ -143,7 +143,7 @@ await check('camera: projection, inverse projection and depth order', async () =
 await check('every control has an accessible name and is reachable by keyboard', async () => {
   const r = await page.evaluate(() => {
     const missing = [];
-    const controls = [...document.querySelectorAll('input, select, textarea, button, canvas')].filter((el) => el.offsetParent !== null);
+    const controls = [...document.querySelectorAll('input, select, textarea, button, canvas:not([aria-hidden=true])')].filter((el) => el.offsetParent !== null);
     for (const el of controls) {
       const named = el.getAttribute('aria-label') || (el.labels && el.labels.length) || el.closest('label') || (el.tagName === 'BUTTON' && el.textContent.trim());
       const focusable = el.tabIndex >= 0 && !el.disabled;
@@ -490,7 +490,31 @@ await check('frame time: a slider move on the 7-DOF Panda (measured, not asserte
   measurements.push(`7-DOF Panda slider move, ${t.length} frames (kinematics + canvas drawing + all panels): ${f(stat('total'))}`);
   measurements.push(`   of which kinematics (5 core calls): ${f(stat('kinematics'))}; drawing: ${f(stat('draw'))}; panels: ${f(stat('panels'))}`);
   await shot(page, '10-panda-all-frames-view');
-  return `${t.length} frames, total ${f(stat('total'))}`;
+  // The same move with the canvas rasterised inside the measurement: a 1-pixel read-back forces
+  // Chromium to finish drawing (software rasterisation here: --disable-gpu). On its own page,
+  // because read-backs make Chromium print a performance hint on the console.
+  const bench = await browser.newPage({ viewport: { width: 1280, height: 900 }, deviceScaleFactor: 2 });
+  await bench.goto(`${BASE}#robot=panda&frames=all`);
+  await bench.waitForSelector('body[data-ready=true]', { timeout: 10000 });
+  const full = await bench.evaluate(() => {
+    const app = window.__armature;
+    const ctx = document.getElementById('canvas').getContext('2d');
+    const q = Float64Array.from(app.q);
+    const times = [];
+    for (let k = 0; k < 200; k++) {
+      q[3] = -2.2 + 0.6 * Math.sin(k / 15);
+      const t0 = performance.now();
+      app.setQ(q);
+      app.renderNow();
+      ctx.getImageData(0, 0, 1, 1);
+      times.push(performance.now() - t0);
+    }
+    return times.sort((a, b) => a - b);
+  });
+  await bench.close();
+  const fs_ = { median: full[100], p95: full[190], max: full[199] };
+  measurements.push(`   the same with rasterisation forced inside the measurement (200 frames, software raster, 2x device pixels): ${f(fs_)}`);
+  return `${t.length} frames, JS work ${f(stat('total'))}; with rasterisation ${f(fs_)}`;
 });
 
 await page.close();

@@ -78,7 +78,7 @@ export function buildScene(frames, tool, desc, q, opts) {
 
   const segment = (a, b, width, colour) => {
     // Long segments are split so that depth order stays right against nearby joints.
-    const pieces = Math.max(1, Math.ceil(len(sub(b, a)) / (0.08 * L)));
+    const pieces = Math.max(1, Math.ceil(len(sub(b, a)) / (0.25 * L)));
     for (let k = 0; k < pieces; k++) {
       items.push({ kind: 'line', a: add(a, mul(sub(b, a), k / pieces)), b: add(a, mul(sub(b, a), (k + 1) / pieces)), width, colour });
     }
@@ -139,7 +139,7 @@ function triad(items, f, sub_, length, strong) {
 
 /** Side faces and caps of a cylinder along `z` (faces carry outward normals for culling). */
 function cylinder(items, c, x, y, z, radius, half, rgb, shift) {
-  const N = 14;
+  const N = 16;
   const centre = add(c, mul(z, shift));
   const ring = [];
   for (let k = 0; k < N; k++) {
@@ -148,13 +148,21 @@ function cylinder(items, c, x, y, z, radius, half, rgb, shift) {
   }
   const bottom = ring.map((r) => add(add(centre, mul(z, -half)), mul(r, radius)));
   const top = ring.map((r) => add(add(centre, mul(z, half)), mul(r, radius)));
-  for (let k = 0; k < N; k++) {
-    const k2 = (k + 1) % N;
-    const normal = mul(add(ring[k], ring[k2]), 0.5);
-    items.push({ kind: 'face', pts: [bottom[k], bottom[k2], top[k2], top[k]], normal, rgb });
-  }
-  items.push({ kind: 'face', pts: top, normal: z, rgb });
-  items.push({ kind: 'face', pts: bottom.slice().reverse(), normal: mul(z, -1), rgb });
+  // Drawn as its silhouette plus the cap that faces the viewer: two fills instead of a dozen faces
+  // (the canvas rasterises in software in headless Chromium, and fills are what cost).
+  items.push({ kind: 'cylinder', centre, z, bottom, top, rgb });
+}
+
+/** Convex hull of 2D points (Andrew's monotone chain), counter-clockwise. */
+export function convexHull(points) {
+  const p = points.slice().sort((a, b) => a[0] - b[0] || a[1] - b[1]);
+  if (p.length < 3) return p;
+  const cross = (o, a, b) => (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
+  const lower = [], upper = [];
+  for (const q of p) { while (lower.length >= 2 && cross(lower[lower.length - 2], lower[lower.length - 1], q) <= 0) lower.pop(); lower.push(q); }
+  for (let i = p.length - 1; i >= 0; i--) { const q = p[i]; while (upper.length >= 2 && cross(upper[upper.length - 2], upper[upper.length - 1], q) <= 0) upper.pop(); upper.push(q); }
+  upper.pop(); lower.pop();
+  return lower.concat(upper);
 }
 
 function box(items, c, x, y, z, w, half, rgb) {
@@ -176,15 +184,14 @@ function ellipsoid(items, centre, J, n, k) {
   for (let i = 0; i < 3; i++) for (let j = 0; j < 3; j++) for (let c = 0; c < n; c++) A[i][j] += J[6 * c + i] * J[6 * c + j];
   const { values, vectors } = symmetricEigen3(A);
   const axes = vectors.map((v, i) => mul(v, Math.sqrt(Math.max(values[i], 0)) * k));
-  const S = 36;
+  const S = 40;
   for (const [a, b] of [[0, 1], [0, 2], [1, 2]]) {
-    let prev = add(centre, axes[a]);
-    for (let s = 1; s <= S; s++) {
+    const pts = [];
+    for (let s = 0; s <= S; s++) {
       const t = (2 * Math.PI * s) / S;
-      const p = add(centre, add(mul(axes[a], Math.cos(t)), mul(axes[b], Math.sin(t))));
-      items.push({ kind: 'line', a: prev, b: p, width: 0, px: 1.5, colour: [160, 40, 170], alpha: 0.8 });
-      prev = p;
+      pts.push(add(centre, add(mul(axes[a], Math.cos(t)), mul(axes[b], Math.sin(t)))));
     }
+    items.push({ kind: 'polyline', pts, px: 1.5, colour: [160, 40, 170], alpha: 0.8 });
   }
 }
 
@@ -207,14 +214,29 @@ function grid(ctx, P, mode, size) {
   return step;
 }
 
-/** Paints `items` with camera `cam` on a context sized `width` x `height` CSS pixels. */
-export function drawScene(ctx, width, height, cam, items, size) {
+/**
+ * Paints the background, the ground grid and its scale on their own canvas (`ctx`), which only
+ * changes with the camera or the canvas size, not while a joint moves.
+ */
+export function drawGrid(ctx, width, height, cam, size) {
   const mode = cam.mode;
   const P = projector(cam, width, height);
-  ctx.clearRect(0, 0, width, height);
   ctx.fillStyle = '#fbfbfd';
   ctx.fillRect(0, 0, width, height);
-  const step = grid(ctx, P, cam.mode, size);
+  const step = grid(ctx, P, mode, size);
+  ctx.font = '12px system-ui, sans-serif';
+  ctx.textAlign = 'right';
+  ctx.textBaseline = 'top';
+  ctx.fillStyle = '#5b616e';
+  const plane = mode === 'xy' || mode === '3d' ? 'xy' : mode;
+  ctx.fillText(`grid: ${+step.toPrecision(3)} m squares (${plane} plane${mode === '3d' ? ', z = 0' : ''})`, width - 8, 8);
+  return step;
+}
+
+/** Paints `items` with camera `cam` on a transparent context sized `width` x `height` CSS pixels. */
+export function drawScene(ctx, width, height, cam, items) {
+  const P = projector(cam, width, height);
+  ctx.clearRect(0, 0, width, height);
   const light = [-0.4 * P.basis.forward[0] + 0.5 * P.basis.up[0] + 0.3 * P.basis.right[0], -0.4 * P.basis.forward[1] + 0.5 * P.basis.up[1] + 0.3 * P.basis.right[1], -0.4 * P.basis.forward[2] + 0.5 * P.basis.up[2] + 0.3 * P.basis.right[2]];
   const ll = Math.hypot(...light); light[0] /= ll; light[1] /= ll; light[2] /= ll;
 
@@ -222,7 +244,14 @@ export function drawScene(ctx, width, height, cam, items, size) {
   const overlay = [];
   for (const it of items) {
     if (it.kind === 'label' || it.kind === 'halo' || it.kind === 'target') { overlay.push(it); continue; }
-    if (it.kind === 'face') {
+    if (it.kind === 'cylinder') {
+      const b = it.bottom.map(P.project), t = it.top.map(P.project);
+      const facing = dot(it.z, P.toViewer(it.centre));
+      drawable.push({ it, hull: convexHull(b.concat(t)), cap: facing >= 0 ? t : b, facing, depth: P.project(it.centre)[2] });
+    } else if (it.kind === 'polyline') {
+      const pts = it.pts.map(P.project);
+      drawable.push({ it, pts, depth: pts.reduce((s, p) => s + p[2], 0) / pts.length });
+    } else if (it.kind === 'face') {
       const c = it.pts.reduce((s, p) => add(s, p), [0, 0, 0]).map((v) => v / it.pts.length);
       if (dot(it.normal, P.toViewer(c)) <= 0) continue; // back face
       const pts = it.pts.map(P.project);
@@ -236,15 +265,33 @@ export function drawScene(ctx, width, height, cam, items, size) {
   ctx.lineJoin = 'round';
   for (const d of depthOrder(drawable)) {
     const it = d.it;
-    if (it.kind === 'face') {
+    if (it.kind === 'cylinder') {
+      const path = (pts) => { ctx.beginPath(); pts.forEach((p, k) => (k ? ctx.lineTo(p[0], p[1]) : ctx.moveTo(p[0], p[1]))); ctx.closePath(); };
+      ctx.fillStyle = rgbText(it.rgb, 0.72);
+      path(d.hull);
+      ctx.fill();
+      ctx.strokeStyle = rgbText(it.rgb, 0.5);
+      ctx.lineWidth = 1;
+      ctx.stroke();
+      if (Math.abs(d.facing) > 0.05) {
+        const n = d.facing >= 0 ? it.z : mul(it.z, -1);
+        ctx.fillStyle = rgbText(it.rgb, 0.7 + 0.35 * Math.max(0, dot(n, light)));
+        path(d.cap);
+        ctx.fill();
+        ctx.stroke();
+      }
+    } else if (it.kind === 'face') {
       const shade = 0.55 + 0.45 * Math.max(0, dot(it.normal, light));
       ctx.fillStyle = rgbText(it.rgb, shade);
-      ctx.strokeStyle = rgbText(it.rgb, shade * 0.8);
-      ctx.lineWidth = 0.6;
       ctx.beginPath();
       d.pts.forEach((p, k) => (k ? ctx.lineTo(p[0], p[1]) : ctx.moveTo(p[0], p[1])));
       ctx.closePath();
       ctx.fill();
+    } else if (it.kind === 'polyline') {
+      ctx.strokeStyle = rgbText(it.colour, 1, it.alpha ?? 1);
+      ctx.lineWidth = it.px;
+      ctx.beginPath();
+      d.pts.forEach((p, k) => (k ? ctx.lineTo(p[0], p[1]) : ctx.moveTo(p[0], p[1])));
       ctx.stroke();
     } else {
       const px = it.px ?? Math.max(1.5, it.width * P.pxPerMetre(d.depth));
@@ -255,14 +302,6 @@ export function drawScene(ctx, width, height, cam, items, size) {
     }
   }
   drawOverlay(ctx, P, overlay, width, height);
-  // The grid spacing, so that the picture has a scale.
-  ctx.font = '12px system-ui, sans-serif';
-  ctx.textAlign = 'right';
-  ctx.textBaseline = 'top';
-  ctx.fillStyle = '#5b616e';
-  const plane = mode === 'xy' || mode === '3d' ? 'xy' : mode;
-  ctx.fillText(`grid: ${+step.toPrecision(3)} m squares (${plane} plane${mode === '3d' ? ', z = 0' : ''})`, width - 8, 8);
-  return { step };
 }
 
 function arrowHead(ctx, a, b, colour, width) {

@@ -4,7 +4,7 @@
 
 import init, * as core from '../pkg/armature.js';
 import { defaultCamera } from './camera.js';
-import { buildScene, drawScene, armSize, frameAt } from './draw.js';
+import { buildScene, drawScene, drawGrid, armSize, frameAt } from './draw.js';
 import { createView } from './view.js';
 import { createDhTable, FORMULA } from './dh-table.js';
 import { createJoints } from './joints.js';
@@ -26,6 +26,7 @@ const app = {
   timings: [], firstDrawMs: null,
 };
 window.__armature = app; // for the browser tests and for curious students in the console
+app.renderNow = () => renderNow();
 
 let view, table, joints, transforms, pose, jacobian, ik;
 let renderQueued = false;
@@ -190,7 +191,8 @@ function renderNow() {
   const [w, h] = view.size();
   const target = app.target ? { p: app.target.p, reachable: app.target.reachable } : { p: [T[12], T[13], T[14]], reachable: true };
   const items = buildScene(frames, T, app.desc, q, { frames: app.frames, shown: app.shownFrames, selected: app.selected, jacobian: app.ellipsoid ? J : null, ellipsoidScale: 0.25, target, size: app.size });
-  drawScene(view.ctx, w, h, app.cam, items, app.size);
+  view.gridFor(app.cam, app.size, drawGrid);
+  drawScene(view.ctx, w, h, app.cam, items);
   const t2 = performance.now();
   joints.update();
   transforms.update({ A, frames, T, base: rowsToColumnMajor(app.desc.base), tool: rowsToColumnMajor(app.desc.tool) });
@@ -345,7 +347,7 @@ async function boot() {
     for (const s of document.querySelectorAll('[data-panel]')) s.hidden = !opts.panels.has(s.dataset.panel);
   }
   await init();
-  view = createView($('canvas'), app);
+  view = createView($('canvas'), $('grid-canvas'), app);
   table = createDhTable({ head: $('dh-head'), body: $('dh-body'), caption: $('dh-caption'), error: $('table-error'), add: $('add-row'), baseTool: $('base-tool-fields') }, app);
   joints = createJoints({ joints: $('joints'), configs: $('configs'), limits: $('limits-note') }, app);
   transforms = createTransformsPanel($('transforms'), $('tf-note'));

@@ -3,9 +3,11 @@
 
 import { orbit, pan, zoom, projector, unproject, FOV } from './camera.js';
 
-export function createView(canvas, app) {
+export function createView(canvas, gridCanvas, app) {
   const ctx = canvas.getContext('2d');
+  const gridCtx = gridCanvas.getContext('2d', { alpha: false });
   let cssW = 0, cssH = 0;
+  let gridKey = '';
 
   function resize() {
     const r = canvas.getBoundingClientRect();
@@ -13,9 +15,18 @@ export function createView(canvas, app) {
     cssW = Math.max(1, r.width);
     cssH = Math.max(1, r.height);
     const w = Math.round(cssW * dpr), h = Math.round(cssH * dpr);
-    if (canvas.width !== w || canvas.height !== h) { canvas.width = w; canvas.height = h; }
-    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    for (const [c, cx] of [[canvas, ctx], [gridCanvas, gridCtx]]) {
+      if (c.width !== w || c.height !== h) { c.width = w; c.height = h; }
+      cx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    }
+    gridKey = '';
     app.requestRender();
+  }
+
+  /** Redraws the grid layer if the camera, the size or the arm's scale changed. */
+  function gridFor(cam, size, draw) {
+    const key = JSON.stringify([cam, size, cssW, cssH]);
+    if (key !== gridKey) { draw(gridCtx, cssW, cssH, cam, size); gridKey = key; }
   }
   new ResizeObserver(resize).observe(canvas);
 
@@ -99,6 +110,7 @@ export function createView(canvas, app) {
 
   return {
     ctx,
+    gridFor,
     size: () => [cssW, cssH],
     resize,
     fitDistance,
