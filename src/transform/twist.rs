@@ -9,18 +9,21 @@ use crate::orientation::{exp_so3, log_so3, skew};
 use crate::transform::rigid::split;
 use nalgebra::{Matrix3, Matrix4, Rotation3, Vector3, Vector6};
 
-/// Below this rotation angle (radians) the series forms of the coefficients are used.
-const SMALL_ANGLE: f64 = 1e-5;
+/// Below this rotation angle (radians) the series forms of the coefficients are used: the closed
+/// forms lose digits to cancellation as the angle shrinks (truncation error here is below 1e-20).
+const SMALL_ANGLE: f64 = 1e-2;
 
 /// `V(w) = I + (1 - cos t)/t^2 [w] + (t - sin t)/t^3 [w]^2`, the map from `v` to the translation
 /// of `exp([v, w])`.
 fn left_jacobian(w: &Vector3<f64>) -> Matrix3<f64> {
     let t = w.norm();
     let k = skew(w);
+    let t2 = t * t;
     let (b, c) = if t < SMALL_ANGLE {
-        (0.5 - t * t / 24.0, 1.0 / 6.0 - t * t / 120.0)
+        (0.5 - t2 / 24.0 + t2 * t2 / 720.0, 1.0 / 6.0 - t2 / 120.0 + t2 * t2 / 5040.0)
     } else {
-        ((1.0 - t.cos()) / (t * t), (t - t.sin()) / (t * t * t))
+        // 1 - cos t written as 2 sin^2(t/2): no cancellation
+        (2.0 * (0.5 * t).sin().powi(2) / t2, (t - t.sin()) / (t2 * t))
     };
     Matrix3::identity() + k * b + k * k * c
 }
@@ -42,11 +45,13 @@ pub fn log_se3(m: &Matrix4<f64>) -> Vector6<f64> {
     let w = log_so3(&Rotation3::from_matrix_unchecked(r));
     let t = w.norm();
     let k = skew(&w);
-    // V^-1 = I - [w]/2 + (1/t^2) (1 - (t sin t) / (2 (1 - cos t))) [w]^2
+    // V^-1 = I - [w]/2 + (1/t^2) (1 - (t sin t) / (2 (1 - cos t))) [w]^2, and
+    // t sin t / (2 (1 - cos t)) = (t/2) / tan(t/2)
+    let t2 = t * t;
     let c = if t < SMALL_ANGLE {
-        1.0 / 12.0 + t * t / 720.0
+        1.0 / 12.0 + t2 / 720.0 + t2 * t2 / 30240.0
     } else {
-        (1.0 - t * t.sin() / (2.0 * (1.0 - t.cos()))) / (t * t)
+        (1.0 - 0.5 * t / (0.5 * t).tan()) / t2
     };
     let v_inv = Matrix3::identity() - k * 0.5 + k * k * c;
     let v = v_inv * p;
