@@ -60,6 +60,12 @@ pub(crate) fn rot(k: &Vector3<f64>, theta: f64) -> Matrix3<f64> {
     *nalgebra::Rotation3::from_axis_angle(&Unit::new_unchecked(*k), theta).matrix()
 }
 
+/// `R(k, theta) v` from `c = cos(theta)`, `s = sin(theta)`, without building the matrix.
+#[inline]
+pub(crate) fn rotv(k: &Vector3<f64>, c: f64, s: f64, v: &Vector3<f64>) -> Vector3<f64> {
+    v * c + k.cross(v) * s + k * (k.dot(v) * (1.0 - c))
+}
+
 /// The component of `v` perpendicular to unit `k`.
 #[inline]
 pub(crate) fn perp(v: &Vector3<f64>, k: &Vector3<f64>) -> Vector3<f64> {

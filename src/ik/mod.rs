@@ -119,7 +119,11 @@ pub(crate) fn residual_of(robot: &Robot, q: &[f64], target: &Matrix4<f64>, mask:
     let mut t = [0.0; 16];
     robot.fkine_into(q, &mut t);
     let (rt, pt) = crate::transform::split(target);
-    let e = pose_error(&t, &rt, &pt);
+    masked_residual(&pose_error(&t, &rt, &pt), mask)
+}
+
+/// The norms of the position and orientation parts of a pose error over the masked components.
+fn masked_residual(e: &[f64; 6], mask: &[f64; 6]) -> Residual {
     let m = |i: usize| if mask[i] != 0.0 { e[i] * e[i] } else { 0.0 };
     Residual { position: (m(0) + m(1) + m(2)).sqrt(), orientation: (m(3) + m(4) + m(5)).sqrt() }
 }
@@ -229,7 +233,14 @@ pub(crate) struct Candidate {
 
 impl Candidate {
     fn label(&self) -> String {
-        self.branch.iter().filter(|s| !s.is_empty()).copied().collect::<Vec<_>>().join(", ")
+        let mut out = String::with_capacity(32);
+        for part in self.branch.iter().filter(|s| !s.is_empty()) {
+            if !out.is_empty() {
+                out.push_str(", ");
+            }
+            out.push_str(part);
+        }
+        out
     }
 }
 
@@ -291,13 +302,16 @@ impl ClosedForm {
         self.candidates(target, &mut raw);
         let reference = current.map_or_else(|| default_reference(robot), |c| c.to_vec());
         let mask = self.task_mask();
+        let (rt, pt) = crate::transform::split(target);
+        let mut t = [0.0; 16];
         let mut out: Vec<IkSolution> = Vec::with_capacity(raw.len());
         for c in &raw {
             let mut q = c.q[..n].to_vec();
             if q.iter().any(|v| !v.is_finite()) {
                 continue;
             }
-            let mut res = residual_of(robot, &q, target, &mask);
+            robot.fkine_into(&q, &mut t);
+            let mut res = masked_residual(&pose_error(&t, &rt, &pt), &mask);
             if res.position > POLISH_ABOVE || res.orientation > POLISH_ABOVE {
                 // rounding near a singular configuration: a few Newton steps restore full accuracy
                 numeric::polish(robot, &mut q, target, &mask);
@@ -321,7 +335,9 @@ impl ClosedForm {
 
 /// A closed-form solution must reach the target this closely (length units / radians).
 pub const CLOSED_FORM_TOLERANCE: f64 = 1e-9;
-const POLISH_ABOVE: f64 = 1e-11;
+/// Closed-form solutions are accurate to ~1e-14 away from singular configurations; closer to
+/// them rounding grows, and a solution worse than this gets a few Newton steps.
+const POLISH_ABOVE: f64 = 1e-10;
 
 impl Robot {
     /// Every closed-form inverse-kinematics solution of `target` (a rigid 4x4, the tool pose),

@@ -65,7 +65,8 @@ impl ParallelAxes {
         let v2 = any_perpendicular(&w2);
         for th in sp4(&w2, &w1, &(p5 - r1), w2.dot(&(self.c56 - r1))).iter() {
             let q1 = -th;
-            let side = side_label(&ax[0], &self.forward, q1, &p5);
+            let (s1, c1) = q1.sin_cos();
+            let side = side_label(&ax[0], &self.forward, c1, s1, &p5);
             let r1m = rot(&w1, q1);
             let a = r1m.transpose() * rg;
             for q5 in sp4(&w2, &w5, &w6, w2.dot(&(a * w6))).iter() {

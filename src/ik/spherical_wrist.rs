@@ -21,7 +21,7 @@
 //! - `no flip` when `(z4 x z5) . z6 >= 0` for the world directions of axes 4, 5, 6 (the sign of
 //!   sin(q5) on a wrist that is singular at q5 = 0), `flip` otherwise.
 
-use super::geometry::{intersection, line_distance, parallel, perp, rot, sp1, sp2, sp3, sp3_planar, sp4, Home, HomeAxis, GEOMETRY_TOLERANCE};
+use super::geometry::{intersection, line_distance, parallel, perp, rotv, sp1, sp2, sp3, sp3_planar, sp4, Home, HomeAxis, GEOMETRY_TOLERANCE};
 use super::planar::{any_perpendicular, transform_point};
 use super::Candidate;
 use crate::error::{Error, Result};
@@ -43,6 +43,15 @@ pub struct SphericalWrist {
     arm: Arm,
     home_inv: Matrix4<f64>,
     forward: Vector3<f64>,
+    /// `(z4 x z5) . R(z5, q5) z6 = flip.0 + flip.1 cos q5 + flip.2 sin q5`.
+    flip: (f64, f64, f64),
+}
+
+/// Coefficients of `(z4 x z5) . R(z5, q5) z6` as `a + b cos q5 + c sin q5`.
+pub(crate) fn flip_coefficients(w4: &Vector3<f64>, w5: &Vector3<f64>, w6: &Vector3<f64>) -> (f64, f64, f64) {
+    let u = w4.cross(w5);
+    let (uk, vk) = (u.dot(w5), w6.dot(w5));
+    (uk * vk, perp(&u, w5).dot(&perp(w6, w5)), w5.dot(&w6.cross(&u)))
 }
 
 impl SphericalWrist {
@@ -86,7 +95,7 @@ impl SphericalWrist {
             ));
         };
         let centre = c45;
-        Ok(SphericalWrist { ax, centre, arm, home_inv: crate::transform::transform_inverse(&home.tool), forward: forward_direction(&ax[0], &ax[1], &centre) })
+        Ok(SphericalWrist { ax, centre, arm, home_inv: crate::transform::transform_inverse(&home.tool), forward: forward_direction(&ax[0], &ax[1], &centre), flip: flip_coefficients(&ax[3].dir, &ax[4].dir, &ax[5].dir) })
     }
 
     pub(crate) fn solve(&self, target: &Matrix4<f64>, out: &mut Vec<Candidate>) {
@@ -96,21 +105,25 @@ impl SphericalWrist {
         let pc = transform_point(&g, &self.centre);
         let (w1, w2, w3) = (ax[0].dir, ax[1].dir, ax[2].dir);
         let up = w1;
-        let mut arms: [([f64; 3], &'static str, &'static str); 4] = [([0.0; 3], "", ""); 4];
+        // each arm solution: joint values, (cos, sin) of each, labels
+        let mut arms: [([f64; 3], [(f64, f64); 3], &'static str, &'static str); 4] = [([0.0; 3], [(1.0, 0.0); 3], "", ""); 4];
         let mut count = 0;
         match self.arm {
             Arm::Parallel23 => {
-                let r1 = ax[0].point;
+                let (r1, r2, r3) = (ax[0].point, ax[1].point, ax[2].point);
                 for th in sp4(&w2, &w1, &(pc - r1), w2.dot(&(self.centre - r1))).iter() {
-                    let q1 = -th;
-                    let pp = r1 + rot(&w1, th) * (pc - r1);
-                    let (r2, r3) = (ax[1].point, ax[2].point);
+                    // th = -q1 undoes joint 1
+                    let (s1, c1) = th.sin_cos();
+                    let pp = r1 + rotv(&w1, c1, s1, &(pc - r1));
+                    let side = self.side(c1, -s1, &pc);
                     let delta = perp(&(pp - r2), &w2).norm();
                     for q3 in sp3_planar(&w3, &(self.centre - r3), &(r2 - r3), delta).iter() {
-                        let y = r3 + rot(&w3, q3) * (self.centre - r3);
+                        let (s3, c3) = q3.sin_cos();
+                        let y = r3 + rotv(&w3, c3, s3, &(self.centre - r3));
                         let q2 = sp1(&w2, &(y - r2), &(pp - r2));
-                        let elbow = r2 + rot(&w2, q2) * (r3 - r2);
-                        arms[count] = ([q1, q2, q3], self.side(q1, &pc), elbow_label(&up, &w2, &r2, &elbow, &pp));
+                        let (s2, c2) = q2.sin_cos();
+                        let elbow = r2 + rotv(&w2, c2, s2, &(r3 - r2));
+                        arms[count] = ([-th, q2, q3], [(c1, -s1), (c2, s2), (c3, s3)], side, elbow_label(&up, &w2, &r2, &elbow, &pp));
                         count += 1;
                     }
                 }
@@ -138,17 +151,19 @@ impl SphericalWrist {
                     n3 = t.n;
                 }
                 for (i, &q3) in q3s.iter().enumerate().take(n3) {
-                    let y = if ax[2].prismatic { self.centre + w3 * q3 } else { r3 + rot(&w3, q3) * (self.centre - r3) };
+                    let (s3, c3) = if ax[2].prismatic { (0.0, 1.0) } else { q3.sin_cos() };
+                    let y = if ax[2].prismatic { self.centre + w3 * q3 } else { r3 + rotv(&w3, c3, s3, &(self.centre - r3)) };
                     let (pairs, np) = sp2(&w1, &w2, &(y - r12), &(pc - r12));
                     for &(q1, q2) in pairs.iter().take(np) {
+                        let ((s1, c1), (s2, c2)) = (q1.sin_cos(), q2.sin_cos());
                         let elbow_tag = if ax[2].prismatic {
                             labels[i]
                         } else {
-                            let pp = r12 + rot(&w1, -q1) * (pc - r12);
-                            let elbow = r12 + rot(&w2, q2) * (r3 - r12);
+                            let pp = r12 + rotv(&w1, c1, -s1, &(pc - r12));
+                            let elbow = r12 + rotv(&w2, c2, s2, &(r3 - r12));
                             elbow_label(&up, &Vector3::zeros(), &r12, &elbow, &pp)
                         };
-                        arms[count] = ([q1, q2, q3], self.side(q1, &pc), elbow_tag);
+                        arms[count] = ([q1, q2, q3], [(c1, s1), (c2, s2), (c3, s3)], self.side(c1, s1, &pc), elbow_tag);
                         count += 1;
                     }
                 }
@@ -156,22 +171,29 @@ impl SphericalWrist {
         }
         let (w4, w5, w6) = (ax[3].dir, ax[4].dir, ax[5].dir);
         let v6 = any_perpendicular(&w6);
-        for &(qa, side, elbow) in arms.iter().take(count) {
-            let r3 = if ax[2].prismatic { Matrix3::identity() } else { rot(&w3, qa[2]) };
-            let r123 = rot(&w1, qa[0]) * rot(&w2, qa[1]) * r3;
-            let rw = r123.transpose() * rg;
-            let (pairs, np) = sp2(&w4, &w5, &w6, &(rw * w6));
+        // R4 R5 R6 = R123^T Rg: apply the inverse arm rotations to the two vectors needed
+        let (a6, b6) = (rg * w6, rg * v6);
+        for &(qa, cs, side, elbow) in arms.iter().take(count) {
+            let undo = |v: &Vector3<f64>| {
+                let v = rotv(&w1, cs[0].0, -cs[0].1, v);
+                let v = rotv(&w2, cs[1].0, -cs[1].1, &v);
+                rotv(&w3, cs[2].0, -cs[2].1, &v)
+            };
+            let (rw6, rwv) = (undo(&a6), undo(&b6));
+            let (pairs, np) = sp2(&w4, &w5, &w6, &rw6);
             for &(q4, q5) in pairs.iter().take(np) {
-                let r45 = rot(&w4, q4) * rot(&w5, q5);
-                let q6 = sp1(&w6, &v6, &(r45.transpose() * rw * v6));
-                let flip = w4.cross(&w5).dot(&(rot(&w5, q5) * w6)) < 0.0;
+                let ((s4, c4), (s5, c5)) = (q4.sin_cos(), q5.sin_cos());
+                let x = rotv(&w5, c5, -s5, &rotv(&w4, c4, -s4, &rwv));
+                let q6 = sp1(&w6, &v6, &x);
+                let flip = self.flip.0 + self.flip.1 * c5 + self.flip.2 * s5 < 0.0;
                 out.push(Candidate { q: [qa[0], qa[1], qa[2], q4, q5, q6], branch: [side, elbow, if flip { "flip" } else { "no flip" }] });
             }
         }
     }
 
-    fn side(&self, q1: f64, wrist: &Vector3<f64>) -> &'static str {
-        side_label(&self.ax[0], &self.forward, q1, wrist)
+    /// The arm side for joint 1 at (cos q1, sin q1).
+    fn side(&self, c1: f64, s1: f64, wrist: &Vector3<f64>) -> &'static str {
+        side_label(&self.ax[0], &self.forward, c1, s1, wrist)
     }
 }
 
@@ -187,8 +209,8 @@ pub(crate) fn forward_direction(a1: &HomeAxis, a2: &HomeAxis, point: &Vector3<f6
 }
 
 /// `right arm` if `wrist` lies ahead of axis 1 along `forward` turned by q1, else `left arm`.
-pub(crate) fn side_label(a1: &HomeAxis, forward: &Vector3<f64>, q1: f64, wrist: &Vector3<f64>) -> &'static str {
-    if (wrist - a1.point).dot(&(rot(&a1.dir, q1) * forward)) >= 0.0 {
+pub(crate) fn side_label(a1: &HomeAxis, forward: &Vector3<f64>, c1: f64, s1: f64, wrist: &Vector3<f64>) -> &'static str {
+    if (wrist - a1.point).dot(&rotv(&a1.dir, c1, s1, forward)) >= 0.0 {
         "right arm"
     } else {
         "left arm"
