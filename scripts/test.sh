@@ -30,6 +30,6 @@ for t in tests/node/*.test.cjs; do node "$t"; done
 
 step "browser: the page in headless Chromium"
 scripts/build.sh web
-node tests/browser/run.mjs
+for t in tests/browser/*.mjs; do node "$t"; done
 
 echo; echo "all tests passed"
