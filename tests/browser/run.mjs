@@ -394,6 +394,47 @@ await check('a shared URL reproduces the state', async () => {
   return `${url.length} characters`;
 });
 
+await check('the embed code button gives an iframe of the current state', async () => {
+  await page.click('#embed-code');
+  await page.waitForFunction(() => document.getElementById('message').textContent.includes('<iframe'), null, { timeout: 5000 });
+  const msg = await page.$eval('#message', (e) => e.textContent);
+  const m = /<iframe src="([^"]+)"/.exec(msg);
+  assert(m, `no iframe in "${msg.slice(0, 80)}"`);
+  const src = m[1].replace(/&amp;/g, '&');
+  assert(src.includes('?embed&panels=view,joints#') && src.includes('robot=') === false && src.includes('desc='), src.slice(0, 120));
+  return src.slice(0, 90) + '…';
+});
+
+await check('pasting another link into the address bar loads it', async () => {
+  await page.evaluate(() => { location.hash = 'robot=planar3&q=0.1,0.2,0.3&view=xy'; });
+  await page.waitForFunction(() => window.__armature.desc.name === 'Planar 3R');
+  await settle(page);
+  const s = await page.evaluate(() => ({ q: Array.from(window.__armature.q), mode: window.__armature.cam.mode }));
+  assert(maxDiff(s.q, [0.1, 0.2, 0.3]) === 0 && s.mode === 'xy', JSON.stringify(s));
+});
+
+await check('base and tool transforms are editable', async () => {
+  await page.selectOption('#preset', 'puma560');
+  await settle(page);
+  await page.evaluate(() => { document.getElementById('base-tool').open = true; });
+  const T = await toolPose(page);
+  await page.fill('input[data-bt="base.z"]', '0.5');
+  await settle(page);
+  const T2 = await toolPose(page);
+  assert(Math.abs(T2[14] - T[14] - 0.5) < 1e-12 && Math.abs(T2[12] - T[12]) < 1e-12, `z ${T[14]} -> ${T2[14]}`);
+  await page.fill('input[data-bt="tool.z"]', '0.1');
+  await settle(page);
+  const T3 = await toolPose(page);
+  // the tool offset is along the last frame's z axis
+  const dz = [T3[12] - T2[12], T3[13] - T2[13], T3[14] - T2[14]];
+  assert(maxDiff(dz, [0.1 * T2[8], 0.1 * T2[9], 0.1 * T2[10]]) < 1e-12, `tool offset ${dz}`);
+  await page.fill('input[data-bt="tool.yaw"]', 'oops');
+  const bad = await page.$eval('input[data-bt="tool.yaw"]', (e) => e.getAttribute('aria-invalid'));
+  assert(bad === 'true' && maxDiff(await toolPose(page), T3) === 0, 'bad tool cell');
+  await page.fill('input[data-bt="tool.yaw"]', '0');
+  assert(await page.$eval('#transforms', (e) => e.innerText.includes('base (world ← frame 0)') && e.innerText.includes('tool (frame n ← tool)')), 'base and tool matrices not shown');
+});
+
 await check('a bad URL fragment falls back to the default with a message', async () => {
   const bad = await openPage('#robot=puma999&q=1,2');
   const s = await bad.evaluate(() => ({ name: window.__armature.desc.name, msg: document.getElementById('message').textContent, hidden: document.getElementById('message').hidden }));

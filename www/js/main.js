@@ -10,7 +10,7 @@ import { createDhTable, FORMULA } from './dh-table.js';
 import { createJoints } from './joints.js';
 import { createTransformsPanel, createPosePanel, createJacobianPanel } from './panels.js';
 import { createIkPanel, solveIk } from './ik.js';
-import { encodeState, decodeState, embedOptions } from './url-state.js';
+import { encodeState, decodeState, embedOptions, PANELS } from './url-state.js';
 
 const DEFAULT_PRESET = 'puma560';
 const PRESET_LABELS = {
@@ -313,10 +313,16 @@ function wireControls() {
   $('view-reset').addEventListener('click', () => { resetCamera(app.cam.mode); app.requestRender(); scheduleUrl(); });
   $('frames-shown').addEventListener('change', () => { app.frames = $('frames-shown').value; app.requestRender(); scheduleUrl(); });
   $('show-ellipsoid').addEventListener('change', () => { app.ellipsoid = $('show-ellipsoid').checked; app.requestRender(); scheduleUrl(); });
-  $('ellipsoid-note').textContent = 'Velocity ellipsoid (purple): tool speeds {J_v q̇ : |q̇| = 1}, drawn at 0.25 m per m/s.';
+  $('ellipsoid-note').textContent = 'Manipulability (velocity) ellipsoid, translational part (purple): the tool speeds {J_v q̇ : |q̇| = 1}, drawn at 0.25 m per m/s.';
   $('share').addEventListener('click', async () => {
     writeUrl();
     try { await navigator.clipboard.writeText(location.href); showMessage('Link copied: it reproduces this arm, pose and view.'); } catch { showMessage(`Copy this link: ${location.href}`); }
+  });
+  $('embed-code').addEventListener('click', async () => {
+    writeUrl();
+    const src = `${location.origin}${location.pathname}?embed&panels=view,joints#${encodeState(app)}`;
+    const code = `<iframe src="${src.replace(/&/g, '&amp;').replace(/"/g, '&quot;')}" width="720" height="620" style="border:0; max-width:100%" title="Armature: ${app.desc.name.replace(/[<>&"]/g, '')}" loading="lazy"></iframe>`;
+    try { await navigator.clipboard.writeText(code); showMessage(`Embed code copied (change panels= to any of ${PANELS.join(', ')}): ${code}`); } catch { showMessage(`Embed code (panels= any of ${PANELS.join(', ')}): ${code}`); }
   });
   $('json-export').addEventListener('click', () => { $('json-text').value = JSON.stringify(app.desc, null, 2); });
   $('json-download').addEventListener('click', () => {
