@@ -3,8 +3,7 @@
 // nothing is applied; a cell that parses is applied through `app.applyDescription`, which asks the
 // core and, if the core says no, leaves the arm as it was and returns the error to show.
 
-import { DEG, cellText, parseNumber } from './format.js';
-import { subscript } from './draw.js';
+import { DEG, cellText, parseNumber, markInvalid } from './format.js';
 
 const COLUMNS = {
   standard: [
@@ -29,19 +28,6 @@ export const FORMULA = {
 const unitLabel = (units) => (units === 'deg' ? '°' : 'rad');
 const toDisplay = (x, angle, units) => (angle && units === 'deg' ? x / DEG : x);
 const fromDisplay = (x, angle, units) => (angle && units === 'deg' ? x * DEG : x);
-
-/** Marks `input` invalid with `message` shown in the element `msg` (or clears both). */
-export function markInvalid(input, msg, message) {
-  if (message) {
-    input.setAttribute('aria-invalid', 'true');
-    msg.textContent = message;
-    msg.hidden = false;
-  } else {
-    input.removeAttribute('aria-invalid');
-    msg.textContent = '';
-    msg.hidden = true;
-  }
-}
 
 export function createDhTable(els, app) {
   // Text the user typed that does not parse yet, by "row:field", so a re-render keeps it.

@@ -3,9 +3,8 @@
 // front and paints them. Nothing here computes kinematics: every frame comes from the wasm core.
 
 import { projector, depthOrder, dot } from './camera.js';
+import { subscript } from './format.js';
 
-const SUB = '₀₁₂₃₄₅₆₇₈₉';
-export const subscript = (n) => String(n).split('').map((c) => SUB[+c] ?? c).join('');
 
 const COLOURS = { x: '#d62728', y: '#2ca02c', z: '#1f5fd6', link: [120, 128, 140], revolute: [70, 130, 200], prismatic: [230, 140, 40], prismaticRod: [245, 190, 110], base: [90, 90, 100] };
 

@@ -1,5 +1,6 @@
-// Number and matrix formatting for the page: fixed decimals, values that would print as zero shown
-// as "0" (no "-0.0000"), units always beside the number.
+// Numbers in and out of the page's fields: formatting with fixed decimals (values that would print
+// as zero shown as "0", never "-0.0000"; units beside the number), parsing what a student types
+// ("pi/2"), and marking a field whose text does not parse.
 
 export const DEG = Math.PI / 180;
 
@@ -84,4 +85,21 @@ export function parseNumber(text) {
 /** Element (row i, column j) of a column-major 4x4 at `offset` in `m`. */
 export function at4(m, i, j, offset = 0) {
   return m[offset + 4 * j + i];
+}
+
+const SUB = '₀₁₂₃₄₅₆₇₈₉';
+/** A whole number in Unicode subscript digits (q₁, A₁₂). */
+export const subscript = (n) => String(n).split('').map((c) => SUB[+c] ?? c).join('');
+
+/** Marks `input` invalid with `message` shown in the element `msg`, or clears both (message null). */
+export function markInvalid(input, msg, message) {
+  if (message) {
+    input.setAttribute('aria-invalid', 'true');
+    msg.textContent = message;
+    msg.hidden = false;
+  } else {
+    input.removeAttribute('aria-invalid');
+    msg.textContent = '';
+    msg.hidden = true;
+  }
 }

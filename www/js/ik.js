@@ -3,8 +3,7 @@
 // core's fkine and jacob0. The panel: a typed target pose, the solver status (honest about
 // unreachable targets) and, for arms with a closed form, every solution by branch.
 
-import { DEG, fmt, parseNumber } from './format.js';
-import { markInvalid } from './dh-table.js';
+import { DEG, fmt, parseNumber, markInvalid } from './format.js';
 
 /** Solves a 6 x 6 (or k x k) linear system by Gaussian elimination with partial pivoting. */
 function solveLinear(A, b) {

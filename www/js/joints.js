@@ -1,9 +1,7 @@
 // Joint controls: per joint a labelled range slider within its limits plus a number field, and
 // the robot's named configurations (qz, qr, qn, ...) as buttons.
 
-import { DEG, parseNumber } from './format.js';
-import { subscript } from './draw.js';
-import { markInvalid } from './dh-table.js';
+import { DEG, parseNumber, subscript, markInvalid } from './format.js';
 
 /** Slider bounds of a joint in radians or metres (a joint without limits gets ±180° / ±1 m). */
 export function sliderBounds(link) {

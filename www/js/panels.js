@@ -2,8 +2,7 @@
 // pose in several orientation conventions, and the Jacobian with its singularity report. Each
 // panel builds its DOM once per robot and then only rewrites the text that changed.
 
-import { fmt, fmtAngle, fmtSci } from './format.js';
-import { subscript } from './draw.js';
+import { fmt, fmtAngle, fmtSci, subscript } from './format.js';
 
 const SUP = '⁰¹²³⁴⁵⁶⁷⁸⁹';
 const superscript = (n) => String(n).split('').map((c) => SUP[+c]).join('');
