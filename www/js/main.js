@@ -73,7 +73,6 @@ app.applyDescription = function applyDescription(desc, opts = {}) {
   jacobian.rebuild(app.desc);
   app.target = null;
   if (opts.resetView || !app.cam) resetCamera(opts.mode);
-  ik.render();
   $('robot-name').textContent = `— ${app.desc.name}`;
   renderNow();
   ik.render();
@@ -179,6 +178,15 @@ app.requestRender = function requestRender() {
 /** One frame: kinematics from the core, the drawing, the panels; times each part. */
 function renderNow() {
   if (!app.robot || !view) return;
+  try {
+    renderFrame();
+  } catch (e) {
+    // Never leave a half-drawn page without saying why (the state itself is kept).
+    showMessage(`Could not draw this state: ${e.message}`);
+  }
+}
+
+function renderFrame() {
   const t0 = performance.now();
   const robot = app.robot, q = app.q;
   const T = robot.fkine(q);
