@@ -28,6 +28,9 @@ use crate::chain::{Convention, Joint, Robot};
 use crate::error::Result;
 use nalgebra::Matrix4;
 
+/// The most terms one entry of an intermediate `0T_k` may have (see [`symbolic_fkine`]).
+pub const MAX_TERMS: usize = 100;
+
 /// A 4x4 matrix of expressions, as rows.
 pub type SymbolicMatrix = [[Expr; 4]; 4];
 
@@ -121,8 +124,17 @@ pub fn symbolic_fkine(robot: &Robot) -> Result<SymbolicFk> {
     }
     let links: Vec<SymbolicMatrix> = (0..robot.dof()).map(|i| link_matrix(robot, i)).collect();
     let mut total = links[0].clone();
-    for m in &links[1..] {
+    for (k, m) in links.iter().enumerate().skip(1) {
         total = multiply(&total, m);
+        // Twists that are not multiples of 90 degrees make the expansion grow geometrically;
+        // stop before it takes seconds (simplification is quadratic in the terms of an entry).
+        let widest = total.iter().flatten().map(|e| e.terms.len()).max().unwrap_or(0);
+        if widest > MAX_TERMS {
+            return Err(crate::error::Error::new(
+                "robot",
+                format!("the closed form of 0T{} has {widest} terms in one entry (more than {MAX_TERMS}); symbolic forward kinematics is meant for tables whose twists are multiples of 90 degrees", k + 1),
+            ));
+        }
     }
     let mut symbols = Vec::new();
     for (i, l) in robot.links.iter().enumerate() {
@@ -213,6 +225,32 @@ mod tests {
                     assert!((a - r.link_transform(i, q[i])).abs().max() < 1e-14, "{name} A{}", i + 1);
                 }
             }
+        }
+    }
+
+    #[test]
+    fn general_twists_are_refused_before_they_explode() {
+        use crate::chain::Link;
+        // ten joints with twists of 0.3 rad: every product doubles the terms
+        let links = (0..10).map(|i| Link::revolute(0.1, 0.3 + i as f64 * 0.01, 0.05, 0.0)).collect();
+        let r = Robot::new("t", Convention::Standard, links, Matrix4::identity(), Matrix4::identity()).unwrap();
+        let e = symbolic_fkine(&r).unwrap_err();
+        assert_eq!(e.arg, "robot");
+        assert!(e.message.contains("multiples of 90 degrees"), "{e}");
+        // a shorter general chain still works and is exact
+        let links = (0..3).map(|i| Link::revolute(0.1, 0.3 + i as f64 * 0.01, 0.05, 0.0)).collect();
+        let r = Robot::new("t", Convention::Standard, links, Matrix4::identity(), Matrix4::identity()).unwrap();
+        let fk = symbolic_fkine(&r).unwrap();
+        let q = [0.3, -0.4, 1.2];
+        assert!((fk.evaluate(&fk.total, &q).unwrap() - r.fkine(&q).unwrap()).abs().max() < 1e-12);
+    }
+
+    #[test]
+    fn presets_stay_well_inside_the_term_limit() {
+        for name in preset_names() {
+            let fk = symbolic_fkine(&preset(name).unwrap()).unwrap();
+            let widest = fk.total.iter().flatten().map(|e| e.terms.len()).max().unwrap();
+            assert!(widest <= 40, "{name}: {widest}");
         }
     }
 

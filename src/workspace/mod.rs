@@ -10,10 +10,10 @@ use nalgebra::{DMatrix, Vector3};
 use std::f64::consts::PI;
 
 /// The most samples one call may ask for (keeps a page from freezing itself by a typo).
-pub const MAX_SAMPLES: usize = 2_000_000;
+pub const MAX_SAMPLES: usize = 500_000;
 
-/// The most grid cells a 2D workspace may have.
-pub const MAX_CELLS: usize = 4_000_000;
+/// The most cells across a 2D workspace grid (so at most about 2000^2 cells).
+pub const MAX_RESOLUTION: usize = 2000;
 
 /// A small reproducible generator (splitmix64).
 #[derive(Debug, Clone)]
@@ -166,8 +166,11 @@ impl Grid2 {
     /// An empty grid over `[xmin, xmax] x [ymin, ymax]` with about `resolution` cells along the
     /// longer side.
     pub fn covering(xmin: f64, xmax: f64, ymin: f64, ymax: f64, resolution: usize) -> Result<Grid2> {
-        if resolution < 2 || resolution * resolution > MAX_CELLS {
-            return Err(Error::new("resolution", format!("{resolution} must be between 2 and {}", (MAX_CELLS as f64).sqrt() as usize)));
+        if !(2..=MAX_RESOLUTION).contains(&resolution) {
+            return Err(Error::new("resolution", format!("{resolution} must be between 2 and {MAX_RESOLUTION}")));
+        }
+        if ![xmin, xmax, ymin, ymax].iter().all(|v| v.is_finite()) || xmax < xmin || ymax < ymin {
+            return Err(Error::new("bounds", format!("[{xmin}, {xmax}] x [{ymin}, {ymax}] is not a finite box")));
         }
         let span = (xmax - xmin).max(ymax - ymin).max(1e-12);
         let cell = span / resolution as f64;
