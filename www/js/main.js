@@ -304,7 +304,7 @@ function wireControls() {
       desc.convention = r.value;
       table.reset();
       const err = app.applyDescription(desc);
-      if (err) showMessage(err);
+      showMessage(err || `The same numbers read as ${r.value} DH: a different arm (the tool moved). To keep the arm and re-express it, use "Convert" instead.`);
     });
   }
   $('convert').addEventListener('click', () => {
