@@ -162,7 +162,14 @@ fn diagnose(robot: &Robot, j: &DMatrix<f64>, axes: &[JointAxis], tool: &Matrix4<
     let full = n.min(6);
     let svd = j.clone().svd(false, true);
     let mut idx: Vec<usize> = (0..svd.singular_values.len()).collect();
-    idx.sort_by(|&a, &b| svd.singular_values[b].partial_cmp(&svd.singular_values[a]).unwrap_or(std::cmp::Ordering::Equal));
+    // at most 6 values: an insertion sort (the standard library's stable sort costs ~30 KB of wasm)
+    for i in 1..idx.len() {
+        let mut k = i;
+        while k > 0 && svd.singular_values[idx[k - 1]] < svd.singular_values[idx[k]] {
+            idx.swap(k - 1, k);
+            k -= 1;
+        }
+    }
     let sv: Vec<f64> = idx.iter().map(|&i| svd.singular_values[i]).collect();
     let smax = sv.first().copied().unwrap_or(0.0);
     let rank = sv.iter().filter(|s| **s > RANK_TOLERANCE * smax.max(1e-300)).count();
