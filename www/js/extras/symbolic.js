@@ -1,0 +1,151 @@
+// Symbolic forward kinematics section: a preset, a pasted description or the main page's link
+// fragment in; the core's closed-form A_i and 0T_n (MathML it typesets, LaTeX for copying) out.
+
+import { decodeState } from '../url-state.js';
+import { $, say, copyText, el, fmt } from './ui.js';
+
+const FORMULAS = {
+  standard: 'standard DH: Aᵢ = Rz(θᵢ) Tz(dᵢ) Tx(aᵢ) Rx(αᵢ)',
+  modified: 'modified DH (Craig): Aᵢ = Rx(αᵢ₋₁) Tx(aᵢ₋₁) Rz(θᵢ) Tz(dᵢ)',
+};
+
+/** Reads `#robot=...` / `#desc=...` (the main page's fragment) if the fragment holds one. */
+export function descriptionFromFragment(core, hash) {
+  const frag = hash.replace(/^#/, '');
+  if (!/(^|&)(robot|desc)=/.test(frag)) return null;
+  const s = decodeState(frag); // throws naming the bad part
+  if (s.desc) return { desc: s.desc, source: 'the link (#desc=…)' };
+  const robot = core.Robot.preset(s.presetName);
+  const desc = robot.description();
+  robot.free();
+  return { desc, preset: s.presetName, source: `the link (#robot=${s.presetName})` };
+}
+
+export function createSymbolic(core, { presets, onArm }) {
+  const select = $('sym-preset'), text = $('sym-json'), err = $('sym-error'), status = $('sym-copy-status');
+  const state = { desc: null, result: null, source: '' };
+
+  for (const p of presets) select.append(el('option', { value: p.name, text: p.label }));
+  select.append(el('option', { value: 'custom', text: 'custom (the JSON below)' }));
+
+  function figure(m, title) {
+    const copy = el('button', { type: 'button', text: 'Copy LaTeX', 'aria-label': `Copy ${title} as LaTeX` });
+    copy.addEventListener('click', () => copyLatex(m.latex, title));
+    const cap = el('figcaption', {}, el('span', { text: title }), copy);
+    const math = el('div', { class: 'math' });
+    math.innerHTML = m.mathml; // the core's Presentation MathML (no user text in it)
+    return el('figure', { 'data-name': title }, cap, math);
+  }
+
+  async function copyLatex(latex, title) {
+    const ok = await copyText(latex);
+    say(status, ok ? `Copied the LaTeX of ${title}.` : `Could not reach the clipboard: the LaTeX of ${title} is in the box below, select and copy it.`);
+    if (!ok) { $('sym-latex-src').value = latex; $('sym-latex-box').open = true; }
+  }
+
+  function render() {
+    const r = state.result, n = r.links.length;
+    $('sym-caption').textContent = `${state.desc.name ?? 'arm'} (${n} joints) — ${FORMULAS[r.convention] ?? r.convention}; from ${state.source}.`;
+    $('sym-total').replaceChildren(figure(r.total, `⁰T${subscript(n)} (tool position in the last column)`));
+    $('sym-links').replaceChildren(...r.links.map((m, i) => figure(m, `${superscript(i)}A${subscript(i + 1)}`)));
+    const table = $('sym-symbols');
+    table.replaceChildren(el('tr', {}, el('th', { scope: 'col', text: 'symbol' }), el('th', { scope: 'col', text: 'LaTeX' }), el('th', { scope: 'col', text: 'value' })));
+    for (const s of r.symbols) {
+      table.append(el('tr', {}, el('th', { scope: 'row', text: s.name }), el('td', { text: s.latex }),
+        el('td', { text: s.variable ? 'joint variable' : fmt(s.value, 5) })));
+    }
+    $('sym-latex-src').value = allLatex();
+  }
+
+  function allLatex() {
+    const r = state.result;
+    return [...r.links.map((m) => m.latex), r.total.latex].join('\n\n');
+  }
+
+  /** Derives from `desc`; on error keeps the last result and returns the message. */
+  function apply(desc, source) {
+    let result;
+    try {
+      result = core.symbolicFkine(desc);
+    } catch (e) {
+      return e.message;
+    }
+    state.desc = desc;
+    state.result = result;
+    state.source = source;
+    render();
+    return null;
+  }
+
+  function usePreset(name) {
+    const robot = core.Robot.preset(name);
+    const desc = robot.description();
+    robot.free();
+    const e = apply(desc, `the preset ${name}`);
+    if (!e) { text.value = JSON.stringify(desc, null, 1); text.removeAttribute('aria-invalid'); say(err, ''); onArm?.(desc, name); }
+  }
+
+  select.addEventListener('change', () => {
+    if (select.value === 'custom') { $('sym-json-box').open = true; text.focus(); return; }
+    usePreset(select.value);
+  });
+  $('sym-json-apply').addEventListener('click', () => {
+    let desc;
+    try {
+      desc = JSON.parse(text.value);
+    } catch (e) {
+      text.setAttribute('aria-invalid', 'true');
+      say(err, `Not valid JSON (${e.message}); the matrices shown are still those of ${state.desc?.name ?? 'the last arm'}.`);
+      return;
+    }
+    const e = apply(desc, 'the pasted description');
+    if (e) {
+      text.setAttribute('aria-invalid', 'true');
+      say(err, `${e} — the matrices shown are still those of ${state.desc?.name ?? 'the last arm'}.`);
+      return;
+    }
+    text.removeAttribute('aria-invalid');
+    say(err, '');
+    select.value = 'custom';
+    onArm?.(desc, null);
+  });
+  $('sym-json-current').addEventListener('click', () => { text.value = JSON.stringify(state.desc, null, 1); text.removeAttribute('aria-invalid'); say(err, ''); });
+  $('sym-copy-all').addEventListener('click', () => copyLatex(allLatex(), 'all the matrices'));
+
+  // A latex fallback box (also handy for reading the source).
+  const box = el('details', { id: 'sym-latex-box' }, el('summary', { text: 'LaTeX source' }));
+  const label = el('label', { for: 'sym-latex-src', class: 'block-label', text: 'LaTeX of every matrix (read-only)' });
+  const src = el('textarea', { id: 'sym-latex-src', rows: '6', readonly: '', spellcheck: 'false' });
+  box.append(label, src);
+  $('sec-symbolic').append(box);
+
+  /** Starts from the link fragment if it names an arm, else from `fallback`. */
+  function start(fallback) {
+    let fromLink = null;
+    try {
+      fromLink = descriptionFromFragment(core, location.hash);
+    } catch (e) {
+      say(err, `The link's arm could not be read: ${e.message}`);
+      $('sym-json-box').open = true;
+    }
+    if (fromLink) {
+      const e = apply(fromLink.desc, fromLink.source);
+      if (!e) {
+        text.value = JSON.stringify(fromLink.desc, null, 1);
+        select.value = fromLink.preset && [...select.options].some((o) => o.value === fromLink.preset) ? fromLink.preset : 'custom';
+        onArm?.(fromLink.desc, fromLink.preset ?? null);
+        return;
+      }
+      say(err, `The link's arm was refused: ${e}`);
+      $('sym-json-box').open = true;
+    }
+    select.value = fallback;
+    usePreset(fallback);
+  }
+
+  return { state, start, apply };
+}
+
+const SUB = '₀₁₂₃₄₅₆₇₈₉', SUP = '⁰¹²³⁴⁵⁶⁷⁸⁹';
+const subscript = (n) => String(n).replace(/\d/g, (d) => SUB[d]);
+const superscript = (n) => String(n).replace(/\d/g, (d) => SUP[d]);
