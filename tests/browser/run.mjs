@@ -396,8 +396,8 @@ await check('a shared URL reproduces the state', async () => {
 
 await check('the embed code button gives an iframe of the current state', async () => {
   await page.click('#embed-code');
-  await page.waitForFunction(() => document.getElementById('message').textContent.includes('<iframe'), null, { timeout: 5000 });
-  const msg = await page.$eval('#message', (e) => e.textContent);
+  await page.waitForFunction(() => document.getElementById('message-text').textContent.includes('<iframe'), null, { timeout: 5000 });
+  const msg = await page.$eval('#message-text', (e) => e.textContent);
   const m = /<iframe src="([^"]+)"/.exec(msg);
   assert(m, `no iframe in "${msg.slice(0, 80)}"`);
   const src = m[1].replace(/&amp;/g, '&');
@@ -437,10 +437,10 @@ await check('base and tool transforms are editable', async () => {
 
 await check('a bad URL fragment falls back to the default with a message', async () => {
   const bad = await openPage('#robot=puma999&q=1,2');
-  const s = await bad.evaluate(() => ({ name: window.__armature.desc.name, msg: document.getElementById('message').textContent, hidden: document.getElementById('message').hidden }));
+  const s = await bad.evaluate(() => ({ name: window.__armature.desc.name, msg: document.getElementById('message-text').textContent, hidden: document.getElementById('message').hidden }));
   assert(s.name === 'Puma 560' && !s.hidden && /puma999/.test(s.msg), JSON.stringify(s));
   const bad2 = await openPage('#desc=%7B%22links%22%3A5%7D');
-  const s2 = await bad2.evaluate(() => ({ name: window.__armature.desc.name, msg: document.getElementById('message').textContent }));
+  const s2 = await bad2.evaluate(() => ({ name: window.__armature.desc.name, msg: document.getElementById('message-text').textContent }));
   assert(s2.name === 'Puma 560' && /could not be used/.test(s2.msg), JSON.stringify(s2));
   await shot(bad2, '08-bad-fragment');
   await bad.close(); await bad2.close();

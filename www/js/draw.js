@@ -6,7 +6,7 @@ import { projector, depthOrder, dot } from './camera.js';
 import { subscript } from './format.js';
 
 
-const COLOURS = { x: '#d62728', y: '#2ca02c', z: '#1f5fd6', link: [120, 128, 140], revolute: [70, 130, 200], prismatic: [230, 140, 40], prismaticRod: [245, 190, 110], base: [90, 90, 100] };
+const COLOURS = { x: '#d62728', y: '#2ca02c', z: '#1f5fd6', link: [120, 128, 140], revolute: [70, 130, 200], prismatic: [230, 140, 40], prismaticRod: [245, 190, 110], edited: [240, 170, 0], base: [90, 90, 100] };
 
 const add = (a, b) => [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
 const sub = (a, b) => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
@@ -94,8 +94,18 @@ export function buildScene(frames, tool, desc, q, opts) {
     // The DH path from frame i-1 to frame i: standard goes along z_{i-1} by d_i then x_i by a_i;
     // modified goes along x_{i-1} by a_{i-1} then z_i by d_i.
     const mid = modified ? add(prev.p, mul(prev.x, link.a)) : sub(cur.p, mul(cur.x, link.a));
-    segment(prev.p, mid, linkWidth, COLOURS.link);
-    segment(mid, cur.p, linkWidth, COLOURS.link);
+    // The row being edited shows its two lengths: d along z, a along x, each labelled.
+    const editing = opts.selected === i - 1;
+    const [first, second] = modified ? ['a', 'd'] : ['d', 'a'];
+    segment(prev.p, mid, linkWidth, editing ? COLOURS.edited : COLOURS.link);
+    segment(mid, cur.p, linkWidth, editing ? COLOURS.edited : COLOURS.link);
+    if (editing) {
+      const value = { a: link.a, d: di };
+      const name = { a: modified ? `a${subscript(i - 1)}` : `a${subscript(i)}`, d: `d${subscript(i)}` };
+      for (const [key, a, b] of [[first, prev.p, mid], [second, mid, cur.p]]) {
+        if (len(sub(b, a)) > 1e-9) items.push({ kind: 'label', p: mul(add(a, b), 0.5), text: `${name[key]} = ${value[key].toFixed(4)} m`, colour: '#8a4b00', strong: true });
+      }
+    }
     // Joint i moves about / along z_{i-1} at frame i-1 (standard) or z_i at frame i (modified).
     const jf = modified ? cur : prev;
     const colour = link.joint === 'P' ? COLOURS.prismatic : COLOURS.revolute;

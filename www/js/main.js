@@ -32,10 +32,11 @@ let view, table, joints, transforms, pose, jacobian, ik;
 let renderQueued = false;
 let urlTimer = 0;
 
+/** The message bar under the header; stays until dismissed or replaced. */
 function showMessage(text) {
   const m = $('message');
   m.hidden = !text;
-  m.textContent = text || '';
+  $('message-text').textContent = text || '';
 }
 
 /** True for an arm whose joint axes are all vertical and offsets in the plane (planar 2R, 3R). */
@@ -351,6 +352,7 @@ function wireControls() {
     box.textContent = err ? `${err}. The arm is unchanged.` : '';
     if (err) $('json-text').setAttribute('aria-invalid', 'true'); else $('json-text').removeAttribute('aria-invalid');
   });
+  $('message-close').addEventListener('click', () => showMessage(''));
   window.addEventListener('hashchange', () => { showMessage(''); loadFromFragment(location.hash.slice(1)); });
 }
 
