@@ -574,6 +574,25 @@ await check('usable at 360 px wide: nothing wider than the screen', async () => 
   return `canvas ${s.canvas.toFixed(0)} px wide`;
 });
 
+await check('touch: a two-finger pinch zooms the view', async () => {
+  const p = await browser.newPage({ viewport: { width: 360, height: 740 }, deviceScaleFactor: 2, hasTouch: true, isMobile: true });
+  p.on('pageerror', (e) => consoleProblems.push(`touch page: page error: ${e.message}`));
+  await p.goto(BASE);
+  await p.waitForSelector('body[data-ready=true]', { timeout: 10000 });
+  const box = await p.$eval('#canvas', (c) => { const r = c.getBoundingClientRect(); return { x: r.x + r.width / 2, y: r.y + r.height / 2 }; });
+  const before = await p.evaluate(() => window.__armature.cam.dist);
+  const cdp = await p.context().newCDPSession(p);
+  const touch = (type, d) => cdp.send('Input.dispatchTouchEvent', { type, touchPoints: type === 'touchEnd' ? [] : [{ x: box.x - d, y: box.y, id: 1 }, { x: box.x + d, y: box.y, id: 2 }] });
+  await touch('touchStart', 20);
+  for (let d = 25; d <= 100; d += 5) await touch('touchMove', d);
+  await touch('touchEnd', 0);
+  await settle(p);
+  const after = await p.evaluate(() => window.__armature.cam.dist);
+  await p.close();
+  assert(after < before * 0.5, `distance ${before} -> ${after}`);
+  return `camera distance ×${(after / before).toFixed(2)} for fingers spreading 40 -> 200 px`;
+});
+
 await check('embed mode shows only the chosen panels', async () => {
   const p = await openPage('?embed&panels=view,joints#robot=planar2&q=0.5,0.5', { width: 640, height: 480 });
   const s = await p.evaluate(() => ({ table: document.getElementById('panel-table').hidden, view: document.getElementById('panel-view').hidden, joints: document.getElementById('panel-joints').hidden, name: window.__armature.desc.name, mode: window.__armature.cam.mode }));
