@@ -155,6 +155,23 @@ await check('every control has an accessible name and is reachable by keyboard',
   return `${r.n} controls`;
 });
 
+await check('cell parsing and number formatting', async () => {
+  const r = await page.evaluate(async () => {
+    const { parseNumber, fmt, cellText } = await import('./js/format.js');
+    const ok = { '0.4318': 0.4318, 'pi/2': Math.PI / 2, '-3*pi/4': -3 * Math.PI / 4, '2pi': 2 * Math.PI, 'π': Math.PI, '1e-3': 1e-3, '(1+2)*3': 9, ' 90 ': 90, '−90': -90 };
+    const bad = ['', 'abc', '0.15x', '1/0', 'pi pi)', '--', '1,5'];
+    return {
+      ok: Object.entries(ok).filter(([t, v]) => parseNumber(t).value !== v).map(([t]) => t),
+      bad: bad.filter((t) => !parseNumber(t).error),
+      fmt: [fmt(-1e-9), fmt(0.70710678), fmt(-0.5), fmt(Infinity), cellText(90.00000000000001), cellText(-0.0000001)],
+    };
+  });
+  assert(r.ok.length === 0, `misread: ${r.ok}`);
+  assert(r.bad.length === 0, `accepted: ${r.bad}`);
+  assert(JSON.stringify(r.fmt) === JSON.stringify(['0', '0.7071', '−0.5000', '∞', '90', '0']), JSON.stringify(r.fmt));
+  return r.fmt.join(' | ');
+});
+
 await check('the canvas shows an arm', async () => {
   const { n } = await armPixels(page);
   assert(n > 20000, `only ${n} coloured pixels`);
