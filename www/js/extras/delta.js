@@ -223,5 +223,10 @@ export function createDelta(core) {
   fillParams();
   const fk0 = setAngles(START_ANGLES);
   solveTarget(Array.from(fk0.position), 'start');
-  return { state, solveTarget, setAngles, redraw: view.redraw };
+  /** The target's position on the canvas in CSS pixels (for tests and tools). */
+  function targetPixel() {
+    const { w, h } = view.size();
+    return controls.projector(w, h).project(state.target);
+  }
+  return { state, solveTarget, setAngles, targetPixel, redraw: view.redraw };
 }

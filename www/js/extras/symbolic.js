@@ -77,12 +77,17 @@ export function createSymbolic(core, { presets, onArm }) {
     return null;
   }
 
-  function usePreset(name) {
+  /** Shows preset `name`; `keepMessage` leaves a message about an unusable link in place. */
+  function usePreset(name, keepMessage = false) {
     const robot = core.Robot.preset(name);
     const desc = robot.description();
     robot.free();
     const e = apply(desc, `the preset ${name}`);
-    if (!e) { text.value = JSON.stringify(desc, null, 1); text.removeAttribute('aria-invalid'); say(err, ''); onArm?.(desc, name); }
+    if (e) return;
+    text.value = JSON.stringify(desc, null, 1);
+    text.removeAttribute('aria-invalid');
+    if (!keepMessage) say(err, '');
+    onArm?.(desc, name);
   }
 
   select.addEventListener('change', () => {
@@ -140,7 +145,7 @@ export function createSymbolic(core, { presets, onArm }) {
       $('sym-json-box').open = true;
     }
     select.value = fallback;
-    usePreset(fallback);
+    usePreset(fallback, true);
   }
 
   return { state, start, apply };

@@ -1,0 +1,444 @@
+// The "beyond the serial arm" page (www/extras.html) in real headless Chromium (Debian's
+// /usr/bin/chromium driven by playwright-core). Serves the site itself, runs every check, saves
+// screenshots into tests/browser/screenshots/extras-*.png, prints what it checked and exits
+// non-zero on any failure. No timing is asserted.
+//
+// usage: node tests/browser/extras.mjs            (serves www/, after scripts/build.sh web)
+//        ARMATURE_SITE=/tmp/extras-site node tests/browser/extras.mjs
+
+import { chromium } from 'playwright-core';
+import fs from 'node:fs';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { serve } from '../../scripts/serve.mjs';
+
+const here = path.dirname(fileURLToPath(import.meta.url));
+const root = path.resolve(here, '../..');
+const site = path.resolve(process.env.ARMATURE_SITE || path.join(root, 'www'));
+const shots = path.join(here, 'screenshots');
+fs.mkdirSync(shots, { recursive: true });
+if (!fs.existsSync(path.join(site, 'pkg/armature.js'))) {
+  console.error(`${site}/pkg/armature.js is missing: build the wasm package first (scripts/build.sh web)`);
+  process.exit(1);
+}
+
+const PORT = 8100 + Math.floor(Math.random() * 800);
+const server = await serve(site, PORT);
+const BASE = `http://127.0.0.1:${PORT}/extras.html`;
+const browser = await chromium.launch({
+  executablePath: '/usr/bin/chromium',
+  args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'],
+});
+
+const results = [];
+const consoleProblems = [];
+async function check(name, fn) {
+  try {
+    const detail = await fn();
+    results.push({ name, ok: true });
+    console.log(`  ok    ${name}${detail ? ` — ${detail}` : ''}`);
+  } catch (e) {
+    results.push({ name, ok: false });
+    console.log(`  FAIL  ${name}\n        ${String((e && e.stack) || e).split('\n').slice(0, 3).join('\n        ')}`);
+  }
+}
+function assert(cond, message) {
+  if (!cond) throw new Error(message);
+}
+
+async function openPage(fragment = '', viewport = { width: 1280, height: 900 }) {
+  const page = await browser.newPage({ viewport, deviceScaleFactor: 2 });
+  page.on('console', (m) => { if (m.type() === 'error' || m.type() === 'warning') consoleProblems.push(`${fragment || '/'} @${viewport.width}: console ${m.type()}: ${m.text()}`); });
+  page.on('pageerror', (e) => consoleProblems.push(`${fragment || '/'} @${viewport.width}: page error: ${e.message}`));
+  await page.goto(BASE + fragment);
+  await page.waitForFunction(() => document.body.dataset.ready === '1', null, { timeout: 30000 });
+  return page;
+}
+
+/** Pixels of a canvas that are clearly coloured (not grey / white / transparent). */
+function colouredPixels(page, id) {
+  return page.evaluate((id) => {
+    // read a copy (reading the page's own canvas back would slow its later drawing)
+    const src = document.getElementById(id);
+    const c = document.createElement('canvas');
+    c.width = src.width; c.height = src.height;
+    const ctx = c.getContext('2d', { willReadFrequently: true });
+    ctx.drawImage(src, 0, 0);
+    const d = ctx.getImageData(0, 0, c.width, c.height).data;
+    let n = 0;
+    for (let i = 0; i < d.length; i += 4) {
+      if (d[i + 3] > 128 && Math.max(d[i], d[i + 1], d[i + 2]) - Math.min(d[i], d[i + 1], d[i + 2]) > 40) n++;
+    }
+    return n;
+  }, id);
+}
+const frame = () => new Promise((r) => setTimeout(r, 0));
+async function settle(page) {
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+}
+async function typeInto(page, selector, text) {
+  await page.fill(selector, text);
+}
+const num = (s) => Number(String(s).replace('−', '-'));
+
+console.log(`extras page from ${site}`);
+const page = await openPage();
+
+await check('every section starts (no section reports a failure)', async () => {
+  const errors = await page.evaluate(() => window.__extras.errors);
+  assert(errors.length === 0, `section errors: ${errors.join('; ')}`);
+  const started = await page.evaluate(() => Object.entries(window.__extras.sections).filter(([, v]) => v).map(([k]) => k));
+  for (const s of ['symbolic', 'delta', 'fivebar', 'counts', 'frames', 'tendon', 'workspace']) assert(started.includes(s), `section ${s} did not start (started: ${started})`);
+  return started.join(', ');
+});
+
+await check('each canvas section renders coloured pixels at device resolution', async () => {
+  await settle(page);
+  const out = [];
+  for (const id of ['delta-canvas', 'fivebar-canvas', 'frames-canvas', 'ws-canvas', 'ws-legend']) {
+    const n = await colouredPixels(page, id);
+    assert(n > 200, `${id}: only ${n} coloured pixels`);
+    const dims = await page.evaluate((id) => { const c = document.getElementById(id); const r = c.getBoundingClientRect(); return [c.width, c.height, r.width, r.height]; }, id);
+    assert(Math.abs(dims[0] - Math.round(dims[2] * 2)) <= 1 && Math.abs(dims[1] - Math.round(dims[3] * 2)) <= 1, `${id}: backing store ${dims[0]}x${dims[1]} for ${dims[2]}x${dims[3]} CSS px at DPR 2`);
+    out.push(`${id} ${n}`);
+  }
+  return out.join(', ');
+});
+
+await check('symbolic Puma 560: MathML for A1..A6 and 0T6 with c23 / s23 terms; LaTeX source', async () => {
+  const info = await page.evaluate(() => ({
+    total: document.querySelector('#sym-total math')?.textContent ?? '',
+    links: document.querySelectorAll('#sym-links math').length,
+    mtable: document.querySelectorAll('#sym-total math mtable mtr').length,
+    latex: document.getElementById('sym-latex-src').value,
+    caption: document.getElementById('sym-caption').textContent,
+  }));
+  assert(info.links === 6, `${info.links} link matrices`);
+  assert(info.mtable === 4, `0T6 has ${info.mtable} rows`);
+  assert(/c23/.test(info.total) && /s23/.test(info.total), `0T6 text lacks c23/s23: ${info.total.slice(0, 120)}`);
+  assert(info.latex.includes('c_{23}') && info.latex.includes('\\begin{bmatrix}'), 'LaTeX source lacks c_{23} or a bmatrix');
+  assert(/standard DH/.test(info.caption), `caption states no convention: ${info.caption}`);
+  const bbox = await page.evaluate(() => document.querySelector('#sym-total math').getBoundingClientRect().height);
+  assert(bbox > 40, `0T6 typeset height ${bbox}px (MathML not laid out as a table?)`);
+  return `0T6 typeset ${Math.round(bbox)} px high`;
+});
+
+await check('symbolic: planar 3R gives c123; Copy LaTeX reports the copy', async () => {
+  await page.selectOption('#sym-preset', 'planar3');
+  const t = await page.evaluate(() => document.querySelector('#sym-total math').textContent);
+  assert(t.includes('c123') && t.includes('s123'), `planar3 0T3 lacks c123: ${t.slice(0, 80)}`);
+  await page.context().grantPermissions(['clipboard-read', 'clipboard-write'], { origin: `http://127.0.0.1:${PORT}` });
+  await page.click('#sym-total figcaption button');
+  await page.waitForFunction(() => document.getElementById('sym-copy-status').textContent !== '');
+  const status = await page.textContent('#sym-copy-status');
+  let clip = '';
+  try { clip = await page.evaluate(() => navigator.clipboard.readText()); } catch { clip = ''; }
+  assert(/Copied|clipboard/.test(status), status);
+  assert(clip === '' || clip.includes('c_{123}'), `clipboard holds ${clip.slice(0, 60)}`);
+  await page.selectOption('#sym-preset', 'puma560');
+  return `${status}${clip ? ' (clipboard checked)' : ''}`;
+});
+
+await check('symbolic bad input: invalid JSON and a refused description are flagged; text and matrices stay', async () => {
+  await page.click('#sym-json-box summary');
+  const bad = '{"convention": "standard", "links": [ {"joint": "R", "a": 0';
+  await typeInto(page, '#sym-json', bad);
+  await page.click('#sym-json-apply');
+  let s = await page.evaluate(() => ({ msg: document.getElementById('sym-error').textContent, hidden: document.getElementById('sym-error').hidden,
+    invalid: document.getElementById('sym-json').getAttribute('aria-invalid'), text: document.getElementById('sym-json').value, total: document.querySelector('#sym-total math').textContent }));
+  assert(!s.hidden && /JSON/.test(s.msg), `no JSON error shown: ${s.msg}`);
+  assert(s.invalid === 'true' && s.text === bad, 'the typed text was not kept or not marked');
+  assert(s.total.includes('c23'), 'the last good matrices were lost');
+  const refused = '{"convention": "standard", "links": [{"joint": "X", "a": 0, "alpha": 0, "d": 0, "theta": 0}]}';
+  await typeInto(page, '#sym-json', refused);
+  await page.click('#sym-json-apply');
+  s = await page.evaluate(() => ({ msg: document.getElementById('sym-error').textContent, text: document.getElementById('sym-json').value, total: document.querySelector('#sym-total math').textContent }));
+  assert(/links\[0\]\.joint/.test(s.msg), `the core's message naming the field is not shown: ${s.msg}`);
+  assert(s.text === refused && s.total.includes('c23'), 'text or last good matrices lost');
+  await page.screenshot({ path: path.join(shots, 'extras-symbolic-bad-input.png'), clip: await page.evaluate(() => { const r = document.getElementById('sec-symbolic').getBoundingClientRect(); return { x: 0, y: r.top + scrollY, width: innerWidth, height: Math.min(r.height, 900) }; }) });
+  // a good custom description (a 2R arm) is accepted and derived
+  const good = '{"name": "my 2R", "convention": "standard", "links": [{"joint": "R", "a": 0.5, "alpha": 0, "d": 0, "theta": 0}, {"joint": "R", "a": 0.3, "alpha": 0, "d": 0, "theta": 0}]}';
+  await typeInto(page, '#sym-json', good);
+  await page.click('#sym-json-apply');
+  s = await page.evaluate(() => ({ hidden: document.getElementById('sym-error').hidden, total: document.querySelector('#sym-total math').textContent, preset: document.getElementById('sym-preset').value }));
+  assert(s.hidden && s.total.includes('c12') && s.preset === 'custom', `custom 2R not derived: ${s.total.slice(0, 60)}`);
+  await page.selectOption('#sym-preset', 'puma560');
+  return 'JSON error, core error (links[0].joint), then a custom 2R with c12';
+});
+
+await check('Delta typed target -> IK angles -> FK back to the target', async () => {
+  await page.locator('#sec-delta').scrollIntoViewIfNeeded();
+  const target = [0.05, -0.03, -0.75];
+  for (const [i, v] of target.entries()) await typeInto(page, `#delta-${'xyz'[i]}`, String(v));
+  await page.click('#delta-target-form button[type=submit]');
+  const status = await page.textContent('#delta-ik-status');
+  assert(/IK:/.test(status), `IK status: ${status}`);
+  const angles = await page.evaluate(() => ['delta-t1', 'delta-t2', 'delta-t3'].map((id) => document.getElementById(id).value));
+  assert(angles.every((a) => Number.isFinite(Number(a))), `angles ${angles}`);
+  // FK of the displayed angles: the page puts the chosen root back into the target fields
+  for (const id of ['delta-x', 'delta-y', 'delta-z']) await typeInto(page, `#${id}`, '0');
+  await page.click('#delta-angles-form button[type=submit]');
+  const back = await page.evaluate(() => ['delta-x', 'delta-y', 'delta-z'].map((id) => Number(document.getElementById(id).value)));
+  const err = Math.hypot(...back.map((v, i) => v - target[i]));
+  assert(err < 1e-5, `FK(IK(target)) = ${back} (error ${err} m)`);
+  const roots = await page.evaluate(() => document.querySelectorAll('#delta-results .fk-solutions li').length);
+  assert(roots >= 1, 'no FK roots listed');
+  return `angles ${angles.map((a) => `${(+a).toFixed(3)}°`).join(', ')}; FK back within ${err.toExponential(1)} m; ${roots} root(s) listed`;
+});
+
+await check('Delta drag: dragging the target solves IK and FK of the new angles is the new target', async () => {
+  const before = await page.evaluate(() => Array.from(window.__extras.sections.delta.state.angles));
+  const at = await page.evaluate(() => document.getElementById('delta-canvas').getBoundingClientRect().toJSON());
+  const px = await page.evaluate(() => window.__extras.sections.delta.targetPixel());
+  assert(px, 'no target pixel');
+  await page.mouse.move(at.x + px[0], at.y + px[1]);
+  await page.mouse.down();
+  for (let k = 1; k <= 5; k++) await page.mouse.move(at.x + px[0] + 6 * k, at.y + px[1] + 4 * k);
+  await page.mouse.up();
+  const s = await page.evaluate(() => { const st = window.__extras.sections.delta.state; return { angles: Array.from(st.angles), target: st.target, pos: Array.from(st.fk.position), bad: st.unreachable }; });
+  assert(!s.bad, `drag ended unreachable: ${s.bad}`);
+  const moved = Math.hypot(...s.angles.map((a, i) => a - before[i]));
+  assert(moved > 1e-3, 'the drag did not change the motor angles');
+  const err = Math.hypot(...s.pos.map((v, i) => v - s.target[i]));
+  assert(err < 1e-9, `FK(IK) after drag off by ${err}`);
+  const fields = await page.evaluate(() => ['delta-x', 'delta-y', 'delta-z'].map((id) => Number(document.getElementById(id).value)));
+  assert(Math.hypot(...fields.map((v, i) => v - s.target[i])) < 1e-5, 'target fields do not follow the drag');
+  return `angles moved by ${moved.toFixed(4)} rad; FK error ${err.toExponential(1)} m`;
+});
+
+await check('Delta unreachable target is reported; the last good pose and typed text stay', async () => {
+  const before = await page.evaluate(() => Array.from(window.__extras.sections.delta.state.angles));
+  await typeInto(page, '#delta-x', '0');
+  await typeInto(page, '#delta-y', '0');
+  await typeInto(page, '#delta-z', '-5');
+  await page.click('#delta-target-form button[type=submit]');
+  const s = await page.evaluate(() => ({ status: document.getElementById('delta-ik-status').textContent, cls: document.getElementById('delta-ik-status').className,
+    view: document.getElementById('delta-view-status'), angles: Array.from(window.__extras.sections.delta.state.angles), z: document.getElementById('delta-z').value }));
+  const viewText = await page.evaluate(() => ({ hidden: document.getElementById('delta-view-status').hidden, text: document.getElementById('delta-view-status').textContent }));
+  assert(/unreachable/i.test(s.status) && /fail/.test(s.cls), `status: ${s.status}`);
+  assert(!viewText.hidden && /nreachable/.test(viewText.text), 'no status over the drawing');
+  assert(s.angles.every((a, i) => a === before[i]), 'the last good angles changed');
+  assert(s.z === '-5', 'typed text lost');
+  await settle(page);
+  await page.locator('#sec-delta').screenshot({ path: path.join(shots, 'extras-delta-unreachable.png') });
+  return s.status.slice(0, 110);
+});
+
+await check('Delta bad typed number is flagged; angles and the other fields stay', async () => {
+  const before = await page.evaluate(() => Array.from(window.__extras.sections.delta.state.angles));
+  await typeInto(page, '#delta-z', '-0.7');
+  await typeInto(page, '#delta-x', '0.1abc');
+  await page.click('#delta-target-form button[type=submit]');
+  const s = await page.evaluate(() => ({ msg: document.getElementById('delta-target-msg'), inv: document.getElementById('delta-x').getAttribute('aria-invalid'), x: document.getElementById('delta-x').value, z: document.getElementById('delta-z').value, angles: Array.from(window.__extras.sections.delta.state.angles) }));
+  const msg = await page.evaluate(() => ({ hidden: document.getElementById('delta-target-msg').hidden, text: document.getElementById('delta-target-msg').textContent }));
+  assert(!msg.hidden && /^x/.test(msg.text), `message: ${msg.text}`);
+  assert(s.inv === 'true' && s.x === '0.1abc' && s.z === '-0.7', 'field not marked or text lost');
+  assert(s.angles.every((a, i) => a === before[i]), 'angles changed on bad input');
+  // Delta dimensions: a negative forearm is refused by the core, naming the field
+  await page.click('#sec-delta details summary');
+  await typeInto(page, '#delta-params-form input[name=forearm]', '-1');
+  await page.click('#delta-params-form button[type=submit]');
+  const p = await page.evaluate(() => ({ text: document.getElementById('delta-params-msg').textContent, forearm: window.__extras.sections.delta.state.delta.params().forearm }));
+  assert(/forearm/.test(p.text) && p.forearm === 0.8, `params: ${p.text} / ${p.forearm}`);
+  await typeInto(page, '#delta-params-form input[name=forearm]', '0.8');
+  await typeInto(page, '#delta-x', '0');
+  await page.click('#delta-target-form button[type=submit]');
+  return `${msg.text.slice(0, 60)}; ${p.text.slice(0, 60)}`;
+});
+
+await check('five-bar: typed end point, keyboard nudge, unreachable point, singularity report', async () => {
+  await page.locator('#sec-fivebar').scrollIntoViewIfNeeded();
+  await typeInto(page, '#fb-x', '0.05');
+  await typeInto(page, '#fb-y', '0.3');
+  await page.click('#fivebar-form button[type=submit]');
+  let s = await page.evaluate(() => { const st = window.__extras.sections.fivebar.state; return { t: st.target, end: Array.from(st.end), n: st.solutions.length / 2, bad: st.unreachable }; });
+  assert(!s.bad && Math.hypot(s.end[0] - 0.05, s.end[1] - 0.3) < 1e-9, `FK(IK) ${s.end}`);
+  await page.focus('#fivebar-canvas');
+  await page.keyboard.press('ArrowRight');
+  s = await page.evaluate(() => ({ t: window.__extras.sections.fivebar.state.target, x: document.getElementById('fb-x').value }));
+  assert(Math.abs(s.t[0] - 0.055) < 1e-12 && Math.abs(Number(s.x) - 0.055) < 1e-9, `arrow key moved to ${s.t}`);
+  await typeInto(page, '#fb-x', '0');
+  await typeInto(page, '#fb-y', '0.9');
+  await page.click('#fivebar-form button[type=submit]');
+  const st = await page.textContent('#fb-status');
+  assert(/unreachable/i.test(st), st);
+  const dl = await page.textContent('#fb-stats');
+  assert(/direct-singularity/.test(dl) && /singular/.test(dl), 'no singularity report');
+  await typeInto(page, '#fb-x', '0.02');
+  await typeInto(page, '#fb-y', '0.32');
+  await page.click('#fivebar-form button[type=submit]');
+  await settle(page);
+  await page.locator('#sec-fivebar').screenshot({ path: path.join(shots, 'extras-fivebar.png') });
+  return st.slice(0, 90);
+});
+
+await check('mobility counts: five-bar 2, Delta (3-RSS) 9, Stewart 6; a bad count is flagged', async () => {
+  const mob = async (ex) => { await page.selectOption('#gk-example', ex); return page.evaluate(() => document.querySelector('#gk-out dd').textContent); };
+  const five = await mob('fivebar'), delta = await mob('delta'), stewart = await mob('stewart');
+  assert(five.startsWith('2 ') && delta.startsWith('9 ') && stewart.startsWith('6 '), `${five} / ${delta} / ${stewart}`);
+  const sum = await page.textContent('#gk-out');
+  assert(/\(λ \+ 1\)F − λ = 36 = Σ fᵢ/.test(sum), `connectivity sum line: ${sum}`);
+  await typeInto(page, '#gk-form input[name=links]', 'seven');
+  await page.click('#gk-form button[type=submit]');
+  const s = await page.evaluate(() => ({ msg: document.getElementById('gk-msg').textContent, out: document.querySelector('#gk-out dd').textContent, v: document.querySelector('#gk-form input[name=links]').value }));
+  assert(/Links N/.test(s.msg) && s.out.startsWith('6 ') && s.v === 'seven', `bad count: ${s.msg}`);
+  return `${five.split(' ')[0]}, ${delta.split(' ')[0]}, ${stewart.split(' ')[0]}`;
+});
+
+await check('frame tree: lidar point into world after driving matches world_T_base Trans(-0.2, 0, 0.8) p, and the shown matrix', async () => {
+  await page.locator('#sec-frames').scrollIntoViewIfNeeded();
+  await page.click('#drive-step');
+  await page.click('#drive-step');
+  await page.selectOption('#re-from', 'lidar');
+  await page.selectOption('#re-to', 'world');
+  await page.selectOption('#re-kind', 'point');
+  await typeInto(page, '#re-x', '4');
+  await typeInto(page, '#re-y', '0.5');
+  await typeInto(page, '#re-z', '-0.2');
+  await page.click('#reexpress-form button[type=submit]');
+  const s = await page.evaluate(() => {
+    const f = window.__extras.sections.frames.state;
+    return { out: JSON.parse(document.getElementById('re-result').dataset.out), pose: Array.from(f.m.basePose()), T: f.result.T,
+      cells: Array.from(document.querySelectorAll('#re-matrix td'), (td) => td.textContent) };
+  });
+  const [x, y, h] = s.pose;
+  assert(Math.hypot(x, y) > 0.1, `the base did not move: ${s.pose}`);
+  const pb = [-0.2 + 4, 0.5, 0.8 - 0.2]; // the lidar mount, then the point in base coordinates
+  const want = [x + Math.cos(h) * pb[0] - Math.sin(h) * pb[1], y + Math.sin(h) * pb[0] + Math.cos(h) * pb[1], pb[2]];
+  const err = Math.hypot(...s.out.map((v, i) => v - want[i]));
+  assert(err < 1e-9, `lidar point ${s.out} vs ${want}`);
+  // the displayed 4x4 (4 decimals), applied to p, agrees to display precision
+  const M = s.cells.map(num); // row by row
+  const viaMatrix = [0, 1, 2].map((r) => M[4 * r] * 4 + M[4 * r + 1] * 0.5 + M[4 * r + 2] * -0.2 + M[4 * r + 3]);
+  assert(Math.hypot(...viaMatrix.map((v, i) => v - want[i])) < 1e-3, `shown matrix gives ${viaMatrix}`);
+  // vector: rotation only
+  await page.selectOption('#re-kind', 'vector');
+  const v = await page.evaluate(() => JSON.parse(document.getElementById('re-result').dataset.out));
+  const wantV = [Math.cos(h) * 4 - Math.sin(h) * 0.5, Math.sin(h) * 4 + Math.cos(h) * 0.5, -0.2];
+  assert(Math.hypot(...v.map((c, i) => c - wantV[i])) < 1e-9, `vector ${v} vs ${wantV}`);
+  await page.selectOption('#re-kind', 'point');
+  // bad input keeps the result
+  await typeInto(page, '#re-y', 'half');
+  await page.click('#reexpress-form button[type=submit]');
+  const b = await page.evaluate(() => ({ msg: document.getElementById('re-msg').textContent, out: JSON.parse(document.getElementById('re-result').dataset.out), y: document.getElementById('re-y').value }));
+  assert(/^y/.test(b.msg) && b.y === 'half' && Math.hypot(...b.out.map((c, i) => c - want[i])) < 1e-9, `bad input: ${b.msg}`);
+  await typeInto(page, '#re-y', '0.5');
+  await page.click('#reexpress-form button[type=submit]');
+  await settle(page);
+  await page.locator('#sec-frames').screenshot({ path: path.join(shots, 'extras-frames.png') });
+  return `base at (${x.toFixed(3)}, ${y.toFixed(3)}), heading ${(h * 180 / Math.PI).toFixed(1)}°; point error ${err.toExponential(1)} m`;
+});
+
+await check('frames: moving an arm joint moves the wrist camera in the world', async () => {
+  const before = await page.evaluate(() => Array.from(window.__extras.sections.frames.state.tree.transformPoint('camera', 'world', [0, 0, 0])));
+  await page.click('#sec-frames details summary');
+  await page.focus('#fr-q1');
+  for (let k = 0; k < 10; k++) await page.keyboard.press('ArrowRight');
+  const after = await page.evaluate(() => Array.from(window.__extras.sections.frames.state.tree.transformPoint('camera', 'world', [0, 0, 0])));
+  const d = Math.hypot(...after.map((v, i) => v - before[i]));
+  assert(d > 0.01, `camera moved ${d} m`);
+  return `camera moved ${d.toFixed(3)} m for q1 + 10°`;
+});
+
+await check('tendons: map and inverse round-trip; a bad routing is a clear error and the last routing stays', async () => {
+  await page.locator('#sec-tendon').scrollIntoViewIfNeeded();
+  await typeInto(page, '#tq1', '40');
+  await typeInto(page, '#tq2', '-25');
+  await page.click('#tendon-q-form button[type=submit]');
+  const p = await page.evaluate(() => Array.from(window.__extras.sections.tendon.state.map.pulleyAngles));
+  // the lecture: theta_{j,0} = theta_1 +- (r2 / r1) theta_2 for the first two tendons
+  const d = Math.PI / 180;
+  assert(Math.abs(p[0] - (40 + 0.8 * -25) * d) < 1e-12 && Math.abs(p[1] - (40 - 0.8 * -25) * d) < 1e-12, `pulley angles ${p}`);
+  await typeInto(page, '#tq1', '0');
+  await page.click('#tendon-p-form button[type=submit]');
+  const q = await page.evaluate(() => [document.getElementById('tq1').value, document.getElementById('tq2').value].map(Number));
+  assert(Math.abs(q[0] - 40) < 1e-3 && Math.abs(q[1] + 25) < 1e-3, `inverse gave ${q}`);
+  const text = '[{"radii": [0.01, -0.02], "signs": [1, 1]}]';
+  await typeInto(page, '#tendon-json', text);
+  await page.click('#tendon-apply');
+  const bad = await page.evaluate(() => ({ msg: document.getElementById('tendon-json-msg').textContent, text: document.getElementById('tendon-json').value, tendons: window.__extras.sections.tendon.state.report.tendons }));
+  assert(/routing\[0\]\.radii\[1\]/.test(bad.msg) && bad.text === text && bad.tendons === 3, `bad routing: ${bad.msg}`);
+  await page.selectOption('#tendon-example', 'bad');
+  await page.click('#tendon-p-form button[type=submit]');
+  const inv = await page.textContent('#tendon-p-msg');
+  assert(/routing/.test(inv), `unsolvable inverse: ${inv}`);
+  await settle(page);
+  await page.locator('#sec-tendon').screenshot({ path: path.join(shots, 'extras-tendon.png') });
+  await page.selectOption('#tendon-example', 'lecture');
+  return `${bad.msg.slice(0, 70)}; ${inv.slice(0, 70)}`;
+});
+
+await check('workspace: Puma cloud with legend; planar 2R as a filled region', async () => {
+  await page.locator('#sec-workspace').scrollIntoViewIfNeeded();
+  let s = await page.evaluate(() => { const w = window.__extras.sections.workspace.state; return { n: w.sample.manipulability.length, planar: w.planar, max: w.max }; });
+  assert(s.n === 6000 && !s.planar && s.max > 0, JSON.stringify(s));
+  const legend = await page.textContent('#ws-legend-text');
+  assert(/crosses/.test(legend) && /size/.test(legend), 'the legend does not name a cue besides colour');
+  await settle(page);
+  await page.locator('#sec-workspace').screenshot({ path: path.join(shots, 'extras-workspace-puma.png') });
+  await page.selectOption('#ws-preset', 'preset:planar2');
+  s = await page.evaluate(() => { const w = window.__extras.sections.workspace.state; return { planar: w.planar, mode: document.getElementById('ws-view').value, cells: w.grid && w.grid.cells.filter((c) => c).length }; });
+  assert(s.planar && s.mode === 'xy' && s.cells > 100, JSON.stringify(s));
+  await settle(page);
+  const n = await colouredPixels(page, 'ws-canvas');
+  assert(n > 1000, `planar region: ${n} coloured pixels`);
+  await page.locator('#sec-workspace').screenshot({ path: path.join(shots, 'extras-workspace-planar.png') });
+  await page.selectOption('#ws-preset', 'preset:puma560');
+  return `${s.cells} reached cells for the planar 2R`;
+});
+
+await check('every visible control has a name and canvases are focusable', async () => {
+  const unnamed = await page.evaluate(() => {
+    const bad = [];
+    for (const e of document.querySelectorAll('input, select, textarea, button')) {
+      if (!e.offsetParent && e.type !== 'hidden') continue;
+      const name = e.labels?.length ? [...e.labels].map((l) => l.textContent).join(' ').trim() : (e.getAttribute('aria-label') || e.textContent || '').trim();
+      if (!name) bad.push(e.id || e.name || e.outerHTML.slice(0, 60));
+    }
+    for (const c of document.querySelectorAll('canvas[role=img]')) if (!c.getAttribute('aria-label')) bad.push(c.id);
+    return bad;
+  });
+  assert(unnamed.length === 0, `unnamed: ${unnamed.join(', ')}`);
+  const tabbable = await page.evaluate(() => ['delta-canvas', 'fivebar-canvas', 'frames-canvas', 'ws-canvas'].every((id) => document.getElementById(id).tabIndex === 0));
+  assert(tabbable, 'a canvas is not focusable');
+  await page.screenshot({ path: path.join(shots, 'extras-desktop.png'), fullPage: true });
+});
+await page.close();
+
+await check('link fragment: #robot=planar3 and #desc=<JSON> choose the symbolic arm', async () => {
+  const p1 = await openPage('#robot=planar3');
+  const t1 = await p1.evaluate(() => ({ total: document.querySelector('#sym-total math').textContent, cap: document.getElementById('sym-caption').textContent }));
+  assert(t1.total.includes('c123') && /#robot=planar3/.test(t1.cap), `#robot: ${t1.cap}`);
+  await p1.close();
+  const desc = { name: 'link arm', convention: 'modified', links: [{ joint: 'R', a: 0, alpha: 0, d: 0, theta: 0 }, { joint: 'R', a: 0.4, alpha: 0, d: 0, theta: 0 }] };
+  const p2 = await openPage(`#desc=${encodeURIComponent(JSON.stringify(desc))}&q=0,0&units=deg`);
+  const t2 = await p2.evaluate(() => ({ total: document.querySelector('#sym-total math').textContent, cap: document.getElementById('sym-caption').textContent, ws: [...document.getElementById('ws-preset').options].some((o) => /link arm/.test(o.textContent)) }));
+  assert(/modified DH/.test(t2.cap) && t2.total.includes('c12') && t2.ws, `#desc: ${t2.cap}`);
+  await p2.close();
+  const p3 = await openPage('#desc=%7Bnot-json');
+  const t3 = await p3.evaluate(() => ({ err: document.getElementById('sym-error').textContent, total: document.querySelector('#sym-total math').textContent }));
+  assert(/desc/.test(t3.err) && t3.total.includes('c23'), `bad #desc: ${t3.err}`);
+  await p3.close();
+  return 'preset, description, and a broken link (reported, Puma shown)';
+});
+
+await check('usable at 360 px: no horizontal page scroll, sections stacked', async () => {
+  const p = await openPage('', { width: 360, height: 780 });
+  await settle(p);
+  const s = await p.evaluate(() => ({ sw: document.documentElement.scrollWidth, cw: document.documentElement.clientWidth, canvas: document.getElementById('delta-canvas').getBoundingClientRect().width }));
+  assert(s.sw <= s.cw + 1, `page scrolls sideways: ${s.sw} > ${s.cw}`);
+  assert(s.canvas > 300, `Delta canvas ${s.canvas}px wide`);
+  await p.screenshot({ path: path.join(shots, 'extras-360.png'), fullPage: true });
+  await p.close();
+  return `scrollWidth ${s.sw} for ${s.cw}`;
+});
+
+await check('no console errors or warnings on any page load', async () => {
+  assert(consoleProblems.length === 0, consoleProblems.join('\n        '));
+});
+
+await browser.close();
+server.close();
+const failed = results.filter((r) => !r.ok).length;
+console.log(`\nextras.mjs: ${results.length - failed}/${results.length} checks passed${failed ? `, ${failed} FAILED` : ''}; screenshots in ${path.relative(root, shots)}/extras-*.png`);
+process.exit(failed ? 1 : 0);
