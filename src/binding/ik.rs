@@ -3,7 +3,7 @@
 
 use super::input::{numbers, rigid};
 use super::robot::JsRobot;
-use super::{js_error, to_js};
+use super::js_error;
 use crate::error::{Error, Result};
 use crate::ik::{IkMethod, IkOptions};
 use wasm_bindgen::prelude::*;
@@ -85,27 +85,23 @@ export interface IkOptions { method?: "lm" | "nr" | "jt" | "ccd"; q0?: ArrayLike
 /** The result of robot.ikine: success only if fkine(q) reaches T within tolerance and limits. */
 export interface IkReport { q: number[]; success: boolean; iterations: number; restarts: number; residual: { position: number; orientation: number }; reason: string; method: "lm" | "nr" | "jt" | "ccd"; branch: string | null; }
 /** One closed-form solution of robot.ikineAll. */
-export interface IkSolution { q: number[]; branch: string; withinLimits: boolean; }
+export interface IkSolution { q: Float64Array; branch: string; withinLimits: boolean; }
 "#;
 
-#[derive(serde::Serialize)]
-struct ReportOut<'a> {
-    q: &'a [f64],
-    success: bool,
-    iterations: usize,
-    restarts: usize,
-    residual: crate::ik::Residual,
-    reason: &'a str,
-    method: &'static str,
-    branch: Option<&'a str>,
+/// Sets `obj[key] = value`. Building result objects field by field is several times cheaper than
+/// a generic serialiser here (the result is returned on every solve), and it cannot fail for a
+/// plain fresh object, so the `Result` of `Reflect.set` carries nothing.
+fn set(obj: &js_sys::Object, key: &JsValue, value: &JsValue) {
+    let _ = js_sys::Reflect::set(obj, key, value);
 }
 
-#[derive(serde::Serialize)]
-#[serde(rename_all = "camelCase")]
-struct SolutionOut<'a> {
-    q: &'a [f64],
-    branch: &'a str,
-    within_limits: bool,
+fn key(name: &str) -> JsValue {
+    JsValue::from_str(name)
+}
+
+/// `number[]` holding `values`.
+fn number_array(values: &[f64]) -> JsValue {
+    js_sys::Array::from(&js_sys::Float64Array::from(values)).into()
 }
 
 #[wasm_bindgen(js_class = Robot)]
@@ -138,20 +134,23 @@ impl JsRobot {
         let target = rigid("T", &t).map_err(js_error)?;
         let o = read_options(&options).map_err(js_error)?;
         let r = self.core().ikine(&target, &o).map_err(js_error)?;
-        to_js(&ReportOut {
-            q: &r.q,
-            success: r.success,
-            iterations: r.iterations,
-            restarts: r.restarts,
-            residual: r.residual,
-            reason: &r.reason,
-            method: r.method.as_str(),
-            branch: r.branch.as_deref(),
-        })
+        let out = js_sys::Object::new();
+        let residual = js_sys::Object::new();
+        set(&residual, &key("position"), &JsValue::from_f64(r.residual.position));
+        set(&residual, &key("orientation"), &JsValue::from_f64(r.residual.orientation));
+        set(&out, &key("q"), &number_array(&r.q));
+        set(&out, &key("success"), &JsValue::from_bool(r.success));
+        set(&out, &key("iterations"), &JsValue::from_f64(r.iterations as f64));
+        set(&out, &key("restarts"), &JsValue::from_f64(r.restarts as f64));
+        set(&out, &key("residual"), &residual);
+        set(&out, &key("reason"), &JsValue::from_str(&r.reason));
+        set(&out, &key("method"), &JsValue::from_str(r.method.as_str()));
+        set(&out, &key("branch"), &r.branch.as_deref().map_or(JsValue::NULL, JsValue::from_str));
+        Ok(out.into())
     }
 
     /// Every closed-form solution of the tool pose `T` (16 numbers column-major, or nested rows) as
-    /// `[{ q, branch, withinLimits }]`, sorted by distance to `q` when given (the current joint
+    /// `[{ q: Float64Array, branch, withinLimits }]`, sorted by distance to `q` when given (the current joint
     /// values, one per joint). Revolute joints are turned by whole turns into their limits where
     /// possible and nearest `q`; `withinLimits` says whether the solution respects every limit.
     /// `branch` is e.g. `"left arm, elbow up, no flip"` (planar arms: `"elbow up"`). Each solution
@@ -167,7 +166,15 @@ impl JsRobot {
         let target = rigid("T", &t).map_err(js_error)?;
         let current = if q.is_undefined() || q.is_null() { None } else { Some(numbers("q", &q).map_err(js_error)?) };
         let sols = self.core().ikine_all(&target, current.as_deref()).map_err(js_error)?;
-        let out: Vec<SolutionOut> = sols.iter().map(|s| SolutionOut { q: &s.q, branch: &s.branch, within_limits: s.within_limits }).collect();
-        to_js(&out)
+        let (kq, kb, kw) = (key("q"), key("branch"), key("withinLimits"));
+        let out = js_sys::Array::new_with_length(sols.len() as u32);
+        for (i, s) in sols.iter().enumerate() {
+            let o = js_sys::Object::new();
+            set(&o, &kq, &js_sys::Float64Array::from(&s.q[..]));
+            set(&o, &kb, &JsValue::from_str(&s.branch));
+            set(&o, &kw, &JsValue::from_bool(s.within_limits));
+            out.set(i as u32, o.into());
+        }
+        Ok(out.into())
     }
 }

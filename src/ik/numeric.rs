@@ -69,7 +69,10 @@ impl IkMethod {
     /// linearly and need many more.
     pub fn default_iterations(self) -> usize {
         match self {
-            IkMethod::Lm | IkMethod::Nr => 50,
+            // measured on random reachable targets of the 6- and 7-joint presets: an attempt that
+            // has not converged in 20 steps rarely does, and a fresh seed is then cheaper
+            IkMethod::Lm => 20,
+            IkMethod::Nr => 30,
             IkMethod::Jt => 2000,
             IkMethod::Ccd => 1000,
         }
@@ -93,7 +96,9 @@ pub struct IkOptions {
     pub q0: Option<Vec<f64>>,
     /// Success threshold on the position and orientation error; default 1e-10.
     pub tolerance: f64,
-    /// Iterations per attempt; default per method (50 for lm and nr, 2000 jt, 1000 ccd sweeps).
+    /// Iterations per attempt (a hard cap). Default per method: 20 for lm and 30 for nr, extended
+    /// up to fourfold while the error still falls tenfold every 5 iterations; 2000 for jt; 1000
+    /// ccd sweeps.
     pub max_iterations: Option<usize>,
     /// Attempts after the first, each from a random q within limits; default 100.
     pub max_restarts: usize,
@@ -308,11 +313,48 @@ fn limit_joint(l: &Link, qi: &mut f64) {
     *qi = qi.clamp(lo, hi);
 }
 
-fn lm(w: &mut Work, q: &mut [f64], trial: &mut [f64], max_it: usize) -> Attempt {
+/// The iteration budget of one attempt: `base` iterations, extended (up to four times) while the
+/// error keeps falling at least tenfold every 5 iterations: an attempt creeping along a joint
+/// limit towards the target is worth finishing rather than restarting.
+struct Budget {
+    base: usize,
+    cap: usize,
+    mark: f64,
+}
+
+impl Budget {
+    fn new(base: usize, extend: bool) -> Budget {
+        Budget { base, cap: if extend { 4 * base } else { base }, mark: f64::INFINITY }
+    }
+
+    fn allows(&mut self, iterations: usize, cost: f64) -> bool {
+        let check = 5.min(self.base);
+        if iterations + check == self.base {
+            self.mark = cost;
+        }
+        if iterations < self.base {
+            return true;
+        }
+        if iterations >= self.cap {
+            return false;
+        }
+        if (iterations - self.base) % check == 0 {
+            // cost is a squared error: tenfold in the error is a hundredfold here
+            if !(cost < 1e-2 * self.mark) {
+                return false;
+            }
+            self.mark = cost;
+        }
+        true
+    }
+}
+
+fn lm(w: &mut Work, q: &mut [f64], trial: &mut [f64], mut budget: Budget) -> Attempt {
     let mut cost = w.eval(q);
-    let mut lambda = 1e-2;
+    // starting damping (J J^T is O(1) for metre-sized arms): cautious first steps from a far seed
+    let mut lambda = 1e-1;
     let mut a = Attempt::default();
-    while a.iterations < max_it {
+    while budget.allows(a.iterations, cost) {
         if w.converged() {
             a.converged = true;
             return a;
@@ -345,10 +387,10 @@ fn lm(w: &mut Work, q: &mut [f64], trial: &mut [f64], max_it: usize) -> Attempt 
     a
 }
 
-fn nr(w: &mut Work, q: &mut [f64], trial: &mut [f64], max_it: usize) -> Attempt {
+fn nr(w: &mut Work, q: &mut [f64], trial: &mut [f64], mut budget: Budget) -> Attempt {
     let mut cost = w.eval(q);
     let mut a = Attempt::default();
-    while a.iterations < max_it {
+    while budget.allows(a.iterations, cost) {
         if w.converged() {
             a.converged = true;
             return a;
@@ -557,10 +599,10 @@ impl Clock {
     }
 }
 
-fn run(method: IkMethod, w: &mut Work, q: &mut [f64], trial: &mut [f64], max_it: usize) -> Attempt {
+fn run(method: IkMethod, w: &mut Work, q: &mut [f64], trial: &mut [f64], max_it: usize, extend: bool) -> Attempt {
     match method {
-        IkMethod::Lm => lm(w, q, trial, max_it),
-        IkMethod::Nr => nr(w, q, trial, max_it),
+        IkMethod::Lm => lm(w, q, trial, Budget::new(max_it, extend)),
+        IkMethod::Nr => nr(w, q, trial, Budget::new(max_it, extend)),
         IkMethod::Jt => jt(w, q, trial, max_it),
         IkMethod::Ccd => ccd(w, q, trial, max_it),
     }
@@ -571,7 +613,7 @@ fn run(method: IkMethod, w: &mut Work, q: &mut [f64], trial: &mut [f64], max_it:
 pub(crate) fn polish(robot: &Robot, q: &mut [f64], target: &Matrix4<f64>, mask: &[f64; 6]) {
     let mut w = Work::new(robot, target, *mask, None, 1e-14, false);
     let mut trial = q.to_vec();
-    lm(&mut w, q, &mut trial, 8);
+    lm(&mut w, q, &mut trial, Budget::new(8, false));
 }
 
 fn fmt_limit_violation(robot: &Robot, q: &[f64]) -> String {
@@ -630,7 +672,7 @@ pub(crate) fn solve(robot: &Robot, target: &Matrix4<f64>, opt: &IkOptions) -> Ik
             random_q(robot, &reference, &mut rng, &mut q);
         }
         attempts += 1;
-        let a = run(opt.method, &mut w, &mut q, &mut trial, max_it);
+        let a = run(opt.method, &mut w, &mut q, &mut trial, max_it, opt.max_iterations.is_none());
         iterations += a.iterations;
         damped += a.damped;
         if a.converged {
