@@ -178,9 +178,12 @@ await check('Delta typed target -> IK angles -> FK back to the target', async ()
   // FK of the displayed angles: the page puts the chosen root back into the target fields
   for (const id of ['delta-x', 'delta-y', 'delta-z']) await typeInto(page, `#${id}`, '0');
   await page.click('#delta-angles-form button[type=submit]');
-  const back = await page.evaluate(() => ['delta-x', 'delta-y', 'delta-z'].map((id) => Number(document.getElementById(id).value)));
+  // the angles as displayed (4 decimals of a degree) go through FK: back to the target within their rounding
+  const back = await page.evaluate(() => Array.from(window.__extras.sections.delta.state.fk.position));
   const err = Math.hypot(...back.map((v, i) => v - target[i]));
   assert(err < 1e-5, `FK(IK(target)) = ${back} (error ${err} m)`);
+  const fields = await page.evaluate(() => ['delta-x', 'delta-y', 'delta-z'].map((id) => Number(document.getElementById(id).value)));
+  assert(Math.hypot(...fields.map((v, i) => v - back[i])) < 1e-4, `target fields ${fields} do not show the FK result`);
   const roots = await page.evaluate(() => document.querySelectorAll('#delta-results .fk-solutions li').length);
   assert(roots >= 1, 'no FK roots listed');
   return `angles ${angles.map((a) => `${(+a).toFixed(3)}°`).join(', ')}; FK back within ${err.toExponential(1)} m; ${roots} root(s) listed`;

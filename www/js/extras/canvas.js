@@ -42,7 +42,9 @@ export function orbitControls(canvas, { size, centre, redraw, onPointerDown, onP
   const state = {
     cam: defaultCamera(mode, size, centre),
     reset(newSize = size, newCentre = centre, newMode = state.cam.mode) { size = newSize; centre = newCentre; state.cam = defaultCamera(newMode, size, centre); redraw(); },
-    projector: (w, h) => projector(state.cam, w, h),
+    /** The camera as drawn on a w x h canvas: pulled back on narrow canvases so the scene fits the width too. */
+    effective: (w, h) => ({ ...state.cam, dist: state.cam.dist / Math.min(1, w / h) }),
+    projector: (w, h) => projector(state.effective(w, h), w, h),
   };
   let drag = null;
   const local = (e) => { const r = canvas.getBoundingClientRect(); return [e.clientX - r.left, e.clientY - r.top]; };

@@ -24,7 +24,7 @@ export function createDelta(core) {
 
   const view = hiDpi(canvas, draw);
   const controls = orbitControls(canvas, {
-    size: 0.5, centre: [0, 0, -0.45], redraw: view.redraw,
+    size: 0.62, centre: [0, 0, -0.42], redraw: view.redraw,
     onPointerDown(x, y) {
       if (!state.target) return false;
       const { w, h } = view.size();
@@ -33,7 +33,7 @@ export function createDelta(core) {
     },
     onPointerMove(x, y) {
       const { w, h } = view.size();
-      const p = unproject(controls.cam, w, h, x, y, state.target);
+      const p = unproject(controls.effective(w, h), w, h, x, y, state.target);
       if (p) solveTarget(p, 'drag');
     },
   });
@@ -46,7 +46,7 @@ export function createDelta(core) {
   /** IK for `p`; on success updates the pose, otherwise keeps the last good one and says why. */
   function solveTarget(p, source) {
     state.target = Array.from(p);
-    if (source !== 'typed') writeNumbers(targetInputs, state.target, 1, 6);
+    if (source !== 'typed') writeNumbers(targetInputs, state.target, 1, 5);
     const ik = state.delta.ikine(state.target);
     state.lastIk = ik;
     if (!ik.reachable) {
@@ -60,7 +60,7 @@ export function createDelta(core) {
     }
     state.unreachable = null;
     setAngles(Array.from(ik.angles));
-    writeNumbers(angleInputs, state.angles, DEG, 6);
+    writeNumbers(angleInputs, state.angles, DEG, 4);
     const err = state.fk.position ? Math.hypot(...state.fk.position.map((v, i) => v - state.target[i])) : NaN;
     status.className = 'ik-status ok';
     status.textContent = `IK: θ = (${state.angles.map((a) => fmtDeg(a, 3)).join(', ')}); FK of these angles returns the target to ${fmt(err * 1e3, 6)} mm.`;
@@ -158,8 +158,11 @@ export function createDelta(core) {
     }
     if (state.target) {
       const t = pr.project(state.target);
-      targetMarker(ctx, t[0], t[1], !!state.unreachable);
-      label(ctx, state.unreachable ? 'unreachable' : 'target', t[0] + 14, t[1] + 12, state.unreachable ? '#b3261e' : '#0a7d32');
+      const x = Math.min(w - 16, Math.max(16, t[0])), y = Math.min(h - 16, Math.max(16, t[1]));
+      const off = x !== t[0] || y !== t[1];
+      targetMarker(ctx, x, y, !!state.unreachable);
+      const text = `${state.unreachable ? 'unreachable' : 'target'}${off ? ' (outside the view)' : ''}`;
+      label(ctx, text, x + (x > w - 160 ? -14 : 14), y + (y > h - 30 ? -14 : 12), state.unreachable ? '#b3261e' : '#0a7d32', x > w - 160 ? 'right' : 'left');
     }
     label(ctx, 'z = 0: motor plane', 8, 14, '#5b616e');
   }
@@ -183,7 +186,7 @@ export function createDelta(core) {
     say($('delta-angles-msg'), '');
     state.target = Array.from(fk.position);
     state.unreachable = null;
-    writeNumbers(targetInputs, state.target, 1, 6);
+    writeNumbers(targetInputs, state.target, 1, 5);
     status.className = 'ik-status ok';
     status.textContent = `FK: platform at ${fmtPoint(fk.position)} (${fk.solutions.length / 3} real root(s)).`;
     view.redraw();

@@ -24,7 +24,7 @@ export function createFrames(core) {
   toSel.value = 'world';
 
   const view = hiDpi($('frames-canvas'), draw);
-  const controls = orbitControls($('frames-canvas'), { size: 1.1, centre: [0.3, 0, 0.5], redraw: view.redraw });
+  const controls = orbitControls($('frames-canvas'), { size: 0.8, centre: [0.2, 0, 0.45], redraw: view.redraw });
 
   function refresh() {
     state.tree.free();
@@ -98,7 +98,7 @@ export function createFrames(core) {
     frames.forEach((f, k) => {
       const big = SHOWN_LABELS.has(f.name);
       const p = triad(ctx, pr, W, 16 * k, big ? 0.16 : 0.07, big ? 2 : 1.2);
-      if (big) label(ctx, f.name, p[0] + 6, p[1] - 8);
+      if (big) f.name === 'camera' || f.name === 'imu' ? label(ctx, f.name, p[0] - 8, p[1] + 10, '#1d1f24', 'right') : label(ctx, f.name, p[0] + 6, p[1] - 8);
       if (state.result && f.name === state.result.from) {
         ctx.strokeStyle = '#f0aa00'; ctx.lineWidth = 2.5;
         ctx.beginPath(); ctx.arc(p[0], p[1], 11, 0, 2 * Math.PI); ctx.stroke();

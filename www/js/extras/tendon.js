@@ -115,7 +115,8 @@ export function createTendon(core) {
     const head = el('tr', {}, el('th', { scope: 'col', text: 'tendon' }));
     for (let i = 0; i < n; i++) head.append(el('th', { scope: 'col', text: `B·,${i + 1} (mm/rad)` }));
     head.append(el('th', { scope: 'col', text: 'displacement x' }), el('th', { scope: 'col', text: 'pulley angle' }));
-    t.replaceChildren(el('caption', { class: 'small', text: 'Structure matrix B (B[k][i] = σ r, column-major from the core), tendon displacements and driving-pulley angles' }), head);
+    t.replaceChildren(head);
+    $('tendon-table-note').textContent = 'Structure matrix B (row k = tendon k: B[k][i] = σₖᵢ rₖᵢ), the tendon displacements x = B θ and the driving-pulley angles:';
     for (let k = 0; k < m; k++) {
       const tr = el('tr', {}, el('th', { scope: 'row', text: `${k + 1}` }));
       for (let i = 0; i < n; i++) tr.append(el('td', { text: fmt(state.B[m * i + k] * 1000, 2) }));

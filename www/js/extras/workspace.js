@@ -43,7 +43,7 @@ export function createWorkspace(core, { presets, customArms }) {
       return;
     }
     try {
-      grid = core.planarWorkspace(robot, count * 4, state.seed, 140);
+      grid = core.planarWorkspace(robot, Math.max(40000, count * 6), state.seed, 72);
     } catch {
       grid = null; // not a planar arm: the core says so by throwing, and the 3D cloud is the picture
     }
@@ -116,11 +116,11 @@ export function createWorkspace(core, { presets, customArms }) {
         ctx.stroke();
       } else {
         const r = 0.8 + 1.6 * t;
-        ctx.fillStyle = css(scaleColour(t), 0.75);
+        ctx.fillStyle = css(scaleColour(t), state.planar ? 0.6 : 0.75);
         ctx.fillRect(p[0] - r, p[1] - r, 2 * r, 2 * r);
       }
     }
-    label(ctx, `${state.name} — ${controls.cam.mode === '3d' ? 'drag or arrow keys orbit, wheel or + / − zoom' : `${controls.cam.mode.toUpperCase()} projection`}`, 8, 14, '#5b616e');
+    label(ctx, `${state.name} — ${controls.cam.mode === '3d' ? 'drag or arrow keys orbit' : `${controls.cam.mode.toUpperCase()} projection`}`, 8, 14, '#5b616e');
   }
 
   function drawLegend(ctx, w) {
@@ -136,7 +136,8 @@ export function createWorkspace(core, { presets, customArms }) {
     label(ctx, '0 (singular)', x0, y + hBar + 12);
     label(ctx, fmt(state.max / 2, 3), (x0 + x1) / 2, y + hBar + 12, '#1d1f24', 'center');
     label(ctx, fmt(state.max, 3), x1, y + hBar + 12, '#1d1f24', 'right');
-    label(ctx, '× < 5 %: near singular      ■ small → large: manipulability', x0, y + hBar + 32);
+    label(ctx, '× crosses: below 5 % (near singular)', x0, y + hBar + 32);
+    label(ctx, '■ squares: size grows with manipulability', x0, y + hBar + 50);
   }
 
   sel.addEventListener('change', () => compute(true));
