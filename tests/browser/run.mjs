@@ -314,6 +314,7 @@ await check('standard/modified convert keeps the pose; headers change meaning', 
 await check('IK: dragging the target reaches a reachable target', async () => {
   await page.click('button[data-config="qn"]');
   await settle(page);
+  await page.$eval('#canvas', (c) => c.scrollIntoView({ block: 'center' }));
   const start = await page.evaluate(() => {
     const app = window.__armature;
     const c = document.getElementById('canvas').getBoundingClientRect();
@@ -385,6 +386,32 @@ await check('IK: closed-form solutions are listed by branch and clicking one swi
   const T = await toolPose(page);
   assert(maxDiff(T, want) < 1e-6, `branch ${labels[1]} moves the tool by ${maxDiff(T, want)}`);
   return `${labels.length} branches: ${labels.join('; ')}`;
+});
+
+await check('IK on the planar 3R holds x, y and the angle in the plane', async () => {
+  await page.selectOption('#preset', 'planar3');
+  await settle(page);
+  const T0 = await toolPose(page);
+  const phi0 = Math.atan2(T0[1], T0[0]);
+  await page.$eval('#canvas', (c) => c.scrollIntoView({ block: 'center' }));
+  const screen = await page.evaluate(async () => {
+    const { projector } = await import('./js/camera.js');
+    const c = document.getElementById('canvas').getBoundingClientRect();
+    const s = projector(window.__armature.cam, c.width, c.height).project(window.__armature.targetPoint());
+    return [s[0] + c.x, s[1] + c.y];
+  });
+  await page.mouse.move(screen[0], screen[1]);
+  await page.mouse.down();
+  await page.mouse.move(screen[0] - 30, screen[1] + 20, { steps: 6 });
+  await page.mouse.up();
+  await settle(page);
+  const r = await page.evaluate(() => ({ target: window.__armature.target, T: Array.from(window.__armature.lastT), status: document.getElementById('ik-status').textContent, label: document.getElementById('ik-pose-label').textContent }));
+  assert(r.target.reachable, r.status);
+  const phi = Math.atan2(r.T[1], r.T[0]);
+  assert(Math.abs(phi - phi0) < 1e-6, `angle changed ${phi0} -> ${phi}`);
+  assert(Math.hypot(r.T[12] - r.target.p[0], r.T[13] - r.target.p[1]) < 1e-6, 'not at the target');
+  assert(/φ/.test(r.label), r.label);
+  return r.status.slice(0, 80);
 });
 
 await check('a shared URL reproduces the state', async () => {

@@ -48,9 +48,16 @@ function poseError(core, Tt, T) {
  * Page-side fallback: damped least squares on the masked rows, clamped to the joint limits.
  * Returns the same shape as the core's ikine report.
  */
-export function fallbackIkine(core, robot, Tt, q0, positionOnly, qlim) {
+/** The task components each IK mode solves for, as the core's mask [x, y, z, rx, ry, rz]. */
+export const IK_MASKS = {
+  pose: [1, 1, 1, 1, 1, 1],
+  position: [1, 1, 1, 0, 0, 0],
+  planar: [1, 1, 0, 0, 0, 1], // x, y and the angle about z: a planar arm's whole task
+};
+
+export function fallbackIkine(core, robot, Tt, q0, mask, qlim) {
   const n = robot.dof;
-  const rows = positionOnly ? [0, 1, 2] : [0, 1, 2, 3, 4, 5];
+  const rows = [0, 1, 2, 3, 4, 5].filter((r) => mask[r] !== 0);
   const q = Float64Array.from(q0);
   let lambda = 0.02;
   let err = poseError(core, Tt, robot.fkine(q));
@@ -72,8 +79,8 @@ export function fallbackIkine(core, robot, Tt, q0, positionOnly, qlim) {
     const e2 = poseError(core, Tt, robot.fkine(trial));
     if (norm(e2) < norm(err)) { q.set(trial); err = e2; lambda = Math.max(1e-4, lambda * 0.5); } else { lambda *= 4; if (lambda > 1e3) break; }
   }
-  const position = Math.hypot(err[0], err[1], err[2]);
-  const orientation = positionOnly ? 0 : Math.hypot(err[3], err[4], err[5]);
+  const position = Math.hypot(...[0, 1, 2].filter((r) => mask[r]).map((r) => err[r]));
+  const orientation = Math.hypot(...[3, 4, 5].filter((r) => mask[r]).map((r) => err[r]));
   const success = position < 1e-6 && orientation < 1e-6;
   let reason = success ? 'converged' : `did not reach the target: ${fmt(position * 1000, 2)} mm and ${fmt(orientation / DEG, 2)}° away after ${iterations} iterations (out of reach, or blocked by joint limits)`;
   return { q, success, iterations, restarts: 0, residual: { position, orientation }, reason, method: 'page DLS (fallback)', branch: null };
@@ -82,11 +89,11 @@ export function fallbackIkine(core, robot, Tt, q0, positionOnly, qlim) {
 export const hasCoreIk = (robot) => typeof robot.ikine === 'function';
 
 /** One IK solve with the best solver available. */
-export function solveIk(app, Tt, positionOnly, interactive = false) {
+export function solveIk(app, Tt, mode, interactive = false) {
   const robot = app.robot;
+  const mask = IK_MASKS[mode];
   if (hasCoreIk(robot)) {
-    const options = { q0: Array.from(app.q) };
-    if (positionOnly) options.mask = [1, 1, 1, 0, 0, 0];
+    const options = { q0: Array.from(app.q), mask };
     try {
       // While dragging, a few restarts keep the page responsive when the target is out of reach.
       if (interactive) {
@@ -97,14 +104,14 @@ export function solveIk(app, Tt, positionOnly, interactive = false) {
       return { q: app.q, success: false, iterations: 0, restarts: 0, residual: { position: NaN, orientation: NaN }, reason: e.message, method: 'core', branch: null };
     }
   }
-  return fallbackIkine(app.core, robot, Tt, app.q, positionOnly, app.robot.qlim());
+  return fallbackIkine(app.core, robot, Tt, app.q, mask, app.robot.qlim());
 }
 
 export function createIkPanel(els, app) {
   const names = ['x', 'y', 'z', 'roll', 'pitch', 'yaw'];
   els.form.innerHTML = `
     <fieldset class="inline"><legend>Solve for</legend>
-      <label><input type="radio" name="ik-mode" value="pose"> position and orientation</label>
+      <label><input type="radio" name="ik-mode" value="pose"> <span id="ik-pose-label">position and orientation</span></label>
       <label><input type="radio" name="ik-mode" value="position"> position only</label></fieldset>
     <div class="bt-grid" id="ik-fields"></div>
     <div class="row-actions"><button type="button" id="ik-solve">Solve</button><button type="button" id="ik-current">Use current tool pose</button></div>
@@ -125,6 +132,7 @@ export function createIkPanel(els, app) {
   });
   const modeInputs = els.form.querySelectorAll('input[name=ik-mode]');
   modeInputs.forEach((r) => r.addEventListener('change', () => { app.ikPositionOnly = r.value === 'position'; }));
+  // (the mode itself is app.ikMode(): 'pose', 'planar' or 'position')
   els.form.querySelector('#ik-current').addEventListener('click', () => fillFromPose(app.lastT));
   els.form.querySelector('#ik-solve').addEventListener('click', () => {
     const v = [];
@@ -150,13 +158,16 @@ export function createIkPanel(els, app) {
     render() {
       const u = app.units === 'deg' ? '°' : 'rad';
       fields.forEach((f) => { f.span.textContent = `${f.name} (${f.angle ? u : 'm'})`; });
-      // Fewer than six joints cannot hold a full pose in general: position only, and say so.
-      const few = app.robot.dof < 6;
+      // Fewer than six joints cannot hold a full pose in general: position only, and say so; a
+      // planar arm with three or more joints can hold x, y and its angle in the plane.
+      const mode = app.ikMode();
+      const few = mode === 'position' && app.robot.dof < 6;
+      els.form.querySelector('#ik-pose-label').textContent = app.robot.dof < 6 && app.planar ? 'position and angle in the xy plane (x, y, φ)' : 'position and orientation';
       modeInputs.forEach((r) => {
-        r.checked = (r.value === 'position') === (app.ikPositionOnly || few);
+        r.checked = (r.value === 'position') === (mode === 'position');
         if (r.value === 'pose') {
-          r.disabled = few;
-          r.parentElement.title = few ? `needs 6 joints (this arm has ${app.robot.dof})` : '';
+          r.disabled = few && !app.ikPositionOnly;
+          r.parentElement.title = r.disabled ? `needs 6 joints, or 3 in a plane (this arm has ${app.robot.dof})` : '';
         }
       });
       els.form.querySelector('#ik-solver').textContent = `Orientation typed as roll-pitch-yaw, order ${app.rpyOrder} (see Tool pose). Solver: ${hasCoreIk(app.robot) ? 'the core\'s robot.ikine' : 'page-side damped least squares on the core\'s fkine and jacob0 (robot.ikine is not in this build)'}.`;

@@ -65,6 +65,7 @@ app.applyDescription = function applyDescription(desc, opts = {}) {
   if (q.length !== n) { const r = new Float64Array(n); r.set(q.subarray(0, Math.min(n, q.length))); q = r; }
   app.q = q;
   app.size = armSize(app.desc);
+  app.planar = isPlanar(app.desc);
   if (app.selected >= n) app.selected = -1;
   for (const k of app.shownFrames) if (k > n) app.shownFrames.delete(k);
   if (!opts.keepTable) table.render();
@@ -82,7 +83,7 @@ app.applyDescription = function applyDescription(desc, opts = {}) {
 };
 
 function resetCamera(mode) {
-  const m = mode ?? (isPlanar(app.desc) ? 'xy' : '3d');
+  const m = mode ?? (app.planar ? 'xy' : '3d');
   // Fit the arm as it stands now: the box around its frames and tool.
   const frames = app.robot.fkineAll(app.q);
   const pts = [];
@@ -138,6 +139,12 @@ app.showFrame = function showFrame(k, on) {
   app.requestRender();
   scheduleUrl();
 };
+/** What IK solves for: the whole pose, or x, y, φ for a planar arm, or the position only. */
+app.ikMode = function ikMode() {
+  if (app.ikPositionOnly) return 'position';
+  if (app.robot.dof >= 6) return 'pose';
+  return app.planar && app.robot.dof >= 3 ? 'planar' : 'position';
+};
 app.setRpyOrder = function setRpyOrder(o) { app.rpyOrder = o; ik.render(); app.requestRender(); scheduleUrl(); };
 
 // IK target: shown at the tool until dragged; red when the solver cannot reach it.
@@ -159,8 +166,7 @@ app.solveTarget = (Tt) => {
 };
 
 function solveAndShow(Tt, listBranches, interactive = false) {
-  const positionOnly = app.ikPositionOnly || app.robot.dof < 6;
-  const r = solveIk(app, Tt, positionOnly, interactive);
+  const r = solveIk(app, Tt, app.ikMode(), interactive);
   app.target.reachable = !!r.success;
   app.target.reason = r.reason;
   if (r.success) app.q = Float64Array.from(r.q);
