@@ -189,7 +189,7 @@ await check('Delta typed target -> IK angles -> FK back to the target', async ()
   return `angles ${angles.map((a) => `${(+a).toFixed(3)}°`).join(', ')}; FK back within ${err.toExponential(1)} m; ${roots} root(s) listed`;
 });
 
-await check('Delta drag: dragging the target solves IK and FK of the new angles is the new target', async () => {
+await check('Delta drag and keys: moving the target solves IK and FK of the new angles is the new target', async () => {
   const before = await page.evaluate(() => Array.from(window.__extras.sections.delta.state.angles));
   const at = await page.evaluate(() => document.getElementById('delta-canvas').getBoundingClientRect().toJSON());
   const px = await page.evaluate(() => window.__extras.sections.delta.targetPixel());
@@ -206,7 +206,14 @@ await check('Delta drag: dragging the target solves IK and FK of the new angles 
   assert(err < 1e-9, `FK(IK) after drag off by ${err}`);
   const fields = await page.evaluate(() => ['delta-x', 'delta-y', 'delta-z'].map((id) => Number(document.getElementById(id).value)));
   assert(Math.hypot(...fields.map((v, i) => v - s.target[i])) < 1e-5, 'target fields do not follow the drag');
-  return `angles moved by ${moved.toFixed(4)} rad; FK error ${err.toExponential(1)} m`;
+  // the keyboard path: shift + arrow moves the target 5 mm in x, Page Down 5 mm down
+  await page.focus('#delta-canvas');
+  await page.keyboard.press('Shift+ArrowRight');
+  await page.keyboard.press('PageDown');
+  const k = await page.evaluate(() => { const st = window.__extras.sections.delta.state; return { target: st.target, pos: Array.from(st.fk.position) }; });
+  assert(Math.abs(k.target[0] - s.target[0] - 0.005) < 1e-12 && Math.abs(k.target[2] - s.target[2] + 0.005) < 1e-12, `keys moved the target to ${k.target}`);
+  assert(Math.hypot(...k.pos.map((v, i) => v - k.target[i])) < 1e-9, 'FK(IK) after the key moves');
+  return `angles moved by ${moved.toFixed(4)} rad; FK error ${err.toExponential(1)} m; keyboard moves solved too`;
 });
 
 await check('Delta unreachable target is reported; the last good pose and typed text stay', async () => {

@@ -31,6 +31,16 @@ export function createDelta(core) {
       const p = controls.projector(w, h).project(state.target);
       return Math.hypot(p[0] - x, p[1] - y) < 18;
     },
+    onKey(e) {
+      // shift + arrows move the target in x / y, Page Up / Page Down in z (5 mm steps)
+      const d = 0.005;
+      const moves = e.shiftKey ? { ArrowLeft: [-d, 0, 0], ArrowRight: [d, 0, 0], ArrowUp: [0, d, 0], ArrowDown: [0, -d, 0] } : {};
+      Object.assign(moves, { PageUp: [0, 0, d], PageDown: [0, 0, -d] });
+      const m = moves[e.key];
+      if (!m || !state.target) return false;
+      solveTarget(state.target.map((v, i) => v + m[i]), 'key');
+      return true;
+    },
     onPointerMove(x, y) {
       const { w, h } = view.size();
       const p = unproject(controls.effective(w, h), w, h, x, y, state.target);

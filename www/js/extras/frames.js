@@ -66,7 +66,7 @@ export function createFrames(core) {
       for (let j = 0; j < 4; j++) tr.append(el('td', { class: j === 3 && i < 3 ? 'translation' : '', text: fmt(T[4 * j + i], 4) }));
       table.append(tr);
     }
-    const cap = el('figcaption', { text: `${to}T${from} (maps ${from} coordinates into ${to}; last column in m)` });
+    const cap = el('figcaption', {}, el('sup', { text: to }), 'T', el('sub', { text: from }), ` (maps ${from} coordinates into ${to}; last column in m)`);
     $('re-matrix').replaceChildren(el('figure', { class: 'mat' }, cap, el('div', { class: 'table-wrap' }, table)));
     view.redraw();
   }

@@ -2,7 +2,7 @@
 // fragment in; the core's closed-form A_i and 0T_n (MathML it typesets, LaTeX for copying) out.
 
 import { decodeState } from '../url-state.js';
-import { $, say, copyText, el, fmt } from './ui.js';
+import { $, say, copyText, el, fmt, DEG } from './ui.js';
 
 const FORMULAS = {
   standard: 'standard DH: Aᵢ = Rz(θᵢ) Tz(dᵢ) Tx(aᵢ) Rx(αᵢ)',
@@ -51,8 +51,10 @@ export function createSymbolic(core, { presets, onArm }) {
     const table = $('sym-symbols');
     table.replaceChildren(el('tr', {}, el('th', { scope: 'col', text: 'symbol' }), el('th', { scope: 'col', text: 'LaTeX' }), el('th', { scope: 'col', text: 'value' })));
     for (const s of r.symbols) {
-      table.append(el('tr', {}, el('th', { scope: 'row', text: s.name }), el('td', { text: s.latex }),
-        el('td', { text: s.variable ? 'joint variable' : fmt(s.value, 5) })));
+      const angle = s.name.startsWith('theta');
+      const constant = angle ? `${fmt(s.value / DEG, 3)}°` : `${fmt(s.value, 5)} m`;
+      const value = s.variable ? `joint variable q (constant offset ${constant})` : constant;
+      table.append(el('tr', {}, el('th', { scope: 'row', text: pretty(s.name) }), el('td', { text: s.latex }), el('td', { text: value })));
     }
     $('sym-latex-src').value = allLatex();
   }
@@ -152,5 +154,7 @@ export function createSymbolic(core, { presets, onArm }) {
 }
 
 const SUB = '₀₁₂₃₄₅₆₇₈₉', SUP = '⁰¹²³⁴⁵⁶⁷⁸⁹';
+/** "theta_1" -> θ₁, "a_2" -> a₂. */
+const pretty = (name) => name.replace(/^theta/, 'θ').replace(/_(\d+)$/, (_, d) => subscript(d));
 const subscript = (n) => String(n).replace(/\d/g, (d) => SUB[d]);
 const superscript = (n) => String(n).replace(/\d/g, (d) => SUP[d]);
