@@ -23,12 +23,17 @@
 pub mod binding;
 pub mod chain;
 pub mod error;
+#[cfg(feature = "extras")]
 pub mod frames;
 pub mod ik;
 pub mod orientation;
+#[cfg(feature = "extras")]
 pub mod parallel;
 pub mod render;
+#[cfg(feature = "extras")]
 pub mod symbolic;
+#[cfg(feature = "extras")]
 pub mod tendon;
 pub mod transform;
+#[cfg(feature = "extras")]
 pub mod workspace;

@@ -6,6 +6,7 @@
 //!   also be nested rows (`[[r11, r12, r13], ...]`).
 //! - Descriptions, options and reports cross as plain objects (serde-wasm-bindgen).
 
+#[cfg(feature = "extras")]
 pub mod extras;
 pub mod ik;
 pub mod input;
