@@ -256,7 +256,7 @@ await check('Delta bad typed number is flagged; angles and the other fields stay
   return `${msg.text.slice(0, 60)}; ${p.text.slice(0, 60)}`;
 });
 
-await check('five-bar: typed end point, keyboard nudge, unreachable point, singularity report', async () => {
+await check('five-bar: typed end point, keyboard nudge, typed motor angles (FK roots), singular pose reported, unreachable point', async () => {
   await page.locator('#sec-fivebar').scrollIntoViewIfNeeded();
   await typeInto(page, '#fb-x', '0.05');
   await typeInto(page, '#fb-y', '0.3');
@@ -272,6 +272,16 @@ await check('five-bar: typed end point, keyboard nudge, unreachable point, singu
   await page.click('#fivebar-form button[type=submit]');
   const st = await page.textContent('#fb-status');
   assert(/unreachable/i.test(st), st);
+  // typed motor angles -> FK (every root listed, the assembly mode's one chosen); the folded pose is singular
+  await typeInto(page, '#fb-t1', '120');
+  await typeInto(page, '#fb-t2', '60');
+  await page.click('#fivebar-fk-form button[type=submit]');
+  const fk = await page.evaluate(() => { const st = window.__extras.sections.fivebar.state; return { a: st.angles, end: Array.from(st.end), x: document.getElementById('fb-x').value, roots: document.querySelectorAll('#fb-results ol[aria-label^=Forward] li').length }; });
+  assert(Math.abs(fk.a[0] - 120 * Math.PI / 180) < 1e-12 && fk.roots === 2 && Math.abs(Number(fk.x) - fk.end[0]) < 1e-5, `five-bar FK: ${JSON.stringify(fk)}`);
+  await page.click('#fb-singular');
+  const sing = await page.evaluate(() => window.__extras.sections.fivebar.state.singularity.singular);
+  const singText = await page.evaluate(() => ({ view: document.getElementById('fivebar-view-status').textContent, dl: document.getElementById('fb-stats').textContent }));
+  assert(sing === true && /Singular/.test(singText.view) && /singularyes/.test(singText.dl.replace(/\s/g, '')), `singular pose not reported: ${singText.view} / ${singText.dl}`);
   const dl = await page.textContent('#fb-stats');
   assert(/direct-singularity/.test(dl) && /singular/.test(dl), 'no singularity report');
   await typeInto(page, '#fb-x', '0.02');

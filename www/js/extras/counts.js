@@ -55,7 +55,7 @@ export function createCounts(core) {
     ];
     if (example.value !== 'custom') {
       pairs.push([`symmetric parallel, m = ${legs} legs`, `L = m − 1 = ${legs - 1}`]);
-      pairs.push([`connectivity sum for F = ${dof}`, `(λ + 1)F − λ = ${need}${need === sum ? ' = Σ fᵢ ✓' : ` (Σ fᵢ = ${sum})`}`]);
+      pairs.push([`limb connectivity sum for F = ${dof}`, `Σ Cₖ = (λ + 1)F − λ = ${need}${need === sum ? ' = Σ fᵢ ✓' : ` (but Σ fᵢ = ${sum})`}`]);
     }
     if (lecture !== null) pairs.push(["lecture's 6N − 5M (N moving links)", `${lecture}`]);
     fillStats($('gk-out'), pairs);

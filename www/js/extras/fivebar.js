@@ -2,12 +2,14 @@
 // mode's one chosen) -> the linkage drawn from the core's geometry(), over the workspace grid.
 
 import { hiDpi, polyline, label, targetMarker } from './canvas.js';
-import { $, say, readNumbers, writeNumbers, fmtPoint, fmtDeg, fmt, el } from './ui.js';
+import { $, say, readNumbers, writeNumbers, fmtPoint, fmtDeg, fmt, DEG, el } from './ui.js';
 
 export function createFiveBar(core) {
   const canvas = $('fivebar-canvas');
   const inputs = ['fb-x', 'fb-y'].map($);
   inputs.forEach((i, k) => { i.dataset.name = 'xy'[k]; });
+  const angleInputs = ['fb-t1', 'fb-t2'].map($);
+  angleInputs.forEach((i, k) => { i.dataset.name = `θ${k + 1}`; });
   const status = $('fb-status'), viewStatus = $('fivebar-view-status');
   const state = { fb: null, grid: null, angles: null, end: null, geometry: null, singularity: null, target: null, unreachable: null, solutions: null };
 
@@ -42,38 +44,69 @@ export function createFiveBar(core) {
       view.redraw();
       return false;
     }
-    state.unreachable = null;
-    viewStatus.classList.remove('fail');
-    state.angles = Array.from(ik.angles);
     state.solutions = ik.solutions;
-    const fk = state.fb.fkine(state.angles);
-    state.geometry = state.fb.geometry(state.angles);
-    state.end = fk.position;
-    state.singularity = state.fb.singularity(state.target, state.angles);
-    say(viewStatus, state.singularity.singular ? 'Singular configuration (see the measures)' : '');
+    const fk = state.fb.fkine(Array.from(ik.angles));
+    show(Array.from(ik.angles), fk);
     status.className = 'ik-status ok';
     status.textContent = `IK: θ = (${state.angles.map((a) => fmtDeg(a, 3)).join(', ')}); FK returns ${fmtPoint(fk.position)}.`;
-    renderResults(fk);
-    view.redraw();
     return true;
   }
 
-  function renderResults(fk) {
-    const list = el('ol', { class: 'fk-solutions', 'aria-label': 'All inverse-kinematics branches' });
-    for (let k = 0; k < state.solutions.length / 2; k++) {
-      const a = [state.solutions[2 * k], state.solutions[2 * k + 1]];
-      const chosen = Math.abs(a[0] - state.angles[0]) < 1e-12 && Math.abs(a[1] - state.angles[1]) < 1e-12;
-      list.append(el('li', { class: chosen ? 'chosen' : '', text: `(${a.map((x) => fmtDeg(x, 2)).join(', ')})${chosen ? ' — this working mode' : ''}` }));
+  /** Shows the linkage at motor angles `a` whose FK result (with a chosen root) is `fk`. */
+  function show(a, fk) {
+    state.unreachable = null;
+    viewStatus.classList.remove('fail');
+    state.angles = a;
+    state.geometry = state.fb.geometry(a);
+    state.end = fk.position;
+    state.singularity = state.fb.singularity(fk.position, a);
+    say(viewStatus, state.singularity.singular ? 'Singular configuration (see the measures)' : '');
+    writeNumbers(angleInputs, a, DEG, 4);
+    renderResults(fk);
+    view.redraw();
+  }
+
+  function solveAngles(a) {
+    const fk = state.fb.fkine(a);
+    if (fk.position === null) {
+      angleInputs.forEach((i) => i.setAttribute('aria-invalid', 'true'));
+      say($('fb-fk-msg'), `No assembly for these angles: ${fk.reason || 'the distal links cannot meet'}. The pose shown is unchanged.`);
+      return;
     }
+    say($('fb-fk-msg'), '');
+    state.target = Array.from(fk.position);
+    writeNumbers(inputs, state.target, 1, 5);
+    state.solutions = null;
+    show(a, fk);
+    status.className = 'ik-status ok';
+    status.textContent = `FK: end point ${fmtPoint(fk.position)} (${fk.solutions.length / 2} real root(s) of the two-circle intersection).`;
+  }
+
+  function renderResults(fk) {
+    const parts = [];
+    if (state.solutions) {
+      const list = el('ol', { class: 'fk-solutions', 'aria-label': 'All inverse-kinematics branches' });
+      for (let k = 0; k < state.solutions.length / 2; k++) {
+        const a = [state.solutions[2 * k], state.solutions[2 * k + 1]];
+        const chosen = a[0] === state.angles[0] && a[1] === state.angles[1];
+        list.append(el('li', { class: chosen ? 'chosen' : '', text: `(${a.map((x) => fmtDeg(x, 2)).join(', ')})${chosen ? ' — this working mode' : ''}` }));
+      }
+      parts.push(el('p', { class: 'small', text: `Inverse kinematics: ${state.solutions.length / 2} real branch(es) (θ₁, θ₂):` }), list);
+    }
+    const roots = el('ol', { class: 'fk-solutions', 'aria-label': 'Forward kinematics: every real solution' });
+    for (let k = 0; k < fk.solutions.length / 2; k++) {
+      const chosen = k === fk.chosen;
+      roots.append(el('li', { class: chosen ? 'chosen' : '', text: `${fmtPoint(fk.solutions.subarray(2 * k, 2 * k + 2))}${chosen ? ' — this assembly mode' : ''}` }));
+    }
+    parts.push(el('p', { class: 'small', text: `Forward kinematics: ${fk.solutions.length / 2} real end point(s) for these motor angles:` }), roots);
     const s = state.singularity;
     const dl = el('dl', { class: 'stats', id: 'fb-stats' });
     const add = (k, v) => dl.append(el('dt', { text: k }), el('dd', { text: v }));
     add('motor angles', state.angles.map((a) => fmtDeg(a, 3)).join(', '));
-    add('FK roots', `${fk.solutions.length / 2} (the assembly mode's one chosen)`);
     add('inverse-singularity measures', `${Array.from(s.inverse, (v) => fmt(v, 3)).join(', ')} (0 = a leg stretched or folded: workspace boundary)`);
     add('direct-singularity measure', `${fmt(s.direct, 3)} (0 = distal links aligned: the end point gains a freedom)`);
     add('singular', s.singular ? 'yes' : 'no');
-    $('fb-results').replaceChildren(el('p', { class: 'small', text: `Inverse kinematics: ${state.solutions.length / 2} real branch(es) (θ₁, θ₂):` }), list, dl);
+    $('fb-results').replaceChildren(...parts, dl);
   }
 
   function draw(ctx, w, h) {
@@ -139,6 +172,17 @@ export function createFiveBar(core) {
     say($('fb-msg'), r.error ? `${r.error} — the pose shown is unchanged.` : '');
     if (!r.error) solve(r.values, 'typed');
   });
+  $('fivebar-fk-form').addEventListener('submit', (e) => {
+    e.preventDefault();
+    const r = readNumbers(angleInputs, DEG);
+    if (r.error) { say($('fb-fk-msg'), `${r.error} — the pose shown is unchanged.`); return; }
+    solveAngles(r.values);
+  });
+  $('fb-singular').addEventListener('click', () => {
+    // theta = (180°, 0°): both proximal links along the base line; the core reports whether it is singular
+    writeNumbers(angleInputs, [Math.PI, 0], DEG, 4);
+    solveAngles([Math.PI, 0]);
+  });
   const modes = () => ({ workingMode: $('fb-working').value.split(',').map(Number), assemblyMode: Number($('fb-assembly').value) });
   for (const id of ['fb-working', 'fb-assembly']) {
     $(id).addEventListener('change', () => {
@@ -150,5 +194,5 @@ export function createFiveBar(core) {
 
   build(modes());
   solve([0.02, 0.32], 'start');
-  return { state, solve };
+  return { state, solve, solveAngles };
 }
