@@ -14,6 +14,39 @@ use nalgebra::{Isometry3, Point3, Vector6};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
+#[wasm_bindgen(typescript_custom_section)]
+const EXTRAS_TYPES: &str = r#"
+/** One symbolic 4x4 matrix: `entries` are 4 rows of 4 LaTeX strings (c_{1} = cos theta_1, s_{23} = sin(theta_2 + theta_3)). */
+export interface SymbolicMatrix { name: string; latex: string; mathml: string; entries: string[][]; }
+/** A symbol of a symbolic result: a DH length's value, or a joint variable's constant offset. */
+export interface SymbolicSymbol { name: string; latex: string; value: number; variable: boolean; }
+/** symbolicFkine: A_1..A_n and 0T_n = A_1...A_n (no base, no tool). */
+export interface SymbolicFk { convention: "standard" | "modified"; links: SymbolicMatrix[]; total: SymbolicMatrix; symbols: SymbolicSymbol[]; }
+export interface FrameInfo { name: string; parent: string | null; }
+/** Delta dimensions (robot's length units; limits in radians). */
+export interface DeltaParams { baseRadius?: number; effectorRadius?: number; upperArm?: number; forearm?: number; limits?: ArrayLike<number>; }
+export interface DeltaIk { reachable: boolean; angles: Float64Array | null; reason: string | null; }
+/** `solutions` holds 0, 1 or 2 points (3 numbers each), lowest first. */
+export interface DeltaFk { solutions: Float64Array; chosen: number | null; position: Float64Array | null; reason: string | null; }
+export interface DeltaSingularity { inverse: Float64Array; direct: number; singular: boolean; jacobian: Float64Array | null; }
+export interface DeltaWorkspace { points: Float64Array; measure: Float64Array; }
+export interface DeltaGeometry { motors: Float64Array; elbows: Float64Array; attachments: Float64Array; effector: Float64Array | null; }
+export interface FiveBarParams { base?: number; proximal?: [number, number]; distal?: [number, number]; limits?: [[number, number], [number, number]]; workingMode?: [number, number]; assemblyMode?: number; }
+/** `solutions` holds every real [theta1, theta2] pair back to back. */
+export interface FiveBarIk { reachable: boolean; angles: Float64Array | null; solutions: Float64Array; reason: string | null; }
+export interface FiveBarFk { solutions: Float64Array; chosen: number | null; position: Float64Array | null; reason: string | null; }
+export interface FiveBarSingularity { inverse: Float64Array; direct: number; singular: boolean; }
+export interface FiveBarGeometry { motors: Float64Array; elbows: Float64Array; end: Float64Array | null; }
+/** cells[iy * nx + ix]: 0 not reached, 1 reached, 2 reached on the boundary; cell (ix, iy) starts at (xmin + ix cell, ymin + iy cell). */
+export interface WorkspaceGrid { xmin: number; ymin: number; cell: number; nx: number; ny: number; cells: Uint8Array; }
+/** One tendon: a radius per joint (0 = not passing) and the side, +1 or -1. */
+export interface Tendon { radii: number[]; signs: number[]; }
+export type TendonRouting = Tendon[] | { tendons: Tendon[] };
+export interface TendonMap { displacements: Float64Array; pulleyAngles: Float64Array; }
+export interface TendonReport { tendons: number; joints: number; rank: number; solvable: boolean; tensionControllable: boolean | null; tensions: Float64Array | null; reason: string | null; }
+export interface WorkspaceSamples { points: Float64Array; manipulability: Float64Array; measure: "full" | "translational"; rank: number; q: Float64Array; }
+"#;
+
 // ---------------------------------------------------------------------------------------------
 // Symbolic forward kinematics
 
@@ -68,8 +101,8 @@ fn symbolic_out(fk: &SymbolicFk) -> Result<JsValue, JsError> {
 /// the whole matrix (`mathml` a `<math display="block">` element).
 /// Notation: `c1 = cos(theta_1)`, `s23 = sin(theta_2 + theta_3)`, lengths `a_i`, `d_i` (modified DH:
 /// `a_{i-1}`); `total` is `0T_n = A_1 ... A_n` without the robot's base and tool.
-#[wasm_bindgen(js_name = symbolicFkine)]
-pub fn symbolic_fkine(description: JsValue) -> Result<JsValue, JsError> {
+#[wasm_bindgen(js_name = symbolicFkine, unchecked_return_type = "SymbolicFk")]
+pub fn symbolic_fkine(#[wasm_bindgen(unchecked_param_type = r#"RobotDescription"#)] description: JsValue) -> Result<JsValue, JsError> {
     if description.is_undefined() || description.is_null() {
         return Err(js_error(Error::new("description", "missing: pass a robot description object (or call robot.symbolicFkine())")));
     }
@@ -81,7 +114,7 @@ pub fn symbolic_fkine(description: JsValue) -> Result<JsValue, JsError> {
 #[wasm_bindgen(js_class = Robot)]
 impl JsRobot {
     /// The closed-form forward kinematics of this robot; see the free function `symbolicFkine`.
-    #[wasm_bindgen(js_name = symbolicFkine)]
+    #[wasm_bindgen(js_name = symbolicFkine, unchecked_return_type = "SymbolicFk")]
     pub fn symbolic_fkine_method(&self) -> Result<JsValue, JsError> {
         symbolic_out(&symbolic::symbolic_fkine(self.core()).map_err(js_error)?)
     }
@@ -148,7 +181,7 @@ impl JsFrameTree {
 
     /// Adds frame `name` under `parent` with `parent_T_name = T` (a rigid 4x4).
     #[wasm_bindgen(js_name = addFrame)]
-    pub fn add_frame(&mut self, name: JsValue, parent: JsValue, t: JsValue) -> Result<(), JsError> {
+    pub fn add_frame(&mut self, #[wasm_bindgen(unchecked_param_type = r#"string"#)] name: JsValue, #[wasm_bindgen(unchecked_param_type = r#"string"#)] parent: JsValue, #[wasm_bindgen(unchecked_param_type = r#"Matrix4Like"#)] t: JsValue) -> Result<(), JsError> {
         let (name, parent) = (text("name", &name)?, text("parent", &parent)?);
         let t = read_transform("T", &t)?;
         self.inner.add_frame(&name, &parent, t).map_err(js_error)
@@ -156,7 +189,7 @@ impl JsFrameTree {
 
     /// Replaces `parent_T_name` (call it every tick for a time-varying frame).
     #[wasm_bindgen(js_name = setTransform)]
-    pub fn set_transform(&mut self, name: JsValue, t: JsValue) -> Result<(), JsError> {
+    pub fn set_transform(&mut self, #[wasm_bindgen(unchecked_param_type = r#"string"#)] name: JsValue, #[wasm_bindgen(unchecked_param_type = r#"Matrix4Like"#)] t: JsValue) -> Result<(), JsError> {
         let name = text("name", &name)?;
         let t = read_transform("T", &t)?;
         self.inner.set_transform(&name, t).map_err(js_error)
@@ -164,7 +197,7 @@ impl JsFrameTree {
 
     /// Gives frame `name` a constant body twist `[vx, vy, vz, wx, wy, wz]` (own axes, per second).
     #[wasm_bindgen(js_name = setVelocity)]
-    pub fn set_velocity(&mut self, name: JsValue, twist: JsValue) -> Result<(), JsError> {
+    pub fn set_velocity(&mut self, #[wasm_bindgen(unchecked_param_type = r#"string"#)] name: JsValue, #[wasm_bindgen(unchecked_param_type = r#"ArrayLike<number>"#)] twist: JsValue) -> Result<(), JsError> {
         let name = text("name", &name)?;
         let x = numbers_n("twist", &twist, 6).map_err(js_error)?;
         self.inner.set_velocity(&name, Vector6::from_column_slice(&x)).map_err(js_error)
@@ -176,26 +209,27 @@ impl JsFrameTree {
     }
 
     /// `to_T_from` (16 numbers): maps coordinates written in `from` into `to`.
-    pub fn transform(&self, from: JsValue, to: JsValue) -> Result<Float64Array, JsError> {
+    pub fn transform(&self, #[wasm_bindgen(unchecked_param_type = r#"string"#)] from: JsValue, #[wasm_bindgen(unchecked_param_type = r#"string"#)] to: JsValue) -> Result<Float64Array, JsError> {
         let (from, to) = (text("from", &from)?, text("to", &to)?);
         Ok(iso_out(&self.inner.transform(&from, &to).map_err(js_error)?))
     }
 
     /// Point `p` (3 numbers) written in `from`, re-expressed in `to`.
     #[wasm_bindgen(js_name = transformPoint)]
-    pub fn transform_point(&self, from: JsValue, to: JsValue, p: JsValue) -> Result<Float64Array, JsError> {
+    pub fn transform_point(&self, #[wasm_bindgen(unchecked_param_type = r#"string"#)] from: JsValue, #[wasm_bindgen(unchecked_param_type = r#"string"#)] to: JsValue, #[wasm_bindgen(unchecked_param_type = r#"ArrayLike<number>"#)] p: JsValue) -> Result<Float64Array, JsError> {
         let (from, to) = (text("from", &from)?, text("to", &to)?);
         transform_point_out(&self.inner, &from, &to, &p)
     }
 
     /// Free vector `v` (3 numbers) written in `from`, re-expressed in `to` (rotation only).
     #[wasm_bindgen(js_name = transformVector)]
-    pub fn transform_vector(&self, from: JsValue, to: JsValue, v: JsValue) -> Result<Float64Array, JsError> {
+    pub fn transform_vector(&self, #[wasm_bindgen(unchecked_param_type = r#"string"#)] from: JsValue, #[wasm_bindgen(unchecked_param_type = r#"string"#)] to: JsValue, #[wasm_bindgen(unchecked_param_type = r#"ArrayLike<number>"#)] v: JsValue) -> Result<Float64Array, JsError> {
         let (from, to) = (text("from", &from)?, text("to", &to)?);
         transform_vector_out(&self.inner, &from, &to, &v)
     }
 
     /// `[{ name, parent }]`, the world first (parent `null`), parents before children.
+    #[wasm_bindgen(unchecked_return_type = "FrameInfo[]")]
     pub fn frames(&self) -> Result<JsValue, JsError> {
         frames_out(&self.inner)
     }
@@ -207,7 +241,7 @@ impl JsFrameTree {
     }
 
     /// True if a frame of that name exists.
-    pub fn has(&self, name: JsValue) -> bool {
+    pub fn has(&self, #[wasm_bindgen(unchecked_param_type = r#"string"#)] name: JsValue) -> bool {
         name.as_string().map_or(false, |n| self.inner.contains(&n))
     }
 }
@@ -253,7 +287,7 @@ impl JsMobileManipulator {
 
     /// Moves the arm to `q` (6 numbers).
     #[wasm_bindgen(js_name = setJoints)]
-    pub fn set_joints(&mut self, q: JsValue) -> Result<(), JsError> {
+    pub fn set_joints(&mut self, #[wasm_bindgen(unchecked_param_type = r#"ArrayLike<number>"#)] q: JsValue) -> Result<(), JsError> {
         let q = numbers("q", &q).map_err(js_error)?;
         self.inner.set_joints(&q).map_err(js_error)
     }
@@ -389,7 +423,7 @@ impl JsDelta {
     /// `new Delta({ baseRadius, effectorRadius, upperArm, forearm, limits: [lo, hi] })`; every
     /// field optional (defaults: 0.2, 0.05, 0.3, 0.8, [-40 deg, 100 deg]). Throws naming the field.
     #[wasm_bindgen(constructor)]
-    pub fn new(params: JsValue) -> Result<JsDelta, JsError> {
+    pub fn new(#[wasm_bindgen(unchecked_param_type = "DeltaParams | undefined")] params: JsValue) -> Result<JsDelta, JsError> {
         let v = params_value("params", params, &["baseRadius", "effectorRadius", "upperArm", "forearm", "limits"])?;
         let d = DeltaParams::default();
         let p = DeltaParams {
@@ -403,6 +437,7 @@ impl JsDelta {
     }
 
     /// The parameters `{ baseRadius, effectorRadius, upperArm, forearm, limits }`.
+    #[wasm_bindgen(unchecked_return_type = "DeltaParams")]
     pub fn params(&self) -> JsValue {
         let p = &self.inner.params;
         object(&[
@@ -416,7 +451,8 @@ impl JsDelta {
 
     /// Motor angles for platform position `xyz`: `{ reachable, angles: Float64Array(3) | null,
     /// reason: string | null }` (elbow-out branch; unreachable is not an error).
-    pub fn ikine(&self, xyz: JsValue) -> Result<JsValue, JsError> {
+    #[wasm_bindgen(unchecked_return_type = "DeltaIk")]
+    pub fn ikine(&self, #[wasm_bindgen(unchecked_param_type = r#"ArrayLike<number>"#)] xyz: JsValue) -> Result<JsValue, JsError> {
         let p = vector3("xyz", &xyz).map_err(js_error)?;
         let r = self.inner.ikine(&p).map_err(js_error)?;
         Ok(object(&[
@@ -428,7 +464,8 @@ impl JsDelta {
 
     /// Platform positions for motor `angles`: `{ solutions: Float64Array(3k) (k = 0, 1, 2, lowest
     /// first), chosen: index | null, position: Float64Array(3) | null, reason }`.
-    pub fn fkine(&self, angles: JsValue) -> Result<JsValue, JsError> {
+    #[wasm_bindgen(unchecked_return_type = "DeltaFk")]
+    pub fn fkine(&self, #[wasm_bindgen(unchecked_param_type = r#"ArrayLike<number>"#)] angles: JsValue) -> Result<JsValue, JsError> {
         let a = numbers_n("angles", &angles, 3).map_err(js_error)?;
         let r = self.inner.fkine(&[a[0], a[1], a[2]]).map_err(js_error)?;
         Ok(object(&[
@@ -442,7 +479,8 @@ impl JsDelta {
     /// `{ inverse: Float64Array(3), direct, singular, jacobian: Float64Array(9) | null }` at a
     /// consistent (`xyz`, `angles`) pair; measures in [0, 1], 0 = singular; `jacobian` is
     /// dP/dtheta, column-major.
-    pub fn singularity(&self, xyz: JsValue, angles: JsValue) -> Result<JsValue, JsError> {
+    #[wasm_bindgen(unchecked_return_type = "DeltaSingularity")]
+    pub fn singularity(&self, #[wasm_bindgen(unchecked_param_type = r#"ArrayLike<number>"#)] xyz: JsValue, #[wasm_bindgen(unchecked_param_type = r#"ArrayLike<number>"#)] angles: JsValue) -> Result<JsValue, JsError> {
         let p = vector3("xyz", &xyz).map_err(js_error)?;
         let a = numbers_n("angles", &angles, 3).map_err(js_error)?;
         let s = self.inner.singularity(&p, &[a[0], a[1], a[2]]).map_err(js_error)?;
@@ -457,6 +495,7 @@ impl JsDelta {
     /// `count` reachable platform positions from motor angles drawn within the limits
     /// (reproducible by `seed`): `{ points: Float64Array(3k), measure: Float64Array(k) }`, measure =
     /// the smallest singularity measure at each point (0 = singular).
+    #[wasm_bindgen(unchecked_return_type = "DeltaWorkspace")]
     pub fn workspace(&self, count: f64, seed: f64) -> Result<JsValue, JsError> {
         let (count, seed) = (whole("count", count)?, whole("seed", seed)?);
         let (pts, m) = self.inner.workspace(count as usize, seed).map_err(js_error)?;
@@ -466,7 +505,8 @@ impl JsDelta {
     /// Points for drawing at motor `angles`: `{ motors, elbows, attachments: Float64Array(9) each
     /// (3 points), effector: Float64Array(3) | null }`; `attachments` (the forearm ends on the
     /// platform) are only meaningful when `effector` is not null.
-    pub fn geometry(&self, angles: JsValue) -> Result<JsValue, JsError> {
+    #[wasm_bindgen(unchecked_return_type = "DeltaGeometry")]
+    pub fn geometry(&self, #[wasm_bindgen(unchecked_param_type = r#"ArrayLike<number>"#)] angles: JsValue) -> Result<JsValue, JsError> {
         let a = numbers_n("angles", &angles, 3).map_err(js_error)?;
         let th = [a[0], a[1], a[2]];
         let d = &self.inner;
@@ -502,7 +542,7 @@ impl JsFiveBar {
     /// workingMode: [1, -1], assemblyMode: 1 })`, every field optional (defaults: 0.2, [0.2, 0.2],
     /// [0.3, 0.3], unlimited). Throws naming the field.
     #[wasm_bindgen(constructor)]
-    pub fn new(params: JsValue) -> Result<JsFiveBar, JsError> {
+    pub fn new(#[wasm_bindgen(unchecked_param_type = "FiveBarParams | undefined")] params: JsValue) -> Result<JsFiveBar, JsError> {
         let v = params_value("params", params, &["base", "proximal", "distal", "limits", "workingMode", "assemblyMode"])?;
         let d = FiveBarParams::default();
         let limits = match v.get("limits") {
@@ -533,7 +573,8 @@ impl JsFiveBar {
 
     /// Motor angles for end point `xy`: `{ reachable, angles: Float64Array(2) | null, solutions:
     /// Float64Array(2k) (all k <= 4 real [t1, t2] pairs), reason }`.
-    pub fn ikine(&self, xy: JsValue) -> Result<JsValue, JsError> {
+    #[wasm_bindgen(unchecked_return_type = "FiveBarIk")]
+    pub fn ikine(&self, #[wasm_bindgen(unchecked_param_type = r#"ArrayLike<number>"#)] xy: JsValue) -> Result<JsValue, JsError> {
         let p = numbers_n("xy", &xy, 2).map_err(js_error)?;
         let r = self.inner.ikine(&Vector2::new(p[0], p[1])).map_err(js_error)?;
         Ok(object(&[
@@ -546,7 +587,8 @@ impl JsFiveBar {
 
     /// End points for motor `angles`: `{ solutions: Float64Array(2k), chosen, position:
     /// Float64Array(2) | null, reason }`.
-    pub fn fkine(&self, angles: JsValue) -> Result<JsValue, JsError> {
+    #[wasm_bindgen(unchecked_return_type = "FiveBarFk")]
+    pub fn fkine(&self, #[wasm_bindgen(unchecked_param_type = r#"ArrayLike<number>"#)] angles: JsValue) -> Result<JsValue, JsError> {
         let a = numbers_n("angles", &angles, 2).map_err(js_error)?;
         let r = self.inner.fkine(&[a[0], a[1]]).map_err(js_error)?;
         Ok(object(&[
@@ -558,7 +600,8 @@ impl JsFiveBar {
     }
 
     /// `{ inverse: Float64Array(2), direct, singular }` at a consistent (`xy`, `angles`) pair.
-    pub fn singularity(&self, xy: JsValue, angles: JsValue) -> Result<JsValue, JsError> {
+    #[wasm_bindgen(unchecked_return_type = "FiveBarSingularity")]
+    pub fn singularity(&self, #[wasm_bindgen(unchecked_param_type = r#"ArrayLike<number>"#)] xy: JsValue, #[wasm_bindgen(unchecked_param_type = r#"ArrayLike<number>"#)] angles: JsValue) -> Result<JsValue, JsError> {
         let p = numbers_n("xy", &xy, 2).map_err(js_error)?;
         let a = numbers_n("angles", &angles, 2).map_err(js_error)?;
         let s = self.inner.singularity(&Vector2::new(p[0], p[1]), &[a[0], a[1]]).map_err(js_error)?;
@@ -566,6 +609,7 @@ impl JsFiveBar {
     }
 
     /// The workspace of the working mode as a grid: see `planarWorkspace` for the layout.
+    #[wasm_bindgen(unchecked_return_type = "WorkspaceGrid")]
     pub fn workspace(&self, resolution: f64) -> Result<JsValue, JsError> {
         let r = whole("resolution", resolution)?;
         Ok(grid_out(&self.inner.workspace(r.min(1 << 20) as usize).map_err(js_error)?))
@@ -573,7 +617,8 @@ impl JsFiveBar {
 
     /// Points for drawing: `{ motors: Float64Array(4), elbows: Float64Array(4), end:
     /// Float64Array(2) | null }`.
-    pub fn geometry(&self, angles: JsValue) -> Result<JsValue, JsError> {
+    #[wasm_bindgen(unchecked_return_type = "FiveBarGeometry")]
+    pub fn geometry(&self, #[wasm_bindgen(unchecked_param_type = r#"ArrayLike<number>"#)] angles: JsValue) -> Result<JsValue, JsError> {
         let a = numbers_n("angles", &angles, 2).map_err(js_error)?;
         let f = &self.inner;
         let fk = f.fkine(&[a[0], a[1]]).map_err(js_error)?;
@@ -615,7 +660,7 @@ pub fn mechanism_loops(links: f64, joints: f64) -> Result<f64, JsError> {
 
 /// The lecture's connectivity sum of a symmetric parallel manipulator: `(lambda + 1) F - lambda`.
 #[wasm_bindgen(js_name = parallelConnectivitySum)]
-pub fn parallel_connectivity_sum(space_name: JsValue, dof: f64) -> Result<f64, JsError> {
+pub fn parallel_connectivity_sum(#[wasm_bindgen(unchecked_param_type = r#""spatial" | "planar""#)] space_name: JsValue, dof: f64) -> Result<f64, JsError> {
     let s = space(&space_name)?;
     Ok(crate::chain::parallel_connectivity_sum(s, whole("dof", dof)?.min(1 << 30) as i64) as f64)
 }
@@ -637,8 +682,8 @@ fn routing(v: JsValue) -> Result<Routing, JsError> {
 /// Float64Array(m) }` for `routing` = `[{ radii: [r_1..r_n], signs: [+1 | -1, ...] }, ...]` (one
 /// entry per tendon; radius 0 = the tendon does not pass that joint; the driving pulley is on
 /// joint 1): `x_k = sum_i sign_ki r_ki q_i`, pulley angle `x_k / r_k1`.
-#[wasm_bindgen(js_name = tendonMap)]
-pub fn tendon_map(routing_value: JsValue, q: JsValue) -> Result<JsValue, JsError> {
+#[wasm_bindgen(js_name = tendonMap, unchecked_return_type = "TendonMap")]
+pub fn tendon_map(#[wasm_bindgen(unchecked_param_type = r#"TendonRouting"#)] routing_value: JsValue, #[wasm_bindgen(unchecked_param_type = r#"ArrayLike<number>"#)] q: JsValue) -> Result<JsValue, JsError> {
     let r = routing(routing_value)?;
     let q = numbers("q", &q).map_err(js_error)?;
     let (x, a) = r.map(&q).map_err(js_error)?;
@@ -648,7 +693,7 @@ pub fn tendon_map(routing_value: JsValue, q: JsValue) -> Result<JsValue, JsError
 /// The inverse of `tendonMap`: joint angles (Float64Array(n)) from driving-pulley angles (m
 /// numbers). Throws if the routing cannot determine the joints, or the angles are inconsistent.
 #[wasm_bindgen(js_name = tendonInverse)]
-pub fn tendon_inverse(routing_value: JsValue, pulley_angles: JsValue) -> Result<Float64Array, JsError> {
+pub fn tendon_inverse(#[wasm_bindgen(unchecked_param_type = r#"TendonRouting"#)] routing_value: JsValue, #[wasm_bindgen(unchecked_param_type = r#"ArrayLike<number>"#)] pulley_angles: JsValue) -> Result<Float64Array, JsError> {
     let r = routing(routing_value)?;
     let a = numbers("pulleyAngles", &pulley_angles).map_err(js_error)?;
     Ok(f64_array(&r.inverse(&a).map_err(js_error)?))
@@ -656,8 +701,8 @@ pub fn tendon_inverse(routing_value: JsValue, pulley_angles: JsValue) -> Result<
 
 /// `{ tendons, joints, rank, solvable, tensionControllable: bool | null, tensions:
 /// Float64Array | null, reason }` (throws only for malformed routings).
-#[wasm_bindgen(js_name = tendonValidate)]
-pub fn tendon_validate(routing_value: JsValue) -> Result<JsValue, JsError> {
+#[wasm_bindgen(js_name = tendonValidate, unchecked_return_type = "TendonReport")]
+pub fn tendon_validate(#[wasm_bindgen(unchecked_param_type = r#"TendonRouting"#)] routing_value: JsValue) -> Result<JsValue, JsError> {
     let r = routing(routing_value)?.validate();
     Ok(object(&[
         ("tendons", (r.tendons as f64).into()),
@@ -672,7 +717,7 @@ pub fn tendon_validate(routing_value: JsValue) -> Result<JsValue, JsError> {
 
 /// The structure matrix B (m x n, column-major, `B[k][i] = sign_ki r_ki`).
 #[wasm_bindgen(js_name = tendonStructureMatrix)]
-pub fn tendon_structure_matrix(routing_value: JsValue) -> Result<Float64Array, JsError> {
+pub fn tendon_structure_matrix(#[wasm_bindgen(unchecked_param_type = r#"TendonRouting"#)] routing_value: JsValue) -> Result<Float64Array, JsError> {
     Ok(f64_array(routing(routing_value)?.structure_matrix().as_slice()))
 }
 
@@ -684,7 +729,7 @@ pub fn tendon_structure_matrix(routing_value: JsValue) -> Result<Float64Array, J
 /// Float64Array(k), measure: "full" | "translational", rank, q: Float64Array(k dof) }`. `full` is
 /// Yoshikawa's measure (6+ joints); arms with fewer joints get the product of the `rank` largest
 /// singular values of the translational Jacobian. Low values mark the singular surfaces.
-#[wasm_bindgen(js_name = sampleWorkspace)]
+#[wasm_bindgen(js_name = sampleWorkspace, unchecked_return_type = "WorkspaceSamples")]
 pub fn sample_workspace(robot: &JsRobot, count: f64, seed: f64) -> Result<JsValue, JsError> {
     let (count, seed) = (whole("count", count)?, whole("seed", seed)?);
     let s = crate::workspace::sample_workspace(robot.core(), count.min(usize::MAX as u64) as usize, seed).map_err(js_error)?;
@@ -705,7 +750,7 @@ pub fn sample_workspace(robot: &JsRobot, count: f64, seed: f64) -> Result<JsValu
 /// `resolution` cells across: `{ xmin, ymin, cell, nx, ny, cells: Uint8Array(nx ny) }`, cell
 /// (ix, iy) at `cells[iy * nx + ix]`: 0 not reached, 1 reached, 2 reached and on the boundary.
 /// Throws (`robot`) if the arm is not planar.
-#[wasm_bindgen(js_name = planarWorkspace)]
+#[wasm_bindgen(js_name = planarWorkspace, unchecked_return_type = "WorkspaceGrid")]
 pub fn planar_workspace(robot: &JsRobot, count: f64, seed: f64, resolution: f64) -> Result<JsValue, JsError> {
     let (count, seed, res) = (whole("count", count)?, whole("seed", seed)?, whole("resolution", resolution)?);
     let g = crate::workspace::planar_workspace(robot.core(), count.min(usize::MAX as u64) as usize, seed, res.min(1 << 20) as usize).map_err(js_error)?;
