@@ -1,4 +1,7 @@
 //! Inverse-kinematics benchmarks, native. `cargo bench --bench ik`.
+//! The machine is shared, so times are load-robust: closed form, the fastest of 20 batches of 100
+//! calls; numerical, each target solved 3 times (the solver is deterministic) keeping the fastest.
+//! A fkine call is timed the same way, as a yardstick for comparing machines.
 //! Closed form: all solutions per call (recognition included, and with the solver recognised once).
 //! Numerical: Levenberg-Marquardt on random reachable targets within limits (median, mean,
 //! success rate, iterations).
@@ -35,47 +38,62 @@ fn stats(mut us: Vec<f64>) -> (f64, f64, f64) {
     (us[us.len() / 2], mean, us[us.len() * 99 / 100])
 }
 
+/// Microseconds per call of `f` over `items`: the fastest of 20 batches of 100 calls.
+fn fastest_batch<T>(items: &[T], mut f: impl FnMut(&T) -> usize) -> f64 {
+    let mut best = f64::INFINITY;
+    let mut sink = 0;
+    for b in 0..20 {
+        let start = Instant::now();
+        for k in 0..100 {
+            sink += f(&items[(b * 100 + k) % items.len()]);
+        }
+        best = best.min(start.elapsed().as_secs_f64() * 1e6 / 100.0);
+    }
+    black_box(sink);
+    best
+}
+
 fn main() {
     let mut rng = Rng(0x5eed_0000_1234_5678);
-    println!("closed form, all solutions (us per call)");
+    {
+        let r = preset("puma560").unwrap();
+        let qs: Vec<Vec<f64>> = (0..2000).map(|_| rng.q(&r)).collect();
+        let mut out = [0.0; 16];
+        let us = fastest_batch(&qs, |q| {
+            r.fkine_into(black_box(q), &mut out);
+            black_box(&out);
+            1
+        });
+        println!("yardstick: puma560 fkine_into {:.3} us per call", us);
+    }
+    println!("closed form, all solutions (us per call, fastest batch)");
     for name in ["puma560", "puma560_modified", "ur5", "irb140", "stanford"] {
         let r = preset(name).unwrap();
         let targets: Vec<_> = (0..2000).map(|_| r.fkine(&rng.q(&r)).unwrap()).collect();
         let cf = ClosedForm::new(&r).unwrap();
-        let mut n = 0;
-        // warm up
-        for t in &targets {
-            n += cf.solve(&r, t, None, None).len();
-        }
-        let reps = 5;
-        let start = Instant::now();
-        for _ in 0..reps {
-            for t in &targets {
-                n += black_box(cf.solve(&r, black_box(t), None, None)).len();
-            }
-        }
-        let pre = start.elapsed().as_secs_f64() * 1e6 / (reps * targets.len()) as f64;
-        let start = Instant::now();
-        for _ in 0..reps {
-            for t in &targets {
-                n += black_box(r.ikine_all(black_box(t), None).unwrap()).len();
-            }
-        }
-        let full = start.elapsed().as_secs_f64() * 1e6 / (reps * targets.len()) as f64;
-        println!("  {name:18} ikine_all {full:6.2} us   (solver recognised once: {pre:6.2} us)   mean solutions {:.2}", n as f64 / (2 * reps + 1) as f64 / targets.len() as f64);
+        let count: usize = targets.iter().map(|t| cf.solve(&r, t, None, None).len()).sum();
+        let pre = fastest_batch(&targets, |t| black_box(cf.solve(&r, black_box(t), None, None)).len());
+        let full = fastest_batch(&targets, |t| black_box(r.ikine_all(black_box(t), None).unwrap()).len());
+        println!("  {name:18} ikine_all {full:6.2} us   (solver recognised once: {pre:6.2} us)   mean solutions {:.2}", count as f64 / targets.len() as f64);
     }
-    println!("numerical, Levenberg-Marquardt, random reachable targets within limits");
+    println!("numerical, Levenberg-Marquardt, random reachable targets within limits (per target: fastest of 3 runs)");
     for name in ["puma560", "ur5", "panda", "irb140", "stanford"] {
         let r = preset(name).unwrap();
-        let count = 5000;
+        let count = 3000;
         let targets: Vec<_> = (0..count).map(|_| r.fkine(&rng.q(&r)).unwrap()).collect();
         let o = IkOptions::default();
         let mut times = Vec::with_capacity(count);
         let (mut ok, mut iters, mut restarts) = (0, 0, 0);
         for t in &targets {
-            let start = Instant::now();
-            let rep = black_box(r.ikine(black_box(t), &o).unwrap());
-            times.push(start.elapsed().as_secs_f64() * 1e6);
+            let mut best = f64::INFINITY;
+            let mut rep = None;
+            for _ in 0..3 {
+                let start = Instant::now();
+                rep = Some(black_box(r.ikine(black_box(t), &o).unwrap()));
+                best = best.min(start.elapsed().as_secs_f64() * 1e6);
+            }
+            times.push(best);
+            let Some(rep) = rep else { continue };
             // success is recomputed independently of the solver's own flag
             let back = r.fkine(&rep.q).unwrap();
             if rep.success && (back - t).abs().max() < 1e-9 && r.within_limits(&rep.q, 1e-12) {

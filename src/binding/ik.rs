@@ -88,20 +88,26 @@ export interface IkReport { q: number[]; success: boolean; iterations: number; r
 export interface IkSolution { q: Float64Array; branch: string; withinLimits: boolean; }
 "#;
 
-/// Sets `obj[key] = value`. Building result objects field by field is several times cheaper than
-/// a generic serialiser here (the result is returned on every solve), and it cannot fail for a
-/// plain fresh object, so the `Result` of `Reflect.set` carries nothing.
-fn set(obj: &js_sys::Object, key: &JsValue, value: &JsValue) {
-    let _ = js_sys::Reflect::set(obj, key, value);
+// The result objects are assembled on the JS side in one call: building them field by field
+// from Rust costs a boundary crossing per field (about 0.7 us per solution in node), a generic
+// serialiser more; a plain JS function given the numbers and one string is several times cheaper.
+#[wasm_bindgen(inline_js = r#"
+export function ikReport(q, success, iterations, restarts, position, orientation, reason, method, branch) {
+  return { q: Array.from(q), success, iterations, restarts, residual: { position, orientation }, reason, method, branch: branch === '' ? null : branch };
 }
-
-fn key(name: &str) -> JsValue {
-    JsValue::from_str(name)
+export function ikSolutions(q, n, count, labels, within) {
+  const names = count > 0 ? labels.split('|') : [];
+  const out = new Array(count);
+  for (let i = 0; i < count; i++) out[i] = { q: q.slice(i * n, (i + 1) * n), branch: names[i], withinLimits: within[i] === 1 };
+  return out;
 }
-
-/// `number[]` holding `values`.
-fn number_array(values: &[f64]) -> JsValue {
-    js_sys::Array::from(&js_sys::Float64Array::from(values)).into()
+"#)]
+extern "C" {
+    #[wasm_bindgen(js_name = ikReport)]
+    #[allow(clippy::too_many_arguments)]
+    fn ik_report(q: &[f64], success: bool, iterations: f64, restarts: f64, position: f64, orientation: f64, reason: &str, method: &str, branch: &str) -> JsValue;
+    #[wasm_bindgen(js_name = ikSolutions)]
+    fn ik_solutions(q: &[f64], n: usize, count: usize, labels: &str, within: &[u8]) -> JsValue;
 }
 
 #[wasm_bindgen(js_class = Robot)]
@@ -134,19 +140,17 @@ impl JsRobot {
         let target = rigid("T", &t).map_err(js_error)?;
         let o = read_options(&options).map_err(js_error)?;
         let r = self.core().ikine(&target, &o).map_err(js_error)?;
-        let out = js_sys::Object::new();
-        let residual = js_sys::Object::new();
-        set(&residual, &key("position"), &JsValue::from_f64(r.residual.position));
-        set(&residual, &key("orientation"), &JsValue::from_f64(r.residual.orientation));
-        set(&out, &key("q"), &number_array(&r.q));
-        set(&out, &key("success"), &JsValue::from_bool(r.success));
-        set(&out, &key("iterations"), &JsValue::from_f64(r.iterations as f64));
-        set(&out, &key("restarts"), &JsValue::from_f64(r.restarts as f64));
-        set(&out, &key("residual"), &residual);
-        set(&out, &key("reason"), &JsValue::from_str(&r.reason));
-        set(&out, &key("method"), &JsValue::from_str(r.method.as_str()));
-        set(&out, &key("branch"), &r.branch.as_deref().map_or(JsValue::NULL, JsValue::from_str));
-        Ok(out.into())
+        Ok(ik_report(
+            &r.q,
+            r.success,
+            r.iterations as f64,
+            r.restarts as f64,
+            r.residual.position,
+            r.residual.orientation,
+            &r.reason,
+            r.method.as_str(),
+            r.branch.as_deref().unwrap_or(""),
+        ))
     }
 
     /// Every closed-form solution of the tool pose `T` (16 numbers column-major, or nested rows) as
@@ -166,15 +170,33 @@ impl JsRobot {
         let target = rigid("T", &t).map_err(js_error)?;
         let current = if q.is_undefined() || q.is_null() { None } else { Some(numbers("q", &q).map_err(js_error)?) };
         let sols = self.core().ikine_all(&target, current.as_deref()).map_err(js_error)?;
-        let (kq, kb, kw) = (key("q"), key("branch"), key("withinLimits"));
-        let out = js_sys::Array::new_with_length(sols.len() as u32);
-        for (i, s) in sols.iter().enumerate() {
-            let o = js_sys::Object::new();
-            set(&o, &kq, &js_sys::Float64Array::from(&s.q[..]));
-            set(&o, &kb, &JsValue::from_str(&s.branch));
-            set(&o, &kw, &JsValue::from_bool(s.within_limits));
-            out.set(i as u32, o.into());
+        let flat: Vec<f64> = sols.iter().flat_map(|s| s.q.iter().copied()).collect();
+        let labels = sols.iter().map(|s| s.branch.as_str()).collect::<Vec<_>>().join("|");
+        let within: Vec<u8> = sols.iter().map(|s| u8::from(s.within_limits)).collect();
+        Ok(ik_solutions(&flat, self.core().dof(), sols.len(), &labels, &within))
+    }
+
+    /// The allocation-light path of `ikineAll` for many poses: `t` is the tool pose as 16 numbers
+    /// column-major (a `Float64Array`), `q` the current joint values or an empty array; every
+    /// closed-form solution's q is written into `out` back to back (dof numbers each, in the order
+    /// `ikineAll` gives; at most 8 solutions, so `out` needs 8 dof numbers) and the count is
+    /// returned. Branch labels and limit flags are not written: ask `ikineAll` for those.
+    #[wasm_bindgen(js_name = ikineAllInto)]
+    pub fn ikine_all_into(&self, t: &[f64], q: &[f64], out: &mut [f64]) -> std::result::Result<usize, JsError> {
+        let robot = self.core();
+        let n = robot.dof();
+        if t.len() != 16 {
+            return Err(js_error(Error::new("T", format!("a 4x4 matrix is 16 numbers column-major; got {}", t.len()))));
         }
-        Ok(out.into())
+        let target = crate::transform::check_rigid("T", &nalgebra::Matrix4::from_column_slice(t)).map_err(js_error)?;
+        let current = if q.is_empty() { None } else { Some(q) };
+        let sols = robot.ikine_all(&target, current).map_err(js_error)?;
+        if out.len() < sols.len() * n {
+            return Err(js_error(Error::new("out", format!("needs {} numbers for {} solutions, has {}", sols.len() * n, sols.len(), out.len()))));
+        }
+        for (i, s) in sols.iter().enumerate() {
+            out[i * n..(i + 1) * n].copy_from_slice(&s.q);
+        }
+        Ok(sols.len())
     }
 }

@@ -1,0 +1,78 @@
+// Inverse-kinematics benchmark from JS (node), through the wasm boundary: closed-form ikineAll
+// (all solutions) and numerical ikine (Levenberg-Marquardt) on random reachable targets within
+// limits. Result objects are built and returned on every call (their conversion cost counts).
+// The machine is shared, so times are taken load-robustly: closed form, the fastest of 20 batches
+// of 100 calls; numerical, each target solved 3 times (the solver is deterministic) and its
+// fastest time kept. A fkine call is timed the same way as a yardstick for other machines.
+// usage: node bench/ik.mjs [path/to/armature.js built with --target nodejs]
+import { createRequire } from 'module';
+import path from 'path';
+import { fileURLToPath } from 'url';
+
+const here = path.dirname(fileURLToPath(import.meta.url));
+const require = createRequire(import.meta.url);
+const pkg = require(process.argv[2] ? path.resolve(process.argv[2]) : path.join(here, '../target/pkg-node/armature.js'));
+const { Robot } = pkg;
+
+let state = 0x2545f491;
+const rand = () => { state ^= state << 13; state >>>= 0; state ^= state >>> 17; state ^= state << 5; state >>>= 0; return state / 4294967296; };
+const randomQ = (r) => { const lim = r.qlim(); const q = []; for (let i = 0; i < r.dof; i++) { const lo = Math.max(lim[2 * i], -Math.PI), hi = Math.min(lim[2 * i + 1], Math.PI); q.push(lo + rand() * (hi - lo)); } return q; };
+const within = (r, q) => { const lim = r.qlim(); return q.every((v, i) => v >= lim[2 * i] - 1e-12 && v <= lim[2 * i + 1] + 1e-12); };
+const maxdiff = (a, b) => { let m = 0; for (let i = 0; i < a.length; i++) m = Math.max(m, Math.abs(a[i] - b[i])); return m; };
+const stats = (t) => { t.sort((a, b) => a - b); return { median: t[t.length >> 1], mean: t.reduce((s, x) => s + x, 0) / t.length, p99: t[Math.floor(t.length * 0.99)] }; };
+const f = (x) => x.toFixed(2).padStart(7);
+
+const fastestBatch = (fn, items, batches = 20, size = 100) => {
+  let best = Infinity;
+  for (let b = 0; b < batches; b++) {
+    const t0 = process.hrtime.bigint();
+    for (let k = 0; k < size; k++) fn(items[(b * size + k) % items.length]);
+    best = Math.min(best, Number(process.hrtime.bigint() - t0) / 1e3 / size);
+  }
+  return best;
+};
+
+{
+  const r = Robot.preset('puma560');
+  const qs = Array.from({ length: 2000 }, () => randomQ(r));
+  fastestBatch((q) => r.fkine(q), qs);
+  console.log(`yardstick: puma560 fkine(q) from JS ${f(fastestBatch((q) => r.fkine(q), qs))} us per call`);
+}
+
+console.log('closed form, ikineAll (all solutions), us per call (fastest batch)');
+for (const name of ['puma560', 'puma560_modified', 'ur5', 'irb140', 'stanford']) {
+  const r = Robot.preset(name);
+  const targets = Array.from({ length: 2000 }, () => r.fkine(randomQ(r)));
+  let n = 0;
+  for (const T of targets) n += r.ikineAll(T).length; // warm up, and the mean count
+  const us = fastestBatch((T) => r.ikineAll(T), targets);
+  const out = new Float64Array(8 * r.dof);
+  const empty = new Float64Array(0);
+  const typed = targets.map((T) => new Float64Array(T));
+  const into = fastestBatch((T) => r.ikineAllInto(T, empty, out), typed);
+  console.log(`  ${name.padEnd(16)} ikineAll ${f(us)} us   ikineAllInto ${f(into)} us   mean solutions ${(n / targets.length).toFixed(2)}`);
+}
+
+console.log('numerical, ikine (Levenberg-Marquardt), random reachable targets within limits (per target: fastest of 3 runs)');
+for (const name of ['puma560', 'ur5', 'panda', 'irb140', 'stanford']) {
+  const r = Robot.preset(name);
+  const count = 2000;
+  const targets = Array.from({ length: count }, () => r.fkine(randomQ(r)));
+  for (let k = 0; k < 200; k++) r.ikine(targets[k]); // warm up
+  const times = [];
+  let ok = 0, iters = 0, restarts = 0;
+  for (const T of targets) {
+    let best = Infinity, rep = null;
+    for (let k = 0; k < 3; k++) {
+      const t0 = process.hrtime.bigint();
+      rep = r.ikine(T);
+      best = Math.min(best, Number(process.hrtime.bigint() - t0) / 1e3);
+    }
+    times.push(best);
+    // success recomputed independently of the solver's flag
+    if (rep.success && maxdiff(r.fkine(rep.q), T) < 1e-9 && within(r, rep.q)) ok++;
+    iters += rep.iterations; restarts += rep.restarts;
+  }
+  const s = stats(times);
+  console.log(`  ${name.padEnd(10)} median ${f(s.median)} us  mean ${f(s.mean)} us  p99 ${f(s.p99)} us  success ${(100 * ok / count).toFixed(2)}%  mean iterations ${(iters / count).toFixed(1)}  mean restarts ${(restarts / count).toFixed(2)}`);
+}
