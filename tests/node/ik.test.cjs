@@ -62,6 +62,21 @@ for (const [name, most] of Object.entries(closed)) {
   checks++;
 }
 
+// the typed-array path gives the same solutions in the same order
+{
+  const r = Robot.preset('irb140');
+  const q = [0.2, -0.3, 0.4, 0.5, -0.6, 0.7];
+  const T = new Float64Array(r.fkine(q));
+  const sols = r.ikineAll(T, q);
+  const out = new Float64Array(8 * 6);
+  const count = r.ikineAllInto(T, new Float64Array(q), out);
+  assert.strictEqual(count, sols.length);
+  for (let i = 0; i < count; i++) assert.ok(maxdiff(out.subarray(6 * i, 6 * i + 6), sols[i].q) === 0);
+  throwsNaming(() => r.ikineAllInto(T, new Float64Array(0), new Float64Array(6)), 'out', 'short out');
+  throwsNaming(() => r.ikineAllInto(new Float64Array(15), new Float64Array(0), out), 'T', 'short T');
+  checks++;
+}
+
 // roboticstoolbox-python: Puma560().ikine_a(fkine([0.1, 0.2, 0.3, 0.4, 0.5, 0.6]), "lun")
 {
   const r = Robot.preset('puma560');
