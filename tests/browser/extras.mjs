@@ -83,14 +83,25 @@ const num = (s) => Number(String(s).replace('−', '-'));
 
 console.log(`extras page from ${site}`);
 const page = await openPage();
+let coreMissing = [];
 
 await check('every section starts (no section reports a failure)', async () => {
-  const errors = await page.evaluate(() => window.__extras.errors);
+  const { errors, missing } = await page.evaluate(() => ({ errors: window.__extras.errors, missing: window.__extras.missing }));
+  coreMissing = missing;
+  assert(missing.length === 0, `the core package lacks ${missing.join(', ')} (stale pkg/? rebuild it)`);
   assert(errors.length === 0, `section errors: ${errors.join('; ')}`);
   const started = await page.evaluate(() => Object.entries(window.__extras.sections).filter(([, v]) => v).map(([k]) => k));
   for (const s of ['symbolic', 'delta', 'fivebar', 'counts', 'frames', 'tendon', 'workspace']) assert(started.includes(s), `section ${s} did not start (started: ${started})`);
   return started.join(', ');
 });
+
+if (coreMissing.length) {
+  // the sections that need them are disabled: every further check would only time out
+  console.log(`\nextras.mjs: stopped — the wasm package in ${site}/pkg is missing parts of the API the page needs`);
+  await browser.close();
+  server.close();
+  process.exit(1);
+}
 
 await check('each canvas section renders coloured pixels at device resolution', async () => {
   await settle(page);

@@ -8,15 +8,33 @@ import { createFiveBar } from './fivebar.js';
 import { createCounts } from './counts.js';
 import { $, say, el } from './ui.js';
 
-const app = { core, sections: {}, errors: [] };
+const app = { core, sections: {}, errors: [], missing: [] };
 window.__extras = app; // for the browser test and the curious
 
-/** Runs `start()` for the section `id`; on failure shows the reason inside the section. */
+/** True if the core exports `path` ("Delta", "MobileManipulator.prototype.tree"). */
+function has(path) {
+  let o = core;
+  for (const part of path.split('.')) {
+    if (o === undefined || o === null || !(part in Object(o))) return false;
+    o = o[part];
+  }
+  return true;
+}
+
+/** Leaves a section that cannot run inert: its controls disabled, its forms not submitting. */
+function disable(host) {
+  for (const f of host.querySelectorAll('form')) f.addEventListener('submit', (e) => e.preventDefault());
+  for (const c of host.querySelectorAll('input, select, textarea, button')) c.disabled = true;
+}
+
+/** Runs `start()` for the section `id` if the core has `needs`; otherwise, or on failure, says why in place. */
 async function section(id, needs, start) {
-  const missing = needs.filter((n) => !(n in core));
+  const missing = needs.filter((n) => !has(n));
   const host = $(id);
   if (missing.length) {
+    app.missing.push(...missing);
     host.append(el('p', { class: 'warn', text: `This build of the core lacks ${missing.join(', ')}: the section is not available yet.` }));
+    disable(host);
     return null;
   }
   try {
@@ -24,6 +42,7 @@ async function section(id, needs, start) {
   } catch (e) {
     app.errors.push(`${id}: ${e.message}`);
     host.append(el('p', { class: 'error', role: 'alert', text: `This section failed to start: ${e.message}` }));
+    disable(host);
     console.error(e);
     return null;
   }
@@ -50,12 +69,12 @@ async function main() {
     s.start('puma560');
     return s;
   });
-  app.sections.delta = await section('sec-delta', ['Delta'], () => createDelta(core));
-  app.sections.fivebar = await section('sec-fivebar', ['FiveBar'], () => createFiveBar(core));
+  app.sections.delta = await section('sec-delta', ['Delta.prototype.geometry', 'Delta.prototype.singularity'], () => createDelta(core));
+  app.sections.fivebar = await section('sec-fivebar', ['FiveBar.prototype.geometry', 'FiveBar.prototype.workspace'], () => createFiveBar(core));
   app.sections.counts = await section('sec-counts', ['grueblerKutzbach', 'mechanismLoops', 'parallelConnectivitySum'], () => createCounts(core));
-  app.sections.frames = await section('sec-frames', ['MobileManipulator'], async () => (await import('./frames.js')).createFrames(core));
+  app.sections.frames = await section('sec-frames', ['MobileManipulator.prototype.tree', 'FrameTree.prototype.worldTransforms'], async () => (await import('./frames.js')).createFrames(core));
   app.sections.tendon = await section('sec-tendon', [], async () => (await import('./tendon.js')).createTendon(core));
-  app.sections.workspace = await section('sec-workspace', ['sampleWorkspace'], async () => (await import('./workspace.js')).createWorkspace(core, { presets, customArms: arms }));
+  app.sections.workspace = await section('sec-workspace', ['sampleWorkspace', 'planarWorkspace'], async () => (await import('./workspace.js')).createWorkspace(core, { presets, customArms: arms }));
   app.ready = true;
   document.body.dataset.ready = '1';
 }
