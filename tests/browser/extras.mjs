@@ -116,7 +116,7 @@ await check('each canvas section renders coloured pixels at device resolution', 
   return out.join(', ');
 });
 
-await check('symbolic Puma 560: MathML for A1..A6 and 0T6 with c23 / s23 terms; LaTeX source', async () => {
+await check('symbolic Puma 560: MathML for A1..A6 and 0T6 with c23 / s23 terms, entry list (p_z = … d4 c23), LaTeX source', async () => {
   const info = await page.evaluate(() => ({
     total: document.querySelector('#sym-total math')?.textContent ?? '',
     links: document.querySelectorAll('#sym-links math').length,
@@ -129,6 +129,8 @@ await check('symbolic Puma 560: MathML for A1..A6 and 0T6 with c23 / s23 terms; 
   assert(/c23/.test(info.total) && /s23/.test(info.total), `0T6 text lacks c23/s23: ${info.total.slice(0, 120)}`);
   assert(info.latex.includes('c_{23}') && info.latex.includes('\\begin{bmatrix}'), 'LaTeX source lacks c_{23} or a bmatrix');
   assert(/standard DH/.test(info.caption), `caption states no convention: ${info.caption}`);
+  const entries = await page.evaluate(() => Array.from(document.querySelectorAll('#sym-entries .entry math'), (m) => m.textContent.replace(/\u2062/g, '')));
+  assert(entries.length === 12 && entries[11].startsWith('pz=') && entries[11].includes('d4c23'), `entry list: ${entries.length}, last ${entries[11]}`);
   const bbox = await page.evaluate(() => document.querySelector('#sym-total math').getBoundingClientRect().height);
   assert(bbox > 40, `0T6 typeset height ${bbox}px (MathML not laid out as a table?)`);
   return `0T6 typeset ${Math.round(bbox)} px high`;

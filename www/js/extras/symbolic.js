@@ -47,6 +47,7 @@ export function createSymbolic(core, { presets, onArm }) {
     const r = state.result, n = r.links.length;
     $('sym-caption').textContent = `${state.desc.name ?? 'arm'} (${n} joints) — ${FORMULAS[r.convention] ?? r.convention}; from ${state.source}.`;
     $('sym-total').replaceChildren(figure(r.total, `⁰T${subscript(n)} (tool position in the last column)`));
+    $('sym-entries').replaceChildren(...entries(r.total.mathml));
     $('sym-links').replaceChildren(...r.links.map((m, i) => figure(m, `${superscript(i)}A${subscript(i + 1)}`)));
     const table = $('sym-symbols');
     table.replaceChildren(el('tr', {}, el('th', { scope: 'col', text: 'symbol' }), el('th', { scope: 'col', text: 'LaTeX' }), el('th', { scope: 'col', text: 'value' })));
@@ -57,6 +58,27 @@ export function createSymbolic(core, { presets, onArm }) {
       table.append(el('tr', {}, el('th', { scope: 'row', text: pretty(s.name) }), el('td', { text: s.latex }), el('td', { text: value })));
     }
     $('sym-latex-src').value = allLatex();
+  }
+
+  /**
+   * The entries of 0T_n one by one (r_ij of the rotation, p_x, p_y, p_z), each its own MathML
+   * equation made from the core's matrix cells: long entries read better (and scroll alone on a
+   * phone) than inside the whole matrix.
+   */
+  function entries(mathml) {
+    const holder = document.createElement('div');
+    holder.innerHTML = mathml;
+    const out = [];
+    holder.querySelectorAll('mtable > mtr').forEach((tr, i) => {
+      if (i > 2) return; // the constant bottom row 0 0 0 1
+      tr.querySelectorAll(':scope > mtd').forEach((td, j) => {
+        const lhs = j < 3 ? `<msub><mi>r</mi><mn>${i + 1}${j + 1}</mn></msub>` : `<msub><mi>p</mi><mi>${'xyz'[i]}</mi></msub>`;
+        const div = el('div', { class: 'entry' });
+        div.innerHTML = `<math><mrow>${lhs}<mo>=</mo>${td.innerHTML}</mrow></math>`;
+        out.push(div);
+      });
+    });
+    return out;
   }
 
   function allLatex() {
