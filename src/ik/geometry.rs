@@ -111,22 +111,51 @@ pub(crate) fn sp1(k: &Vector3<f64>, p: &Vector3<f64>, q: &Vector3<f64>) -> f64 {
     k.dot(&pp.cross(&qp)).atan2(pp.dot(&qp))
 }
 
-/// Up to two angles, a fixed-capacity list (no heap).
-#[derive(Debug, Clone, Copy, Default)]
+/// [`sp1`] with the cosine and sine of the angle as well (from the same vectors, so no
+/// trigonometric call beyond the one `atan2`).
+#[inline]
+pub(crate) fn sp1_cs(k: &Vector3<f64>, p: &Vector3<f64>, q: &Vector3<f64>) -> (f64, f64, f64) {
+    let (pp, qp) = (perp(p, k), perp(q, k));
+    let (x, y) = (pp.dot(&qp), k.dot(&pp.cross(&qp)));
+    let r = (x * x + y * y).sqrt();
+    if r < 1e-300 {
+        (0.0, 1.0, 0.0)
+    } else {
+        (y.atan2(x), x / r, y / r)
+    }
+}
+
+/// Up to two angles with their cosines and sines, a fixed-capacity list (no heap).
+#[derive(Debug, Clone, Copy)]
 pub(crate) struct Two {
     pub v: [f64; 2],
+    pub cs: [(f64, f64); 2],
     pub n: usize,
 }
 
+impl Default for Two {
+    fn default() -> Two {
+        Two { v: [0.0; 2], cs: [(1.0, 0.0); 2], n: 0 }
+    }
+}
+
 impl Two {
-    fn one(a: f64) -> Two {
-        Two { v: [a, 0.0], n: 1 }
-    }
-    fn two(a: f64, b: f64) -> Two {
-        Two { v: [a, b], n: 2 }
-    }
     pub fn iter(&self) -> impl Iterator<Item = f64> + '_ {
         self.v.iter().take(self.n).copied()
+    }
+    /// `(angle, cos, sin)` of each root.
+    pub fn iter_cs(&self) -> impl Iterator<Item = (f64, f64, f64)> + '_ {
+        self.v.iter().zip(&self.cs).take(self.n).map(|(&a, &(c, s))| (a, c, s))
+    }
+    /// The same roots shifted by an angle `theta0` given with its cosine and sine.
+    fn shifted(self, theta0: f64, c0: f64, s0: f64) -> Two {
+        let mut out = self;
+        for i in 0..self.n {
+            let (c, s) = self.cs[i];
+            out.v[i] = theta0 + self.v[i];
+            out.cs[i] = (c0 * c - s0 * s, s0 * c + c0 * s);
+        }
+        out
     }
 }
 
@@ -136,19 +165,17 @@ impl Two {
 pub(crate) fn cos_sin_eq(a: f64, b: f64, c: f64) -> Two {
     let r = a.hypot(b);
     if r < 1e-14 {
-        return if c.abs() < 1e-12 { Two::one(0.0) } else { Two::default() };
+        return if c.abs() < 1e-12 { Two { n: 1, ..Two::default() } } else { Two::default() };
     }
     let kappa = c / r;
     if kappa.abs() > 1.0 + 1e-12 {
         return Two::default();
     }
-    let base = b.atan2(a);
-    let off = kappa.clamp(-1.0, 1.0).acos();
-    if off < 1e-12 {
-        Two::one(base)
-    } else {
-        Two::two(base + off, base - off)
-    }
+    let kappa = kappa.clamp(-1.0, 1.0);
+    let off = kappa.acos();
+    let so = (1.0 - kappa * kappa).max(0.0).sqrt();
+    let roots = Two { v: [off, -off], cs: [(kappa, so), (kappa, -so)], n: if off < 1e-12 { 1 } else { 2 } };
+    roots.shifted(b.atan2(a), a / r, b / r)
 }
 
 /// Subproblem 3 in the plane perpendicular to unit `k`: angles with
@@ -161,10 +188,9 @@ pub(crate) fn sp3_planar(k: &Vector3<f64>, p: &Vector3<f64>, q: &Vector3<f64>, d
         return Two::default();
     }
     // |R pp - qp|^2 = a^2 + b^2 - 2 a b cos(theta - theta0), theta0 the angle from pp to qp
-    let theta0 = sp1(k, &pp, &qp);
+    let (theta0, c0, s0) = sp1_cs(k, &pp, &qp);
     let kappa = (a * a + b * b - delta * delta) / (2.0 * a * b);
-    let t = cos_sin_eq(1.0, 0.0, kappa);
-    Two { v: [theta0 + t.v[0], theta0 + t.v[1]], n: t.n }
+    cos_sin_eq(1.0, 0.0, kappa).shifted(theta0, c0, s0)
 }
 
 /// Subproblem 3 in space: angles with `|R(k, theta) p - q| = delta`.
@@ -186,12 +212,13 @@ pub(crate) fn sp4(h: &Vector3<f64>, k: &Vector3<f64>, p: &Vector3<f64>, d: f64) 
 }
 
 /// Subproblem 2: pairs `(theta1, theta2)` with `R(k1, theta1) R(k2, theta2) p = q`, for
-/// non-parallel unit axes through a common point and vectors relative to it. Up to two pairs.
-pub(crate) fn sp2(k1: &Vector3<f64>, k2: &Vector3<f64>, p: &Vector3<f64>, q: &Vector3<f64>) -> ([(f64, f64); 2], usize) {
+/// non-parallel unit axes through a common point and vectors relative to it. Up to two pairs,
+/// each angle as `(angle, cos, sin)`.
+pub(crate) fn sp2_cs(k1: &Vector3<f64>, k2: &Vector3<f64>, p: &Vector3<f64>, q: &Vector3<f64>) -> ([((f64, f64, f64), (f64, f64, f64)); 2], usize) {
     // z = R(k2, theta2) p = R(k1, -theta1) q satisfies k2.z = k2.p and k1.z = k1.q
     let k12 = k1.dot(k2);
     let den = 1.0 - k12 * k12;
-    let mut out = [(0.0, 0.0); 2];
+    let mut out = [((0.0, 1.0, 0.0), (0.0, 1.0, 0.0)); 2];
     if den < 1e-14 {
         return (out, 0);
     }
@@ -208,7 +235,7 @@ pub(crate) fn sp2(k1: &Vector3<f64>, k2: &Vector3<f64>, p: &Vector3<f64>, q: &Ve
     let signs: &[f64] = if gamma * gamma < 1e-20 * scale { &[1.0] } else { &[1.0, -1.0] };
     for (i, s) in signs.iter().enumerate() {
         let z = k1 * alpha + k2 * beta + c * (s * gamma);
-        out[i] = (sp1(k1, &z, q), sp1(k2, p, &z));
+        out[i] = (sp1_cs(k1, &z, q), sp1_cs(k2, p, &z));
     }
     (out, signs.len())
 }
@@ -245,12 +272,16 @@ mod tests {
         let (k1, k2) = (v(0.0, 0.0, 1.0), v(1.0, 0.5, 0.2).normalize());
         let p = v(0.4, -0.3, 0.9);
         let q = rot(&k1, -0.7) * rot(&k2, 1.9) * p;
-        let (sols, n) = sp2(&k1, &k2, &p, &q);
+        let (cs, n) = sp2_cs(&k1, &k2, &p, &q);
         assert_eq!(n, 2);
-        for &(t1, t2) in &sols[..n] {
+        let sols: Vec<(f64, f64)> = cs[..n].iter().map(|&((t1, c1, s1), (t2, c2, s2))| {
+            assert!((t1.cos() - c1).abs() < 1e-14 && (t1.sin() - s1).abs() < 1e-14 && (t2.cos() - c2).abs() < 1e-14 && (t2.sin() - s2).abs() < 1e-14);
+            (t1, t2)
+        }).collect();
+        for &(t1, t2) in &sols {
             assert!((rot(&k1, t1) * rot(&k2, t2) * p - q).norm() < 1e-12);
         }
-        assert!(sols[..n].iter().any(|&(t1, t2)| (wrap(t1 + 0.7)).abs() < 1e-12 && (wrap(t2 - 1.9)).abs() < 1e-12));
+        assert!(sols.iter().any(|&(t1, t2)| (wrap(t1 + 0.7)).abs() < 1e-12 && (wrap(t2 - 1.9)).abs() < 1e-12));
     }
 
     #[test]
@@ -260,7 +291,8 @@ mod tests {
         let want = (rot(&k, 0.9) * p - q).norm();
         let t = sp3(&k, &p, &q, want);
         assert_eq!(t.n, 2);
-        for th in t.iter() {
+        for (th, c, s) in t.iter_cs() {
+            assert!((th.cos() - c).abs() < 1e-14 && (th.sin() - s).abs() < 1e-14);
             assert!(((rot(&k, th) * p - q).norm() - want).abs() < 1e-12);
         }
         assert!(t.iter().any(|th| wrap(th - 0.9).abs() < 1e-12));

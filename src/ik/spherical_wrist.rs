@@ -21,7 +21,7 @@
 //! - `no flip` when `(z4 x z5) . z6 >= 0` for the world directions of axes 4, 5, 6 (the sign of
 //!   sin(q5) on a wrist that is singular at q5 = 0), `flip` otherwise.
 
-use super::geometry::{intersection, line_distance, parallel, perp, rotv, sp1, sp2, sp3, sp3_planar, sp4, Home, HomeAxis, GEOMETRY_TOLERANCE};
+use super::geometry::{intersection, line_distance, parallel, perp, rotv, sp1, sp1_cs, sp2_cs, sp3, sp3_planar, sp4, Home, HomeAxis, GEOMETRY_TOLERANCE};
 use super::planar::{any_perpendicular, transform_point};
 use super::Candidate;
 use crate::error::{Error, Result};
@@ -111,17 +111,14 @@ impl SphericalWrist {
         match self.arm {
             Arm::Parallel23 => {
                 let (r1, r2, r3) = (ax[0].point, ax[1].point, ax[2].point);
-                for th in sp4(&w2, &w1, &(pc - r1), w2.dot(&(self.centre - r1))).iter() {
+                for (th, c1, s1) in sp4(&w2, &w1, &(pc - r1), w2.dot(&(self.centre - r1))).iter_cs() {
                     // th = -q1 undoes joint 1
-                    let (s1, c1) = th.sin_cos();
                     let pp = r1 + rotv(&w1, c1, s1, &(pc - r1));
                     let side = self.side(c1, -s1, &pc);
                     let delta = perp(&(pp - r2), &w2).norm();
-                    for q3 in sp3_planar(&w3, &(self.centre - r3), &(r2 - r3), delta).iter() {
-                        let (s3, c3) = q3.sin_cos();
+                    for (q3, c3, s3) in sp3_planar(&w3, &(self.centre - r3), &(r2 - r3), delta).iter_cs() {
                         let y = r3 + rotv(&w3, c3, s3, &(self.centre - r3));
-                        let q2 = sp1(&w2, &(y - r2), &(pp - r2));
-                        let (s2, c2) = q2.sin_cos();
+                        let (q2, c2, s2) = sp1_cs(&w2, &(y - r2), &(pp - r2));
                         let elbow = r2 + rotv(&w2, c2, s2, &(r3 - r2));
                         arms[count] = ([-th, q2, q3], [(c1, -s1), (c2, s2), (c3, s3)], side, elbow_label(&up, &w2, &r2, &elbow, &pp));
                         count += 1;
@@ -153,9 +150,8 @@ impl SphericalWrist {
                 for (i, &q3) in q3s.iter().enumerate().take(n3) {
                     let (s3, c3) = if ax[2].prismatic { (0.0, 1.0) } else { q3.sin_cos() };
                     let y = if ax[2].prismatic { self.centre + w3 * q3 } else { r3 + rotv(&w3, c3, s3, &(self.centre - r3)) };
-                    let (pairs, np) = sp2(&w1, &w2, &(y - r12), &(pc - r12));
-                    for &(q1, q2) in pairs.iter().take(np) {
-                        let ((s1, c1), (s2, c2)) = (q1.sin_cos(), q2.sin_cos());
+                    let (pairs, np) = sp2_cs(&w1, &w2, &(y - r12), &(pc - r12));
+                    for &((q1, c1, s1), (q2, c2, s2)) in pairs.iter().take(np) {
                         let elbow_tag = if ax[2].prismatic {
                             labels[i]
                         } else {
@@ -180,9 +176,8 @@ impl SphericalWrist {
                 rotv(&w3, cs[2].0, -cs[2].1, &v)
             };
             let (rw6, rwv) = (undo(&a6), undo(&b6));
-            let (pairs, np) = sp2(&w4, &w5, &w6, &rw6);
-            for &(q4, q5) in pairs.iter().take(np) {
-                let ((s4, c4), (s5, c5)) = (q4.sin_cos(), q5.sin_cos());
+            let (pairs, np) = sp2_cs(&w4, &w5, &w6, &rw6);
+            for &((q4, c4, s4), (q5, c5, s5)) in pairs.iter().take(np) {
                 let x = rotv(&w5, c5, -s5, &rotv(&w4, c4, -s4, &rwv));
                 let q6 = sp1(&w6, &v6, &x);
                 let flip = self.flip.0 + self.flip.1 * c5 + self.flip.2 * s5 < 0.0;
