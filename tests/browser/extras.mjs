@@ -401,7 +401,7 @@ await check('tendons: map and inverse round-trip; a bad routing is a clear error
   return `${bad.msg.slice(0, 70)}; ${inv.slice(0, 70)}`;
 });
 
-await check('workspace: Puma cloud with legend; planar 2R as a filled region', async () => {
+await check('workspace: Puma cloud with legend; planar 2R as a filled region; the Delta robot workspace', async () => {
   await page.locator('#sec-workspace').scrollIntoViewIfNeeded();
   let s = await page.evaluate(() => { const w = window.__extras.sections.workspace.state; return { n: w.sample.manipulability.length, planar: w.planar, max: w.max }; });
   assert(s.n === 6000 && !s.planar && s.max > 0, JSON.stringify(s));
@@ -416,8 +416,14 @@ await check('workspace: Puma cloud with legend; planar 2R as a filled region', a
   const n = await colouredPixels(page, 'ws-canvas');
   assert(n > 1000, `planar region: ${n} coloured pixels`);
   await page.locator('#sec-workspace').screenshot({ path: path.join(shots, 'extras-workspace-planar.png') });
+  await page.selectOption('#ws-preset', 'parallel:delta');
+  const d = await page.evaluate(() => { const w = window.__extras.sections.workspace.state; return { n: w.sample.manipulability.length, planar: w.planar, below: Array.from(w.sample.points).filter((v, i) => i % 3 === 2 && v >= 0).length, msg: document.getElementById('ws-msg').hidden }; });
+  assert(d.n > 1000 && !d.planar && d.below === 0 && d.msg, `Delta workspace: ${JSON.stringify(d)}`);
+  await settle(page);
+  assert(await colouredPixels(page, 'ws-canvas') > 1000, 'Delta workspace not drawn');
+  await page.locator('#sec-workspace').screenshot({ path: path.join(shots, 'extras-workspace-delta.png') });
   await page.selectOption('#ws-preset', 'preset:puma560');
-  return `${s.cells} reached cells for the planar 2R`;
+  return `${s.cells} reached cells for the planar 2R; Delta cloud of ${d.n} points, all below the base`;
 });
 
 await check('every visible control has a name and canvases are focusable', async () => {

@@ -7,9 +7,10 @@ import { $, say, fillStats, fmt, el } from './ui.js';
 
 const SINGULAR_FRACTION = 0.05; // samples below 5 % of the largest measure are marked as near singular
 
-export function createWorkspace(core, { presets, customArms }) {
+export function createWorkspace(core, { presets, customArms, deltaParams }) {
   const sel = $('ws-preset'), countSel = $('ws-count'), viewSel = $('ws-view');
   for (const p of presets) sel.append(el('option', { value: `preset:${p.name}`, text: p.label }));
+  if (core.Delta) sel.append(el('option', { value: 'parallel:delta', text: 'Delta robot (parallel; the Delta section\'s dimensions)' }));
   const customs = [];
   const state = { sample: null, grid: null, max: 0, order: null, seed: 1, name: '', planar: false };
 
@@ -31,7 +32,27 @@ export function createWorkspace(core, { presets, customArms }) {
     return new core.Robot(customs[Number(value.slice(7))]);
   }
 
+  /** The Delta's workspace: motor angles drawn within its limits, coloured by the smallest singularity measure. */
+  function computeDelta(resetView) {
+    const count = Number(countSel.value);
+    let d, ws;
+    try {
+      const params = deltaParams?.();
+      d = new core.Delta(params ?? undefined);
+      ws = d.workspace(count, state.seed);
+    } catch (e) {
+      d?.free();
+      say($('ws-msg'), `${e.message} — the workspace shown is still the last one.`);
+      return;
+    }
+    d.free();
+    say($('ws-msg'), '');
+    show({ name: 'Delta robot', points: ws.points, values: ws.measure, grid: null, resetView,
+      measure: 'smallest singularity measure (per-arm inverse and direct, each in [0, 1])', extra: ['motor angles', 'within the limits of the Delta section'], ground: false });
+  }
+
   function compute(resetView) {
+    if (sel.value === 'parallel:delta') { computeDelta(resetView); return; }
     let robot, sample, grid = null;
     const count = Number(countSel.value);
     try {
@@ -48,18 +69,26 @@ export function createWorkspace(core, { presets, customArms }) {
       grid = null; // not a planar arm: the core says so by throwing, and the 3D cloud is the picture
     }
     say($('ws-msg'), '');
-    state.name = robot.name;
+    const name = robot.name;
     robot.free();
-    state.sample = sample;
+    show({ name, points: sample.points, values: sample.manipulability, grid, resetView,
+      measure: sample.measure === 'full' ? 'manipulability: Yoshikawa √det(J Jᵀ) (6 × n Jacobian)' : `manipulability: translational, rank ${sample.rank} (product of singular values)` });
+  }
+
+  function show({ name, points, values, grid, resetView, measure, extra, ground = true }) {
+    state.name = name;
+    state.ground = ground;
+    state.measureName = measure.startsWith('manipulability') ? 'manipulability' : 'singularity measure';
+    state.sample = { points, manipulability: values };
     state.grid = grid;
     state.planar = grid !== null;
-    const mm = sample.manipulability;
+    const mm = values;
     state.max = mm.reduce((a, b) => Math.max(a, b), 0);
     // draw the best-conditioned samples first so the near-singular ones stay visible on top
     state.order = Array.from(mm.keys()).sort((a, b) => mm[b] - mm[a]);
     let singular = 0;
     for (const v of mm) if (v < SINGULAR_FRACTION * state.max) singular++;
-    const box = bounds(sample.points);
+    const box = bounds(points);
     if (resetView) {
       const mode = state.planar ? 'xy' : '3d';
       viewSel.value = mode;
@@ -68,13 +97,14 @@ export function createWorkspace(core, { presets, customArms }) {
     fillStats($('ws-stats'), [
       ['arm', state.name],
       ['samples', `${mm.length} (seed ${state.seed})`],
-      ['measure', sample.measure === 'full' ? 'Yoshikawa √det(J Jᵀ) (6 × n Jacobian)' : `translational, rank ${sample.rank} (product of singular values)`],
+      ['colour', measure],
+      ...(extra ? [extra] : []),
       ['largest', fmt(state.max, 4)],
       ['near singular (< 5 % of largest)', `${singular} samples (${fmt((100 * singular) / mm.length, 1)} %)`],
       ['extent x, y, z', `${box.extent.map((v) => fmt(v, 3)).join(' × ')} m`],
-      ['planar region', state.planar ? `${state.grid.nx} × ${state.grid.ny} cells of ${fmt(state.grid.cell * 1000, 1)} mm` : 'not a planar arm'],
+      ...(ground ? [['planar region', state.planar ? `${state.grid.nx} × ${state.grid.ny} cells of ${fmt(state.grid.cell * 1000, 1)} mm` : 'not a planar arm']] : []),
     ]);
-    $('ws-legend-text').textContent = `Colour and dot size both grow with manipulability (0 to ${fmt(state.max, 3)}); × crosses mark samples below 5 % of the largest, i.e. on or near a singular surface.${state.planar ? ' Shaded: the reached region (darker rim: its boundary cells).' : ''}`;
+    $('ws-legend-text').textContent = `Colour and dot size both grow with the ${measure.split(':')[0].split(' (')[0]} (0 to ${fmt(state.max, 3)}); × crosses mark samples below 5 % of the largest, i.e. on or near a singular surface.${state.planar ? ' Shaded: the reached region (darker rim: its boundary cells).' : ''}`;
     view.redraw();
     legend.redraw();
   }
@@ -90,7 +120,7 @@ export function createWorkspace(core, { presets, customArms }) {
     const s = state.sample;
     if (!s) return;
     const pr = controls.projector(w, h);
-    if (controls.cam.mode === '3d') groundGrid(ctx, pr, { step: 0.25, n: 12 });
+    if (controls.cam.mode === '3d' && state.ground) groundGrid(ctx, pr, { step: 0.25, n: 12 });
     const g = state.grid;
     if (g) {
       const z = s.points[2];
@@ -137,7 +167,7 @@ export function createWorkspace(core, { presets, customArms }) {
     label(ctx, fmt(state.max / 2, 3), (x0 + x1) / 2, y + hBar + 12, '#1d1f24', 'center');
     label(ctx, fmt(state.max, 3), x1, y + hBar + 12, '#1d1f24', 'right');
     label(ctx, '× crosses: below 5 % (near singular)', x0, y + hBar + 32);
-    label(ctx, '■ squares: size grows with manipulability', x0, y + hBar + 50);
+    label(ctx, `■ squares: size grows with the ${state.measureName}`, x0, y + hBar + 50);
   }
 
   sel.addEventListener('change', () => compute(true));
