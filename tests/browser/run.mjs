@@ -98,7 +98,8 @@ const loadWall = Date.now() - t0;
 await check('the page loads: Puma 560 at qn in the spatial view', async () => {
   const s = await page.evaluate(() => ({ name: window.__armature.desc.name, q: Array.from(window.__armature.q), mode: window.__armature.cam.mode, preset: window.__armature.presetName }));
   assert(s.name === 'Puma 560' && s.preset === 'puma560', `robot ${s.name}`);
-  assert(maxDiff(s.q, [0, Math.PI / 4, Math.PI, 0, Math.PI / 4, 0]) < 1e-15, `q ${s.q}`);
+  // the toolbox's qn, with q3 = -pi (its pi is outside joint 3's limits; the same pose)
+  assert(maxDiff(s.q, [0, Math.PI / 4, -Math.PI, 0, Math.PI / 4, 0]) < 1e-15, `q ${s.q}`);
   assert(s.mode === '3d', `view ${s.mode}`);
   const firstDraw = await page.evaluate(() => performance.getEntriesByName('armature-first-draw')[0]?.startTime);
   measurements.push(`time to first drawing: ${firstDraw.toFixed(0)} ms after navigation start (page ready in ${loadWall} ms wall clock, from localhost)`);

@@ -1,53 +1,8 @@
-// Inverse kinematics for the page: the core's `robot.ikine` / `robot.ikineAll` when the package
-// has them (feature-detected), otherwise a small damped-least-squares loop here that uses only the
-// core's fkine and jacob0. The panel: a typed target pose, the solver status (honest about
+// Inverse kinematics for the page: the core's `robot.ikine` / `robot.ikineAll`. The panel: a typed target pose, the solver status (honest about
 // unreachable targets) and, for arms with a closed form, every solution by branch.
 
 import { DEG, fmt, parseNumber, markInvalid } from './format.js';
 
-/** Solves a 6 x 6 (or k x k) linear system by Gaussian elimination with partial pivoting. */
-function solveLinear(A, b) {
-  const k = b.length;
-  const M = A.map((r, i) => r.concat([b[i]]));
-  for (let c = 0; c < k; c++) {
-    let p = c;
-    for (let r = c + 1; r < k; r++) if (Math.abs(M[r][c]) > Math.abs(M[p][c])) p = r;
-    [M[c], M[p]] = [M[p], M[c]];
-    const d = M[c][c];
-    if (Math.abs(d) < 1e-300) return null;
-    for (let r = c + 1; r < k; r++) {
-      const f = M[r][c] / d;
-      for (let j = c; j <= k; j++) M[r][j] -= f * M[c][j];
-    }
-  }
-  const x = new Array(k).fill(0);
-  for (let r = k - 1; r >= 0; r--) {
-    let s = M[r][k];
-    for (let j = r + 1; j < k; j++) s -= M[r][j] * x[j];
-    x[r] = s / M[r][r];
-  }
-  return x;
-}
-
-/** World-frame pose error [p_t - p, log(R_t R^T)] of column-major 4x4s via the core's logSO3. */
-function poseError(core, Tt, T) {
-  const e = [Tt[12] - T[12], Tt[13] - T[13], Tt[14] - T[14]];
-  const Rt = (i, j) => Tt[4 * j + i], R = (i, j) => T[4 * j + i];
-  const E = new Float64Array(9); // R_t R^T column-major
-  for (let i = 0; i < 3; i++) for (let j = 0; j < 3; j++) {
-    let s = 0;
-    for (let k = 0; k < 3; k++) s += Rt(i, k) * R(j, k);
-    E[3 * j + i] = s;
-  }
-  let w;
-  try { w = core.logSO3(E); } catch { w = [0, 0, 0]; }
-  return e.concat([w[0], w[1], w[2]]);
-}
-
-/**
- * Page-side fallback: damped least squares on the masked rows, clamped to the joint limits.
- * Returns the same shape as the core's ikine report.
- */
 /** The task components each IK mode solves for, as the core's mask [x, y, z, rx, ry, rz]. */
 export const IK_MASKS = {
   pose: [1, 1, 1, 1, 1, 1],
@@ -55,56 +10,16 @@ export const IK_MASKS = {
   planar: [1, 1, 0, 0, 0, 1], // x, y and the angle about z: a planar arm's whole task
 };
 
-export function fallbackIkine(core, robot, Tt, q0, mask, qlim) {
-  const n = robot.dof;
-  const rows = [0, 1, 2, 3, 4, 5].filter((r) => mask[r] !== 0);
-  const q = Float64Array.from(q0);
-  let lambda = 0.02;
-  let err = poseError(core, Tt, robot.fkine(q));
-  const norm = (e) => Math.hypot(...rows.map((r) => e[r]));
-  let iterations = 0;
-  for (; iterations < 300 && norm(err) > 1e-10; iterations++) {
-    const J = robot.jacob0(q);
-    const k = rows.length;
-    const A = rows.map((ri) => rows.map((rj) => { let s = 0; for (let c = 0; c < n; c++) s += J[6 * c + ri] * J[6 * c + rj]; return s + (ri === rj ? lambda * lambda : 0); }));
-    const y = solveLinear(A, rows.map((r) => err[r]));
-    if (!y) break;
-    const trial = Float64Array.from(q);
-    for (let c = 0; c < n; c++) {
-      let s = 0;
-      for (let a = 0; a < k; a++) s += J[6 * c + rows[a]] * y[a];
-      // Never push a joint further outside its limits than where it started.
-      trial[c] = Math.min(Math.max(qlim[2 * c + 1], q0[c]), Math.max(Math.min(qlim[2 * c], q0[c]), q[c] + s));
-    }
-    const e2 = poseError(core, Tt, robot.fkine(trial));
-    if (norm(e2) < norm(err)) { q.set(trial); err = e2; lambda = Math.max(1e-4, lambda * 0.5); } else { lambda *= 4; if (lambda > 1e3) break; }
-  }
-  const position = Math.hypot(...[0, 1, 2].filter((r) => mask[r]).map((r) => err[r]));
-  const orientation = Math.hypot(...[3, 4, 5].filter((r) => mask[r]).map((r) => err[r]));
-  const success = position < 1e-6 && orientation < 1e-6;
-  let reason = success ? 'converged' : `did not reach the target: ${fmt(position * 1000, 2)} mm and ${fmt(orientation / DEG, 2)}° away after ${iterations} iterations (out of reach, or blocked by joint limits)`;
-  return { q, success, iterations, restarts: 0, residual: { position, orientation }, reason, method: 'page DLS (fallback)', branch: null };
-}
-
-export const hasCoreIk = (robot) => typeof robot.ikine === 'function';
-
-/** One IK solve with the best solver available. */
+/** One IK solve with the core's numerical solver, starting from the current q. */
 export function solveIk(app, Tt, mode, interactive = false) {
-  const robot = app.robot;
-  const mask = IK_MASKS[mode];
-  if (hasCoreIk(robot)) {
-    const options = { q0: Array.from(app.q), mask };
-    try {
-      // While dragging, a few restarts keep the page responsive when the target is out of reach.
-      if (interactive) {
-        try { return robot.ikine(Tt, { ...options, maxRestarts: 3, timeBudgetMs: 12 }); } catch (e) { if (!/maxRestarts|timeBudgetMs/.test(e.message)) throw e; }
-      }
-      return robot.ikine(Tt, options);
-    } catch (e) {
-      return { q: app.q, success: false, iterations: 0, restarts: 0, residual: { position: NaN, orientation: NaN }, reason: e.message, method: 'core', branch: null };
-    }
+  const options = { q0: Array.from(app.q), mask: IK_MASKS[mode] };
+  // While dragging, a few restarts keep the page responsive when the target is out of reach.
+  if (interactive) Object.assign(options, { maxRestarts: 3, timeBudgetMs: 12 });
+  try {
+    return app.robot.ikine(Tt, options);
+  } catch (e) {
+    return { q: app.q, success: false, iterations: 0, restarts: 0, residual: { position: NaN, orientation: NaN }, reason: e.message, method: 'core', branch: null };
   }
-  return fallbackIkine(app.core, robot, Tt, app.q, mask, app.robot.qlim());
 }
 
 export function createIkPanel(els, app) {
@@ -170,7 +85,7 @@ export function createIkPanel(els, app) {
           r.parentElement.title = r.disabled ? `needs 6 joints, or 3 in a plane (this arm has ${app.robot.dof})` : '';
         }
       });
-      els.form.querySelector('#ik-solver').textContent = `Orientation typed as roll-pitch-yaw, order ${app.rpyOrder} (see Tool pose). Solver: ${hasCoreIk(app.robot) ? 'the core\'s robot.ikine' : 'page-side damped least squares on the core\'s fkine and jacob0 (robot.ikine is not in this build)'}.`;
+      els.form.querySelector('#ik-solver').textContent = `Orientation typed as roll-pitch-yaw, order ${app.rpyOrder} (see Tool pose). Solver: the core's robot.ikine.`;
       if (app.lastT) fillFromPose(app.lastT);
       els.branches.textContent = '';
       els.status.textContent = '';
