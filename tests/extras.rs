@@ -221,3 +221,84 @@ fn mechanism_counts_of_the_lecture() {
     assert_eq!(gruebler_kutzbach(MechanismSpace::Planar, 5, &[1; 5]), 2);
     assert_eq!(loops(5, 5), 1);
 }
+
+// ---------------------------------------------------------------------------------------------
+// Frame trees, tendons, workspaces
+
+use armature::frames::FrameTree;
+use armature::tendon::Routing;
+use armature::transform::{exp_se3, to_isometry};
+use nalgebra::{Point3, Vector6};
+
+fn random_twist(seed: u64) -> Vector6<f64> {
+    Vector6::from_column_slice(&random_q(seed, 6))
+}
+
+#[test]
+fn frame_tree_transforms_equal_explicit_products_for_every_pair() {
+    // world -> a -> b -> c, world -> d -> e: parent_T_child = exp(twist)
+    let edges = [("a", "world"), ("b", "a"), ("c", "b"), ("d", "world"), ("e", "d")];
+    let mut tree = FrameTree::new();
+    let mut world_t: Vec<(&str, Matrix4<f64>)> = vec![("world", Matrix4::identity())];
+    for (k, (name, parent)) in edges.iter().enumerate() {
+        let t = exp_se3(&random_twist(300 + k as u64));
+        tree.add_frame(name, parent, to_isometry(&t)).unwrap();
+        let wp = world_t.iter().find(|(n, _)| n == parent).unwrap().1;
+        world_t.push((name, wp * t));
+    }
+    let p = Point3::new(0.3, -1.2, 0.7);
+    for (from, wf) in &world_t {
+        for (to, wt) in &world_t {
+            // to_T_from = (world_T_to)^-1 world_T_from, by explicit 4x4 products
+            let want = wt.try_inverse().unwrap() * wf;
+            let got = tree.transform(from, to).unwrap().to_homogeneous();
+            assert!((got - want).abs().max() < 1e-11, "{from} -> {to}");
+            let q = tree.transform_point(from, to, &p).unwrap();
+            assert!((q.to_homogeneous() - want * p.to_homogeneous()).norm() < 1e-11);
+        }
+    }
+}
+
+#[test]
+fn tendon_inverse_of_map_is_the_identity_for_random_solvable_routings() {
+    let mut solvable = 0;
+    for seed in 0..60u64 {
+        let n = 1 + (seed % 4) as usize;
+        let m = n + (seed % 2) as usize;
+        let r = random_q(1000 + seed, m * n);
+        let s = random_q(2000 + seed, m * n);
+        let radii: Vec<Vec<f64>> = (0..m).map(|k| (0..n).map(|i| 0.005 + r[k * n + i].abs() * 0.01).collect()).collect();
+        let signs: Vec<Vec<i8>> = (0..m).map(|k| (0..n).map(|i| if s[k * n + i] >= 0.0 { 1 } else { -1 }).collect()).collect();
+        let routing = Routing::new(radii.clone(), signs.clone()).unwrap();
+        let q = random_q(3000 + seed, n);
+        let (x, angles) = routing.map(&q).unwrap();
+        // the circuit equation written out: x_k = sum_i sign r q_i, angle = x_k / r_k1
+        for k in 0..m {
+            let want: f64 = (0..n).map(|i| signs[k][i] as f64 * radii[k][i] * q[i]).sum();
+            assert!((x[k] - want).abs() < 1e-15 && (angles[k] - want / radii[k][0]).abs() < 1e-12);
+        }
+        if routing.validate().solvable {
+            solvable += 1;
+            let back = routing.inverse(&angles).unwrap();
+            for i in 0..n {
+                assert!((back[i] - q[i]).abs() < 1e-8, "seed {seed}: {back:?} vs {q:?}");
+            }
+        } else {
+            assert_eq!(routing.inverse(&angles).unwrap_err().arg, "routing");
+        }
+    }
+    assert!(solvable > 30, "{solvable}");
+}
+
+#[test]
+fn planar_3r_workspace_is_the_disc_of_radius_three() {
+    let r = armature::chain::presets::preset("planar3").unwrap();
+    let s = armature::workspace::sample_workspace(&r, 2000, 5).unwrap();
+    let far = s.points.iter().map(|p| p.norm()).fold(0.0, f64::max);
+    assert!(far <= 3.0 + 1e-12 && far > 2.9, "{far}");
+    // the filled region: the sampled cells cover the disc (its rim is sampled thinly: the arm is
+    // stretched there, so allow a few per cent)
+    let g = armature::workspace::planar_workspace(&r, 100_000, 6, 40).unwrap();
+    let area = g.area();
+    assert!((area - 9.0 * std::f64::consts::PI).abs() < 0.06 * 9.0 * std::f64::consts::PI, "{area}");
+}
