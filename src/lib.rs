@@ -4,8 +4,10 @@
 //! roll-pitch-yaw, quaternions, direction cosines, axis-angle) -> [`transform`] (SE(3),
 //! homogeneous coordinates, twists and screws, the transformation groups) -> [`chain`] (DH links
 //! and robots, forward kinematics, Jacobians, presets) -> [`ik`] (closed-form and numerical inverse
-//! kinematics) -> [`binding`] (the JS API; it only converts) -> [`render`] (camera, projection and
-//! draw lists for the page's canvas). Beyond the serial arm: [`parallel`] (Delta, five-bar),
+//! kinematics) -> [`binding`] (the JS API; it only converts). The renderer is the page's JavaScript
+//! (`www/js/camera.js`, `www/js/draw.js`): a 2D canvas is driven call by call, so drawing from Rust
+//! through web-sys would cross the boundary for every call, while the numbers it draws come from
+//! the core in a handful of calls per frame. Beyond the serial arm: [`parallel`] (Delta, five-bar),
 //! [`frames`] (frame trees on mobile platforms), [`tendon`] (pulley transmissions), [`symbolic`]
 //! (closed-form forward kinematics as expressions), [`workspace`] (reachable-set sampling).
 //!
@@ -29,7 +31,6 @@ pub mod ik;
 pub mod orientation;
 #[cfg(feature = "extras")]
 pub mod parallel;
-pub mod render;
 #[cfg(feature = "extras")]
 pub mod symbolic;
 #[cfg(feature = "extras")]

@@ -11,7 +11,6 @@ pub mod extras;
 pub mod ik;
 pub mod input;
 pub mod orientation;
-pub mod render;
 pub mod robot;
 pub mod transform;
 
