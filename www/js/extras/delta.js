@@ -3,6 +3,7 @@
 // measures; the workspace as a faint cloud. The drawing uses the core's geometry() points.
 
 import { unproject } from '../camera.js';
+import { fmtSci } from '../format.js';
 import { hiDpi, orbitControls, polyline, triad, label, targetMarker, scaleColour, css } from './canvas.js';
 import { $, say, readNumbers, writeNumbers, fmtPoint, fmtDeg, fmt, DEG, el } from './ui.js';
 
@@ -73,7 +74,7 @@ export function createDelta(core) {
     writeNumbers(angleInputs, state.angles, DEG, 4);
     const err = state.fk.position ? Math.hypot(...state.fk.position.map((v, i) => v - state.target[i])) : NaN;
     status.className = 'ik-status ok';
-    status.textContent = `IK: θ = (${state.angles.map((a) => fmtDeg(a, 3)).join(', ')}); FK of these angles returns the target to ${fmt(err * 1e3, 6)} mm.`;
+    status.textContent = `IK: θ = (${state.angles.map((a) => fmtDeg(a, 3)).join(', ')}); FK of these angles lands ${fmtSci(err)} m from the target.`;
     status.dataset.fkError = String(err);
     return true;
   }

@@ -31,6 +31,7 @@ export function createFrames(core) {
     state.tree = m.tree();
     state.world = state.tree.worldTransforms();
     const [x, y, h] = m.basePose();
+    if ($('drive-follow').checked) controls.cam = { ...controls.cam, target: [x + 0.2, y, 0.45] };
     $('drive-pose').textContent = `Base pose: x = ${fmt(x, 3)} m, y = ${fmt(y, 3)} m, heading = ${fmtDeg(h, 1)} (about world z).`;
     reexpress(false);
     view.redraw();
