@@ -248,6 +248,20 @@ fn unreachable_target_fails_with_a_reason_that_gives_the_distances() {
 }
 
 #[test]
+fn the_time_budget_stops_new_attempts() {
+    // a target inside the bounding sphere that the arm cannot reach: every attempt fails
+    let r = preset("puma560").unwrap();
+    let mut t = r.fkine(&[0.0; 6]).unwrap();
+    t[(0, 3)] = 0.95;
+    t[(2, 3)] = 0.67;
+    let rep = r.ikine(&t, &IkOptions { time_budget_ms: Some(1e-6), ..Default::default() }).unwrap();
+    assert!(!rep.success && rep.restarts == 0, "{}", rep.reason);
+    assert!(rep.reason.contains("time budget"), "{}", rep.reason);
+    let rep = r.ikine(&t, &IkOptions { max_iterations: Some(3), max_restarts: 2, ..Default::default() }).unwrap();
+    assert!(rep.iterations <= 9 && rep.restarts == 2, "{} iterations", rep.iterations);
+}
+
+#[test]
 fn target_needing_a_joint_beyond_its_limit_fails_honestly() {
     // a planar 2R arm whose elbow may only bend one way: the elbow-down target needs the other
     let mut r = preset("planar2").unwrap();

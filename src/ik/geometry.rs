@@ -114,7 +114,7 @@ pub(crate) fn sp1(k: &Vector3<f64>, p: &Vector3<f64>, q: &Vector3<f64>) -> f64 {
 /// [`sp1`] with the cosine and sine of the angle as well (from the same vectors, so no
 /// trigonometric call beyond the one `atan2`).
 #[inline]
-pub(crate) fn sp1_cs(k: &Vector3<f64>, p: &Vector3<f64>, q: &Vector3<f64>) -> (f64, f64, f64) {
+pub(crate) fn sp1_cs(k: &Vector3<f64>, p: &Vector3<f64>, q: &Vector3<f64>) -> Angle {
     let (pp, qp) = (perp(p, k), perp(q, k));
     let (x, y) = (pp.dot(&qp), k.dot(&pp.cross(&qp)));
     let r = (x * x + y * y).sqrt();
@@ -124,6 +124,9 @@ pub(crate) fn sp1_cs(k: &Vector3<f64>, p: &Vector3<f64>, q: &Vector3<f64>) -> (f
         (y.atan2(x), x / r, y / r)
     }
 }
+
+/// An angle with its cosine and sine: `(angle, cos, sin)`.
+pub(crate) type Angle = (f64, f64, f64);
 
 /// Up to two angles with their cosines and sines, a fixed-capacity list (no heap).
 #[derive(Debug, Clone, Copy)]
@@ -144,7 +147,7 @@ impl Two {
         self.v.iter().take(self.n).copied()
     }
     /// `(angle, cos, sin)` of each root.
-    pub fn iter_cs(&self) -> impl Iterator<Item = (f64, f64, f64)> + '_ {
+    pub fn iter_cs(&self) -> impl Iterator<Item = Angle> + '_ {
         self.v.iter().zip(&self.cs).take(self.n).map(|(&a, &(c, s))| (a, c, s))
     }
     /// The same roots shifted by an angle `theta0` given with its cosine and sine.
@@ -214,7 +217,7 @@ pub(crate) fn sp4(h: &Vector3<f64>, k: &Vector3<f64>, p: &Vector3<f64>, d: f64) 
 /// Subproblem 2: pairs `(theta1, theta2)` with `R(k1, theta1) R(k2, theta2) p = q`, for
 /// non-parallel unit axes through a common point and vectors relative to it. Up to two pairs,
 /// each angle as `(angle, cos, sin)`.
-pub(crate) fn sp2_cs(k1: &Vector3<f64>, k2: &Vector3<f64>, p: &Vector3<f64>, q: &Vector3<f64>) -> ([((f64, f64, f64), (f64, f64, f64)); 2], usize) {
+pub(crate) fn sp2_cs(k1: &Vector3<f64>, k2: &Vector3<f64>, p: &Vector3<f64>, q: &Vector3<f64>) -> ([(Angle, Angle); 2], usize) {
     // z = R(k2, theta2) p = R(k1, -theta1) q satisfies k2.z = k2.p and k1.z = k1.q
     let k12 = k1.dot(k2);
     let den = 1.0 - k12 * k12;

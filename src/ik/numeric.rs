@@ -224,8 +224,8 @@ impl<'a> Work<'a> {
             cost += self.e[i] * self.e[i];
         }
         for c in self.j.chunks_exact_mut(6) {
-            for i in 0..6 {
-                c[i] *= self.mask[i];
+            for (x, m) in c.iter_mut().zip(&self.mask) {
+                *x *= m;
             }
         }
         // a non-finite pose (absurd joint values) must not steer the solver: treat as infinitely bad
@@ -339,7 +339,9 @@ impl Budget {
             return false;
         }
         if (iterations - self.base) % check == 0 {
-            // cost is a squared error: tenfold in the error is a hundredfold here
+            // cost is a squared error: tenfold in the error is a hundredfold here (written so
+            // that a NaN cost stops the attempt)
+            #[allow(clippy::neg_cmp_op_on_partial_ord)]
             if !(cost < 1e-2 * self.mark) {
                 return false;
             }
@@ -490,6 +492,8 @@ fn ccd(w: &mut Work, q: &mut [f64], _trial: &mut [f64], max_it: usize) -> Attemp
             a.converged = true;
             return a;
         }
+        // a sweep that did not lower the error (or a NaN) ends the attempt
+        #[allow(clippy::neg_cmp_op_on_partial_ord)]
         if !(cost < previous) && a.iterations > 0 {
             break;
         }

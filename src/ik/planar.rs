@@ -22,7 +22,6 @@ use nalgebra::{Matrix4, Vector3};
 /// A recognised planar arm.
 #[derive(Debug, Clone)]
 pub struct Planar {
-    n: usize,
     revolute: Vec<usize>,
     slider: Option<usize>,
     axes: Vec<HomeAxis>,
@@ -53,7 +52,7 @@ impl Planar {
         }
         let home_inv = crate::transform::transform_inverse(&home.tool);
         let home_tool_point = Vector3::new(home.tool[(0, 3)], home.tool[(1, 3)], home.tool[(2, 3)]);
-        Ok(Planar { n, revolute, slider: sliders.first().copied(), axes: axes.clone(), home_inv, home_tool_point })
+        Ok(Planar { revolute, slider: sliders.first().copied(), axes: axes.clone(), home_inv, home_tool_point })
     }
 
     /// Position always; orientation too with three revolute joints.
@@ -100,7 +99,6 @@ impl Planar {
             let up = k.dot(&(xt - a.point).cross(&(elbow - a.point))) >= 0.0;
             out.push(Candidate { q, branch: ["", if up { "elbow up" } else { "elbow down" }, ""] });
         }
-        debug_assert!(self.n <= 6);
     }
 }
 

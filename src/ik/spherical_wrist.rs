@@ -27,6 +27,21 @@ use super::Candidate;
 use crate::error::{Error, Result};
 use nalgebra::{Matrix3, Matrix4, Vector3};
 
+/// Joints 1-3 of one solution: values, `(cos, sin)` of each, and the arm and elbow labels.
+#[derive(Debug, Clone, Copy)]
+struct ArmSolution {
+    q: [f64; 3],
+    cs: [(f64, f64); 3],
+    side: &'static str,
+    elbow: &'static str,
+}
+
+impl Default for ArmSolution {
+    fn default() -> Self {
+        ArmSolution { q: [0.0; 3], cs: [(1.0, 0.0); 3], side: "", elbow: "" }
+    }
+}
+
 #[derive(Debug, Clone, Copy)]
 enum Arm {
     /// Axes 2 and 3 parallel.
@@ -105,8 +120,7 @@ impl SphericalWrist {
         let pc = transform_point(&g, &self.centre);
         let (w1, w2, w3) = (ax[0].dir, ax[1].dir, ax[2].dir);
         let up = w1;
-        // each arm solution: joint values, (cos, sin) of each, labels
-        let mut arms: [([f64; 3], [(f64, f64); 3], &'static str, &'static str); 4] = [([0.0; 3], [(1.0, 0.0); 3], "", ""); 4];
+        let mut arms = [ArmSolution::default(); 4];
         let mut count = 0;
         match self.arm {
             Arm::Parallel23 => {
@@ -120,7 +134,7 @@ impl SphericalWrist {
                         let y = r3 + rotv(&w3, c3, s3, &(self.centre - r3));
                         let (q2, c2, s2) = sp1_cs(&w2, &(y - r2), &(pp - r2));
                         let elbow = r2 + rotv(&w2, c2, s2, &(r3 - r2));
-                        arms[count] = ([-th, q2, q3], [(c1, -s1), (c2, s2), (c3, s3)], side, elbow_label(&up, &w2, &r2, &elbow, &pp));
+                        arms[count] = ArmSolution { q: [-th, q2, q3], cs: [(c1, -s1), (c2, s2), (c3, s3)], side, elbow: elbow_label(&up, &w2, &r2, &elbow, &pp) };
                         count += 1;
                     }
                 }
@@ -159,7 +173,7 @@ impl SphericalWrist {
                             let elbow = r12 + rotv(&w2, c2, s2, &(r3 - r12));
                             elbow_label(&up, &Vector3::zeros(), &r12, &elbow, &pp)
                         };
-                        arms[count] = ([q1, q2, q3], [(c1, s1), (c2, s2), (c3, s3)], self.side(c1, s1, &pc), elbow_tag);
+                        arms[count] = ArmSolution { q: [q1, q2, q3], cs: [(c1, s1), (c2, s2), (c3, s3)], side: self.side(c1, s1, &pc), elbow: elbow_tag };
                         count += 1;
                     }
                 }
@@ -169,7 +183,7 @@ impl SphericalWrist {
         let v6 = any_perpendicular(&w6);
         // R4 R5 R6 = R123^T Rg: apply the inverse arm rotations to the two vectors needed
         let (a6, b6) = (rg * w6, rg * v6);
-        for &(qa, cs, side, elbow) in arms.iter().take(count) {
+        for &ArmSolution { q: qa, cs, side, elbow } in arms.iter().take(count) {
             let undo = |v: &Vector3<f64>| {
                 let v = rotv(&w1, cs[0].0, -cs[0].1, v);
                 let v = rotv(&w2, cs[1].0, -cs[1].1, &v);
