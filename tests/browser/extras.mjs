@@ -362,6 +362,20 @@ await check('frame tree: lidar point into world after driving matches world_T_ba
   return `base at (${x.toFixed(3)}, ${y.toFixed(3)}), heading ${(h * 180 / Math.PI).toFixed(1)}°; point error ${err.toExponential(1)} m`;
 });
 
+await check('frames: Run drives the base continuously (toggle pressed state), Stop halts it', async () => {
+  const before = await page.evaluate(() => Array.from(window.__extras.sections.frames.state.m.basePose()));
+  await page.click('#drive-run');
+  assert(await page.getAttribute('#drive-run', 'aria-pressed') === 'true', 'Run not pressed');
+  await page.waitForFunction((b) => { const p = window.__extras.sections.frames.state.m.basePose(); return Math.hypot(p[0] - b[0], p[1] - b[1]) > 0.01; }, before);
+  await page.click('#drive-run');
+  const stopped = await page.evaluate(() => Array.from(window.__extras.sections.frames.state.m.basePose()));
+  await settle(page);
+  await settle(page);
+  const later = await page.evaluate(() => Array.from(window.__extras.sections.frames.state.m.basePose()));
+  assert(await page.getAttribute('#drive-run', 'aria-pressed') === 'false' && later.every((v, i) => v === stopped[i]), 'the base kept moving after Stop');
+  return `moved ${Math.hypot(stopped[0] - before[0], stopped[1] - before[1]).toFixed(3)} m while running`;
+});
+
 await check('frames: moving an arm joint moves the wrist camera in the world', async () => {
   const before = await page.evaluate(() => Array.from(window.__extras.sections.frames.state.tree.transformPoint('camera', 'world', [0, 0, 0])));
   await page.click('#sec-frames details summary');

@@ -89,6 +89,7 @@ export function createDelta(core) {
     state.singularity = state.delta.singularity(fk.position, a);
     say(viewStatus, state.singularity.singular ? 'Singular configuration (see the measures)' : '');
     viewStatus.classList.toggle('fail', false);
+    canvas.setAttribute('aria-label', `Delta robot drawing: platform at ${fmtPoint(fk.position)}, motor angles ${a.map((x) => fmtDeg(x, 1)).join(', ')}${state.singularity.singular ? ', singular' : ''}. Drag the target to move the platform.`);
     renderResults();
     view.redraw();
     return fk;

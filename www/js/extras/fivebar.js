@@ -61,6 +61,7 @@ export function createFiveBar(core) {
     state.end = fk.position;
     state.singularity = state.fb.singularity(fk.position, a);
     say(viewStatus, state.singularity.singular ? 'Singular configuration (see the measures)' : '');
+    canvas.setAttribute('aria-label', `Five-bar drawing: end point at ${fmtPoint(fk.position)}, motor angles ${a.map((x) => fmtDeg(x, 1)).join(', ')}${state.singularity.singular ? ', singular' : ''}. Drag or use the arrow keys to move the end point.`);
     writeNumbers(angleInputs, a, DEG, 4);
     renderResults(fk);
     view.redraw();
