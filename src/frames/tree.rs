@@ -145,18 +145,36 @@ impl FrameTree {
     pub fn transform(&self, from: &str, to: &str) -> Result<Isometry3<f64>> {
         let f = self.index("from", from)?;
         let t = self.index("to", to)?;
-        Ok(self.world_transform_of(t).inverse() * self.world_transform_of(f))
+        let out = self.world_transform_of(t).inverse() * self.world_transform_of(f);
+        // finite inputs can still overflow when huge translations are composed
+        if !out.translation.vector.iter().chain(out.rotation.coords.iter()).all(|v| v.is_finite()) {
+            return Err(Error::new("from", format!("the transform from {from:?} to {to:?} overflows (translations too large to compose)")));
+        }
+        Ok(out)
     }
 
     /// Point `p` written in `from`, re-expressed in `to` (rotation and translation act).
     pub fn transform_point(&self, from: &str, to: &str, p: &Point3<f64>) -> Result<Point3<f64>> {
-        Ok(self.transform(from, to)? * p)
+        let q = self.transform(from, to)? * p;
+        finite("p", q.coords.as_slice())?;
+        Ok(q)
     }
 
     /// Free vector `v` (a direction, a velocity) written in `from`, re-expressed in `to`: only the
     /// rotation acts.
     pub fn transform_vector(&self, from: &str, to: &str, v: &Vector3<f64>) -> Result<Vector3<f64>> {
-        Ok(self.transform(from, to)? * v)
+        let w = self.transform(from, to)? * v;
+        finite("v", w.as_slice())?;
+        Ok(w)
+    }
+}
+
+/// An error about `arg` if a result overflowed.
+fn finite(arg: &str, values: &[f64]) -> Result<()> {
+    if values.iter().all(|v| v.is_finite()) {
+        Ok(())
+    } else {
+        Err(Error::new(arg, "is too large: the re-expressed value overflows"))
     }
 }
 
@@ -198,6 +216,15 @@ mod tests {
         assert!(t.set_transform("world", Isometry3::identity()).is_err());
         assert_eq!(t.transform("a", "x").unwrap_err().arg, "to");
         assert!(t.advance(f64::NAN).is_err());
+    }
+
+    #[test]
+    fn overflowing_results_are_errors_not_infinities() {
+        let mut t = FrameTree::new();
+        t.add_frame("a", "world", iso(rot_z4(0.7))).unwrap();
+        let huge = Point3::new(1.7e308, 1.7e308, 1.7e308);
+        assert_eq!(t.transform_point("a", "world", &huge).unwrap_err().arg, "p");
+        assert_eq!(t.transform_vector("a", "world", &huge.coords).unwrap_err().arg, "v");
     }
 
     #[test]

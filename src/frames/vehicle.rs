@@ -126,7 +126,11 @@ impl MobileManipulator {
             let r = v / omega;
             (r * ((h + turn).sin() - h.sin()), -r * ((h + turn).cos() - h.cos()))
         };
-        self.set_base_pose(x + dx, y + dy, h + turn)
+        let (nx, ny, nh) = (x + dx, y + dy, h + turn);
+        if !(nx.is_finite() && ny.is_finite() && nh.is_finite()) {
+            return Err(Error::new("v", "the motion overflows (speed or time too large)"));
+        }
+        self.set_base_pose(nx, ny, nh)
     }
 
     /// Moves the arm to `q` (one number per joint; limits are not enforced here).

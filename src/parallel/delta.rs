@@ -281,6 +281,9 @@ impl Delta {
             norms *= un;
         }
         let direct = (a.determinant() / norms).abs();
+        if !direct.is_finite() || inverse.iter().any(|m| !m.is_finite()) {
+            return Err(Error::new("p", "is too far from the robot: the singularity measures overflow"));
+        }
         let singular = direct < SINGULAR_TOLERANCE || inverse.iter().any(|&m| m < SINGULAR_TOLERANCE);
         let jacobian = if direct < SINGULAR_TOLERANCE { None } else { a.try_inverse().map(|ai| ai * b) };
         Ok(DeltaSingularity { inverse, direct, singular, jacobian })
@@ -365,6 +368,9 @@ mod tests {
         assert!(limited.ikine(&p).unwrap().reason.unwrap().contains("outside the limits"));
         assert!(d.ikine(&Vector3::new(0.0, 0.0, -0.3)).unwrap().reason.unwrap().contains("too close"));
         assert!(d.ikine(&Vector3::new(f64::NAN, 0.0, 0.0)).is_err());
+        // huge but finite input: statuses and errors, never NaN
+        assert!(!d.ikine(&Vector3::new(1e300, -1e300, 1e300)).unwrap().reachable);
+        assert_eq!(d.singularity(&Vector3::new(1e300, 1e300, 1e300), &[0.0; 3]).unwrap_err().arg, "p");
         assert_eq!(Delta::new(DeltaParams { forearm: -1.0, ..DeltaParams::default() }).unwrap_err().arg, "forearm");
         // forearms too short to reach each other: no real solution
         let short = Delta::new(DeltaParams { forearm: 0.05, ..DeltaParams::default() }).unwrap();

@@ -215,6 +215,9 @@ impl FiveBar {
         let e = [self.elbow(0, theta[0]), self.elbow(1, theta[1])];
         let inverse = [0, 1].map(|i| (cross(&(e[i] - self.motor(i)), &(p - e[i])) / (pr.proximal[i] * pr.distal[i])).abs());
         let direct = (cross(&(p - e[0]), &(p - e[1])) / (pr.distal[0] * pr.distal[1])).abs();
+        if !direct.is_finite() || inverse.iter().any(|m| !m.is_finite()) {
+            return Err(Error::new("p", "is too far from the robot: the singularity measures overflow"));
+        }
         let singular = direct < SINGULAR_TOLERANCE || inverse.iter().any(|&m| m < SINGULAR_TOLERANCE);
         Ok(FiveBarSingularity { inverse, direct, singular })
     }

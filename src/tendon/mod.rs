@@ -149,7 +149,10 @@ impl Routing {
     pub fn map(&self, theta: &[f64]) -> Result<(Vec<f64>, Vec<f64>)> {
         crate::error::check_len("q", theta, self.joints())?;
         let x = self.apply(theta);
-        let angles = x.iter().enumerate().map(|(k, xk)| xk / self.radii[k][0]).collect();
+        let angles: Vec<f64> = x.iter().enumerate().map(|(k, xk)| xk / self.radii[k][0]).collect();
+        if !angles.iter().chain(&x).all(|v| v.is_finite()) {
+            return Err(Error::new("q", "is too large: the tendon displacements overflow"));
+        }
         Ok((x, angles))
     }
 
@@ -214,7 +217,11 @@ impl Routing {
         if pivots.len() > n {
             return Err(Error::new("pulleyAngles", "are inconsistent with the routing: no joint angles produce them (with more tendons than joints the pulleys are coupled)"));
         }
-        Ok((0..n).map(|r| aug[r][n]).collect())
+        let theta: Vec<f64> = (0..n).map(|r| aug[r][n]).collect();
+        if !theta.iter().all(|v| v.is_finite()) {
+            return Err(Error::new("pulleyAngles", "are too large: the joint angles overflow"));
+        }
+        Ok(theta)
     }
 
     /// B as rows.
@@ -318,5 +325,6 @@ mod tests {
         let v: Value = serde_json::from_str(r#"[{"radii": [0.01, "x"], "signs": [1, 1]}]"#).unwrap();
         assert_eq!(Routing::from_value(&v).unwrap_err().arg, "routing[0].radii[1]");
         assert!(finger().map(&[1.0]).is_err());
+        assert_eq!(finger().map(&[1e308, 1e308]).unwrap_err().arg, "q");
     }
 }

@@ -77,6 +77,8 @@ pub fn sampling_limits(robot: &Robot) -> Result<Vec<[f64; 2]>> {
         .iter()
         .enumerate()
         .map(|(i, l)| match (l.qlim, l.joint) {
+            // a span that overflows would make the samples infinite or NaN
+            (Some([lo, hi]), _) if !(hi - lo).is_finite() => Err(Error::new(format!("links[{i}].qlim"), format!("[{lo}, {hi}] is too wide to sample"))),
             (Some(q), _) => Ok(q),
             (None, Joint::Revolute) => Ok([-PI, PI]),
             (None, Joint::Prismatic) => Err(Error::new(format!("links[{i}].qlim"), "a prismatic joint needs limits to sample its workspace")),
@@ -281,5 +283,7 @@ mod tests {
         // a Puma is not planar
         assert_eq!(planar_workspace(&preset("puma560").unwrap(), 100, 1, 20).unwrap_err().arg, "robot");
         assert!(sample_workspace(&r, MAX_SAMPLES + 1, 1).is_err());
+        let wide = Robot::new("w", crate::chain::Convention::Standard, vec![crate::chain::Link::revolute(1.0, 0.0, 0.0, 0.0).with_qlim(-1e308, 1e308)], nalgebra::Matrix4::identity(), nalgebra::Matrix4::identity()).unwrap();
+        assert_eq!(sample_workspace(&wide, 10, 1).unwrap_err().arg, "links[0].qlim");
     }
 }
