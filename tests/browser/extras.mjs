@@ -300,6 +300,20 @@ await check('five-bar: typed end point, keyboard nudge, typed motor angles (FK r
   await typeInto(page, '#fb-x', '0.02');
   await typeInto(page, '#fb-y', '0.32');
   await page.click('#fivebar-form button[type=submit]');
+  // dimensions: a negative length is refused by the core (message names it), the linkage stays
+  await page.click('#sec-fivebar details summary');
+  const cellsBefore = await page.evaluate(() => window.__extras.sections.fivebar.state.grid.cells.length);
+  await typeInto(page, '#fb-params-form input[name=b1]', '-0.3');
+  await page.click('#fb-params-form button[type=submit]');
+  const pm = await page.evaluate(() => ({ msg: document.getElementById('fb-params-msg').textContent, v: document.querySelector('#fb-params-form input[name=b1]').value, end: Array.from(window.__extras.sections.fivebar.state.end) }));
+  assert(/distal/.test(pm.msg) && pm.v === '-0.3' && Math.hypot(pm.end[0] - 0.02, pm.end[1] - 0.32) < 1e-9, `five-bar dimensions: ${pm.msg}`);
+  await typeInto(page, '#fb-params-form input[name=b1]', '0.35');
+  await page.click('#fb-params-form button[type=submit]');
+  const ok = await page.evaluate(() => ({ hidden: document.getElementById('fb-params-msg').hidden, end: Array.from(window.__extras.sections.fivebar.state.end), t: window.__extras.sections.fivebar.state.target }));
+  assert(ok.hidden && Math.hypot(ok.end[0] - ok.t[0], ok.end[1] - ok.t[1]) < 1e-9, 'new dimensions not applied');
+  await typeInto(page, '#fb-params-form input[name=b1]', '0.3');
+  await page.click('#fb-params-form button[type=submit]');
+  assert(cellsBefore > 0, 'no workspace grid');
   await settle(page);
   await page.locator('#sec-fivebar').screenshot({ path: path.join(shots, 'extras-fivebar.png') });
   return st.slice(0, 90);

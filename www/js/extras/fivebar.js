@@ -184,16 +184,39 @@ export function createFiveBar(core) {
     writeNumbers(angleInputs, [Math.PI, 0], DEG, 4);
     solveAngles([Math.PI, 0]);
   });
+  // the dimensions last accepted by the core (FiveBar has no params() getter to read them back)
+  let dims = { base: 0.2, proximal: [0.2, 0.2], distal: [0.3, 0.3] };
   const modes = () => ({ workingMode: $('fb-working').value.split(',').map(Number), assemblyMode: Number($('fb-assembly').value) });
+  /** Rebuilds with `params`; on a refusal keeps the linkage and returns the message. */
+  function rebuild(params) {
+    try { build(params); } catch (err) { return err.message; }
+    if (!solve(state.target, 'typed')) {
+      // the old end point is outside the new workspace: start from the top of the new one
+      const fk = state.fb.fkine([Math.PI * 0.6, Math.PI * 0.4]);
+      if (fk.position) solve(Array.from(fk.position), 'reset');
+    }
+    return null;
+  }
   for (const id of ['fb-working', 'fb-assembly']) {
     $(id).addEventListener('change', () => {
-      try { build(modes()); } catch (err) { say($('fb-msg'), err.message); return; }
-      say($('fb-msg'), '');
-      solve(state.target, 'typed');
+      const e = rebuild({ ...dims, ...modes() });
+      say($('fb-msg'), e ? `${e} — the linkage is unchanged.` : '');
     });
   }
+  const pf = $('fb-params-form');
+  pf.addEventListener('submit', (e) => {
+    e.preventDefault();
+    const r = readNumbers(['base', 'a1', 'a2', 'b1', 'b2'].map((n) => pf[n]));
+    if (r.error) { say($('fb-params-msg'), `${r.error} — the linkage is unchanged.`); return; }
+    const [base, a1, a2, b1, b2] = r.values;
+    const next = { base, proximal: [a1, a2], distal: [b1, b2] };
+    const err = rebuild({ ...next, ...modes() });
+    if (err) { say($('fb-params-msg'), `${err} — the linkage is unchanged.`); return; }
+    dims = next;
+    say($('fb-params-msg'), '');
+  });
 
-  build(modes());
+  build({ ...dims, ...modes() });
   solve([0.02, 0.32], 'start');
   return { state, solve, solveAngles };
 }
