@@ -148,8 +148,15 @@ await check('symbolic: planar 3R gives c123; Copy LaTeX reports the copy', async
   try { clip = await page.evaluate(() => navigator.clipboard.readText()); } catch { clip = ''; }
   assert(/Copied|clipboard/.test(status), status);
   assert(clip === '' || clip.includes('c_{123}'), `clipboard holds ${clip.slice(0, 60)}`);
+  await page.click('#sym-copy-link');
+  await page.waitForFunction(() => /link/.test(document.getElementById('sym-copy-status').textContent));
+  let link = '';
+  try { link = await page.evaluate(() => navigator.clipboard.readText()); } catch { link = ''; }
+  assert(link === '' || link.endsWith('extras.html#robot=planar3'), `copied link ${link}`);
   await page.selectOption('#sym-preset', 'puma560');
-  return `${status}${clip ? ' (clipboard checked)' : ''}`;
+  const errata = await page.evaluate(() => !document.getElementById('sym-errata').hidden);
+  assert(errata, 'the Puma errata note is not shown');
+  return `${status}${clip ? ' (clipboard checked)' : ''}; link ${link || '(clipboard not readable)'}`;
 });
 
 await check('symbolic bad input: invalid JSON and a refused description are flagged; text and matrices stay', async () => {
@@ -185,7 +192,7 @@ await check('Delta typed target -> IK angles -> FK back to the target', async ()
   for (const [i, v] of target.entries()) await typeInto(page, `#delta-${'xyz'[i]}`, String(v));
   await page.click('#delta-target-form button[type=submit]');
   const status = await page.textContent('#delta-ik-status');
-  assert(/IK:/.test(status), `IK status: ${status}`);
+  assert(/^IK\b/.test(status) && /lands/.test(status), `IK status: ${status}`);
   const angles = await page.evaluate(() => ['delta-t1', 'delta-t2', 'delta-t3'].map((id) => document.getElementById(id).value));
   assert(angles.every((a) => Number.isFinite(Number(a))), `angles ${angles}`);
   // FK of the displayed angles: the page puts the chosen root back into the target fields

@@ -74,7 +74,7 @@ export function createDelta(core) {
     writeNumbers(angleInputs, state.angles, DEG, 4);
     const err = state.fk.position ? Math.hypot(...state.fk.position.map((v, i) => v - state.target[i])) : NaN;
     status.className = 'ik-status ok';
-    status.textContent = `IK: θ = (${state.angles.map((a) => fmtDeg(a, 3)).join(', ')}); FK of these angles lands ${fmtSci(err)} m from the target.`;
+    status.textContent = `IK (elbow-out branch): θ = (${state.angles.map((a) => fmtDeg(a, 3)).join(', ')}); FK of these angles lands ${fmtSci(err)} m from the target.`;
     status.dataset.fkError = String(err);
     return true;
   }

@@ -46,6 +46,7 @@ export function createSymbolic(core, { presets, onArm }) {
   function render() {
     const r = state.result, n = r.links.length;
     $('sym-caption').textContent = `${state.desc.name ?? 'arm'} (${n} joints) — ${FORMULAS[r.convention] ?? r.convention}; from ${state.source}.`;
+    $('sym-errata').hidden = !/puma/i.test(state.desc.name ?? '');
     $('sym-total').replaceChildren(figure(r.total, `⁰T${subscript(n)} (tool position in the last column)`));
     $('sym-entries').replaceChildren(...entries(r.total.mathml));
     $('sym-links').replaceChildren(...r.links.map((m, i) => figure(m, `${superscript(i)}A${subscript(i + 1)}`)));
@@ -87,7 +88,7 @@ export function createSymbolic(core, { presets, onArm }) {
   }
 
   /** Derives from `desc`; on error keeps the last result and returns the message. */
-  function apply(desc, source) {
+  function apply(desc, source, preset = null) {
     let result;
     try {
       result = core.symbolicFkine(desc);
@@ -95,6 +96,7 @@ export function createSymbolic(core, { presets, onArm }) {
       return e.message;
     }
     state.desc = desc;
+    state.preset = preset;
     state.result = result;
     state.source = source;
     render();
@@ -106,7 +108,7 @@ export function createSymbolic(core, { presets, onArm }) {
     const robot = core.Robot.preset(name);
     const desc = robot.description();
     robot.free();
-    const e = apply(desc, `the preset ${name}`);
+    const e = apply(desc, `the preset ${name}`, name);
     if (e) return;
     text.value = JSON.stringify(desc, null, 1);
     text.removeAttribute('aria-invalid');
@@ -140,6 +142,14 @@ export function createSymbolic(core, { presets, onArm }) {
   });
   $('sym-json-current').addEventListener('click', () => { text.value = JSON.stringify(state.desc, null, 1); text.removeAttribute('aria-invalid'); say(err, ''); });
   $('sym-copy-all').addEventListener('click', () => copyLatex(allLatex(), 'all the matrices'));
+  $('sym-copy-link').addEventListener('click', async () => {
+    // the main page's fragment form: robot=<preset> for an unmodified preset, else desc=<JSON>
+    const p = new URLSearchParams();
+    if (state.preset) p.set('robot', state.preset); else p.set('desc', JSON.stringify(state.desc));
+    const url = `${location.origin}${location.pathname}#${p}`;
+    const ok = await copyText(url);
+    say(status, ok ? 'Copied a link that opens this page with this arm.' : `Could not reach the clipboard; the link is: ${url}`);
+  });
 
   // A latex fallback box (also handy for reading the source).
   const box = el('details', { id: 'sym-latex-box' }, el('summary', { text: 'LaTeX source' }));
@@ -158,7 +168,7 @@ export function createSymbolic(core, { presets, onArm }) {
       $('sym-json-box').open = true;
     }
     if (fromLink) {
-      const e = apply(fromLink.desc, fromLink.source);
+      const e = apply(fromLink.desc, fromLink.source, fromLink.preset ?? null);
       if (!e) {
         text.value = JSON.stringify(fromLink.desc, null, 1);
         select.value = fromLink.preset && [...select.options].some((o) => o.value === fromLink.preset) ? fromLink.preset : 'custom';
