@@ -115,7 +115,7 @@ impl Delta {
             }
         }
         let [lo, hi] = p.limits;
-        if !lo.is_finite() || !hi.is_finite() || lo > hi {
+        if !lo.is_finite() || !hi.is_finite() || lo > hi || !(hi - lo).is_finite() {
             return Err(Error::new("limits", format!("[{lo}, {hi}] must be two finite angles with lo <= hi")));
         }
         Ok(Delta { params })
