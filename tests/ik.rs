@@ -105,6 +105,22 @@ fn closed_form_every_solution_reaches_the_target_and_the_generating_q_is_among_t
 }
 
 #[test]
+fn the_branch_of_a_configuration_is_the_label_of_its_closed_form_solution() {
+    // the numerical solver labels its q by geometry; the closed form labels by construction
+    let mut rng = Rng(0x0dd_ba11);
+    for r in closed_form_robots() {
+        let cf = armature::ik::ClosedForm::new(&r).unwrap();
+        for _ in 0..200 {
+            let q = rng.q(&r);
+            let t = r.fkine(&q).unwrap();
+            for s in r.ikine_all(&t, None).unwrap() {
+                assert_eq!(cf.branch(&s.q), s.branch, "{} at {:?}", r.name, s.q);
+            }
+        }
+    }
+}
+
+#[test]
 fn six_joint_arms_give_eight_distinct_labelled_solutions_for_a_generic_pose() {
     for r in [preset("puma560").unwrap(), preset("ur5").unwrap(), kr5(), preset("irb140").unwrap()] {
         let q = [0.3, -0.4, 0.5, 0.6, 0.7, -0.8];

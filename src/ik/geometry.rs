@@ -54,6 +54,17 @@ impl Home {
     }
 }
 
+/// `E(q) x`: point `x` moved by joint value `q` about (or along) the home axis `a`.
+#[inline]
+pub(crate) fn move_point(a: &HomeAxis, q: f64, x: &Vector3<f64>) -> Vector3<f64> {
+    if a.prismatic {
+        x + a.dir * q
+    } else {
+        let (s, c) = q.sin_cos();
+        a.point + rotv(&a.dir, c, s, &(x - a.point))
+    }
+}
+
 /// `R(k, theta)` for a unit axis `k` (Rodrigues).
 #[inline]
 pub(crate) fn rot(k: &Vector3<f64>, theta: f64) -> Matrix3<f64> {
@@ -243,9 +254,9 @@ pub(crate) fn sp2_cs(k1: &Vector3<f64>, k2: &Vector3<f64>, p: &Vector3<f64>, q: 
     (out, signs.len())
 }
 
-/// `theta` wrapped to `(-pi, pi]`.
-#[inline]
-pub(crate) fn wrap(theta: f64) -> f64 {
+/// `theta` wrapped to `(-pi, pi]` (for the tests' comparisons).
+#[cfg(test)]
+fn wrap(theta: f64) -> f64 {
     use std::f64::consts::{PI, TAU};
     let mut t = theta.rem_euclid(TAU);
     if t > PI {

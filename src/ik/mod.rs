@@ -283,6 +283,16 @@ impl ClosedForm {
         }
     }
 
+    /// The branch label of a joint configuration (whole turns do not matter).
+    pub fn branch(&self, q: &[f64]) -> String {
+        let parts = match self {
+            ClosedForm::Planar(p) => p.labels(q),
+            ClosedForm::SphericalWrist(s) => s.labels(q),
+            ClosedForm::ParallelAxes(p) => p.labels(q),
+        };
+        Candidate { q: [0.0; 6], branch: parts }.label()
+    }
+
     /// Raw candidates (no limit handling, no verification).
     pub(crate) fn candidates(&self, target: &Matrix4<f64>, out: &mut Vec<Candidate>) {
         match self {
@@ -371,21 +381,9 @@ impl Robot {
     }
 }
 
-/// The label of the closed-form branch nearest `q` (whole turns ignored), if the arm has a
-/// closed form and `q` is one of its solutions.
-pub(crate) fn branch_of(robot: &Robot, q: &[f64], target: &Matrix4<f64>) -> Option<String> {
+/// The closed-form branch label of `q` (e.g. `"right arm, elbow up, no flip"`), if the arm has a
+/// closed form: computed from q by the same geometric tests the closed-form solvers use.
+pub(crate) fn branch_of(robot: &Robot, q: &[f64]) -> Option<String> {
     let cf = ClosedForm::new(robot).ok()?;
-    let mut raw = Vec::with_capacity(8);
-    cf.candidates(target, &mut raw);
-    let n = robot.dof();
-    let diff = |c: &Candidate| -> f64 {
-        c.q[..n]
-            .iter()
-            .zip(q)
-            .zip(&robot.links)
-            .map(|((a, b), l)| if l.joint == Joint::Revolute { geometry::wrap(a - b).abs() } else { (a - b).abs() })
-            .fold(0.0, f64::max)
-    };
-    let best = raw.iter().min_by(|a, b| diff(a).total_cmp(&diff(b)))?;
-    (diff(best) < 1e-6).then(|| best.label())
+    (q.len() == robot.dof()).then(|| cf.branch(q))
 }

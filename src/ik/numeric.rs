@@ -641,7 +641,7 @@ pub(crate) fn solve(robot: &Robot, target: &Matrix4<f64>, opt: &IkOptions) -> Ik
     let reference = opt.q0.clone().unwrap_or_else(|| default_reference(robot));
     let report = |q: Vec<f64>, success: bool, iterations: usize, restarts: usize, reason: String| {
         let residual = residual_of(robot, &q, target, &binary_mask);
-        let branch = if success { branch_of(robot, &q, target) } else { None };
+        let branch = if success { branch_of(robot, &q) } else { None };
         IkReport { q, success, iterations, restarts, residual, reason, method: opt.method, branch }
     };
     let pt = Vector3::new(target[(0, 3)], target[(1, 3)], target[(2, 3)]);

@@ -13,9 +13,9 @@
 //! by where the axis-5/6 point lies relative to joint 1's axis; `elbow up` / `elbow down` by axis
 //! 3 relative to the line from axis 2 to axis 4; `no flip` when `(z4 x z5) . z6 >= 0`.
 
-use super::geometry::{intersection, line_distance, parallel, perp, rot, sp1, sp3_planar, sp4, Home, HomeAxis, GEOMETRY_TOLERANCE};
+use super::geometry::{intersection, line_distance, move_point, parallel, perp, rot, sp1, sp3_planar, sp4, Home, HomeAxis, GEOMETRY_TOLERANCE};
 use super::planar::{any_perpendicular, transform_point};
-use super::spherical_wrist::{elbow_label, forward_direction, side_label};
+use super::spherical_wrist::{elbow_label, flip_coefficients, forward_direction, side_label};
 use super::Candidate;
 use crate::error::{Error, Result};
 use nalgebra::{Matrix3, Matrix4, Vector3};
@@ -27,6 +27,8 @@ pub struct ParallelAxes {
     c56: Vector3<f64>,
     home_inv: Matrix4<f64>,
     forward: Vector3<f64>,
+    /// See [`flip_coefficients`].
+    flip: (f64, f64, f64),
 }
 
 impl ParallelAxes {
@@ -51,7 +53,22 @@ impl ParallelAxes {
             return Err(Error::new("robot", format!("axes 5 and 6 do not intersect (they are {:.4} apart)", line_distance(&ax[4], &ax[5]))));
         }
         let c56 = intersection(&ax[4], &ax[5]).ok_or_else(|| Error::new("robot", "axes 5 and 6 do not intersect"))?;
-        Ok(ParallelAxes { ax, c56, home_inv: crate::transform::transform_inverse(&home.tool), forward: forward_direction(&ax[0], &ax[1], &c56) })
+        Ok(ParallelAxes { ax, c56, home_inv: crate::transform::transform_inverse(&home.tool), forward: forward_direction(&ax[0], &ax[1], &c56), flip: flip_coefficients(&ax[3].dir, &ax[4].dir, &ax[5].dir) })
+    }
+
+    /// The branch labels of a joint configuration, by the same geometric tests as [`Self::solve`].
+    pub(crate) fn labels(&self, q: &[f64]) -> [&'static str; 3] {
+        let ax = &self.ax;
+        let after1 = |x: &Vector3<f64>| move_point(&ax[1], q[1], &move_point(&ax[2], q[2], &move_point(&ax[3], q[3], x)));
+        let p5 = move_point(&ax[0], q[0], &after1(&self.c56));
+        let (s1, c1) = q[0].sin_cos();
+        let side = side_label(&ax[0], &self.forward, c1, s1, &p5);
+        // axis 4's point with joint 1 undone, and the elbow (axis 3's point)
+        let pp = move_point(&ax[1], q[1], &move_point(&ax[2], q[2], &ax[3].point));
+        let elbow = move_point(&ax[1], q[1], &ax[2].point);
+        let (s5, c5) = q[4].sin_cos();
+        let flip = self.flip.0 + self.flip.1 * c5 + self.flip.2 * s5 < 0.0;
+        [side, elbow_label(&ax[0].dir, &ax[1].dir, &ax[1].point, &elbow, &pp), if flip { "flip" } else { "no flip" }]
     }
 
     pub(crate) fn solve(&self, target: &Matrix4<f64>, out: &mut Vec<Candidate>) {
@@ -74,7 +91,7 @@ impl ParallelAxes {
                 let q6 = sp1(&w6, &(a.transpose() * w2), &(r5.transpose() * w2));
                 let r234 = a * rot(&w6, q6).transpose() * r5.transpose();
                 let phi = sp1(&w2, &v2, &(r234 * v2));
-                let flip = w4.cross(&w5).dot(&(r5 * w6)) < 0.0;
+                let flip = self.flip.0 + self.flip.1 * q5.cos() + self.flip.2 * q5.sin() < 0.0;
                 let p4 = p5 - r1m * r234 * (self.c56 - r4);
                 let pp = r1 + rot(&w1, -q1) * (p4 - r1);
                 let delta = perp(&(pp - r2), &w2).norm();

@@ -13,7 +13,7 @@
 //! Branch: `"elbow up"` when, looking down joint 1's axis, the elbow lies on the
 //! counter-clockwise side of the line from joint 1's axis to the wrist point.
 
-use super::geometry::{parallel, perp, rot, sp1, sp3_planar, Home, HomeAxis};
+use super::geometry::{move_point, parallel, perp, rot, sp1, sp3_planar, Home, HomeAxis};
 use super::Candidate;
 use crate::chain::Robot;
 use crate::error::{Error, Result};
@@ -59,6 +59,20 @@ impl Planar {
     pub(crate) fn task_mask(&self) -> [f64; 6] {
         let o = if self.revolute.len() == 3 { 1.0 } else { 0.0 };
         [1.0, 1.0, 1.0, o, o, o]
+    }
+
+    /// The branch label of a joint configuration, by the same geometric test as [`Self::solve`].
+    pub(crate) fn labels(&self, q: &[f64]) -> [&'static str; 3] {
+        let k = self.axes[0].dir;
+        let (ia, ib) = (self.revolute[0], self.revolute[1]);
+        let (a, b) = (&self.axes[ia], &self.axes[ib]);
+        // the point the 2R arm places: the last revolute axis's point, or the tool point
+        let x = self.revolute.get(2).map_or(self.home_tool_point, |&c| self.axes[c].point);
+        let x = self.slider.map_or(x, |s| x + self.axes[s].dir * q[s]);
+        let xt = move_point(a, q[ia], &move_point(b, q[ib], &x));
+        let elbow = move_point(a, q[ia], &b.point);
+        let up = k.dot(&(xt - a.point).cross(&(elbow - a.point))) >= 0.0;
+        ["", if up { "elbow up" } else { "elbow down" }, ""]
     }
 
     pub(crate) fn solve(&self, target: &Matrix4<f64>, out: &mut Vec<Candidate>) {

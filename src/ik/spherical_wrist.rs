@@ -21,7 +21,7 @@
 //! - `no flip` when `(z4 x z5) . z6 >= 0` for the world directions of axes 4, 5, 6 (the sign of
 //!   sin(q5) on a wrist that is singular at q5 = 0), `flip` otherwise.
 
-use super::geometry::{intersection, line_distance, parallel, perp, rotv, sp1, sp1_cs, sp2_cs, sp3, sp3_planar, sp4, Home, HomeAxis, GEOMETRY_TOLERANCE};
+use super::geometry::{intersection, line_distance, move_point, parallel, perp, rotv, sp1, sp1_cs, sp2_cs, sp3, sp3_planar, sp4, Home, HomeAxis, GEOMETRY_TOLERANCE};
 use super::planar::{any_perpendicular, transform_point};
 use super::Candidate;
 use crate::error::{Error, Result};
@@ -198,6 +198,31 @@ impl SphericalWrist {
                 out.push(Candidate { q: [qa[0], qa[1], qa[2], q4, q5, q6], branch: [side, elbow, if flip { "flip" } else { "no flip" }] });
             }
         }
+    }
+
+    /// The branch labels of a joint configuration, by the same geometric tests as [`Self::solve`].
+    pub(crate) fn labels(&self, q: &[f64]) -> [&'static str; 3] {
+        let ax = &self.ax;
+        // the wrist centre with joint 1 undone (pp), and in the world (pc)
+        let pp = move_point(&ax[1], q[1], &move_point(&ax[2], q[2], &self.centre));
+        let pc = move_point(&ax[0], q[0], &pp);
+        let (s1, c1) = q[0].sin_cos();
+        let side = self.side(c1, s1, &pc);
+        let elbow = match self.arm {
+            Arm::Parallel23 => elbow_label(&ax[0].dir, &ax[1].dir, &ax[1].point, &move_point(&ax[1], q[1], &ax[2].point), &pp),
+            Arm::Intersect12(r12) if ax[2].prismatic => {
+                // the two roots of the slider lie either side of -b (see solve)
+                if q[2] >= -ax[2].dir.dot(&(self.centre - r12)) {
+                    "slide out"
+                } else {
+                    "slide in"
+                }
+            }
+            Arm::Intersect12(r12) => elbow_label(&ax[0].dir, &Vector3::zeros(), &r12, &move_point(&ax[1], q[1], &ax[2].point), &pp),
+        };
+        let (s5, c5) = q[4].sin_cos();
+        let flip = self.flip.0 + self.flip.1 * c5 + self.flip.2 * s5 < 0.0;
+        [side, elbow, if flip { "flip" } else { "no flip" }]
     }
 
     /// The arm side for joint 1 at (cos q1, sin q1).
