@@ -2,8 +2,10 @@
 // (all solutions) and numerical ikine (Levenberg-Marquardt) on random reachable targets within
 // limits. Result objects are built and returned on every call (their conversion cost counts).
 // The machine is shared, so times are taken load-robustly: closed form, the fastest of 20 batches
-// of 100 calls; numerical, each target solved 3 times (the solver is deterministic) and its
-// fastest time kept. A fkine call is timed the same way as a yardstick for other machines.
+// of 100 calls, in wall time and in this process's CPU time (process.cpuUsage, which other
+// processes' load does not inflate); numerical, each target solved 3 times (the solver is
+// deterministic) with its fastest wall time kept for the median, and the mean also as CPU time
+// over the whole run. A fkine call is timed the same way, as a yardstick for other machines.
 // usage: node bench/ik.mjs [path/to/armature.js built with --target nodejs]
 import { createRequire } from 'module';
 import path from 'path';
@@ -22,21 +24,25 @@ const maxdiff = (a, b) => { let m = 0; for (let i = 0; i < a.length; i++) m = Ma
 const stats = (t) => { t.sort((a, b) => a - b); return { median: t[t.length >> 1], mean: t.reduce((s, x) => s + x, 0) / t.length, p99: t[Math.floor(t.length * 0.99)] }; };
 const f = (x) => x.toFixed(2).padStart(7);
 
+const cpuUs = () => { const u = process.cpuUsage(); return u.user + u.system; };
+// [wall, cpu] microseconds per call: the fastest of `batches` batches of `size` calls each
 const fastestBatch = (fn, items, batches = 20, size = 100) => {
-  let best = Infinity;
+  let wall = Infinity, cpu = Infinity;
   for (let b = 0; b < batches; b++) {
-    const t0 = process.hrtime.bigint();
+    const c0 = cpuUs(), t0 = process.hrtime.bigint();
     for (let k = 0; k < size; k++) fn(items[(b * size + k) % items.length]);
-    best = Math.min(best, Number(process.hrtime.bigint() - t0) / 1e3 / size);
+    wall = Math.min(wall, Number(process.hrtime.bigint() - t0) / 1e3 / size);
+    cpu = Math.min(cpu, (cpuUs() - c0) / size);
   }
-  return best;
+  return [wall, cpu];
 };
+const both = ([wall, cpu]) => `${f(wall)} us (cpu ${f(cpu)} us)`;
 
 {
   const r = Robot.preset('puma560');
   const qs = Array.from({ length: 2000 }, () => randomQ(r));
   fastestBatch((q) => r.fkine(q), qs);
-  console.log(`yardstick: puma560 fkine(q) from JS ${f(fastestBatch((q) => r.fkine(q), qs))} us per call`);
+  console.log(`yardstick: puma560 fkine(q) from JS ${both(fastestBatch((q) => r.fkine(q), qs))} per call`);
 }
 
 console.log('closed form, ikineAll (all solutions), us per call (fastest batch)');
@@ -50,7 +56,7 @@ for (const name of ['puma560', 'puma560_modified', 'ur5', 'irb140', 'stanford'])
   const empty = new Float64Array(0);
   const typed = targets.map((T) => new Float64Array(T));
   const into = fastestBatch((T) => r.ikineAllInto(T, empty, out), typed);
-  console.log(`  ${name.padEnd(16)} ikineAll ${f(us)} us   ikineAllInto ${f(into)} us   mean solutions ${(n / targets.length).toFixed(2)}`);
+  console.log(`  ${name.padEnd(16)} ikineAll ${both(us)}   ikineAllInto ${both(into)}   mean solutions ${(n / targets.length).toFixed(2)}`);
 }
 
 console.log('numerical, ikine (Levenberg-Marquardt), random reachable targets within limits (per target: fastest of 3 runs)');
@@ -61,6 +67,7 @@ for (const name of ['puma560', 'ur5', 'panda', 'irb140', 'stanford']) {
   for (let k = 0; k < 200; k++) r.ikine(targets[k]); // warm up
   const times = [];
   let ok = 0, iters = 0, restarts = 0;
+  const c0 = cpuUs();
   for (const T of targets) {
     let best = Infinity, rep = null;
     for (let k = 0; k < 3; k++) {
@@ -73,6 +80,8 @@ for (const name of ['puma560', 'ur5', 'panda', 'irb140', 'stanford']) {
     if (rep.success && maxdiff(r.fkine(rep.q), T) < 1e-9 && within(r, rep.q)) ok++;
     iters += rep.iterations; restarts += rep.restarts;
   }
+  // the cpu mean includes the fkine check after each solve (one fkine call, see the yardstick)
+  const cpuMean = (cpuUs() - c0) / (3 * count);
   const s = stats(times);
-  console.log(`  ${name.padEnd(10)} median ${f(s.median)} us  mean ${f(s.mean)} us  p99 ${f(s.p99)} us  success ${(100 * ok / count).toFixed(2)}%  mean iterations ${(iters / count).toFixed(1)}  mean restarts ${(restarts / count).toFixed(2)}`);
+  console.log(`  ${name.padEnd(10)} median ${f(s.median)} us  mean ${f(s.mean)} us (cpu ${f(cpuMean)} us)  p99 ${f(s.p99)} us  success ${(100 * ok / count).toFixed(2)}%  mean iterations ${(iters / count).toFixed(1)}  mean restarts ${(restarts / count).toFixed(2)}`);
 }

@@ -38,19 +38,36 @@ fn stats(mut us: Vec<f64>) -> (f64, f64, f64) {
     (us[us.len() / 2], mean, us[us.len() * 99 / 100])
 }
 
-/// Microseconds per call of `f` over `items`: the fastest of 20 batches of 100 calls.
-fn fastest_batch<T>(items: &[T], mut f: impl FnMut(&T) -> usize) -> f64 {
-    let mut best = f64::INFINITY;
+/// This thread's CPU time in nanoseconds (Linux `/proc/thread-self/schedstat`), which other
+/// processes' load does not inflate; `None` elsewhere.
+fn cpu_ns() -> Option<u64> {
+    std::fs::read_to_string("/proc/thread-self/schedstat").ok()?.split_whitespace().next()?.parse().ok()
+}
+
+/// Microseconds per call of `f` over `items`, wall and CPU time: the fastest of 20 batches of 200.
+fn fastest_batch<T>(items: &[T], mut f: impl FnMut(&T) -> usize) -> (f64, Option<f64>) {
+    let (mut wall, mut cpu) = (f64::INFINITY, f64::INFINITY);
     let mut sink = 0;
     for b in 0..20 {
+        let c0 = cpu_ns();
         let start = Instant::now();
-        for k in 0..100 {
-            sink += f(&items[(b * 100 + k) % items.len()]);
+        for k in 0..200 {
+            sink += f(&items[(b * 200 + k) % items.len()]);
         }
-        best = best.min(start.elapsed().as_secs_f64() * 1e6 / 100.0);
+        wall = wall.min(start.elapsed().as_secs_f64() * 1e6 / 200.0);
+        if let (Some(a), Some(z)) = (c0, cpu_ns()) {
+            cpu = cpu.min((z - a) as f64 / 1e3 / 200.0);
+        }
     }
     black_box(sink);
-    best
+    (wall, cpu.is_finite().then_some(cpu))
+}
+
+fn both((wall, cpu): (f64, Option<f64>)) -> String {
+    match cpu {
+        Some(c) => format!("{wall:6.2} us (cpu {c:6.2} us)"),
+        None => format!("{wall:6.2} us"),
+    }
 }
 
 fn main() {
@@ -64,7 +81,7 @@ fn main() {
             black_box(&out);
             1
         });
-        println!("yardstick: puma560 fkine_into {:.3} us per call", us);
+        println!("yardstick: puma560 fkine_into {} per call", both(us));
     }
     println!("closed form, all solutions (us per call, fastest batch)");
     for name in ["puma560", "puma560_modified", "ur5", "irb140", "stanford"] {
@@ -74,7 +91,7 @@ fn main() {
         let count: usize = targets.iter().map(|t| cf.solve(&r, t, None, None).len()).sum();
         let pre = fastest_batch(&targets, |t| black_box(cf.solve(&r, black_box(t), None, None)).len());
         let full = fastest_batch(&targets, |t| black_box(r.ikine_all(black_box(t), None).unwrap()).len());
-        println!("  {name:18} ikine_all {full:6.2} us   (solver recognised once: {pre:6.2} us)   mean solutions {:.2}", count as f64 / targets.len() as f64);
+        println!("  {name:18} ikine_all {}   solver recognised once {}   mean solutions {:.2}", both(full), both(pre), count as f64 / targets.len() as f64);
     }
     println!("numerical, Levenberg-Marquardt, random reachable targets within limits (per target: fastest of 3 runs)");
     for name in ["puma560", "ur5", "panda", "irb140", "stanford"] {
@@ -84,6 +101,7 @@ fn main() {
         let o = IkOptions::default();
         let mut times = Vec::with_capacity(count);
         let (mut ok, mut iters, mut restarts) = (0, 0, 0);
+        let c0 = cpu_ns();
         for t in &targets {
             let mut best = f64::INFINITY;
             let mut rep = None;
@@ -102,9 +120,14 @@ fn main() {
             iters += rep.iterations;
             restarts += rep.restarts;
         }
+        // the CPU-time mean includes the fkine check after each solve (one fkine, see the yardstick)
+        let cpu_mean = match (c0, cpu_ns()) {
+            (Some(a), Some(z)) => format!(" (cpu {:6.2} us)", (z - a) as f64 / 1e3 / (3 * count) as f64),
+            _ => String::new(),
+        };
         let (median, mean, p99) = stats(times);
         println!(
-            "  {name:10} median {median:6.2} us  mean {mean:6.2} us  p99 {p99:7.2} us  success {:.2}%  mean iterations {:.1}  mean restarts {:.2}",
+            "  {name:10} median {median:6.2} us  mean {mean:6.2} us{cpu_mean}  p99 {p99:7.2} us  success {:.2}%  mean iterations {:.1}  mean restarts {:.2}",
             100.0 * ok as f64 / count as f64,
             iters as f64 / count as f64,
             restarts as f64 / count as f64
