@@ -12,8 +12,9 @@
 //! - Lengths in the robot's units (metres for the example).
 //!
 //! Inverse kinematics is closed form per arm (`A cos theta + B sin theta = K`), forward
-//! kinematics the intersection of three spheres of radius `l` (0, 1 or 2 real points; the one
-//! below the elbows is the assembled robot).
+//! kinematics the intersection of three spheres of radius `l` (0, 1 or 2 real points, mirror
+//! images in the plane of the sphere centres; the lower one is the assembled robot, hanging below
+//! its elbows).
 
 use crate::error::{Error, Result};
 use nalgebra::{Matrix3, Rotation3, Vector3};
@@ -61,7 +62,7 @@ pub struct DeltaIk {
 pub struct DeltaFk {
     /// Every real platform position (0, 1 or 2 of them), lowest first.
     pub solutions: Vec<Vector3<f64>>,
-    /// Index into `solutions` of the assembled robot (the platform below the elbows), if any.
+    /// Index into `solutions` of the assembled robot (the lower root), if any.
     pub chosen: Option<usize>,
     /// Why there is no solution, or why it is special (tangent spheres).
     pub reason: Option<String>,
@@ -208,11 +209,15 @@ impl Delta {
                 });
             }
         }
-        // the loops also close with the platform above its elbows: the mirror assembly that
-        // forward kinematics rejects, so inverse kinematics does too (FK(IK(x)) = x)
-        let lowest_elbow = (0..3).map(|i| self.elbow(i, angles[i]).z).fold(f64::INFINITY, f64::min);
-        if p.z > lowest_elbow + 1e-12 {
-            return Ok(DeltaIk { angles: None, reachable: false, reason: Some("the platform would be above the elbows (the mirror assembly, not the robot's)".into()) });
+        // the loops also close with the platform in the mirror assembly (the upper root, above
+        // the plane of the elbows), which forward kinematics does not choose: refuse it here too,
+        // so that FK(IK(x)) = x whenever IK succeeds
+        let fk = self.fkine(&angles)?;
+        let size = pr.base_radius + pr.upper_arm + pr.forearm;
+        match fk.chosen {
+            Some(k) if (fk.solutions[k] - p).norm() <= 1e-9 * size => {}
+            Some(_) => return Ok(DeltaIk { angles: None, reachable: false, reason: Some("the platform would be in the mirror assembly (above the plane of the elbows), not the robot's".into()) }),
+            None => return Ok(DeltaIk { angles: None, reachable: false, reason: fk.reason }),
         }
         Ok(DeltaIk { angles: Some(angles), reachable: true, reason: None })
     }
@@ -246,17 +251,10 @@ impl Delta {
         if solutions.len() == 2 && solutions[1].z < solutions[0].z {
             solutions.swap(0, 1);
         }
-        // the assembled robot hangs below its elbows; the mirror image above them is the other root
-        let lowest_elbow = (0..3).map(|i| self.elbow(i, theta[i]).z).fold(f64::INFINITY, f64::min);
-        let chosen = (solutions[0].z <= lowest_elbow + 1e-12).then_some(0);
-        let reason = if solutions.len() == 1 {
-            Some("the forearms meet in a single point (spheres tangent: a direct-kinematics singularity)".into())
-        } else if chosen.is_none() {
-            Some("no solution has the platform below the elbows".into())
-        } else {
-            None
-        };
-        Ok(DeltaFk { solutions, chosen, reason })
+        // the assembled robot hangs below its elbows: the lower root (the upper one is its mirror
+        // image in the plane of the sphere centres)
+        let reason = (solutions.len() == 1).then(|| "the forearms meet in a single point (spheres tangent: a direct-kinematics singularity)".to_string());
+        Ok(DeltaFk { solutions, chosen: Some(0), reason })
     }
 
     /// Singularity measures and the velocity Jacobian at platform position `p` with motor angles
