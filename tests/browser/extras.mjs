@@ -106,7 +106,7 @@ if (coreMissing.length) {
 await check('each canvas section renders coloured pixels at device resolution', async () => {
   await settle(page);
   const out = [];
-  for (const id of ['delta-canvas', 'fivebar-canvas', 'frames-canvas', 'ws-canvas', 'ws-legend']) {
+  for (const id of ['delta-canvas', 'fivebar-canvas', 'frames-canvas', 'tendon-canvas', 'ws-canvas', 'ws-legend']) {
     const n = await colouredPixels(page, id);
     assert(n > 200, `${id}: only ${n} coloured pixels`);
     const dims = await page.evaluate((id) => { const c = document.getElementById(id); const r = c.getBoundingClientRect(); return [c.width, c.height, r.width, r.height]; }, id);

@@ -3,6 +3,7 @@
 // the section explains itself if the core has no tendon maps.
 
 import { $, say, readNumbers, writeNumbers, fillStats, fmt, DEG, el } from './ui.js';
+import { hiDpi, label } from './canvas.js';
 
 const EXAMPLES = {
   lecture: [
@@ -110,7 +111,49 @@ export function createTendon(core) {
     mapJoints();
   }
 
+  const view = hiDpi($('tendon-canvas'), draw);
+
+  /** The routing schematic: columns = joints, rows = tendons, drawn from the routing and the core's map. */
+  function draw(ctx, w, h) {
+    if (!state.routing || !state.map) return;
+    const routing = Array.isArray(state.routing) ? state.routing : state.routing.tendons;
+    const n = state.report.joints, m = state.report.tendons;
+    const rMax = Math.max(...routing.flatMap((t) => t.radii));
+    const colW = (w - 70 - 104) / Math.max(1, n), rowH = (h - 24) / m;
+    const size = (r) => (r / rMax) * Math.min(colW * 0.32, rowH * 0.36);
+    const colours = ['#2a62b8', '#d9751e', '#0a7d32', '#8e44ad', '#b3261e', '#1b7f8c'];
+    for (let i = 0; i < n; i++) label(ctx, i === 0 ? 'joint 1 (drive)' : `joint ${i + 1}`, 70 + colW * (i + 0.5), 10, '#5b616e', 'center');
+    routing.forEach((t, k) => {
+      const y = 24 + rowH * (k + 0.5), colour = colours[k % colours.length];
+      label(ctx, `tendon ${k + 1}`, 4, y, colour);
+      // the tendon: over (+1) or under (-1) each pulley it passes
+      ctx.strokeStyle = colour;
+      ctx.lineWidth = 2;
+      ctx.beginPath();
+      ctx.moveTo(62, y);
+      for (let i = 0; i < n; i++) {
+        const x = 70 + colW * (i + 0.5), r = t.radii[i] > 0 ? size(t.radii[i]) : 0;
+        ctx.lineTo(x, y - t.signs[i] * r);
+      }
+      ctx.lineTo(w - 100, y);
+      ctx.stroke();
+      for (let i = 0; i < n; i++) {
+        if (!(t.radii[i] > 0)) continue;
+        const x = 70 + colW * (i + 0.5), r = size(t.radii[i]);
+        const angle = i === 0 ? state.map.pulleyAngles[k] : state.q[i];
+        ctx.fillStyle = '#fff';
+        ctx.strokeStyle = '#1d1f24';
+        ctx.lineWidth = 1.5;
+        ctx.beginPath(); ctx.arc(x, y, r, 0, 2 * Math.PI); ctx.fill(); ctx.stroke();
+        ctx.beginPath(); ctx.moveTo(x, y); ctx.lineTo(x + r * Math.cos(angle), y - r * Math.sin(angle)); ctx.stroke();
+        label(ctx, `r ${fmt(t.radii[i] * 1000, 1)} mm`, x - r - 4, y + r * 0.5 + 5, '#5b616e', 'right');
+      }
+      label(ctx, `x = ${fmt(state.map.displacements[k] * 1000, 2)} mm`, w - 4, y, colour, 'right');
+    });
+  }
+
   function renderTable() {
+    view.redraw();
     const t = $('tendon-table'), n = state.report.joints, m = state.report.tendons;
     const head = el('tr', {}, el('th', { scope: 'col', text: 'tendon' }));
     for (let i = 0; i < n; i++) head.append(el('th', { scope: 'col', text: `B·,${i + 1} (mm/rad)` }));
