@@ -120,6 +120,7 @@ export function createTendon(core) {
     const n = state.report.joints, m = state.report.tendons;
     const rMax = Math.max(...routing.flatMap((t) => t.radii));
     const colW = (w - 70 - 104) / Math.max(1, n), rowH = (h - 24) / m;
+    if (colW < 8 || rowH < 8) return; // not laid out yet (or far too small to draw)
     const size = (r) => (r / rMax) * Math.min(colW * 0.32, rowH * 0.36);
     const colours = ['#2a62b8', '#d9751e', '#0a7d32', '#8e44ad', '#b3261e', '#1b7f8c'];
     for (let i = 0; i < n; i++) label(ctx, i === 0 ? 'joint 1 (drive)' : `joint ${i + 1}`, 70 + colW * (i + 0.5), 10, '#5b616e', 'center');
