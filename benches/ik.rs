@@ -1,5 +1,5 @@
 //! Inverse-kinematics benchmarks, native. `cargo bench --bench ik`.
-//! The machine is shared, so times are load-robust: closed form, the fastest of 20 batches of 100
+//! The machine is shared, so times are load-robust: closed form, the fastest of 20 batches of 200
 //! calls; numerical, each target solved 3 times (the solver is deterministic) keeping the fastest.
 //! A fkine call is timed the same way, as a yardstick for comparing machines.
 //! Closed form: all solutions per call (recognition included, and with the solver recognised once).
@@ -39,35 +39,30 @@ fn stats(mut us: Vec<f64>) -> (f64, f64, f64) {
 }
 
 /// This thread's CPU time in nanoseconds (Linux `/proc/thread-self/schedstat`), which other
-/// processes' load does not inflate; `None` elsewhere.
+/// processes' load does not inflate; `None` elsewhere. Updated at scheduler ticks, so only
+/// meaningful over a long run.
 fn cpu_ns() -> Option<u64> {
     std::fs::read_to_string("/proc/thread-self/schedstat").ok()?.split_whitespace().next()?.parse().ok()
 }
 
-/// Microseconds per call of `f` over `items`, wall and CPU time: the fastest of 20 batches of 200.
-fn fastest_batch<T>(items: &[T], mut f: impl FnMut(&T) -> usize) -> (f64, Option<f64>) {
-    let (mut wall, mut cpu) = (f64::INFINITY, f64::INFINITY);
+/// Microseconds per call of `f` over `items`: the fastest of 20 batches of 200 calls (wall time;
+/// the kernel's CPU-time counter advances only at scheduler ticks, too coarse for a batch).
+fn fastest_batch<T>(items: &[T], mut f: impl FnMut(&T) -> usize) -> f64 {
+    let mut wall = f64::INFINITY;
     let mut sink = 0;
     for b in 0..20 {
-        let c0 = cpu_ns();
         let start = Instant::now();
         for k in 0..200 {
             sink += f(&items[(b * 200 + k) % items.len()]);
         }
         wall = wall.min(start.elapsed().as_secs_f64() * 1e6 / 200.0);
-        if let (Some(a), Some(z)) = (c0, cpu_ns()) {
-            cpu = cpu.min((z - a) as f64 / 1e3 / 200.0);
-        }
     }
     black_box(sink);
-    (wall, cpu.is_finite().then_some(cpu))
+    wall
 }
 
-fn both((wall, cpu): (f64, Option<f64>)) -> String {
-    match cpu {
-        Some(c) => format!("{wall:6.2} us (cpu {c:6.2} us)"),
-        None => format!("{wall:6.2} us"),
-    }
+fn both(wall: f64) -> String {
+    format!("{wall:6.2} us")
 }
 
 fn main() {
