@@ -58,7 +58,7 @@ async function main() {
     return { name, label };
   });
   app.presets = presets;
-  const arms = []; // arms offered to the workspace section: presets, then custom ones
+  const arms = []; // custom arms loaded before the workspace section starts (it offers them too)
   app.sections.workspace = null;
   const onArm = (desc, presetName) => {
     if (!presetName) arms.push(desc);

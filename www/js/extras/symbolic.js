@@ -110,7 +110,7 @@ export function createSymbolic(core, { presets, onArm }) {
     robot.free();
     const e = apply(desc, `the preset ${name}`, name);
     if (e) return;
-    text.value = JSON.stringify(desc, null, 1);
+    text.value = formatDescription(desc);
     text.removeAttribute('aria-invalid');
     if (!keepMessage) say(err, '');
     onArm?.(desc, name);
@@ -140,7 +140,7 @@ export function createSymbolic(core, { presets, onArm }) {
     select.value = 'custom';
     onArm?.(desc, null);
   });
-  $('sym-json-current').addEventListener('click', () => { text.value = JSON.stringify(state.desc, null, 1); text.removeAttribute('aria-invalid'); say(err, ''); });
+  $('sym-json-current').addEventListener('click', () => { text.value = formatDescription(state.desc); text.removeAttribute('aria-invalid'); say(err, ''); });
   $('sym-copy-all').addEventListener('click', () => copyLatex(allLatex(), 'all the matrices'));
   $('sym-copy-link').addEventListener('click', async () => {
     // the main page's fragment form: robot=<preset> for an unmodified preset, else desc=<JSON>
@@ -170,7 +170,7 @@ export function createSymbolic(core, { presets, onArm }) {
     if (fromLink) {
       const e = apply(fromLink.desc, fromLink.source, fromLink.preset ?? null);
       if (!e) {
-        text.value = JSON.stringify(fromLink.desc, null, 1);
+        text.value = formatDescription(fromLink.desc);
         select.value = fromLink.preset && [...select.options].some((o) => o.value === fromLink.preset) ? fromLink.preset : 'custom';
         onArm?.(fromLink.desc, fromLink.preset ?? null);
         return;
@@ -183,6 +183,12 @@ export function createSymbolic(core, { presets, onArm }) {
   }
 
   return { state, start, apply };
+}
+
+/** A description as readable JSON: one line per link, matrices as one line of rows. */
+function formatDescription(desc) {
+  const field = ([k, v]) => `  ${JSON.stringify(k)}: ${k === 'links' && Array.isArray(v) ? `[\n${v.map((l) => `    ${JSON.stringify(l)}`).join(',\n')}\n  ]` : JSON.stringify(v)}`;
+  return `{\n${Object.entries(desc).map(field).join(',\n')}\n}`;
 }
 
 const SUB = '₀₁₂₃₄₅₆₇₈₉', SUP = '⁰¹²³⁴⁵⁶⁷⁸⁹';

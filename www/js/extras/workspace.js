@@ -14,8 +14,11 @@ export function createWorkspace(core, { presets, customArms, deltaParams }) {
   const customs = [];
   const state = { sample: null, grid: null, max: 0, order: null, seed: 1, name: '', planar: false };
 
+  /** Adds a custom arm (from the symbolic section) to the chooser, once. */
   function offer(desc, presetName) {
     if (presetName) return;
+    const key = JSON.stringify(desc);
+    if (customs.some((d) => JSON.stringify(d) === key)) return;
     customs.push(desc);
     const value = `custom:${customs.length - 1}`;
     sel.append(el('option', { value, text: `custom: ${desc.name ?? 'arm'} (from the symbolic section)` }));
