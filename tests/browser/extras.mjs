@@ -276,13 +276,23 @@ await check('Delta bad typed number is flagged; angles and the other fields stay
   return `${msg.text.slice(0, 60)}; ${p.text.slice(0, 60)}`;
 });
 
-await check('five-bar: typed end point, keyboard nudge, typed motor angles (FK roots), singular pose reported, unreachable point', async () => {
+await check('five-bar: typed end point, drag, keyboard nudge, typed motor angles (FK roots), singular pose reported, unreachable point', async () => {
   await page.locator('#sec-fivebar').scrollIntoViewIfNeeded();
   await typeInto(page, '#fb-x', '0.05');
   await typeInto(page, '#fb-y', '0.3');
   await page.click('#fivebar-form button[type=submit]');
   let s = await page.evaluate(() => { const st = window.__extras.sections.fivebar.state; return { t: st.target, end: Array.from(st.end), n: st.solutions.length / 2, bad: st.unreachable }; });
   assert(!s.bad && Math.hypot(s.end[0] - 0.05, s.end[1] - 0.3) < 1e-9, `FK(IK) ${s.end}`);
+  // a drag on the drawing: the end point follows the pointer (IK, then FK back to it)
+  const box = await page.locator('#fivebar-canvas').boundingBox();
+  await page.mouse.move(box.x + box.width * 0.5, box.y + box.height * 0.3);
+  await page.mouse.down();
+  await page.mouse.move(box.x + box.width * 0.55, box.y + box.height * 0.25, { steps: 4 });
+  await page.mouse.up();
+  const dr = await page.evaluate(() => { const st = window.__extras.sections.fivebar.state; return { t: st.target, end: Array.from(st.end), bad: st.unreachable }; });
+  assert(!dr.bad && Math.hypot(dr.end[0] - dr.t[0], dr.end[1] - dr.t[1]) < 1e-9 && Math.abs(dr.t[0] - 0.05) > 1e-4, `five-bar drag: ${JSON.stringify(dr)}`);
+  await typeInto(page, '#fb-x', '0.05');
+  await page.click('#fivebar-form button[type=submit]');
   await page.focus('#fivebar-canvas');
   await page.keyboard.press('ArrowRight');
   s = await page.evaluate(() => ({ t: window.__extras.sections.fivebar.state.target, x: document.getElementById('fb-x').value }));
