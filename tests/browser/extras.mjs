@@ -265,7 +265,7 @@ await check('Delta bad typed number is flagged; angles and the other fields stay
   assert(s.inv === 'true' && s.x === '0.1abc' && s.z === '-0.7', 'field not marked or text lost');
   assert(s.angles.every((a, i) => a === before[i]), 'angles changed on bad input');
   // Delta dimensions: a negative forearm is refused by the core, naming the field
-  await page.click('#sec-delta details summary');
+  await page.click('#delta-params-form >> xpath=ancestor::details/summary');
   await typeInto(page, '#delta-params-form input[name=forearm]', '-1');
   await page.click('#delta-params-form button[type=submit]');
   const p = await page.evaluate(() => ({ text: document.getElementById('delta-params-msg').textContent, forearm: window.__extras.sections.delta.state.delta.params().forearm }));
@@ -318,7 +318,7 @@ await check('five-bar: typed end point, drag, keyboard nudge, typed motor angles
   await typeInto(page, '#fb-y', '0.32');
   await page.click('#fivebar-form button[type=submit]');
   // dimensions: a negative length is refused by the core (message names it), the linkage stays
-  await page.click('#sec-fivebar details summary');
+  await page.click('#fb-params-form >> xpath=ancestor::details/summary');
   const cellsBefore = await page.evaluate(() => window.__extras.sections.fivebar.state.grid.cells.length);
   await typeInto(page, '#fb-params-form input[name=b1]', '-0.3');
   await page.click('#fb-params-form button[type=submit]');
@@ -409,7 +409,7 @@ await check('frames: Run drives the base continuously (toggle pressed state), St
 
 await check('frames: moving an arm joint moves the wrist camera in the world', async () => {
   const before = await page.evaluate(() => Array.from(window.__extras.sections.frames.state.tree.transformPoint('camera', 'world', [0, 0, 0])));
-  await page.click('#sec-frames details summary');
+  await page.click('#frames-joints-box summary');
   await page.focus('#fr-q1');
   for (let k = 0; k < 10; k++) await page.keyboard.press('ArrowRight');
   const after = await page.evaluate(() => Array.from(window.__extras.sections.frames.state.tree.transformPoint('camera', 'world', [0, 0, 0])));

@@ -20,6 +20,15 @@ export function createFrames(core) {
     fromSel.append(el('option', { value: f.name, text: f.name }));
     toSel.append(el('option', { value: f.name, text: f.name }));
   }
+  // the tree as nested lists, from the core's (name, parent) pairs
+  const children = new Map();
+  for (const f of state.frames) children.set(f.parent, [...(children.get(f.parent) ?? []), f.name]);
+  const branch = (parent) => el('ul', {}, ...(children.get(parent) ?? []).map((name) => {
+    const li = el('li', { text: name });
+    if (children.has(name)) li.append(branch(name));
+    return li;
+  }));
+  $('frames-tree').replaceChildren(branch(null));
   fromSel.value = 'lidar';
   toSel.value = 'world';
 
