@@ -161,7 +161,7 @@ fn transform_point_out(tree: &FrameTree, from: &str, to: &str, p: &JsValue) -> R
 
 fn transform_vector_out(tree: &FrameTree, from: &str, to: &str, v: &JsValue) -> Result<Float64Array, JsError> {
     let v = vector3("v", v).map_err(js_error)?;
-    Ok(f64_array(tree.transform_vector(&from, &to, &v).map_err(js_error)?.as_slice()))
+    Ok(f64_array(tree.transform_vector(from, to, &v).map_err(js_error)?.as_slice()))
 }
 
 /// Named frames with parents, rooted at `"world"`. Each frame stores `parent_T_frame` (maps
@@ -242,7 +242,7 @@ impl JsFrameTree {
 
     /// True if a frame of that name exists.
     pub fn has(&self, #[wasm_bindgen(unchecked_param_type = r#"string"#)] name: JsValue) -> bool {
-        name.as_string().map_or(false, |n| self.inner.contains(&n))
+        name.as_string().is_some_and(|n| self.inner.contains(&n))
     }
 }
 

@@ -153,6 +153,7 @@ impl Delta {
     pub fn arm_angles(&self, i: usize, p: &Vector3<f64>) -> Vec<f64> {
         let (a, b, k) = self.arm_equation(i, p);
         let rho = a.hypot(b);
+        // negated so that a NaN from overflowing input also counts as out of reach
         if rho == 0.0 || !(k.abs() <= rho * (1.0 + 1e-12)) {
             return Vec::new();
         }

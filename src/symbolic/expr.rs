@@ -57,7 +57,7 @@ impl Angle {
 
     /// Whether the first multiple is negative (then cos(A) = cos(-A), sin(A) = -sin(-A)).
     fn is_negative(&self) -> bool {
-        self.0.iter().find(|&&n| n != 0).map_or(false, |&n| n < 0)
+        self.0.iter().find(|&&n| n != 0).is_some_and(|&n| n < 0)
     }
 
     fn negated(&self) -> Angle {
@@ -344,7 +344,7 @@ fn normalise(t: &Term) -> Option<Term> {
                 k = -k;
                 factors.push(Factor::Sin(a.negated()));
             }
-            other => factors.push(other.clone()),
+            other => factors.push(*other),
         }
     }
     let t = Term::new(k, factors);
@@ -374,7 +374,7 @@ fn difference(a: &[Factor], b: &[Factor], limit: usize) -> Option<Vec<Factor>> {
                 rest.remove(i);
             }
             None => {
-                out.push(f.clone());
+                out.push(*f);
                 if out.len() > limit {
                     return None;
                 }

@@ -148,6 +148,6 @@ mod tests {
         assert!(m.contains("<mo>&#x2212;</mo><mn>2</mn>"), "{m}");
         assert_eq!(latex(&Expr::zero()), "0");
         assert_eq!(latex(&Expr::constant(-1.0)), "-1");
-        assert_eq!(number(0.7071067811865476), "0.707107");
+        assert_eq!(number(std::f64::consts::FRAC_1_SQRT_2), "0.707107");
     }
 }

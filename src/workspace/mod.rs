@@ -279,7 +279,7 @@ mod tests {
         let g = planar_workspace(&r, 200_000, 3, 60).unwrap();
         let area = g.area();
         assert!((area - 4.0 * PI).abs() < 0.06 * 4.0 * PI, "area {area}");
-        assert!(g.cells.iter().any(|&c| c == 2));
+        assert!(g.cells.contains(&2));
         // a Puma is not planar
         assert_eq!(planar_workspace(&preset("puma560").unwrap(), 100, 1, 20).unwrap_err().arg, "robot");
         assert!(sample_workspace(&r, MAX_SAMPLES + 1, 1).is_err());
