@@ -340,6 +340,10 @@ await check('mobility counts: five-bar 2, Delta (3-RSS) 9, Stewart 6; a bad coun
   const mob = async (ex) => { await page.selectOption('#gk-example', ex); return page.evaluate(() => document.querySelector('#gk-out dd').textContent); };
   const five = await mob('fivebar'), delta = await mob('delta'), stewart = await mob('stewart');
   assert(five.startsWith('2 ') && delta.startsWith('9 ') && stewart.startsWith('6 '), `${five} / ${delta} / ${stewart}`);
+  const serial = await mob('serial6r');
+  const lecture = await page.textContent('#gk-out');
+  assert(serial.startsWith('6 ') && /6N − 5M \(N moving links\)6/.test(lecture), `serial 6R: ${lecture}`);
+  await page.selectOption('#gk-example', 'stewart');
   const sum = await page.textContent('#gk-out');
   assert(/\(λ \+ 1\)F − λ = 36 = Σ fᵢ/.test(sum), `connectivity sum line: ${sum}`);
   await typeInto(page, '#gk-form input[name=links]', 'seven');

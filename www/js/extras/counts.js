@@ -9,6 +9,7 @@ const EXAMPLES = {
     note: 'Each parallelogram forearm modelled as one rod with a ball joint at each end (3-RSS). The count includes one idle spin of each rod about its own axis: 9 − 3 = 6 passive, so the platform has 3 (translations; the parallelograms keep it parallel to the base).' },
   stewart: { space: 'spatial', links: 14, freedoms: '2, 2, 2, 2, 2, 2, 1, 1, 1, 1, 1, 1, 3, 3, 3, 3, 3, 3', legs: 6, dof: 6, note: 'Six U-P-S legs (universal, prismatic, spherical); 6 freedoms, 5 loops.' },
   rrr3: { space: 'planar', links: 8, freedoms: '1, 1, 1, 1, 1, 1, 1, 1, 1', legs: 3, dof: 3, note: 'Planar 3-RRR parallel manipulator: 3 freedoms (x, y, rotation), 2 loops.' },
+  serial6r: { space: 'spatial', links: 7, freedoms: '1, 1, 1, 1, 1, 1', legs: null, dof: 6, note: "An open chain for comparison: no loops; the lecture's 6N − 5M with N = 6 moving links and M = 6 one-freedom joints agrees (ERRATA 7: N excludes the ground)." },
   custom: null,
 };
 
@@ -53,7 +54,7 @@ export function createCounts(core) {
       ['independent loops L = J − N + 1', `${loops}`],
       ['joints J, Σ fᵢ', `${freedoms.length}, ${sum}`],
     ];
-    if (example.value !== 'custom') {
+    if (example.value !== 'custom' && legs) {
       pairs.push([`symmetric parallel, m = ${legs} legs`, `L = m − 1 = ${legs - 1}`]);
       pairs.push([`limb connectivity sum for F = ${dof}`, `Σ Cₖ = (λ + 1)F − λ = ${need}${need === sum ? ' = Σ fᵢ ✓' : ` (but Σ fᵢ = ${sum})`}`]);
     }
