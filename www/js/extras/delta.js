@@ -58,6 +58,7 @@ export function createDelta(core) {
   function solveTarget(p, source) {
     state.target = Array.from(p);
     if (source !== 'typed') writeNumbers(targetInputs, state.target, 1, 5);
+    say($('delta-target-msg'), ''); // the fields now hold a good target
     const ik = state.delta.ikine(state.target);
     state.lastIk = ik;
     if (!ik.reachable) {
@@ -72,6 +73,7 @@ export function createDelta(core) {
     state.unreachable = null;
     setAngles(Array.from(ik.angles));
     writeNumbers(angleInputs, state.angles, DEG, 4);
+    say($('delta-angles-msg'), '');
     const err = state.fk.position ? Math.hypot(...state.fk.position.map((v, i) => v - state.target[i])) : NaN;
     status.className = 'ik-status ok';
     status.textContent = `IK (elbow-out branch): θ = (${state.angles.map((a) => fmtDeg(a, 3)).join(', ')}); FK of these angles lands ${fmtSci(err)} m from the target.`;

@@ -34,6 +34,7 @@ export function createFiveBar(core) {
   function solve(p, source) {
     state.target = Array.from(p);
     if (source !== 'typed') writeNumbers(inputs, state.target, 1, 5);
+    say($('fb-msg'), ''); // the fields now hold a good end point
     const ik = state.fb.ikine(state.target);
     if (!ik.reachable) {
       state.unreachable = ik.reason || 'unreachable';
@@ -63,6 +64,7 @@ export function createFiveBar(core) {
     say(viewStatus, state.singularity.singular ? 'Singular configuration (see the measures)' : '');
     canvas.setAttribute('aria-label', `Five-bar drawing: end point at ${fmtPoint(fk.position)}, motor angles ${a.map((x) => fmtDeg(x, 1)).join(', ')}${state.singularity.singular ? ', singular' : ''}. Drag or use the arrow keys to move the end point.`);
     writeNumbers(angleInputs, a, DEG, 4);
+    say($('fb-fk-msg'), '');
     renderResults(fk);
     view.redraw();
   }
