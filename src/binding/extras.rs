@@ -644,7 +644,7 @@ fn grid_out(g: &crate::workspace::Grid2) -> JsValue {
 // ---------------------------------------------------------------------------------------------
 // Mechanism counts (`grueblerKutzbach` and `lectureDof` are in binding/robot.rs)
 
-fn space(v: &JsValue) -> Result<crate::chain::MechanismSpace, JsError> {
+fn read_space(v: &JsValue) -> Result<crate::chain::MechanismSpace, JsError> {
     match text("space", v)?.as_str() {
         "spatial" => Ok(crate::chain::MechanismSpace::Spatial),
         "planar" => Ok(crate::chain::MechanismSpace::Planar),
@@ -660,8 +660,8 @@ pub fn mechanism_loops(links: f64, joints: f64) -> Result<f64, JsError> {
 
 /// The lecture's connectivity sum of a symmetric parallel manipulator: `(lambda + 1) F - lambda`.
 #[wasm_bindgen(js_name = parallelConnectivitySum)]
-pub fn parallel_connectivity_sum(#[wasm_bindgen(unchecked_param_type = r#""spatial" | "planar""#)] space_name: JsValue, dof: f64) -> Result<f64, JsError> {
-    let s = space(&space_name)?;
+pub fn parallel_connectivity_sum(#[wasm_bindgen(unchecked_param_type = r#""spatial" | "planar""#)] space: JsValue, dof: f64) -> Result<f64, JsError> {
+    let s = read_space(&space)?;
     Ok(crate::chain::parallel_connectivity_sum(s, whole("dof", dof)?.min(1 << 30) as i64) as f64)
 }
 
@@ -670,7 +670,7 @@ pub fn parallel_connectivity_sum(#[wasm_bindgen(unchecked_param_type = r#""spati
 
 use crate::tendon::Routing;
 
-fn routing(v: JsValue) -> Result<Routing, JsError> {
+fn read_routing(v: JsValue) -> Result<Routing, JsError> {
     if v.is_undefined() || v.is_null() {
         return Err(js_error(Error::new("routing", "missing: pass [{ radii: [...], signs: [...] }, ...], one entry per tendon")));
     }
@@ -683,8 +683,8 @@ fn routing(v: JsValue) -> Result<Routing, JsError> {
 /// entry per tendon; radius 0 = the tendon does not pass that joint; the driving pulley is on
 /// joint 1): `x_k = sum_i sign_ki r_ki q_i`, pulley angle `x_k / r_k1`.
 #[wasm_bindgen(js_name = tendonMap, unchecked_return_type = "TendonMap")]
-pub fn tendon_map(#[wasm_bindgen(unchecked_param_type = r#"TendonRouting"#)] routing_value: JsValue, #[wasm_bindgen(unchecked_param_type = r#"ArrayLike<number>"#)] q: JsValue) -> Result<JsValue, JsError> {
-    let r = routing(routing_value)?;
+pub fn tendon_map(#[wasm_bindgen(unchecked_param_type = r#"TendonRouting"#)] routing: JsValue, #[wasm_bindgen(unchecked_param_type = r#"ArrayLike<number>"#)] q: JsValue) -> Result<JsValue, JsError> {
+    let r = read_routing(routing)?;
     let q = numbers("q", &q).map_err(js_error)?;
     let (x, a) = r.map(&q).map_err(js_error)?;
     Ok(object(&[("displacements", f64_array(&x).into()), ("pulleyAngles", f64_array(&a).into())]))
@@ -693,8 +693,8 @@ pub fn tendon_map(#[wasm_bindgen(unchecked_param_type = r#"TendonRouting"#)] rou
 /// The inverse of `tendonMap`: joint angles (Float64Array(n)) from driving-pulley angles (m
 /// numbers). Throws if the routing cannot determine the joints, or the angles are inconsistent.
 #[wasm_bindgen(js_name = tendonInverse)]
-pub fn tendon_inverse(#[wasm_bindgen(unchecked_param_type = r#"TendonRouting"#)] routing_value: JsValue, #[wasm_bindgen(unchecked_param_type = r#"ArrayLike<number>"#)] pulley_angles: JsValue) -> Result<Float64Array, JsError> {
-    let r = routing(routing_value)?;
+pub fn tendon_inverse(#[wasm_bindgen(unchecked_param_type = r#"TendonRouting"#)] routing: JsValue, #[wasm_bindgen(unchecked_param_type = r#"ArrayLike<number>"#)] pulley_angles: JsValue) -> Result<Float64Array, JsError> {
+    let r = read_routing(routing)?;
     let a = numbers("pulleyAngles", &pulley_angles).map_err(js_error)?;
     Ok(f64_array(&r.inverse(&a).map_err(js_error)?))
 }
@@ -702,8 +702,8 @@ pub fn tendon_inverse(#[wasm_bindgen(unchecked_param_type = r#"TendonRouting"#)]
 /// `{ tendons, joints, rank, solvable, tensionControllable: bool | null, tensions:
 /// Float64Array | null, reason }` (throws only for malformed routings).
 #[wasm_bindgen(js_name = tendonValidate, unchecked_return_type = "TendonReport")]
-pub fn tendon_validate(#[wasm_bindgen(unchecked_param_type = r#"TendonRouting"#)] routing_value: JsValue) -> Result<JsValue, JsError> {
-    let r = routing(routing_value)?.validate();
+pub fn tendon_validate(#[wasm_bindgen(unchecked_param_type = r#"TendonRouting"#)] routing: JsValue) -> Result<JsValue, JsError> {
+    let r = read_routing(routing)?.validate();
     Ok(object(&[
         ("tendons", (r.tendons as f64).into()),
         ("joints", (r.joints as f64).into()),
@@ -717,8 +717,8 @@ pub fn tendon_validate(#[wasm_bindgen(unchecked_param_type = r#"TendonRouting"#)
 
 /// The structure matrix B (m x n, column-major, `B[k][i] = sign_ki r_ki`).
 #[wasm_bindgen(js_name = tendonStructureMatrix)]
-pub fn tendon_structure_matrix(#[wasm_bindgen(unchecked_param_type = r#"TendonRouting"#)] routing_value: JsValue) -> Result<Float64Array, JsError> {
-    Ok(f64_array(routing(routing_value)?.structure_matrix().as_slice()))
+pub fn tendon_structure_matrix(#[wasm_bindgen(unchecked_param_type = r#"TendonRouting"#)] routing: JsValue) -> Result<Float64Array, JsError> {
+    Ok(f64_array(read_routing(routing)?.structure_matrix().as_slice()))
 }
 
 // ---------------------------------------------------------------------------------------------
