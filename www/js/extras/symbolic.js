@@ -109,7 +109,7 @@ export function createSymbolic(core, { presets, onArm }) {
     const desc = robot.description();
     robot.free();
     const e = apply(desc, `the preset ${name}`, name);
-    if (e) return;
+    if (e) { say(err, `${e} — the matrices shown are still those of ${state.desc?.name ?? 'the last arm'}.`); return; }
     text.value = formatDescription(desc);
     text.removeAttribute('aria-invalid');
     if (!keepMessage) say(err, '');
