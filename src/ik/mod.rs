@@ -248,11 +248,12 @@ impl ClosedForm {
     /// Recognises the arm; the error says which condition failed for each family.
     pub fn new(robot: &Robot) -> Result<ClosedForm> {
         let home = geometry::Home::of(robot);
-        let planar = match planar::Planar::new(robot, &home) {
-            Ok(p) => return Ok(ClosedForm::Planar(p)),
-            Err(e) => e,
-        };
         if robot.dof() != 6 {
+            // planar arms have at most four joints (three revolute, one slider)
+            let planar = match planar::Planar::new(robot, &home) {
+                Ok(p) => return Ok(ClosedForm::Planar(p)),
+                Err(e) => e,
+            };
             return Err(Error::new(
                 "robot",
                 format!(
@@ -261,17 +262,38 @@ impl ClosedForm {
                 ),
             ));
         }
-        let wrist = match spherical_wrist::SphericalWrist::new(&home) {
-            Ok(s) => return Ok(ClosedForm::SphericalWrist(s)),
-            Err(e) => e,
-        };
-        let par = match parallel_axes::ParallelAxes::new(&home) {
-            Ok(p) => return Ok(ClosedForm::ParallelAxes(p)),
-            Err(e) => e,
+        // try the likelier family first: a failed recognition formats its reason, which costs
+        let ax = &home.axes;
+        if ax.len() != 6 {
+            return Err(Error::new("robot", "could not read the joint axes"));
+        }
+        let parallel_234 = geometry::parallel(&ax[1].dir, &ax[2].dir) && geometry::parallel(&ax[1].dir, &ax[3].dir);
+        let try_wrist = || spherical_wrist::SphericalWrist::new(&home).map(ClosedForm::SphericalWrist);
+        let try_par = || parallel_axes::ParallelAxes::new(&home).map(ClosedForm::ParallelAxes);
+        let (wrist_err, par_err) = if parallel_234 {
+            let p = match try_par() {
+                Ok(cf) => return Ok(cf),
+                Err(e) => e,
+            };
+            let w = match try_wrist() {
+                Ok(cf) => return Ok(cf),
+                Err(e) => e,
+            };
+            (w, p)
+        } else {
+            let w = match try_wrist() {
+                Ok(cf) => return Ok(cf),
+                Err(e) => e,
+            };
+            let p = match try_par() {
+                Ok(cf) => return Ok(cf),
+                Err(e) => e,
+            };
+            (w, p)
         };
         Err(Error::new(
             "robot",
-            format!("no closed form for this 6-joint arm: spherical wrist: {wrist}; three parallel axes: {par}; use ikine (numerical)"),
+            format!("no closed form for this 6-joint arm: spherical wrist: {wrist_err}; three parallel axes: {par_err}; use ikine (numerical)"),
         ))
     }
 
