@@ -458,6 +458,13 @@ await check('workspace: Puma cloud with legend; planar 2R as a filled region; th
   assert(/crosses/.test(legend) && /size/.test(legend), 'the legend does not name a cue besides colour');
   await settle(page);
   await page.locator('#sec-workspace').screenshot({ path: path.join(shots, 'extras-workspace-puma.png') });
+  const all = await colouredPixels(page, 'ws-canvas');
+  await page.check('#ws-singular-only');
+  await settle(page);
+  const few = await colouredPixels(page, 'ws-canvas');
+  assert(few > 50 && few < all / 2, `near-singular only: ${few} of ${all} coloured pixels`);
+  await page.locator('#sec-workspace').screenshot({ path: path.join(shots, 'extras-workspace-puma-singular.png') });
+  await page.uncheck('#ws-singular-only');
   await page.selectOption('#ws-preset', 'preset:planar2');
   s = await page.evaluate(() => { const w = window.__extras.sections.workspace.state; return { planar: w.planar, mode: document.getElementById('ws-view').value, cells: w.grid && w.grid.cells.filter((c) => c).length }; });
   assert(s.planar && s.mode === 'xy' && s.cells > 100, JSON.stringify(s));

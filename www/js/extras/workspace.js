@@ -137,9 +137,11 @@ export function createWorkspace(core, { presets, customArms, deltaParams }) {
       }
     }
     const pts = s.points, mm = s.manipulability, max = state.max || 1;
+    const singularOnly = $('ws-singular-only').checked;
     for (const k of state.order) {
-      const p = pr.project([pts[3 * k], pts[3 * k + 1], pts[3 * k + 2]]);
       const t = mm[k] / max;
+      if (singularOnly && t >= SINGULAR_FRACTION) continue;
+      const p = pr.project([pts[3 * k], pts[3 * k + 1], pts[3 * k + 2]]);
       if (t < SINGULAR_FRACTION) {
         ctx.strokeStyle = css(scaleColour(t), 0.95);
         ctx.lineWidth = 1.3;
@@ -176,6 +178,7 @@ export function createWorkspace(core, { presets, customArms, deltaParams }) {
   sel.addEventListener('change', () => compute(true));
   countSel.addEventListener('change', () => compute(false));
   viewSel.addEventListener('change', () => { controls.reset(undefined, undefined, viewSel.value); });
+  $('ws-singular-only').addEventListener('change', view.redraw);
   $('ws-resample').addEventListener('click', () => { state.seed++; compute(false); });
   sel.value = 'preset:puma560';
   compute(true);
