@@ -22,8 +22,8 @@ if (!fs.existsSync(path.join(site, 'pkg/armature.js'))) {
   process.exit(1);
 }
 
-const PORT = 8100 + Math.floor(Math.random() * 800);
-const server = await serve(site, PORT);
+const server = await serve(site, 0); // port 0: the system picks a free one (other engineers serve too)
+const PORT = server.address().port;
 const BASE = `http://127.0.0.1:${PORT}/extras.html`;
 const browser = await chromium.launch({
   executablePath: '/usr/bin/chromium',
