@@ -353,6 +353,21 @@ fn prismatic_and_wide_range_joints_keep_their_true_values() {
 }
 
 #[test]
+fn a_heavily_weighted_joint_moves_less_on_a_redundant_arm() {
+    let r = preset("panda").unwrap();
+    let q0 = vec![0.1, -0.3, 0.2, -2.2, 0.1, 2.0, 0.7];
+    let mut q1 = q0.clone();
+    q1[0] += 0.15;
+    q1[3] += 0.1;
+    let t = r.fkine(&q1).unwrap();
+    let free = r.ikine(&t, &IkOptions { q0: Some(q0.clone()), ..Default::default() }).unwrap();
+    let held = r.ikine(&t, &IkOptions { q0: Some(q0.clone()), weights: Some(vec![100.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0]), ..Default::default() }).unwrap();
+    assert!(free.success && held.success && held.restarts == 0);
+    assert!(pose_diff(&r.fkine(&held.q).unwrap(), &t) < 1e-9);
+    assert!((held.q[0] - q0[0]).abs() < (free.q[0] - q0[0]).abs(), "joint 1 moved {} weighted, {} unweighted", held.q[0] - q0[0], free.q[0] - q0[0]);
+}
+
+#[test]
 fn options_are_validated_with_their_names() {
     let r = preset("puma560").unwrap();
     let t = r.fkine(&[0.0; 6]).unwrap();

@@ -83,6 +83,12 @@ pub(crate) fn perp(v: &Vector3<f64>, k: &Vector3<f64>) -> Vector3<f64> {
     v - k * k.dot(v)
 }
 
+/// A unit vector perpendicular to unit `k`.
+pub(crate) fn any_perpendicular(k: &Vector3<f64>) -> Vector3<f64> {
+    let trial = if k.x.abs() < 0.9 { Vector3::x() } else { Vector3::y() };
+    perp(&trial, k).normalize()
+}
+
 /// True if unit directions `a` and `b` are parallel or antiparallel.
 pub(crate) fn parallel(a: &Vector3<f64>, b: &Vector3<f64>) -> bool {
     a.cross(b).norm() < GEOMETRY_TOLERANCE

@@ -203,13 +203,9 @@ pub(crate) fn reach(robot: &Robot, target: &Vector3<f64>) -> (f64, f64) {
     if first.prismatic {
         // a slider at the base moves the shoulder itself: distance along its axis is free
         let d = target - shoulder;
-        return (perp_norm(&d, &first.dir), total);
+        return (geometry::perp(&d, &first.dir).norm(), total);
     }
     ((target - shoulder).norm(), total)
-}
-
-fn perp_norm(v: &Vector3<f64>, k: &Vector3<f64>) -> f64 {
-    geometry::perp(v, k).norm()
 }
 
 /// A closed-form solver recognised from a robot's joint axes.

@@ -13,8 +13,8 @@
 //! by where the axis-5/6 point lies relative to joint 1's axis; `elbow up` / `elbow down` by axis
 //! 3 relative to the line from axis 2 to axis 4; `no flip` when `(z4 x z5) . z6 >= 0`.
 
-use super::geometry::{intersection, line_distance, move_point, parallel, perp, rot, sp1, sp3_planar, sp4, Home, HomeAxis, GEOMETRY_TOLERANCE};
-use super::planar::{any_perpendicular, transform_point};
+use super::geometry::{any_perpendicular, intersection, line_distance, move_point, parallel, perp, rot, sp1, sp3_planar, sp4, Home, HomeAxis, GEOMETRY_TOLERANCE};
+use crate::transform::transform_point;
 use super::spherical_wrist::{elbow_label, flip_coefficients, forward_direction, side_label};
 use super::Candidate;
 use crate::error::{Error, Result};

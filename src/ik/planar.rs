@@ -13,10 +13,11 @@
 //! Branch: `"elbow up"` when, looking down joint 1's axis, the elbow lies on the
 //! counter-clockwise side of the line from joint 1's axis to the wrist point.
 
-use super::geometry::{move_point, parallel, perp, rot, sp1, sp3_planar, Home, HomeAxis};
+use super::geometry::{any_perpendicular, move_point, parallel, perp, rot, sp1, sp3_planar, Home, HomeAxis};
 use super::Candidate;
 use crate::chain::Robot;
 use crate::error::{Error, Result};
+use crate::transform::transform_point;
 use nalgebra::{Matrix4, Vector3};
 
 /// A recognised planar arm.
@@ -114,15 +115,4 @@ impl Planar {
             out.push(Candidate { q, branch: ["", if up { "elbow up" } else { "elbow down" }, ""] });
         }
     }
-}
-
-/// A unit vector perpendicular to unit `k`.
-pub(crate) fn any_perpendicular(k: &Vector3<f64>) -> Vector3<f64> {
-    let trial = if k.x.abs() < 0.9 { Vector3::x() } else { Vector3::y() };
-    perp(&trial, k).normalize()
-}
-
-/// `T p` for a 4x4 and a point.
-pub(crate) fn transform_point(t: &Matrix4<f64>, p: &Vector3<f64>) -> Vector3<f64> {
-    t.fixed_view::<3, 3>(0, 0) * p + t.fixed_view::<3, 1>(0, 3)
 }

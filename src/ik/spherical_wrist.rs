@@ -21,8 +21,8 @@
 //! - `no flip` when `(z4 x z5) . z6 >= 0` for the world directions of axes 4, 5, 6 (the sign of
 //!   sin(q5) on a wrist that is singular at q5 = 0), `flip` otherwise.
 
-use super::geometry::{intersection, line_distance, move_point, parallel, perp, rotv, sp1, sp1_cs, sp2_cs, sp3, sp3_planar, sp4, Home, HomeAxis, GEOMETRY_TOLERANCE};
-use super::planar::{any_perpendicular, transform_point};
+use super::geometry::{any_perpendicular, intersection, line_distance, move_point, parallel, perp, rotv, sp1, sp1_cs, sp2_cs, sp3, sp3_planar, sp4, Home, HomeAxis, GEOMETRY_TOLERANCE};
+use crate::transform::transform_point;
 use super::Candidate;
 use crate::error::{Error, Result};
 use nalgebra::{Matrix3, Matrix4, Vector3};
