@@ -163,6 +163,27 @@ fn arms_without_a_closed_form_are_told_which_condition_failed() {
 }
 
 #[test]
+fn closed_form_at_singular_configurations_still_reproduces_the_target() {
+    // qz: the Puma's wrist is singular (q5 = 0, axes 4 and 6 in line); qr: also the elbow
+    let r = preset("puma560").unwrap();
+    for name in ["qz", "qr", "qn", "qs"] {
+        let q = r.configuration(name).unwrap().to_vec();
+        let t = r.fkine(&q).unwrap();
+        let sols = r.ikine_all(&t, Some(&q)).unwrap();
+        assert!(!sols.is_empty(), "{name}");
+        for s in &sols {
+            assert!(s.q.iter().all(|v| v.is_finite()));
+            assert!(pose_diff(&r.fkine(&s.q).unwrap(), &t) < 1e-9, "{name}: {:?}", s.q);
+        }
+    }
+    let ur = preset("ur5").unwrap();
+    let t = ur.fkine(&[0.0; 6]).unwrap();
+    for s in ur.ikine_all(&t, None).unwrap() {
+        assert!(pose_diff(&ur.fkine(&s.q).unwrap(), &t) < 1e-9);
+    }
+}
+
+#[test]
 fn closed_form_out_of_reach_is_empty_not_an_error() {
     let r = preset("puma560").unwrap();
     let mut t = r.fkine(&[0.0; 6]).unwrap();
