@@ -415,30 +415,34 @@ fn nr(w: &mut Work, q: &mut [f64], trial: &mut [f64], mut budget: Budget) -> Att
         }
         w.back(&y);
         let longest = w.dq.iter().fold(0.0_f64, |m, d| m.max(d.abs()));
-        let mut s = if longest > 1.0 { 1.0 / longest } else { 1.0 };
+        let s = if longest > 1.0 { 1.0 / longest } else { 1.0 };
         if dropped || longest > 1.0 {
             a.damped += 1;
         }
-        let mut accepted = false;
-        w.save();
-        for _ in 0..10 {
-            w.step(q, s, trial);
-            let new_cost = w.eval(trial);
-            if new_cost < cost {
-                q.copy_from_slice(trial);
-                cost = new_cost;
-                accepted = true;
-                break;
-            }
-            w.restore(cost);
-            s *= 0.5;
-        }
-        if !accepted {
-            break;
+        match backtrack(w, q, trial, cost, s, 10) {
+            Some(c) => cost = c,
+            None => break,
         }
     }
     a.converged = w.converged();
     a
+}
+
+/// Takes the step `q + s dq` (dq in `w.dq`), halving `s` up to `tries` times until the cost falls
+/// below `cost`; returns the new cost, or `None` (q and `w` unchanged) if no step lowered it.
+fn backtrack(w: &mut Work, q: &mut [f64], trial: &mut [f64], cost: f64, mut s: f64, tries: usize) -> Option<f64> {
+    w.save();
+    for _ in 0..tries {
+        w.step(q, s, trial);
+        let new_cost = w.eval(trial);
+        if new_cost < cost {
+            q.copy_from_slice(trial);
+            return Some(new_cost);
+        }
+        w.restore(cost);
+        s *= 0.5;
+    }
+    None
 }
 
 fn jt(w: &mut Work, q: &mut [f64], trial: &mut [f64], max_it: usize) -> Attempt {
@@ -456,24 +460,10 @@ fn jt(w: &mut Work, q: &mut [f64], trial: &mut [f64], max_it: usize) -> Attempt 
         if den < 1e-300 {
             break;
         }
-        let mut s = e.dot(&jje) / den;
         w.back(&e);
-        let mut accepted = false;
-        w.save();
-        for _ in 0..6 {
-            w.step(q, s, trial);
-            let new_cost = w.eval(trial);
-            if new_cost < cost {
-                q.copy_from_slice(trial);
-                cost = new_cost;
-                accepted = true;
-                break;
-            }
-            w.restore(cost);
-            s *= 0.5;
-        }
-        if !accepted {
-            break;
+        match backtrack(w, q, trial, cost, e.dot(&jje) / den, 6) {
+            Some(c) => cost = c,
+            None => break,
         }
     }
     a.converged = w.converged();
