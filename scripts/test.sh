@@ -26,7 +26,15 @@ scripts/build.sh nodejs
 node "$shared/checks/vectors.js" "$root/target/pkg-node/armature.js" "$shared/vectors"
 
 step "node: API tests through the generated JS"
-for t in tests/node/*.test.cjs; do node "$t"; done
+node tests/node/api.test.cjs target/pkg-node/armature.js
+node tests/node/ik.test.cjs target/pkg-node/armature.js
+node tests/node/extras.test.cjs target/pkg-node-extras/armature.js
+node tests/node/api.test.cjs target/pkg-node-extras/armature.js  # the extras build keeps the core API
+
+step "size: the lean package's wasm, gzipped (budget 150 KiB)"
+size=$(gzip -9 -c target/pkg-node/armature_bg.wasm | wc -c)
+echo "lean: $size bytes; with extras: $(gzip -9 -c target/pkg-node-extras/armature_bg.wasm | wc -c) bytes"
+if [ "$size" -gt 153600 ]; then echo "the lean package is over 150 KiB gzipped" >&2; exit 1; fi
 
 step "browser: the page in headless Chromium"
 scripts/build.sh web

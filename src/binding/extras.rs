@@ -106,7 +106,7 @@ pub fn symbolic_fkine(#[wasm_bindgen(unchecked_param_type = r#"RobotDescription"
     if description.is_undefined() || description.is_null() {
         return Err(js_error(Error::new("description", "missing: pass a robot description object (or call robot.symbolicFkine())")));
     }
-    let v: serde_json::Value = serde_wasm_bindgen::from_value(description).map_err(|e| js_error(Error::new("description", format!("is not a plain JSON-like object: {e}"))))?;
+    let v = super::json_value("description", &description).map_err(js_error)?;
     let robot = crate::chain::Robot::from_value(&v).map_err(js_error)?;
     symbolic_out(&symbolic::symbolic_fkine(&robot).map_err(js_error)?)
 }
@@ -362,7 +362,7 @@ fn params_value(arg: &str, v: JsValue, allowed: &[&str]) -> Result<serde_json::V
     if v.is_undefined() || v.is_null() {
         return Ok(serde_json::Value::Object(Default::default()));
     }
-    let value: serde_json::Value = serde_wasm_bindgen::from_value(v).map_err(|e| js_error(Error::new(arg, format!("must be a plain object: {e}"))))?;
+    let value = super::json_value(arg, &v).map_err(js_error)?;
     let o = value.as_object().ok_or_else(|| js_error(Error::new(arg, "must be an object")))?;
     if let Some(k) = o.keys().find(|k| !allowed.contains(&k.as_str())) {
         return Err(js_error(Error::new(k.as_str(), format!("unknown parameter (want {})", allowed.join(", ")))));
@@ -674,7 +674,7 @@ fn read_routing(v: JsValue) -> Result<Routing, JsError> {
     if v.is_undefined() || v.is_null() {
         return Err(js_error(Error::new("routing", "missing: pass [{ radii: [...], signs: [...] }, ...], one entry per tendon")));
     }
-    let value: serde_json::Value = serde_wasm_bindgen::from_value(v).map_err(|e| js_error(Error::new("routing", format!("must be plain data: {e}"))))?;
+    let value = super::json_value("routing", &v).map_err(js_error)?;
     Routing::from_value(&value).map_err(js_error)
 }
 

@@ -55,6 +55,16 @@ export function armatureCopyOut(memory, ptr, len) {
   for (let i = 0; i < len; i++) out[i] = heap[at + i];
   return out;
 }
+export function armaturePlain(v) {
+  if (ArrayBuffer.isView(v)) return Array.from(v);
+  if (Array.isArray(v)) return v.map(armaturePlain);
+  if (v !== null && typeof v === 'object') {
+    const o = {};
+    for (const k of Object.keys(v)) o[k] = armaturePlain(v[k]);
+    return o;
+  }
+  return v;
+}
 export function armatureReadInto(src, memory, ptr, len) {
   if (src === null || typeof src !== 'object' || typeof src.length !== 'number') return -1;
   if (src.length !== len) return src.length;
@@ -70,6 +80,8 @@ export function armatureReadInto(src, memory, ptr, len) {
 extern "C" {
     #[wasm_bindgen::prelude::wasm_bindgen(js_name = armatureCopyOut)]
     fn copy_out(memory: &wasm_bindgen::JsValue, ptr: *const f64, len: usize) -> js_sys::Float64Array;
+    #[wasm_bindgen::prelude::wasm_bindgen(js_name = armaturePlain)]
+    fn plain(v: &wasm_bindgen::JsValue) -> wasm_bindgen::JsValue;
     #[wasm_bindgen::prelude::wasm_bindgen(js_name = armatureReadInto)]
     fn read_into(src: &wasm_bindgen::JsValue, memory: &wasm_bindgen::JsValue, ptr: *mut f64, len: usize) -> i32;
 }
@@ -77,6 +89,13 @@ extern "C" {
 thread_local! {
     // The Memory object stays the same when memory grows (only its buffer changes).
     static MEMORY: wasm_bindgen::JsValue = wasm_bindgen::memory();
+}
+
+/// A JS object (a description, parameters, a routing) as a JSON value, with typed arrays read as
+/// arrays (the contract accepts any array-like of numbers). NaN and infinities become `null`,
+/// which the readers refuse as "not a finite number". The error names `arg`.
+pub(crate) fn json_value(arg: &str, v: &wasm_bindgen::JsValue) -> Result<serde_json::Value, crate::error::Error> {
+    serde_wasm_bindgen::from_value(plain(v)).map_err(|e| crate::error::Error::new(arg, format!("is not plain JSON-like data: {e}")))
 }
 
 /// A `Float64Array` copy of `values`.

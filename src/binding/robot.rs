@@ -52,8 +52,7 @@ impl JsRobot {
         if description.is_undefined() || description.is_null() {
             return Err(js_error(Error::new("description", "missing: pass an object with convention and links")));
         }
-        let v: serde_json::Value = serde_wasm_bindgen::from_value(description)
-            .map_err(|e| js_error(Error::new("description", format!("is not a plain JSON-like object: {e}"))))?;
+        let v = super::json_value("description", &description).map_err(js_error)?;
         Ok(JsRobot::from_core(CoreRobot::from_value(&v).map_err(js_error)?))
     }
 

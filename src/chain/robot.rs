@@ -144,7 +144,7 @@ impl Robot {
     }
 
     /// [`Robot::chain_into`] with a hook at each joint axis as well.
-    #[inline]
+    #[inline(always)]
     pub(crate) fn chain_joints_into(
         &self,
         q: &[f64],

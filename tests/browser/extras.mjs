@@ -17,8 +17,8 @@ const root = path.resolve(here, '../..');
 const site = path.resolve(process.env.ARMATURE_SITE || path.join(root, 'www'));
 const shots = path.join(here, 'screenshots');
 fs.mkdirSync(shots, { recursive: true });
-if (!fs.existsSync(path.join(site, 'pkg/armature.js'))) {
-  console.error(`${site}/pkg/armature.js is missing: build the wasm package first (scripts/build.sh web)`);
+if (!fs.existsSync(path.join(site, 'pkg-extras/armature.js'))) {
+  console.error(`${site}/pkg-extras/armature.js is missing: build the wasm package first (scripts/build.sh web)`);
   process.exit(1);
 }
 
@@ -88,7 +88,7 @@ let coreMissing = [];
 await check('every section starts (no section reports a failure)', async () => {
   const { errors, missing } = await page.evaluate(() => ({ errors: window.__extras.errors, missing: window.__extras.missing }));
   coreMissing = missing;
-  assert(missing.length === 0, `the core package lacks ${missing.join(', ')} (stale pkg/? rebuild it)`);
+  assert(missing.length === 0, `the core package lacks ${missing.join(', ')} (stale pkg-extras/? rebuild it)`);
   assert(errors.length === 0, `section errors: ${errors.join('; ')}`);
   const started = await page.evaluate(() => Object.entries(window.__extras.sections).filter(([, v]) => v).map(([k]) => k));
   for (const s of ['symbolic', 'delta', 'fivebar', 'counts', 'frames', 'tendon', 'workspace']) assert(started.includes(s), `section ${s} did not start (started: ${started})`);
@@ -97,7 +97,7 @@ await check('every section starts (no section reports a failure)', async () => {
 
 if (coreMissing.length) {
   // the sections that need them are disabled: every further check would only time out
-  console.log(`\nextras.mjs: stopped — the wasm package in ${site}/pkg is missing parts of the API the page needs`);
+  console.log(`\nextras.mjs: stopped — the wasm package in ${site}/pkg-extras is missing parts of the API the page needs`);
   await browser.close();
   server.close();
   process.exit(1);

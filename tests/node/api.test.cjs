@@ -97,6 +97,12 @@ for (const name of pkg.Robot.presets()) {
   }
 }
 
+// typed arrays are array-likes everywhere, also inside a description
+const I4 = new Float64Array([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0.1, 0.2, 0.3, 1]);
+const typed = new pkg.Robot({ convention: 'standard', links: [{ joint: 'R', a: 1, qlim: new Float64Array([-1, 1]) }], base: I4, tool: I4 });
+assert.ok(maxdiff(typed.fkine([0]).subarray(12, 15), [1.2, 0.4, 0.6]) < 1e-15); checks++;
+throwsNaming(() => new pkg.Robot({ convention: 'standard', links: [{}], base: new Float64Array([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, NaN, 0, 0, 1]) }), 'base', 'NaN inside a typed base');
+
 // Puma 560 golden values (roboticstoolbox-python): fkine(qn) position and manipulability
 const qn = puma.configurations().qn;
 const T = puma.fkine(qn);

@@ -1,7 +1,8 @@
 // The "beyond the serial arm" page: loads the wasm core, then starts each section. A section that
 // fails to start (or whose core API is missing from this build) says so in place; the others run.
 
-import init, * as core from '../../pkg/armature.js';
+// The extras build: the lean package in pkg/ (what course pages load) leaves these modules out.
+import init, * as core from '../../pkg-extras/armature.js';
 import { createSymbolic } from './symbolic.js';
 import { createDelta } from './delta.js';
 import { createFiveBar } from './fivebar.js';
