@@ -78,8 +78,9 @@ pub struct IkReport {
 }
 
 /// The pose error `[p_t - p; log(R_t R^T)]` (world frame) between a 4x4 `t` (column-major, 16)
-/// and a target split into rotation and position.
-#[inline]
+/// and a target split into rotation and position. (Always inlined: it runs once per solver
+/// iteration, and the package may be built for size.)
+#[inline(always)]
 pub(crate) fn pose_error(t: &[f64; 16], rt: &Matrix3<f64>, pt: &Vector3<f64>) -> [f64; 6] {
     let r = Matrix3::new(t[0], t[4], t[8], t[1], t[5], t[9], t[2], t[6], t[10]);
     let re = rt * r.transpose();
@@ -88,6 +89,7 @@ pub(crate) fn pose_error(t: &[f64; 16], rt: &Matrix3<f64>, pt: &Vector3<f64>) ->
 }
 
 /// The rotation vector (axis times angle, angle in [0, pi]) of a rotation matrix; exact near pi too.
+#[inline(always)]
 pub(crate) fn rotation_vector(r: &Matrix3<f64>) -> Vector3<f64> {
     let v = Vector3::new(r[(2, 1)] - r[(1, 2)], r[(0, 2)] - r[(2, 0)], r[(1, 0)] - r[(0, 1)]) * 0.5;
     let c = ((r.trace() - 1.0) * 0.5).clamp(-1.0, 1.0);

@@ -215,6 +215,7 @@ impl<'a> Work<'a> {
     }
 
     /// Pose, Jacobian and error at q; returns the cost `|e|^2 / 2`.
+    #[inline(always)]
     fn eval(&mut self, q: &[f64]) -> f64 {
         self.robot.fkine_jacob0_into(q, &mut self.t, &mut self.j);
         self.raw = pose_error(&self.t, &self.rt, &self.pt);
@@ -256,21 +257,32 @@ impl<'a> Work<'a> {
 
     /// `J W^-1 J^T` (6x6); rows dropped by the mask get a unit diagonal so that the system stays
     /// regular without affecting the step (their error and Jacobian rows are zero).
+    #[inline(always)]
     fn jwjt(&self) -> Matrix6<f64> {
-        let mut a = Matrix6::zeros();
+        // the upper triangle by plain loops, then mirrored: the package may be built for size
+        // (opt-level "s"), where the generic outer product is not unrolled
+        let mut u = [0.0; 36];
         for (c, iw) in self.j.chunks_exact(6).zip(&self.inv_w) {
-            let v = Vector6::from_column_slice(c);
-            a += (v * v.transpose()) * *iw;
-        }
-        for i in 0..6 {
-            if self.mask[i] == 0.0 {
-                a[(i, i)] = 1.0;
+            for r in 0..6 {
+                let x = c[r] * iw;
+                for k in r..6 {
+                    u[6 * k + r] += x * c[k];
+                }
             }
         }
-        a
+        for k in 0..6 {
+            for r in k + 1..6 {
+                u[6 * k + r] = u[6 * r + k];
+            }
+            if self.mask[k] == 0.0 {
+                u[7 * k] = 1.0;
+            }
+        }
+        Matrix6::from_column_slice(&u)
     }
 
     /// `dq = W^-1 J^T y`.
+    #[inline(always)]
     fn back(&mut self, y: &Vector6<f64>) {
         for ((d, c), iw) in self.dq.iter_mut().zip(self.j.chunks_exact(6)).zip(&self.inv_w) {
             *d = iw * (c[0] * y[0] + c[1] * y[1] + c[2] * y[2] + c[3] * y[3] + c[4] * y[4] + c[5] * y[5]);
