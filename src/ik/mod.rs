@@ -255,8 +255,9 @@ impl ClosedForm {
             return Err(Error::new(
                 "robot",
                 format!(
-                    "no closed form for this {}-joint arm: closed forms cover planar arms ({planar}) and 6-joint arms with a spherical wrist or three consecutive parallel axes; use ikine (numerical)",
-                    robot.dof()
+                    "no closed form for this {}-joint arm: closed forms cover planar arms ({}) and 6-joint arms with a spherical wrist or three consecutive parallel axes; use ikine (numerical)",
+                    robot.dof(),
+                    planar.message
                 ),
             ));
         }
@@ -291,7 +292,7 @@ impl ClosedForm {
         };
         Err(Error::new(
             "robot",
-            format!("no closed form for this 6-joint arm: spherical wrist: {wrist_err}; three parallel axes: {par_err}; use ikine (numerical)"),
+            format!("no closed form for this 6-joint arm: spherical wrist: {}; three parallel axes: {}; use ikine (numerical)", wrist_err.message, par_err.message),
         ))
     }
 
