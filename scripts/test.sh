@@ -29,11 +29,13 @@ step "node: API tests through the generated JS"
 node tests/node/api.test.cjs target/pkg-node/armature.js
 node tests/node/ik.test.cjs target/pkg-node/armature.js
 node tests/node/extras.test.cjs target/pkg-node-extras/armature.js
-node tests/node/api.test.cjs target/pkg-node-extras/armature.js  # the extras build keeps the core API
+node tests/node/api.test.cjs target/pkg-node-extras/armature.js  # the full build keeps the core API
+node tests/node/ik.test.cjs target/pkg-node-extras/armature.js
+node "$shared/checks/vectors.js" "$root/target/pkg-node-extras/armature.js" "$shared/vectors"
 
 step "size: the lean package's wasm, gzipped (budget 150 KiB)"
 size=$(gzip -9 -c target/pkg-node/armature_bg.wasm | wc -c)
-echo "lean: $size bytes; with extras: $(gzip -9 -c target/pkg-node-extras/armature_bg.wasm | wc -c) bytes"
+echo "lean: $size bytes; full (extras, opt-level 3): $(gzip -9 -c target/pkg-node-extras/armature_bg.wasm | wc -c) bytes"
 if [ "$size" -gt 153600 ]; then echo "the lean package is over 150 KiB gzipped" >&2; exit 1; fi
 
 step "browser: the page in headless Chromium"

@@ -358,7 +358,19 @@ impl ClosedForm {
             }
         }
         if let Some(cur) = current {
-            out.sort_by(|a, b| joint_distance(&a.q, cur, weights).total_cmp(&joint_distance(&b.q, cur, weights)));
+            // at most 8 solutions: an insertion sort, stable (the standard library's stable sort
+            // costs ~28 KB of wasm)
+            let key: Vec<f64> = out.iter().map(|s| joint_distance(&s.q, cur, weights)).collect();
+            let mut order: Vec<usize> = (0..out.len()).collect();
+            for i in 1..order.len() {
+                let mut k = i;
+                while k > 0 && key[order[k - 1]] > key[order[k]] {
+                    order.swap(k - 1, k);
+                    k -= 1;
+                }
+            }
+            let mut sorted: Vec<Option<IkSolution>> = out.into_iter().map(Some).collect();
+            out = order.iter().filter_map(|&i| sorted[i].take()).collect();
         }
         out
     }
