@@ -3,6 +3,7 @@
 // instance keeps answering correctly. usage: node tests/node/api.test.cjs [path/to/armature.js]
 'use strict';
 const assert = require('assert');
+const { assertThrowsNaming } = require('./expect-error.cjs');
 const path = require('path');
 const fs = require('fs');
 const pkg = require(process.argv[2] ? path.resolve(process.argv[2]) : path.join(__dirname, '../../target/pkg-node/armature.js'));
@@ -14,12 +15,7 @@ const cm = (M) => { const o = []; for (let j = 0; j < M[0].length; j++) for (let
 const maxdiff = (a, b) => { assert.strictEqual(a.length, b.length); let m = 0; for (let i = 0; i < a.length; i++) m = Math.max(m, Math.abs(a[i] - b[i])); return m; };
 
 function throwsNaming(fn, arg, what) {
-  let err = null;
-  try { fn(); } catch (e) { err = e; }
-  assert.ok(err, `${what}: expected an Error naming ${arg}`);
-  assert.ok(err instanceof Error, `${what}: threw a non-Error ${err}`);
-  assert.ok(!(err instanceof WebAssembly.RuntimeError), `${what}: trapped: ${err.message}`);
-  assert.ok(err.message.startsWith(arg), `${what}: message "${err.message}" does not start with "${arg}"`);
+  assertThrowsNaming(fn, arg, what);
   checks++;
 }
 

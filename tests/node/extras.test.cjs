@@ -6,6 +6,7 @@
 // usage: node tests/node/extras.test.cjs [path/to/armature.js]
 'use strict';
 const assert = require('assert');
+const { assertThrowsNaming } = require('./expect-error.cjs');
 const path = require('path');
 const pkg = require(process.argv[2] ? path.resolve(process.argv[2]) : path.join(__dirname, '../../target/pkg-node/armature.js'));
 
@@ -25,12 +26,7 @@ const close = (a, b, tol, what) => {
   checks++;
 };
 function throwsNaming(fn, arg, what) {
-  let err = null;
-  try { fn(); } catch (e) { err = e; }
-  assert.ok(err, `${what}: expected an Error naming ${arg}`);
-  assert.ok(err instanceof Error, `${what}: threw a non-Error ${err}`);
-  assert.ok(!(err instanceof WebAssembly.RuntimeError), `${what}: trapped: ${err.message}`);
-  assert.ok(err.message.startsWith(arg), `${what}: message "${err.message}" does not start with "${arg}"`);
+  assertThrowsNaming(fn, arg, what);
   checks++;
 }
 // column-major 4x4 helpers

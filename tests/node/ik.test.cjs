@@ -4,6 +4,7 @@
 // usage: node tests/node/ik.test.cjs [path/to/armature.js]
 'use strict';
 const assert = require('assert');
+const { assertThrowsNaming } = require('./expect-error.cjs');
 const path = require('path');
 const pkg = require(process.argv[2] ? path.resolve(process.argv[2]) : path.join(__dirname, '../../target/pkg-node/armature.js'));
 const { Robot } = pkg;
@@ -21,11 +22,7 @@ const randomQ = (robot) => { const lim = robot.qlim(); const q = []; for (let i 
 const withinLimits = (robot, q) => { const lim = robot.qlim(); return q.every((v, i) => v >= lim[2 * i] - 1e-12 && v <= lim[2 * i + 1] + 1e-12); };
 
 function throwsNaming(fn, arg, what) {
-  let err = null;
-  try { fn(); } catch (e) { err = e; }
-  assert.ok(err, `${what}: expected an Error naming ${arg}`);
-  assert.ok(err instanceof Error && !(err instanceof WebAssembly.RuntimeError), `${what}: not a plain Error: ${err}`);
-  assert.ok(err.message.startsWith(arg), `${what}: message "${err.message}" does not start with "${arg}"`);
+  assertThrowsNaming(fn, arg, what);
   checks++;
 }
 
