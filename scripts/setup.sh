@@ -33,6 +33,6 @@ fi
 if [ "${1:-}" = "--browser" ] && [ ! -x /usr/bin/chromium ]; then
   say "installing Debian's chromium for the browser tests"
   sudo_cmd=""; [ "$(id -u)" -ne 0 ] && sudo_cmd="sudo"
-  export DEBIAN_FRONTEND=noninteractive
-  $sudo_cmd apt-get install -y chromium || { $sudo_cmd apt-get update && $sudo_cmd apt-get install -y chromium; }
+  apt="$sudo_cmd env DEBIAN_FRONTEND=noninteractive apt-get"
+  $apt install -y chromium || { $apt update && $apt install -y chromium; }
 fi
