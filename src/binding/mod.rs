@@ -45,7 +45,9 @@ pub(crate) fn js_error(e: crate::error::Error) -> JsError {
 #[wasm_bindgen::prelude::wasm_bindgen(inline_js = "
 const POOL_BYTES = 16384;
 let pool = null, used = POOL_BYTES, heap = null;
-export function armatureCopyOut(memory, ptr, len) {
+let memory = null;
+export function armatureSetMemory(m) { memory = m; }
+export function armatureCopyOut(ptr, len) {
   if (heap === null || heap.buffer !== memory.buffer) heap = new Float64Array(memory.buffer);
   const at = ptr / 8;
   if (len > 128) return heap.slice(at, at + len);
@@ -65,7 +67,7 @@ export function armaturePlain(v) {
   }
   return v;
 }
-export function armatureReadInto(src, memory, ptr, len) {
+export function armatureReadInto(src, ptr, len) {
   if (src === null || typeof src !== 'object' || typeof src.length !== 'number') return -1;
   if (src.length !== len) return src.length;
   if (!ArrayBuffer.isView(src)) {
@@ -78,17 +80,25 @@ export function armatureReadInto(src, memory, ptr, len) {
 }
 ")]
 extern "C" {
+    #[wasm_bindgen::prelude::wasm_bindgen(js_name = armatureSetMemory)]
+    fn set_memory(memory: &wasm_bindgen::JsValue);
     #[wasm_bindgen::prelude::wasm_bindgen(js_name = armatureCopyOut)]
-    fn copy_out(memory: &wasm_bindgen::JsValue, ptr: *const f64, len: usize) -> js_sys::Float64Array;
+    fn copy_out_raw(ptr: *const f64, len: usize) -> js_sys::Float64Array;
     #[wasm_bindgen::prelude::wasm_bindgen(js_name = armaturePlain)]
     fn plain(v: &wasm_bindgen::JsValue) -> wasm_bindgen::JsValue;
     #[wasm_bindgen::prelude::wasm_bindgen(js_name = armatureReadInto)]
-    fn read_into(src: &wasm_bindgen::JsValue, memory: &wasm_bindgen::JsValue, ptr: *mut f64, len: usize) -> i32;
+    fn read_into_raw(src: &wasm_bindgen::JsValue, ptr: *mut f64, len: usize) -> i32;
 }
 
-thread_local! {
-    // The Memory object stays the same when memory grows (only its buffer changes).
-    static MEMORY: wasm_bindgen::JsValue = wasm_bindgen::memory();
+/// Hands the JS helpers the wasm memory once (the Memory object stays the same when memory grows;
+/// only its buffer changes, which the helpers check).
+fn memory_ready() {
+    use std::sync::atomic::{AtomicBool, Ordering};
+    static READY: AtomicBool = AtomicBool::new(false);
+    if !READY.load(Ordering::Relaxed) {
+        set_memory(&wasm_bindgen::memory());
+        READY.store(true, Ordering::Relaxed);
+    }
 }
 
 /// A JS object (a description, parameters, a routing) as a JSON value, with typed arrays read as
@@ -100,13 +110,15 @@ pub(crate) fn json_value(arg: &str, v: &wasm_bindgen::JsValue) -> Result<serde_j
 
 /// A `Float64Array` copy of `values`.
 pub(crate) fn f64_array(values: &[f64]) -> js_sys::Float64Array {
-    MEMORY.with(|m| copy_out(m, values.as_ptr(), values.len()))
+    memory_ready();
+    copy_out_raw(values.as_ptr(), values.len())
 }
 
 /// Reads exactly `dst.len()` numbers from a JS array-like into `dst`, in one call into JS.
 /// The caller words the error (see [`ReadError`]); finiteness is checked by the caller too.
 pub(crate) fn read_numbers_into(src: &wasm_bindgen::JsValue, dst: &mut [f64]) -> Result<(), ReadError> {
-    let r = MEMORY.with(|m| read_into(src, m, dst.as_mut_ptr(), dst.len()));
+    memory_ready();
+    let r = read_into_raw(src, dst.as_mut_ptr(), dst.len());
     match r {
         -1 => Err(ReadError::NotArray),
         r if r <= -2 => Err(ReadError::NotNumber((-2 - r) as usize)),
