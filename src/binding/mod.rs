@@ -68,10 +68,10 @@ export function armaturePlain(v) {
   return v;
 }
 export function armatureReadInto(src, ptr, len) {
-  if (src === null || typeof src !== 'object' || typeof src.length !== 'number') return -1;
-  if (src.length !== len) return src.length;
+  // -1 for anything but an array-like of exactly len numbers (the caller then words the error)
+  if (src === null || typeof src !== 'object' || src.length !== len) return -1;
   if (!ArrayBuffer.isView(src)) {
-    for (let i = 0; i < len; i++) if (typeof src[i] !== 'number') return -2 - i;
+    for (let i = 0; i < len; i++) if (typeof src[i] !== 'number') return -1;
   }
   if (heap === null || heap.buffer !== memory.buffer) heap = new Float64Array(memory.buffer);
   const at = ptr / 8;
@@ -114,28 +114,12 @@ pub(crate) fn f64_array(values: &[f64]) -> js_sys::Float64Array {
     copy_out_raw(values.as_ptr(), values.len())
 }
 
-/// Reads exactly `dst.len()` numbers from a JS array-like into `dst`, in one call into JS.
-/// The caller words the error (see [`ReadError`]); finiteness is checked by the caller too.
-pub(crate) fn read_numbers_into(src: &wasm_bindgen::JsValue, dst: &mut [f64]) -> Result<(), ReadError> {
+/// Reads exactly `dst.len()` numbers from a JS array-like into `dst`, in one call into JS. False
+/// if `src` is not an array-like of that many numbers: the caller then words the error with the
+/// slower, precise reader ([`input::numbers`]). Finiteness is the caller's check too.
+pub(crate) fn read_numbers_into(src: &wasm_bindgen::JsValue, dst: &mut [f64]) -> bool {
     memory_ready();
-    let r = read_into_raw(src, dst.as_mut_ptr(), dst.len());
-    match r {
-        -1 => Err(ReadError::NotArray),
-        r if r <= -2 => Err(ReadError::NotNumber((-2 - r) as usize)),
-        r if r as usize != dst.len() => Err(ReadError::Length(r as usize)),
-        _ => Ok(()),
-    }
-}
-
-/// Why [`read_numbers_into`] failed.
-#[allow(dead_code)]
-pub(crate) enum ReadError {
-    /// Not an array or typed array.
-    NotArray,
-    /// This many numbers instead of the expected count.
-    Length(usize),
-    /// Element i is not a number.
-    NotNumber(usize),
+    read_into_raw(src, dst.as_mut_ptr(), dst.len()) == dst.len() as i32
 }
 
 /// A serialisable value as a plain JS object (maps become objects, not `Map`s).

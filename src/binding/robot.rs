@@ -30,15 +30,13 @@ impl JsRobot {
 
     /// Reads `q` (one finite number per joint) into the scratch buffer.
     pub(crate) fn read_q(&mut self, q: &JsValue) -> Result<(), JsError> {
-        match super::read_numbers_into(q, &mut self.q) {
-            Ok(()) => crate::error::check_finite("q", &self.q).map_err(js_error),
-            // the slow path only to word the error
-            Err(_) => {
-                let v = numbers("q", q).map_err(js_error)?;
-                self.inner.check_q(&v).map_err(js_error)?;
-                Err(js_error(Error::new("q", "could not be read")))
-            }
+        if super::read_numbers_into(q, &mut self.q) {
+            return crate::error::check_finite("q", &self.q).map_err(js_error);
         }
+        // the slow path only to word the error
+        let v = numbers("q", q).map_err(js_error)?;
+        self.inner.check_q(&v).map_err(js_error)?;
+        Err(js_error(Error::new("q", "could not be read")))
     }
 }
 
