@@ -82,10 +82,10 @@ fn se3_and_robot_vectors_through_the_binding() {
     }
     let mut n = 0;
     for entry in js_sys::Array::from(&js(ROBOTS)).iter() {
-        let mut r = JsRobot::new(get(&entry, "robot")).unwrap();
+        let r = JsRobot::new(get(&entry, "robot")).unwrap();
         for c in js_sys::Array::from(&get(&entry, "cases")).iter() {
-            assert!(maxdiff(&r.fkine(get(&c, "q")).unwrap(), &cm(&get(&c, "T"))) < 1e-9);
-            assert!(maxdiff(&r.jacob0(get(&c, "q")).unwrap(), &cm(&get(&c, "jacob0"))) < 1e-9);
+            assert!(maxdiff(&r.fkine(get(&c, "q"), JsValue::UNDEFINED).unwrap(), &cm(&get(&c, "T"))) < 1e-9);
+            assert!(maxdiff(&r.jacob0(get(&c, "q"), JsValue::UNDEFINED).unwrap(), &cm(&get(&c, "jacob0"))) < 1e-9);
             assert!((r.manipulability(get(&c, "q")).unwrap() - get(&c, "manipulability").as_f64().unwrap()).abs() < 1e-8);
             n += 1;
         }
@@ -108,15 +108,15 @@ fn bad_input_throws_errors_naming_the_argument_and_the_instance_survives() {
     expect_err(o::matrix_to_euler(JsValue::from_str("ZYX"), js("[[2,0,0],[0,1,0],[0,0,1]]")), "R", "scaled matrix");
     expect_err(o::matrix_to_euler(JsValue::from_str("ZYX"), js("[[-1,0,0],[0,1,0],[0,0,1]]")), "R", "reflection");
     expect_err(o::matrix_to_euler(JsValue::from_str("ZYX"), js("[1,0,0,0,1,0,0,0]")), "R", "8 numbers");
-    expect_err(o::matrix_to_euler(JsValue::from_str("ZYX"), js("[[1,0],[0,1],[0,0]]")), "R[0]", "short rows");
+    expect_err(o::matrix_to_euler(JsValue::from_str("ZYX"), js("[[1,0],[0,1],[0,0]]")), "R", "short rows");
     expect_err(o::matrix_to_quaternion(js("{\"a\":1}")), "R", "object");
     expect_err(o::quaternion_to_matrix(js("[0,0,0,0]")), "q", "zero quaternion");
     expect_err(o::quaternion_to_matrix(js("[2,0,0,0]")), "q", "not unit");
     expect_err(o::quaternion_to_matrix(js("[1,0,0]")), "q", "3 numbers");
     expect_err(o::quaternion_multiply(js("[1,0,0,0]"), js("[1,0,0]")), "b", "short b");
     expect_err(o::quaternion_inverse(js("[0,0,0,0]")), "q", "zero inverse");
-    expect_err(o::axis_angle_to_matrix(js("[0,0,0]"), 1.0), "axis", "zero axis");
-    expect_err(o::axis_angle_to_matrix(js("[1,0,0]"), f64::INFINITY), "angle", "infinite angle");
+    expect_err(o::axis_angle_to_matrix(js("[0,0,0]"), JsValue::from_f64(1.0)), "axis", "zero axis");
+    expect_err(o::axis_angle_to_matrix(js("[1,0,0]"), JsValue::from_f64(f64::INFINITY)), "angle", "infinite angle");
     expect_err(o::matrix_to_axis_angle(js("[[1,1,0],[0,1,0],[0,0,1]]")), "R", "sheared");
     expect_err(o::rpy_to_matrix(js("[0,0,0]"), JsValue::from_str("zxz")), "order", "unknown rpy order");
     expect_err(o::direction_cosine_matrix(rot(), js("[[1,0,0],[0,1,0],[0,0,-1]]")), "bAxes", "left-handed axes");
@@ -125,7 +125,7 @@ fn bad_input_throws_errors_naming_the_argument_and_the_instance_survives() {
     expect_err(t::log_se3(js("[[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0.5,0,1]]")), "T", "bad bottom row");
     expect_err(t::transform_inverse(js("[[1,0,0,0],[0,2,0,0],[0,0,1,0],[0,0,0,1]]")), "T", "scaled rotation block");
     expect_err(t::transform_point(js("[[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]"), js("[1,2,3,0]")), "p", "point at infinity");
-    expect_err(t::classify_transform(js("[[0,0,0],[0,0,0],[0,0,0]]"), None), "H", "singular");
+    expect_err(t::classify_transform(js("[[0,0,0],[0,0,0],[0,0,0]]"), JsValue::UNDEFINED), "H", "singular");
     // robots
     expect_err(JsRobot::new(JsValue::UNDEFINED), "description", "undefined description");
     expect_err(JsRobot::new(js("{}")), "convention", "empty description");
@@ -138,21 +138,23 @@ fn bad_input_throws_errors_naming_the_argument_and_the_instance_survives() {
     expect_err(JsRobot::new(js("{\"convention\":\"standard\",\"links\":\"RRR\"}")), "links", "links as string");
     expect_err(JsRobot::preset(JsValue::from_str("puma")), "name", "unknown preset");
 
-    let mut puma = JsRobot::preset(JsValue::from_str("puma560")).unwrap();
-    expect_err(puma.fkine(js("[0,0,0]")), "q", "short q");
-    expect_err(puma.fkine(js("[0,0,0,0,0,null]")), "q", "null in q");
-    expect_err(puma.fkine(JsValue::from_str("000000")), "q", "string q");
-    expect_err(puma.fkine(JsValue::UNDEFINED), "q", "undefined q");
-    expect_err(puma.jacob0(Float64Array::from(&[0.0, 0.0, 0.0, 0.0, 0.0, f64::NAN][..]).into()), "q", "NaN q");
-    expect_err(puma.fkine_all(js("[0,0,0,0,0,0,0]")), "q", "long q");
+    let puma = JsRobot::preset(JsValue::from_str("puma560")).unwrap();
+    expect_err(puma.fkine(js("[0,0,0]"), JsValue::UNDEFINED), "q", "short q");
+    expect_err(puma.fkine(js("[0,0,0,0,0,null]"), JsValue::UNDEFINED), "q", "null in q");
+    expect_err(puma.fkine(JsValue::from_str("000000"), JsValue::UNDEFINED), "q", "string q");
+    expect_err(puma.fkine(JsValue::UNDEFINED, JsValue::UNDEFINED), "q", "undefined q");
+    expect_err(puma.jacob0(Float64Array::from(&[0.0, 0.0, 0.0, 0.0, 0.0, f64::NAN][..]).into(), JsValue::UNDEFINED), "q", "NaN q");
+    expect_err(puma.fkine_all(js("[0,0,0,0,0,0,0]"), JsValue::UNDEFINED), "q", "long q");
     expect_err(puma.converted(JsValue::from_str("craig")), "convention", "unknown conversion target");
-    let mut out = vec![0.0; 16];
-    expect_err(puma.fkine_batch(&[0.0; 5], &mut out), "qs", "batch not a multiple of dof");
-    expect_err(puma.fkine_batch(&[0.0; 12], &mut out), "out", "batch output too short");
+    let out = || JsValue::from(Float64Array::new_with_length(16));
+    let qs = |n: usize| JsValue::from(Float64Array::new_with_length(n as u32));
+    expect_err(puma.fkine_batch(qs(5), out()), "qs", "batch not a multiple of dof");
+    expect_err(puma.fkine_batch(qs(12), out()), "out", "batch output too short");
+    expect_err(puma.fkine(qs(6), js("[0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0]")), "out", "plain Array as out");
 
     // the same instance still answers, and answers right (roboticstoolbox-python's value at q = 0)
     let entry = js_sys::Array::from(&js(ROBOTS)).get(0);
     let case0 = js_sys::Array::from(&get(&entry, "cases")).get(0);
-    assert!(maxdiff(&puma.fkine(get(&case0, "q")).unwrap(), &cm(&get(&case0, "T"))) < 1e-9);
+    assert!(maxdiff(&puma.fkine(get(&case0, "q"), JsValue::UNDEFINED).unwrap(), &cm(&get(&case0, "T"))) < 1e-9);
     assert!(maxdiff(&o::euler_to_matrix(JsValue::from_str("ZYX"), js("[0,0,0]")).unwrap(), &cm(&rot())) < 1e-15);
 }

@@ -4,7 +4,8 @@
 
 use super::input::{numbers, numbers_n, rigid, string, vector3};
 use super::robot::JsRobot;
-use super::{f64_array, js_error, to_js};
+use super::input::float64_array;
+use super::{js_error, to_js};
 use crate::error::Error;
 use crate::frames::{FrameTree, MobileManipulator};
 use crate::symbolic::{self, SymbolicFk, SymbolicMatrix};
@@ -106,7 +107,7 @@ pub fn symbolic_fkine(#[wasm_bindgen(unchecked_param_type = r#"RobotDescription"
     if description.is_undefined() || description.is_null() {
         return Err(js_error(Error::new("description", "missing: pass a robot description object (or call robot.symbolicFkine())")));
     }
-    let v = super::json_value("description", &description).map_err(js_error)?;
+    let v = super::input::json_value("description", &description).map_err(js_error)?;
     let robot = crate::chain::Robot::from_value(&v).map_err(js_error)?;
     symbolic_out(&symbolic::symbolic_fkine(&robot).map_err(js_error)?)
 }
@@ -133,7 +134,7 @@ fn text(arg: &str, v: &JsValue) -> Result<String, JsError> {
 }
 
 fn iso_out(t: &Isometry3<f64>) -> Float64Array {
-    f64_array(t.to_homogeneous().as_slice())
+    out(t.to_homogeneous().as_slice())
 }
 
 #[derive(Serialize)]
@@ -150,18 +151,18 @@ fn frames_out(tree: &FrameTree) -> Result<JsValue, JsError> {
 
 fn world_transforms_out(tree: &FrameTree) -> Float64Array {
     let flat: Vec<f64> = tree.world_transforms().iter().flat_map(|t| t.to_homogeneous().as_slice().to_vec()).collect();
-    f64_array(&flat)
+    out(&flat)
 }
 
 fn transform_point_out(tree: &FrameTree, from: &str, to: &str, p: &JsValue) -> Result<Float64Array, JsError> {
     let p = vector3("p", p).map_err(js_error)?;
     let q = tree.transform_point(from, to, &Point3::from(p)).map_err(js_error)?;
-    Ok(f64_array(q.coords.as_slice()))
+    Ok(out(q.coords.as_slice()))
 }
 
 fn transform_vector_out(tree: &FrameTree, from: &str, to: &str, v: &JsValue) -> Result<Float64Array, JsError> {
     let v = vector3("v", v).map_err(js_error)?;
-    Ok(f64_array(tree.transform_vector(from, to, &v).map_err(js_error)?.as_slice()))
+    Ok(out(tree.transform_vector(from, to, &v).map_err(js_error)?.as_slice()))
 }
 
 /// Named frames with parents, rooted at `"world"`. Each frame stores `parent_T_frame` (maps
@@ -282,7 +283,7 @@ impl JsMobileManipulator {
     /// `[x, y, heading]`.
     #[wasm_bindgen(js_name = basePose)]
     pub fn base_pose(&self) -> Float64Array {
-        f64_array(&self.inner.base_pose())
+        out(&self.inner.base_pose())
     }
 
     /// Moves the arm to `q` (6 numbers).
@@ -294,7 +295,7 @@ impl JsMobileManipulator {
 
     /// The arm's joint vector.
     pub fn joints(&self) -> Float64Array {
-        f64_array(self.inner.joints())
+        out(self.inner.joints())
     }
 
     /// The arm as a `Robot` (its `fkine` is relative to `arm_mount`).
@@ -344,7 +345,7 @@ fn points3(points: &[Vector3<f64>]) -> Float64Array {
     for p in points {
         v.extend_from_slice(p.as_slice());
     }
-    f64_array(&v)
+    out(&v)
 }
 
 /// 2D points back to back (2 numbers each).
@@ -353,7 +354,7 @@ fn points2(points: &[Vector2<f64>]) -> Float64Array {
     for p in points {
         v.extend_from_slice(p.as_slice());
     }
-    f64_array(&v)
+    out(&v)
 }
 
 /// Reads an optional parameters object into a JSON value (`undefined` / `null` -> `{}`), checking
@@ -362,7 +363,7 @@ fn params_value(arg: &str, v: JsValue, allowed: &[&str]) -> Result<serde_json::V
     if v.is_undefined() || v.is_null() {
         return Ok(serde_json::Value::Object(Default::default()));
     }
-    let value = super::json_value(arg, &v).map_err(js_error)?;
+    let value = super::input::json_value(arg, &v).map_err(js_error)?;
     let o = value.as_object().ok_or_else(|| js_error(Error::new(arg, "must be an object")))?;
     if let Some(k) = o.keys().find(|k| !allowed.contains(&k.as_str())) {
         return Err(js_error(Error::new(k.as_str(), format!("unknown parameter (want {})", allowed.join(", ")))));
@@ -445,7 +446,7 @@ impl JsDelta {
             ("effectorRadius", p.effector_radius.into()),
             ("upperArm", p.upper_arm.into()),
             ("forearm", p.forearm.into()),
-            ("limits", f64_array(&p.limits).into()),
+            ("limits", out(&p.limits).into()),
         ])
     }
 
@@ -457,7 +458,7 @@ impl JsDelta {
         let r = self.inner.ikine(&p).map_err(js_error)?;
         Ok(object(&[
             ("reachable", r.reachable.into()),
-            ("angles", r.angles.map_or(JsValue::NULL, |a| f64_array(&a).into())),
+            ("angles", r.angles.map_or(JsValue::NULL, |a| out(&a).into())),
             ("reason", opt_str(&r.reason)),
         ]))
     }
@@ -471,7 +472,7 @@ impl JsDelta {
         Ok(object(&[
             ("solutions", points3(&r.solutions).into()),
             ("chosen", opt_index(r.chosen)),
-            ("position", r.chosen.map_or(JsValue::NULL, |i| f64_array(r.solutions[i].as_slice()).into())),
+            ("position", r.chosen.map_or(JsValue::NULL, |i| out(r.solutions[i].as_slice()).into())),
             ("reason", opt_str(&r.reason)),
         ]))
     }
@@ -485,10 +486,10 @@ impl JsDelta {
         let a = numbers_n("angles", &angles, 3).map_err(js_error)?;
         let s = self.inner.singularity(&p, &[a[0], a[1], a[2]]).map_err(js_error)?;
         Ok(object(&[
-            ("inverse", f64_array(&s.inverse).into()),
+            ("inverse", out(&s.inverse).into()),
             ("direct", s.direct.into()),
             ("singular", s.singular.into()),
-            ("jacobian", s.jacobian.map_or(JsValue::NULL, |j| f64_array(j.as_slice()).into())),
+            ("jacobian", s.jacobian.map_or(JsValue::NULL, |j| out(j.as_slice()).into())),
         ]))
     }
 
@@ -499,7 +500,7 @@ impl JsDelta {
     pub fn workspace(&self, count: f64, seed: f64) -> Result<JsValue, JsError> {
         let (count, seed) = (whole("count", count)?, whole("seed", seed)?);
         let (pts, m) = self.inner.workspace(count as usize, seed).map_err(js_error)?;
-        Ok(object(&[("points", points3(&pts).into()), ("measure", f64_array(&m).into())]))
+        Ok(object(&[("points", points3(&pts).into()), ("measure", out(&m).into())]))
     }
 
     /// Points for drawing at motor `angles`: `{ motors, elbows, attachments: Float64Array(9) each
@@ -520,7 +521,7 @@ impl JsDelta {
             ("motors", points3(&motors).into()),
             ("elbows", points3(&elbows).into()),
             ("attachments", points3(&attachments).into()),
-            ("effector", p.map_or(JsValue::NULL, |p| f64_array(p.as_slice()).into())),
+            ("effector", p.map_or(JsValue::NULL, |p| out(p.as_slice()).into())),
         ]))
     }
 }
@@ -579,8 +580,8 @@ impl JsFiveBar {
         let r = self.inner.ikine(&Vector2::new(p[0], p[1])).map_err(js_error)?;
         Ok(object(&[
             ("reachable", r.reachable.into()),
-            ("angles", r.angles.map_or(JsValue::NULL, |a| f64_array(&a).into())),
-            ("solutions", f64_array(&r.solutions.concat()).into()),
+            ("angles", r.angles.map_or(JsValue::NULL, |a| out(&a).into())),
+            ("solutions", out(&r.solutions.concat()).into()),
             ("reason", opt_str(&r.reason)),
         ]))
     }
@@ -594,7 +595,7 @@ impl JsFiveBar {
         Ok(object(&[
             ("solutions", points2(&r.solutions).into()),
             ("chosen", opt_index(r.chosen)),
-            ("position", r.chosen.map_or(JsValue::NULL, |i| f64_array(r.solutions[i].as_slice()).into())),
+            ("position", r.chosen.map_or(JsValue::NULL, |i| out(r.solutions[i].as_slice()).into())),
             ("reason", opt_str(&r.reason)),
         ]))
     }
@@ -605,7 +606,7 @@ impl JsFiveBar {
         let p = numbers_n("xy", &xy, 2).map_err(js_error)?;
         let a = numbers_n("angles", &angles, 2).map_err(js_error)?;
         let s = self.inner.singularity(&Vector2::new(p[0], p[1]), &[a[0], a[1]]).map_err(js_error)?;
-        Ok(object(&[("inverse", f64_array(&s.inverse).into()), ("direct", s.direct.into()), ("singular", s.singular.into())]))
+        Ok(object(&[("inverse", out(&s.inverse).into()), ("direct", s.direct.into()), ("singular", s.singular.into())]))
     }
 
     /// The workspace of the working mode as a grid: see `planarWorkspace` for the layout.
@@ -625,7 +626,7 @@ impl JsFiveBar {
         Ok(object(&[
             ("motors", points2(&[f.motor(0), f.motor(1)]).into()),
             ("elbows", points2(&[f.elbow(0, a[0]), f.elbow(1, a[1])]).into()),
-            ("end", fk.chosen.map_or(JsValue::NULL, |i| f64_array(fk.solutions[i].as_slice()).into())),
+            ("end", fk.chosen.map_or(JsValue::NULL, |i| out(fk.solutions[i].as_slice()).into())),
         ]))
     }
 }
@@ -674,7 +675,7 @@ fn read_routing(v: JsValue) -> Result<Routing, JsError> {
     if v.is_undefined() || v.is_null() {
         return Err(js_error(Error::new("routing", "missing: pass [{ radii: [...], signs: [...] }, ...], one entry per tendon")));
     }
-    let value = super::json_value("routing", &v).map_err(js_error)?;
+    let value = super::input::json_value("routing", &v).map_err(js_error)?;
     Routing::from_value(&value).map_err(js_error)
 }
 
@@ -687,7 +688,7 @@ pub fn tendon_map(#[wasm_bindgen(unchecked_param_type = r#"TendonRouting"#)] rou
     let r = read_routing(routing)?;
     let q = numbers("q", &q).map_err(js_error)?;
     let (x, a) = r.map(&q).map_err(js_error)?;
-    Ok(object(&[("displacements", f64_array(&x).into()), ("pulleyAngles", f64_array(&a).into())]))
+    Ok(object(&[("displacements", out(&x).into()), ("pulleyAngles", out(&a).into())]))
 }
 
 /// The inverse of `tendonMap`: joint angles (Float64Array(n)) from driving-pulley angles (m
@@ -696,7 +697,7 @@ pub fn tendon_map(#[wasm_bindgen(unchecked_param_type = r#"TendonRouting"#)] rou
 pub fn tendon_inverse(#[wasm_bindgen(unchecked_param_type = r#"TendonRouting"#)] routing: JsValue, #[wasm_bindgen(unchecked_param_type = r#"ArrayLike<number>"#)] pulley_angles: JsValue) -> Result<Float64Array, JsError> {
     let r = read_routing(routing)?;
     let a = numbers("pulleyAngles", &pulley_angles).map_err(js_error)?;
-    Ok(f64_array(&r.inverse(&a).map_err(js_error)?))
+    Ok(out(&r.inverse(&a).map_err(js_error)?))
 }
 
 /// `{ tendons, joints, rank, solvable, tensionControllable: bool | null, tensions:
@@ -710,7 +711,7 @@ pub fn tendon_validate(#[wasm_bindgen(unchecked_param_type = r#"TendonRouting"#)
         ("rank", (r.rank as f64).into()),
         ("solvable", r.solvable.into()),
         ("tensionControllable", r.tension_controllable.map_or(JsValue::NULL, JsValue::from_bool)),
-        ("tensions", r.tensions.map_or(JsValue::NULL, |t| f64_array(&t).into())),
+        ("tensions", r.tensions.map_or(JsValue::NULL, |t| out(&t).into())),
         ("reason", opt_str(&r.reason)),
     ]))
 }
@@ -718,7 +719,7 @@ pub fn tendon_validate(#[wasm_bindgen(unchecked_param_type = r#"TendonRouting"#)
 /// The structure matrix B (m x n, column-major, `B[k][i] = sign_ki r_ki`).
 #[wasm_bindgen(js_name = tendonStructureMatrix)]
 pub fn tendon_structure_matrix(#[wasm_bindgen(unchecked_param_type = r#"TendonRouting"#)] routing: JsValue) -> Result<Float64Array, JsError> {
-    Ok(f64_array(read_routing(routing)?.structure_matrix().as_slice()))
+    Ok(out(read_routing(routing)?.structure_matrix().as_slice()))
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -739,10 +740,10 @@ pub fn sample_workspace(robot: &JsRobot, count: f64, seed: f64) -> Result<JsValu
     };
     Ok(object(&[
         ("points", points3(&s.points).into()),
-        ("manipulability", f64_array(&s.manipulability).into()),
+        ("manipulability", out(&s.manipulability).into()),
         ("measure", JsValue::from_str(measure)),
         ("rank", (rank as f64).into()),
-        ("q", f64_array(&s.q).into()),
+        ("q", out(&s.q).into()),
     ]))
 }
 
@@ -755,4 +756,10 @@ pub fn planar_workspace(robot: &JsRobot, count: f64, seed: f64, resolution: f64)
     let (count, seed, res) = (whole("count", count)?, whole("seed", seed)?, whole("resolution", resolution)?);
     let g = crate::workspace::planar_workspace(robot.core(), count.min(usize::MAX as u64) as usize, seed, res.min(1 << 20) as usize).map_err(js_error)?;
     Ok(grid_out(&g))
+}
+
+/// A fresh `Float64Array` of `values`.
+fn out(values: &[f64]) -> Float64Array {
+    use wasm_bindgen::JsCast;
+    float64_array(values).unchecked_into()
 }

@@ -1,113 +1,137 @@
 //! Inverse kinematics on the `Robot` class: `ikine` (numerical) and `ikineAll` (closed form).
 //! Only conversion lives here; the solvers are in [`crate::ik`].
 
-use super::input::{numbers, rigid};
-use super::robot::JsRobot;
-use super::js_error;
+use super::input::{self, is_absent, rigid, Scratch};
+use super::robot::{JsRobot, Vector};
+use super::{js_error, to_js};
 use crate::error::{Error, Result};
 use crate::ik::{IkMethod, IkOptions};
+use serde::{Deserialize, Serialize};
+use tsify_next::Tsify;
 use wasm_bindgen::prelude::*;
 
-/// The option names `ikine` accepts (camelCase), for the unknown-option error.
-const OPTION_NAMES: &str = "method, q0, tolerance, maxIterations, maxRestarts, timeBudgetMs, seed, mask, weights";
-
-fn describe(v: &JsValue) -> String {
-    if let Some(s) = v.as_string() {
-        format!("the string {s:?}")
-    } else if let Some(n) = v.as_f64() {
-        format!("the number {n}")
-    } else if v.as_bool().is_some() {
-        "a boolean".into()
-    } else if js_sys::Array::is_array(v) {
-        "an array".into()
-    } else {
-        "an object".into()
-    }
+/// Options of `robot.ikine`; all optional, `undefined` (or a missing field) means the default.
+/// Units: radians, the robot's length units, milliseconds.
+#[derive(Deserialize, Tsify, Default)]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
+pub struct IkineOptions {
+    /// `"lm"` (Levenberg-Marquardt, default) | `"nr"` | `"jt"` | `"ccd"`.
+    #[tsify(type = r#""lm" | "nr" | "jt" | "ccd""#, optional)]
+    method: Option<String>,
+    /// The current q: the first seed; solutions are turned by whole turns to lie nearest it.
+    #[tsify(type = "ArrayLike<number>", optional)]
+    q0: Option<Vec<f64>>,
+    /// Position (length units) and orientation (radians) threshold; default 1e-10.
+    #[tsify(optional)]
+    tolerance: Option<f64>,
+    /// Iterations per attempt.
+    #[tsify(optional)]
+    max_iterations: Option<usize>,
+    /// Random restarts within limits; default 100.
+    #[tsify(optional)]
+    max_restarts: Option<usize>,
+    /// Wall-clock budget in milliseconds.
+    #[tsify(optional)]
+    time_budget_ms: Option<f64>,
+    /// Seed of the restart generator; default 1 (the same call gives the same answer).
+    #[tsify(optional)]
+    seed: Option<u64>,
+    /// Six weights of `[x, y, z, rx, ry, rz]` in world axes; 0 drops a component.
+    #[tsify(type = "ArrayLike<number>", optional)]
+    mask: Option<[f64; 6]>,
+    /// One positive weight per joint (heavier joints move less).
+    #[tsify(type = "ArrayLike<number>", optional)]
+    weights: Option<Vec<f64>>,
 }
 
-fn field_number(name: &str, v: &JsValue) -> Result<f64> {
-    match v.as_f64() {
-        Some(x) if x.is_finite() => Ok(x),
-        _ => Err(Error::new(format!("options.{name}"), format!("must be a finite number, got {}", describe(v)))),
+/// Reads a JS options object as the serde struct `T`: unknown fields refused, errors naming
+/// `arg.field` (e.g. `options.q0[2]`).
+pub(crate) fn read_options<T: for<'de> Deserialize<'de> + Default>(arg: &str, v: &JsValue) -> Result<T> {
+    if is_absent(v) {
+        return Ok(T::default());
     }
-}
-
-fn field_count(name: &str, v: &JsValue) -> Result<u64> {
-    let x = field_number(name, v)?;
-    if x < 0.0 || x.fract() != 0.0 || x > 9.007_199_254_740_991e15 {
-        return Err(Error::new(format!("options.{name}"), format!("must be a whole number >= 0, got {x}")));
-    }
-    Ok(x as u64)
-}
-
-/// Reads the options object: camelCase fields, unknown fields refused, `undefined` (or a missing
-/// or null field) means the default. Read field by field (not with a serde derive) so that every
-/// error names `options.<field>` and arrays may be typed arrays.
-fn read_options(options: &JsValue) -> Result<IkOptions> {
-    let mut o = IkOptions::default();
-    if options.is_undefined() || options.is_null() {
-        return Ok(o);
-    }
-    if !options.is_object() || js_sys::Array::is_array(options) {
-        return Err(Error::new("options", format!("must be an object such as {{ method: \"lm\", tolerance: 1e-10 }}, got {}", describe(options))));
-    }
-    let obj: &js_sys::Object = options.unchecked_ref();
-    for key in js_sys::Object::keys(obj).iter() {
-        let name = key.as_string().unwrap_or_default();
-        let val = js_sys::Reflect::get(obj, &key).unwrap_or(JsValue::UNDEFINED);
-        if val.is_undefined() || val.is_null() {
-            continue;
+    let text = input::json(arg, v)?.unwrap_or_default();
+    let de = &mut serde_json::Deserializer::from_str(&text);
+    serde_path_to_error::deserialize(de).map_err(|e| {
+        let path = e.path().to_string();
+        let words = e.inner().to_string();
+        // serde_json appends " at line 1 column 42": a position in text the caller never wrote
+        let words = words.split(" at line ").next().unwrap_or(&words).to_string();
+        if path == "." {
+            Error::new(arg, words)
+        } else {
+            Error::new(format!("{arg}.{path}"), words)
         }
-        let arg = format!("options.{name}");
-        match name.as_str() {
-            "method" => o.method = IkMethod::parse(&val.as_string().ok_or_else(|| Error::new("options.method", format!("must be a string, got {}", describe(&val))))?)?,
-            "q0" => o.q0 = Some(numbers(&arg, &val)?),
-            "tolerance" => o.tolerance = field_number(&name, &val)?,
-            "maxIterations" => o.max_iterations = Some(field_count(&name, &val)? as usize),
-            "maxRestarts" => o.max_restarts = field_count(&name, &val)? as usize,
-            "timeBudgetMs" => o.time_budget_ms = Some(field_number(&name, &val)?),
-            "seed" => o.seed = field_count(&name, &val)?,
-            "mask" => {
-                let m = numbers(&arg, &val)?;
-                o.mask = m.as_slice().try_into().map_err(|_| Error::new(&arg, format!("must have 6 numbers [x, y, z, rx, ry, rz], got {}", m.len())))?;
-            }
-            "weights" => o.weights = Some(numbers(&arg, &val)?),
-            _ => return Err(Error::new(arg, format!("unknown option (options: {OPTION_NAMES})"))),
+    })
+}
+
+impl IkineOptions {
+    fn into_core(self) -> Result<IkOptions> {
+        let mut o = IkOptions::default();
+        if let Some(m) = self.method {
+            o.method = IkMethod::parse(&m)?;
         }
+        o.q0 = self.q0;
+        if let Some(t) = self.tolerance {
+            o.tolerance = t;
+        }
+        o.max_iterations = self.max_iterations;
+        if let Some(r) = self.max_restarts {
+            o.max_restarts = r;
+        }
+        o.time_budget_ms = self.time_budget_ms;
+        if let Some(s) = self.seed {
+            o.seed = s;
+        }
+        if let Some(m) = self.mask {
+            o.mask = m;
+        }
+        o.weights = self.weights;
+        Ok(o)
     }
-    Ok(o)
 }
 
 #[wasm_bindgen(typescript_custom_section)]
 const IK_TYPES: &str = r#"
-/** Options of robot.ikine; all optional. Units: radians, the robot's length units, milliseconds. */
-export interface IkOptions { method?: "lm" | "nr" | "jt" | "ccd"; q0?: ArrayLike<number>; tolerance?: number; maxIterations?: number; maxRestarts?: number; timeBudgetMs?: number; seed?: number; mask?: ArrayLike<number>; weights?: ArrayLike<number>; }
 /** The result of robot.ikine: success only if fkine(q) reaches T within tolerance and limits. */
-export interface IkReport { q: number[]; success: boolean; iterations: number; restarts: number; residual: { position: number; orientation: number }; reason: string; method: "lm" | "nr" | "jt" | "ccd"; branch: string | null; }
+export interface IkReport { q: Float64Array; success: boolean; iterations: number; restarts: number; residual: { position: number; orientation: number }; reason: string; method: "lm" | "nr" | "jt" | "ccd"; branch: string | null; }
 /** One closed-form solution of robot.ikineAll. */
 export interface IkSolution { q: Float64Array; branch: string; withinLimits: boolean; }
 "#;
 
-// The result objects are assembled on the JS side in one call: building them field by field
-// from Rust costs a boundary crossing per field (about 0.7 us per solution in node), a generic
-// serialiser more; a plain JS function given the numbers and one string is several times cheaper.
-#[wasm_bindgen(inline_js = r#"
-export function ikReport(q, success, iterations, restarts, position, orientation, reason, method, branch) {
-  return { q: Array.from(q), success, iterations, restarts, residual: { position, orientation }, reason, method, branch: branch === '' ? null : branch };
+#[derive(Serialize)]
+struct ResidualOut {
+    position: f64,
+    orientation: f64,
 }
-export function ikSolutions(q, n, count, labels, within) {
-  const names = count > 0 ? labels.split('|') : [];
-  const out = new Array(count);
-  for (let i = 0; i < count; i++) out[i] = { q: q.slice(i * n, (i + 1) * n), branch: names[i], withinLimits: within[i] === 1 };
-  return out;
+
+#[derive(Serialize)]
+struct IkReportOut<'a> {
+    q: Vector,
+    success: bool,
+    iterations: usize,
+    restarts: usize,
+    residual: ResidualOut,
+    reason: &'a str,
+    method: &'a str,
+    branch: Option<&'a str>,
 }
-"#)]
-extern "C" {
-    #[wasm_bindgen(js_name = ikReport)]
-    #[allow(clippy::too_many_arguments)]
-    fn ik_report(q: &[f64], success: bool, iterations: f64, restarts: f64, position: f64, orientation: f64, reason: &str, method: &str, branch: &str) -> JsValue;
-    #[wasm_bindgen(js_name = ikSolutions)]
-    fn ik_solutions(q: &[f64], n: usize, count: usize, labels: &str, within: &[u8]) -> JsValue;
+
+#[derive(Serialize)]
+#[serde(rename_all = "camelCase")]
+struct IkSolutionOut<'a> {
+    q: Vector,
+    branch: &'a str,
+    within_limits: bool,
+}
+
+/// The optional current joint values `q` (one per joint).
+fn current_q(robot: &JsRobot, q: &JsValue) -> std::result::Result<Option<Scratch>, JsError> {
+    if is_absent(q) {
+        Ok(None)
+    } else {
+        robot.read_q(q).map(Some)
+    }
 }
 
 #[wasm_bindgen(js_class = Robot)]
@@ -135,22 +159,21 @@ impl JsRobot {
     pub fn ikine(
         &self,
         #[wasm_bindgen(unchecked_param_type = "Matrix4Like")] t: JsValue,
-        #[wasm_bindgen(unchecked_param_type = "IkOptions | undefined")] options: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "IkineOptions | undefined")] options: JsValue,
     ) -> std::result::Result<JsValue, JsError> {
         let target = rigid("T", &t).map_err(js_error)?;
-        let o = read_options(&options).map_err(js_error)?;
+        let o = read_options::<IkineOptions>("options", &options).and_then(IkineOptions::into_core).map_err(js_error)?;
         let r = self.core().ikine(&target, &o).map_err(js_error)?;
-        Ok(ik_report(
-            &r.q,
-            r.success,
-            r.iterations as f64,
-            r.restarts as f64,
-            r.residual.position,
-            r.residual.orientation,
-            &r.reason,
-            r.method.as_str(),
-            r.branch.as_deref().unwrap_or(""),
-        ))
+        to_js(&IkReportOut {
+            q: Vector::new(&r.q),
+            success: r.success,
+            iterations: r.iterations,
+            restarts: r.restarts,
+            residual: ResidualOut { position: r.residual.position, orientation: r.residual.orientation },
+            reason: &r.reason,
+            method: r.method.as_str(),
+            branch: r.branch.as_deref(),
+        })
     }
 
     /// Every closed-form solution of the tool pose `T` (16 numbers column-major, or nested rows) as
@@ -168,35 +191,41 @@ impl JsRobot {
         #[wasm_bindgen(unchecked_param_type = "ArrayLike<number> | undefined")] q: JsValue,
     ) -> std::result::Result<JsValue, JsError> {
         let target = rigid("T", &t).map_err(js_error)?;
-        let current = if q.is_undefined() || q.is_null() { None } else { Some(numbers("q", &q).map_err(js_error)?) };
+        let current = current_q(self, &q)?;
         let sols = self.core().ikine_all(&target, current.as_deref()).map_err(js_error)?;
-        let flat: Vec<f64> = sols.iter().flat_map(|s| s.q.iter().copied()).collect();
-        let labels = sols.iter().map(|s| s.branch.as_str()).collect::<Vec<_>>().join("|");
-        let within: Vec<u8> = sols.iter().map(|s| u8::from(s.within_limits)).collect();
-        Ok(ik_solutions(&flat, self.core().dof(), sols.len(), &labels, &within))
+        let out: Vec<IkSolutionOut> = sols.iter().map(|s| IkSolutionOut { q: Vector::new(&s.q), branch: &s.branch, within_limits: s.within_limits }).collect();
+        to_js(&out)
     }
 
-    /// The allocation-light path of `ikineAll` for many poses: `t` is the tool pose as 16 numbers
-    /// column-major (a `Float64Array`), `q` the current joint values or an empty array; every
-    /// closed-form solution's q is written into `out` back to back (dof numbers each, in the order
-    /// `ikineAll` gives; at most 8 solutions, so `out` needs 8 dof numbers) and the count is
-    /// returned. Branch labels and limit flags are not written: ask `ikineAll` for those.
+    /// The allocation-light path of `ikineAll` for many poses: every closed-form solution's q back
+    /// to back (dof numbers each, in the order `ikineAll` gives), so the count is `length / dof`.
+    /// `T` is the tool pose (16 numbers column-major, or nested rows), `q` the current joint
+    /// values (optional). Given `out` (a `Float64Array` with room for every solution: 16 dof
+    /// numbers always suffice), the solutions are written into it and a view of its first
+    /// `count * dof` numbers is returned; else a fresh `Float64Array`. Branch labels and limit
+    /// flags are not written: ask `ikineAll` for those.
     #[wasm_bindgen(js_name = ikineAllInto)]
-    pub fn ikine_all_into(&self, t: &[f64], q: &[f64], out: &mut [f64]) -> std::result::Result<usize, JsError> {
+    pub fn ikine_all_into(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "Matrix4Like")] t: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number> | undefined")] q: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "Float64Array | undefined")] out: JsValue,
+    ) -> std::result::Result<js_sys::Float64Array, JsError> {
+        let target = rigid("T", &t).map_err(js_error)?;
+        let current = current_q(self, &q)?;
+        let room = if is_absent(&out) { None } else { Some(input::target_length(&out).map_err(js_error)?) };
         let robot = self.core();
         let n = robot.dof();
-        if t.len() != 16 {
-            return Err(js_error(Error::new("T", format!("a 4x4 matrix is 16 numbers column-major; got {}", t.len()))));
+        let sols = robot.ikine_all(&target, current.as_deref()).map_err(js_error)?;
+        let flat: Vec<f64> = sols.iter().flat_map(|s| s.q.iter().copied()).collect();
+        match room {
+            None => Ok(input::float64_array(&flat).unchecked_into()),
+            Some(have) if have < flat.len() => Err(js_error(Error::new("out", format!("has {have} numbers; {} solutions of {n} joints need {}", sols.len(), flat.len())))),
+            Some(_) => {
+                input::write_at(&out, 0, &flat).map_err(js_error)?;
+                let out: js_sys::Float64Array = out.unchecked_into();
+                Ok(out.subarray(0, flat.len() as u32))
+            }
         }
-        let target = crate::transform::check_rigid("T", &nalgebra::Matrix4::from_column_slice(t)).map_err(js_error)?;
-        let current = if q.is_empty() { None } else { Some(q) };
-        let sols = robot.ikine_all(&target, current).map_err(js_error)?;
-        if out.len() < sols.len() * n {
-            return Err(js_error(Error::new("out", format!("needs {} numbers for {} solutions, has {}", sols.len() * n, sols.len(), out.len()))));
-        }
-        for (i, s) in sols.iter().enumerate() {
-            out[i * n..(i + 1) * n].copy_from_slice(&s.q);
-        }
-        Ok(sols.len())
     }
 }

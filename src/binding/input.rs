@@ -1,104 +1,140 @@
-//! Reading JS arguments: array-likes of numbers, 3x3 and 4x4 matrices (column-major flat or
-//! nested rows), with errors that name the argument.
+//! Reading JS arguments and writing numeric results, through `src/binding/js/boundary.js`: the only
+//! code that touches caller-supplied JS values. Its functions never throw (they answer with a
+//! status and leave the words of a failure for [`problem`]); the imports are declared `catch` as
+//! well, so nothing a caller's value does can unwind through wasm frames.
+//!
+//! Conventions: matrices column-major (3x3 -> 9 numbers, 4x4 -> 16), or n nested rows of n;
+//! every number finite; results are `Float64Array`s.
 
 use crate::error::{Error, Result};
-use js_sys::{Array, Float64Array};
 use nalgebra::{Matrix3, Matrix4, Vector3};
-use wasm_bindgen::{JsCast, JsValue};
+use wasm_bindgen::prelude::*;
+use wasm_bindgen::JsCast;
 
-fn describe(v: &JsValue) -> String {
-    if v.is_undefined() {
-        "undefined".into()
-    } else if v.is_null() {
-        "null".into()
-    } else if let Some(s) = v.as_string() {
-        format!("the string {s:?}")
-    } else if let Some(n) = v.as_f64() {
-        format!("the number {n}")
-    } else if v.as_bool().is_some() {
-        "a boolean".into()
-    } else {
-        "an object that is not an array".into()
+#[wasm_bindgen(module = "/src/binding/js/boundary.js")]
+extern "C" {
+    #[wasm_bindgen(catch, js_name = setMemory)]
+    fn set_memory(memory: &JsValue) -> std::result::Result<(), JsValue>;
+    #[wasm_bindgen(catch, js_name = takeProblem)]
+    fn take_problem() -> std::result::Result<String, JsValue>;
+    #[wasm_bindgen(catch, js_name = readExactly)]
+    fn read_exactly(src: &JsValue, ptr: *mut f64, len: usize) -> std::result::Result<f64, JsValue>;
+    #[wasm_bindgen(catch, js_name = lengthOf)]
+    fn length_of(src: &JsValue) -> std::result::Result<f64, JsValue>;
+    #[wasm_bindgen(catch, js_name = readRange)]
+    fn read_range(src: &JsValue, from: usize, len: usize, ptr: *mut f64) -> std::result::Result<f64, JsValue>;
+    #[wasm_bindgen(catch, js_name = readMatrix)]
+    fn read_matrix(src: &JsValue, n: usize, ptr: *mut f64) -> std::result::Result<f64, JsValue>;
+    #[wasm_bindgen(catch, js_name = numberOf)]
+    fn number_of(v: &JsValue) -> std::result::Result<f64, JsValue>;
+    #[wasm_bindgen(catch, js_name = copyOut)]
+    fn copy_out(ptr: *const f64, len: usize) -> std::result::Result<JsValue, JsValue>;
+    #[wasm_bindgen(catch, js_name = targetLength)]
+    fn target_length_raw(out: &JsValue) -> std::result::Result<f64, JsValue>;
+    #[wasm_bindgen(catch, js_name = copyInto)]
+    fn copy_into(out: &JsValue, from: usize, ptr: *const f64, len: usize) -> std::result::Result<JsValue, JsValue>;
+    #[wasm_bindgen(catch, js_name = itemsOf)]
+    fn items_of(src: &JsValue, max_items: usize) -> std::result::Result<JsValue, JsValue>;
+    #[wasm_bindgen(catch, js_name = jsonText)]
+    fn json_text(v: &JsValue, max_items: usize, max_chars: usize) -> std::result::Result<JsValue, JsValue>;
+}
+
+/// The largest array the library reads from JS (numbers or description items).
+pub const MAX_ARRAY_NUMBERS: usize = 10_000_000;
+/// The largest array inside a description or options object.
+pub const MAX_JSON_ITEMS: usize = 100_000;
+/// The longest JSON text of a description or options object (characters).
+pub const MAX_JSON_CHARS: usize = 16 * 1024 * 1024;
+
+/// Hands the boundary the wasm memory once (the Memory object stays the same when memory grows;
+/// only its buffer changes, which the boundary checks).
+fn memory_ready() {
+    use std::sync::atomic::{AtomicBool, Ordering};
+    static READY: AtomicBool = AtomicBool::new(false);
+    if !READY.load(Ordering::Relaxed) {
+        let _ = set_memory(&wasm_bindgen::memory());
+        READY.store(true, Ordering::Relaxed);
     }
 }
 
-/// Any array-like of numbers (Array, Float64Array, other typed arrays) as a `Vec<f64>`.
-/// Entries that are not numbers become an error naming `arg` and the index.
+/// The boundary's words for its last failure, as an error naming `arg`.
+fn problem(arg: &str) -> Error {
+    let words = take_problem().unwrap_or_default();
+    Error::new(arg, if words.is_empty() { "could not be read".to_string() } else { words })
+}
+
+/// A status from the boundary: `Ok` for a non-negative count, else the error naming `arg`.
+fn status(arg: &str, r: std::result::Result<f64, JsValue>) -> Result<usize> {
+    match r {
+        Ok(n) if n >= 0.0 => Ok(n as usize),
+        Ok(_) => Err(problem(arg)),
+        Err(_) => Err(Error::new(arg, "could not be read (reading it threw)")),
+    }
+}
+
+/// Reads exactly `dst.len()` finite numbers from an array-like into `dst`.
+pub fn read_into(arg: &str, v: &JsValue, dst: &mut [f64]) -> Result<()> {
+    memory_ready();
+    status(arg, read_exactly(v, dst.as_mut_ptr(), dst.len())).map(|_| ())
+}
+
+/// The length of an array-like of numbers (at most [`MAX_ARRAY_NUMBERS`]).
+pub fn length(arg: &str, v: &JsValue) -> Result<usize> {
+    let n = status(arg, length_of(v))?;
+    if n > MAX_ARRAY_NUMBERS {
+        return Err(Error::new(arg, format!("has {n} numbers; at most {MAX_ARRAY_NUMBERS}")));
+    }
+    Ok(n)
+}
+
+/// Reads `dst.len()` numbers starting at index `from` of an array-like already measured by
+/// [`length`] (the batch path reads in chunks).
+pub fn read_chunk(arg: &str, v: &JsValue, from: usize, dst: &mut [f64]) -> Result<()> {
+    memory_ready();
+    status(arg, read_range(v, from, dst.len(), dst.as_mut_ptr())).map(|_| ())
+}
+
+/// Any array-like of finite numbers (Array or typed array) as a `Vec<f64>`.
 pub fn numbers(arg: &str, v: &JsValue) -> Result<Vec<f64>> {
-    if let Some(f) = v.dyn_ref::<Float64Array>() {
-        let out = f.to_vec();
-        crate::error::check_finite(arg, &out)?;
-        return Ok(out);
-    }
-    let is_array_like = Array::is_array(v) || js_sys::ArrayBuffer::is_view(v);
-    if !is_array_like {
-        return Err(Error::new(arg, format!("must be an array of numbers, got {}", describe(v))));
-    }
-    if Array::is_array(v) {
-        let a: &Array = v.unchecked_ref();
-        let mut out = Vec::with_capacity(a.length() as usize);
-        for (i, x) in a.iter().enumerate() {
-            match x.as_f64() {
-                Some(n) if n.is_finite() => out.push(n),
-                Some(n) => return Err(Error::new(arg, format!("element {i} is {n} (every number must be finite)"))),
-                None => return Err(Error::new(arg, format!("element {i} is {}, not a number", describe(&x)))),
-            }
-        }
-        return Ok(out);
-    }
-    let out = Float64Array::new(v).to_vec();
-    crate::error::check_finite(arg, &out)?;
+    let n = length(arg, v)?;
+    let mut out = vec![0.0; n];
+    read_chunk(arg, v, 0, &mut out)?;
     Ok(out)
 }
 
 /// Exactly `n` finite numbers.
 pub fn numbers_n(arg: &str, v: &JsValue, n: usize) -> Result<Vec<f64>> {
-    let out = numbers(arg, v)?;
-    if out.len() != n {
-        return Err(Error::new(arg, format!("expected {n} numbers, got {}", out.len())));
-    }
+    let mut out = vec![0.0; n];
+    read_into(arg, v, &mut out)?;
     Ok(out)
+}
+
+/// `undefined` or `null` (an optional argument left out).
+pub fn is_absent(v: &JsValue) -> bool {
+    v.is_undefined() || v.is_null()
 }
 
 /// A 3-vector.
 pub fn vector3(arg: &str, v: &JsValue) -> Result<Vector3<f64>> {
-    let x = numbers_n(arg, v, 3)?;
-    Ok(Vector3::new(x[0], x[1], x[2]))
+    let mut x = [0.0; 3];
+    read_into(arg, v, &mut x)?;
+    Ok(Vector3::from(x))
 }
 
-/// A square matrix of size `n` from `n*n` numbers column-major or `n` nested rows of `n`.
-fn square(arg: &str, v: &JsValue, n: usize) -> Result<Vec<f64>> {
-    if Array::is_array(v) {
-        let a: &Array = v.unchecked_ref();
-        if a.length() as usize == n && a.iter().all(|r| Array::is_array(&r) || js_sys::ArrayBuffer::is_view(&r)) {
-            let mut cm = vec![0.0; n * n];
-            for (i, row) in a.iter().enumerate() {
-                let r = numbers(&format!("{arg}[{i}]"), &row)?;
-                if r.len() != n {
-                    return Err(Error::new(format!("{arg}[{i}]"), format!("a row of a {n}x{n} matrix has {n} numbers, got {}", r.len())));
-                }
-                for (j, x) in r.iter().enumerate() {
-                    cm[j * n + i] = *x;
-                }
-            }
-            return Ok(cm);
-        }
-    }
-    let flat = numbers(arg, v).map_err(|e| Error::new(arg, format!("{} (a {n}x{n} matrix is {} numbers column-major or {n} nested rows)", e.message, n * n)))?;
-    if flat.len() != n * n {
-        return Err(Error::new(arg, format!("a {n}x{n} matrix is {} numbers column-major or {n} nested rows; got {} numbers", n * n, flat.len())));
-    }
-    Ok(flat)
-}
-
-/// A 3x3 matrix (unchecked: any 3x3).
+/// A 3x3 matrix (unchecked: any 3x3), 9 numbers column-major or 3 nested rows.
 pub fn matrix3(arg: &str, v: &JsValue) -> Result<Matrix3<f64>> {
-    Ok(Matrix3::from_column_slice(&square(arg, v, 3)?))
+    memory_ready();
+    let mut m = [0.0; 9];
+    status(arg, read_matrix(v, 3, m.as_mut_ptr()))?;
+    Ok(Matrix3::from_column_slice(&m))
 }
 
-/// A 4x4 matrix (unchecked: any 4x4).
+/// A 4x4 matrix (unchecked: any 4x4), 16 numbers column-major or 4 nested rows.
 pub fn matrix4(arg: &str, v: &JsValue) -> Result<Matrix4<f64>> {
-    Ok(Matrix4::from_column_slice(&square(arg, v, 4)?))
+    memory_ready();
+    let mut m = [0.0; 16];
+    status(arg, read_matrix(v, 4, m.as_mut_ptr()))?;
+    Ok(Matrix4::from_column_slice(&m))
 }
 
 /// A rotation matrix, checked against SO(3) within the documented tolerance.
@@ -111,12 +147,56 @@ pub fn rigid(arg: &str, v: &JsValue) -> Result<Matrix4<f64>> {
     crate::transform::check_rigid(arg, &matrix4(arg, v)?)
 }
 
-/// A finite number.
-pub fn number(arg: &str, v: f64) -> Result<f64> {
-    if v.is_finite() {
-        Ok(v)
+/// A finite number (anything else, a BigInt, a string or an object, is refused, never coerced).
+pub fn number(arg: &str, v: &JsValue) -> Result<f64> {
+    match v.as_f64() {
+        Some(x) if x.is_finite() => Ok(x),
+        _ => match number_of(v) {
+            Ok(x) if x.is_finite() => Ok(x),
+            _ => Err(problem(arg)),
+        },
+    }
+}
+
+/// An optional finite number: `undefined` / `null` give `None`.
+pub fn optional_number(arg: &str, v: &JsValue) -> Result<Option<f64>> {
+    if is_absent(v) {
+        Ok(None)
     } else {
-        Err(Error::new(arg, format!("is {v} (must be a finite number)")))
+        number(arg, v).map(Some)
+    }
+}
+
+/// A whole number in `0..=limit`.
+pub fn count(arg: &str, v: &JsValue, limit: usize) -> Result<usize> {
+    whole(arg, number(arg, v)?, limit)
+}
+
+/// A whole number in `0..=limit`, already read as a number.
+pub fn whole(arg: &str, x: f64, limit: usize) -> Result<usize> {
+    if x < 0.0 || x.fract() != 0.0 || x > limit as f64 {
+        return Err(Error::new(arg, format!("must be a whole number from 0 to {limit}, got {x}")));
+    }
+    Ok(x as usize)
+}
+
+fn describe(v: &JsValue) -> &'static str {
+    if v.is_undefined() {
+        "undefined"
+    } else if v.is_null() {
+        "null"
+    } else if v.as_f64().is_some() {
+        "a number"
+    } else if v.as_bool().is_some() {
+        "a boolean"
+    } else if v.is_symbol() {
+        "a Symbol"
+    } else if v.is_bigint() {
+        "a BigInt"
+    } else if v.is_function() {
+        "a function"
+    } else {
+        "an object"
     }
 }
 
@@ -127,9 +207,112 @@ pub fn string(arg: &str, v: &JsValue) -> Result<String> {
 
 /// An optional string argument: `undefined` / `null` give `None`.
 pub fn optional_string(arg: &str, v: &JsValue) -> Result<Option<String>> {
-    if v.is_undefined() || v.is_null() {
+    if is_absent(v) {
         Ok(None)
     } else {
         string(arg, v).map(Some)
+    }
+}
+
+/// A plain JS object (a description, options, parameters) as its JSON text, with typed arrays
+/// read as arrays; `None` for `undefined`. NaN and infinities become `null`, which the readers
+/// refuse as "not a finite number". Cycles, BigInts, throwing getters, arrays over
+/// [`MAX_JSON_ITEMS`] and texts over [`MAX_JSON_CHARS`] are refused naming `arg`.
+pub fn json(arg: &str, v: &JsValue) -> Result<Option<String>> {
+    if v.is_undefined() {
+        return Ok(None);
+    }
+    match json_text(v, MAX_JSON_ITEMS, MAX_JSON_CHARS) {
+        Ok(text) => match text.as_string() {
+            Some(s) => Ok(Some(s)),
+            None => Err(problem(arg)),
+        },
+        Err(_) => Err(Error::new(arg, "could not be read (reading it threw)")),
+    }
+}
+
+/// [`json`] parsed as a JSON value.
+pub fn json_value(arg: &str, v: &JsValue) -> Result<serde_json::Value> {
+    let text = json(arg, v)?.ok_or_else(|| Error::new(arg, "missing: pass an object"))?;
+    serde_json::from_str(&text).map_err(|e| Error::new(arg, format!("is not plain JSON-like data: {e}")))
+}
+
+/// The items of a JS array (of matrices, say), copied into an array of our own whose reads run
+/// no caller code.
+pub fn items(arg: &str, v: &JsValue) -> Result<Vec<JsValue>> {
+    match items_of(v, MAX_JSON_ITEMS) {
+        Ok(a) if js_sys::Array::is_array(&a) => Ok(js_sys::Array::from(&a).to_vec()),
+        Ok(_) => Err(problem(arg)),
+        Err(_) => Err(Error::new(arg, "could not be read (reading it threw)")),
+    }
+}
+
+/// The length of a caller's result target `out` (a `Float64Array`), checked before any work.
+pub fn target_length(v: &JsValue) -> Result<usize> {
+    status("out", target_length_raw(v))
+}
+
+/// A numeric result: a fresh `Float64Array` of `values` (owning its buffer), or, when the caller
+/// passed a target `out`, that target filled and returned. `out` must be a `Float64Array` of
+/// exactly `values.len()` numbers.
+pub fn result(values: &[f64], out: &JsValue) -> Result<js_sys::Float64Array> {
+    memory_ready();
+    let r = if is_absent(out) {
+        copy_out(values.as_ptr(), values.len())
+    } else {
+        let n = target_length(out)?;
+        if n != values.len() {
+            return Err(Error::new("out", format!("has {n} numbers; this result is {} numbers", values.len())));
+        }
+        copy_into(out, 0, values.as_ptr(), values.len())
+    };
+    r.map(JsCast::unchecked_into).map_err(|_| Error::new("out", "could not be written"))
+}
+
+/// Writes `values` into the checked target `out` from index `from` (the batch paths).
+pub fn write_at(out: &JsValue, from: usize, values: &[f64]) -> Result<()> {
+    memory_ready();
+    copy_into(out, from, values.as_ptr(), values.len()).map(|_| ()).map_err(|_| Error::new("out", "could not be written"))
+}
+
+/// A numeric result as a `JsValue` (for result objects built with serde, which carry it through
+/// `serde_wasm_bindgen::preserve`).
+pub fn float64_array(values: &[f64]) -> JsValue {
+    memory_ready();
+    copy_out(values.as_ptr(), values.len()).unwrap_or(JsValue::UNDEFINED)
+}
+
+/// A small buffer of joint values: on the stack up to 32 numbers, else on the heap.
+pub struct Scratch {
+    small: [f64; 32],
+    large: Vec<f64>,
+    len: usize,
+}
+
+impl Scratch {
+    /// `len` zeros.
+    pub fn zeros(len: usize) -> Scratch {
+        Scratch { small: [0.0; 32], large: if len > 32 { vec![0.0; len] } else { Vec::new() }, len }
+    }
+}
+
+impl std::ops::Deref for Scratch {
+    type Target = [f64];
+    fn deref(&self) -> &[f64] {
+        if self.len > 32 {
+            &self.large
+        } else {
+            &self.small[..self.len]
+        }
+    }
+}
+
+impl std::ops::DerefMut for Scratch {
+    fn deref_mut(&mut self) -> &mut [f64] {
+        if self.len > 32 {
+            &mut self.large
+        } else {
+            &mut self.small[..self.len]
+        }
     }
 }

@@ -2,18 +2,19 @@
 //! quaternions `[w, x, y, z]`, axis-angle, direction cosines, so(3).
 
 use super::input::{matrix3, number, numbers_n, optional_string, rotation, string, vector3};
-use super::{f64_array, js_error, to_js};
+use super::input::float64_array;
+use super::{js_error, to_js};
 use crate::orientation as o;
 use js_sys::Float64Array;
 use nalgebra::{Rotation3, UnitQuaternion};
 use wasm_bindgen::prelude::*;
 
 fn rot_out(r: &Rotation3<f64>) -> Float64Array {
-    f64_array(r.matrix().as_slice())
+    out(r.matrix().as_slice())
 }
 
 fn quat_out(q: &UnitQuaternion<f64>) -> Float64Array {
-    f64_array(&o::quaternion_to_array(o::canonical(q).quaternion()))
+    out(&o::quaternion_to_array(o::canonical(q).quaternion()))
 }
 
 fn quat_in(arg: &str, q: &JsValue) -> Result<nalgebra::Quaternion<f64>, JsError> {
@@ -42,7 +43,7 @@ pub fn euler_to_matrix(#[wasm_bindgen(unchecked_param_type = "string")] seq: JsV
 pub fn matrix_to_euler(#[wasm_bindgen(unchecked_param_type = "string")] seq: JsValue, #[wasm_bindgen(unchecked_param_type = "Matrix3Like")] r: JsValue) -> Result<Float64Array, JsError> {
     let s = o::EulerSequence::parse(&string("seq", &seq).map_err(js_error)?).map_err(js_error)?;
     let r = rotation("R", &r).map_err(js_error)?;
-    Ok(f64_array(&o::rotation_to_euler(s, &r).angles))
+    Ok(out(&o::rotation_to_euler(s, &r).angles))
 }
 
 /// Like `matrixToEuler` but returns `{ angles: [a, b, c], gimbalLock: boolean }`: at gimbal lock
@@ -76,25 +77,25 @@ pub fn rpy_to_matrix(#[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")]
 pub fn matrix_to_rpy(#[wasm_bindgen(unchecked_param_type = "Matrix3Like")] r: JsValue, #[wasm_bindgen(unchecked_param_type = r#""zyx" | "xyz" | "yxz" | "vehicle" | "arm" | "camera" | undefined"#)] order: JsValue) -> Result<Float64Array, JsError> {
     let ord = o::RpyOrder::parse(optional_string("order", &order).map_err(js_error)?.as_deref().unwrap_or("zyx")).map_err(js_error)?;
     let r = rotation("R", &r).map_err(js_error)?;
-    Ok(f64_array(&o::rotation_to_rpy(ord, &r).angles))
+    Ok(out(&o::rotation_to_rpy(ord, &r).angles))
 }
 
 /// Rotation about x by `theta` radians (9 numbers, column-major).
 #[wasm_bindgen(js_name = rotX)]
-pub fn rot_x(theta: f64) -> Result<Float64Array, JsError> {
-    Ok(rot_out(&o::rot_x(number("theta", theta).map_err(js_error)?)))
+pub fn rot_x(#[wasm_bindgen(unchecked_param_type = "number")] theta: JsValue) -> Result<Float64Array, JsError> {
+    Ok(rot_out(&o::rot_x(number("theta", &theta).map_err(js_error)?)))
 }
 
 /// Rotation about y by `theta` radians.
 #[wasm_bindgen(js_name = rotY)]
-pub fn rot_y(theta: f64) -> Result<Float64Array, JsError> {
-    Ok(rot_out(&o::rot_y(number("theta", theta).map_err(js_error)?)))
+pub fn rot_y(#[wasm_bindgen(unchecked_param_type = "number")] theta: JsValue) -> Result<Float64Array, JsError> {
+    Ok(rot_out(&o::rot_y(number("theta", &theta).map_err(js_error)?)))
 }
 
 /// Rotation about z by `theta` radians.
 #[wasm_bindgen(js_name = rotZ)]
-pub fn rot_z(theta: f64) -> Result<Float64Array, JsError> {
-    Ok(rot_out(&o::rot_z(number("theta", theta).map_err(js_error)?)))
+pub fn rot_z(#[wasm_bindgen(unchecked_param_type = "number")] theta: JsValue) -> Result<Float64Array, JsError> {
+    Ok(rot_out(&o::rot_z(number("theta", &theta).map_err(js_error)?)))
 }
 
 /// True if `R` is a rotation: orthonormal with det +1 within 1e-6 (entrywise on R R^T - I).
@@ -152,20 +153,20 @@ pub fn matrix_to_quaternion(#[wasm_bindgen(unchecked_param_type = "Matrix3Like")
 #[wasm_bindgen(js_name = quaternionMultiply)]
 pub fn quaternion_multiply(#[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] a: JsValue, #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] b: JsValue) -> Result<Float64Array, JsError> {
     let p = o::quaternion_multiply(&quat_in("a", &a)?, &quat_in("b", &b)?);
-    Ok(f64_array(&o::quaternion_to_array(&p)))
+    Ok(out(&o::quaternion_to_array(&p)))
 }
 
 /// Conjugate `[w, -x, -y, -z]`.
 #[wasm_bindgen(js_name = quaternionConjugate)]
 pub fn quaternion_conjugate(#[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue) -> Result<Float64Array, JsError> {
-    Ok(f64_array(&o::quaternion_to_array(&o::quaternion_conjugate(&quat_in("q", &q)?))))
+    Ok(out(&o::quaternion_to_array(&o::quaternion_conjugate(&quat_in("q", &q)?))))
 }
 
 /// Inverse `q* / |q|^2` (error for the zero quaternion).
 #[wasm_bindgen(js_name = quaternionInverse)]
 pub fn quaternion_inverse(#[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue) -> Result<Float64Array, JsError> {
     let inv = o::quaternion_inverse(&quat_in("q", &q)?).map_err(js_error)?;
-    Ok(f64_array(&o::quaternion_to_array(&inv)))
+    Ok(out(&o::quaternion_to_array(&inv)))
 }
 
 /// Euclidean norm of `[w, x, y, z]`.
@@ -186,20 +187,21 @@ pub fn quaternion_normalize(#[wasm_bindgen(unchecked_param_type = "ArrayLike<num
 pub fn quaternion_rotate(#[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue, #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] p: JsValue) -> Result<Float64Array, JsError> {
     let u = unit_in("q", &q)?;
     let p = vector3("p", &p).map_err(js_error)?;
-    Ok(f64_array(o::quaternion_rotate(&u, &p).as_slice()))
+    Ok(out(o::quaternion_rotate(&u, &p).as_slice()))
 }
 
 /// Spherical linear interpolation from unit `a` (t = 0) to `b` (t = 1), shorter arc; safe at 180 deg.
 #[wasm_bindgen(js_name = quaternionSlerp)]
-pub fn quaternion_slerp(#[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] a: JsValue, #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] b: JsValue, t: f64) -> Result<Float64Array, JsError> {
-    let t = number("t", t).map_err(js_error)?;
+pub fn quaternion_slerp(#[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] a: JsValue, #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] b: JsValue, #[wasm_bindgen(unchecked_param_type = "number")] t: JsValue) -> Result<Float64Array, JsError> {
+    let t = number("t", &t).map_err(js_error)?;
     Ok(quat_out(&o::slerp(&unit_in("a", &a)?, &unit_in("b", &b)?, t)))
 }
 
 /// Rotation by `angle` radians about `axis` (any non-zero length) (Rodrigues).
 #[wasm_bindgen(js_name = axisAngleToMatrix)]
-pub fn axis_angle_to_matrix(#[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] axis: JsValue, angle: f64) -> Result<Float64Array, JsError> {
+pub fn axis_angle_to_matrix(#[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] axis: JsValue, #[wasm_bindgen(unchecked_param_type = "number")] angle: JsValue) -> Result<Float64Array, JsError> {
     let ax = vector3("axis", &axis).map_err(js_error)?;
+    let angle = number("angle", &angle).map_err(js_error)?;
     Ok(rot_out(&o::axis_angle_to_rotation(&ax, angle).map_err(js_error)?))
 }
 
@@ -208,7 +210,7 @@ pub fn axis_angle_to_matrix(#[wasm_bindgen(unchecked_param_type = "ArrayLike<num
 pub fn matrix_to_axis_angle(#[wasm_bindgen(unchecked_param_type = "Matrix3Like")] r: JsValue) -> Result<Float64Array, JsError> {
     let r = rotation("R", &r).map_err(js_error)?;
     let (a, t) = o::rotation_to_axis_angle(&r);
-    Ok(f64_array(&[a.x, a.y, a.z, t]))
+    Ok(out(&[a.x, a.y, a.z, t]))
 }
 
 /// `exp([w]x)`: the rotation of rotation vector `w` (angle * axis), 9 numbers column-major.
@@ -221,17 +223,23 @@ pub fn exp_so3(#[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] w: Js
 #[wasm_bindgen(js_name = logSO3)]
 pub fn log_so3(#[wasm_bindgen(unchecked_param_type = "Matrix3Like")] r: JsValue) -> Result<Float64Array, JsError> {
     let r = rotation("R", &r).map_err(js_error)?;
-    Ok(f64_array(o::log_so3(&r).as_slice()))
+    Ok(out(o::log_so3(&r).as_slice()))
 }
 
 /// The skew-symmetric matrix `[w]x` (9 numbers column-major): `[w]x v = w x v`.
 #[wasm_bindgen]
 pub fn skew(#[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] w: JsValue) -> Result<Float64Array, JsError> {
-    Ok(f64_array(o::skew(&vector3("w", &w).map_err(js_error)?).as_slice()))
+    Ok(out(o::skew(&vector3("w", &w).map_err(js_error)?).as_slice()))
 }
 
 /// All 24 Euler sequences (12 intrinsic UPPER, 12 extrinsic lower).
 #[wasm_bindgen(js_name = eulerSequences)]
 pub fn euler_sequences() -> Vec<String> {
     o::all_sequences()
+}
+
+/// A fresh `Float64Array` of `values`.
+fn out(values: &[f64]) -> Float64Array {
+    use wasm_bindgen::JsCast;
+    float64_array(values).unchecked_into()
 }

@@ -1,42 +1,46 @@
 //! The `Robot` class: a handle to a Rust [`crate::chain::Robot`].
 
-use super::input::{numbers, string};
-use super::{f64_array, js_error, to_js};
+use super::input::{self, count, is_absent, numbers, result, string, whole, Scratch};
+use super::{js_error, to_js};
 use crate::chain::{presets, Convention, Robot as CoreRobot};
 use crate::error::Error;
 use js_sys::Float64Array;
 use wasm_bindgen::prelude::*;
 
+/// The most poses one `fkineBatch` call computes (k * dof joint values at most
+/// [`input::MAX_ARRAY_NUMBERS`] as well): 10^6 poses are 128 MB of results.
+pub const MAX_BATCH_POSES: usize = 1_000_000;
+
+/// Poses per chunk of `fkineBatch`: joint values and poses cross the boundary this many at a time,
+/// so a batch of any size holds at most this much in wasm memory.
+const BATCH_CHUNK: usize = 256;
+
 /// A serial robot from a DH description. `fkine(q) = base A1(q1) ... An(qn) tool`.
 /// Matrices come back as `Float64Array`, column-major; Jacobians are 6 x n column-major with rows
 /// `[vx, vy, vz, wx, wy, wz]`. Angles in radians, lengths in the description's units.
+///
+/// Every numeric result is a fresh `Float64Array` that owns its buffer, or, given a target `out`
+/// as the last argument (a `Float64Array` of the result's length), that target, filled and
+/// returned (three.js style: `robot.fkine(q, pose)` allocates nothing).
 #[wasm_bindgen(js_name = Robot)]
 pub struct JsRobot {
     inner: CoreRobot,
-    q: Vec<f64>,
-    jacobian: Vec<f64>,
 }
 
 impl JsRobot {
     pub(crate) fn from_core(inner: CoreRobot) -> JsRobot {
-        let n = inner.dof();
-        JsRobot { inner, q: vec![0.0; n], jacobian: vec![0.0; 6 * n] }
+        JsRobot { inner }
     }
 
-    #[allow(dead_code)]
     pub(crate) fn core(&self) -> &CoreRobot {
         &self.inner
     }
 
-    /// Reads `q` (one finite number per joint) into the scratch buffer.
-    pub(crate) fn read_q(&mut self, q: &JsValue) -> Result<(), JsError> {
-        if super::read_numbers_into(q, &mut self.q) {
-            return crate::error::check_finite("q", &self.q).map_err(js_error);
-        }
-        // the slow path only to word the error
-        let v = numbers("q", q).map_err(js_error)?;
-        self.inner.check_q(&v).map_err(js_error)?;
-        Err(js_error(Error::new("q", "could not be read")))
+    /// Reads `q` (one finite number per joint).
+    pub(crate) fn read_q(&self, q: &JsValue) -> Result<Scratch, JsError> {
+        let mut s = Scratch::zeros(self.inner.dof());
+        input::read_into("q", q, &mut s).map_err(js_error)?;
+        Ok(s)
     }
 }
 
@@ -47,10 +51,10 @@ impl JsRobot {
     /// Throws an Error naming the bad field (e.g. `links[2].qlim: lower limit ... above upper`).
     #[wasm_bindgen(constructor)]
     pub fn new(#[wasm_bindgen(unchecked_param_type = "RobotDescription")] description: JsValue) -> Result<JsRobot, JsError> {
-        if description.is_undefined() || description.is_null() {
+        if is_absent(&description) {
             return Err(js_error(Error::new("description", "missing: pass an object with convention and links")));
         }
-        let v = super::json_value("description", &description).map_err(js_error)?;
+        let v = input::json_value("description", &description).map_err(js_error)?;
         Ok(JsRobot::from_core(CoreRobot::from_value(&v).map_err(js_error)?))
     }
 
@@ -83,124 +87,150 @@ impl JsRobot {
         self.inner.convention.as_str().to_string()
     }
 
-    /// The description object; `new Robot(r.description())` is the same robot.
+    /// The description object; `new Robot(r.description())` is the same robot. It is JSON data
+    /// (base and tool as nested rows), so `JSON.stringify` exports it.
+    #[wasm_bindgen(unchecked_return_type = "RobotDescription")]
     pub fn description(&self) -> Result<JsValue, JsError> {
         to_js(&self.inner.to_value())
     }
 
-    /// `base A1 ... An tool` (16 numbers, column-major).
-    pub fn fkine(&mut self, #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue) -> Result<Float64Array, JsError> {
-        self.read_q(&q)?;
-        let mut out = [0.0; 16];
-        self.inner.fkine_into(&self.q, &mut out);
-        Ok(f64_array(&out))
+    /// `base A1 ... An tool` (16 numbers, column-major), into `out` if given.
+    pub fn fkine(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "Float64Array | undefined")] out: JsValue,
+    ) -> Result<Float64Array, JsError> {
+        let q = self.read_q(&q)?;
+        let mut pose = [0.0; 16];
+        self.inner.fkine_into(&q, &mut pose);
+        result(&pose, &out).map_err(js_error)
     }
 
-    /// The fastest path for many poses: `qs` holds k configurations back to back (k * dof
-    /// numbers), `out` receives k poses (16 k numbers, column-major each). Nothing is allocated.
+    /// Many poses in one call: `qs` holds k configurations back to back (k * dof numbers), the
+    /// result k poses (16 k numbers, column-major each), into `out` if given. At most
+    /// 1 000 000 poses and 10^7 joint values per call.
     #[wasm_bindgen(js_name = fkineBatch)]
-    pub fn fkine_batch(&self, qs: &[f64], out: &mut [f64]) -> Result<(), JsError> {
+    pub fn fkine_batch(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] qs: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "Float64Array | undefined")] out: JsValue,
+    ) -> Result<Float64Array, JsError> {
         let n = self.inner.dof();
-        if qs.len() % n != 0 {
-            return Err(js_error(Error::new("qs", format!("length {} is not a multiple of dof = {n}", qs.len()))));
+        let len = input::length("qs", &qs).map_err(js_error)?;
+        if len % n != 0 {
+            return Err(js_error(Error::new("qs", format!("length {len} is not a multiple of dof = {n}"))));
         }
-        let k = qs.len() / n;
-        if out.len() < 16 * k {
-            return Err(js_error(Error::new("out", format!("needs {} numbers for {k} poses, has {}", 16 * k, out.len()))));
+        let k = len / n;
+        if k > MAX_BATCH_POSES {
+            return Err(js_error(Error::new("qs", format!("holds {k} poses; at most {MAX_BATCH_POSES} per call"))));
         }
-        crate::error::check_finite("qs", qs).map_err(js_error)?;
+        let target: JsValue = if is_absent(&out) {
+            Float64Array::new_with_length((16 * k) as u32).into()
+        } else {
+            let have = input::target_length(&out).map_err(js_error)?;
+            if have != 16 * k {
+                return Err(js_error(Error::new("out", format!("has {have} numbers; {k} poses are {} numbers", 16 * k))));
+            }
+            out
+        };
+        let mut q = vec![0.0; n * BATCH_CHUNK.min(k.max(1))];
+        let mut poses = vec![0.0; 16 * BATCH_CHUNK.min(k.max(1))];
         let mut pose = [0.0; 16];
-        for i in 0..k {
-            self.inner.fkine_into(&qs[i * n..(i + 1) * n], &mut pose);
-            out[16 * i..16 * i + 16].copy_from_slice(&pose);
+        let mut done = 0;
+        while done < k {
+            let m = BATCH_CHUNK.min(k - done);
+            input::read_chunk("qs", &qs, done * n, &mut q[..m * n]).map_err(js_error)?;
+            for i in 0..m {
+                self.inner.fkine_into(&q[i * n..(i + 1) * n], &mut pose);
+                poses[16 * i..16 * i + 16].copy_from_slice(&pose);
+            }
+            input::write_at(&target, 16 * done, &poses[..16 * m]).map_err(js_error)?;
+            done += m;
         }
-        Ok(())
+        Ok(target.unchecked_into())
     }
 
     /// The n + 1 frames `base, base A1, ..., base A1 ... An` (no tool), 16 (n + 1) numbers.
     #[wasm_bindgen(js_name = fkineAll)]
-    pub fn fkine_all(&mut self, #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue) -> Result<Float64Array, JsError> {
-        self.read_q(&q)?;
-        let frames = self.inner.fkine_all(&self.q).map_err(js_error)?;
+    pub fn fkine_all(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "Float64Array | undefined")] out: JsValue,
+    ) -> Result<Float64Array, JsError> {
+        let q = self.read_q(&q)?;
+        let frames = self.inner.fkine_all(&q).map_err(js_error)?;
         let flat: Vec<f64> = frames.iter().flat_map(|m| m.as_slice().iter().copied()).collect();
-        Ok(f64_array(&flat))
+        result(&flat, &out).map_err(js_error)
     }
 
     /// The link transforms `A1(q1), ..., An(qn)` back to back (16 n numbers).
     #[wasm_bindgen(js_name = linkTransforms)]
-    pub fn link_transforms(&mut self, #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue) -> Result<Float64Array, JsError> {
-        self.read_q(&q)?;
-        let flat: Vec<f64> = (0..self.inner.dof()).flat_map(|i| self.inner.link_transform(i, self.q[i]).as_slice().to_vec()).collect();
-        Ok(f64_array(&flat))
+    pub fn link_transforms(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "Float64Array | undefined")] out: JsValue,
+    ) -> Result<Float64Array, JsError> {
+        let q = self.read_q(&q)?;
+        let flat: Vec<f64> = (0..self.inner.dof()).flat_map(|i| self.inner.link_transform(i, q[i]).as_slice().to_vec()).collect();
+        result(&flat, &out).map_err(js_error)
     }
 
     /// Geometric Jacobian of the tool point in the world frame: 6n numbers, column j = joint j,
     /// rows `[vx, vy, vz, wx, wy, wz]`.
-    pub fn jacob0(&mut self, #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue) -> Result<Float64Array, JsError> {
-        self.read_q(&q)?;
+    pub fn jacob0(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "Float64Array | undefined")] out: JsValue,
+    ) -> Result<Float64Array, JsError> {
+        let q = self.read_q(&q)?;
         let mut pose = [0.0; 16];
-        self.inner.fkine_jacob0_into(&self.q, &mut pose, &mut self.jacobian);
-        Ok(f64_array(&self.jacobian))
+        let mut j = Scratch::zeros(6 * self.inner.dof());
+        self.inner.fkine_jacob0_into(&q, &mut pose, &mut j);
+        result(&j, &out).map_err(js_error)
     }
 
     /// The same Jacobian in the tool frame.
-    pub fn jacobe(&mut self, #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue) -> Result<Float64Array, JsError> {
-        self.read_q(&q)?;
-        Ok(f64_array(self.inner.jacobe(&self.q).map_err(js_error)?.as_slice()))
+    pub fn jacobe(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "Float64Array | undefined")] out: JsValue,
+    ) -> Result<Float64Array, JsError> {
+        let q = self.read_q(&q)?;
+        result(self.inner.jacobe(&q).map_err(js_error)?.as_slice(), &out).map_err(js_error)
     }
 
     /// Yoshikawa's manipulability `sqrt(det(J J^T))` (0 for fewer than 6 joints).
-    pub fn manipulability(&mut self, #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue) -> Result<f64, JsError> {
-        self.read_q(&q)?;
-        self.inner.manipulability(&self.q).map_err(js_error)
+    pub fn manipulability(&self, #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue) -> Result<f64, JsError> {
+        let q = self.read_q(&q)?;
+        self.inner.manipulability(&q).map_err(js_error)
     }
 
     /// `{ singular, rank, singularValues, condition, manipulability, determinant, nullMotions,
     /// causes }`: causes in words, e.g. "joints 4 and 6 axes are collinear (wrist singularity)".
     /// `condition` is `null` when infinite.
-    pub fn singularity(&mut self, #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue) -> Result<JsValue, JsError> {
-        self.read_q(&q)?;
-        let r = self.inner.singularity(&self.q).map_err(js_error)?;
-        #[derive(serde::Serialize)]
-        #[serde(rename_all = "camelCase")]
-        struct Out<'a> {
-            singular: bool,
-            rank: usize,
-            singular_values: &'a [f64],
-            condition: Option<f64>,
-            manipulability: f64,
-            determinant: Option<f64>,
-            null_motions: &'a [Vec<f64>],
-            causes: &'a [String],
-        }
-        to_js(&Out {
-            singular: r.singular,
-            rank: r.rank,
-            singular_values: &r.singular_values,
-            condition: r.condition.is_finite().then_some(r.condition),
-            manipulability: r.manipulability,
-            determinant: r.determinant,
-            null_motions: &r.null_motions,
-            causes: &r.causes,
-        })
+    #[wasm_bindgen(unchecked_return_type = "SingularityReport")]
+    pub fn singularity(&self, #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue) -> Result<JsValue, JsError> {
+        let q = self.read_q(&q)?;
+        let r = self.inner.singularity(&q).map_err(js_error)?;
+        to_js(&super::robot_state::SingularityOut::from(&r))
     }
 
     /// True if every joint of `q` is within its limits.
     #[wasm_bindgen(js_name = withinLimits)]
-    pub fn within_limits(&mut self, #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue) -> Result<bool, JsError> {
-        self.read_q(&q)?;
-        Ok(self.inner.within_limits(&self.q, 0.0))
+    pub fn within_limits(&self, #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue) -> Result<bool, JsError> {
+        let q = self.read_q(&q)?;
+        Ok(self.inner.within_limits(&q, 0.0))
     }
 
     /// Joint limits as 2n numbers `[lo1, hi1, lo2, hi2, ...]` (`-Infinity, Infinity` where none).
     pub fn qlim(&self) -> Float64Array {
         let flat: Vec<f64> = self.inner.links.iter().flat_map(|l| l.qlim.unwrap_or([f64::NEG_INFINITY, f64::INFINITY])).collect();
-        f64_array(&flat)
+        input::float64_array(&flat).unchecked_into()
     }
 
-    /// The named configurations as `{ qz: [...], qr: [...], ... }`.
+    /// The named configurations as `{ qz: Float64Array, qr: Float64Array, ... }`.
     pub fn configurations(&self) -> Result<JsValue, JsError> {
-        let m: serde_json::Map<String, serde_json::Value> = self.inner.configurations.iter().map(|(k, q)| (k.clone(), serde_json::json!(q))).collect();
+        let m: std::collections::BTreeMap<&str, Vector> = self.inner.configurations.iter().map(|(k, q)| (k.as_str(), Vector::new(q))).collect();
         to_js(&m)
     }
 
@@ -217,33 +247,62 @@ impl JsRobot {
     }
 }
 
+/// A numeric vector inside a result object: serialised as a `Float64Array` (one type for numeric
+/// vectors everywhere).
+#[derive(serde::Serialize)]
+#[serde(transparent)]
+pub(crate) struct Vector(#[serde(with = "serde_wasm_bindgen::preserve")] JsValue);
+
+impl Vector {
+    pub(crate) fn new(values: &[f64]) -> Vector {
+        Vector(input::float64_array(values))
+    }
+}
+
+/// `"spatial"` or `"planar"`, the space a mechanism moves in.
+pub(crate) fn mechanism_space(arg: &str, v: &JsValue) -> Result<crate::chain::MechanismSpace, JsError> {
+    match string(arg, v).map_err(js_error)?.as_str() {
+        "spatial" => Ok(crate::chain::MechanismSpace::Spatial),
+        "planar" => Ok(crate::chain::MechanismSpace::Planar),
+        other => Err(js_error(Error::new(arg, format!("must be \"spatial\" or \"planar\", got {other:?}")))),
+    }
+}
+
+/// The largest link or joint count the mobility formulas take.
+const MAX_MECHANISM_PARTS: usize = 1_000_000;
+
 /// Gruebler-Kutzbach mobility `lambda (N - 1 - J) + sum f_i` of a mechanism: `space` is
 /// `"spatial"` (lambda = 6) or `"planar"` (lambda = 3), `links` counts the ground as a link,
 /// `jointFreedoms` lists each joint's freedoms (1 for R or P, 3 for a ball joint).
 #[wasm_bindgen(js_name = grueblerKutzbach)]
-pub fn gruebler_kutzbach(#[wasm_bindgen(unchecked_param_type = r#""spatial" | "planar""#)] space: JsValue, links: f64, #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] joint_freedoms: JsValue) -> Result<f64, JsError> {
-    let sp = match string("space", &space).map_err(js_error)?.as_str() {
-        "spatial" => crate::chain::MechanismSpace::Spatial,
-        "planar" => crate::chain::MechanismSpace::Planar,
-        other => return Err(js_error(Error::new("space", format!("must be \"spatial\" or \"planar\", got {other:?}")))),
-    };
-    let n = count("links", links)?;
+pub fn gruebler_kutzbach(
+    #[wasm_bindgen(unchecked_param_type = r#""spatial" | "planar""#)] space: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "number")] links: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] joint_freedoms: JsValue,
+) -> Result<f64, JsError> {
+    let sp = mechanism_space("space", &space)?;
+    let n = count("links", &links, MAX_MECHANISM_PARTS).map_err(js_error)?;
     let f = numbers("jointFreedoms", &joint_freedoms).map_err(js_error)?;
-    let f = f.iter().enumerate().map(|(i, &x)| count(&format!("jointFreedoms[{i}]"), x).map(|v| v as u32)).collect::<Result<Vec<_>, _>>()?;
+    if f.len() > MAX_MECHANISM_PARTS {
+        return Err(js_error(Error::new("jointFreedoms", format!("has {} joints; at most {MAX_MECHANISM_PARTS}", f.len()))));
+    }
+    let f = f
+        .iter()
+        .enumerate()
+        .map(|(i, &x)| whole(&format!("jointFreedoms[{i}]"), x, 6).map(|v| v as u32))
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(js_error)?;
     Ok(crate::chain::gruebler_kutzbach(sp, n, &f) as f64)
 }
 
 /// The lecture's `DOF = 6N - 5M`: N moving links (ground not counted), M one-DOF joints
 /// (ERRATA 7; equal to `grueblerKutzbach("spatial", N + 1, M ones)`).
 #[wasm_bindgen(js_name = lectureDof)]
-pub fn lecture_dof(moving_links: f64, one_dof_joints: f64) -> Result<f64, JsError> {
-    Ok(crate::chain::lecture_dof(count("movingLinks", moving_links)?, count("oneDofJoints", one_dof_joints)?) as f64)
-}
-
-fn count(arg: &str, x: f64) -> Result<usize, JsError> {
-    if x.is_finite() && x >= 0.0 && x.fract() == 0.0 && x < 1e6 {
-        Ok(x as usize)
-    } else {
-        Err(js_error(Error::new(arg, format!("must be a whole number >= 0, got {x}"))))
-    }
+pub fn lecture_dof(
+    #[wasm_bindgen(unchecked_param_type = "number")] moving_links: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "number")] one_dof_joints: JsValue,
+) -> Result<f64, JsError> {
+    let n = count("movingLinks", &moving_links, MAX_MECHANISM_PARTS).map_err(js_error)?;
+    let m = count("oneDofJoints", &one_dof_joints, MAX_MECHANISM_PARTS).map_err(js_error)?;
+    Ok(crate::chain::lecture_dof(n, m) as f64)
 }

@@ -1,8 +1,9 @@
 //! JS functions for rigid transforms (4x4 column-major), twists `[vx, vy, vz, wx, wy, wz]`,
 //! screws and the transformation groups.
 
-use super::input::{matrix3, matrix4, number, numbers, numbers_n, rigid, rotation, vector3};
-use super::{f64_array, js_error, to_js};
+use super::input::{items, matrix3, matrix4, number, numbers, numbers_n, optional_number, rigid, rotation, vector3};
+use super::input::float64_array;
+use super::{js_error, to_js};
 use crate::error::Error;
 use crate::transform as t;
 use js_sys::Float64Array;
@@ -10,7 +11,7 @@ use nalgebra::{DMatrix, Matrix4, Vector4, Vector6};
 use wasm_bindgen::prelude::*;
 
 fn m4_out(m: &Matrix4<f64>) -> Float64Array {
-    f64_array(m.as_slice())
+    out(m.as_slice())
 }
 
 /// `exp` of twist `[vx, vy, vz, wx, wy, wz]` (linear first): a 4x4 rigid transform (16 numbers,
@@ -25,7 +26,7 @@ pub fn exp_se3(#[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] twist
 #[wasm_bindgen(js_name = logSE3)]
 pub fn log_se3(#[wasm_bindgen(unchecked_param_type = "Matrix4Like")] m: JsValue) -> Result<Float64Array, JsError> {
     let m = rigid("T", &m).map_err(js_error)?;
-    Ok(f64_array(t::log_se3(&m).as_slice()))
+    Ok(out(t::log_se3(&m).as_slice()))
 }
 
 /// Inverse of a rigid transform by parts: `[[R^T, -R^T p], [0, 1]]`.
@@ -47,32 +48,33 @@ pub fn transform_from_parts(#[wasm_bindgen(unchecked_param_type = "Matrix3Like")
 
 /// The lecture's `Trans(u, v, w)`.
 #[wasm_bindgen]
-pub fn trans(u: f64, v: f64, w: f64) -> Result<Float64Array, JsError> {
-    let (u, v, w) = (number("u", u).map_err(js_error)?, number("v", v).map_err(js_error)?, number("w", w).map_err(js_error)?);
+pub fn trans(#[wasm_bindgen(unchecked_param_type = "number")] u: JsValue, #[wasm_bindgen(unchecked_param_type = "number")] v: JsValue, #[wasm_bindgen(unchecked_param_type = "number")] w: JsValue) -> Result<Float64Array, JsError> {
+    let (u, v, w) = (number("u", &u).map_err(js_error)?, number("v", &v).map_err(js_error)?, number("w", &w).map_err(js_error)?);
     Ok(m4_out(&t::trans(u, v, w)))
 }
 
 /// `Rot_x(theta)` as a 4x4.
 #[wasm_bindgen(js_name = trotX)]
-pub fn trot_x(theta: f64) -> Result<Float64Array, JsError> {
-    Ok(m4_out(&t::rot_x4(number("theta", theta).map_err(js_error)?)))
+pub fn trot_x(#[wasm_bindgen(unchecked_param_type = "number")] theta: JsValue) -> Result<Float64Array, JsError> {
+    Ok(m4_out(&t::rot_x4(number("theta", &theta).map_err(js_error)?)))
 }
 
 /// `Rot_y(theta)` as a 4x4.
 #[wasm_bindgen(js_name = trotY)]
-pub fn trot_y(theta: f64) -> Result<Float64Array, JsError> {
-    Ok(m4_out(&t::rot_y4(number("theta", theta).map_err(js_error)?)))
+pub fn trot_y(#[wasm_bindgen(unchecked_param_type = "number")] theta: JsValue) -> Result<Float64Array, JsError> {
+    Ok(m4_out(&t::rot_y4(number("theta", &theta).map_err(js_error)?)))
 }
 
 /// `Rot_z(theta)` as a 4x4.
 #[wasm_bindgen(js_name = trotZ)]
-pub fn trot_z(theta: f64) -> Result<Float64Array, JsError> {
-    Ok(m4_out(&t::rot_z4(number("theta", theta).map_err(js_error)?)))
+pub fn trot_z(#[wasm_bindgen(unchecked_param_type = "number")] theta: JsValue) -> Result<Float64Array, JsError> {
+    Ok(m4_out(&t::rot_z4(number("theta", &theta).map_err(js_error)?)))
 }
 
 /// The product `T1 T2 ... Tn` of an array of rigid transforms.
 #[wasm_bindgen]
-pub fn compose(transforms: Vec<JsValue>) -> Result<Float64Array, JsError> {
+pub fn compose(#[wasm_bindgen(unchecked_param_type = "Matrix4Like[]")] transforms: JsValue) -> Result<Float64Array, JsError> {
+    let transforms = items("transforms", &transforms).map_err(js_error)?;
     let ms = transforms.iter().enumerate().map(|(i, v)| rigid(&format!("transforms[{i}]"), v)).collect::<Result<Vec<_>, Error>>().map_err(js_error)?;
     Ok(m4_out(&t::compose(&ms)))
 }
@@ -83,13 +85,13 @@ pub fn compose(transforms: Vec<JsValue>) -> Result<Float64Array, JsError> {
 pub fn transform_point(#[wasm_bindgen(unchecked_param_type = "Matrix4Like")] m: JsValue, #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] p: JsValue) -> Result<Float64Array, JsError> {
     let m = matrix4("T", &m).map_err(js_error)?;
     let p = numbers("p", &p).map_err(js_error)?;
-    let out = match p.len() {
+    let point = match p.len() {
         3 => t::transform_homogeneous_point(&m, &Vector4::new(p[0], p[1], p[2], 1.0)),
         4 => t::transform_homogeneous_point(&m, &Vector4::new(p[0], p[1], p[2], p[3])),
         n => Err(Error::new("p", format!("a point is 3 numbers or 4 homogeneous ones, got {n}"))),
     }
     .map_err(js_error)?;
-    Ok(f64_array(out.as_slice()))
+    Ok(out(point.as_slice()))
 }
 
 /// Free vector `v` (a direction) mapped by `T`: only the rotation acts.
@@ -97,7 +99,7 @@ pub fn transform_point(#[wasm_bindgen(unchecked_param_type = "Matrix4Like")] m: 
 pub fn transform_vector(#[wasm_bindgen(unchecked_param_type = "Matrix4Like")] m: JsValue, #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] v: JsValue) -> Result<Float64Array, JsError> {
     let m = rigid("T", &m).map_err(js_error)?;
     let v = vector3("v", &v).map_err(js_error)?;
-    Ok(f64_array(t::transform_vector(&m, &v).as_slice()))
+    Ok(out(t::transform_vector(&m, &v).as_slice()))
 }
 
 /// The screw (Chasles) of a rigid displacement: `{ axis, point, angle, translation, pitch }`
@@ -127,7 +129,7 @@ pub fn screw(#[wasm_bindgen(unchecked_param_type = "Matrix4Like")] m: JsValue) -
 /// the projective / affine / similarity / Euclidean group:
 /// `{ group, dimension, dof, scale, reflection, invariants }`.
 #[wasm_bindgen(js_name = classifyTransform)]
-pub fn classify_transform(#[wasm_bindgen(unchecked_param_type = "MatrixLike")] h: JsValue, tolerance: Option<f64>) -> Result<JsValue, JsError> {
+pub fn classify_transform(#[wasm_bindgen(unchecked_param_type = "MatrixLike")] h: JsValue, #[wasm_bindgen(unchecked_param_type = "number | undefined")] tolerance: JsValue) -> Result<JsValue, JsError> {
     let flat = numbers("H", &h).ok();
     let m = match flat.as_ref().map(|f| f.len()) {
         Some(16) => DMatrix::from_column_slice(4, 4, flat.as_ref().unwrap()),
@@ -137,6 +139,12 @@ pub fn classify_transform(#[wasm_bindgen(unchecked_param_type = "MatrixLike")] h
             Err(_) => DMatrix::from_column_slice(3, 3, matrix3("H", &h).map_err(js_error)?.as_slice()),
         },
     };
-    let tol = number("tolerance", tolerance.unwrap_or(1e-9)).map_err(js_error)?;
+    let tol = optional_number("tolerance", &tolerance).map_err(js_error)?.unwrap_or(1e-9);
     to_js(&t::classify_transform(&m, tol).map_err(js_error)?)
+}
+
+/// A fresh `Float64Array` of `values`.
+fn out(values: &[f64]) -> Float64Array {
+    use wasm_bindgen::JsCast;
+    float64_array(values).unchecked_into()
 }

@@ -15,8 +15,10 @@ pub mod link;
 pub mod presets;
 pub mod robot;
 pub mod sincos;
+pub mod state;
 
 pub use dof::*;
 pub use jacobian::*;
 pub use link::*;
 pub use robot::*;
+pub use state::*;

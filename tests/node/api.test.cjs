@@ -84,7 +84,7 @@ for (const name of pkg.Robot.presets()) {
   const again = new pkg.Robot(r.description());
   const other = r.converted(r.convention === 'standard' ? 'modified' : 'standard');
   const configs = r.configurations();
-  assert.ok(Array.isArray(configs.qz), `${name} has qz`);
+  assert.ok(configs.qz instanceof Float64Array && configs.qz.length === r.dof, `${name} has qz`);
   for (let k = 0; k < 10; k++) {
     const q = Array.from({ length: r.dof }, (_, i) => Math.sin(1.3 * k + 0.7 * i));
     assert.ok(maxdiff(again.fkine(q), r.fkine(q)) < 1e-15, `${name} round-trip`);

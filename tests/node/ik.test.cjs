@@ -35,7 +35,7 @@ for (const [name, most] of Object.entries(closed)) {
     const q = randomQ(r);
     const T = r.fkine(q);
     const sols = r.ikineAll(T);
-    assert.ok(Array.isArray(sols));
+    assert.ok(Array.isArray(sols) && sols.every((s) => s.q instanceof Float64Array));
     sawMost ||= sols.length === most;
     for (const s of sols) {
       assert.ok(maxdiff(r.fkine(s.q), T) < 1e-9, `${name}: ${s.q} misses T by ${maxdiff(r.fkine(s.q), T)}`);
@@ -65,12 +65,17 @@ for (const [name, most] of Object.entries(closed)) {
   const q = [0.2, -0.3, 0.4, 0.5, -0.6, 0.7];
   const T = new Float64Array(r.fkine(q));
   const sols = r.ikineAll(T, q);
-  const out = new Float64Array(8 * 6);
-  const count = r.ikineAllInto(T, new Float64Array(q), out);
-  assert.strictEqual(count, sols.length);
-  for (let i = 0; i < count; i++) assert.ok(maxdiff(out.subarray(6 * i, 6 * i + 6), sols[i].q) === 0);
-  throwsNaming(() => r.ikineAllInto(T, new Float64Array(0), new Float64Array(6)), 'out', 'short out');
-  throwsNaming(() => r.ikineAllInto(new Float64Array(15), new Float64Array(0), out), 'T', 'short T');
+  const out = new Float64Array(16 * 6);
+  const into = r.ikineAllInto(T, new Float64Array(q), out);
+  assert.strictEqual(into.buffer, out.buffer, 'the solutions are written into out');
+  assert.strictEqual(into.length, 6 * sols.length);
+  for (let i = 0; i < sols.length; i++) assert.ok(maxdiff(out.subarray(6 * i, 6 * i + 6), sols[i].q) === 0);
+  const fresh = r.ikineAllInto(T, q);
+  assert.ok(fresh instanceof Float64Array && fresh.byteOffset === 0 && fresh.buffer.byteLength === 8 * fresh.length);
+  assert.ok(maxdiff(fresh, into) === 0);
+  throwsNaming(() => r.ikineAllInto(T, undefined, new Float64Array(6)), 'out', 'short out');
+  throwsNaming(() => r.ikineAllInto(T, undefined, new Array(96).fill(0)), 'out', 'plain Array as out');
+  throwsNaming(() => r.ikineAllInto(new Float64Array(15), undefined, out), 'T', 'short T');
   checks++;
 }
 

@@ -1,0 +1,305 @@
+// The boundary: every JS value the library reads, and every numeric result it hands out, passes
+// through these functions, and only these touch caller-supplied JS values.
+//
+// Why in JS: a JS exception that unwinds through wasm frames does not restore wasm-bindgen's
+// shadow-stack pointer (about 416 B leak per throw; the module dies after a few thousand) and
+// leaves the object's borrow flag set. So nothing here throws: each function catches whatever the
+// caller's value does (a Proxy trap, a getter, a BigInt, a detached buffer, a getter that calls
+// the library again) and answers with a status; the words of a failure wait in `problem` for the
+// Rust side to take (`takeProblem`) and prefix with the argument's name. The Rust imports are
+// also declared `catch`, for anything that escapes (such as a stack overflow on entry).
+//
+// Conventions: matrices are column-major (3x3 -> 9 numbers, 4x4 -> 16); a matrix may also come as
+// n nested rows of n numbers. Every number must be finite.
+
+let memory = null;
+let heap = null;
+let problem = '';
+
+/** Hands over the wasm memory once (its buffer changes when memory grows; `view` checks). */
+export function setMemory(m) {
+  memory = m;
+}
+
+function view() {
+  if (heap === null || heap.buffer !== memory.buffer) heap = new Float64Array(memory.buffer);
+  return heap;
+}
+
+/** The words of the last failure, cleared. */
+export function takeProblem() {
+  const p = problem;
+  problem = '';
+  return p;
+}
+
+function fail(words) {
+  problem = words;
+  return -1;
+}
+
+/** A short description of any value, that never runs the value's own code. */
+function describe(v) {
+  try {
+    if (v === undefined) return 'undefined';
+    if (v === null) return 'null';
+    switch (typeof v) {
+      case 'string': return v.length > 40 ? `a string of ${v.length} characters` : `the string ${JSON.stringify(v)}`;
+      case 'number': return `the number ${v}`;
+      case 'bigint': return 'a BigInt';
+      case 'symbol': return 'a Symbol';
+      case 'boolean': return `the boolean ${v}`;
+      case 'function': return 'a function';
+      default: break;
+    }
+    if (ArrayBuffer.isView(v)) return `a ${typedArrayName(v)}`;
+    if (Array.isArray(v)) return 'an Array';
+    return 'an object';
+  } catch (e) {
+    return 'an object that cannot be inspected';
+  }
+}
+
+// The constructor name of a typed array from its internal slot, not from its (overridable) properties.
+const TYPED = [Float64Array, Float32Array, Int8Array, Uint8Array, Uint8ClampedArray, Int16Array, Uint16Array, Int32Array, Uint32Array, BigInt64Array, BigUint64Array];
+const typedArrayTag = Object.getOwnPropertyDescriptor(Object.getPrototypeOf(Int8Array.prototype), Symbol.toStringTag).get;
+function typedArrayName(v) {
+  return typedArrayTag.call(v) || 'DataView';
+}
+const typedLength = Object.getOwnPropertyDescriptor(Object.getPrototypeOf(Int8Array.prototype), 'length').get;
+const typedBuffer = Object.getOwnPropertyDescriptor(Object.getPrototypeOf(Int8Array.prototype), 'buffer').get;
+void TYPED;
+
+function describeError(e) {
+  try {
+    if (e instanceof RangeError) return 'is nested too deeply or too large to read';
+    const m = e instanceof Error ? String(e.message) : describe(e);
+    return `could not be read: reading it threw ${m.length > 120 ? m.slice(0, 120) + '...' : m}`;
+  } catch (e2) {
+    return 'could not be read: reading it threw';
+  }
+}
+
+function notFinite(i, x) {
+  return typeof x === 'number' ? `element ${i} is ${x} (every number must be finite)` : `element ${i} is ${describe(x)}, not a number`;
+}
+
+// Reads `src` (an array-like of numbers) into a plain JS array or returns the typed array itself:
+// a genuine typed array's elements cannot run caller code, other array-likes' can (getters,
+// Proxies), so those are copied out before wasm memory is touched (caller code may grow it).
+// Returns the length, or -1 (problem set). `want` < 0: any length.
+function measure(src, want) {
+  if (src === null || typeof src !== 'object') {
+    return fail(`must be an array of numbers, got ${describe(src)}`);
+  }
+  let n;
+  if (ArrayBuffer.isView(src)) {
+    const name = typedArrayName(src);
+    if (name === 'DataView') return fail('must be an array of numbers, got a DataView');
+    if (name === 'BigInt64Array' || name === 'BigUint64Array') return fail(`must hold numbers, got a ${name} (convert it with Float64Array.from(x, Number))`);
+    n = typedLength.call(src);
+    if (n === 0 && want !== 0 && typedBuffer.call(src).byteLength === 0) {
+      return fail(`is a ${name} whose buffer is empty (transferred to a worker or detached?)`);
+    }
+  } else {
+    if (!Array.isArray(src)) return fail(`must be an array of numbers, got ${describe(src)}`);
+    n = src.length;
+  }
+  if (want >= 0 && n !== want) return fail(`expected ${want} numbers, got ${n}`);
+  return n;
+}
+
+/** Copies exactly `len` numbers from `src` to wasm memory at `ptr`: `len`, or -1 (problem set). */
+export function readExactly(src, ptr, len) {
+  try {
+    if (measure(src, len) < 0) return -1;
+    return copyIn(src, 0, len, ptr);
+  } catch (e) {
+    return fail(describeError(e));
+  }
+}
+
+/** The length of an array-like of numbers, or -1 (problem set). */
+export function lengthOf(src) {
+  try {
+    return measure(src, -1);
+  } catch (e) {
+    return fail(describeError(e));
+  }
+}
+
+/** Copies `src[from .. from + len]` (measured by `lengthOf`) to wasm memory at `ptr`. */
+export function readRange(src, from, len, ptr) {
+  try {
+    return copyIn(src, from, len, ptr);
+  } catch (e) {
+    return fail(describeError(e));
+  }
+}
+
+function copyIn(src, from, len, ptr) {
+  const at = ptr / 8;
+  if (ArrayBuffer.isView(src)) {
+    const h = view();
+    for (let i = 0; i < len; i++) {
+      const x = src[from + i];
+      if (!Number.isFinite(x)) return fail(notFinite(from + i, x));
+      h[at + i] = x;
+    }
+    return len;
+  }
+  const values = new Array(len);
+  for (let i = 0; i < len; i++) {
+    const x = src[from + i];
+    if (typeof x !== 'number' || !Number.isFinite(x)) return fail(notFinite(from + i, x));
+    values[i] = x;
+  }
+  const h = view();
+  for (let i = 0; i < len; i++) h[at + i] = values[i];
+  return len;
+}
+
+/**
+ * A square n x n matrix to wasm memory at `ptr`, column-major: from n*n numbers column-major or n
+ * nested rows of n numbers. n*n, or -1 (problem set).
+ */
+export function readMatrix(src, n, ptr) {
+  try {
+    if (!Array.isArray(src) || src.length !== n || !src.every((r) => r !== null && typeof r === 'object')) {
+      const len = measure(src, -1);
+      if (len < 0) return fail(`${takeProblem()} (a ${n}x${n} matrix is ${n * n} numbers column-major or ${n} nested rows)`);
+      if (len !== n * n) return fail(`a ${n}x${n} matrix is ${n * n} numbers column-major or ${n} nested rows; got ${len} numbers`);
+      return copyIn(src, 0, len, ptr);
+    }
+    const values = new Array(n * n);
+    for (let i = 0; i < n; i++) {
+      const row = src[i];
+      const len = measure(row, -1);
+      if (len < 0) return fail(`row ${i}: ${takeProblem()}`);
+      if (len !== n) return fail(`row ${i} of a ${n}x${n} matrix has ${n} numbers, got ${len}`);
+      for (let j = 0; j < n; j++) {
+        const x = row[j];
+        if (typeof x !== 'number' || !Number.isFinite(x)) return fail(`row ${i}: ${notFinite(j, x)}`);
+        values[j * n + i] = x;
+      }
+    }
+    const h = view();
+    const at = ptr / 8;
+    for (let k = 0; k < n * n; k++) h[at + k] = values[k];
+    return n * n;
+  } catch (e) {
+    return fail(describeError(e));
+  }
+}
+
+/** A number argument: the number, or NaN (problem set) for anything that is not a finite number. */
+export function numberOf(v) {
+  if (typeof v === 'number' && Number.isFinite(v)) return v;
+  problem = typeof v === 'number' ? `is ${v} (must be a finite number)` : `must be a finite number, got ${describe(v)}`;
+  return NaN;
+}
+
+/** A fresh Float64Array (its own buffer, byteOffset 0) holding `len` numbers at `ptr`. */
+export function copyOut(ptr, len) {
+  const at = ptr / 8;
+  return view().slice(at, at + len);
+}
+
+/**
+ * The length of `out`, a caller's result target, or -1 (problem set) if it is not a usable
+ * Float64Array.
+ */
+export function targetLength(out) {
+  try {
+    if (out === null || typeof out !== 'object' || !ArrayBuffer.isView(out)) {
+      return fail(`must be a Float64Array to write the result into, got ${describe(out)}`);
+    }
+    const name = typedArrayName(out);
+    if (name !== 'Float64Array') return fail(`must be a Float64Array to write the result into, got a ${name}`);
+    const n = typedLength.call(out);
+    if (n === 0 && typedBuffer.call(out).byteLength === 0) return fail('is a Float64Array whose buffer is empty (transferred to a worker or detached?)');
+    return n;
+  } catch (e) {
+    return fail(describeError(e));
+  }
+}
+
+/** Writes `len` numbers at `ptr` into `out` (checked by `targetLength`) from index `from`. */
+export function copyInto(out, from, ptr, len) {
+  const at = ptr / 8;
+  const h = view();
+  if (len <= 32) {
+    for (let i = 0; i < len; i++) out[from + i] = h[at + i];
+  } else {
+    out.set(h.subarray(at, at + len), from);
+  }
+  return out;
+}
+
+/** A copy of the items of an array (at most `maxItems`), or undefined (problem set). */
+export function itemsOf(src, maxItems) {
+  try {
+    if (!Array.isArray(src)) {
+      problem = `must be an array, got ${describe(src)}`;
+      return undefined;
+    }
+    if (src.length > maxItems) {
+      problem = `has ${src.length} items; at most ${maxItems}`;
+      return undefined;
+    }
+    return Array.from(src);
+  } catch (e) {
+    problem = describeError(e);
+    return undefined;
+  }
+}
+
+/**
+ * JSON text of a plain object (a description, options, parameters): typed arrays become arrays,
+ * arrays longer than `maxItems` and texts longer than `maxChars` are refused before they are
+ * built. undefined (problem set) if the value cannot be read.
+ */
+export function jsonText(value, maxItems, maxChars) {
+  try {
+    if (value === undefined) return undefined;
+    let count = 0;
+    const text = JSON.stringify(value, function (key, v) {
+      // non-finite numbers as words, so that readers say "got the string NaN" instead of taking
+      // JSON's null for a missing value
+      if (typeof v === 'number' && !Number.isFinite(v)) return String(v);
+      if (++count > maxItems * 4) throw new SizeProblem(`has more than ${maxItems * 4} values`);
+      if (typeof v === 'bigint') throw new SizeProblem(`holds a BigInt${key === '' ? '' : ` at "${key}"`} (use numbers)`);
+      if (v !== null && typeof v === 'object') {
+        if (ArrayBuffer.isView(v)) {
+          const name = typedArrayName(v);
+          if (name === 'BigInt64Array' || name === 'BigUint64Array') throw new SizeProblem(`holds a ${name}${key === '' ? '' : ` at "${key}"`} (use numbers)`);
+          if (name === 'DataView') return v;
+          if (typedLength.call(v) > maxItems) throw new SizeProblem(`has an array of ${typedLength.call(v)} numbers${key === '' ? '' : ` at "${key}"`}; at most ${maxItems}`);
+          return Array.from(v);
+        }
+        if (Array.isArray(v) && v.length > maxItems) throw new SizeProblem(`has an array of ${v.length} items${key === '' ? '' : ` at "${key}"`}; at most ${maxItems}`);
+      }
+      return v;
+    });
+    if (text === undefined) {
+      problem = `must be an object, got ${describe(value)}`;
+      return undefined;
+    }
+    if (text.length > maxChars) {
+      problem = `is too large (${text.length} characters of JSON; at most ${maxChars})`;
+      return undefined;
+    }
+    return text;
+  } catch (e) {
+    if (e instanceof SizeProblem) problem = e.words;
+    else if (e instanceof TypeError && /circular/i.test(String(e.message))) problem = 'refers to itself (a cycle): it must be plain data';
+    else problem = describeError(e);
+    return undefined;
+  }
+}
+
+class SizeProblem {
+  constructor(words) {
+    this.words = words;
+  }
+}

@@ -1,0 +1,204 @@
+// Hostile input through the real package: every input below is sent 10 000 times, then the same
+// object and the module are used again and checked against an independent plain-JS chain.
+//
+// Before this, a JS exception thrown while a call was inside wasm (a BigInt64Array as q, a Proxy or
+// getter that throws, a detached buffer) leaked ~416 B of wasm-bindgen's shadow stack per call,
+// and after ~2 520 calls every call of every object trapped; the Robot itself stayed borrowed
+// ("recursive use of an object detected"). 10 000 repetitions are well past that point.
+//
+// Also: results own their memory (no shared pool), and `out` targets.
+// usage: node tests/node/hostile.test.cjs path/to/package/node/entry.cjs
+'use strict';
+const assert = require('assert');
+const path = require('path');
+const { PlainDH } = require('../../bench/dh_plain.cjs');
+
+const pkg = require(path.resolve(process.argv[2]));
+const { Robot } = pkg;
+const REPS = Number(process.env.HOSTILE_REPS || 10000);
+
+const maxdiff = (a, b) => { assert.strictEqual(a.length, b.length); let m = 0; for (let i = 0; i < a.length; i++) m = Math.max(m, Math.abs(a[i] - b[i])); return m; };
+
+const puma = Robot.preset('puma560');
+const plain = new PlainDH(puma.description());
+const qn = [0, Math.PI / 4, Math.PI, 0, Math.PI / 4, 0];
+function plainPose(q) { const o = new Float64Array(16); plain.fkine(q, o); return o; }
+
+/** The same robot and the module still answer, correctly. */
+function stillWorks(what) {
+  const q = [0.3, -0.2, 0.5, 0.1, 0.7, -0.4];
+  assert.ok(maxdiff(puma.fkine(q), plainPose(q)) < 1e-12, `${what}: the robot answers wrongly afterwards`);
+  const fresh = Robot.preset('panda');
+  assert.strictEqual(fresh.fkine(new Float64Array(7)).length, 16, `${what}: the module no longer makes robots`);
+  fresh.free();
+  const R = pkg.eulerToMatrix('ZYX', [0.1, 0.2, 0.3]);
+  assert.ok(Math.abs(R[0] - Math.cos(0.1) * Math.cos(0.2)) < 1e-15, `${what}: module functions answer wrongly`);
+}
+
+let cases = 0;
+/** `fn` throws a plain Error whose message starts with `arg`, REPS times; then all still works. */
+function hostile(what, arg, fn) {
+  let last = null;
+  for (let i = 0; i < REPS; i++) {
+    let err = null;
+    try { fn(); } catch (e) { err = e; }
+    assert.ok(err, `${what}: no error (rep ${i})`);
+    assert.ok(err instanceof Error && !(err instanceof WebAssembly.RuntimeError), `${what}: ${err && err.constructor && err.constructor.name}: ${err && err.message}`);
+    assert.ok(err.message.startsWith(arg), `${what}: "${err.message}" does not name ${arg}`);
+    last = err.message;
+  }
+  stillWorks(what);
+  cases++;
+  if (process.env.VERBOSE) console.log(`  ${what}: ${last}`);
+}
+
+/** `fn` gives a correct answer REPS times (`check` returns true); then all still works. */
+function answers(what, fn, check) {
+  for (let i = 0; i < REPS; i++) assert.ok(check(fn()), `${what}: wrong answer (rep ${i})`);
+  stillWorks(what);
+  cases++;
+}
+
+function detachedF64(n) { const a = new Float64Array(n); structuredClone(a.buffer, { transfer: [a.buffer] }); return a; }
+function withGetter(values, index, get) { const a = values.slice(); Object.defineProperty(a, index, { get, enumerable: true }); return a; }
+const throwingProxy = (target) => new Proxy(target, { get() { throw new Error('boom from a get trap'); }, ownKeys() { throw new Error('boom from ownKeys'); }, getOwnPropertyDescriptor() { throw new Error('boom from a descriptor trap'); } });
+const revoked = () => { const p = Proxy.revocable([0, 0, 0, 0, 0, 0], {}); p.revoke(); return p.proxy; };
+const valueOfThrows = { valueOf() { throw new Error('boom from valueOf'); } };
+const T0 = puma.fkine(qn);
+const T0rows = [0, 1, 2, 3].map((i) => [0, 1, 2, 3].map((j) => T0[4 * j + i]));
+
+// joint values
+for (const [what, make] of [
+  ['BigInt64Array as q', () => new BigInt64Array(6)],
+  ['BigUint64Array as q', () => new BigUint64Array(6)],
+  ['detached Float64Array as q', () => detachedF64(6)],
+  ['Proxy whose get throws as q', () => throwingProxy([0, 0, 0, 0, 0, 0])],
+  ['revoked Proxy as q', revoked],
+  ['getter that throws in q', () => withGetter(qn, 2, () => { throw new Error('boom from a getter'); })],
+  ['getter returning a Symbol in q', () => withGetter(qn, 1, () => Symbol('s'))],
+  ['object whose valueOf throws in q', () => withGetter(qn, 4, () => valueOfThrows)],
+  ['BigInt in q', () => [0, 0, 1n, 0, 0, 0]],
+  ['DataView as q', () => new DataView(new ArrayBuffer(48))],
+]) {
+  const q = make();
+  for (const m of ['fkine', 'fkineAll', 'jacob0', 'jacobe', 'linkTransforms', 'manipulability', 'singularity', 'withinLimits', 'state']) {
+    hostile(`${what} (${m})`, 'q', () => puma[m](q));
+  }
+}
+
+// a getter that calls the same robot while its argument is read: a correct answer, no wedging
+{
+  const q = withGetter(qn, 3, () => { puma.fkine(qn); puma.jacob0(qn); return 0.25; });
+  const want = plainPose([qn[0], qn[1], qn[2], 0.25, qn[4], qn[5]]);
+  answers('getter that calls the same robot (fkine)', () => puma.fkine(q), (T) => maxdiff(T, want) < 1e-12);
+  const opts = { get q0() { puma.ikine(T0, { maxRestarts: 0 }); return qn; } };
+  answers('options getter that calls the same robot (ikine)', () => puma.ikine(T0, opts), (r) => r.success && maxdiff(plainPose(r.q), T0) < 1e-9);
+}
+
+// poses and matrices
+hostile('BigInt64Array as T', 'T', () => puma.ikine(new BigInt64Array(16)));
+hostile('nested rows with a throwing getter as T', 'T', () => puma.ikine([T0rows[0], T0rows[1], withGetter(T0rows[2], 0, () => { throw new Error('boom'); }), T0rows[3]]));
+hostile('Proxy that throws as T', 'T', () => puma.ikineAll(throwingProxy([])));
+hostile('detached Float64Array as T', 'T', () => puma.ikineAllInto(detachedF64(16)));
+hostile('Proxy that throws as R', 'R', () => pkg.matrixToEuler('ZYX', throwingProxy([])));
+hostile('BigInt64Array as angles', 'angles', () => pkg.eulerToMatrix('ZYX', new BigInt64Array(3)));
+hostile('Proxy that throws as transforms', 'transforms', () => pkg.compose(throwingProxy([])));
+
+// number arguments are never coerced
+hostile('BigInt as theta', 'theta', () => pkg.rotX(1n));
+hostile('Symbol as theta', 'theta', () => pkg.rotX(Symbol('s')));
+hostile('object whose valueOf throws as theta', 'theta', () => pkg.rotX(valueOfThrows));
+hostile('string as angle', 'angle', () => pkg.axisAngleToMatrix([0, 0, 1], '1'));
+
+// options
+hostile('options whose keys throw', 'options', () => puma.ikine(T0, throwingProxy({})));
+hostile('options with a throwing getter', 'options', () => puma.ikine(T0, { get method() { throw new Error('boom'); } }));
+hostile('cyclic options', 'options', () => { const o = { method: 'lm' }; o.self = o; return puma.ikine(T0, o); });
+hostile('BigInt in options', 'options', () => puma.ikine(T0, { seed: 3n }));
+hostile('BigInt64Array in options', 'options', () => puma.ikine(T0, { q0: new BigInt64Array(6) }));
+hostile('unknown option', 'options.foo', () => puma.ikine(T0, { foo: 1 }));
+hostile('NaN tolerance', 'options.tolerance', () => puma.ikine(T0, { tolerance: NaN }));
+
+// descriptions
+const desc = puma.description();
+hostile('cyclic description', 'description', () => { const d = { ...desc }; d.self = d; return new Robot(d); });
+let deep = {};
+for (let i = 0; i < 1e5; i++) deep = { a: deep };
+hostile('10^5-deep description', 'description', () => new Robot({ ...desc, name: deep }));
+hostile('description whose keys throw', 'description', () => new Robot(throwingProxy({})));
+hostile('links with a throwing getter', 'description', () => new Robot({ ...desc, links: withGetter(desc.links, 1, () => { throw new Error('boom'); }) }));
+const hugeLinks = new Array(1e8);
+hostile('10^8 links', 'description', () => new Robot({ convention: 'standard', links: hugeLinks }));
+hostile('BigInt64Array as base', 'description', () => new Robot({ ...desc, base: new BigInt64Array(16) }));
+
+// result targets
+for (const [what, out] of [
+  ['plain Array', new Array(16).fill(0)],
+  ['Float32Array', new Float32Array(16)],
+  ['short Float64Array', new Float64Array(15)],
+  ['detached Float64Array', detachedF64(16)],
+  ['BigInt64Array', new BigInt64Array(16)],
+  ['Proxy that throws', throwingProxy(new Float64Array(16))],
+]) {
+  hostile(`${what} as out (fkine)`, 'out', () => puma.fkine(qn, out));
+  hostile(`${what} as out (fkineBatch)`, 'out', () => puma.fkineBatch(new Float64Array(6), out));
+  hostile(`${what} as out (ikineAllInto)`, 'out', () => puma.ikineAllInto(T0, undefined, out));
+}
+
+// sizes, refused by name before anything is allocated
+const hugeQs = new Array(5e8);
+hostile('fkineBatch of new Array(5e8)', 'qs', () => puma.fkineBatch(hugeQs, new Float64Array(16)));
+const manyQs = new Float64Array(6 * 2e6);
+hostile('fkineBatch of 2 * 10^6 poses', 'qs', () => puma.fkineBatch(manyQs));
+
+// freed objects: a plain Error, forever, and free() twice is harmless
+{
+  const r = Robot.preset('ur5');
+  r.free();
+  r.free();
+  hostile('a freed Robot (fkine)', 'this Robot was freed', () => r.fkine([0, 0, 0, 0, 0, 0]));
+  hostile('a freed Robot (dof)', 'this Robot was freed', () => r.dof);
+  hostile('a Robot method called on another object', 'this Robot was freed', () => Robot.prototype.fkine.call({}, qn));
+}
+
+// results own their memory: no result shares a buffer with another
+{
+  const a = puma.fkine(qn), b = puma.fkine(qn), J = puma.jacob0(qn);
+  for (const r of [a, b, J, puma.fkineAll(qn), pkg.eulerToMatrix('ZYX', [1, 2, 3]), puma.ikine(T0).q, puma.ikineAll(T0)[0].q, puma.state(qn).pose]) {
+    assert.ok(r instanceof Float64Array && r.byteOffset === 0 && r.buffer.byteLength === 8 * r.length, 'a result owns its buffer');
+  }
+  structuredClone(a.buffer, { transfer: [a.buffer] }); // sent to a worker
+  assert.strictEqual(a.length, 0);
+  assert.ok(maxdiff(b, plainPose(qn)) < 1e-12, 'transferring one result leaves the others');
+  new Float64Array(b.buffer).fill(7);
+  assert.ok(maxdiff(puma.fkine(qn), plainPose(qn)) < 1e-12, 'writing through one result buffer changes no other');
+  // out targets: the same array, filled and returned
+  const out = new Float64Array(16);
+  assert.strictEqual(puma.fkine(qn, out), out);
+  assert.ok(maxdiff(out, plainPose(qn)) < 1e-12);
+  const frames = new Float64Array(16 * 7);
+  assert.strictEqual(puma.fkineAll(qn, frames), frames);
+  assert.ok(maxdiff(frames.subarray(96), puma.fkineAll(qn).subarray(96)) === 0);
+  const Jout = new Float64Array(36);
+  assert.strictEqual(puma.jacob0(qn, Jout), Jout);
+  assert.ok(maxdiff(Jout, J) === 0);
+  // the batch path, with and without a target, equals single calls
+  const K = 1000, qs = new Float64Array(6 * K);
+  for (let i = 0; i < qs.length; i++) qs[i] = Math.sin(0.37 * i);
+  const poses = puma.fkineBatch(qs);
+  assert.strictEqual(poses.length, 16 * K);
+  for (const k of [0, 255, 256, 999]) assert.ok(maxdiff(poses.subarray(16 * k, 16 * k + 16), plainPose(qs.subarray(6 * k, 6 * k + 6))) < 1e-12, `pose ${k}`);
+  const into = new Float64Array(16 * K);
+  assert.strictEqual(puma.fkineBatch(Array.from(qs), into), into);
+  assert.ok(maxdiff(into, poses) === 0);
+  // one behaviour whatever the length (7 and 8 joints alike)
+  for (const n of [7, 8, 40]) {
+    const r = new Robot({ convention: 'standard', links: Array.from({ length: n }, () => ({ a: 0.1 })) });
+    const f = r.fkineAll(new Float64Array(n));
+    assert.ok(f.byteOffset === 0 && f.buffer.byteLength === 8 * 16 * (n + 1));
+    r.free();
+  }
+  cases++;
+}
+
+console.log(`hostile.test: ${cases} cases, each hostile input sent ${REPS} times; the same robot and the module kept answering correctly`);
