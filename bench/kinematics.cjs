@@ -1,5 +1,5 @@
 // Node benchmark: fkine and jacob0 for Puma 560 and Panda, wasm core vs the plain-JS baseline.
-// usage: node bench/kinematics.cjs [path/to/armature.js]   (build: scripts/build.sh nodejs)
+// usage: node bench/kinematics.cjs [path/to/the package's node entry]   (build: scripts/build.sh nodejs)
 // Prints ns per pose for each path and the ratio to plain JS (lower is faster).
 'use strict';
 const path = require('path');
@@ -43,20 +43,29 @@ for (const name of ['puma560', 'panda']) {
   // the two implementations agree before we time them
   for (let k = 0; k < K; k++) { plain.fkine(qTyped[k], out); const w = r.fkine(qTyped[k]); for (let i = 0; i < 16; i++) if (Math.abs(w[i] - out[i]) > 1e-12) throw new Error('mismatch'); }
 
-  const js = time(() => { for (let k = 0; k < K; k++) { plain.fkine(qTyped[k], out); sink += out[12]; } }, 20) / K;
-  const single = time(() => { for (let k = 0; k < K; k++) sink += r.fkine(qTyped[k])[12]; }, 20) / K;
-  const singleArr = time(() => { for (let k = 0; k < K; k++) sink += r.fkine(qArrays[k])[12]; }, 20) / K;
+  // plain JS in the two forms a caller writes: allocating its result, or into a preallocated one
+  const jsAlloc = time(() => { for (let k = 0; k < K; k++) { const o = new Float64Array(16); plain.fkine(qTyped[k], o); sink += o[12]; } }, 20) / K;
+  const jsInto = time(() => { for (let k = 0; k < K; k++) { plain.fkine(qTyped[k], out); sink += out[12]; } }, 20) / K;
+  const alloc = time(() => { for (let k = 0; k < K; k++) sink += r.fkine(qTyped[k])[12]; }, 20) / K;
+  const allocArr = time(() => { for (let k = 0; k < K; k++) sink += r.fkine(qArrays[k])[12]; }, 20) / K;
+  const into = time(() => { for (let k = 0; k < K; k++) sink += r.fkine(qTyped[k], out)[12]; }, 20) / K;
+  const jsBatch = time(() => { for (let k = 0; k < K; k++) plain.fkine(qs.subarray(k * n, (k + 1) * n), outs.subarray(16 * k, 16 * k + 16)); sink += outs[12]; }, 20) / K;
   const batch = time(() => { r.fkineBatch(qs, outs); sink += outs[12]; }, 20) / K;
   const jjs = time(() => { for (let k = 0; k < K; k++) { plain.jacob0(qTyped[k], out, jout); sink += jout[0]; } }, 20) / K;
-  const jw = time(() => { for (let k = 0; k < K; k++) sink += r.jacob0(qTyped[k])[0]; }, 20) / K;
-  rows.push([name, 'fkine, plain JS (baseline)', js, 1]);
-  rows.push([name, 'fkine, robot.fkine(Float64Array)', single, single / js]);
-  rows.push([name, 'fkine, robot.fkine(Array)', singleArr, singleArr / js]);
-  rows.push([name, `fkine, robot.fkineBatch (${K} poses)`, batch, batch / js]);
-  rows.push([name, 'jacob0, plain JS (baseline)', jjs, 1]);
-  rows.push([name, 'jacob0, robot.jacob0(Float64Array)', jw, jw / jjs]);
+  const jw = time(() => { for (let k = 0; k < K; k++) sink += r.jacob0(qTyped[k], jout)[0]; }, 20) / K;
+  const st = time(() => { for (let k = 0; k < K; k += 10) sink += r.state(qTyped[k]).pose[12]; }, 20) / (K / 10);
+  rows.push([name, 'fkine, plain JS allocating its result', jsAlloc, 1]);
+  rows.push([name, 'fkine, robot.fkine(q: Float64Array), fresh result', alloc, alloc / jsAlloc]);
+  rows.push([name, 'fkine, robot.fkine(q: Array), fresh result', allocArr, allocArr / jsAlloc]);
+  rows.push([name, 'fkine, plain JS into a preallocated array', jsInto, 1]);
+  rows.push([name, 'fkine, robot.fkine(q, out)', into, into / jsInto]);
+  rows.push([name, `fkine, plain JS loop over ${K} poses into one array`, jsBatch, 1]);
+  rows.push([name, `fkine, robot.fkineBatch(qs, out) (${K} poses)`, batch, batch / jsBatch]);
+  rows.push([name, 'jacob0, plain JS into preallocated arrays', jjs, 1]);
+  rows.push([name, 'jacob0, robot.jacob0(q, out)', jw, jw / jjs]);
+  rows.push([name, 'robot.state(q) (everything the page draws)', st, NaN]);
 }
 console.log('| robot | path | ns per pose | ratio to plain JS |');
 console.log('|---|---|---:|---:|');
-for (const [n, p, t, ratio] of rows) console.log(`| ${n} | ${p} | ${t.toFixed(0)} | ${ratio.toFixed(2)} |`);
+for (const [n, p, t, ratio] of rows) console.log(`| ${n} | ${p} | ${t.toFixed(0)} | ${Number.isNaN(ratio) ? '' : ratio.toFixed(2)} |`);
 if (sink === 42) console.log('');

@@ -44,27 +44,6 @@ pub struct IkineOptions {
     weights: Option<Vec<f64>>,
 }
 
-/// Reads a JS options object as the serde struct `T`: unknown fields refused, errors naming
-/// `arg.field` (e.g. `options.q0[2]`).
-pub(crate) fn read_options<T: for<'de> Deserialize<'de> + Default>(arg: &str, v: &JsValue) -> Result<T> {
-    if is_absent(v) {
-        return Ok(T::default());
-    }
-    let text = input::json(arg, v)?.unwrap_or_default();
-    let de = &mut serde_json::Deserializer::from_str(&text);
-    serde_path_to_error::deserialize(de).map_err(|e| {
-        let path = e.path().to_string();
-        let words = e.inner().to_string();
-        // serde_json appends " at line 1 column 42": a position in text the caller never wrote
-        let words = words.split(" at line ").next().unwrap_or(&words).to_string();
-        if path == "." {
-            Error::new(arg, words)
-        } else {
-            Error::new(format!("{arg}.{path}"), words)
-        }
-    })
-}
-
 impl IkineOptions {
     fn into_core(self) -> Result<IkOptions> {
         let mut o = IkOptions::default();
@@ -162,7 +141,7 @@ impl JsRobot {
         #[wasm_bindgen(unchecked_param_type = "IkineOptions | undefined")] options: JsValue,
     ) -> std::result::Result<JsValue, JsError> {
         let target = rigid("T", &t).map_err(js_error)?;
-        let o = read_options::<IkineOptions>("options", &options).and_then(IkineOptions::into_core).map_err(js_error)?;
+        let o = input::object::<IkineOptions>("options", &options).and_then(IkineOptions::into_core).map_err(js_error)?;
         let r = self.core().ikine(&target, &o).map_err(js_error)?;
         to_js(&IkReportOut {
             q: Vector::new(&r.q),

@@ -35,16 +35,18 @@ extern "C" {
     fn copy_into(out: &JsValue, from: usize, ptr: *const f64, len: usize) -> std::result::Result<JsValue, JsValue>;
     #[wasm_bindgen(catch, js_name = itemsOf)]
     fn items_of(src: &JsValue, max_items: usize) -> std::result::Result<JsValue, JsValue>;
-    #[wasm_bindgen(catch, js_name = jsonText)]
-    fn json_text(v: &JsValue, max_items: usize, max_chars: usize) -> std::result::Result<JsValue, JsValue>;
+    #[wasm_bindgen(catch, js_name = plainCopy)]
+    fn plain_copy(v: &JsValue, max_items: usize, max_values: usize, max_depth: usize) -> std::result::Result<JsValue, JsValue>;
 }
 
 /// The largest array the library reads from JS (numbers or description items).
 pub const MAX_ARRAY_NUMBERS: usize = 10_000_000;
 /// The largest array inside a description or options object.
-pub const MAX_JSON_ITEMS: usize = 100_000;
-/// The longest JSON text of a description or options object (characters).
-pub const MAX_JSON_CHARS: usize = 16 * 1024 * 1024;
+pub const MAX_OBJECT_ITEMS: usize = 100_000;
+/// The most values (numbers, strings, objects) in a description or options object.
+pub const MAX_OBJECT_VALUES: usize = 2_000_000;
+/// The deepest nesting of a description or options object.
+pub const MAX_OBJECT_DEPTH: usize = 32;
 
 /// Hands the boundary the wasm memory once (the Memory object stays the same when memory grows;
 /// only its buffer changes, which the boundary checks).
@@ -214,33 +216,58 @@ pub fn optional_string(arg: &str, v: &JsValue) -> Result<Option<String>> {
     }
 }
 
-/// A plain JS object (a description, options, parameters) as its JSON text, with typed arrays
-/// read as arrays; `None` for `undefined`. NaN and infinities become `null`, which the readers
-/// refuse as "not a finite number". Cycles, BigInts, throwing getters, arrays over
-/// [`MAX_JSON_ITEMS`] and texts over [`MAX_JSON_CHARS`] are refused naming `arg`.
-pub fn json(arg: &str, v: &JsValue) -> Result<Option<String>> {
+/// A plain JS object (a description, options, parameters) copied by the boundary into plain
+/// data of our own (typed arrays as arrays), which serde then reads without running caller code.
+/// `None` for `undefined`. Cycles, BigInts, throwing getters, arrays over [`MAX_OBJECT_ITEMS`],
+/// more than [`MAX_OBJECT_VALUES`] values and nesting deeper than [`MAX_OBJECT_DEPTH`] are refused
+/// naming `arg`.
+pub fn plain(arg: &str, v: &JsValue) -> Result<Option<JsValue>> {
     if v.is_undefined() {
         return Ok(None);
     }
-    match json_text(v, MAX_JSON_ITEMS, MAX_JSON_CHARS) {
-        Ok(text) => match text.as_string() {
-            Some(s) => Ok(Some(s)),
-            None => Err(problem(arg)),
-        },
+    match plain_copy(v, MAX_OBJECT_ITEMS, MAX_OBJECT_VALUES, MAX_OBJECT_DEPTH) {
+        Ok(copy) if copy.is_undefined() => Err(problem(arg)),
+        Ok(copy) => Ok(Some(copy)),
         Err(_) => Err(Error::new(arg, "could not be read (reading it threw)")),
     }
 }
 
-/// [`json`] parsed as a JSON value.
+/// [`plain`] as a JSON value. NaN and infinities arrive as the strings "NaN", "Infinity" and
+/// "-Infinity", which the number readers refuse by name.
 pub fn json_value(arg: &str, v: &JsValue) -> Result<serde_json::Value> {
-    let text = json(arg, v)?.ok_or_else(|| Error::new(arg, "missing: pass an object"))?;
-    serde_json::from_str(&text).map_err(|e| Error::new(arg, format!("is not plain JSON-like data: {e}")))
+    let copy = plain(arg, v)?.ok_or_else(|| Error::new(arg, "missing: pass an object"))?;
+    serde_wasm_bindgen::from_value(copy).map_err(|e| Error::new(arg, format!("is not plain JSON-like data: {e}")))
+}
+
+/// Reads a JS object as the serde struct `T` (`undefined` or `null`: `T::default()`): unknown
+/// fields refused, errors naming `arg.field` (e.g. `options.q0[2]`).
+pub fn object<T: for<'de> serde::Deserialize<'de> + Default>(arg: &str, v: &JsValue) -> Result<T> {
+    if is_absent(v) {
+        return Ok(T::default());
+    }
+    // through a JSON value: serde-wasm-bindgen reads only a struct's declared fields, so it could
+    // not refuse unknown ones
+    let value = json_value(arg, v)?;
+    serde_path_to_error::deserialize(value).map_err(|e| {
+        let path = e.path().to_string();
+        let mut words = e.inner().to_string();
+        for word in ["NaN", "Infinity", "-Infinity"] {
+            if words.starts_with(&format!("invalid type: string \"{word}\"")) {
+                words = format!("is {word} (must be a finite number)");
+            }
+        }
+        if path == "." {
+            Error::new(arg, words)
+        } else {
+            Error::new(format!("{arg}.{path}"), words)
+        }
+    })
 }
 
 /// The items of a JS array (of matrices, say), copied into an array of our own whose reads run
 /// no caller code.
 pub fn items(arg: &str, v: &JsValue) -> Result<Vec<JsValue>> {
-    match items_of(v, MAX_JSON_ITEMS) {
+    match items_of(v, MAX_OBJECT_ITEMS) {
         Ok(a) if js_sys::Array::is_array(&a) => Ok(js_sys::Array::from(&a).to_vec()),
         Ok(_) => Err(problem(arg)),
         Err(_) => Err(Error::new(arg, "could not be read (reading it threw)")),

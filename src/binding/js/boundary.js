@@ -255,51 +255,71 @@ export function itemsOf(src, maxItems) {
 }
 
 /**
- * JSON text of a plain object (a description, options, parameters): typed arrays become arrays,
- * arrays longer than `maxItems` and texts longer than `maxChars` are refused before they are
- * built. undefined (problem set) if the value cannot be read.
+ * A plain copy of a plain object (a description, options, parameters): own enumerable data only,
+ * typed arrays as Arrays, functions left out, NaN and infinities as the strings "NaN",
+ * "Infinity", "-Infinity" (JSON has no word for them). The copy is ours, so the
+ * Rust side reads it without running caller code. Arrays longer than `maxItems`, more than
+ * `maxValues` values in all, nesting deeper than `maxDepth`, cycles and BigInts are refused.
+ * undefined (problem set) if the value cannot be copied.
  */
-export function jsonText(value, maxItems, maxChars) {
+export function plainCopy(value, maxItems, maxValues, maxDepth) {
   try {
-    if (value === undefined) return undefined;
-    let count = 0;
-    const text = JSON.stringify(value, function (key, v) {
-      // non-finite numbers as words, so that readers say "got the string NaN" instead of taking
-      // JSON's null for a missing value
-      if (typeof v === 'number' && !Number.isFinite(v)) return String(v);
-      if (++count > maxItems * 4) throw new SizeProblem(`has more than ${maxItems * 4} values`);
-      if (typeof v === 'bigint') throw new SizeProblem(`holds a BigInt${key === '' ? '' : ` at "${key}"`} (use numbers)`);
-      if (v !== null && typeof v === 'object') {
-        if (ArrayBuffer.isView(v)) {
-          const name = typedArrayName(v);
-          if (name === 'BigInt64Array' || name === 'BigUint64Array') throw new SizeProblem(`holds a ${name}${key === '' ? '' : ` at "${key}"`} (use numbers)`);
-          if (name === 'DataView') return v;
-          if (typedLength.call(v) > maxItems) throw new SizeProblem(`has an array of ${typedLength.call(v)} numbers${key === '' ? '' : ` at "${key}"`}; at most ${maxItems}`);
-          return Array.from(v);
-        }
-        if (Array.isArray(v) && v.length > maxItems) throw new SizeProblem(`has an array of ${v.length} items${key === '' ? '' : ` at "${key}"`}; at most ${maxItems}`);
-      }
-      return v;
-    });
-    if (text === undefined) {
-      problem = `must be an object, got ${describe(value)}`;
-      return undefined;
-    }
-    if (text.length > maxChars) {
-      problem = `is too large (${text.length} characters of JSON; at most ${maxChars})`;
-      return undefined;
-    }
-    return text;
+    const budget = { values: maxValues };
+    return copyValue(value, '', 0, maxItems, budget, maxDepth, []);
   } catch (e) {
-    if (e instanceof SizeProblem) problem = e.words;
-    else if (e instanceof TypeError && /circular/i.test(String(e.message))) problem = 'refers to itself (a cycle): it must be plain data';
-    else problem = describeError(e);
+    problem = e instanceof CopyProblem ? e.words : describeError(e);
     return undefined;
   }
 }
 
-class SizeProblem {
+class CopyProblem {
   constructor(words) {
     this.words = words;
   }
+}
+
+function at(path) {
+  return path === '' ? '' : ` at ${path}`;
+}
+
+function copyValue(v, path, depth, maxItems, budget, maxDepth, open) {
+  if (--budget.values < 0) throw new CopyProblem('holds too many values to read');
+  switch (typeof v) {
+    // non-finite numbers as words, so that readers say "got the string NaN" instead of taking
+    // JSON's null for a value left out
+    case 'number': return Number.isFinite(v) ? v : String(v);
+    case 'string': case 'boolean': case 'undefined': return v;
+    case 'bigint': throw new CopyProblem(`holds a BigInt${at(path)} (use numbers)`);
+    case 'symbol': throw new CopyProblem(`holds a Symbol${at(path)}`);
+    case 'function': return undefined;
+    default: break;
+  }
+  if (v === null) return null;
+  if (depth >= maxDepth) throw new CopyProblem(`is nested more than ${maxDepth} levels deep${at(path)}`);
+  if (open.includes(v)) throw new CopyProblem(`refers to itself${at(path)} (a cycle): it must be plain data`);
+  if (ArrayBuffer.isView(v)) {
+    const name = typedArrayName(v);
+    if (name === 'BigInt64Array' || name === 'BigUint64Array') throw new CopyProblem(`holds a ${name}${at(path)} (use numbers)`);
+    if (name === 'DataView') throw new CopyProblem(`holds a DataView${at(path)} (use an array of numbers)`);
+    const n = typedLength.call(v);
+    if (n > maxItems) throw new CopyProblem(`has an array of ${n} numbers${at(path)}; at most ${maxItems}`);
+    budget.values -= n;
+    return Array.from(v);
+  }
+  open.push(v);
+  let out;
+  if (Array.isArray(v)) {
+    const n = v.length;
+    if (n > maxItems) throw new CopyProblem(`has an array of ${n} items${at(path)}; at most ${maxItems}`);
+    out = new Array(n);
+    for (let i = 0; i < n; i++) out[i] = copyValue(v[i], `${path}[${i}]`, depth + 1, maxItems, budget, maxDepth, open);
+  } else {
+    out = {};
+    for (const key of Object.keys(v)) {
+      const x = copyValue(v[key], path === '' ? key : `${path}.${key}`, depth + 1, maxItems, budget, maxDepth, open);
+      if (x !== undefined) out[key] = x;
+    }
+  }
+  open.pop();
+  return out;
 }
