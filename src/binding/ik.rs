@@ -202,8 +202,7 @@ impl JsRobot {
             Some(have) if have < flat.len() => Err(js_error(Error::new("out", format!("has {have} numbers; {} solutions of {n} joints need {}", sols.len(), flat.len())))),
             Some(_) => {
                 input::write_at(&out, 0, &flat).map_err(js_error)?;
-                let out: js_sys::Float64Array = out.unchecked_into();
-                Ok(out.subarray(0, flat.len() as u32))
+                input::prefix(&out, flat.len()).map_err(js_error)
             }
         }
     }

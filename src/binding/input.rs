@@ -33,6 +33,8 @@ extern "C" {
     fn target_length_raw(out: &JsValue) -> std::result::Result<f64, JsValue>;
     #[wasm_bindgen(catch, js_name = copyInto)]
     fn copy_into(out: &JsValue, from: usize, ptr: *const f64, len: usize) -> std::result::Result<JsValue, JsValue>;
+    #[wasm_bindgen(catch, js_name = prefixOf)]
+    fn prefix_of(out: &JsValue, len: usize) -> std::result::Result<JsValue, JsValue>;
     #[wasm_bindgen(catch, js_name = itemsOf)]
     fn items_of(src: &JsValue, max_items: usize) -> std::result::Result<JsValue, JsValue>;
     #[wasm_bindgen(catch, js_name = plainCopy)]
@@ -300,6 +302,14 @@ pub fn result(values: &[f64], out: &JsValue) -> Result<js_sys::Float64Array> {
 pub fn write_at(out: &JsValue, from: usize, values: &[f64]) -> Result<()> {
     memory_ready();
     copy_into(out, from, values.as_ptr(), values.len()).map(|_| ()).map_err(|_| Error::new("out", "could not be written"))
+}
+
+/// The first `len` numbers of the checked target `out`, as a view of it.
+pub fn prefix(out: &JsValue, len: usize) -> Result<js_sys::Float64Array> {
+    match prefix_of(out, len) {
+        Ok(v) if !v.is_undefined() => Ok(v.unchecked_into()),
+        _ => Err(problem("out")),
+    }
 }
 
 /// A numeric result as a `JsValue` (for result objects built with serde, which carry it through

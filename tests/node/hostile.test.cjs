@@ -88,6 +88,12 @@ for (const [what, make] of [
 
 // a getter that calls the same robot while its argument is read: a correct answer, no wedging
 {
+  class Sly extends Float64Array { get length() { throw new Error('boom'); } set() { throw new Error('boom'); } subarray() { throw new Error('boom'); } static get [Symbol.species]() { throw new Error('boom'); } }
+  const zero = plainPose([0, 0, 0, 0, 0, 0]);
+  answers('Float64Array subclass with throwing length, set, subarray and species as q', () => puma.fkine(new Sly(6)), (T) => maxdiff(T, zero) < 1e-12);
+  const out = new Sly(16);
+  answers('the same subclass as out', () => puma.fkine(new Sly(6), out), (T) => T === out && maxdiff(Float64Array.from(out), zero) < 1e-12);
+  hostile('the same subclass as ikineAllInto out', 'out', () => puma.ikineAllInto(T0, undefined, new Sly(96)));
   const q = withGetter(qn, 3, () => { puma.fkine(qn); puma.jacob0(qn); return 0.25; });
   const want = plainPose([qn[0], qn[1], qn[2], 0.25, qn[4], qn[5]]);
   answers('getter that calls the same robot (fkine)', () => puma.fkine(q), (T) => maxdiff(T, want) < 1e-12);

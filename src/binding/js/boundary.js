@@ -61,14 +61,17 @@ function describe(v) {
 }
 
 // The constructor name of a typed array from its internal slot, not from its (overridable) properties.
-const TYPED = [Float64Array, Float32Array, Int8Array, Uint8Array, Uint8ClampedArray, Int16Array, Uint16Array, Int32Array, Uint32Array, BigInt64Array, BigUint64Array];
 const typedArrayTag = Object.getOwnPropertyDescriptor(Object.getPrototypeOf(Int8Array.prototype), Symbol.toStringTag).get;
 function typedArrayName(v) {
   return typedArrayTag.call(v) || 'DataView';
 }
 const typedLength = Object.getOwnPropertyDescriptor(Object.getPrototypeOf(Int8Array.prototype), 'length').get;
 const typedBuffer = Object.getOwnPropertyDescriptor(Object.getPrototypeOf(Int8Array.prototype), 'buffer').get;
-void TYPED;
+// Float64Array methods as loaded, called on our own arrays or on a caller's checked target: a
+// subclass cannot put its own `set` or `slice` in their place
+const f64Set = Float64Array.prototype.set;
+const f64Slice = Float64Array.prototype.slice;
+const f64Subarray = Float64Array.prototype.subarray;
 
 function describeError(e) {
   try {
@@ -202,7 +205,7 @@ export function numberOf(v) {
 /** A fresh Float64Array (its own buffer, byteOffset 0) holding `len` numbers at `ptr`. */
 export function copyOut(ptr, len) {
   const at = ptr / 8;
-  return view().slice(at, at + len);
+  return f64Slice.call(view(), at, at + len);
 }
 
 /**
@@ -231,7 +234,7 @@ export function copyInto(out, from, ptr, len) {
   if (len <= 32) {
     for (let i = 0; i < len; i++) out[from + i] = h[at + i];
   } else {
-    out.set(h.subarray(at, at + len), from);
+    f64Set.call(out, f64Subarray.call(h, at, at + len), from);
   }
   return out;
 }
@@ -250,6 +253,16 @@ export function itemsOf(src, maxItems) {
     return Array.from(src);
   } catch (e) {
     problem = describeError(e);
+    return undefined;
+  }
+}
+
+/** The first `len` numbers of a caller's target, as a view (undefined if that fails: problem set). */
+export function prefixOf(out, len) {
+  try {
+    return f64Subarray.call(out, 0, len);
+  } catch (e) {
+    problem = `could not be viewed: ${describeError(e)}`;
     return undefined;
   }
 }
