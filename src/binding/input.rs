@@ -234,36 +234,77 @@ pub fn plain(arg: &str, v: &JsValue) -> Result<Option<JsValue>> {
     }
 }
 
-/// [`plain`] as a JSON value. NaN and infinities arrive as the strings "NaN", "Infinity" and
-/// "-Infinity", which the number readers refuse by name.
+/// [`plain`] as a JSON value (for the readers of descriptions). NaN and infinities arrive as the
+/// strings "NaN", "Infinity" and "-Infinity", which the number readers refuse by name.
 pub fn json_value(arg: &str, v: &JsValue) -> Result<serde_json::Value> {
     let copy = plain(arg, v)?.ok_or_else(|| Error::new(arg, "missing: pass an object"))?;
     serde_wasm_bindgen::from_value(copy).map_err(|e| Error::new(arg, format!("is not plain JSON-like data: {e}")))
 }
 
 /// Reads a JS object as the serde struct `T` (`undefined` or `null`: `T::default()`): unknown
-/// fields refused, errors naming `arg.field` (e.g. `options.q0[2]`).
+/// fields refused, errors naming `arg.field` (e.g. `options.tolerance`). `T`'s fields must all be
+/// optional (options objects).
 pub fn object<T: for<'de> serde::Deserialize<'de> + Default>(arg: &str, v: &JsValue) -> Result<T> {
     if is_absent(v) {
         return Ok(T::default());
     }
-    // through a JSON value: serde-wasm-bindgen reads only a struct's declared fields, so it could
-    // not refuse unknown ones
-    let value = json_value(arg, v)?;
-    serde_path_to_error::deserialize(value).map_err(|e| {
-        let path = e.path().to_string();
-        let mut words = e.inner().to_string();
-        for word in ["NaN", "Infinity", "-Infinity"] {
-            if words.starts_with(&format!("invalid type: string \"{word}\"")) {
-                words = format!("is {word} (must be a finite number)");
+    let copy = plain(arg, v)?.unwrap_or(JsValue::UNDEFINED);
+    if !copy.is_object() || js_sys::Array::is_array(&copy) {
+        return Err(Error::new(arg, format!("must be an object, got {}", describe(&copy))));
+    }
+    // the copy is ours: listing and reading it runs no caller code
+    let obj: &js_sys::Object = copy.unchecked_ref();
+    let fields = field_names::<T>();
+    let keys: Vec<String> = js_sys::Object::keys(obj).iter().filter_map(|k| k.as_string()).collect();
+    if let Some(k) = keys.iter().find(|k| !fields.contains(&k.as_str())) {
+        return Err(Error::new(format!("{arg}.{k}"), format!("unknown field (want {})", fields.join(", "))));
+    }
+    serde_wasm_bindgen::from_value(copy.clone()).map_err(|e| {
+        // serde-wasm-bindgen does not say which field was wrong: read each alone to find it
+        for k in &keys {
+            let one = js_sys::Object::new();
+            let key = JsValue::from_str(k);
+            let _ = js_sys::Reflect::set(&one, &key, &js_sys::Reflect::get(obj, &key).unwrap_or(JsValue::UNDEFINED));
+            if let Err(e) = serde_wasm_bindgen::from_value::<T>(one.into()) {
+                return Error::new(format!("{arg}.{k}"), field_words(&e.to_string()));
             }
         }
-        if path == "." {
-            Error::new(arg, words)
-        } else {
-            Error::new(format!("{arg}.{path}"), words)
-        }
+        Error::new(arg, e.to_string())
     })
+}
+
+/// serde's words for a bad field, with the non-finite numbers (which the boundary spells as
+/// strings) said plainly.
+fn field_words(words: &str) -> String {
+    for word in ["NaN", "Infinity", "-Infinity"] {
+        if words.starts_with("invalid type: string") && words.contains(&format!("\"{word}\"")) {
+            return format!("is {word} (must be a finite number)");
+        }
+    }
+    words.to_string()
+}
+
+/// The field names of a serde struct, as its derived `Deserialize` hands them to the
+/// deserializer (so the list of allowed options is written once, in the struct).
+fn field_names<T: for<'de> serde::Deserialize<'de>>() -> &'static [&'static str] {
+    struct Names(&'static [&'static str]);
+    impl<'de> serde::Deserializer<'de> for &mut Names {
+        type Error = serde::de::value::Error;
+        fn deserialize_any<V: serde::de::Visitor<'de>>(self, _: V) -> std::result::Result<V::Value, Self::Error> {
+            Err(serde::de::Error::custom("not a struct"))
+        }
+        fn deserialize_struct<V: serde::de::Visitor<'de>>(self, _: &'static str, fields: &'static [&'static str], _: V) -> std::result::Result<V::Value, Self::Error> {
+            self.0 = fields;
+            Err(serde::de::Error::custom("names only"))
+        }
+        serde::forward_to_deserialize_any! {
+            bool i8 i16 i32 i64 i128 u8 u16 u32 u64 u128 f32 f64 char str string bytes byte_buf option unit
+            unit_struct newtype_struct seq tuple tuple_struct map enum identifier ignored_any
+        }
+    }
+    let mut names = Names(&[]);
+    let _ = T::deserialize(&mut names);
+    names.0
 }
 
 /// The items of a JS array (of matrices, say), copied into an array of our own whose reads run

@@ -129,7 +129,7 @@ impl JsRobot {
         } else {
             let have = input::target_length(&out).map_err(js_error)?;
             if have != 16 * k {
-                return Err(js_error(Error::new("out", format!("has {have} numbers; {k} poses are {} numbers", 16 * k))));
+                return Err(js_error(Error::new("out", format!("has {have} numbers; the result (16 per pose, {k} poses) is {} numbers", 16 * k))));
             }
             out
         };
@@ -230,8 +230,13 @@ impl JsRobot {
 
     /// The named configurations as `{ qz: Float64Array, qr: Float64Array, ... }`.
     pub fn configurations(&self) -> Result<JsValue, JsError> {
-        let m: std::collections::BTreeMap<&str, Vector> = self.inner.configurations.iter().map(|(k, q)| (k.as_str(), Vector::new(q))).collect();
-        to_js(&m)
+        struct Named<'a>(&'a [(String, Vec<f64>)]);
+        impl serde::Serialize for Named<'_> {
+            fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+                s.collect_map(self.0.iter().map(|(k, q)| (k, Vector::new(q))))
+            }
+        }
+        to_js(&Named(&self.inner.configurations))
     }
 
     /// The same arm in the other DH convention (`"standard"` or `"modified"`): fkine agrees for

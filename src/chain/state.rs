@@ -52,22 +52,39 @@ impl Robot {
     }
 }
 
-/// The translational velocity ellipsoid of a 6 x n Jacobian (rows 0..3 are the linear velocity).
+/// The translational velocity ellipsoid of a 6 x n Jacobian (rows 0..3 are the linear velocity):
+/// the SVD `J_v = U S V^T` gives the semi-axes (columns of U) and their lengths (S).
 pub fn velocity_ellipsoid(j: &DMatrix<f64>) -> VelocityEllipsoid {
     let jv = j.rows(0, 3).into_owned();
-    // J_v J_v^T = U S^2 U^T: a symmetric 3x3 eigenproblem, whose eigenvectors are complete even
-    // when n < 3 (the SVD of a 3 x n matrix would give only n of them)
-    let a: Matrix3<f64> = Matrix3::from_iterator((&jv * jv.transpose()).iter().copied());
-    let eig = a.symmetric_eigen();
-    let mut order = [0usize, 1, 2];
-    order.sort_by(|&x, &y| eig.eigenvalues[y].total_cmp(&eig.eigenvalues[x]));
+    let svd = jv.svd(true, false);
+    let u = svd.u.unwrap_or_else(|| DMatrix::identity(3, 3));
+    // largest first (a three-element insertion sort)
+    let k = svd.singular_values.len().min(3);
+    let mut order: Vec<usize> = (0..k).collect();
+    for a in 1..k {
+        let mut b = a;
+        while b > 0 && svd.singular_values[order[b - 1]] < svd.singular_values[order[b]] {
+            order.swap(b - 1, b);
+            b -= 1;
+        }
+    }
     let mut axes = Matrix3::zeros();
     let mut lengths = Vector3::zeros();
-    for (k, &i) in order.iter().enumerate() {
-        axes.set_column(k, &eig.eigenvectors.column(i));
-        lengths[k] = eig.eigenvalues[i].max(0.0).sqrt();
+    for (c, &i) in order.iter().enumerate() {
+        axes.set_column(c, &Vector3::new(u[(0, i)], u[(1, i)], u[(2, i)]));
+        lengths[c] = svd.singular_values[i];
     }
-    // a right-handed frame (the third axis is fixed up to sign)
+    // fewer than three joints: complete the frame (the missing directions have length 0)
+    if k < 2 {
+        let a = if k == 1 { axes.column(0).into_owned() } else { Vector3::x() };
+        axes.set_column(0, &a);
+        axes.set_column(1, &crate::ik::geometry::any_perpendicular(&a));
+    }
+    if k < 3 {
+        let c = axes.column(0).cross(&axes.column(1));
+        axes.set_column(2, &c);
+    }
+    // a right-handed frame (each axis is fixed only up to sign)
     if axes.determinant() < 0.0 {
         axes.set_column(2, &(-axes.column(2)));
     }
@@ -91,6 +108,15 @@ mod tests {
         assert_eq!(s.links.len(), 16 * 6);
         let j = r.jacob0(&q).unwrap();
         assert!(s.jacobian.iter().zip(j.as_slice()).all(|(a, b)| (a - b).abs() < 1e-14));
+    }
+
+    #[test]
+    fn ellipsoid_of_one_or_no_moving_direction_is_still_a_frame() {
+        let one = DMatrix::from_column_slice(6, 1, &[0.0, 2.0, 0.0, 0.0, 0.0, 1.0]);
+        let e = velocity_ellipsoid(&one);
+        assert!((e.lengths[0] - 2.0).abs() < 1e-12 && e.lengths[1] == 0.0 && e.lengths[2] == 0.0);
+        assert!((Matrix3::identity() - e.axes.transpose() * e.axes).abs().max() < 1e-12);
+        assert!(e.axes.column(0).y.abs() > 1.0 - 1e-12);
     }
 
     #[test]
