@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # Runs every test: native cargo tests (unit, doc, reference vectors), the core through the wasm
-# boundary in node (wasm-pack test --node), the shared reference check against a --target nodejs
-# build, node-side API tests, and the page in headless Chromium. Installs what is missing first.
+# boundary in node (wasm-pack test --node), the reference check (tests/node/vectors.cjs against
+# tests/data) on both --target nodejs builds, node-side API tests, and the page in headless Chromium.
+# Installs what is missing first.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 . "$root/scripts/setup.sh" --browser
 cd "$root"
-shared="${ARMATURE_SHARED:-$root/../shared}"
 step() { printf '\n\033[1m== %s\033[0m\n' "$*"; }
 
 step "native: cargo test"
@@ -23,7 +23,7 @@ if [ "$ran" -lt "$declared" ] || [ "$ran" -eq 0 ]; then echo "wasm-pack test ski
 
 step "reference vectors through the nodejs package"
 scripts/build.sh nodejs
-node "$shared/checks/vectors.js" "$root/target/pkg-node/armature.js" "$shared/vectors"
+node tests/node/vectors.cjs target/pkg-node/armature.js tests/data
 
 step "node: API tests through the generated JS"
 node tests/node/api.test.cjs target/pkg-node/armature.js
@@ -31,7 +31,7 @@ node tests/node/ik.test.cjs target/pkg-node/armature.js
 node tests/node/extras.test.cjs target/pkg-node-extras/armature.js
 node tests/node/api.test.cjs target/pkg-node-extras/armature.js  # the full build keeps the core API
 node tests/node/ik.test.cjs target/pkg-node-extras/armature.js
-node "$shared/checks/vectors.js" "$root/target/pkg-node-extras/armature.js" "$shared/vectors"
+node tests/node/vectors.cjs target/pkg-node-extras/armature.js tests/data
 
 step "size: the lean package's wasm, gzipped (budget 150 KiB)"
 size=$(gzip -9 -c target/pkg-node/armature_bg.wasm | wc -c)

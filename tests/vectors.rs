@@ -1,6 +1,6 @@
 #![cfg(not(target_arch = "wasm32"))]
-//! The shared reference vectors (scipy, roboticstoolbox-python, modern_robotics), natively.
-//! Read from `../shared/vectors` beside the checkout (or `$ARMATURE_SHARED/vectors`).
+//! The reference vectors (scipy, roboticstoolbox-python, modern_robotics), natively.
+//! Read from `tests/data/` (see its README for where they come from).
 
 use armature::chain::Robot;
 use armature::orientation::*;
@@ -10,8 +10,7 @@ use serde_json::Value;
 use std::path::PathBuf;
 
 fn load(name: &str) -> Value {
-    let base = std::env::var("ARMATURE_SHARED").map(PathBuf::from).unwrap_or_else(|_| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared"));
-    let path = base.join("vectors").join(name);
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data").join(name);
     let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("cannot read {}: {e}", path.display()));
     serde_json::from_str(&text).unwrap()
 }

@@ -10,9 +10,9 @@ use js_sys::{Float64Array, JSON};
 use wasm_bindgen::{JsError, JsValue};
 use wasm_bindgen_test::*;
 
-const ROTATIONS: &str = include_str!("../../shared/vectors/rotations.json");
-const SE3: &str = include_str!("../../shared/vectors/se3.json");
-const ROBOTS: &str = include_str!("../../shared/vectors/robots.json");
+const ROTATIONS: &str = include_str!("data/rotations.json");
+const SE3: &str = include_str!("data/se3.json");
+const ROBOTS: &str = include_str!("data/robots.json");
 
 fn js(text: &str) -> JsValue {
     JSON::parse(text).expect("test input is valid JSON")

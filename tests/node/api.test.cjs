@@ -7,8 +7,7 @@ const { assertThrowsNaming } = require('./expect-error.cjs');
 const path = require('path');
 const fs = require('fs');
 const pkg = require(process.argv[2] ? path.resolve(process.argv[2]) : path.join(__dirname, '../../target/pkg-node/armature.js'));
-const shared = process.env.ARMATURE_SHARED || path.join(__dirname, '../../../shared');
-const robots = JSON.parse(fs.readFileSync(path.join(shared, 'vectors/robots.json'), 'utf8'));
+const robots = JSON.parse(fs.readFileSync(path.join(__dirname, '../data/robots.json'), 'utf8'));
 
 let checks = 0;
 const cm = (M) => { const o = []; for (let j = 0; j < M[0].length; j++) for (let i = 0; i < M.length; i++) o.push(M[i][j]); return o; };
