@@ -1,19 +1,24 @@
 #!/usr/bin/env bash
 # Builds the wasm packages.
-#   scripts/build.sh web     -> www/pkg and www/pkg-extras (ES modules, for the pages)
-#   scripts/build.sh nodejs  -> target/pkg-node and target/pkg-node-extras (CommonJS, for tests)
-# Two packages, one crate:
+#   scripts/build.sh web      -> www/pkg and www/pkg-extras (ES modules, for the pages)
+#   scripts/build.sh nodejs   -> target/pkg-node and target/pkg-node-extras (CommonJS glue)
+#   scripts/build.sh package  -> both of the above, then the npm package in target/package/
+# Two builds, one crate:
 #   lean  (pkg, pkg-node): the library that course pages load: orientation, transforms, chains and
 #         inverse kinematics, without the cargo feature "extras"; opt-level "s" and wasm-opt -Os
 #         keep it under 150 KiB of gzipped wasm.
 #   full  (pkg-extras, pkg-node-extras): everything, with the "extras" feature (Delta, five-bar,
 #         frame trees, tendons, symbolic FK, workspaces), at opt-level 3 and wasm-opt -O3: about
 #         twice as fast in IK, and about 230 KB gzipped. www/extras.html loads it.
+# The entries that users load are hand-written, in src/binding/js/: index.js (browsers and bundlers),
+# index.cjs and index.mjs (node); each applies the freed-object guard of freed.js to the generated
+# classes. The pages import www/pkg/index.js and www/pkg-extras/index.js.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 export PATH="$HOME/.cargo/bin:$root/node_modules/.bin:$PATH"
 cd "$root"
 features="--enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext --enable-mutable-globals --enable-reference-types --enable-multivalue"
+js=src/binding/js
 
 build() { # target out-dir wasm-opt-level [cargo args...]
   local target=$1 out=$2 level=$3; shift 3
@@ -21,12 +26,55 @@ build() { # target out-dir wasm-opt-level [cargo args...]
   wasm-opt "$level" $features "$out/armature_bg.wasm" -o "$out/armature_bg.wasm"
 }
 
+web() {
+  build web www/pkg -Os -- --no-default-features
+  CARGO_PROFILE_RELEASE_OPT_LEVEL=3 CARGO_TARGET_DIR="$root/target/full" build web www/pkg-extras -O3
+  for out in www/pkg www/pkg-extras; do cp "$js/index.js" "$js/index.d.ts" "$js/freed.js" "$out/"; done
+}
+
+nodejs() {
+  build nodejs target/pkg-node -Os -- --no-default-features
+  CARGO_PROFILE_RELEASE_OPT_LEVEL=3 CARGO_TARGET_DIR="$root/target/full" build nodejs target/pkg-node-extras -O3
+}
+
+# target/package/ (what `npm pack` ships; package.json "files" lists these four folders):
+#   web/  web-extras/    from www/pkg, www/pkg-extras: index.js (+ .d.ts), freed.js, the web glue
+#                        armature.js (+ .d.ts), its snippets/ and armature_bg.wasm
+#   node/ node-extras/   from target/pkg-node(-extras): index.cjs, index.mjs, freed.cjs, the nodejs
+#                        glue as armature.cjs (+ armature.d.cts), its snippets/ and armature_bg.wasm
+# The package is "type": "module", so the CommonJS files end in .cjs. The nodejs glue require()s
+# its ES-module snippets, which needs node's require(esm): hence engines ^20.19 || >=22.12.
+package() {
+  local pkg=target/package
+  rm -rf "$pkg"; mkdir -p "$pkg"
+  for build in "" -extras; do
+    local web=www/pkg$build node=target/pkg-node$build
+    mkdir -p "$pkg/web$build" "$pkg/node$build"
+    cp -r "$web/index.js" "$web/index.d.ts" "$web/freed.js" "$web/armature.js" "$web/armature.d.ts" \
+      "$web/armature_bg.wasm" "$web/snippets" "$pkg/web$build/"
+    sed 's|/\* @ts-self-types="./armature.d.ts" \*/|/* @ts-self-types="./armature.d.cts" */|' "$node/armature.js" > "$pkg/node$build/armature.cjs"
+    cp "$node/armature.d.ts" "$pkg/node$build/armature.d.cts"
+    cp -r "$node/armature_bg.wasm" "$node/snippets" "$js/index.cjs" "$js/index.mjs" "$pkg/node$build/"
+    esbuild "$js/freed.js" --format=cjs --log-level=warning --outfile="$pkg/node$build/freed.cjs" \
+      --banner:js="// Made by scripts/build.sh from src/binding/js/freed.js (esbuild --format=cjs): edit that file."
+  done
+  # version, description and repository come from Cargo.toml, the one place they are written
+  cargo_field() { sed -nE "0,/^\[dependencies\]/s/^$1 = \"(.*)\"$/\1/p" Cargo.toml; }
+  VERSION=$(cargo_field version) DESCRIPTION=$(cargo_field description) REPOSITORY=$(cargo_field repository) \
+    node -e '
+      const fs = require("fs");
+      const p = JSON.parse(fs.readFileSync(process.argv[1], "utf8"));
+      Object.assign(p, { version: process.env.VERSION, description: process.env.DESCRIPTION, repository: process.env.REPOSITORY });
+      for (const [k, v] of Object.entries(p)) if (v === "(from Cargo.toml)" || v === "") throw new Error(`package.json: no ${k} in Cargo.toml`);
+      fs.writeFileSync(process.argv[2], JSON.stringify(p, null, 2) + "\n");
+    ' "$js/package.template.json" "$pkg/package.json"
+  cp README.md "$pkg/"
+  echo "npm package $(node -p 'const p = require("./target/package/package.json"); p.name + "@" + p.version') in $pkg/"
+}
+
 case "${1:-web}" in
-  web)
-    build web www/pkg -Os -- --no-default-features
-    CARGO_PROFILE_RELEASE_OPT_LEVEL=3 CARGO_TARGET_DIR="$root/target/full" build web www/pkg-extras -O3 ;;
-  nodejs)
-    build nodejs target/pkg-node -Os -- --no-default-features
-    CARGO_PROFILE_RELEASE_OPT_LEVEL=3 CARGO_TARGET_DIR="$root/target/full" build nodejs target/pkg-node-extras -O3 ;;
-  *) echo "usage: scripts/build.sh web|nodejs" >&2; exit 2 ;;
+  web) web ;;
+  nodejs) nodejs ;;
+  package) web; nodejs; package ;;
+  *) echo "usage: scripts/build.sh web|nodejs|package" >&2; exit 2 ;;
 esac

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Runs every test: native cargo tests (unit, doc, reference vectors), the core through the wasm
-# boundary in node (wasm-pack test --node), the reference check (tests/node/vectors.cjs against
-# tests/data) on both --target nodejs builds, node-side API tests, and the page in headless Chromium.
-# Installs what is missing first.
+# boundary in node (wasm-pack test --node), then, on the npm package that scripts/build.sh package
+# assembles in target/package: the reference check (tests/node/vectors.cjs against tests/data) and
+# the node-side API tests through both builds' node entries, the size budget, the package installed
+# from its tarball (tests/package/run.mjs); last the pages in headless Chromium. Installs what is
+# missing first.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 . "$root/scripts/setup.sh" --browser
@@ -21,25 +23,35 @@ declared=$(grep -rhoE '^\s*#\[wasm_bindgen_test\]' tests src | wc -l)
 echo "wasm tests that ran: $ran of $declared declared"
 if [ "$ran" -lt "$declared" ] || [ "$ran" -eq 0 ]; then echo "wasm-pack test skipped tests (a run_in_browser configuration?)" >&2; exit 1; fi
 
-step "reference vectors through the nodejs package"
-scripts/build.sh nodejs
-node tests/node/vectors.cjs target/pkg-node/armature.js tests/data
+step "build: the pages' packages, the node builds and the npm package (scripts/build.sh package)"
+scripts/build.sh package
+# the node tests load the package's node entries, exactly what users of the package require()
+lean=target/package/node/index.cjs
+full=target/package/node-extras/index.cjs
 
-step "node: API tests through the generated JS"
-node tests/node/api.test.cjs target/pkg-node/armature.js
-node tests/node/ik.test.cjs target/pkg-node/armature.js
-node tests/node/extras.test.cjs target/pkg-node-extras/armature.js
-node tests/node/api.test.cjs target/pkg-node-extras/armature.js  # the full build keeps the core API
-node tests/node/ik.test.cjs target/pkg-node-extras/armature.js
-node tests/node/vectors.cjs target/pkg-node-extras/armature.js tests/data
+step "reference vectors through both packages' node entries"
+node tests/node/vectors.cjs "$lean" tests/data
+node tests/node/vectors.cjs "$full" tests/data
+
+step "node: API tests through the package entries"
+node tests/node/api.test.cjs "$lean"
+node tests/node/ik.test.cjs "$lean"
+node tests/node/extras.test.cjs "$full"
+node tests/node/api.test.cjs "$full"  # the full build keeps the core API
+node tests/node/ik.test.cjs "$full"
 
 step "size: the lean package's wasm, gzipped (budget 150 KiB)"
-size=$(gzip -9 -c target/pkg-node/armature_bg.wasm | wc -c)
-echo "lean: $size bytes; full (extras, opt-level 3): $(gzip -9 -c target/pkg-node-extras/armature_bg.wasm | wc -c) bytes"
-if [ "$size" -gt 153600 ]; then echo "the lean package is over 150 KiB gzipped" >&2; exit 1; fi
+for wasm in target/package/web/armature_bg.wasm target/package/node/armature_bg.wasm; do
+  size=$(gzip -9 -c "$wasm" | wc -c)
+  echo "lean, $wasm: $size bytes"
+  if [ "$size" -gt 153600 ]; then echo "the lean package's $wasm is over 150 KiB gzipped" >&2; exit 1; fi
+done
+echo "full (extras, opt-level 3): $(gzip -9 -c target/package/web-extras/armature_bg.wasm | wc -c) bytes"
+
+step "package: npm pack, install in a fresh project, node ESM and CommonJS, a bundled page in Chromium"
+node tests/package/run.mjs
 
 step "browser: the page in headless Chromium"
-scripts/build.sh web
 for t in tests/browser/*.mjs; do node "$t"; done
 
 echo; echo "all tests passed"

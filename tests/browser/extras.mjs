@@ -17,8 +17,8 @@ const root = path.resolve(here, '../..');
 const site = path.resolve(process.env.ARMATURE_SITE || path.join(root, 'www'));
 const shots = path.join(here, 'screenshots');
 fs.mkdirSync(shots, { recursive: true });
-if (!fs.existsSync(path.join(site, 'pkg-extras/armature.js'))) {
-  console.error(`${site}/pkg-extras/armature.js is missing: build the wasm package first (scripts/build.sh web)`);
+if (!fs.existsSync(path.join(site, 'pkg-extras/index.js'))) {
+  console.error(`${site}/pkg-extras/index.js is missing: build the wasm package first (scripts/build.sh web)`);
   process.exit(1);
 }
 

@@ -15,8 +15,8 @@ const here = path.dirname(fileURLToPath(import.meta.url));
 const root = path.resolve(here, '../..');
 const shots = path.join(here, 'screenshots');
 fs.mkdirSync(shots, { recursive: true });
-if (!fs.existsSync(path.join(root, 'www/pkg/armature.js'))) {
-  console.error('www/pkg/armature.js is missing: run scripts/build.sh web first');
+if (!fs.existsSync(path.join(root, 'www/pkg/index.js'))) {
+  console.error('www/pkg/index.js is missing: run scripts/build.sh web first');
   process.exit(1);
 }
 

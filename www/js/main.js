@@ -2,7 +2,8 @@
 // animation frame that asks the wasm core for the kinematics and hands the numbers to the
 // drawing and the panels.
 
-import init, * as core from '../pkg/armature.js';
+// The package entry (the generated glue with the freed-object guard), as users of the package get it.
+import init, * as core from '../pkg/index.js';
 import { defaultCamera } from './camera.js';
 import { buildScene, drawScene, drawGrid, armSize, frameAt } from './draw.js';
 import { createView } from './view.js';

@@ -2,7 +2,7 @@
 // fails to start (or whose core API is missing from this build) says so in place; the others run.
 
 // The extras build: the lean package in pkg/ (what course pages load) leaves these modules out.
-import init, * as core from '../../pkg-extras/armature.js';
+import init, * as core from '../../pkg-extras/index.js';
 import { createSymbolic } from './symbolic.js';
 import { createDelta } from './delta.js';
 import { createFiveBar } from './fivebar.js';
