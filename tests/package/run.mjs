@@ -1,0 +1,205 @@
+// The npm package as its users get it: `npm pack` of target/package, installed from the tarball into
+// a fresh project in a temporary folder, then used the three ways the README shows:
+//   node ESM      import { Robot } from 'armature-kinematics' (and '.../extras')
+//   node CommonJS require('armature-kinematics') (and '.../extras')
+//   a browser     a page bundled with esbuild (as a user's bundler would), the wasm URL from
+//                 'armature-kinematics/wasm', served on a free localhost port and loaded in
+//                 headless Chromium (Debian's /usr/bin/chromium driven by playwright-core)
+// Each computes the Puma 560's fkine at qz, compared with roboticstoolbox-python's value in
+// tests/data/robots.json to 1e-9, and checks that a freed Robot throws "was freed".
+// Prints what it checked and exits non-zero on any failure (the temporary folder is then kept).
+//
+// usage: node tests/package/run.mjs   (after scripts/build.sh package)
+
+import { chromium } from 'playwright-core';
+import * as esbuild from 'esbuild';
+import { execFileSync } from 'node:child_process';
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { serve } from '../../scripts/serve.mjs';
+
+const here = path.dirname(fileURLToPath(import.meta.url));
+const root = path.resolve(here, '../..');
+const packageDir = path.join(root, 'target/package');
+if (!fs.existsSync(path.join(packageDir, 'package.json'))) {
+  console.error('target/package/package.json is missing: run scripts/build.sh package first');
+  process.exit(1);
+}
+const manifest = JSON.parse(fs.readFileSync(path.join(packageDir, 'package.json'), 'utf8'));
+const name = manifest.name;
+
+// The expected pose: the Puma 560 at q = 0, from roboticstoolbox-python (nested rows -> column-major).
+const robots = JSON.parse(fs.readFileSync(path.join(root, 'tests/data/robots.json'), 'utf8'));
+const pumaCase = robots.find((r) => r.robot.name === 'Puma 560').cases.find((c) => c.q.every((x) => x === 0));
+const expected = [0, 1, 2, 3].flatMap((j) => pumaCase.T.map((row) => row[j]));
+
+const results = [];
+async function check(title, fn) {
+  try {
+    const detail = await fn();
+    results.push(true);
+    console.log(`  ok    ${title}${detail ? ` — ${detail}` : ''}`);
+  } catch (e) {
+    results.push(false);
+    console.log(`  FAIL  ${title}\n        ${String(e && e.stack || e).split('\n').slice(0, 3).join('\n        ')}`);
+  }
+}
+function assert(cond, message) {
+  if (!cond) throw new Error(message);
+}
+function assertPose(got, label) {
+  assert(Array.isArray(got) && got.length === 16, `${label}: want 16 numbers, got ${JSON.stringify(got)}`);
+  const err = Math.max(...got.map((x, i) => Math.abs(x - expected[i])));
+  assert(err < 1e-9, `${label}: fkine(qz) differs from roboticstoolbox-python by ${err}`);
+  return err;
+}
+function assertFreed(message, label) {
+  assert(/^Error: this Robot was freed/.test(message), `${label}: a freed Robot's fkine gave ${JSON.stringify(message)}`);
+}
+const run = (cmd, args, cwd) => execFileSync(cmd, args, { cwd, encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
+
+const work = fs.mkdtempSync(path.join(os.tmpdir(), 'armature-package-'));
+const project = path.join(work, 'project');
+console.log(`package ${name}@${manifest.version} from target/package, tested in ${work}`);
+
+let packed;
+await check('npm pack: the tarball holds every file the exports name, and only the package folders', () => {
+  [packed] = JSON.parse(run('npm', ['pack', packageDir, '--pack-destination', work, '--json', '--silent'], work));
+  const files = packed.files.map((f) => f.path);
+  const targets = [];
+  const walk = (v) => { if (typeof v === 'string') targets.push(v.replace(/^\.\//, '')); else Object.values(v).forEach(walk); };
+  walk(manifest.exports);
+  targets.push(manifest.main.replace(/^\.\//, ''));
+  const missing = targets.filter((t) => !files.includes(t));
+  assert(missing.length === 0, `not in the tarball: ${missing.join(', ')}`);
+  const folders = manifest.files.map((f) => f.replace(/\/?$/, '/'));
+  const stray = files.filter((f) => !['package.json', 'README.md'].includes(f) && !folders.some((d) => f.startsWith(d)));
+  assert(stray.length === 0, `outside "files": ${stray.join(', ')}`);
+  const wasm = files.filter((f) => f.endsWith('.wasm'));
+  assert(wasm.length === 4, `want the four builds' wasm files, got ${wasm.join(', ')}`);
+  return `${packed.filename}: ${files.length} files, ${(packed.size / 1024).toFixed(0)} KiB packed`;
+});
+
+await check('npm install of the tarball into a fresh project (offline: the package has no dependencies)', () => {
+  fs.mkdirSync(project);
+  fs.writeFileSync(path.join(project, 'package.json'), JSON.stringify({ name: 'package-test', private: true }, null, 2));
+  run('npm', ['install', '--offline', '--no-audit', '--no-fund', path.join(work, packed.filename)], project);
+  const installed = JSON.parse(fs.readFileSync(path.join(project, 'node_modules', name, 'package.json'), 'utf8'));
+  assert(installed.version === manifest.version, `installed ${installed.version}, packed ${manifest.version}`);
+  return `node_modules/${name}@${installed.version}`;
+});
+
+// The node scripts print what they computed; the checks here compare it with the expectations.
+const nodeScript = (kind) => `
+  const out = {};
+  for (const [sub, lib] of [['lean', lean], ['extras', extras]]) {
+    const puma = lib.Robot.preset('puma560');
+    out[sub] = { fkine: Array.from(puma.fkine(puma.configurations().qz)), symbolicFkine: typeof lib.symbolicFkine };
+    puma.free();
+    try { puma.fkine([0, 0, 0, 0, 0, 0]); out[sub].freed = 'no error'; }
+    catch (e) { out[sub].freed = e.constructor.name + ': ' + e.message; }
+  }
+  out.resolved = [${kind === 'esm' ? `import.meta.resolve('${name}'), import.meta.resolve('${name}/extras')` : `require.resolve('${name}'), require.resolve('${name}/extras')`}];
+  console.log(JSON.stringify(out));
+`;
+function checkNodeResult(out, entry) {
+  const lean = assertPose(out.lean.fkine, `${name}`);
+  const extras = assertPose(out.extras.fkine, `${name}/extras`);
+  assertFreed(out.lean.freed, name);
+  assertFreed(out.extras.freed, `${name}/extras`);
+  assert(out.lean.symbolicFkine === 'undefined' && out.extras.symbolicFkine === 'function',
+    `symbolicFkine should be only in extras: lean ${out.lean.symbolicFkine}, extras ${out.extras.symbolicFkine}`);
+  const want = [`/node_modules/${name}/node/${entry}`, `/node_modules/${name}/node-extras/${entry}`];
+  assert(out.resolved.every((r, i) => r.endsWith(want[i])), `resolved to ${out.resolved.join(', ')}, want .../node/${entry}`);
+  return `fkine(qz) within ${Math.max(lean, extras).toExponential(1)}, freed Robot throws, entries ${want.map((w) => w.split(`${name}/`)[1]).join(' and ')}`;
+}
+
+await check(`node ESM: import { Robot } from '${name}' and '${name}/extras'`, () => {
+  fs.writeFileSync(path.join(project, 'esm.mjs'),
+    `import * as lean from '${name}';\nimport * as extras from '${name}/extras';\n${nodeScript('esm')}`);
+  return checkNodeResult(JSON.parse(run(process.execPath, ['esm.mjs'], project)), 'index.mjs');
+});
+
+await check(`node CommonJS: require('${name}') and require('${name}/extras')`, () => {
+  fs.writeFileSync(path.join(project, 'cjs.cjs'),
+    `'use strict';\nconst lean = require('${name}');\nconst extras = require('${name}/extras');\n${nodeScript('cjs')}`);
+  return checkNodeResult(JSON.parse(run(process.execPath, ['cjs.cjs'], project)), 'index.cjs');
+});
+
+// A page as a user would write it, bundled by esbuild, with each wasm file's URL from the package.
+const pageDir = path.join(project, 'page');
+const distDir = path.join(pageDir, 'dist');
+await check(`esbuild bundles a page that imports '${name}' and '${name}/extras' (wasm via --loader:.wasm=file)`, async () => {
+  fs.mkdirSync(pageDir);
+  fs.writeFileSync(path.join(pageDir, 'main.js'), `
+import init, { Robot } from '${name}';
+import wasmUrl from '${name}/wasm';
+import initExtras, * as extras from '${name}/extras';
+import extrasWasmUrl from '${name}/extras/wasm';
+
+await init({ module_or_path: wasmUrl });
+await initExtras({ module_or_path: extrasWasmUrl });
+for (const [id, lib] of [['lean', { Robot }], ['extras', extras]]) {
+  const puma = lib.Robot.preset('puma560');
+  const T = puma.fkine(puma.configurations().qz);
+  document.getElementById(id).textContent = Array.from(T).join(' ');
+  puma.free();
+  let freed = 'no error';
+  try { puma.fkine([0, 0, 0, 0, 0, 0]); } catch (e) { freed = e.constructor.name + ': ' + e.message; }
+  document.getElementById(id + '-freed').textContent = freed;
+}
+document.body.dataset.ready = 'true';
+`);
+  const result = await esbuild.build({
+    absWorkingDir: project, entryPoints: ['page/main.js'], bundle: true, format: 'esm', platform: 'browser',
+    loader: { '.wasm': 'file' }, outdir: distDir, logLevel: 'silent',
+  });
+  assert(result.errors.length === 0 && result.warnings.length === 0,
+    `esbuild: ${[...result.errors, ...result.warnings].map((m) => m.text).join('; ')}`);
+  fs.writeFileSync(path.join(distDir, 'index.html'), `<!doctype html>
+<html lang="en"><head><meta charset="utf-8"><title>${name} from a bundle</title><link rel="icon" href="data:,">
+<script type="module" src="main.js"></script></head>
+<body><h1>Puma 560, fkine(qz), column-major</h1>
+<p>lean: <output id="lean"></output></p><p>freed: <output id="lean-freed"></output></p>
+<p>extras: <output id="extras"></output></p><p>freed: <output id="extras-freed"></output></p></body></html>
+`);
+  const out = fs.readdirSync(distDir);
+  assert(out.filter((f) => f.endsWith('.wasm')).length === 2, `want two wasm files beside the bundle, got ${out.join(', ')}`);
+  return out.join(', ');
+});
+
+await check('the bundled page in headless Chromium shows the Puma\'s fkine(qz) and a freed Robot throws, no console errors', async () => {
+  const server = await serve(distDir, 0); // port 0: the system picks a free one
+  const browser = await chromium.launch({
+    executablePath: '/usr/bin/chromium',
+    args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'],
+  });
+  try {
+    const page = await browser.newPage();
+    const problems = [];
+    page.on('console', (m) => { if (m.type() === 'error' || m.type() === 'warning') problems.push(`console ${m.type()}: ${m.text()}`); });
+    page.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
+    await page.goto(`http://127.0.0.1:${server.address().port}/`);
+    await page.waitForSelector('body[data-ready=true]', { timeout: 20000 }).catch(() => {
+      throw new Error(`the page did not finish: ${problems.join('; ') || 'no console output'}`);
+    });
+    const shown = await page.evaluate(() => Object.fromEntries(['lean', 'lean-freed', 'extras', 'extras-freed']
+      .map((id) => [id, document.getElementById(id).textContent])));
+    const errs = ['lean', 'extras'].map((id) => assertPose(shown[id].split(' ').map(Number), `page ${id}`));
+    assertFreed(shown['lean-freed'], 'page lean');
+    assertFreed(shown['extras-freed'], 'page extras');
+    assert(problems.length === 0, problems.join('; '));
+    return `shown fkine within ${Math.max(...errs).toExponential(1)}; "${shown['lean-freed'].slice(0, 32)}..."`;
+  } finally {
+    await browser.close();
+    server.close();
+  }
+});
+
+const passed = results.filter(Boolean).length;
+console.log(`\npackage: ${passed} of ${results.length} checks passed`);
+if (passed === results.length) fs.rmSync(work, { recursive: true, force: true });
+else console.log(`kept ${work} for a look`);
+process.exit(passed === results.length ? 0 : 1);
