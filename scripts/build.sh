@@ -5,7 +5,7 @@
 #   scripts/build.sh package  -> both of the above, then the npm package in target/package/
 # Two builds, one crate:
 #   lean  (pkg, pkg-node): the library that course pages load: orientation, transforms, chains and
-#         inverse kinematics, without the cargo feature "extras"; opt-level "s" and wasm-opt -Os
+#         inverse kinematics, without the cargo feature "extras"; opt-level "z" and wasm-opt -Oz
 #         keep it under 150 KiB of gzipped wasm.
 #   full  (pkg-extras, pkg-node-extras): everything, with the "extras" feature (Delta, five-bar,
 #         frame trees, tendons, symbolic FK, workspaces), at opt-level 3 and wasm-opt -O3: about
@@ -27,13 +27,13 @@ build() { # target out-dir wasm-opt-level [cargo args...]
 }
 
 web() {
-  build web www/pkg -Os -- --no-default-features
+  build web www/pkg -Oz -- --no-default-features
   CARGO_PROFILE_RELEASE_OPT_LEVEL=3 CARGO_TARGET_DIR="$root/target/full" build web www/pkg-extras -O3
   for out in www/pkg www/pkg-extras; do cp "$js/index.js" "$js/index.d.ts" "$js/freed.js" "$out/"; done
 }
 
 nodejs() {
-  build nodejs target/pkg-node -Os -- --no-default-features
+  build nodejs target/pkg-node -Oz -- --no-default-features
   CARGO_PROFILE_RELEASE_OPT_LEVEL=3 CARGO_TARGET_DIR="$root/target/full" build nodejs target/pkg-node-extras -O3
 }
 

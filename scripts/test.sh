@@ -40,6 +40,10 @@ node tests/node/extras.test.cjs "$full"
 node tests/node/api.test.cjs "$full"  # the full build keeps the core API
 node tests/node/ik.test.cjs "$full"
 
+step "node: hostile input, each sent 10 000 times, through both package entries"
+node tests/node/hostile.test.cjs "$lean"
+node tests/node/hostile.test.cjs "$full"
+
 step "size: the lean package's wasm, gzipped (budget 150 KiB)"
 for wasm in target/package/web/armature_bg.wasm target/package/node/armature_bg.wasm; do
   size=$(gzip -9 -c "$wasm" | wc -c)
