@@ -229,10 +229,12 @@ export function createDhTable(els, app) {
     note.textContent = `Each as position [x, y, z] (m) and roll-pitch-yaw zyx: R = Rz(yaw)·Ry(pitch)·Rx(roll) (${unitLabel(app.units)}). fkine = base · A₁⋯Aₙ · tool.`;
     box.appendChild(note);
     for (const which of ['base', 'tool']) {
-      const rows = app.desc[which];
-      const R = [rows[0][0], rows[1][0], rows[2][0], rows[0][1], rows[1][1], rows[2][1], rows[0][2], rows[1][2], rows[2][2]];
-      const rpy = app.core.matrixToRpy(R, 'zyx');
-      const vals = [rows[0][3], rows[1][3], rows[2][3], rpy[0], rpy[1], rpy[2]];
+      // robot.base() / robot.tool(), column-major. The core has no call that hands back a
+      // transform's R and p (robot.state(q) does so for the tool pose only), so its columns are
+      // read here as they are, for display.
+      const T = app[which];
+      const rpy = app.core.matrixToRpy([T[0], T[1], T[2], T[4], T[5], T[6], T[8], T[9], T[10]], 'zyx');
+      const vals = [T[12], T[13], T[14], rpy[0], rpy[1], rpy[2]];
       const names = ['x', 'y', 'z', 'roll', 'pitch', 'yaw'];
       const h = document.createElement('h3');
       h.textContent = which === 'base' ? 'Base (world ← frame 0)' : 'Tool (frame n ← tool)';
@@ -273,9 +275,9 @@ export function createDhTable(els, app) {
     }
     for (const f of fields) { pending.delete(f.key); markInvalid(f.input, f.msg, null); }
     const R = app.core.rpyToMatrix(values.slice(3), 'zyx');
-    const rows = [0, 1, 2].map((i) => [R[i], R[3 + i], R[6 + i], values[i]]).concat([[0, 0, 0, 1]]);
     const desc = structuredClone(app.desc);
-    desc[which] = rows;
+    // 16 numbers column-major, as descriptions accept; the core's description() gives rows back.
+    desc[which] = Array.from(app.core.transformFromParts(R, values.slice(0, 3)));
     const err = app.applyDescription(desc, { keepTable: true });
     if (err) { markInvalid(changed.input, changed.msg, err); showError(`${err}.`); } else showError('');
   }

@@ -1,6 +1,7 @@
-// Drawing the arm on a 2D canvas. `buildScene` turns the kinematics (frames from the core) into a
-// list of world-space primitives; `drawScene` projects them with a camera, orders them back to
-// front and paints them. Nothing here computes kinematics: every frame comes from the wasm core.
+// Drawing the arm on a 2D canvas. `buildScene` turns the core's `robot.state(q)` (frames, tool
+// pose, velocity ellipsoid) into a list of world-space primitives; `drawScene` projects them with a
+// camera, orders them back to front and paints them. Nothing here computes kinematics or linear
+// algebra: every frame, axis and length comes from the wasm core; this file only reads them out.
 
 import { projector, depthOrder, dot } from './camera.js';
 import { subscript } from './format.js';
@@ -13,61 +14,39 @@ const sub = (a, b) => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
 const mul = (a, s) => [a[0] * s, a[1] * s, a[2] * s];
 const len = (a) => Math.hypot(a[0], a[1], a[2]);
 
-/** Origin and axes of the column-major 4x4 at `o` in `m`. */
-export function frameAt(m, o = 0) {
+/** Origin and axes of the column-major 4x4 at `o` in `m` (its columns, read as they are). */
+function frameAt(m, o = 0) {
   return { p: [m[o + 12], m[o + 13], m[o + 14]], x: [m[o], m[o + 1], m[o + 2]], y: [m[o + 4], m[o + 5], m[o + 6]], z: [m[o + 8], m[o + 9], m[o + 10]] };
 }
 
+/** The tool frame of `state`: its position and the columns of its rotation (column-major). */
+function toolFrame({ rotation: R, position: p }) {
+  return { p: [p[0], p[1], p[2]], x: [R[0], R[1], R[2]], y: [R[3], R[4], R[5]], z: [R[6], R[7], R[8]] };
+}
+
 /** A characteristic length of the arm (metres): the sum of its offsets, for sizing the drawing. */
-export function armSize(desc) {
+export function armSize(desc, tool) {
   let s = 0;
   for (const l of desc.links) {
     s += Math.abs(l.a) + Math.abs(l.d);
     if (l.joint === 'P' && l.qlim) s += Math.max(Math.abs(l.qlim[0]), Math.abs(l.qlim[1]));
   }
-  const t = desc.tool;
-  if (t) s += Math.hypot(t[0][3], t[1][3], t[2][3]);
+  if (tool) s += Math.hypot(tool[12], tool[13], tool[14]); // the tool's offset (column-major)
   return Math.max(s, 0.1);
-}
-
-/** Eigen-decomposition of a symmetric 3x3 (rows) by Jacobi rotations: { values, vectors (columns) }. */
-export function symmetricEigen3(a) {
-  const m = a.map((r) => r.slice());
-  const v = [[1, 0, 0], [0, 1, 0], [0, 0, 1]];
-  for (let sweep = 0; sweep < 30; sweep++) {
-    const off = m[0][1] ** 2 + m[0][2] ** 2 + m[1][2] ** 2;
-    if (off < 1e-30) break;
-    for (const [p, q] of [[0, 1], [0, 2], [1, 2]]) {
-      if (Math.abs(m[p][q]) < 1e-300) continue;
-      const theta = (m[q][q] - m[p][p]) / (2 * m[p][q]);
-      const t = Math.sign(theta || 1) / (Math.abs(theta) + Math.sqrt(theta * theta + 1));
-      const c = 1 / Math.sqrt(t * t + 1), s = t * c;
-      for (let k = 0; k < 3; k++) {
-        const mkp = m[k][p], mkq = m[k][q];
-        m[k][p] = c * mkp - s * mkq; m[k][q] = s * mkp + c * mkq;
-      }
-      for (let k = 0; k < 3; k++) {
-        const mpk = m[p][k], mqk = m[q][k];
-        m[p][k] = c * mpk - s * mqk; m[q][k] = s * mpk + c * mqk;
-      }
-      for (let k = 0; k < 3; k++) {
-        const vkp = v[k][p], vkq = v[k][q];
-        v[k][p] = c * vkp - s * vkq; v[k][q] = s * vkp + c * vkq;
-      }
-    }
-  }
-  return { values: [m[0][0], m[1][1], m[2][2]], vectors: [0, 1, 2].map((j) => [v[0][j], v[1][j], v[2][j]]) };
 }
 
 /**
  * The world-space primitives of one picture:
- *  - `frames`: fkineAll (base, base A1, ..., base A1..An), `tool`: fkine (with the tool transform)
+ *  - `state`: the core's robot.state(q); its `frames` (base, base A1, ..., base A1..An) and the
+ *    tool pose as `rotation` (9, column-major) and `position` (3)
  *  - `desc`: the description (joint types, a, d, convention), `q`: joint values
- *  - `opts`: { frames: 'none' | 'ends' | 'all', selected: row index or -1, jacobian: 6n column-major
- *    or null (draws the velocity ellipsoid), target: { p, reachable } or null, size,
- *    shown: a Set of frame numbers whose triads are drawn whatever `frames` says }
+ *  - `opts`: { frames: 'none' | 'ends' | 'all', selected: row index or -1, ellipsoid: the state's
+ *    velocity ellipsoid { axes, lengths } or null (not drawn), ellipsoidScale (metres per m/s),
+ *    target: { p, reachable } or null, size, shown: a Set of frame numbers whose triads are drawn
+ *    whatever `frames` says }
  */
-export function buildScene(frames, tool, desc, q, opts) {
+export function buildScene(state, desc, q, opts) {
+  const { frames } = state;
   const n = desc.links.length;
   const L = opts.size;
   const items = [];
@@ -119,7 +98,7 @@ export function buildScene(frames, tool, desc, q, opts) {
     }
     items.push({ kind: 'label', p: add(jf.p, mul(jf.z, 0.07 * L)), text: `J${i}`, colour: '#333', strong: false });
   }
-  const fn = F(n), ft = frameAt(tool);
+  const fn = F(n), ft = toolFrame(state);
   if (len(sub(ft.p, fn.p)) > 1e-9) segment(fn.p, ft.p, linkWidth * 0.7, COLOURS.link);
 
   const triadLength = 0.12 * L;
@@ -133,7 +112,7 @@ export function buildScene(frames, tool, desc, q, opts) {
   const toolDiffers = len(sub(ft.p, fn.p)) > 1e-9 || len(sub(ft.z, fn.z)) > 1e-9 || len(sub(ft.x, fn.x)) > 1e-9;
   if (opts.frames !== 'none' && toolDiffers) triad(items, ft, 'ₜ', triadLength * 0.8, false);
 
-  if (opts.jacobian) ellipsoid(items, ft.p, opts.jacobian, n, opts.ellipsoidScale);
+  if (opts.ellipsoid) ellipsoid(items, ft.p, opts.ellipsoid, opts.ellipsoidScale);
   if (opts.target) items.push({ kind: 'target', p: opts.target.p, reachable: opts.target.reachable });
   return items;
 }
@@ -187,12 +166,14 @@ function box(items, c, x, y, z, w, half, rgb) {
   for (const f of faces) items.push({ kind: 'face', pts: f.slice(0, 4).map((s) => corner(...s)), normal: f[4], rgb });
 }
 
-/** The translational velocity ellipsoid {Jv qdot : |qdot| = 1}, drawn as its three principal ellipses. */
-function ellipsoid(items, centre, J, n, k) {
-  const A = [[0, 0, 0], [0, 0, 0], [0, 0, 0]];
-  for (let i = 0; i < 3; i++) for (let j = 0; j < 3; j++) for (let c = 0; c < n; c++) A[i][j] += J[6 * c + i] * J[6 * c + j];
-  const { values, vectors } = symmetricEigen3(A);
-  const axes = vectors.map((v, i) => mul(v, Math.sqrt(Math.max(values[i], 0)) * k));
+/**
+ * The translational velocity ellipsoid {Jv qdot : |qdot| = 1} as the core gives it (unit semi-axes
+ * as the columns of `e.axes`, their `e.lengths` in m/s), drawn at `k` metres per m/s as its three
+ * principal ellipses.
+ */
+function ellipsoid(items, centre, e, k) {
+  const A = e.axes;
+  const axes = [0, 1, 2].map((j) => mul([A[3 * j], A[3 * j + 1], A[3 * j + 2]], e.lengths[j] * k));
   const S = 40;
   for (const [a, b] of [[0, 1], [0, 2], [1, 2]]) {
     const pts = [];

@@ -48,7 +48,7 @@ export function createIkPanel(els, app) {
   const modeInputs = els.form.querySelectorAll('input[name=ik-mode]');
   modeInputs.forEach((r) => r.addEventListener('change', () => { app.ikPositionOnly = r.value === 'position'; }));
   // (the mode itself is app.ikMode(): 'pose', 'planar' or 'position')
-  els.form.querySelector('#ik-current').addEventListener('click', () => fillFromPose(app.lastT));
+  els.form.querySelector('#ik-current').addEventListener('click', () => fillFromPose(app.state));
   els.form.querySelector('#ik-solve').addEventListener('click', () => {
     const v = [];
     for (const f of fields) {
@@ -58,13 +58,13 @@ export function createIkPanel(els, app) {
       v.push(f.angle && app.units === 'deg' ? r.value * DEG : r.value);
     }
     const R = app.core.rpyToMatrix(v.slice(3), app.rpyOrder);
-    app.solveTarget(Float64Array.from([R[0], R[1], R[2], 0, R[3], R[4], R[5], 0, R[6], R[7], R[8], 0, v[0], v[1], v[2], 1]));
+    app.solveTarget(R, v.slice(0, 3));
   });
 
-  function fillFromPose(T) {
-    const R = [T[0], T[1], T[2], T[4], T[5], T[6], T[8], T[9], T[10]];
-    const rpy = app.core.matrixToRpy(R, app.rpyOrder);
-    const vals = [T[12], T[13], T[14], ...rpy];
+  /** Fills the fields with the tool pose of `state` (the core's robot.state(q)). */
+  function fillFromPose(state) {
+    const rpy = app.core.matrixToRpy(state.rotation, app.rpyOrder);
+    const vals = [...state.position, ...rpy];
     fields.forEach((f, k) => { f.input.value = String(+(f.angle && app.units === 'deg' ? vals[k] / DEG : vals[k]).toFixed(6)); markInvalid(f.input, f.msg, null); });
   }
 
@@ -86,7 +86,7 @@ export function createIkPanel(els, app) {
         }
       });
       els.form.querySelector('#ik-solver').textContent = `Orientation typed as roll-pitch-yaw, order ${app.rpyOrder} (see Tool pose). Solver: the core's robot.ikine.`;
-      if (app.lastT) fillFromPose(app.lastT);
+      if (app.state) fillFromPose(app.state);
       els.branches.textContent = '';
       els.status.textContent = '';
       els.status.className = 'ik-status';
@@ -104,7 +104,7 @@ export function createIkPanel(els, app) {
       els.branches.textContent = '';
       if (typeof app.robot.ikineAll !== 'function') return;
       let list;
-      try { list = app.robot.ikineAll(T, Array.from(app.q)); } catch (e) {
+      try { list = app.robot.ikineAll(T, app.q); } catch (e) {
         const p = document.createElement('p'); p.className = 'muted'; p.textContent = `No closed form: ${e.message}`; els.branches.appendChild(p); return;
       }
       const current = Array.from(app.q);

@@ -86,7 +86,7 @@ export function createJoints(els, app) {
       b.type = 'button';
       b.textContent = name;
       b.dataset.config = name;
-      b.title = `q = [${configs[name].map((x) => +x.toFixed(4)).join(', ')}] (rad / m)`;
+      b.title = `q = [${Array.from(configs[name], (x) => +x.toFixed(4)).join(', ')}] (rad / m)`;
       b.addEventListener('click', () => app.setQ(Float64Array.from(configs[name]), { config: name }));
       els.configs.appendChild(b);
     }

@@ -1,10 +1,10 @@
 // The page's wiring: the state (robot, q, view), loading presets and links, and one render per
-// animation frame that asks the wasm core for the kinematics and hands the numbers to the
-// drawing and the panels.
+// animation frame that asks the wasm core for everything it draws in one call (`robot.state(q)`)
+// and hands the parts to the drawing and the panels. The page does no kinematics of its own.
 
 import init, * as core from '../pkg/armature.js';
 import { defaultCamera } from './camera.js';
-import { buildScene, drawScene, drawGrid, armSize, frameAt } from './draw.js';
+import { buildScene, drawScene, drawGrid, armSize } from './draw.js';
 import { createView } from './view.js';
 import { createDhTable, FORMULA } from './dh-table.js';
 import { createJoints } from './joints.js';
@@ -22,7 +22,9 @@ const $ = (id) => document.getElementById(id);
 const app = {
   core, robot: null, desc: null, presetName: null, q: new Float64Array(0),
   units: 'deg', cam: null, frames: 'ends', ellipsoid: true, selected: -1, rpyOrder: 'zyx',
-  target: null, ikPositionOnly: false, lastT: null, size: 1, shownFrames: new Set(),
+  // state: the core's robot.state(q) of the last frame drawn; lastT: its pose (kept for the tests
+  // and the console); base, tool: the robot's base and tool transforms (column-major).
+  target: null, ikPositionOnly: false, state: null, lastT: null, base: null, tool: null, size: 1, shownFrames: new Set(),
   timings: [], firstDrawMs: null,
 };
 window.__armature = app; // for the browser tests and for curious students in the console
@@ -59,12 +61,14 @@ app.applyDescription = function applyDescription(desc, opts = {}) {
   app.robot = robot;
   old?.free();
   app.desc = robot.description();
+  app.base = robot.base();
+  app.tool = robot.tool();
   app.presetName = opts.presetName ?? null;
   const n = robot.dof;
   let q = opts.q ? Float64Array.from(opts.q) : Float64Array.from(app.q);
   if (q.length !== n) { const r = new Float64Array(n); r.set(q.subarray(0, Math.min(n, q.length))); q = r; }
   app.q = q;
-  app.size = armSize(app.desc);
+  app.size = armSize(app.desc, app.tool);
   app.planar = isPlanar(app.desc);
   if (app.selected >= n) app.selected = -1;
   for (const k of app.shownFrames) if (k > n) app.shownFrames.delete(k);
@@ -85,10 +89,10 @@ app.applyDescription = function applyDescription(desc, opts = {}) {
 function resetCamera(mode) {
   const m = mode ?? (app.planar ? 'xy' : '3d');
   // Fit the arm as it stands now: the box around its frames and tool.
-  const frames = app.robot.fkineAll(app.q);
+  const { frames, position } = app.robot.state(app.q);
   const pts = [];
-  for (let k = 0; k < frames.length / 16; k++) pts.push(frameAt(frames, 16 * k).p);
-  pts.push(frameAt(app.robot.fkine(app.q)).p);
+  for (let k = 0; k < frames.length / 16; k++) pts.push(frames.subarray(16 * k + 12, 16 * k + 15));
+  pts.push(position);
   const lo = [0, 1, 2].map((i) => Math.min(...pts.map((p) => p[i])));
   const hi = [0, 1, 2].map((i) => Math.max(...pts.map((p) => p[i])));
   const centre = lo.map((l, i) => (l + hi[i]) / 2);
@@ -148,21 +152,19 @@ app.ikMode = function ikMode() {
 app.setRpyOrder = function setRpyOrder(o) { app.rpyOrder = o; ik.render(); app.requestRender(); scheduleUrl(); };
 
 // IK target: shown at the tool until dragged; red when the solver cannot reach it.
-app.targetPoint = () => (app.target ? app.target.p : app.lastT ? [app.lastT[12], app.lastT[13], app.lastT[14]] : null);
+app.targetPoint = () => (app.target ? app.target.p : app.state ? Array.from(app.state.position) : null);
 app.startTargetDrag = () => {
-  const T = app.lastT;
-  app.target = { p: [T[12], T[13], T[14]], R: [T[0], T[1], T[2], T[4], T[5], T[6], T[8], T[9], T[10]], reachable: true };
+  app.target = { p: Array.from(app.state.position), R: app.state.rotation, reachable: true };
 };
 app.dragTarget = (p) => {
-  const R = app.target.R;
   app.target.p = p;
-  const Tt = Float64Array.from([R[0], R[1], R[2], 0, R[3], R[4], R[5], 0, R[6], R[7], R[8], 0, p[0], p[1], p[2], 1]);
-  solveAndShow(Tt, false, true);
+  solveAndShow(core.transformFromParts(app.target.R, p), false, true);
 };
 app.endTargetDrag = () => { if (app.target?.reachable) ik.branches(app.lastT); };
-app.solveTarget = (Tt) => {
-  app.target = { p: [Tt[12], Tt[13], Tt[14]], R: [Tt[0], Tt[1], Tt[2], Tt[4], Tt[5], Tt[6], Tt[8], Tt[9], Tt[10]], reachable: true };
-  solveAndShow(Tt, true);
+/** Solves for the tool pose with rotation `R` (9, column-major) at position `p` (3). */
+app.solveTarget = (R, p) => {
+  app.target = { p: Array.from(p), R: Float64Array.from(R), reachable: true };
+  solveAndShow(core.transformFromParts(R, p), true);
 };
 
 function solveAndShow(Tt, listBranches, interactive = false) {
@@ -195,26 +197,23 @@ function renderNow() {
 
 function renderFrame() {
   const t0 = performance.now();
-  const robot = app.robot, q = app.q;
-  const T = robot.fkine(q);
-  const frames = robot.fkineAll(q);
-  const A = robot.linkTransforms(q);
-  const J = robot.jacob0(q);
-  const sing = robot.singularity(q);
-  app.lastT = T;
+  const s = app.robot.state(app.q);
+  app.state = s;
+  app.lastT = s.pose;
   const t1 = performance.now();
   const [w, h] = view.size();
-  const target = app.target ? { p: app.target.p, reachable: app.target.reachable } : { p: [T[12], T[13], T[14]], reachable: true };
-  const items = buildScene(frames, T, app.desc, q, { frames: app.frames, shown: app.shownFrames, selected: app.selected, jacobian: app.ellipsoid ? J : null, ellipsoidScale: 0.25, target, size: app.size });
+  const target = app.target ? { p: app.target.p, reachable: app.target.reachable } : { p: s.position, reachable: true };
+  const items = buildScene(s, app.desc, app.q, { frames: app.frames, shown: app.shownFrames, selected: app.selected, ellipsoid: app.ellipsoid ? s.ellipsoid : null, ellipsoidScale: 0.25, target, size: app.size });
   view.gridFor(app.cam, app.size, drawGrid);
   drawScene(view.ctx, w, h, app.cam, items);
   const t2 = performance.now();
   joints.update();
-  transforms.update({ A, frames, T, base: rowsToColumnMajor(app.desc.base), tool: rowsToColumnMajor(app.desc.tool) });
-  pose.update(T, core, app.units);
-  jacobian.update(J, sing);
-  viewStatus(sing);
-  $('canvas').setAttribute('aria-label', `${app.desc.name}, ${app.cam.mode === '3d' ? 'spatial view' : `planar ${app.cam.mode.toUpperCase()} view`}; tool at x ${T[12].toFixed(3)}, y ${T[13].toFixed(3)}, z ${T[14].toFixed(3)} m${app.target && !app.target.reachable ? '; IK target out of reach' : ''}`);
+  transforms.update({ A: s.links, frames: s.frames, T: s.pose, base: app.base, tool: app.tool });
+  pose.update(s, core, app.units);
+  jacobian.update(s.jacobian, s.singularity);
+  viewStatus(s.singularity);
+  const [x, y, z] = s.position;
+  $('canvas').setAttribute('aria-label', `${app.desc.name}, ${app.cam.mode === '3d' ? 'spatial view' : `planar ${app.cam.mode.toUpperCase()} view`}; tool at x ${x.toFixed(3)}, y ${y.toFixed(3)}, z ${z.toFixed(3)} m${app.target && !app.target.reachable ? '; IK target out of reach' : ''}`);
   const t3 = performance.now();
   app.timings.push({ kinematics: t1 - t0, draw: t2 - t1, panels: t3 - t2, total: t3 - t0 });
   if (app.timings.length > 600) app.timings.splice(0, 300);
@@ -228,12 +227,6 @@ function viewStatus(sing) {
   else if (sing.singular) text = `⚠ Singular: ${sing.causes[0] ?? `rank ${sing.rank}`}`;
   const el = $('view-status');
   if (el.textContent !== text) { el.textContent = text; el.hidden = !text; el.className = `view-status${app.target && !app.target.reachable ? ' fail' : ''}`; }
-}
-
-function rowsToColumnMajor(rows) {
-  const m = new Float64Array(16);
-  for (let i = 0; i < 4; i++) for (let j = 0; j < 4; j++) m[4 * j + i] = rows[i][j];
-  return m;
 }
 
 function scheduleUrl() {

@@ -111,12 +111,13 @@ export function createPosePanel(container, app) {
   const order = $('#rpy-order');
   order.addEventListener('change', () => app.setRpyOrder(order.value));
   return {
-    update(T, core, units) {
+    /** `state`: the core's robot.state(q) (its tool `rotation` and `position`). */
+    update(state, core, units) {
       if (order.value !== app.rpyOrder) order.value = app.rpyOrder;
       setText($('#rpy-formula'), RPY_TEXT[app.rpyOrder]);
-      const R = new Float64Array([T[0], T[1], T[2], T[4], T[5], T[6], T[8], T[9], T[10]]);
+      const R = state.rotation, p = state.position;
       const a = (x) => fmtAngle(x, units);
-      setText($('#pose-p'), `[${fmt(T[12])}, ${fmt(T[13])}, ${fmt(T[14])}] m`);
+      setText($('#pose-p'), `[${fmt(p[0])}, ${fmt(p[1])}, ${fmt(p[2])}] m`);
       const rpy = core.matrixToRpy(R, app.rpyOrder);
       setText($('#pose-rpy'), ` [${a(rpy[0])}, ${a(rpy[1])}, ${a(rpy[2])}]`);
       const zyz = core.matrixToEuler('ZYZ', R);
