@@ -518,6 +518,77 @@ await check('a singular configuration is named in the Jacobian panel', async () 
   return w.text.slice(0, 110);
 });
 
+await check('the velocity ellipsoid is drawn from the core: semi-axes are robot.state\'s and span J_v J_vᵀ (planar 2R)', async () => {
+  await page.evaluate(() => { location.hash = 'robot=planar2&q=0.3,1.2&view=xy&ell=1'; });
+  await page.waitForFunction(() => window.__armature.desc.name === 'Planar 2R' && window.__armature.q[1] === 1.2);
+  await settle(page);
+  const r = await page.evaluate(async () => {
+    const draw = await import('./js/draw.js');
+    const app = window.__armature;
+    const s = app.state;
+    const k = 0.25;
+    const items = draw.buildScene(s, app.desc, app.q, { frames: 'ends', ellipsoid: s.ellipsoid, ellipsoidScale: k, target: null, size: app.size });
+    const ellipses = items.filter((it) => it.kind === 'polyline' && String(it.colour) === '160,40,170');
+    // The principal ellipses (axes 0-1, 0-2, 1-2) start at their first semi-axis and pass the
+    // second a quarter turn on (point 10 of 40).
+    const c = s.position;
+    const semi = (pts, i) => [0, 1, 2].map((d) => (pts[i][d] - c[d]) / k);
+    const drawn = ellipses.length === 3 ? [semi(ellipses[0].pts, 0), semi(ellipses[0].pts, 10), semi(ellipses[1].pts, 10)] : [];
+    const core = [0, 1, 2].map((j) => [0, 1, 2].map((d) => s.ellipsoid.axes[3 * j + d] * s.ellipsoid.lengths[j]));
+    // Independently of the core's ellipsoid: sum of a aᵀ over the drawn semi-axes = J_v J_vᵀ.
+    const n = app.robot.dof, J = s.jacobian;
+    let worst = 0;
+    for (let i = 0; i < 3; i++) for (let j = 0; j < 3; j++) {
+      let jj = 0;
+      for (let col = 0; col < n; col++) jj += J[6 * col + i] * J[6 * col + j];
+      const aa = drawn.reduce((sum, a) => sum + a[i] * a[j], 0);
+      worst = Math.max(worst, Math.abs(aa - jj));
+    }
+    return { count: ellipses.length, drawn, core, worst, lengths: Array.from(s.ellipsoid.lengths) };
+  });
+  assert(r.count === 3, `${r.count} principal ellipses drawn`);
+  const off = Math.max(...r.drawn.map((a, j) => maxDiff(a, r.core[j])));
+  assert(off < 1e-12, `drawn semi-axes differ from state.ellipsoid by ${off}`);
+  assert(r.worst < 1e-12, `drawn semi-axes do not span J_v J_vᵀ (off by ${r.worst})`);
+  assert(r.lengths[0] >= r.lengths[1] && r.lengths[1] >= r.lengths[2] && r.lengths[2] < 1e-12, `lengths ${r.lengths}`);
+  return `semi-axes ${r.lengths.map((x) => x.toFixed(4)).join(', ')} m/s; Σ a aᵀ = J_v J_vᵀ within ${r.worst.toExponential(1)}`;
+});
+
+await check('the page does no linear algebra of its own: no eigen-solver in its modules, and the ellipsoid toggle still draws', async () => {
+  const r = await page.evaluate(async () => {
+    const names = ['main', 'draw', 'panels', 'dh-table', 'ik', 'joints', 'view', 'camera', 'format', 'url-state'];
+    const found = [];
+    for (const name of names) {
+      const m = await import(`./js/${name}.js`);
+      const src = await (await fetch(`./js/${name}.js`)).text();
+      if ('symmetricEigen3' in m || /symmetricEigen3|Jacobi rotation|rowsToColumnMajor/.test(src)) found.push(name);
+    }
+    return found;
+  });
+  assert(r.length === 0, `still in ${r.join(', ')}`);
+  const purple = () => page.evaluate(() => {
+    const c = document.getElementById('canvas');
+    const copy = document.createElement('canvas');
+    copy.width = c.width; copy.height = c.height;
+    const cc = copy.getContext('2d', { willReadFrequently: true });
+    cc.drawImage(c, 0, 0);
+    const d = cc.getImageData(0, 0, c.width, c.height).data;
+    let n = 0;
+    for (let i = 0; i < d.length; i += 4) if (d[i + 3] > 100 && d[i] > 120 && d[i + 2] > 120 && d[i + 1] < 110 && Math.abs(d[i] - d[i + 2]) < 60) n++;
+    return n;
+  });
+  const on = await purple();
+  await page.uncheck('#show-ellipsoid');
+  await settle(page);
+  const off = await purple();
+  await page.check('#show-ellipsoid');
+  await settle(page);
+  const again = await purple();
+  assert(on > 300 && off < on / 20 && again === on, `ellipsoid pixels: on ${on}, off ${off}, on again ${again}`);
+  return `ellipsoid pixels: ${on} shown, ${off} hidden`;
+});
+await shot(page, '09b-planar2-ellipsoid-view', { clip: await page.$eval('#panel-view', (e) => { const r = e.getBoundingClientRect(); return { x: r.x, y: r.y, width: r.width, height: r.height }; }) });
+
 await check('rows can be added, moved and removed', async () => {
   await page.selectOption('#preset', 'planar2');
   await settle(page);
@@ -574,7 +645,7 @@ await check('frame time: a slider move on the 7-DOF Panda (measured, not asserte
   };
   const f = (s) => `median ${s.median.toFixed(2)} ms, 95th percentile ${s.p95.toFixed(2)} ms, max ${s.max.toFixed(2)} ms`;
   measurements.push(`7-DOF Panda slider move, ${t.length} frames (kinematics + canvas drawing + all panels): ${f(stat('total'))}`);
-  measurements.push(`   of which kinematics (5 core calls): ${f(stat('kinematics'))}; drawing: ${f(stat('draw'))}; panels: ${f(stat('panels'))}`);
+  measurements.push(`   of which kinematics (one core call, robot.state): ${f(stat('kinematics'))}; drawing: ${f(stat('draw'))}; panels: ${f(stat('panels'))}`);
   await shot(page, '10-panda-all-frames-view');
   // The same move with the canvas rasterised inside the measurement: a 1-pixel read-back forces
   // Chromium to finish drawing (software rasterisation here: --disable-gpu). On its own page,
@@ -636,6 +707,19 @@ await check('touch: a two-finger pinch zooms the view', async () => {
   await p.close();
   assert(after < before * 0.5, `distance ${before} -> ${after}`);
   return `camera distance ×${(after / before).toFixed(2)} for fingers spreading 40 -> 200 px`;
+});
+
+await check('at 720 x 620 (the embed code\'s size): nothing wider than the window', async () => {
+  const p = await openPage('#robot=panda&frames=all', { width: 720, height: 620 });
+  const full = await p.evaluate(() => document.documentElement.scrollWidth);
+  await shot(p, '13-720x620-panda');
+  await shot(p, '13-720x620-panda-full', { fullPage: true });
+  const e = await openPage('?embed&panels=view,joints#robot=panda', { width: 720, height: 620 });
+  const embed = await e.evaluate(() => document.documentElement.scrollWidth);
+  await shot(e, '13-720x620-embed-panda');
+  await p.close(); await e.close();
+  assert(full <= 720 && embed <= 720, `page ${full} px, embed ${embed} px wide`);
+  return `page ${full} px, embed ${embed} px`;
 });
 
 await check('embed mode shows only the chosen panels', async () => {
