@@ -1,7 +1,9 @@
 //! Reading JS arguments and writing numeric results, through `src/binding/js/boundary.js`: the only
-//! code that touches caller-supplied JS values. Its functions never throw (they answer with a
-//! status and leave the words of a failure for [`problem`]); the imports are declared `catch` as
-//! well, so nothing a caller's value does can unwind through wasm frames.
+//! code that touches caller-supplied JS values. Its functions never throw (each body catches
+//! everything and answers with a status, leaving the words of a failure for [`problem`]), so
+//! nothing a caller's value does can unwind through wasm frames. The imports are declared `catch`
+//! as well, for anything that escapes, except the two on every call's hot path (`readExactly`,
+//! `writeResult`): catch's wrapper costs about 60 ns per call there (measured on fkine).
 //!
 //! Conventions: matrices column-major (3x3 -> 9 numbers, 4x4 -> 16), or n nested rows of n;
 //! every number finite; results are `Float64Array`s.
@@ -17,8 +19,8 @@ extern "C" {
     fn set_memory(memory: &JsValue) -> std::result::Result<(), JsValue>;
     #[wasm_bindgen(catch, js_name = takeProblem)]
     fn take_problem() -> std::result::Result<String, JsValue>;
-    #[wasm_bindgen(catch, js_name = readExactly)]
-    fn read_exactly(src: &JsValue, ptr: *mut f64, len: usize) -> std::result::Result<f64, JsValue>;
+    #[wasm_bindgen(js_name = readExactly)]
+    fn read_exactly(src: &JsValue, ptr: *mut f64, len: usize) -> f64;
     #[wasm_bindgen(catch, js_name = lengthOf)]
     fn length_of(src: &JsValue) -> std::result::Result<f64, JsValue>;
     #[wasm_bindgen(catch, js_name = readRange)]
@@ -27,6 +29,8 @@ extern "C" {
     fn read_matrix(src: &JsValue, n: usize, ptr: *mut f64) -> std::result::Result<f64, JsValue>;
     #[wasm_bindgen(catch, js_name = numberOf)]
     fn number_of(v: &JsValue) -> std::result::Result<f64, JsValue>;
+    #[wasm_bindgen(js_name = writeResult)]
+    fn write_result(out: &JsValue, ptr: *const f64, len: usize) -> JsValue;
     #[wasm_bindgen(catch, js_name = copyOut)]
     fn copy_out(ptr: *const f64, len: usize) -> std::result::Result<JsValue, JsValue>;
     #[wasm_bindgen(catch, js_name = targetLength)]
@@ -79,7 +83,7 @@ fn status(arg: &str, r: std::result::Result<f64, JsValue>) -> Result<usize> {
 /// Reads exactly `dst.len()` finite numbers from an array-like into `dst`.
 pub fn read_into(arg: &str, v: &JsValue, dst: &mut [f64]) -> Result<()> {
     memory_ready();
-    status(arg, read_exactly(v, dst.as_mut_ptr(), dst.len())).map(|_| ())
+    status(arg, Ok(read_exactly(v, dst.as_mut_ptr(), dst.len()))).map(|_| ())
 }
 
 /// The length of an array-like of numbers (at most [`MAX_ARRAY_NUMBERS`]).
@@ -327,16 +331,12 @@ pub fn target_length(v: &JsValue) -> Result<usize> {
 /// exactly `values.len()` numbers.
 pub fn result(values: &[f64], out: &JsValue) -> Result<js_sys::Float64Array> {
     memory_ready();
-    let r = if is_absent(out) {
-        copy_out(values.as_ptr(), values.len())
+    let r = write_result(out, values.as_ptr(), values.len());
+    if r.is_undefined() {
+        Err(problem("out"))
     } else {
-        let n = target_length(out)?;
-        if n != values.len() {
-            return Err(Error::new("out", format!("has {n} numbers; this result is {} numbers", values.len())));
-        }
-        copy_into(out, 0, values.as_ptr(), values.len())
-    };
-    r.map(JsCast::unchecked_into).map_err(|_| Error::new("out", "could not be written"))
+        Ok(r.unchecked_into())
+    }
 }
 
 /// Writes `values` into the checked target `out` from index `from` (the batch paths).

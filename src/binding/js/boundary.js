@@ -97,7 +97,8 @@ function measure(src, want) {
   }
   let n;
   if (ArrayBuffer.isView(src)) {
-    const name = typedArrayName(src);
+    // isView is true only for a genuine typed array (never a Proxy), so instanceof runs no trap
+    const name = src instanceof Float64Array ? 'Float64Array' : typedArrayName(src);
     if (name === 'DataView') return fail('must be an array of numbers, got a DataView');
     if (name === 'BigInt64Array' || name === 'BigUint64Array') return fail(`must hold numbers, got a ${name} (convert it with Float64Array.from(x, Number))`);
     n = typedLength.call(src);
@@ -202,6 +203,27 @@ export function numberOf(v) {
   return NaN;
 }
 
+/**
+ * A numeric result of `len` numbers at `ptr`: a fresh Float64Array (its own buffer, byteOffset 0),
+ * or, when the caller passed a target `out`, that target filled and returned. undefined (problem
+ * set) if `out` is not a Float64Array of exactly `len` numbers.
+ */
+export function writeResult(out, ptr, len) {
+  try {
+    if (out === undefined || out === null) return copyOut(ptr, len);
+    const n = targetLength(out);
+    if (n < 0) return undefined;
+    if (n !== len) {
+      problem = `has ${n} numbers; this result is ${len} numbers`;
+      return undefined;
+    }
+    return copyInto(out, 0, ptr, len);
+  } catch (e) {
+    problem = `could not be written: ${describeError(e)}`;
+    return undefined;
+  }
+}
+
 /** A fresh Float64Array (its own buffer, byteOffset 0) holding `len` numbers at `ptr`. */
 export function copyOut(ptr, len) {
   const at = ptr / 8;
@@ -217,8 +239,7 @@ export function targetLength(out) {
     if (out === null || typeof out !== 'object' || !ArrayBuffer.isView(out)) {
       return fail(`must be a Float64Array to write the result into, got ${describe(out)}`);
     }
-    const name = typedArrayName(out);
-    if (name !== 'Float64Array') return fail(`must be a Float64Array to write the result into, got a ${name}`);
+    if (!(out instanceof Float64Array)) return fail(`must be a Float64Array to write the result into, got a ${typedArrayName(out)}`);
     const n = typedLength.call(out);
     if (n === 0 && typedBuffer.call(out).byteLength === 0) return fail('is a Float64Array whose buffer is empty (transferred to a worker or detached?)');
     return n;
