@@ -70,35 +70,35 @@ impl IkineOptions {
     }
 }
 
-#[wasm_bindgen(typescript_custom_section)]
-const IK_TYPES: &str = r#"
-/** The result of robot.ikine: success only if fkine(q) reaches T within tolerance and limits. */
-export interface IkReport { q: Float64Array; success: boolean; iterations: number; restarts: number; residual: { position: number; orientation: number }; reason: string; method: "lm" | "nr" | "jt" | "ccd"; branch: string | null; }
-/** One closed-form solution of robot.ikineAll. */
-export interface IkSolution { q: Float64Array; branch: string; withinLimits: boolean; }
-"#;
-
-#[derive(Serialize)]
-struct ResidualOut {
+/// A pose error: position in length units, orientation in radians.
+#[derive(Serialize, Tsify)]
+pub struct Residual {
     position: f64,
     orientation: f64,
 }
 
-#[derive(Serialize)]
-struct IkReportOut<'a> {
+/// The result of `robot.ikine`: `success` only if `fkine(q)` reaches `T` within tolerance (on the
+/// masked components) and q is within the joint limits; else `reason` says why.
+#[derive(Serialize, Tsify)]
+pub struct IkReport<'a> {
+    #[tsify(type = "Float64Array")]
     q: Vector,
     success: bool,
     iterations: usize,
     restarts: usize,
-    residual: ResidualOut,
+    residual: Residual,
     reason: &'a str,
+    #[tsify(type = r#""lm" | "nr" | "jt" | "ccd""#)]
     method: &'a str,
+    #[tsify(type = "string | null")]
     branch: Option<&'a str>,
 }
 
-#[derive(Serialize)]
+/// One closed-form solution of `robot.ikineAll`.
+#[derive(Serialize, Tsify)]
 #[serde(rename_all = "camelCase")]
-struct IkSolutionOut<'a> {
+pub struct IkSolution<'a> {
+    #[tsify(type = "Float64Array")]
     q: Vector,
     branch: &'a str,
     within_limits: bool,
@@ -138,17 +138,18 @@ impl JsRobot {
     pub fn ikine(
         &self,
         #[wasm_bindgen(unchecked_param_type = "Matrix4Like")] t: JsValue,
-        #[wasm_bindgen(unchecked_param_type = "IkineOptions | undefined")] options: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "IkineOptions")] options: Option<JsValue>,
     ) -> std::result::Result<JsValue, JsError> {
+        let options = options.unwrap_or_default();
         let target = rigid("T", &t).map_err(js_error)?;
         let o = input::object::<IkineOptions>("options", &options).and_then(IkineOptions::into_core).map_err(js_error)?;
         let r = self.core().ikine(&target, &o).map_err(js_error)?;
-        to_js(&IkReportOut {
+        to_js(&IkReport {
             q: Vector::new(&r.q),
             success: r.success,
             iterations: r.iterations,
             restarts: r.restarts,
-            residual: ResidualOut { position: r.residual.position, orientation: r.residual.orientation },
+            residual: Residual { position: r.residual.position, orientation: r.residual.orientation },
             reason: &r.reason,
             method: r.method.as_str(),
             branch: r.branch.as_deref(),
@@ -167,12 +168,13 @@ impl JsRobot {
     pub fn ikine_all(
         &self,
         #[wasm_bindgen(unchecked_param_type = "Matrix4Like")] t: JsValue,
-        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number> | undefined")] q: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "ArrayLike<number>")] q: Option<JsValue>,
     ) -> std::result::Result<JsValue, JsError> {
+        let q = q.unwrap_or_default();
         let target = rigid("T", &t).map_err(js_error)?;
         let current = current_q(self, &q)?;
         let sols = self.core().ikine_all(&target, current.as_deref()).map_err(js_error)?;
-        let out: Vec<IkSolutionOut> = sols.iter().map(|s| IkSolutionOut { q: Vector::new(&s.q), branch: &s.branch, within_limits: s.within_limits }).collect();
+        let out: Vec<IkSolution> = sols.iter().map(|s| IkSolution { q: Vector::new(&s.q), branch: &s.branch, within_limits: s.within_limits }).collect();
         to_js(&out)
     }
 
@@ -187,9 +189,11 @@ impl JsRobot {
     pub fn ikine_all_into(
         &self,
         #[wasm_bindgen(unchecked_param_type = "Matrix4Like")] t: JsValue,
-        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number> | undefined")] q: JsValue,
-        #[wasm_bindgen(unchecked_param_type = "Float64Array | undefined")] out: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "ArrayLike<number>")] q: Option<JsValue>,
+        #[wasm_bindgen(unchecked_optional_param_type = "Float64Array")] out: Option<JsValue>,
     ) -> std::result::Result<js_sys::Float64Array, JsError> {
+        let q = q.unwrap_or_default();
+        let out = out.unwrap_or_default();
         let target = rigid("T", &t).map_err(js_error)?;
         let current = current_q(self, &q)?;
         let room = if is_absent(&out) { None } else { Some(input::target_length(&out).map_err(js_error)?) };

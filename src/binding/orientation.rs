@@ -66,7 +66,8 @@ pub fn matrix_to_euler_info(#[wasm_bindgen(unchecked_param_type = "string")] seq
 /// `"zyx"` (vehicle: Rz(yaw) Ry(pitch) Rx(roll)), `"xyz"` (arm: Rx(yaw) Ry(pitch) Rz(roll)),
 /// `"yxz"` (camera: Ry(yaw) Rx(pitch) Rz(roll)).
 #[wasm_bindgen(js_name = rpyToMatrix)]
-pub fn rpy_to_matrix(#[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] rpy: JsValue, #[wasm_bindgen(unchecked_param_type = r#""zyx" | "xyz" | "yxz" | "vehicle" | "arm" | "camera" | undefined"#)] order: JsValue) -> Result<Float64Array, JsError> {
+pub fn rpy_to_matrix(#[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] rpy: JsValue, #[wasm_bindgen(unchecked_optional_param_type = r#""zyx" | "xyz" | "yxz" | "vehicle" | "arm" | "camera""#)] order: Option<JsValue>) -> Result<Float64Array, JsError> {
+        let order = order.unwrap_or_default();
     let ord = o::RpyOrder::parse(optional_string("order", &order).map_err(js_error)?.as_deref().unwrap_or("zyx")).map_err(js_error)?;
     let a = numbers_n("rpy", &rpy, 3).map_err(js_error)?;
     Ok(rot_out(&o::rpy_to_rotation(ord, [a[0], a[1], a[2]])))
@@ -74,7 +75,8 @@ pub fn rpy_to_matrix(#[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")]
 
 /// `[roll, pitch, yaw]` of a rotation in the named order (default `"zyx"`).
 #[wasm_bindgen(js_name = matrixToRpy)]
-pub fn matrix_to_rpy(#[wasm_bindgen(unchecked_param_type = "Matrix3Like")] r: JsValue, #[wasm_bindgen(unchecked_param_type = r#""zyx" | "xyz" | "yxz" | "vehicle" | "arm" | "camera" | undefined"#)] order: JsValue) -> Result<Float64Array, JsError> {
+pub fn matrix_to_rpy(#[wasm_bindgen(unchecked_param_type = "Matrix3Like")] r: JsValue, #[wasm_bindgen(unchecked_optional_param_type = r#""zyx" | "xyz" | "yxz" | "vehicle" | "arm" | "camera""#)] order: Option<JsValue>) -> Result<Float64Array, JsError> {
+        let order = order.unwrap_or_default();
     let ord = o::RpyOrder::parse(optional_string("order", &order).map_err(js_error)?.as_deref().unwrap_or("zyx")).map_err(js_error)?;
     let r = rotation("R", &r).map_err(js_error)?;
     Ok(out(&o::rotation_to_rpy(ord, &r).angles))

@@ -98,8 +98,9 @@ impl JsRobot {
     pub fn fkine(
         &self,
         #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue,
-        #[wasm_bindgen(unchecked_param_type = "Float64Array | undefined")] out: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "Float64Array")] out: Option<JsValue>,
     ) -> Result<Float64Array, JsError> {
+        let out = out.unwrap_or_default();
         let q = self.read_q(&q)?;
         let mut pose = [0.0; 16];
         self.inner.fkine_into(&q, &mut pose);
@@ -113,8 +114,9 @@ impl JsRobot {
     pub fn fkine_batch(
         &self,
         #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] qs: JsValue,
-        #[wasm_bindgen(unchecked_param_type = "Float64Array | undefined")] out: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "Float64Array")] out: Option<JsValue>,
     ) -> Result<Float64Array, JsError> {
+        let out = out.unwrap_or_default();
         let n = self.inner.dof();
         let len = input::length("qs", &qs).map_err(js_error)?;
         if len % n != 0 {
@@ -155,8 +157,9 @@ impl JsRobot {
     pub fn fkine_all(
         &self,
         #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue,
-        #[wasm_bindgen(unchecked_param_type = "Float64Array | undefined")] out: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "Float64Array")] out: Option<JsValue>,
     ) -> Result<Float64Array, JsError> {
+        let out = out.unwrap_or_default();
         let q = self.read_q(&q)?;
         let frames = self.inner.fkine_all(&q).map_err(js_error)?;
         let flat: Vec<f64> = frames.iter().flat_map(|m| m.as_slice().iter().copied()).collect();
@@ -168,8 +171,9 @@ impl JsRobot {
     pub fn link_transforms(
         &self,
         #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue,
-        #[wasm_bindgen(unchecked_param_type = "Float64Array | undefined")] out: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "Float64Array")] out: Option<JsValue>,
     ) -> Result<Float64Array, JsError> {
+        let out = out.unwrap_or_default();
         let q = self.read_q(&q)?;
         let flat: Vec<f64> = (0..self.inner.dof()).flat_map(|i| self.inner.link_transform(i, q[i]).as_slice().to_vec()).collect();
         result(&flat, &out).map_err(js_error)
@@ -180,8 +184,9 @@ impl JsRobot {
     pub fn jacob0(
         &self,
         #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue,
-        #[wasm_bindgen(unchecked_param_type = "Float64Array | undefined")] out: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "Float64Array")] out: Option<JsValue>,
     ) -> Result<Float64Array, JsError> {
+        let out = out.unwrap_or_default();
         let q = self.read_q(&q)?;
         let mut pose = [0.0; 16];
         let mut j = Scratch::zeros(6 * self.inner.dof());
@@ -193,8 +198,9 @@ impl JsRobot {
     pub fn jacobe(
         &self,
         #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue,
-        #[wasm_bindgen(unchecked_param_type = "Float64Array | undefined")] out: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "Float64Array")] out: Option<JsValue>,
     ) -> Result<Float64Array, JsError> {
+        let out = out.unwrap_or_default();
         let q = self.read_q(&q)?;
         result(self.inner.jacobe(&q).map_err(js_error)?.as_slice(), &out).map_err(js_error)
     }
@@ -212,7 +218,7 @@ impl JsRobot {
     pub fn singularity(&self, #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue) -> Result<JsValue, JsError> {
         let q = self.read_q(&q)?;
         let r = self.inner.singularity(&q).map_err(js_error)?;
-        to_js(&super::robot_state::SingularityOut::from(&r))
+        to_js(&super::robot_state::SingularityReport::from(&r))
     }
 
     /// True if every joint of `q` is within its limits.

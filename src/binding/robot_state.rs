@@ -4,36 +4,33 @@
 use super::input::Scratch;
 use super::robot::{JsRobot, Vector};
 use super::{js_error, to_js};
-use crate::chain::SingularityReport;
+use crate::chain::SingularityReport as CoreSingularityReport;
+use tsify_next::Tsify;
 use wasm_bindgen::prelude::*;
 
-#[wasm_bindgen(typescript_custom_section)]
-const STATE_TYPES: &'static str = r#"
-/** What the Jacobian says about q (robot.singularity). `condition` is null when infinite. */
-export interface SingularityReport { singular: boolean; rank: number; singularValues: Float64Array; condition: number | null; manipulability: number; determinant: number | null; nullMotions: Float64Array[]; causes: string[]; }
-/** The translational velocity ellipsoid: unit semi-axes as the columns of `axes` (9 numbers, column-major), their `lengths`, largest first. */
-export interface VelocityEllipsoid { axes: Float64Array; lengths: Float64Array; }
-/** Everything the page draws for one q (robot.state). Matrices column-major. */
-export interface RobotState { pose: Float64Array; rotation: Float64Array; position: Float64Array; frames: Float64Array; links: Float64Array; jacobian: Float64Array; singularity: SingularityReport; ellipsoid: VelocityEllipsoid; }
-"#;
-
-/// [`SingularityReport`] as JS sees it.
-#[derive(serde::Serialize)]
+/// What the Jacobian says about q (`robot.singularity`): rank, singular values (largest first),
+/// `condition` (null when infinite), Yoshikawa's manipulability, `det J` for 6 joints, the joint
+/// motions that no longer move the tool, and the causes in words.
+#[derive(serde::Serialize, Tsify)]
 #[serde(rename_all = "camelCase")]
-pub(crate) struct SingularityOut<'a> {
+pub struct SingularityReport<'a> {
     singular: bool,
     rank: usize,
+    #[tsify(type = "Float64Array")]
     singular_values: Vector,
+    #[tsify(type = "number | null")]
     condition: Option<f64>,
     manipulability: f64,
+    #[tsify(type = "number | null")]
     determinant: Option<f64>,
+    #[tsify(type = "Float64Array[]")]
     null_motions: Vec<Vector>,
     causes: &'a [String],
 }
 
-impl<'a> From<&'a SingularityReport> for SingularityOut<'a> {
-    fn from(r: &'a SingularityReport) -> Self {
-        SingularityOut {
+impl<'a> From<&'a CoreSingularityReport> for SingularityReport<'a> {
+    fn from(r: &'a CoreSingularityReport) -> Self {
+        SingularityReport {
             singular: r.singular,
             rank: r.rank,
             singular_values: Vector::new(&r.singular_values),
@@ -46,22 +43,39 @@ impl<'a> From<&'a SingularityReport> for SingularityOut<'a> {
     }
 }
 
-#[derive(serde::Serialize)]
-struct EllipsoidOut {
+/// The translational velocity ellipsoid: unit semi-axes as the columns of `axes` (9 numbers,
+/// column-major), their `lengths`, largest first.
+#[derive(serde::Serialize, Tsify)]
+pub struct VelocityEllipsoid {
+    #[tsify(type = "Float64Array")]
     axes: Vector,
+    #[tsify(type = "Float64Array")]
     lengths: Vector,
 }
 
-#[derive(serde::Serialize)]
-struct StateOut<'a> {
+/// Everything the page draws for one q (`robot.state`); matrices column-major.
+#[derive(serde::Serialize, Tsify)]
+pub struct RobotState<'a> {
+    /// The tool pose (16).
+    #[tsify(type = "Float64Array")]
     pose: Vector,
+    /// The pose's rotation (9).
+    #[tsify(type = "Float64Array")]
     rotation: Vector,
+    /// The pose's position (3).
+    #[tsify(type = "Float64Array")]
     position: Vector,
+    /// base, base A1, ..., base A1 ... An (no tool): 16 (n + 1).
+    #[tsify(type = "Float64Array")]
     frames: Vector,
+    /// A1 ... An: 16 n.
+    #[tsify(type = "Float64Array")]
     links: Vector,
+    /// The world-frame Jacobian, 6 n.
+    #[tsify(type = "Float64Array")]
     jacobian: Vector,
-    singularity: SingularityOut<'a>,
-    ellipsoid: EllipsoidOut,
+    singularity: SingularityReport<'a>,
+    ellipsoid: VelocityEllipsoid,
 }
 
 #[wasm_bindgen(js_class = Robot)]
@@ -76,15 +90,15 @@ impl JsRobot {
         let q: Scratch = self.read_q(&q)?;
         let s = self.core().state(&q).map_err(js_error)?;
         let p = &s.pose;
-        to_js(&StateOut {
+        to_js(&RobotState {
             pose: Vector::new(p),
             rotation: Vector::new(&[p[0], p[1], p[2], p[4], p[5], p[6], p[8], p[9], p[10]]),
             position: Vector::new(&p[12..15]),
             frames: Vector::new(&s.frames),
             links: Vector::new(&s.links),
             jacobian: Vector::new(&s.jacobian),
-            singularity: SingularityOut::from(&s.singularity),
-            ellipsoid: EllipsoidOut { axes: Vector::new(s.ellipsoid.axes.as_slice()), lengths: Vector::new(s.ellipsoid.lengths.as_slice()) },
+            singularity: SingularityReport::from(&s.singularity),
+            ellipsoid: VelocityEllipsoid { axes: Vector::new(s.ellipsoid.axes.as_slice()), lengths: Vector::new(s.ellipsoid.lengths.as_slice()) },
         })
     }
 

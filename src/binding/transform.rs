@@ -129,7 +129,8 @@ pub fn screw(#[wasm_bindgen(unchecked_param_type = "Matrix4Like")] m: JsValue) -
 /// the projective / affine / similarity / Euclidean group:
 /// `{ group, dimension, dof, scale, reflection, invariants }`.
 #[wasm_bindgen(js_name = classifyTransform)]
-pub fn classify_transform(#[wasm_bindgen(unchecked_param_type = "MatrixLike")] h: JsValue, #[wasm_bindgen(unchecked_param_type = "number | undefined")] tolerance: JsValue) -> Result<JsValue, JsError> {
+pub fn classify_transform(#[wasm_bindgen(unchecked_param_type = "MatrixLike")] h: JsValue, #[wasm_bindgen(unchecked_optional_param_type = "number")] tolerance: Option<JsValue>) -> Result<JsValue, JsError> {
+        let tolerance = tolerance.unwrap_or_default();
     let flat = numbers("H", &h).ok();
     let m = match flat.as_ref().map(|f| f.len()) {
         Some(16) => DMatrix::from_column_slice(4, 4, flat.as_ref().unwrap()),
