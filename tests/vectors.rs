@@ -54,8 +54,8 @@ fn euler_vectors_from_scipy_all_24_sequences() {
         if c["degenerate"].as_bool() == Some(true) {
             assert!(back.gimbal_lock, "gimbal lock not reported: {c}");
         } else {
-            for i in 0..3 {
-                assert!(wrap(back.angles[i] - a[i]).abs() < 1e-9, "{c} got {:?}", back.angles);
+            for (got, want) in back.angles.iter().zip(&a) {
+                assert!(wrap(got - want).abs() < 1e-9, "{c} got {:?}", back.angles);
             }
         }
         n += 1;

@@ -103,7 +103,7 @@ pub fn rot_z(#[wasm_bindgen(unchecked_param_type = "number")] theta: JsValue) ->
 /// True if `R` is a rotation: orthonormal with det +1 within 1e-6 (entrywise on R R^T - I).
 #[wasm_bindgen(js_name = isRotation)]
 pub fn is_rotation(#[wasm_bindgen(unchecked_param_type = "Matrix3Like")] r: JsValue) -> bool {
-    matrix3("R", &r).ok().map_or(false, |m| o::check_rotation("R", &m).is_ok())
+    matrix3("R", &r).ok().is_some_and(|m| o::check_rotation("R", &m).is_ok())
 }
 
 /// The rotation nearest to a 3x3 matrix (SVD projection): repairs round-off drift.

@@ -7,7 +7,11 @@
 //! about one unit in the last place for |x| < 2^20 (tested); larger or non-finite arguments go to
 //! `f64::sin_cos`.
 
-const TWO_OVER_PI: f64 = 6.366_197_723_675_813_4e-1;
+// fdlibm's constants as it publishes them (more digits than an f64 holds; the compiler rounds them
+// to the same f64s), so that the kernel can be read against fdlibm's source line by line
+#![allow(clippy::excessive_precision)]
+
+const TWO_OVER_PI: f64 = std::f64::consts::FRAC_2_PI;
 // pi/2 = P1 + P2 + P3 (+ ~1e-31); P1 and P2 have 33 significant bits, so n * P1 and n * P2 are
 // exact for |n| < 2^20.
 const P1: f64 = 1.570_796_326_734_125_614_17;
@@ -31,7 +35,8 @@ const C6: f64 = -1.135_964_755_778_819_482_65e-11;
 /// `(sin x, cos x)`.
 #[inline(always)]
 pub fn sin_cos(x: f64) -> (f64, f64) {
-    if !(x.abs() < 1.0e6) {
+    // NaN fails every comparison, so "not below" also sends NaN to sin_cos
+    if x.is_nan() || x.abs() >= 1.0e6 {
         return x.sin_cos();
     }
     let n = (x * TWO_OVER_PI).round_ties_even();

@@ -11,7 +11,7 @@ use nalgebra::{Matrix3, Rotation3, Unit, UnitQuaternion, Vector3};
 /// The rotation by `angle` about `axis` (any non-zero length; normalised here).
 pub fn axis_angle_to_rotation(axis: &Vector3<f64>, angle: f64) -> Result<Rotation3<f64>> {
     let n = axis.norm();
-    if !(n > 1e-12) || !n.is_finite() {
+    if n.is_nan() || n <= 1e-12 || !n.is_finite() {
         return Err(Error::new("axis", "the rotation axis must be a non-zero finite vector"));
     }
     if !angle.is_finite() {

@@ -38,7 +38,7 @@ pub fn canonical(q: &UnitQuaternion<f64>) -> UnitQuaternion<f64> {
     let flip = if c.w != 0.0 {
         c.w < 0.0
     } else {
-        [c.i, c.j, c.k].iter().find(|v| **v != 0.0).map_or(false, |v| *v < 0.0)
+        [c.i, c.j, c.k].iter().find(|v| **v != 0.0).is_some_and(|v| *v < 0.0)
     };
     if flip {
         UnitQuaternion::new_unchecked(-c)

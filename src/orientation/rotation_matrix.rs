@@ -100,7 +100,7 @@ pub fn normalize_keep_approach(m: &Matrix3<f64>) -> Result<Rotation3<f64>> {
     let n = o.cross(&a);
     let o = a.cross(&n);
     let (nn, on, an) = (n.norm(), o.norm(), a.norm());
-    if !(nn > 1e-12 && on > 1e-12 && an > 1e-12) || !(nn.is_finite() && on.is_finite()) {
+    if nn.is_nan() || on.is_nan() || an.is_nan() || nn <= 1e-12 || on <= 1e-12 || an <= 1e-12 || !nn.is_finite() || !on.is_finite() {
         return Err(Error::new("R", "second and third columns are parallel or zero: cannot normalise"));
     }
     Ok(Rotation3::from_matrix_unchecked(Matrix3::from_columns(&[n / nn, o / on, a / an])))
