@@ -1,98 +1,165 @@
 //! JS API of the "beyond the serial arm" modules: symbolic forward kinematics, frame trees and
-//! the vehicle example, Delta and five-bar parallel manipulators, tendon transmissions, and
-//! workspace sampling. Thin wrappers: read and check the arguments, call the core, convert.
+//! the vehicle example, Delta and five-bar parallel manipulators, mechanism counts, tendon
+//! transmissions, and workspace sampling. Thin wrappers: read the arguments through
+//! [`super::input`], call the core, convert the result.
+//!
+//! As in the rest of the binding: parameter objects are serde structs read as JSON text (unknown
+//! fields refused, errors naming `params.field`), results are serde structs whose numeric vectors
+//! are `Float64Array`s ([`Vector`]), TypeScript comes from the same structs (tsify). Objects whose
+//! state changes (`FrameTree`, `MobileManipulator`) keep it in a `RefCell` that is borrowed only
+//! after every argument has been read and never while JS runs, so a getter that calls back into
+//! the same object while its argument is read gets an answer, not a held borrow.
 
-use super::input::{numbers, numbers_n, rigid, string, vector3};
-use super::robot::JsRobot;
-use super::input::float64_array;
+use super::input::{self, count, numbers_n, rigid, string, vector3};
+use super::robot::{mechanism_space, JsRobot, Vector, MAX_MECHANISM_PARTS};
 use super::{js_error, to_js};
-use crate::error::Error;
+use crate::error::{Error, Result};
 use crate::frames::{FrameTree, MobileManipulator};
-use crate::symbolic::{self, SymbolicFk, SymbolicMatrix};
+use crate::parallel::{
+    Delta as CoreDelta, DeltaParams as CoreDeltaParams, FiveBar as CoreFiveBar,
+    FiveBarParams as CoreFiveBarParams,
+};
+use crate::symbolic;
+use crate::tendon::Routing;
 use crate::transform::to_isometry;
+use crate::workspace::{Grid2, Measure};
 use js_sys::Float64Array;
-use nalgebra::{Isometry3, Point3, Vector6};
-use serde::Serialize;
+use nalgebra::{Isometry3, Point3, Vector2, Vector3, Vector6};
+use serde::{Deserialize, Serialize};
+use std::cell::{Ref, RefCell, RefMut};
+use tsify_next::Tsify;
 use wasm_bindgen::prelude::*;
 
-#[wasm_bindgen(typescript_custom_section)]
-const EXTRAS_TYPES: &str = r#"
-/** One symbolic 4x4 matrix: `entries` are 4 rows of 4 LaTeX strings (c_{1} = cos theta_1, s_{23} = sin(theta_2 + theta_3)). */
-export interface SymbolicMatrix { name: string; latex: string; mathml: string; entries: string[][]; }
-/** A symbol of a symbolic result: a DH length's value, or a joint variable's constant offset. */
-export interface SymbolicSymbol { name: string; latex: string; value: number; variable: boolean; }
-/** symbolicFkine: A_1..A_n and 0T_n = A_1...A_n (no base, no tool). */
-export interface SymbolicFk { convention: "standard" | "modified"; links: SymbolicMatrix[]; total: SymbolicMatrix; symbols: SymbolicSymbol[]; }
-export interface FrameInfo { name: string; parent: string | null; }
-/** Delta dimensions (robot's length units; limits in radians). */
-export interface DeltaParams { baseRadius?: number; effectorRadius?: number; upperArm?: number; forearm?: number; limits?: ArrayLike<number>; }
-export interface DeltaIk { reachable: boolean; angles: Float64Array | null; reason: string | null; }
-/** `solutions` holds 0, 1 or 2 points (3 numbers each), lowest first. */
-export interface DeltaFk { solutions: Float64Array; chosen: number | null; position: Float64Array | null; reason: string | null; }
-export interface DeltaSingularity { inverse: Float64Array; direct: number; singular: boolean; jacobian: Float64Array | null; }
-export interface DeltaWorkspace { points: Float64Array; measure: Float64Array; }
-export interface DeltaGeometry { motors: Float64Array; elbows: Float64Array; attachments: Float64Array; effector: Float64Array | null; }
-export interface FiveBarParams { base?: number; proximal?: [number, number]; distal?: [number, number]; limits?: [[number, number], [number, number]]; workingMode?: [number, number]; assemblyMode?: number; }
-/** `solutions` holds every real [theta1, theta2] pair back to back. */
-export interface FiveBarIk { reachable: boolean; angles: Float64Array | null; solutions: Float64Array; reason: string | null; }
-export interface FiveBarFk { solutions: Float64Array; chosen: number | null; position: Float64Array | null; reason: string | null; }
-export interface FiveBarSingularity { inverse: Float64Array; direct: number; singular: boolean; }
-export interface FiveBarGeometry { motors: Float64Array; elbows: Float64Array; end: Float64Array | null; }
-/** cells[iy * nx + ix]: 0 not reached, 1 reached, 2 reached on the boundary; cell (ix, iy) starts at (xmin + ix cell, ymin + iy cell). */
-export interface WorkspaceGrid { xmin: number; ymin: number; cell: number; nx: number; ny: number; cells: Uint8Array; }
-/** One tendon: a radius per joint (0 = not passing) and the side, +1 or -1. */
-export interface Tendon { radii: number[]; signs: number[]; }
-export type TendonRouting = Tendon[] | { tendons: Tendon[] };
-export interface TendonMap { displacements: Float64Array; pulleyAngles: Float64Array; }
-export interface TendonReport { tendons: number; joints: number; rank: number; solvable: boolean; tensionControllable: boolean | null; tensions: Float64Array | null; reason: string | null; }
-export interface WorkspaceSamples { points: Float64Array; manipulability: Float64Array; measure: "full" | "translational"; rank: number; q: Float64Array; }
-"#;
+/// The most samples one `sampleWorkspace`, `planarWorkspace` or `Delta.workspace` call draws.
+/// Measured on the full package in node (x86-64, a shared 2-core machine): 200 000 samples take
+/// 0.3 to 0.6 s (Puma 560 0.4 s, a planar 2R arm's SVDs 0.5 s, a Delta 0.3 s), so a call stays
+/// under a second; the core's own ceiling ([`crate::workspace::MAX_SAMPLES`]) is higher.
+pub const MAX_WORKSPACE_SAMPLES: usize = 200_000;
+
+/// The most joint values one `sampleWorkspace` call returns (`count * dof`): 2 * 10^6 numbers are
+/// 16 MB, and bound the work for long chains, whose samples cost in proportion to their joints
+/// (20 000 samples of a 100-joint arm: 0.3 s, measured as above).
+pub const MAX_WORKSPACE_JOINT_VALUES: usize = 2_000_000;
+
+/// The most cells across a workspace grid (`FiveBar.workspace`, `planarWorkspace`): at most about
+/// 1000 x 1000 cells, 8 MB of `Float64Array`; a five-bar tests every cell centre with its inverse
+/// kinematics, 0.35 s at 1000 (measured as above).
+pub const MAX_GRID_RESOLUTION: usize = 1000;
+
+/// The largest seed of the workspace samplers: whole numbers below 2^32 (as many distinct
+/// sequences as a page needs, and the same range on every target).
+pub const MAX_SEED: usize = u32::MAX as usize;
+
+/// The most tendons, and joints per tendon, of a routing: tendon-driven fingers have a handful;
+/// elimination on the m x n structure matrix is O(m n min(m, n)), so 100 x 100 stays in
+/// milliseconds (a routing of the JSON size limit, millions of radii, would take hours).
+pub const MAX_TENDONS: usize = 100;
+
+/// The error for an object whose state is borrowed by a call that has not returned. Borrows are
+/// never held while JS runs, so this only turns an impossible case into an Error instead of a
+/// panic (a panic in wasm is a trap).
+fn busy(class: &str) -> JsError {
+    js_error(Error::new(
+        format!("this {class}"),
+        "is being changed by another call that has not returned",
+    ))
+}
+
+fn shared<'a, T>(cell: &'a RefCell<T>, class: &str) -> std::result::Result<Ref<'a, T>, JsError> {
+    cell.try_borrow().map_err(|_| busy(class))
+}
+
+fn exclusive<'a, T>(
+    cell: &'a RefCell<T>,
+    class: &str,
+) -> std::result::Result<RefMut<'a, T>, JsError> {
+    cell.try_borrow_mut().map_err(|_| busy(class))
+}
+
+/// A fresh `Float64Array` of `values`.
+fn fresh(values: &[f64]) -> std::result::Result<Float64Array, JsError> {
+    input::result(values, &JsValue::UNDEFINED).map_err(js_error)
+}
+
+/// Points back to back in one vector (2 or 3 numbers each).
+fn flat<const D: usize>(points: &[nalgebra::SVector<f64, D>]) -> Vector {
+    let v: Vec<f64> = points.iter().flat_map(|p| p.iter().copied()).collect();
+    Vector::new(&v)
+}
+
+/// A seed argument of the samplers.
+fn seed(v: &JsValue) -> Result<u64> {
+    count("seed", v, MAX_SEED).map(|s| s as u64)
+}
 
 // ---------------------------------------------------------------------------------------------
 // Symbolic forward kinematics
 
-#[derive(Serialize)]
-struct SymbolicMatrixOut {
+/// One symbolic 4x4 matrix: `entries` are 4 rows of 4 LaTeX strings (`c_{1}` = cos theta_1,
+/// `s_{23}` = sin(theta_2 + theta_3)); `latex` and `mathml` the whole matrix.
+#[derive(Serialize, Tsify)]
+pub struct SymbolicMatrix {
     /// `{}^{0}A_{1}` etc.
     name: String,
     latex: String,
+    /// A `<math display="block">` element.
     mathml: String,
     /// Rows of LaTeX entries.
     entries: Vec<Vec<String>>,
 }
 
-#[derive(Serialize)]
-struct SymbolOut {
+/// A symbol of a symbolic result: a DH length's value, or a joint variable's constant offset.
+#[derive(Serialize, Tsify)]
+pub struct SymbolicSymbol {
     name: String,
     latex: String,
     value: f64,
     variable: bool,
 }
 
-#[derive(Serialize)]
-struct SymbolicOut {
+/// `symbolicFkine`: A_1 ... A_n and 0T_n = A_1 ... A_n (no base, no tool).
+#[derive(Serialize, Tsify)]
+pub struct SymbolicFk {
+    #[tsify(type = r#""standard" | "modified""#)]
     convention: &'static str,
-    links: Vec<SymbolicMatrixOut>,
-    total: SymbolicMatrixOut,
-    symbols: Vec<SymbolOut>,
+    links: Vec<SymbolicMatrix>,
+    total: SymbolicMatrix,
+    symbols: Vec<SymbolicSymbol>,
 }
 
-fn matrix_out(name: &str, pre: usize, post: usize, m: &SymbolicMatrix) -> SymbolicMatrixOut {
-    SymbolicMatrixOut {
+fn matrix_out(name: &str, pre: usize, post: usize, m: &symbolic::SymbolicMatrix) -> SymbolicMatrix {
+    SymbolicMatrix {
         name: format!("{{}}^{{{pre}}}{name}_{{{post}}}"),
         latex: symbolic::render::latex_matrix(name, pre, post, m),
         mathml: symbolic::render::mathml_matrix(name, pre, post, m),
-        entries: m.iter().map(|r| r.iter().map(symbolic::latex).collect()).collect(),
+        entries: m
+            .iter()
+            .map(|r| r.iter().map(symbolic::latex).collect())
+            .collect(),
     }
 }
 
-fn symbolic_out(fk: &SymbolicFk) -> Result<JsValue, JsError> {
+fn symbolic_out(fk: &symbolic::SymbolicFk) -> std::result::Result<JsValue, JsError> {
     let n = fk.links.len();
-    to_js(&SymbolicOut {
+    to_js(&SymbolicFk {
         convention: fk.convention().as_str(),
-        links: fk.links.iter().enumerate().map(|(i, m)| matrix_out("A", i, i + 1, m)).collect(),
+        links: fk
+            .links
+            .iter()
+            .enumerate()
+            .map(|(i, m)| matrix_out("A", i, i + 1, m))
+            .collect(),
         total: matrix_out("T", 0, n, &fk.total),
-        symbols: fk.symbols.iter().map(|s| SymbolOut { name: s.name.clone(), latex: s.latex.clone(), value: s.value, variable: s.variable }).collect(),
+        symbols: fk
+            .symbols
+            .iter()
+            .map(|s| SymbolicSymbol {
+                name: s.name.clone(),
+                latex: s.latex.clone(),
+                value: s.value,
+                variable: s.variable,
+            })
+            .collect(),
     })
 }
 
@@ -103,73 +170,200 @@ fn symbolic_out(fk: &SymbolicFk) -> Result<JsValue, JsError> {
 /// Notation: `c1 = cos(theta_1)`, `s23 = sin(theta_2 + theta_3)`, lengths `a_i`, `d_i` (modified DH:
 /// `a_{i-1}`); `total` is `0T_n = A_1 ... A_n` without the robot's base and tool.
 #[wasm_bindgen(js_name = symbolicFkine, unchecked_return_type = "SymbolicFk")]
-pub fn symbolic_fkine(#[wasm_bindgen(unchecked_param_type = r#"RobotDescription"#)] description: JsValue) -> Result<JsValue, JsError> {
-    if description.is_undefined() || description.is_null() {
-        return Err(js_error(Error::new("description", "missing: pass a robot description object (or call robot.symbolicFkine())")));
+pub fn symbolic_fkine(
+    #[wasm_bindgen(unchecked_param_type = "RobotDescription")] description: JsValue,
+) -> std::result::Result<JsValue, JsError> {
+    if input::is_absent(&description) {
+        return Err(js_error(Error::new(
+            "description",
+            "missing: pass a robot description object (or call robot.symbolicFkine())",
+        )));
     }
-    let v = super::input::json_value("description", &description).map_err(js_error)?;
+    let v = input::json_value("description", &description).map_err(js_error)?;
     let robot = crate::chain::Robot::from_value(&v).map_err(js_error)?;
     symbolic_out(&symbolic::symbolic_fkine(&robot).map_err(js_error)?)
 }
 
+// ---------------------------------------------------------------------------------------------
+// Workspaces (methods of Robot: a method gets the package's freed-object guard, a free function
+// taking `robot: &Robot` would enter wasm with a freed robot's null pointer)
+
+/// `robot.sampleWorkspace`: tool positions of random joint vectors and the manipulability at each.
+#[derive(Serialize, Tsify)]
+pub struct WorkspaceSamples {
+    /// Tool positions, 3 numbers each.
+    #[tsify(type = "Float64Array")]
+    points: Vector,
+    #[tsify(type = "Float64Array")]
+    manipulability: Vector,
+    #[tsify(type = r#""full" | "translational""#)]
+    measure: &'static str,
+    rank: usize,
+    /// The joint vectors sampled, dof numbers each.
+    #[tsify(type = "Float64Array")]
+    q: Vector,
+}
+
+/// A 2D occupancy grid: `cells[iy * nx + ix]` is 0 (not reached), 1 (reached) or 2 (reached, on
+/// the boundary); cell (ix, iy) starts at (xmin + ix cell, ymin + iy cell).
+#[derive(Serialize, Tsify)]
+pub struct WorkspaceGrid {
+    xmin: f64,
+    ymin: f64,
+    cell: f64,
+    nx: usize,
+    ny: usize,
+    #[tsify(type = "Float64Array")]
+    cells: Vector,
+}
+
+impl From<&Grid2> for WorkspaceGrid {
+    fn from(g: &Grid2) -> WorkspaceGrid {
+        let cells: Vec<f64> = g.cells.iter().map(|&c| f64::from(c)).collect();
+        WorkspaceGrid {
+            xmin: g.xmin,
+            ymin: g.ymin,
+            cell: g.cell,
+            nx: g.nx,
+            ny: g.ny,
+            cells: Vector::new(&cells),
+        }
+    }
+}
+
+/// A sample count in `0..=MAX_WORKSPACE_SAMPLES`.
+fn samples(v: &JsValue) -> Result<usize> {
+    count("count", v, MAX_WORKSPACE_SAMPLES)
+}
+
+/// Cells across a grid, `2..=MAX_GRID_RESOLUTION`.
+fn resolution(v: &JsValue) -> Result<usize> {
+    let r = count("resolution", v, MAX_GRID_RESOLUTION)?;
+    if r < 2 {
+        return Err(Error::new(
+            "resolution",
+            format!("is {r}; a grid needs at least 2 cells across"),
+        ));
+    }
+    Ok(r)
+}
+
 #[wasm_bindgen(js_class = Robot)]
 impl JsRobot {
-    /// The closed-form forward kinematics of this robot; see the free function `symbolicFkine`.
+    /// The closed-form forward kinematics of this robot; see the function `symbolicFkine`.
     #[wasm_bindgen(js_name = symbolicFkine, unchecked_return_type = "SymbolicFk")]
-    pub fn symbolic_fkine_method(&self) -> Result<JsValue, JsError> {
+    pub fn symbolic_fkine_method(&self) -> std::result::Result<JsValue, JsError> {
         symbolic_out(&symbolic::symbolic_fkine(self.core()).map_err(js_error)?)
+    }
+
+    /// `count` random joint vectors within the limits (revolute joints without limits: [-pi, pi];
+    /// reproducible by `seed`, a whole number below 2^32): `{ points: Float64Array(3k) tool
+    /// positions, manipulability: Float64Array(k), measure: "full" | "translational", rank, q:
+    /// Float64Array(k dof) }`. `full` is Yoshikawa's measure (6+ joints); arms with fewer joints
+    /// get the product of the `rank` largest singular values of the translational Jacobian. Low
+    /// values mark the singular surfaces. At most 200 000 samples and 2 * 10^6 joint values
+    /// (`count * dof`) per call.
+    #[wasm_bindgen(js_name = sampleWorkspace, unchecked_return_type = "WorkspaceSamples")]
+    pub fn sample_workspace(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] count: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] seed: JsValue,
+    ) -> std::result::Result<JsValue, JsError> {
+        let k = samples(&count).map_err(js_error)?;
+        let seed = self::seed(&seed).map_err(js_error)?;
+        let dof = self.core().dof();
+        if k.saturating_mul(dof) > MAX_WORKSPACE_JOINT_VALUES {
+            return Err(js_error(Error::new("count", format!("{k} samples of a {dof}-joint arm are {} joint values; at most {MAX_WORKSPACE_JOINT_VALUES} per call", k * dof))));
+        }
+        let s = crate::workspace::sample_workspace(self.core(), k, seed).map_err(js_error)?;
+        let (measure, rank) = match s.measure {
+            Measure::Full => ("full", 6),
+            Measure::Translational { rank } => ("translational", rank),
+        };
+        to_js(&WorkspaceSamples {
+            points: flat(&s.points),
+            manipulability: Vector::new(&s.manipulability),
+            measure,
+            rank,
+            q: Vector::new(&s.q),
+        })
+    }
+
+    /// A planar arm's workspace as a filled region: `count` samples (as `sampleWorkspace`, at
+    /// most 200 000) marked on a grid about `resolution` cells across (2 to 1000): `{ xmin, ymin,
+    /// cell, nx, ny, cells: Float64Array(nx ny) }`, cell (ix, iy) at `cells[iy * nx + ix]`: 0 not
+    /// reached, 1 reached, 2 reached and on the boundary. Throws (`robot`) if the arm is not
+    /// planar.
+    #[wasm_bindgen(js_name = planarWorkspace, unchecked_return_type = "WorkspaceGrid")]
+    pub fn planar_workspace(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] count: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] seed: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] resolution: JsValue,
+    ) -> std::result::Result<JsValue, JsError> {
+        let k = samples(&count).map_err(js_error)?;
+        let seed = self::seed(&seed).map_err(js_error)?;
+        let r = self::resolution(&resolution).map_err(js_error)?;
+        let g = crate::workspace::planar_workspace(self.core(), k, seed, r).map_err(js_error)?;
+        to_js(&WorkspaceGrid::from(&g))
     }
 }
 
 // ---------------------------------------------------------------------------------------------
 // Frame trees
 
-fn read_transform(arg: &str, t: &JsValue) -> Result<Isometry3<f64>, JsError> {
-    Ok(to_isometry(&rigid(arg, t).map_err(js_error)?))
+/// `[{ name, parent }]` of `FrameTree.frames()`.
+#[derive(Serialize, Tsify)]
+#[tsify(missing_as_null)]
+pub struct FrameInfo {
+    name: String,
+    /// `null` for the world.
+    parent: Option<String>,
 }
 
-/// A string argument (JS strings only: `undefined` or a number is an error naming `arg`).
-fn text(arg: &str, v: &JsValue) -> Result<String, JsError> {
-    string(arg, v).map_err(js_error)
-}
-
-fn iso_out(t: &Isometry3<f64>) -> Float64Array {
-    out(t.to_homogeneous().as_slice())
-}
-
-#[derive(Serialize)]
-struct FrameOut<'a> {
-    name: &'a str,
-    parent: Option<&'a str>,
-}
-
-fn frames_out(tree: &FrameTree) -> Result<JsValue, JsError> {
+fn frame_list(tree: &FrameTree) -> Vec<FrameInfo> {
     let fs = tree.frames();
-    let out: Vec<FrameOut> = fs.iter().map(|f| FrameOut { name: &f.name, parent: f.parent.map(|p| fs[p].name.as_str()) }).collect();
-    to_js(&out)
+    fs.iter()
+        .map(|f| FrameInfo {
+            name: f.name.clone(),
+            parent: f.parent.map(|p| fs[p].name.clone()),
+        })
+        .collect()
 }
 
-fn world_transforms_out(tree: &FrameTree) -> Float64Array {
-    let flat: Vec<f64> = tree.world_transforms().iter().flat_map(|t| t.to_homogeneous().as_slice().to_vec()).collect();
-    out(&flat)
+fn world_transforms_of(tree: &FrameTree) -> Vec<f64> {
+    tree.world_transforms()
+        .iter()
+        .flat_map(|t| t.to_homogeneous().as_slice().to_vec())
+        .collect()
 }
 
-fn transform_point_out(tree: &FrameTree, from: &str, to: &str, p: &JsValue) -> Result<Float64Array, JsError> {
-    let p = vector3("p", p).map_err(js_error)?;
-    let q = tree.transform_point(from, to, &Point3::from(p)).map_err(js_error)?;
-    Ok(out(q.coords.as_slice()))
-}
-
-fn transform_vector_out(tree: &FrameTree, from: &str, to: &str, v: &JsValue) -> Result<Float64Array, JsError> {
-    let v = vector3("v", v).map_err(js_error)?;
-    Ok(out(tree.transform_vector(from, to, &v).map_err(js_error)?.as_slice()))
+fn read_transform(arg: &str, t: &JsValue) -> Result<Isometry3<f64>> {
+    Ok(to_isometry(&rigid(arg, t)?))
 }
 
 /// Named frames with parents, rooted at `"world"`. Each frame stores `parent_T_frame` (maps
-/// coordinates in the frame into its parent; 4x4 column-major or nested rows).
+/// coordinates in the frame into its parent; 4x4 column-major or nested rows). Numeric results
+/// are fresh `Float64Array`s, or the caller's target `out` (the last argument), filled.
 #[wasm_bindgen(js_name = FrameTree)]
 pub struct JsFrameTree {
-    inner: FrameTree,
+    inner: RefCell<FrameTree>,
+}
+
+impl JsFrameTree {
+    fn from_core(tree: FrameTree) -> JsFrameTree {
+        JsFrameTree {
+            inner: RefCell::new(tree),
+        }
+    }
+
+    fn tree(&self) -> std::result::Result<Ref<'_, FrameTree>, JsError> {
+        shared(&self.inner, "FrameTree")
+    }
+
+    fn tree_mut(&self) -> std::result::Result<RefMut<'_, FrameTree>, JsError> {
+        exclusive(&self.inner, "FrameTree")
+    }
 }
 
 #[wasm_bindgen(js_class = FrameTree)]
@@ -177,73 +371,135 @@ impl JsFrameTree {
     /// A tree holding only `"world"`.
     #[wasm_bindgen(constructor)]
     pub fn new() -> JsFrameTree {
-        JsFrameTree { inner: FrameTree::new() }
+        JsFrameTree::from_core(FrameTree::new())
     }
 
     /// Adds frame `name` under `parent` with `parent_T_name = T` (a rigid 4x4).
     #[wasm_bindgen(js_name = addFrame)]
-    pub fn add_frame(&mut self, #[wasm_bindgen(unchecked_param_type = r#"string"#)] name: JsValue, #[wasm_bindgen(unchecked_param_type = r#"string"#)] parent: JsValue, #[wasm_bindgen(unchecked_param_type = r#"Matrix4Like"#)] t: JsValue) -> Result<(), JsError> {
-        let (name, parent) = (text("name", &name)?, text("parent", &parent)?);
-        let t = read_transform("T", &t)?;
-        self.inner.add_frame(&name, &parent, t).map_err(js_error)
+    pub fn add_frame(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "string")] name: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "string")] parent: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "Matrix4Like")] t: JsValue,
+    ) -> std::result::Result<(), JsError> {
+        let name = string("name", &name).map_err(js_error)?;
+        let parent = string("parent", &parent).map_err(js_error)?;
+        let t = read_transform("T", &t).map_err(js_error)?;
+        self.tree_mut()?
+            .add_frame(&name, &parent, t)
+            .map_err(js_error)
     }
 
     /// Replaces `parent_T_name` (call it every tick for a time-varying frame).
     #[wasm_bindgen(js_name = setTransform)]
-    pub fn set_transform(&mut self, #[wasm_bindgen(unchecked_param_type = r#"string"#)] name: JsValue, #[wasm_bindgen(unchecked_param_type = r#"Matrix4Like"#)] t: JsValue) -> Result<(), JsError> {
-        let name = text("name", &name)?;
-        let t = read_transform("T", &t)?;
-        self.inner.set_transform(&name, t).map_err(js_error)
+    pub fn set_transform(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "string")] name: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "Matrix4Like")] t: JsValue,
+    ) -> std::result::Result<(), JsError> {
+        let name = string("name", &name).map_err(js_error)?;
+        let t = read_transform("T", &t).map_err(js_error)?;
+        self.tree_mut()?.set_transform(&name, t).map_err(js_error)
     }
 
     /// Gives frame `name` a constant body twist `[vx, vy, vz, wx, wy, wz]` (own axes, per second).
     #[wasm_bindgen(js_name = setVelocity)]
-    pub fn set_velocity(&mut self, #[wasm_bindgen(unchecked_param_type = r#"string"#)] name: JsValue, #[wasm_bindgen(unchecked_param_type = r#"ArrayLike<number>"#)] twist: JsValue) -> Result<(), JsError> {
-        let name = text("name", &name)?;
+    pub fn set_velocity(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "string")] name: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] twist: JsValue,
+    ) -> std::result::Result<(), JsError> {
+        let name = string("name", &name).map_err(js_error)?;
         let x = numbers_n("twist", &twist, 6).map_err(js_error)?;
-        self.inner.set_velocity(&name, Vector6::from_column_slice(&x)).map_err(js_error)
+        self.tree_mut()?
+            .set_velocity(&name, Vector6::from_column_slice(&x))
+            .map_err(js_error)
     }
 
     /// Moves every frame that has a velocity on by `dt` seconds (`T <- T exp(dt twist)`).
-    pub fn advance(&mut self, dt: f64) -> Result<(), JsError> {
-        self.inner.advance(dt).map_err(js_error)
+    pub fn advance(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] dt: JsValue,
+    ) -> std::result::Result<(), JsError> {
+        let dt = input::number("dt", &dt).map_err(js_error)?;
+        self.tree_mut()?.advance(dt).map_err(js_error)
     }
 
-    /// `to_T_from` (16 numbers): maps coordinates written in `from` into `to`.
-    pub fn transform(&self, #[wasm_bindgen(unchecked_param_type = r#"string"#)] from: JsValue, #[wasm_bindgen(unchecked_param_type = r#"string"#)] to: JsValue) -> Result<Float64Array, JsError> {
-        let (from, to) = (text("from", &from)?, text("to", &to)?);
-        Ok(iso_out(&self.inner.transform(&from, &to).map_err(js_error)?))
+    /// `to_T_from` (16 numbers, column-major): maps coordinates written in `from` into `to`.
+    pub fn transform(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "string")] from: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "string")] to: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "Float64Array | undefined")] out: JsValue,
+    ) -> std::result::Result<Float64Array, JsError> {
+        let from = string("from", &from).map_err(js_error)?;
+        let to = string("to", &to).map_err(js_error)?;
+        let t = self.tree()?.transform(&from, &to).map_err(js_error)?;
+        input::result(t.to_homogeneous().as_slice(), &out).map_err(js_error)
     }
 
     /// Point `p` (3 numbers) written in `from`, re-expressed in `to`.
     #[wasm_bindgen(js_name = transformPoint)]
-    pub fn transform_point(&self, #[wasm_bindgen(unchecked_param_type = r#"string"#)] from: JsValue, #[wasm_bindgen(unchecked_param_type = r#"string"#)] to: JsValue, #[wasm_bindgen(unchecked_param_type = r#"ArrayLike<number>"#)] p: JsValue) -> Result<Float64Array, JsError> {
-        let (from, to) = (text("from", &from)?, text("to", &to)?);
-        transform_point_out(&self.inner, &from, &to, &p)
+    pub fn transform_point(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "string")] from: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "string")] to: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] p: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "Float64Array | undefined")] out: JsValue,
+    ) -> std::result::Result<Float64Array, JsError> {
+        let from = string("from", &from).map_err(js_error)?;
+        let to = string("to", &to).map_err(js_error)?;
+        let p = vector3("p", &p).map_err(js_error)?;
+        let q = self
+            .tree()?
+            .transform_point(&from, &to, &Point3::from(p))
+            .map_err(js_error)?;
+        input::result(q.coords.as_slice(), &out).map_err(js_error)
     }
 
     /// Free vector `v` (3 numbers) written in `from`, re-expressed in `to` (rotation only).
     #[wasm_bindgen(js_name = transformVector)]
-    pub fn transform_vector(&self, #[wasm_bindgen(unchecked_param_type = r#"string"#)] from: JsValue, #[wasm_bindgen(unchecked_param_type = r#"string"#)] to: JsValue, #[wasm_bindgen(unchecked_param_type = r#"ArrayLike<number>"#)] v: JsValue) -> Result<Float64Array, JsError> {
-        let (from, to) = (text("from", &from)?, text("to", &to)?);
-        transform_vector_out(&self.inner, &from, &to, &v)
+    pub fn transform_vector(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "string")] from: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "string")] to: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] v: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "Float64Array | undefined")] out: JsValue,
+    ) -> std::result::Result<Float64Array, JsError> {
+        let from = string("from", &from).map_err(js_error)?;
+        let to = string("to", &to).map_err(js_error)?;
+        let v = vector3("v", &v).map_err(js_error)?;
+        let w = self
+            .tree()?
+            .transform_vector(&from, &to, &v)
+            .map_err(js_error)?;
+        input::result(w.as_slice(), &out).map_err(js_error)
     }
 
     /// `[{ name, parent }]`, the world first (parent `null`), parents before children.
     #[wasm_bindgen(unchecked_return_type = "FrameInfo[]")]
-    pub fn frames(&self) -> Result<JsValue, JsError> {
-        frames_out(&self.inner)
+    pub fn frames(&self) -> std::result::Result<JsValue, JsError> {
+        let list = frame_list(&*self.tree()?);
+        to_js(&list)
     }
 
     /// `world_T_frame` of every frame in `frames()` order, 16 numbers each.
     #[wasm_bindgen(js_name = worldTransforms)]
-    pub fn world_transforms(&self) -> Float64Array {
-        world_transforms_out(&self.inner)
+    pub fn world_transforms(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "Float64Array | undefined")] out: JsValue,
+    ) -> std::result::Result<Float64Array, JsError> {
+        let values = world_transforms_of(&*self.tree()?);
+        input::result(&values, &out).map_err(js_error)
     }
 
-    /// True if a frame of that name exists.
-    pub fn has(&self, #[wasm_bindgen(unchecked_param_type = r#"string"#)] name: JsValue) -> bool {
-        name.as_string().is_some_and(|n| self.inner.contains(&n))
+    /// True if a frame of that name exists (`name` must be a string).
+    pub fn has(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "string")] name: JsValue,
+    ) -> std::result::Result<bool, JsError> {
+        let name = string("name", &name).map_err(js_error)?;
+        Ok(self.tree()?.contains(&name))
     }
 }
 
@@ -258,7 +514,17 @@ impl Default for JsFrameTree {
 /// wrist `camera`. Frames as in `FrameTree`.
 #[wasm_bindgen(js_name = MobileManipulator)]
 pub struct JsMobileManipulator {
-    inner: MobileManipulator,
+    inner: RefCell<MobileManipulator>,
+}
+
+impl JsMobileManipulator {
+    fn vehicle(&self) -> std::result::Result<Ref<'_, MobileManipulator>, JsError> {
+        shared(&self.inner, "MobileManipulator")
+    }
+
+    fn vehicle_mut(&self) -> std::result::Result<RefMut<'_, MobileManipulator>, JsError> {
+        exclusive(&self.inner, "MobileManipulator")
+    }
 }
 
 #[wasm_bindgen(js_class = MobileManipulator)]
@@ -266,48 +532,74 @@ impl JsMobileManipulator {
     /// The example vehicle at the origin, heading 0, arm at q = 0.
     #[wasm_bindgen(constructor)]
     pub fn new() -> JsMobileManipulator {
-        JsMobileManipulator { inner: MobileManipulator::example() }
+        JsMobileManipulator {
+            inner: RefCell::new(MobileManipulator::example()),
+        }
     }
 
     /// Places the base at `(x, y)` with `heading` (radians about world z).
     #[wasm_bindgen(js_name = setBasePose)]
-    pub fn set_base_pose(&mut self, x: f64, y: f64, heading: f64) -> Result<(), JsError> {
-        self.inner.set_base_pose(x, y, heading).map_err(js_error)
+    pub fn set_base_pose(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] x: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] y: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] heading: JsValue,
+    ) -> std::result::Result<(), JsError> {
+        let x = input::number("x", &x).map_err(js_error)?;
+        let y = input::number("y", &y).map_err(js_error)?;
+        let heading = input::number("heading", &heading).map_err(js_error)?;
+        self.vehicle_mut()?
+            .set_base_pose(x, y, heading)
+            .map_err(js_error)
     }
 
     /// Drives for `dt` seconds at speed `v` and turn rate `omega` (a unicycle, integrated exactly).
-    pub fn drive(&mut self, v: f64, omega: f64, dt: f64) -> Result<(), JsError> {
-        self.inner.drive(v, omega, dt).map_err(js_error)
+    pub fn drive(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] v: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] omega: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] dt: JsValue,
+    ) -> std::result::Result<(), JsError> {
+        let v = input::number("v", &v).map_err(js_error)?;
+        let omega = input::number("omega", &omega).map_err(js_error)?;
+        let dt = input::number("dt", &dt).map_err(js_error)?;
+        self.vehicle_mut()?.drive(v, omega, dt).map_err(js_error)
     }
 
     /// `[x, y, heading]`.
     #[wasm_bindgen(js_name = basePose)]
-    pub fn base_pose(&self) -> Float64Array {
-        out(&self.inner.base_pose())
+    pub fn base_pose(&self) -> std::result::Result<Float64Array, JsError> {
+        let pose = self.vehicle()?.base_pose();
+        fresh(&pose)
     }
 
-    /// Moves the arm to `q` (6 numbers).
+    /// Moves the arm to `q` (one number per arm joint, 6).
     #[wasm_bindgen(js_name = setJoints)]
-    pub fn set_joints(&mut self, #[wasm_bindgen(unchecked_param_type = r#"ArrayLike<number>"#)] q: JsValue) -> Result<(), JsError> {
-        let q = numbers("q", &q).map_err(js_error)?;
-        self.inner.set_joints(&q).map_err(js_error)
+    pub fn set_joints(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue,
+    ) -> std::result::Result<(), JsError> {
+        let n = self.vehicle()?.robot().dof();
+        let q = numbers_n("q", &q, n).map_err(js_error)?;
+        self.vehicle_mut()?.set_joints(&q).map_err(js_error)
     }
 
     /// The arm's joint vector.
-    pub fn joints(&self) -> Float64Array {
-        out(self.inner.joints())
+    pub fn joints(&self) -> std::result::Result<Float64Array, JsError> {
+        let q = self.vehicle()?.joints().to_vec();
+        fresh(&q)
     }
 
     /// The arm as a `Robot` (its `fkine` is relative to `arm_mount`).
-    pub fn robot(&self) -> JsRobot {
-        JsRobot::from_core(self.inner.robot().clone())
+    pub fn robot(&self) -> std::result::Result<JsRobot, JsError> {
+        Ok(JsRobot::from_core(self.vehicle()?.robot().clone()))
     }
 
     /// A snapshot of the frame tree (a `FrameTree`: `transform`, `transformPoint`,
     /// `transformVector`, `frames`, `worldTransforms`), e.g. `m.tree().transformPoint("lidar",
     /// "world", p)`. Take a new one after driving or moving the arm.
-    pub fn tree(&self) -> JsFrameTree {
-        JsFrameTree { inner: self.inner.tree().clone() }
+    pub fn tree(&self) -> std::result::Result<JsFrameTree, JsError> {
+        Ok(JsFrameTree::from_core(self.vehicle()?.tree().clone()))
     }
 }
 
@@ -318,99 +610,113 @@ impl Default for JsMobileManipulator {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Shared helpers for the rest
-
-/// A plain JS object from `(key, value)` pairs (typed arrays stay typed arrays, which serde
-/// would turn into plain arrays).
-fn object(entries: &[(&str, JsValue)]) -> JsValue {
-    let o = js_sys::Object::new();
-    for (k, v) in entries {
-        // setting a data property on a fresh plain object cannot fail
-        let _ = js_sys::Reflect::set(&o, &JsValue::from_str(k), v);
-    }
-    o.into()
-}
-
-fn opt_str(s: &Option<String>) -> JsValue {
-    s.as_deref().map_or(JsValue::NULL, JsValue::from_str)
-}
-
-fn opt_index(i: Option<usize>) -> JsValue {
-    i.map_or(JsValue::NULL, |i| JsValue::from_f64(i as f64))
-}
-
-/// 3D points back to back in one `Float64Array` (3 numbers each).
-fn points3(points: &[Vector3<f64>]) -> Float64Array {
-    let mut v = Vec::with_capacity(3 * points.len());
-    for p in points {
-        v.extend_from_slice(p.as_slice());
-    }
-    out(&v)
-}
-
-/// 2D points back to back (2 numbers each).
-fn points2(points: &[Vector2<f64>]) -> Float64Array {
-    let mut v = Vec::with_capacity(2 * points.len());
-    for p in points {
-        v.extend_from_slice(p.as_slice());
-    }
-    out(&v)
-}
-
-/// Reads an optional parameters object into a JSON value (`undefined` / `null` -> `{}`), checking
-/// that only `allowed` keys appear.
-fn params_value(arg: &str, v: JsValue, allowed: &[&str]) -> Result<serde_json::Value, JsError> {
-    if v.is_undefined() || v.is_null() {
-        return Ok(serde_json::Value::Object(Default::default()));
-    }
-    let value = super::input::json_value(arg, &v).map_err(js_error)?;
-    let o = value.as_object().ok_or_else(|| js_error(Error::new(arg, "must be an object")))?;
-    if let Some(k) = o.keys().find(|k| !allowed.contains(&k.as_str())) {
-        return Err(js_error(Error::new(k.as_str(), format!("unknown parameter (want {})", allowed.join(", ")))));
-    }
-    Ok(value)
-}
-
-/// A number field of a parameters object, or `default` when absent.
-fn field(v: &serde_json::Value, key: &str, default: f64) -> Result<f64, JsError> {
-    match v.get(key) {
-        None | Some(serde_json::Value::Null) => Ok(default),
-        Some(x) => x.as_f64().filter(|x| x.is_finite()).ok_or_else(|| js_error(Error::new(key, "must be a finite number"))),
-    }
-}
-
-/// `N` finite numbers from a JSON array; errors name `arg`.
-fn json_numbers<const N: usize>(x: &serde_json::Value, arg: &str) -> Result<[f64; N], JsError> {
-    let a = x.as_array().filter(|a| a.len() == N).ok_or_else(|| js_error(Error::new(arg, format!("must be an array of {N} numbers"))))?;
-    let mut out = [0.0; N];
-    for (i, e) in a.iter().enumerate() {
-        out[i] = e.as_f64().filter(|x| x.is_finite()).ok_or_else(|| js_error(Error::new(format!("{arg}[{i}]"), "must be a finite number")))?;
-    }
-    Ok(out)
-}
-
-/// A field of `N` numbers, or `default` when absent.
-fn field_n<const N: usize>(v: &serde_json::Value, key: &str, default: [f64; N]) -> Result<[f64; N], JsError> {
-    match v.get(key) {
-        None | Some(serde_json::Value::Null) => Ok(default),
-        Some(x) => json_numbers(x, key),
-    }
-}
-
-/// A count or seed: a finite, non-negative whole number.
-fn whole(arg: &str, x: f64) -> Result<u64, JsError> {
-    if x.is_finite() && x >= 0.0 && x.fract() == 0.0 && x < 9.007_199_254_740_992e15 {
-        Ok(x as u64)
-    } else {
-        Err(js_error(Error::new(arg, format!("is {x} (must be a whole number >= 0)"))))
-    }
-}
-
-// ---------------------------------------------------------------------------------------------
 // Delta
 
-use crate::parallel::{Delta as CoreDelta, DeltaParams, FiveBar as CoreFiveBar, FiveBarParams};
-use nalgebra::{Vector2, Vector3};
+/// The dimensions of `new Delta(params)` (the robot's length units; limits in radians); every
+/// field optional, `undefined` or `null` meaning the default.
+#[derive(Deserialize, Tsify, Default)]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
+pub struct DeltaParams {
+    /// Base centre to each motor axis (R); default 0.2.
+    #[tsify(optional)]
+    base_radius: Option<f64>,
+    /// Platform centre to each forearm attachment (r); default 0.05.
+    #[tsify(optional)]
+    effector_radius: Option<f64>,
+    /// Upper arm, motor axis to elbow (L); default 0.3.
+    #[tsify(optional)]
+    upper_arm: Option<f64>,
+    /// Forearm (parallelogram) length, elbow to platform (l); default 0.8.
+    #[tsify(optional)]
+    forearm: Option<f64>,
+    /// Motor angle limits `[lo, hi]`, radians, the same for the three motors; default
+    /// [-40 deg, 100 deg].
+    #[tsify(type = "ArrayLike<number>", optional)]
+    limits: Option<[f64; 2]>,
+}
+
+impl DeltaParams {
+    fn into_core(self) -> CoreDeltaParams {
+        let d = CoreDeltaParams::default();
+        CoreDeltaParams {
+            base_radius: self.base_radius.unwrap_or(d.base_radius),
+            effector_radius: self.effector_radius.unwrap_or(d.effector_radius),
+            upper_arm: self.upper_arm.unwrap_or(d.upper_arm),
+            forearm: self.forearm.unwrap_or(d.forearm),
+            limits: self.limits.unwrap_or(d.limits),
+        }
+    }
+}
+
+/// `delta.params()`: every field of [`DeltaParams`], filled in.
+#[derive(Serialize)]
+#[serde(rename_all = "camelCase")]
+struct DeltaParamsOut {
+    base_radius: f64,
+    effector_radius: f64,
+    upper_arm: f64,
+    forearm: f64,
+    limits: Vector,
+}
+
+/// `delta.ikine`: motor angles (elbow-out branch) or why there are none.
+#[derive(Serialize, Tsify)]
+#[tsify(missing_as_null)]
+pub struct DeltaIk {
+    reachable: bool,
+    #[tsify(type = "Float64Array | null")]
+    angles: Option<Vector>,
+    reason: Option<String>,
+}
+
+/// `delta.fkine`: `solutions` holds 0, 1 or 2 points (3 numbers each), lowest first; `chosen`
+/// indexes the assembled one.
+#[derive(Serialize, Tsify)]
+#[tsify(missing_as_null)]
+pub struct DeltaFk {
+    #[tsify(type = "Float64Array")]
+    solutions: Vector,
+    chosen: Option<usize>,
+    #[tsify(type = "Float64Array | null")]
+    position: Option<Vector>,
+    reason: Option<String>,
+}
+
+/// `delta.singularity`: measures in [0, 1], 0 = singular; `jacobian` dP/dtheta, column-major.
+#[derive(Serialize, Tsify)]
+#[tsify(missing_as_null)]
+pub struct DeltaSingularity {
+    #[tsify(type = "Float64Array")]
+    inverse: Vector,
+    direct: f64,
+    singular: bool,
+    #[tsify(type = "Float64Array | null")]
+    jacobian: Option<Vector>,
+}
+
+/// `delta.workspace`: reachable platform positions (3 numbers each) and the smallest singularity
+/// measure at each.
+#[derive(Serialize, Tsify)]
+pub struct DeltaWorkspace {
+    #[tsify(type = "Float64Array")]
+    points: Vector,
+    #[tsify(type = "Float64Array")]
+    measure: Vector,
+}
+
+/// `delta.geometry`: points for drawing, 3 numbers each.
+#[derive(Serialize, Tsify)]
+#[tsify(missing_as_null)]
+pub struct DeltaGeometry {
+    #[tsify(type = "Float64Array")]
+    motors: Vector,
+    #[tsify(type = "Float64Array")]
+    elbows: Vector,
+    #[tsify(type = "Float64Array")]
+    attachments: Vector,
+    #[tsify(type = "Float64Array | null")]
+    effector: Option<Vector>,
+}
 
 /// A symmetric Delta robot. Base frame z up, the platform below (z < 0); arm i at azimuth
 /// 120 i degrees; motor angle 0 = upper arm horizontal outward, positive = elbow down (radians).
@@ -419,115 +725,220 @@ pub struct JsDelta {
     inner: CoreDelta,
 }
 
+fn angles3(v: &JsValue) -> Result<[f64; 3]> {
+    let mut a = [0.0; 3];
+    input::read_into("angles", v, &mut a)?;
+    Ok(a)
+}
+
 #[wasm_bindgen(js_class = Delta)]
 impl JsDelta {
     /// `new Delta({ baseRadius, effectorRadius, upperArm, forearm, limits: [lo, hi] })`; every
-    /// field optional (defaults: 0.2, 0.05, 0.3, 0.8, [-40 deg, 100 deg]). Throws naming the field.
+    /// field optional (defaults: 0.2, 0.05, 0.3, 0.8, [-40 deg, 100 deg]). Throws naming the
+    /// field (`params.forearm: ...`).
     #[wasm_bindgen(constructor)]
-    pub fn new(#[wasm_bindgen(unchecked_param_type = "DeltaParams | undefined")] params: JsValue) -> Result<JsDelta, JsError> {
-        let v = params_value("params", params, &["baseRadius", "effectorRadius", "upperArm", "forearm", "limits"])?;
-        let d = DeltaParams::default();
-        let p = DeltaParams {
-            base_radius: field(&v, "baseRadius", d.base_radius)?,
-            effector_radius: field(&v, "effectorRadius", d.effector_radius)?,
-            upper_arm: field(&v, "upperArm", d.upper_arm)?,
-            forearm: field(&v, "forearm", d.forearm)?,
-            limits: field_n(&v, "limits", d.limits)?,
-        };
-        Ok(JsDelta { inner: CoreDelta::new(p).map_err(js_error)? })
+    pub fn new(
+        #[wasm_bindgen(unchecked_param_type = "DeltaParams | undefined")] params: JsValue,
+    ) -> std::result::Result<JsDelta, JsError> {
+        let p = super::ik::read_options::<DeltaParams>("params", &params).map_err(js_error)?;
+        Ok(JsDelta {
+            inner: CoreDelta::new(p.into_core()).map_err(|e| js_error(e.within("params")))?,
+        })
     }
 
-    /// The parameters `{ baseRadius, effectorRadius, upperArm, forearm, limits }`.
-    #[wasm_bindgen(unchecked_return_type = "DeltaParams")]
-    pub fn params(&self) -> JsValue {
+    /// The parameters `{ baseRadius, effectorRadius, upperArm, forearm, limits }`, every one.
+    #[wasm_bindgen(unchecked_return_type = "Required<DeltaParams>")]
+    pub fn params(&self) -> std::result::Result<JsValue, JsError> {
         let p = &self.inner.params;
-        object(&[
-            ("baseRadius", p.base_radius.into()),
-            ("effectorRadius", p.effector_radius.into()),
-            ("upperArm", p.upper_arm.into()),
-            ("forearm", p.forearm.into()),
-            ("limits", out(&p.limits).into()),
-        ])
+        to_js(&DeltaParamsOut {
+            base_radius: p.base_radius,
+            effector_radius: p.effector_radius,
+            upper_arm: p.upper_arm,
+            forearm: p.forearm,
+            limits: Vector::new(&p.limits),
+        })
     }
 
     /// Motor angles for platform position `xyz`: `{ reachable, angles: Float64Array(3) | null,
     /// reason: string | null }` (elbow-out branch; unreachable is not an error).
     #[wasm_bindgen(unchecked_return_type = "DeltaIk")]
-    pub fn ikine(&self, #[wasm_bindgen(unchecked_param_type = r#"ArrayLike<number>"#)] xyz: JsValue) -> Result<JsValue, JsError> {
+    pub fn ikine(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] xyz: JsValue,
+    ) -> std::result::Result<JsValue, JsError> {
         let p = vector3("xyz", &xyz).map_err(js_error)?;
         let r = self.inner.ikine(&p).map_err(js_error)?;
-        Ok(object(&[
-            ("reachable", r.reachable.into()),
-            ("angles", r.angles.map_or(JsValue::NULL, |a| out(&a).into())),
-            ("reason", opt_str(&r.reason)),
-        ]))
+        to_js(&DeltaIk {
+            reachable: r.reachable,
+            angles: r.angles.map(|a| Vector::new(&a)),
+            reason: r.reason,
+        })
     }
 
     /// Platform positions for motor `angles`: `{ solutions: Float64Array(3k) (k = 0, 1, 2, lowest
     /// first), chosen: index | null, position: Float64Array(3) | null, reason }`.
     #[wasm_bindgen(unchecked_return_type = "DeltaFk")]
-    pub fn fkine(&self, #[wasm_bindgen(unchecked_param_type = r#"ArrayLike<number>"#)] angles: JsValue) -> Result<JsValue, JsError> {
-        let a = numbers_n("angles", &angles, 3).map_err(js_error)?;
-        let r = self.inner.fkine(&[a[0], a[1], a[2]]).map_err(js_error)?;
-        Ok(object(&[
-            ("solutions", points3(&r.solutions).into()),
-            ("chosen", opt_index(r.chosen)),
-            ("position", r.chosen.map_or(JsValue::NULL, |i| out(r.solutions[i].as_slice()).into())),
-            ("reason", opt_str(&r.reason)),
-        ]))
+    pub fn fkine(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] angles: JsValue,
+    ) -> std::result::Result<JsValue, JsError> {
+        let a = angles3(&angles).map_err(js_error)?;
+        let r = self.inner.fkine(&a).map_err(js_error)?;
+        to_js(&DeltaFk {
+            solutions: flat(&r.solutions),
+            chosen: r.chosen,
+            position: r.chosen.map(|i| Vector::new(r.solutions[i].as_slice())),
+            reason: r.reason,
+        })
     }
 
     /// `{ inverse: Float64Array(3), direct, singular, jacobian: Float64Array(9) | null }` at a
     /// consistent (`xyz`, `angles`) pair; measures in [0, 1], 0 = singular; `jacobian` is
     /// dP/dtheta, column-major.
     #[wasm_bindgen(unchecked_return_type = "DeltaSingularity")]
-    pub fn singularity(&self, #[wasm_bindgen(unchecked_param_type = r#"ArrayLike<number>"#)] xyz: JsValue, #[wasm_bindgen(unchecked_param_type = r#"ArrayLike<number>"#)] angles: JsValue) -> Result<JsValue, JsError> {
+    pub fn singularity(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] xyz: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] angles: JsValue,
+    ) -> std::result::Result<JsValue, JsError> {
         let p = vector3("xyz", &xyz).map_err(js_error)?;
-        let a = numbers_n("angles", &angles, 3).map_err(js_error)?;
-        let s = self.inner.singularity(&p, &[a[0], a[1], a[2]]).map_err(js_error)?;
-        Ok(object(&[
-            ("inverse", out(&s.inverse).into()),
-            ("direct", s.direct.into()),
-            ("singular", s.singular.into()),
-            ("jacobian", s.jacobian.map_or(JsValue::NULL, |j| out(j.as_slice()).into())),
-        ]))
+        let a = angles3(&angles).map_err(js_error)?;
+        let s = self.inner.singularity(&p, &a).map_err(js_error)?;
+        to_js(&DeltaSingularity {
+            inverse: Vector::new(&s.inverse),
+            direct: s.direct,
+            singular: s.singular,
+            jacobian: s.jacobian.map(|j| Vector::new(j.as_slice())),
+        })
     }
 
-    /// `count` reachable platform positions from motor angles drawn within the limits
-    /// (reproducible by `seed`): `{ points: Float64Array(3k), measure: Float64Array(k) }`, measure =
-    /// the smallest singularity measure at each point (0 = singular).
+    /// `count` reachable platform positions (at most 200 000) from motor angles drawn within the
+    /// limits (reproducible by `seed`, a whole number below 2^32): `{ points: Float64Array(3k),
+    /// measure: Float64Array(k) }`, measure = the smallest singularity measure at each point
+    /// (0 = singular). A robot that rarely assembles may return fewer points.
     #[wasm_bindgen(unchecked_return_type = "DeltaWorkspace")]
-    pub fn workspace(&self, count: f64, seed: f64) -> Result<JsValue, JsError> {
-        let (count, seed) = (whole("count", count)?, whole("seed", seed)?);
-        let (pts, m) = self.inner.workspace(count as usize, seed).map_err(js_error)?;
-        Ok(object(&[("points", points3(&pts).into()), ("measure", out(&m).into())]))
+    pub fn workspace(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] count: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] seed: JsValue,
+    ) -> std::result::Result<JsValue, JsError> {
+        let k = samples(&count).map_err(js_error)?;
+        let seed = self::seed(&seed).map_err(js_error)?;
+        let (points, measure) = self.inner.workspace(k, seed).map_err(js_error)?;
+        to_js(&DeltaWorkspace {
+            points: flat(&points),
+            measure: Vector::new(&measure),
+        })
     }
 
     /// Points for drawing at motor `angles`: `{ motors, elbows, attachments: Float64Array(9) each
     /// (3 points), effector: Float64Array(3) | null }`; `attachments` (the forearm ends on the
     /// platform) are only meaningful when `effector` is not null.
     #[wasm_bindgen(unchecked_return_type = "DeltaGeometry")]
-    pub fn geometry(&self, #[wasm_bindgen(unchecked_param_type = r#"ArrayLike<number>"#)] angles: JsValue) -> Result<JsValue, JsError> {
-        let a = numbers_n("angles", &angles, 3).map_err(js_error)?;
-        let th = [a[0], a[1], a[2]];
+    pub fn geometry(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] angles: JsValue,
+    ) -> std::result::Result<JsValue, JsError> {
+        let th = angles3(&angles).map_err(js_error)?;
         let d = &self.inner;
         let fk = d.fkine(&th).map_err(js_error)?;
         let p = fk.chosen.map(|i| fk.solutions[i]);
         let centre = p.unwrap_or_else(Vector3::zeros);
-        let motors = [d.motor(0), d.motor(1), d.motor(2)];
-        let elbows = [d.elbow(0, th[0]), d.elbow(1, th[1]), d.elbow(2, th[2])];
-        let attachments = [centre + d.attachment(0), centre + d.attachment(1), centre + d.attachment(2)];
-        Ok(object(&[
-            ("motors", points3(&motors).into()),
-            ("elbows", points3(&elbows).into()),
-            ("attachments", points3(&attachments).into()),
-            ("effector", p.map_or(JsValue::NULL, |p| out(p.as_slice()).into())),
-        ]))
+        to_js(&DeltaGeometry {
+            motors: flat(&[0, 1, 2].map(|i| d.motor(i))),
+            elbows: flat(&[0, 1, 2].map(|i| d.elbow(i, th[i]))),
+            attachments: flat(&[0, 1, 2].map(|i| centre + d.attachment(i))),
+            effector: p.map(|p| Vector::new(p.as_slice())),
+        })
     }
 }
 
 // ---------------------------------------------------------------------------------------------
 // Five-bar
+
+/// The dimensions and branch choices of `new FiveBar(params)` (lengths in the robot's units,
+/// angles in radians); every field optional, `undefined` or `null` meaning the default.
+#[derive(Deserialize, Tsify, Default)]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
+pub struct FiveBarParams {
+    /// Distance between the motors, d; default 0.2.
+    #[tsify(optional)]
+    base: Option<f64>,
+    /// Proximal link lengths `[a1, a2]`; default [0.2, 0.2].
+    #[tsify(optional)]
+    proximal: Option<[f64; 2]>,
+    /// Distal link lengths `[b1, b2]`; default [0.3, 0.3].
+    #[tsify(optional)]
+    distal: Option<[f64; 2]>,
+    /// Motor limits `[[lo1, hi1], [lo2, hi2]]`; default unlimited ([-pi, pi] each).
+    #[tsify(optional)]
+    limits: Option<[[f64; 2]; 2]>,
+    /// `[s1, s2]`, each +1 or -1, picks the elbows; default [1, -1] (elbows out).
+    #[tsify(optional)]
+    working_mode: Option<[i8; 2]>,
+    /// +1 or -1, picks the end point; default 1 (above the elbows).
+    #[tsify(optional)]
+    assembly_mode: Option<i8>,
+}
+
+impl FiveBarParams {
+    fn into_core(self) -> CoreFiveBarParams {
+        let d = CoreFiveBarParams::default();
+        CoreFiveBarParams {
+            base: self.base.unwrap_or(d.base),
+            proximal: self.proximal.unwrap_or(d.proximal),
+            distal: self.distal.unwrap_or(d.distal),
+            limits: self.limits.unwrap_or(d.limits),
+            working_mode: self.working_mode.unwrap_or(d.working_mode),
+            assembly_mode: self.assembly_mode.unwrap_or(d.assembly_mode),
+        }
+    }
+}
+
+/// `fiveBar.ikine`: `solutions` holds every real [theta1, theta2] pair back to back.
+#[derive(Serialize, Tsify)]
+#[tsify(missing_as_null)]
+pub struct FiveBarIk {
+    reachable: bool,
+    #[tsify(type = "Float64Array | null")]
+    angles: Option<Vector>,
+    #[tsify(type = "Float64Array")]
+    solutions: Vector,
+    reason: Option<String>,
+}
+
+/// `fiveBar.fkine`: end points (2 numbers each), the assembly mode's one at `chosen`.
+#[derive(Serialize, Tsify)]
+#[tsify(missing_as_null)]
+pub struct FiveBarFk {
+    #[tsify(type = "Float64Array")]
+    solutions: Vector,
+    chosen: Option<usize>,
+    #[tsify(type = "Float64Array | null")]
+    position: Option<Vector>,
+    reason: Option<String>,
+}
+
+/// `fiveBar.singularity`: measures in [0, 1], 0 = singular.
+#[derive(Serialize, Tsify)]
+pub struct FiveBarSingularity {
+    #[tsify(type = "Float64Array")]
+    inverse: Vector,
+    direct: f64,
+    singular: bool,
+}
+
+/// `fiveBar.geometry`: points for drawing, 2 numbers each.
+#[derive(Serialize, Tsify)]
+#[tsify(missing_as_null)]
+pub struct FiveBarGeometry {
+    #[tsify(type = "Float64Array")]
+    motors: Vector,
+    #[tsify(type = "Float64Array")]
+    elbows: Vector,
+    #[tsify(type = "Float64Array | null")]
+    end: Option<Vector>,
+}
 
 /// A planar five-bar: motors at (-base/2, 0) and (base/2, 0), angles from +x counter-clockwise
 /// (radians). `workingMode` `[s1, s2]` picks the elbows (default `[1, -1]`, elbows out),
@@ -537,229 +948,315 @@ pub struct JsFiveBar {
     inner: CoreFiveBar,
 }
 
+fn point2(arg: &str, v: &JsValue) -> Result<Vector2<f64>> {
+    let mut p = [0.0; 2];
+    input::read_into(arg, v, &mut p)?;
+    Ok(Vector2::from(p))
+}
+
+fn angles2(v: &JsValue) -> Result<[f64; 2]> {
+    let mut a = [0.0; 2];
+    input::read_into("angles", v, &mut a)?;
+    Ok(a)
+}
+
 #[wasm_bindgen(js_class = FiveBar)]
 impl JsFiveBar {
     /// `new FiveBar({ base, proximal: [a1, a2], distal: [b1, b2], limits: [[lo, hi], [lo, hi]],
     /// workingMode: [1, -1], assemblyMode: 1 })`, every field optional (defaults: 0.2, [0.2, 0.2],
-    /// [0.3, 0.3], unlimited). Throws naming the field.
+    /// [0.3, 0.3], unlimited). Throws naming the field (`params.workingMode[1]: ...`).
     #[wasm_bindgen(constructor)]
-    pub fn new(#[wasm_bindgen(unchecked_param_type = "FiveBarParams | undefined")] params: JsValue) -> Result<JsFiveBar, JsError> {
-        let v = params_value("params", params, &["base", "proximal", "distal", "limits", "workingMode", "assemblyMode"])?;
-        let d = FiveBarParams::default();
-        let limits = match v.get("limits") {
-            None | Some(serde_json::Value::Null) => d.limits,
-            Some(l) => {
-                let rows = l.as_array().filter(|a| a.len() == 2).ok_or_else(|| js_error(Error::new("limits", "must be [[lo1, hi1], [lo2, hi2]]")))?;
-                [json_numbers(&rows[0], "limits[0]")?, json_numbers(&rows[1], "limits[1]")?]
-            }
-        };
-        let mode = |m: f64, name: &str| -> Result<i8, JsError> {
-            if m == 1.0 || m == -1.0 {
-                Ok(m as i8)
-            } else {
-                Err(js_error(Error::new(name, format!("is {m} (must be +1 or -1)"))))
-            }
-        };
-        let wm = field_n(&v, "workingMode", [1.0, -1.0])?;
-        let p = FiveBarParams {
-            base: field(&v, "base", d.base)?,
-            proximal: field_n(&v, "proximal", d.proximal)?,
-            distal: field_n(&v, "distal", d.distal)?,
-            limits,
-            working_mode: [mode(wm[0], "workingMode[0]")?, mode(wm[1], "workingMode[1]")?],
-            assembly_mode: mode(field(&v, "assemblyMode", 1.0)?, "assemblyMode")?,
-        };
-        Ok(JsFiveBar { inner: CoreFiveBar::new(p).map_err(js_error)? })
+    pub fn new(
+        #[wasm_bindgen(unchecked_param_type = "FiveBarParams | undefined")] params: JsValue,
+    ) -> std::result::Result<JsFiveBar, JsError> {
+        let p = super::ik::read_options::<FiveBarParams>("params", &params).map_err(js_error)?;
+        Ok(JsFiveBar {
+            inner: CoreFiveBar::new(p.into_core()).map_err(|e| js_error(e.within("params")))?,
+        })
     }
 
     /// Motor angles for end point `xy`: `{ reachable, angles: Float64Array(2) | null, solutions:
     /// Float64Array(2k) (all k <= 4 real [t1, t2] pairs), reason }`.
     #[wasm_bindgen(unchecked_return_type = "FiveBarIk")]
-    pub fn ikine(&self, #[wasm_bindgen(unchecked_param_type = r#"ArrayLike<number>"#)] xy: JsValue) -> Result<JsValue, JsError> {
-        let p = numbers_n("xy", &xy, 2).map_err(js_error)?;
-        let r = self.inner.ikine(&Vector2::new(p[0], p[1])).map_err(js_error)?;
-        Ok(object(&[
-            ("reachable", r.reachable.into()),
-            ("angles", r.angles.map_or(JsValue::NULL, |a| out(&a).into())),
-            ("solutions", out(&r.solutions.concat()).into()),
-            ("reason", opt_str(&r.reason)),
-        ]))
+    pub fn ikine(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] xy: JsValue,
+    ) -> std::result::Result<JsValue, JsError> {
+        let p = point2("xy", &xy).map_err(js_error)?;
+        let r = self.inner.ikine(&p).map_err(js_error)?;
+        to_js(&FiveBarIk {
+            reachable: r.reachable,
+            angles: r.angles.map(|a| Vector::new(&a)),
+            solutions: Vector::new(&r.solutions.concat()),
+            reason: r.reason,
+        })
     }
 
     /// End points for motor `angles`: `{ solutions: Float64Array(2k), chosen, position:
     /// Float64Array(2) | null, reason }`.
     #[wasm_bindgen(unchecked_return_type = "FiveBarFk")]
-    pub fn fkine(&self, #[wasm_bindgen(unchecked_param_type = r#"ArrayLike<number>"#)] angles: JsValue) -> Result<JsValue, JsError> {
-        let a = numbers_n("angles", &angles, 2).map_err(js_error)?;
-        let r = self.inner.fkine(&[a[0], a[1]]).map_err(js_error)?;
-        Ok(object(&[
-            ("solutions", points2(&r.solutions).into()),
-            ("chosen", opt_index(r.chosen)),
-            ("position", r.chosen.map_or(JsValue::NULL, |i| out(r.solutions[i].as_slice()).into())),
-            ("reason", opt_str(&r.reason)),
-        ]))
+    pub fn fkine(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] angles: JsValue,
+    ) -> std::result::Result<JsValue, JsError> {
+        let a = angles2(&angles).map_err(js_error)?;
+        let r = self.inner.fkine(&a).map_err(js_error)?;
+        to_js(&FiveBarFk {
+            solutions: flat(&r.solutions),
+            chosen: r.chosen,
+            position: r.chosen.map(|i| Vector::new(r.solutions[i].as_slice())),
+            reason: r.reason,
+        })
     }
 
     /// `{ inverse: Float64Array(2), direct, singular }` at a consistent (`xy`, `angles`) pair.
     #[wasm_bindgen(unchecked_return_type = "FiveBarSingularity")]
-    pub fn singularity(&self, #[wasm_bindgen(unchecked_param_type = r#"ArrayLike<number>"#)] xy: JsValue, #[wasm_bindgen(unchecked_param_type = r#"ArrayLike<number>"#)] angles: JsValue) -> Result<JsValue, JsError> {
-        let p = numbers_n("xy", &xy, 2).map_err(js_error)?;
-        let a = numbers_n("angles", &angles, 2).map_err(js_error)?;
-        let s = self.inner.singularity(&Vector2::new(p[0], p[1]), &[a[0], a[1]]).map_err(js_error)?;
-        Ok(object(&[("inverse", out(&s.inverse).into()), ("direct", s.direct.into()), ("singular", s.singular.into())]))
+    pub fn singularity(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] xy: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] angles: JsValue,
+    ) -> std::result::Result<JsValue, JsError> {
+        let p = point2("xy", &xy).map_err(js_error)?;
+        let a = angles2(&angles).map_err(js_error)?;
+        let s = self.inner.singularity(&p, &a).map_err(js_error)?;
+        to_js(&FiveBarSingularity {
+            inverse: Vector::new(&s.inverse),
+            direct: s.direct,
+            singular: s.singular,
+        })
     }
 
-    /// The workspace of the working mode as a grid: see `planarWorkspace` for the layout.
+    /// The workspace of the working mode as a grid about `resolution` cells across (2 to 1000),
+    /// each cell centre tested by inverse kinematics: see `robot.planarWorkspace` for the layout.
     #[wasm_bindgen(unchecked_return_type = "WorkspaceGrid")]
-    pub fn workspace(&self, resolution: f64) -> Result<JsValue, JsError> {
-        let r = whole("resolution", resolution)?;
-        Ok(grid_out(&self.inner.workspace(r.min(1 << 20) as usize).map_err(js_error)?))
+    pub fn workspace(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] resolution: JsValue,
+    ) -> std::result::Result<JsValue, JsError> {
+        let r = self::resolution(&resolution).map_err(js_error)?;
+        to_js(&WorkspaceGrid::from(
+            &self.inner.workspace(r).map_err(js_error)?,
+        ))
     }
 
     /// Points for drawing: `{ motors: Float64Array(4), elbows: Float64Array(4), end:
     /// Float64Array(2) | null }`.
     #[wasm_bindgen(unchecked_return_type = "FiveBarGeometry")]
-    pub fn geometry(&self, #[wasm_bindgen(unchecked_param_type = r#"ArrayLike<number>"#)] angles: JsValue) -> Result<JsValue, JsError> {
-        let a = numbers_n("angles", &angles, 2).map_err(js_error)?;
+    pub fn geometry(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] angles: JsValue,
+    ) -> std::result::Result<JsValue, JsError> {
+        let a = angles2(&angles).map_err(js_error)?;
         let f = &self.inner;
-        let fk = f.fkine(&[a[0], a[1]]).map_err(js_error)?;
-        Ok(object(&[
-            ("motors", points2(&[f.motor(0), f.motor(1)]).into()),
-            ("elbows", points2(&[f.elbow(0, a[0]), f.elbow(1, a[1])]).into()),
-            ("end", fk.chosen.map_or(JsValue::NULL, |i| out(fk.solutions[i].as_slice()).into())),
-        ]))
+        let fk = f.fkine(&a).map_err(js_error)?;
+        to_js(&FiveBarGeometry {
+            motors: flat(&[f.motor(0), f.motor(1)]),
+            elbows: flat(&[f.elbow(0, a[0]), f.elbow(1, a[1])]),
+            end: fk.chosen.map(|i| Vector::new(fk.solutions[i].as_slice())),
+        })
     }
-}
-
-fn grid_out(g: &crate::workspace::Grid2) -> JsValue {
-    object(&[
-        ("xmin", g.xmin.into()),
-        ("ymin", g.ymin.into()),
-        ("cell", g.cell.into()),
-        ("nx", (g.nx as f64).into()),
-        ("ny", (g.ny as f64).into()),
-        ("cells", js_sys::Uint8Array::from(g.cells.as_slice()).into()),
-    ])
 }
 
 // ---------------------------------------------------------------------------------------------
 // Mechanism counts (`grueblerKutzbach` and `lectureDof` are in binding/robot.rs)
 
-fn read_space(v: &JsValue) -> Result<crate::chain::MechanismSpace, JsError> {
-    match text("space", v)?.as_str() {
-        "spatial" => Ok(crate::chain::MechanismSpace::Spatial),
-        "planar" => Ok(crate::chain::MechanismSpace::Planar),
-        other => Err(js_error(Error::new("space", format!("{other:?} is not \"spatial\" (lambda = 6) or \"planar\" (lambda = 3)")))),
-    }
-}
-
 /// Loops `L = J - N + 1` (N counts the ground); for a symmetric parallel manipulator L = m - 1.
+/// Counts are whole numbers up to 10^6.
 #[wasm_bindgen(js_name = mechanismLoops)]
-pub fn mechanism_loops(links: f64, joints: f64) -> Result<f64, JsError> {
-    Ok(crate::chain::loops(whole("links", links)?.min(1 << 30) as usize, whole("joints", joints)?.min(1 << 30) as usize) as f64)
+pub fn mechanism_loops(
+    #[wasm_bindgen(unchecked_param_type = "number")] links: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "number")] joints: JsValue,
+) -> std::result::Result<f64, JsError> {
+    let n = count("links", &links, MAX_MECHANISM_PARTS).map_err(js_error)?;
+    let j = count("joints", &joints, MAX_MECHANISM_PARTS).map_err(js_error)?;
+    Ok(crate::chain::loops(n, j) as f64)
 }
 
-/// The lecture's connectivity sum of a symmetric parallel manipulator: `(lambda + 1) F - lambda`.
+/// The lecture's connectivity sum of a symmetric parallel manipulator: `(lambda + 1) F - lambda`,
+/// `space` `"spatial"` (lambda = 6) or `"planar"` (lambda = 3), `dof` F a whole number up to 10^6.
 #[wasm_bindgen(js_name = parallelConnectivitySum)]
-pub fn parallel_connectivity_sum(#[wasm_bindgen(unchecked_param_type = r#""spatial" | "planar""#)] space: JsValue, dof: f64) -> Result<f64, JsError> {
-    let s = read_space(&space)?;
-    Ok(crate::chain::parallel_connectivity_sum(s, whole("dof", dof)?.min(1 << 30) as i64) as f64)
+pub fn parallel_connectivity_sum(
+    #[wasm_bindgen(unchecked_param_type = r#""spatial" | "planar""#)] space: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "number")] dof: JsValue,
+) -> std::result::Result<f64, JsError> {
+    let s = mechanism_space("space", &space)?;
+    let f = count("dof", &dof, MAX_MECHANISM_PARTS).map_err(js_error)?;
+    Ok(crate::chain::parallel_connectivity_sum(s, f as i64) as f64)
 }
 
 // ---------------------------------------------------------------------------------------------
 // Tendons
 
-use crate::tendon::Routing;
+/// One tendon: a pulley radius per joint (0 = the tendon does not pass that joint; the driving
+/// pulley is on joint 1) and the side it runs on, +1 or -1, per joint.
+#[derive(Deserialize, Tsify)]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
+pub struct Tendon {
+    #[tsify(type = "ArrayLike<number>")]
+    radii: Vec<f64>,
+    #[tsify(type = "ArrayLike<number>")]
+    signs: Vec<i8>,
+}
 
-fn read_routing(v: JsValue) -> Result<Routing, JsError> {
-    if v.is_undefined() || v.is_null() {
-        return Err(js_error(Error::new("routing", "missing: pass [{ radii: [...], signs: [...] }, ...], one entry per tendon")));
+/// A tendon routing: one entry per tendon, as an array or `{ tendons: [...] }`.
+#[derive(Tsify)]
+#[serde(untagged)]
+pub enum TendonRouting {
+    List(Vec<Tendon>),
+    Object { tendons: Vec<Tendon> },
+}
+
+/// `{ tendons: [...] }`.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct TendonObject {
+    tendons: Vec<Tendon>,
+}
+
+// By hand rather than serde's `untagged`: an untagged enum buffers its input and loses the path of
+// an error (`routing[1].radii[0]`), and says only "did not match any variant".
+impl<'de> Deserialize<'de> for TendonRouting {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
+        struct Either;
+        impl<'de> serde::de::Visitor<'de> for Either {
+            type Value = TendonRouting;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("an array of tendons [{ radii: [r1, ..., rn], signs: [+1 or -1, ...] }] or { tendons: [...] }")
+            }
+            fn visit_seq<A: serde::de::SeqAccess<'de>>(
+                self,
+                seq: A,
+            ) -> std::result::Result<TendonRouting, A::Error> {
+                Vec::<Tendon>::deserialize(serde::de::value::SeqAccessDeserializer::new(seq))
+                    .map(TendonRouting::List)
+            }
+            fn visit_map<A: serde::de::MapAccess<'de>>(
+                self,
+                map: A,
+            ) -> std::result::Result<TendonRouting, A::Error> {
+                TendonObject::deserialize(serde::de::value::MapAccessDeserializer::new(map))
+                    .map(|o| TendonRouting::Object { tendons: o.tendons })
+            }
+        }
+        d.deserialize_any(Either)
     }
-    let value = super::input::json_value("routing", &v).map_err(js_error)?;
-    Routing::from_value(&value).map_err(js_error)
+}
+
+impl Default for TendonRouting {
+    fn default() -> Self {
+        TendonRouting::List(Vec::new())
+    }
+}
+
+/// Reads `routing` (required) and checks it.
+fn read_routing(v: &JsValue) -> Result<Routing> {
+    if input::is_absent(v) {
+        return Err(Error::new(
+            "routing",
+            "missing: pass [{ radii: [...], signs: [...] }, ...], one entry per tendon",
+        ));
+    }
+    let tendons = match super::ik::read_options::<TendonRouting>("routing", v)? {
+        TendonRouting::List(t) | TendonRouting::Object { tendons: t } => t,
+    };
+    if tendons.len() > MAX_TENDONS {
+        return Err(Error::new(
+            "routing",
+            format!("has {} tendons; at most {MAX_TENDONS}", tendons.len()),
+        ));
+    }
+    if let Some(k) = tendons.iter().position(|t| t.radii.len() > MAX_TENDONS) {
+        return Err(Error::new(
+            format!("routing[{k}].radii"),
+            format!(
+                "has {} joints; at most {MAX_TENDONS}",
+                tendons[k].radii.len()
+            ),
+        ));
+    }
+    let (radii, signs) = tendons.into_iter().map(|t| (t.radii, t.signs)).unzip();
+    Routing::new(radii, signs)
+}
+
+/// `tendonMap`: tendon displacements and driving-pulley angles, one per tendon.
+#[derive(Serialize, Tsify)]
+#[serde(rename_all = "camelCase")]
+pub struct TendonMap {
+    #[tsify(type = "Float64Array")]
+    displacements: Vector,
+    #[tsify(type = "Float64Array")]
+    pulley_angles: Vector,
+}
+
+/// `tendonValidate`: rank, solvability and (for n + 1 tendons) tension controllability.
+#[derive(Serialize, Tsify)]
+#[serde(rename_all = "camelCase")]
+#[tsify(missing_as_null)]
+pub struct TendonReport {
+    tendons: usize,
+    joints: usize,
+    rank: usize,
+    solvable: bool,
+    tension_controllable: Option<bool>,
+    #[tsify(type = "Float64Array | null")]
+    tensions: Option<Vector>,
+    reason: Option<String>,
 }
 
 /// Joint angles `q` (n numbers) to `{ displacements: Float64Array(m), pulleyAngles:
 /// Float64Array(m) }` for `routing` = `[{ radii: [r_1..r_n], signs: [+1 | -1, ...] }, ...]` (one
-/// entry per tendon; radius 0 = the tendon does not pass that joint; the driving pulley is on
-/// joint 1): `x_k = sum_i sign_ki r_ki q_i`, pulley angle `x_k / r_k1`.
+/// entry per tendon, at most 100 tendons and 100 joints; radius 0 = the tendon does not pass that
+/// joint; the driving pulley is on joint 1): `x_k = sum_i sign_ki r_ki q_i`, pulley angle
+/// `x_k / r_k1`.
 #[wasm_bindgen(js_name = tendonMap, unchecked_return_type = "TendonMap")]
-pub fn tendon_map(#[wasm_bindgen(unchecked_param_type = r#"TendonRouting"#)] routing: JsValue, #[wasm_bindgen(unchecked_param_type = r#"ArrayLike<number>"#)] q: JsValue) -> Result<JsValue, JsError> {
-    let r = read_routing(routing)?;
-    let q = numbers("q", &q).map_err(js_error)?;
+pub fn tendon_map(
+    #[wasm_bindgen(unchecked_param_type = "TendonRouting")] routing: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue,
+) -> std::result::Result<JsValue, JsError> {
+    let r = read_routing(&routing).map_err(js_error)?;
+    let q = numbers_n("q", &q, r.joints()).map_err(js_error)?;
     let (x, a) = r.map(&q).map_err(js_error)?;
-    Ok(object(&[("displacements", out(&x).into()), ("pulleyAngles", out(&a).into())]))
+    to_js(&TendonMap {
+        displacements: Vector::new(&x),
+        pulley_angles: Vector::new(&a),
+    })
 }
 
 /// The inverse of `tendonMap`: joint angles (Float64Array(n)) from driving-pulley angles (m
 /// numbers). Throws if the routing cannot determine the joints, or the angles are inconsistent.
 #[wasm_bindgen(js_name = tendonInverse)]
-pub fn tendon_inverse(#[wasm_bindgen(unchecked_param_type = r#"TendonRouting"#)] routing: JsValue, #[wasm_bindgen(unchecked_param_type = r#"ArrayLike<number>"#)] pulley_angles: JsValue) -> Result<Float64Array, JsError> {
-    let r = read_routing(routing)?;
-    let a = numbers("pulleyAngles", &pulley_angles).map_err(js_error)?;
-    Ok(out(&r.inverse(&a).map_err(js_error)?))
+pub fn tendon_inverse(
+    #[wasm_bindgen(unchecked_param_type = "TendonRouting")] routing: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] pulley_angles: JsValue,
+) -> std::result::Result<Float64Array, JsError> {
+    let r = read_routing(&routing).map_err(js_error)?;
+    let a = numbers_n("pulleyAngles", &pulley_angles, r.tendons()).map_err(js_error)?;
+    fresh(&r.inverse(&a).map_err(js_error)?)
 }
 
 /// `{ tendons, joints, rank, solvable, tensionControllable: bool | null, tensions:
 /// Float64Array | null, reason }` (throws only for malformed routings).
 #[wasm_bindgen(js_name = tendonValidate, unchecked_return_type = "TendonReport")]
-pub fn tendon_validate(#[wasm_bindgen(unchecked_param_type = r#"TendonRouting"#)] routing: JsValue) -> Result<JsValue, JsError> {
-    let r = read_routing(routing)?.validate();
-    Ok(object(&[
-        ("tendons", (r.tendons as f64).into()),
-        ("joints", (r.joints as f64).into()),
-        ("rank", (r.rank as f64).into()),
-        ("solvable", r.solvable.into()),
-        ("tensionControllable", r.tension_controllable.map_or(JsValue::NULL, JsValue::from_bool)),
-        ("tensions", r.tensions.map_or(JsValue::NULL, |t| out(&t).into())),
-        ("reason", opt_str(&r.reason)),
-    ]))
+pub fn tendon_validate(
+    #[wasm_bindgen(unchecked_param_type = "TendonRouting")] routing: JsValue,
+) -> std::result::Result<JsValue, JsError> {
+    let r = read_routing(&routing).map_err(js_error)?.validate();
+    to_js(&TendonReport {
+        tendons: r.tendons,
+        joints: r.joints,
+        rank: r.rank,
+        solvable: r.solvable,
+        tension_controllable: r.tension_controllable,
+        tensions: r.tensions.map(|t| Vector::new(&t)),
+        reason: r.reason,
+    })
 }
 
 /// The structure matrix B (m x n, column-major, `B[k][i] = sign_ki r_ki`).
 #[wasm_bindgen(js_name = tendonStructureMatrix)]
-pub fn tendon_structure_matrix(#[wasm_bindgen(unchecked_param_type = r#"TendonRouting"#)] routing: JsValue) -> Result<Float64Array, JsError> {
-    Ok(out(read_routing(routing)?.structure_matrix().as_slice()))
-}
-
-// ---------------------------------------------------------------------------------------------
-// Workspaces
-
-/// `count` random joint vectors within the limits (revolute joints without limits: [-pi, pi];
-/// reproducible by `seed`): `{ points: Float64Array(3k) tool positions, manipulability:
-/// Float64Array(k), measure: "full" | "translational", rank, q: Float64Array(k dof) }`. `full` is
-/// Yoshikawa's measure (6+ joints); arms with fewer joints get the product of the `rank` largest
-/// singular values of the translational Jacobian. Low values mark the singular surfaces.
-#[wasm_bindgen(js_name = sampleWorkspace, unchecked_return_type = "WorkspaceSamples")]
-pub fn sample_workspace(robot: &JsRobot, count: f64, seed: f64) -> Result<JsValue, JsError> {
-    let (count, seed) = (whole("count", count)?, whole("seed", seed)?);
-    let s = crate::workspace::sample_workspace(robot.core(), count.min(usize::MAX as u64) as usize, seed).map_err(js_error)?;
-    let (measure, rank) = match s.measure {
-        crate::workspace::Measure::Full => ("full", 6),
-        crate::workspace::Measure::Translational { rank } => ("translational", rank),
-    };
-    Ok(object(&[
-        ("points", points3(&s.points).into()),
-        ("manipulability", out(&s.manipulability).into()),
-        ("measure", JsValue::from_str(measure)),
-        ("rank", (rank as f64).into()),
-        ("q", out(&s.q).into()),
-    ]))
-}
-
-/// A planar arm's workspace as a filled region: `count` samples marked on a grid about
-/// `resolution` cells across: `{ xmin, ymin, cell, nx, ny, cells: Uint8Array(nx ny) }`, cell
-/// (ix, iy) at `cells[iy * nx + ix]`: 0 not reached, 1 reached, 2 reached and on the boundary.
-/// Throws (`robot`) if the arm is not planar.
-#[wasm_bindgen(js_name = planarWorkspace, unchecked_return_type = "WorkspaceGrid")]
-pub fn planar_workspace(robot: &JsRobot, count: f64, seed: f64, resolution: f64) -> Result<JsValue, JsError> {
-    let (count, seed, res) = (whole("count", count)?, whole("seed", seed)?, whole("resolution", resolution)?);
-    let g = crate::workspace::planar_workspace(robot.core(), count.min(usize::MAX as u64) as usize, seed, res.min(1 << 20) as usize).map_err(js_error)?;
-    Ok(grid_out(&g))
-}
-
-/// A fresh `Float64Array` of `values`.
-fn out(values: &[f64]) -> Float64Array {
-    use wasm_bindgen::JsCast;
-    float64_array(values).unchecked_into()
+pub fn tendon_structure_matrix(
+    #[wasm_bindgen(unchecked_param_type = "TendonRouting")] routing: JsValue,
+) -> std::result::Result<Float64Array, JsError> {
+    let b = read_routing(&routing).map_err(js_error)?.structure_matrix();
+    fresh(b.as_slice())
 }

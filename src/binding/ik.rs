@@ -60,7 +60,8 @@ pub(crate) fn read_options<T: for<'de> Deserialize<'de> + Default>(arg: &str, v:
         if path == "." {
             Error::new(arg, words)
         } else {
-            Error::new(format!("{arg}.{path}"), words)
+            // `within` joins a path that starts with an index without a dot: `routing[0].radii`
+            Error::new(path, words).within(arg)
         }
     })
 }

@@ -269,7 +269,7 @@ pub(crate) fn mechanism_space(arg: &str, v: &JsValue) -> Result<crate::chain::Me
 }
 
 /// The largest link or joint count the mobility formulas take.
-const MAX_MECHANISM_PARTS: usize = 1_000_000;
+pub(crate) const MAX_MECHANISM_PARTS: usize = 1_000_000;
 
 /// Gruebler-Kutzbach mobility `lambda (N - 1 - J) + sum f_i` of a mechanism: `space` is
 /// `"spatial"` (lambda = 6) or `"planar"` (lambda = 3), `links` counts the ground as a link,

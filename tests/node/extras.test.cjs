@@ -8,7 +8,7 @@
 const assert = require('assert');
 const { assertThrowsNaming } = require('./expect-error.cjs');
 const path = require('path');
-const pkg = require(process.argv[2] ? path.resolve(process.argv[2]) : path.join(__dirname, '../../target/pkg-node/armature.js'));
+const pkg = require(process.argv[2] ? path.resolve(process.argv[2]) : path.join(__dirname, '../../target/pkg-node-extras/armature.js'));
 
 let checks = 0;
 const results = [];
@@ -174,8 +174,10 @@ test('Delta: FK(IK(x)) = x over the workspace, loop closure checked in JS, hones
   const s = d.singularity(two.position, [0.3, 0.4, 0.5]);
   assert.strictEqual(s.singular, false);
   assert.strictEqual(s.jacobian.length, 9);
-  throwsNaming(() => new pkg.Delta({ forearm: -1 }), 'forearm', 'negative forearm');
-  throwsNaming(() => new pkg.Delta({ forarm: 1 }), 'forarm', 'misspelt field');
+  throwsNaming(() => new pkg.Delta({ forearm: -1 }), 'params.forearm', 'negative forearm');
+  throwsNaming(() => new pkg.Delta({ forarm: 1 }), 'params.forarm', 'misspelt field');
+  throwsNaming(() => new pkg.Delta({ limits: [0, NaN] }), 'params.limits[1]', 'NaN limit');
+  throwsNaming(() => d.workspace(200001, 0), 'count', 'too many samples');
   throwsNaming(() => d.ikine([0, 0]), 'xyz', 'short xyz');
   throwsNaming(() => d.fkine([0, NaN, 0]), 'angles', 'NaN angle');
   throwsNaming(() => d.workspace(-1, 0), 'count', 'negative count');
@@ -203,8 +205,10 @@ test('five-bar: FK(IK(x)) = x on the workspace grid, singular pose reported', ()
   const aligned = f.fkine([Math.PI, 0]);
   assert.strictEqual(aligned.solutions.length, 2);
   assert.ok(f.singularity(aligned.position, [Math.PI, 0]).singular);
-  throwsNaming(() => new pkg.FiveBar({ workingMode: [1, 2] }), 'workingMode[1]', 'bad mode');
-  throwsNaming(() => new pkg.FiveBar({ limits: [[0, 1]] }), 'limits', 'bad limits');
+  throwsNaming(() => new pkg.FiveBar({ workingMode: [1, 2] }), 'params.workingMode[1]', 'bad mode');
+  throwsNaming(() => new pkg.FiveBar({ distal: [0.3, -0.3] }), 'params.distal[1]', 'negative length');
+  throwsNaming(() => f.workspace(1001), 'resolution', 'resolution too large');
+  throwsNaming(() => new pkg.FiveBar({ limits: [[0, 1]] }), 'params.limits', 'bad limits');
   throwsNaming(() => f.ikine([1]), 'xy', 'short xy');
 });
 
@@ -244,7 +248,7 @@ test('tendons: map and inverse are the circuit equations; bad routings are clear
 
 test('workspace sampling: points are fkine of their q, within limits; planar region', () => {
   const robot = pkg.Robot.preset('puma560');
-  const s = pkg.sampleWorkspace(robot, 100, 3);
+  const s = robot.sampleWorkspace(100, 3);
   assert.strictEqual(s.measure, 'full');
   const lim = robot.qlim();
   for (let k = 0; k < 100; k++) {
@@ -254,17 +258,27 @@ test('workspace sampling: points are fkine of their q, within limits; planar reg
     close(Array.from(s.points.subarray(3 * k, 3 * k + 3)), [T[12], T[13], T[14]], 1e-12, 'point');
   }
   const planar = pkg.Robot.preset('planar2');
-  const s2 = pkg.sampleWorkspace(planar, 50, 1);
+  const s2 = planar.sampleWorkspace(50, 1);
   assert.strictEqual(s2.measure, 'translational');
   // 2R: |det J| = a1 a2 |sin q2|
   for (let k = 0; k < 50; k++) assert.ok(Math.abs(s2.manipulability[k] - Math.abs(Math.sin(s2.q[2 * k + 1]))) < 1e-12);
   checks++;
-  const g = pkg.planarWorkspace(planar, 20000, 2, 30);
+  const g = planar.planarWorkspace(20000, 2, 30);
   assert.strictEqual(g.cells.length, g.nx * g.ny);
   // the centre cell is reached, a corner is not (the disc of radius 2)
   assert.ok(g.cells[Math.floor(g.ny / 2) * g.nx + Math.floor(g.nx / 2)] !== 0 && g.cells[0] === 0);
-  throwsNaming(() => pkg.planarWorkspace(robot, 100, 1, 20), 'robot', 'not planar');
-  throwsNaming(() => pkg.sampleWorkspace(robot, 1.5, 1), 'count', 'fractional count');
+  throwsNaming(() => robot.planarWorkspace(100, 1, 20), 'robot', 'not planar');
+  throwsNaming(() => robot.sampleWorkspace(1.5, 1), 'count', 'fractional count');
+  throwsNaming(() => robot.sampleWorkspace(200001, 1), 'count', 'too many samples');
+  throwsNaming(() => robot.sampleWorkspace(10, 2 ** 32), 'seed', 'seed too large');
+  throwsNaming(() => planar.planarWorkspace(100, 1, 1001), 'resolution', 'resolution too large');
+  throwsNaming(() => planar.planarWorkspace(100, 1, 1), 'resolution', 'resolution too small');
+  const long = new pkg.Robot({ convention: 'standard', links: Array.from({ length: 100 }, () => ({ a: 0.1 })) });
+  throwsNaming(() => long.sampleWorkspace(20001, 1), 'count', 'too many joint values');
+  long.free();
+  // the free functions of earlier versions are gone: a freed robot cannot reach wasm through them
+  assert.strictEqual(pkg.sampleWorkspace, undefined);
+  assert.strictEqual(pkg.planarWorkspace, undefined);
 });
 
 // ---------------------------------------------------------------------------------------------

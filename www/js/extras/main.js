@@ -75,7 +75,7 @@ async function main() {
   app.sections.counts = await section('sec-counts', ['grueblerKutzbach', 'mechanismLoops', 'parallelConnectivitySum'], () => createCounts(core));
   app.sections.frames = await section('sec-frames', ['MobileManipulator.prototype.tree', 'FrameTree.prototype.worldTransforms'], async () => (await import('./frames.js')).createFrames(core));
   app.sections.tendon = await section('sec-tendon', [], async () => (await import('./tendon.js')).createTendon(core));
-  app.sections.workspace = await section('sec-workspace', ['sampleWorkspace', 'planarWorkspace'], async () => (await import('./workspace.js')).createWorkspace(core, { presets, customArms: arms, deltaParams: () => {
+  app.sections.workspace = await section('sec-workspace', ['Robot.prototype.sampleWorkspace', 'Robot.prototype.planarWorkspace'], async () => (await import('./workspace.js')).createWorkspace(core, { presets, customArms: arms, deltaParams: () => {
     const p = app.sections.delta?.state.delta.params();
     return p && { ...p, limits: Array.from(p.limits) };
   } }));

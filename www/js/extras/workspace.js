@@ -60,14 +60,14 @@ export function createWorkspace(core, { presets, customArms, deltaParams }) {
     const count = Number(countSel.value);
     try {
       robot = robotFor(sel.value);
-      sample = core.sampleWorkspace(robot, count, state.seed);
+      sample = robot.sampleWorkspace(count, state.seed);
     } catch (e) {
       robot?.free();
       say($('ws-msg'), `${e.message} — the workspace shown is still the last one.`);
       return;
     }
     try {
-      grid = core.planarWorkspace(robot, Math.max(40000, count * 6), state.seed, 72);
+      grid = robot.planarWorkspace(Math.max(40000, count * 6), state.seed, 72);
     } catch {
       grid = null; // not a planar arm: the core says so by throwing, and the 3D cloud is the picture
     }
