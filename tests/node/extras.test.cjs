@@ -114,6 +114,17 @@ test('frame tree equals explicit products; sensor points into the world', () => 
   throwsNaming(() => tree.transformPoint('a', 'b', [1, 2]), 'p', 'short point');
   throwsNaming(() => tree.setVelocity('a', [1, 2, 3]), 'twist', 'short twist');
   throwsNaming(() => tree.advance(NaN), 'dt', 'NaN dt');
+  throwsNaming(() => tree.advance('1'), 'dt', 'a string is not a number');
+  throwsNaming(() => tree.has(undefined), 'name', 'has(undefined)');
+  assert.ok(tree.has('b') && !tree.has('c'));
+  // optional targets: filled and returned
+  const out = new Float64Array(16), p = new Float64Array(3), all = new Float64Array(48);
+  assert.strictEqual(tree.transform('b', 'world', out), out);
+  close(Array.from(out), mul4(transl(0, 0, 1), ab), 1e-12, 'transform into out');
+  assert.strictEqual(tree.transformPoint('b', 'world', [0, 0, 0], p), p);
+  close(Array.from(p), [0, 0.5, 1.2], 1e-12, 'point into out');
+  assert.strictEqual(tree.worldTransforms(all), all);
+  throwsNaming(() => tree.transform('b', 'world', new Float64Array(15)), 'out', 'short out');
 });
 
 test('vehicle: driving the base moves the arm and sensors with it', () => {
@@ -244,6 +255,11 @@ test('tendons: map and inverse are the circuit equations; bad routings are clear
   throwsNaming(() => pkg.tendonMap([{ radii: [0.01, -1], signs: [1, 1] }], q), 'routing[0].radii[1]', 'negative radius');
   throwsNaming(() => pkg.tendonMap(routing, [1]), 'q', 'short q');
   throwsNaming(() => pkg.tendonMap(undefined, q), 'routing', 'missing routing');
+  // the { tendons } form, and typed arrays inside, read the same
+  close(Array.from(pkg.tendonMap({ tendons: routing.map((t) => ({ radii: Float64Array.from(t.radii), signs: t.signs })) }, q).pulleyAngles), Array.from(m.pulleyAngles), 0, '{ tendons } form');
+  throwsNaming(() => pkg.tendonMap([{ radii: [0.01, 'x'], signs: [1, 1] }], q), 'routing[0].radii[1]', 'a string radius');
+  throwsNaming(() => pkg.tendonMap([{ radii: [0.01, 0.01], signs: [1, 0.5] }], q), 'routing[0].signs[1]', 'a fractional sign');
+  throwsNaming(() => pkg.tendonMap({ tendons: routing, extra: 1 }, q), 'routing.extra', 'unknown field');
 });
 
 test('workspace sampling: points are fkine of their q, within limits; planar region', () => {
@@ -265,6 +281,7 @@ test('workspace sampling: points are fkine of their q, within limits; planar reg
   checks++;
   const g = planar.planarWorkspace(20000, 2, 30);
   assert.strictEqual(g.cells.length, g.nx * g.ny);
+  assert.ok(g.cells instanceof Float64Array && g.cells.every((c) => c === 0 || c === 1 || c === 2), 'cells: a Float64Array of 0, 1, 2');
   // the centre cell is reached, a corner is not (the disc of radius 2)
   assert.ok(g.cells[Math.floor(g.ny / 2) * g.nx + Math.floor(g.nx / 2)] !== 0 && g.cells[0] === 0);
   throwsNaming(() => robot.planarWorkspace(100, 1, 20), 'robot', 'not planar');
