@@ -430,7 +430,7 @@ impl JsFrameTree {
         &self,
         #[wasm_bindgen(unchecked_param_type = "string")] from: JsValue,
         #[wasm_bindgen(unchecked_param_type = "string")] to: JsValue,
-        #[wasm_bindgen(unchecked_param_type = "Float64Array | undefined")] out: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "Float64Array")] out: JsValue,
     ) -> std::result::Result<Float64Array, JsError> {
         let from = string("from", &from).map_err(js_error)?;
         let to = string("to", &to).map_err(js_error)?;
@@ -445,7 +445,7 @@ impl JsFrameTree {
         #[wasm_bindgen(unchecked_param_type = "string")] from: JsValue,
         #[wasm_bindgen(unchecked_param_type = "string")] to: JsValue,
         #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] p: JsValue,
-        #[wasm_bindgen(unchecked_param_type = "Float64Array | undefined")] out: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "Float64Array")] out: JsValue,
     ) -> std::result::Result<Float64Array, JsError> {
         let from = string("from", &from).map_err(js_error)?;
         let to = string("to", &to).map_err(js_error)?;
@@ -464,7 +464,7 @@ impl JsFrameTree {
         #[wasm_bindgen(unchecked_param_type = "string")] from: JsValue,
         #[wasm_bindgen(unchecked_param_type = "string")] to: JsValue,
         #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] v: JsValue,
-        #[wasm_bindgen(unchecked_param_type = "Float64Array | undefined")] out: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "Float64Array")] out: JsValue,
     ) -> std::result::Result<Float64Array, JsError> {
         let from = string("from", &from).map_err(js_error)?;
         let to = string("to", &to).map_err(js_error)?;
@@ -487,7 +487,7 @@ impl JsFrameTree {
     #[wasm_bindgen(js_name = worldTransforms)]
     pub fn world_transforms(
         &self,
-        #[wasm_bindgen(unchecked_param_type = "Float64Array | undefined")] out: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "Float64Array")] out: JsValue,
     ) -> std::result::Result<Float64Array, JsError> {
         let values = world_transforms_of(&*self.tree()?);
         input::result(&values, &out).map_err(js_error)
@@ -738,7 +738,7 @@ impl JsDelta {
     /// field (`params.forearm: ...`).
     #[wasm_bindgen(constructor)]
     pub fn new(
-        #[wasm_bindgen(unchecked_param_type = "DeltaParams | undefined")] params: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "DeltaParams")] params: JsValue,
     ) -> std::result::Result<JsDelta, JsError> {
         let p = super::ik::read_options::<DeltaParams>("params", &params).map_err(js_error)?;
         Ok(JsDelta {
@@ -967,7 +967,7 @@ impl JsFiveBar {
     /// [0.3, 0.3], unlimited). Throws naming the field (`params.workingMode[1]: ...`).
     #[wasm_bindgen(constructor)]
     pub fn new(
-        #[wasm_bindgen(unchecked_param_type = "FiveBarParams | undefined")] params: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "FiveBarParams")] params: JsValue,
     ) -> std::result::Result<JsFiveBar, JsError> {
         let p = super::ik::read_options::<FiveBarParams>("params", &params).map_err(js_error)?;
         Ok(JsFiveBar {
@@ -1227,7 +1227,8 @@ pub fn tendon_map(
 #[wasm_bindgen(js_name = tendonInverse)]
 pub fn tendon_inverse(
     #[wasm_bindgen(unchecked_param_type = "TendonRouting")] routing: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] pulley_angles: JsValue,
+    #[wasm_bindgen(js_name = pulleyAngles, unchecked_param_type = "ArrayLike<number>")]
+    pulley_angles: JsValue,
 ) -> std::result::Result<Float64Array, JsError> {
     let r = read_routing(&routing).map_err(js_error)?;
     let a = numbers_n("pulleyAngles", &pulley_angles, r.tendons()).map_err(js_error)?;
