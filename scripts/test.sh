@@ -43,6 +43,7 @@ node tests/node/ik.test.cjs "$full"
 step "node: hostile input, each sent 10 000 times, through both package entries"
 node tests/node/hostile.test.cjs "$lean"
 node tests/node/hostile.test.cjs "$full"
+node tests/node/extras-hostile.test.cjs "$full"
 
 step "size: the lean package's wasm, gzipped (budget 150 KiB)"
 for wasm in target/package/web/armature_bg.wasm target/package/node/armature_bg.wasm; do

@@ -253,8 +253,13 @@ pub fn object<T: for<'de> serde::Deserialize<'de> + Default>(arg: &str, v: &JsVa
         return Ok(T::default());
     }
     let copy = plain(arg, v)?.unwrap_or(JsValue::UNDEFINED);
-    if !copy.is_object() || js_sys::Array::is_array(&copy) {
-        return Err(Error::new(arg, format!("must be an object, got {}", describe(&copy))));
+    from_copy(arg, &copy)
+}
+
+/// [`object`] on a copy [`plain`] already made.
+pub fn from_copy<T: for<'de> serde::Deserialize<'de> + Default>(arg: &str, copy: &JsValue) -> Result<T> {
+    if !copy.is_object() || js_sys::Array::is_array(copy) {
+        return Err(Error::new(arg, format!("must be an object, got {}", describe(copy))));
     }
     // the copy is ours: listing and reading it runs no caller code
     let obj: &js_sys::Object = copy.unchecked_ref();
@@ -264,22 +269,38 @@ pub fn object<T: for<'de> serde::Deserialize<'de> + Default>(arg: &str, v: &JsVa
         return Err(Error::new(format!("{arg}.{k}"), format!("unknown field (want {})", fields.join(", "))));
     }
     serde_wasm_bindgen::from_value(copy.clone()).map_err(|e| {
-        // serde-wasm-bindgen does not say which field was wrong: read each alone to find it
+        // serde-wasm-bindgen does not say which field was wrong. The culprit is the field whose
+        // removal changes the error (into success, or into "missing field", for a required one).
+        let words = e.to_string();
         for k in &keys {
-            let one = js_sys::Object::new();
-            let key = JsValue::from_str(k);
-            let _ = js_sys::Reflect::set(&one, &key, &js_sys::Reflect::get(obj, &key).unwrap_or(JsValue::UNDEFINED));
-            if let Err(e) = serde_wasm_bindgen::from_value::<T>(one.into()) {
-                return Error::new(format!("{arg}.{k}"), field_words(&e.to_string()));
+            let without = js_sys::Object::new();
+            for other in keys.iter().filter(|o| *o != k) {
+                let key = JsValue::from_str(other);
+                let _ = js_sys::Reflect::set(&without, &key, &js_sys::Reflect::get(obj, &key).unwrap_or(JsValue::UNDEFINED));
+            }
+            match serde_wasm_bindgen::from_value::<T>(without.into()) {
+                Err(e2) if e2.to_string() == words => continue,
+                _ => return Error::new(format!("{arg}.{k}"), field_words(&words)),
             }
         }
-        Error::new(arg, e.to_string())
+        Error::new(arg, field_words(&words))
     })
+}
+
+/// An array of objects, each read as [`from_copy`] (errors name `arg[i].field`), from a copy
+/// [`plain`] already made.
+pub fn list_from_copy<T: for<'de> serde::Deserialize<'de> + Default>(arg: &str, copy: &JsValue) -> Result<Vec<T>> {
+    if !js_sys::Array::is_array(copy) {
+        return Err(Error::new(arg, format!("must be an array, got {}", describe(copy))));
+    }
+    let items: &js_sys::Array = copy.unchecked_ref();
+    items.iter().enumerate().map(|(i, item)| from_copy(&format!("{arg}[{i}]"), &item)).collect()
 }
 
 /// serde's words for a bad field, with the non-finite numbers (which the boundary spells as
 /// strings) said plainly.
 fn field_words(words: &str) -> String {
+    let words = words.strip_prefix("Error: ").unwrap_or(words);
     for word in ["NaN", "Infinity", "-Infinity"] {
         if words.starts_with("invalid type: string") && words.contains(&format!("\"{word}\"")) {
             return format!("is {word} (must be a finite number)");

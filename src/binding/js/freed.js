@@ -5,7 +5,9 @@
 // the shadow-stack pointer, so every such call leaked ~110 B and a freed Robot used ~9 400 times
 // killed the module. Each package entry runs `guardFreed` over the generated classes once: every
 // method and getter then throws a plain Error ("this Robot was freed") without entering wasm, and
-// `free()` on a freed object does nothing (as `dispose` does elsewhere).
+// `free()` on a freed object does nothing (as `dispose` does elsewhere). A method called on an
+// object of another class (`FiveBar.prototype.ikine.call(aDelta)`) would read that object's
+// memory as its own, so `this` must be an instance of the method's class as well.
 
 function freedError(name) {
   return new Error(`this ${name} was freed (or the method was called on something that is not a ${name})`);
@@ -19,19 +21,19 @@ export function guardFreed(cls, name) {
     const d = Object.getOwnPropertyDescriptor(proto, key);
     if (key === 'free' || key === Symbol.dispose) {
       const free = d.value;
-      d.value = function () { if (this != null && this.__wbg_ptr > 0) free.call(this); };
+      d.value = function () { if (this instanceof cls && this.__wbg_ptr > 0) free.call(this); };
     } else if (typeof d.value === 'function') {
       const f = d.value;
       // fixed arity: the generated methods take at most five arguments, and a fixed-arity wrapper
       // is cheaper than rest parameters with apply on the hot path
       d.value = function (a, b, c, e, g) {
-        if (!(this != null && this.__wbg_ptr > 0)) throw freedError(name);
+        if (!(this instanceof cls && this.__wbg_ptr > 0)) throw freedError(name);
         return f.call(this, a, b, c, e, g);
       };
     } else if (typeof d.get === 'function') {
       const get = d.get;
       d.get = function () {
-        if (!(this != null && this.__wbg_ptr > 0)) throw freedError(name);
+        if (!(this instanceof cls && this.__wbg_ptr > 0)) throw freedError(name);
         return get.call(this);
       };
     } else {
