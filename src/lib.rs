@@ -21,13 +21,18 @@
 //! - DH: standard `Rz(theta) Tz(d) Tx(a) Rx(alpha)`, modified `Rx(alpha_{i-1}) Tx(a_{i-1}) Rz(theta) Tz(d)`.
 //!
 //! No function panics on bad input: errors are [`error::Error`] values naming the argument.
+//! Sizes are bounded up front ([`limits`]: at most 1000 joints, 500 000 workspace samples, ...),
+//! and the iterative solvers and samplers take time budgets measured by a clock the caller hands
+//! in ([`clock`]): the core uses neither `js_sys` nor `wasm_bindgen`, only [`binding`] does.
 
 pub mod binding;
 pub mod chain;
+pub mod clock;
 pub mod error;
 #[cfg(feature = "extras")]
 pub mod frames;
 pub mod ik;
+pub mod limits;
 pub mod orientation;
 #[cfg(feature = "extras")]
 pub mod parallel;

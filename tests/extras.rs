@@ -2,6 +2,7 @@
 //! trees, Delta and five-bar parallel manipulators, tendon transmissions, workspace sampling.
 //! Each compares against an independent computation (numeric fkine, explicit matrix products,
 //! the constraint equations themselves), never against the module's own output.
+#![cfg(feature = "extras")]
 
 use armature::chain::{Convention, Link, Robot};
 use armature::symbolic::{symbolic_fkine, Expr, Factor, Length};

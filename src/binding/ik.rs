@@ -44,7 +44,8 @@ fn field_count(name: &str, v: &JsValue) -> Result<u64> {
 /// or null field) means the default. Read field by field (not with a serde derive) so that every
 /// error names `options.<field>` and arrays may be typed arrays.
 fn read_options(options: &JsValue) -> Result<IkOptions> {
-    let mut o = IkOptions::default();
+    // the core has no clock of its own on wasm32: time budgets are measured by Date.now
+    let mut o = IkOptions { clock: Some(crate::clock::Clock::new(js_sys::Date::now)), ..IkOptions::default() };
     if options.is_undefined() || options.is_null() {
         return Ok(o);
     }

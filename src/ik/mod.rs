@@ -33,6 +33,43 @@ use std::f64::consts::TAU;
 
 pub use numeric::{IkMethod, IkOptions};
 
+/// How a numerical solve ended; [`IkReport::reason`] says the same in words, with the numbers.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum IkStatus {
+    /// `fkine(q)` reaches the target within tolerance and q is within the joint limits: the
+    /// only status with `success`.
+    Reached,
+    /// The target lies farther from the shoulder than the links reach (decided before any
+    /// iteration).
+    Unreachable,
+    /// Some attempt reached the pose only with joints beyond their limits, and none within.
+    OutsideLimits,
+    /// The time budget ran out first (the search was cut short, so a larger budget may succeed).
+    TimeBudgetExhausted,
+    /// Every attempt used up its iterations or stalled, and the restarts ran out.
+    AttemptsExhausted,
+}
+
+impl IkStatus {
+    /// `"reached"`, `"unreachable"`, `"outsideLimits"`, `"timeBudgetExhausted"` or
+    /// `"attemptsExhausted"`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            IkStatus::Reached => "reached",
+            IkStatus::Unreachable => "unreachable",
+            IkStatus::OutsideLimits => "outsideLimits",
+            IkStatus::TimeBudgetExhausted => "timeBudgetExhausted",
+            IkStatus::AttemptsExhausted => "attemptsExhausted",
+        }
+    }
+}
+
+impl serde::Serialize for IkStatus {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        s.serialize_str(self.as_str())
+    }
+}
+
 /// Pose error of `q` against a target: position in length units, orientation in radians.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct Residual {
@@ -61,8 +98,10 @@ pub struct IkReport {
     /// The best joint values found (the solution when `success`).
     pub q: Vec<f64>,
     /// True only if `fkine(q)` reaches the target within tolerance (masked components) and q is
-    /// within the joint limits.
+    /// within the joint limits (`status` is then [`IkStatus::Reached`]).
     pub success: bool,
+    /// How the solve ended, for callers that branch on it (`reason` has the words).
+    pub status: IkStatus,
     /// Solver iterations over all attempts.
     pub iterations: usize,
     /// Attempts after the first (random seeds).

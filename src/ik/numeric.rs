@@ -20,10 +20,12 @@
 //! their true values. An attempt that stalls or runs out of iterations is restarted from a
 //! random q within limits drawn from a seeded generator, so results are reproducible.
 
-use super::{branch_of, default_reference, pose_error, reach, residual_of, settle_turns, IkReport, LIMIT_TOLERANCE};
+use super::{branch_of, default_reference, pose_error, reach, residual_of, settle_turns, IkReport, IkStatus, LIMIT_TOLERANCE};
 use crate::chain::robot::affine_from;
 use crate::chain::{Joint, Link, Robot};
+use crate::clock::{Clock, Deadline, TimeBudget};
 use crate::error::{check_len, Error, Result};
+use crate::limits::MAX_IK_WORK;
 use nalgebra::{Matrix3, Matrix4, Matrix6, Vector3, Vector6};
 use std::f64::consts::{PI, TAU};
 
@@ -77,6 +79,37 @@ impl IkMethod {
             IkMethod::Ccd => 1000,
         }
     }
+
+    /// The most iterations one attempt may take: `max_iterations` if given, else the default
+    /// extended up to fourfold (lm and nr; see [`IkOptions::max_iterations`]).
+    pub fn iterations_per_attempt(self, max_iterations: Option<usize>) -> usize {
+        match (max_iterations, self) {
+            (Some(m), _) => m,
+            (None, IkMethod::Lm | IkMethod::Nr) => 4 * self.default_iterations(),
+            (None, _) => self.default_iterations(),
+        }
+    }
+
+    /// The work of one iteration on an arm of `joints` joints, in work units of ~10 ns (see
+    /// [`crate::clock`]). Measured natively with the line searches a typical iteration takes:
+    /// lm ~0.26 us + 34 ns per joint (a 6x6 Cholesky), nr ~2.4 us + 60 ns per joint (a 6x6
+    /// eigen-decomposition), jt ~0.06 us + 35 ns per joint, a ccd sweep ~113 ns per joint.
+    pub fn iteration_units(self, joints: usize) -> u64 {
+        let (per_step, per_joint) = match self {
+            IkMethod::Lm => (26, 4),
+            IkMethod::Nr => (240, 7),
+            IkMethod::Jt => (6, 4),
+            IkMethod::Ccd => (2, 12),
+        };
+        (per_joint as u64).saturating_mul(joints as u64).saturating_add(per_step)
+    }
+
+    /// [`IkMethod::iteration_units`] beyond the one evaluation (pose and Jacobian) of the
+    /// iteration, which the solver charges to the deadline separately.
+    fn step_units(self, joints: usize) -> usize {
+        let evaluation = (EVALUATION_UNITS_PER_JOINT * joints) as u64;
+        self.iteration_units(joints).saturating_sub(evaluation) as usize
+    }
 }
 
 impl serde::Serialize for IkMethod {
@@ -87,6 +120,10 @@ impl serde::Serialize for IkMethod {
 
 /// Options of [`Robot::ikine`]. Units: `tolerance` in length units for position and radians for
 /// orientation (both must be met), `time_budget_ms` in milliseconds.
+///
+/// Without a time budget the planned work, `(max_restarts + 1) x` iterations per attempt `x`
+/// [`IkMethod::iteration_units`], may be at most [`MAX_IK_WORK`] (about half a second natively);
+/// with one the call stops within about a millisecond of the budget, whatever the iteration counts.
 #[derive(Debug, Clone, PartialEq)]
 pub struct IkOptions {
     /// Default `Lm`.
@@ -102,8 +139,12 @@ pub struct IkOptions {
     pub max_iterations: Option<usize>,
     /// Attempts after the first, each from a random q within limits; default 100.
     pub max_restarts: usize,
-    /// Stop starting new attempts after this many milliseconds; default none.
+    /// Stop after this many milliseconds (checked inside the iterations and line searches, about
+    /// every 0.1 ms of work); default none. The report then says the budget ran out.
     pub time_budget_ms: Option<f64>,
+    /// The clock `time_budget_ms` is measured by: default [`Clock::system`] (`Instant`) natively,
+    /// none on wasm32, where a budget needs a clock handed in (the JS binding passes `Date.now`).
+    pub clock: Option<Clock>,
     /// Seed of the restart generator; default 1 (same inputs, same answer).
     pub seed: u64,
     /// Weights of `[x, y, z, rx, ry, rz]` (world frame); 0 drops a component from the task,
@@ -115,7 +156,18 @@ pub struct IkOptions {
 
 impl Default for IkOptions {
     fn default() -> Self {
-        IkOptions { method: IkMethod::Lm, q0: None, tolerance: 1e-10, max_iterations: None, max_restarts: 100, time_budget_ms: None, seed: 1, mask: [1.0; 6], weights: None }
+        IkOptions {
+            method: IkMethod::Lm,
+            q0: None,
+            tolerance: 1e-10,
+            max_iterations: None,
+            max_restarts: 100,
+            time_budget_ms: None,
+            clock: Clock::system(),
+            seed: 1,
+            mask: [1.0; 6],
+            weights: None,
+        }
     }
 }
 
@@ -132,10 +184,15 @@ impl IkOptions {
         if self.max_iterations == Some(0) {
             return Err(Error::new("options.maxIterations", "must be at least 1"));
         }
-        if let Some(t) = self.time_budget_ms {
-            if !(t.is_finite() && t > 0.0) {
+        match self.time_budget_ms {
+            Some(t) if !(t.is_finite() && t > 0.0) => {
                 return Err(Error::new("options.timeBudgetMs", format!("is {t} (must be a positive number of milliseconds)")));
             }
+            Some(_) if self.clock.is_none() => {
+                return Err(Error::new("options.timeBudgetMs", "needs a clock to measure it by: on wasm32 the core has none of its own, so pass options.clock"));
+            }
+            Some(_) => {}
+            None => self.check_planned_work(n)?,
         }
         if let Some(i) = self.mask.iter().position(|m| !(m.is_finite() && *m >= 0.0)) {
             return Err(Error::new("options.mask", format!("element {i} is {} (weights must be finite and >= 0)", self.mask[i])));
@@ -151,6 +208,30 @@ impl IkOptions {
         }
         Ok(())
     }
+
+    /// Without a time budget, refuses a call whose planned work exceeds [`MAX_IK_WORK`].
+    fn check_planned_work(&self, joints: usize) -> Result<()> {
+        let per_attempt = self.method.iterations_per_attempt(self.max_iterations);
+        let attempts = (self.max_restarts as u64).saturating_add(1);
+        let work = attempts.saturating_mul(per_attempt as u64).saturating_mul(self.method.iteration_units(joints));
+        if work <= MAX_IK_WORK {
+            return Ok(());
+        }
+        let arg = if self.max_iterations.is_some() { "options.maxIterations" } else { "options.maxRestarts" };
+        let iterations = match self.max_iterations {
+            Some(m) => format!("{m} iterations"),
+            None => format!("up to {per_attempt} iterations (the {} default)", self.method.as_str()),
+        };
+        Err(Error::new(
+            arg,
+            format!(
+                "{attempts} attempts (maxRestarts + 1) of {iterations} on {joints} joints plan {:.1e} work units (about {:.1} s); at most {:.0e} without a time budget: lower maxIterations or maxRestarts, or set timeBudgetMs",
+                work as f64,
+                work as f64 * 1e-8,
+                MAX_IK_WORK as f64
+            ),
+        ))
+    }
 }
 
 /// What one attempt did.
@@ -161,70 +242,97 @@ struct Attempt {
     damped: usize,
 }
 
-/// Buffers and the target of one solve; the iteration loops only read and write these.
-struct Work<'a> {
-    robot: &'a Robot,
-    n: usize,
-    rt: Matrix3<f64>,
-    pt: Vector3<f64>,
-    mask: [f64; 6],
-    /// 1 / joint weight.
-    inv_w: Vec<f64>,
-    tol: f64,
-    limits: bool,
-    t: [f64; 16],
-    /// Weighted Jacobian rows (mask applied), 6n column-major.
-    j: Vec<f64>,
-    /// Weighted error.
-    e: [f64; 6],
-    /// Unweighted error.
-    raw: [f64; 6],
-    cost: f64,
-    saved_j: Vec<f64>,
-    saved_e: [f64; 6],
-    saved_raw: [f64; 6],
-    saved_t: [f64; 16],
-    dq: Vec<f64>,
+/// The pose, Jacobian and error at one q.
+#[derive(Debug)]
+struct Evaluation {
+    /// `fkine(q)`, column-major.
+    pose: [f64; 16],
+    /// Jacobian rows times the mask, 6n column-major.
+    jacobian: Vec<f64>,
+    /// The error times the mask.
+    error: [f64; 6],
+    /// The error as measured.
+    raw_error: [f64; 6],
 }
 
-impl<'a> Work<'a> {
-    fn new(robot: &'a Robot, target: &Matrix4<f64>, mask: [f64; 6], weights: Option<&[f64]>, tol: f64, limits: bool) -> Work<'a> {
+impl Evaluation {
+    fn new(n: usize) -> Evaluation {
+        Evaluation { pose: [0.0; 16], jacobian: vec![0.0; 6 * n], error: [0.0; 6], raw_error: [0.0; 6] }
+    }
+
+    /// Becomes a copy of `other` (of the same size) without allocating.
+    fn copy_from(&mut self, other: &Evaluation) {
+        self.pose = other.pose;
+        self.jacobian.copy_from_slice(&other.jacobian);
+        self.error = other.error;
+        self.raw_error = other.raw_error;
+    }
+}
+
+/// One solve: the target, the buffers the iteration loops read and write (nothing is allocated
+/// inside them), and the deadline they charge their work to.
+struct Solver<'a> {
+    robot: &'a Robot,
+    n: usize,
+    target_rotation: Matrix3<f64>,
+    target_position: Vector3<f64>,
+    mask: [f64; 6],
+    /// 1 / joint weight.
+    inverse_weights: Vec<f64>,
+    tolerance: f64,
+    limits: bool,
+    /// The evaluation at the current iterate.
+    now: Evaluation,
+    /// The evaluation a rejected trial step goes back to.
+    saved: Evaluation,
+    /// `|error|^2 / 2` at the current iterate.
+    cost: f64,
+    /// The joint step `dq`.
+    step: Vec<f64>,
+    /// Joint axes (origin, direction) at q, 6n: the scratch of a CCD sweep.
+    axes: Vec<f64>,
+    deadline: Deadline,
+}
+
+/// Work units (see [`crate::clock`]) of one joint's forward kinematics and Jacobian column.
+const EVALUATION_UNITS_PER_JOINT: usize = 4;
+
+impl<'a> Solver<'a> {
+    fn new(robot: &'a Robot, target: &Matrix4<f64>, mask: [f64; 6], weights: Option<&[f64]>, tolerance: f64, limits: bool, deadline: Deadline) -> Solver<'a> {
         let n = robot.dof();
-        let (rt, pt) = crate::transform::split(target);
-        let inv_w = (0..n).map(|i| weights.and_then(|w| w.get(i)).map_or(1.0, |w| 1.0 / w)).collect();
-        Work {
+        let (target_rotation, target_position) = crate::transform::split(target);
+        let inverse_weights = (0..n).map(|i| weights.and_then(|w| w.get(i)).map_or(1.0, |w| 1.0 / w)).collect();
+        Solver {
             robot,
             n,
-            rt,
-            pt,
+            target_rotation,
+            target_position,
             mask,
-            inv_w,
-            tol,
+            inverse_weights,
+            tolerance,
             limits,
-            t: [0.0; 16],
-            j: vec![0.0; 6 * n],
-            e: [0.0; 6],
-            raw: [0.0; 6],
+            now: Evaluation::new(n),
+            saved: Evaluation::new(n),
             cost: 0.0,
-            saved_j: vec![0.0; 6 * n],
-            saved_e: [0.0; 6],
-            saved_raw: [0.0; 6],
-            saved_t: [0.0; 16],
-            dq: vec![0.0; n],
+            step: vec![0.0; n],
+            axes: vec![0.0; 6 * n],
+            deadline,
         }
     }
 
     /// Pose, Jacobian and error at q; returns the cost `|e|^2 / 2`.
     #[inline(always)]
-    fn eval(&mut self, q: &[f64]) -> f64 {
-        self.robot.fkine_jacob0_into(q, &mut self.t, &mut self.j);
-        self.raw = pose_error(&self.t, &self.rt, &self.pt);
+    fn evaluate(&mut self, q: &[f64]) -> f64 {
+        self.deadline.charge(EVALUATION_UNITS_PER_JOINT * self.n);
+        let now = &mut self.now;
+        self.robot.fkine_jacob0_into(q, &mut now.pose, &mut now.jacobian);
+        now.raw_error = pose_error(&now.pose, &self.target_rotation, &self.target_position);
         let mut cost = 0.0;
         for i in 0..6 {
-            self.e[i] = self.raw[i] * self.mask[i];
-            cost += self.e[i] * self.e[i];
+            now.error[i] = now.raw_error[i] * self.mask[i];
+            cost += now.error[i] * now.error[i];
         }
-        for c in self.j.chunks_exact_mut(6) {
+        for c in now.jacobian.chunks_exact_mut(6) {
             for (x, m) in c.iter_mut().zip(&self.mask) {
                 *x *= m;
             }
@@ -234,25 +342,22 @@ impl<'a> Work<'a> {
         self.cost
     }
 
+    /// Keeps the current evaluation for [`Solver::restore`].
     fn save(&mut self) {
-        self.saved_j.copy_from_slice(&self.j);
-        self.saved_e = self.e;
-        self.saved_raw = self.raw;
-        self.saved_t = self.t;
+        self.saved.copy_from(&self.now);
     }
 
+    /// Goes back to the saved evaluation, whose cost was `cost`.
     fn restore(&mut self, cost: f64) {
-        self.j.copy_from_slice(&self.saved_j);
-        self.e = self.saved_e;
-        self.raw = self.saved_raw;
-        self.t = self.saved_t;
+        self.now.copy_from(&self.saved);
         self.cost = cost;
     }
 
     /// Masked position and orientation errors both within tolerance.
     fn converged(&self) -> bool {
-        let part = |r: std::ops::Range<usize>| r.filter(|&i| self.mask[i] != 0.0).map(|i| self.raw[i] * self.raw[i]).sum::<f64>().sqrt();
-        part(0..3) <= self.tol && part(3..6) <= self.tol
+        let e = &self.now.raw_error;
+        let part = |r: std::ops::Range<usize>| r.filter(|&i| self.mask[i] != 0.0).map(|i| e[i] * e[i]).sum::<f64>().sqrt();
+        part(0..3) <= self.tolerance && part(3..6) <= self.tolerance
     }
 
     /// `J W^-1 J^T` (6x6); rows dropped by the mask get a unit diagonal so that the system stays
@@ -262,7 +367,7 @@ impl<'a> Work<'a> {
         // the upper triangle by plain loops, then mirrored: the package may be built for size
         // (opt-level "s"), where the generic outer product is not unrolled
         let mut u = [0.0; 36];
-        for (c, iw) in self.j.chunks_exact(6).zip(&self.inv_w) {
+        for (c, iw) in self.now.jacobian.chunks_exact(6).zip(&self.inverse_weights) {
             for r in 0..6 {
                 let x = c[r] * iw;
                 for k in r..6 {
@@ -281,17 +386,17 @@ impl<'a> Work<'a> {
         Matrix6::from_column_slice(&u)
     }
 
-    /// `dq = W^-1 J^T y`.
+    /// `step = W^-1 J^T y`.
     #[inline(always)]
-    fn back(&mut self, y: &Vector6<f64>) {
-        for ((d, c), iw) in self.dq.iter_mut().zip(self.j.chunks_exact(6)).zip(&self.inv_w) {
+    fn set_step(&mut self, y: &Vector6<f64>) {
+        for ((d, c), iw) in self.step.iter_mut().zip(self.now.jacobian.chunks_exact(6)).zip(&self.inverse_weights) {
             *d = iw * (c[0] * y[0] + c[1] * y[1] + c[2] * y[2] + c[3] * y[3] + c[4] * y[4] + c[5] * y[5]);
         }
     }
 
-    /// `trial = q + s dq`, brought within limits.
-    fn step(&self, q: &[f64], s: f64, trial: &mut [f64]) {
-        for ((t, qi), d) in trial.iter_mut().zip(q).zip(&self.dq) {
+    /// `trial = q + s step`, brought within limits.
+    fn trial_point(&self, q: &[f64], s: f64, trial: &mut [f64]) {
+        for ((t, qi), d) in trial.iter_mut().zip(q).zip(&self.step) {
             *t = qi + s * d;
         }
         if self.limits {
@@ -325,71 +430,76 @@ fn limit_joint(l: &Link, qi: &mut f64) {
     *qi = qi.clamp(lo, hi);
 }
 
-/// The iteration budget of one attempt: `base` iterations, extended (up to four times) while the
+/// The iteration cap of one attempt: `base` iterations, extended (up to four times) while the
 /// error keeps falling at least tenfold every 5 iterations: an attempt creeping along a joint
 /// limit towards the target is worth finishing rather than restarting.
-struct Budget {
+struct IterationCap {
     base: usize,
     cap: usize,
+    /// The cost at the last check of the fall.
     mark: f64,
 }
 
-impl Budget {
-    fn new(base: usize, extend: bool) -> Budget {
-        Budget { base, cap: if extend { 4 * base } else { base }, mark: f64::INFINITY }
+impl IterationCap {
+    fn new(base: usize, extend: bool) -> IterationCap {
+        IterationCap { base, cap: if extend { base.saturating_mul(4) } else { base }, mark: f64::INFINITY }
     }
 
-    fn allows(&mut self, iterations: usize, cost: f64) -> bool {
+    /// Records the cost after `iterations`; past `base`, every 5 iterations, ends the extension
+    /// unless the cost fell a hundredfold (the error tenfold) since the last check.
+    fn observe(&mut self, iterations: usize, cost: f64) {
         let check = 5.min(self.base);
         if iterations + check == self.base {
             self.mark = cost;
         }
-        if iterations < self.base {
-            return true;
-        }
-        if iterations >= self.cap {
-            return false;
-        }
-        if (iterations - self.base) % check == 0 {
-            // cost is a squared error: tenfold in the error is a hundredfold here (written so
-            // that a NaN cost stops the attempt)
-            #[allow(clippy::neg_cmp_op_on_partial_ord)]
-            if !(cost < 1e-2 * self.mark) {
-                return false;
+        if iterations >= self.base && iterations < self.cap && (iterations - self.base) % check == 0 {
+            // written so that a NaN cost ends the attempt
+            if cost < 1e-2 * self.mark {
+                self.mark = cost;
+            } else {
+                self.cap = iterations;
             }
-            self.mark = cost;
         }
-        true
+    }
+
+    /// True while the attempt may take another iteration.
+    fn allows(&self, iterations: usize) -> bool {
+        iterations < self.cap
     }
 }
 
-fn lm(w: &mut Work, q: &mut [f64], trial: &mut [f64], mut budget: Budget) -> Attempt {
-    let mut cost = w.eval(q);
+fn lm(s: &mut Solver, q: &mut [f64], trial: &mut [f64], mut cap: IterationCap) -> Attempt {
+    let mut cost = s.evaluate(q);
     // starting damping (J J^T is O(1) for metre-sized arms): cautious first steps from a far seed
     let mut lambda = 1e-1;
     let mut a = Attempt::default();
-    while budget.allows(a.iterations, cost) {
-        if w.converged() {
+    loop {
+        cap.observe(a.iterations, cost);
+        if !cap.allows(a.iterations) || s.deadline.expired() {
+            break;
+        }
+        if s.converged() {
             a.converged = true;
             return a;
         }
         a.iterations += 1;
-        let m = w.jwjt() + Matrix6::identity() * lambda;
-        let Some(ch) = m.cholesky() else {
+        s.deadline.charge(IkMethod::Lm.step_units(s.n));
+        let m = s.jwjt() + Matrix6::identity() * lambda;
+        let Some(cholesky) = m.cholesky() else {
             lambda *= 10.0;
             continue;
         };
-        let y = ch.solve(&Vector6::from(w.e));
-        w.back(&y);
-        w.step(q, 1.0, trial);
-        w.save();
-        let new_cost = w.eval(trial);
+        let y = cholesky.solve(&Vector6::from(s.now.error));
+        s.set_step(&y);
+        s.trial_point(q, 1.0, trial);
+        s.save();
+        let new_cost = s.evaluate(trial);
         if new_cost < cost {
             q.copy_from_slice(trial);
             cost = new_cost;
             lambda = (lambda * 0.1).max(1e-12);
         } else {
-            w.restore(cost);
+            s.restore(cost);
             lambda *= 10.0;
             if lambda > 1e8 {
                 // a local minimum (or a limit in the way): a fresh seed is the better bet
@@ -397,22 +507,27 @@ fn lm(w: &mut Work, q: &mut [f64], trial: &mut [f64], mut budget: Budget) -> Att
             }
         }
     }
-    a.converged = w.converged();
+    a.converged = s.converged();
     a
 }
 
-fn nr(w: &mut Work, q: &mut [f64], trial: &mut [f64], mut budget: Budget) -> Attempt {
-    let mut cost = w.eval(q);
+fn nr(s: &mut Solver, q: &mut [f64], trial: &mut [f64], mut cap: IterationCap) -> Attempt {
+    let mut cost = s.evaluate(q);
     let mut a = Attempt::default();
-    while budget.allows(a.iterations, cost) {
-        if w.converged() {
+    loop {
+        cap.observe(a.iterations, cost);
+        if !cap.allows(a.iterations) || s.deadline.expired() {
+            break;
+        }
+        if s.converged() {
             a.converged = true;
             return a;
         }
         a.iterations += 1;
-        let eig = w.jwjt().symmetric_eigen();
+        s.deadline.charge(IkMethod::Nr.step_units(s.n));
+        let eig = s.jwjt().symmetric_eigen();
         let top = eig.eigenvalues.iter().fold(0.0_f64, |m, v| m.max(*v));
-        let e = Vector6::from(w.e);
+        let e = Vector6::from(s.now.error);
         let mut y = Vector6::zeros();
         let mut dropped = false;
         for i in 0..6 {
@@ -425,72 +540,77 @@ fn nr(w: &mut Work, q: &mut [f64], trial: &mut [f64], mut budget: Budget) -> Att
                 dropped = true;
             }
         }
-        w.back(&y);
-        let longest = w.dq.iter().fold(0.0_f64, |m, d| m.max(d.abs()));
-        let s = if longest > 1.0 { 1.0 / longest } else { 1.0 };
+        s.set_step(&y);
+        let longest = s.step.iter().fold(0.0_f64, |m, d| m.max(d.abs()));
+        let length = if longest > 1.0 { 1.0 / longest } else { 1.0 };
         if dropped || longest > 1.0 {
             a.damped += 1;
         }
-        match backtrack(w, q, trial, cost, s, 10) {
+        match backtrack(s, q, trial, cost, length, 10) {
             Some(c) => cost = c,
             None => break,
         }
     }
-    a.converged = w.converged();
+    a.converged = s.converged();
     a
 }
 
-/// Takes the step `q + s dq` (dq in `w.dq`), halving `s` up to `tries` times until the cost falls
-/// below `cost`; returns the new cost, or `None` (q and `w` unchanged) if no step lowered it.
-fn backtrack(w: &mut Work, q: &mut [f64], trial: &mut [f64], cost: f64, mut s: f64, tries: usize) -> Option<f64> {
-    w.save();
+/// Takes the step `q + length step` (`step` in `s.step`), halving `length` up to `tries` times
+/// until the cost falls below `cost`; returns the new cost, or `None` (q and `s` unchanged) if no
+/// step lowered it or the time budget ran out first.
+fn backtrack(s: &mut Solver, q: &mut [f64], trial: &mut [f64], cost: f64, mut length: f64, tries: usize) -> Option<f64> {
+    s.save();
     for _ in 0..tries {
-        w.step(q, s, trial);
-        let new_cost = w.eval(trial);
+        s.trial_point(q, length, trial);
+        let new_cost = s.evaluate(trial);
         if new_cost < cost {
             q.copy_from_slice(trial);
             return Some(new_cost);
         }
-        w.restore(cost);
-        s *= 0.5;
+        s.restore(cost);
+        if s.deadline.expired() {
+            return None;
+        }
+        length *= 0.5;
     }
     None
 }
 
-fn jt(w: &mut Work, q: &mut [f64], trial: &mut [f64], max_it: usize) -> Attempt {
-    let mut cost = w.eval(q);
+fn jt(s: &mut Solver, q: &mut [f64], trial: &mut [f64], max_iterations: usize) -> Attempt {
+    let mut cost = s.evaluate(q);
     let mut a = Attempt::default();
-    while a.iterations < max_it {
-        if w.converged() {
+    while a.iterations < max_iterations && !s.deadline.expired() {
+        if s.converged() {
             a.converged = true;
             return a;
         }
         a.iterations += 1;
-        let e = Vector6::from(w.e);
-        let jje = w.jwjt() * e;
+        s.deadline.charge(IkMethod::Jt.step_units(s.n));
+        let e = Vector6::from(s.now.error);
+        let jje = s.jwjt() * e;
         let den = jje.norm_squared();
         if den < 1e-300 {
             break;
         }
-        w.back(&e);
-        match backtrack(w, q, trial, cost, e.dot(&jje) / den, 6) {
+        s.set_step(&e);
+        match backtrack(s, q, trial, cost, e.dot(&jje) / den, 6) {
             Some(c) => cost = c,
             None => break,
         }
     }
-    a.converged = w.converged();
+    a.converged = s.converged();
     a
 }
 
-fn ccd(w: &mut Work, q: &mut [f64], _trial: &mut [f64], max_it: usize) -> Attempt {
-    let n = w.n;
+fn ccd(s: &mut Solver, q: &mut [f64], max_iterations: usize) -> Attempt {
+    let n = s.n;
     let mut a = Attempt::default();
-    let wp = if w.mask[..3].iter().any(|m| *m != 0.0) { 1.0 } else { 0.0 };
-    let wo = if w.mask[3..].iter().any(|m| *m != 0.0) { 1.0 } else { 0.0 };
+    let position_weight = if s.mask[..3].iter().any(|m| *m != 0.0) { 1.0 } else { 0.0 };
+    let orientation_weight = if s.mask[3..].iter().any(|m| *m != 0.0) { 1.0 } else { 0.0 };
     let mut previous = f64::INFINITY;
-    while a.iterations < max_it {
-        let cost = w.eval(q);
-        if w.converged() {
+    while a.iterations < max_iterations {
+        let cost = s.evaluate(q);
+        if s.converged() {
             a.converged = true;
             return a;
         }
@@ -499,12 +619,16 @@ fn ccd(w: &mut Work, q: &mut [f64], _trial: &mut [f64], max_it: usize) -> Attemp
         if !(cost < previous) && a.iterations > 0 {
             break;
         }
+        if s.deadline.expired() {
+            break;
+        }
         previous = cost;
         a.iterations += 1;
-        // joint axes at q: origin in dq-free scratch (saved_j), reusing the Jacobian buffer layout
-        let mut m = affine_from(&w.robot.base);
-        let axes = &mut w.saved_j;
-        w.robot.chain_joints_into(
+        s.deadline.charge(IkMethod::Ccd.step_units(n));
+        // joint axes at q: origin and direction of each
+        let mut m = affine_from(&s.robot.base);
+        let axes = &mut s.axes;
+        s.robot.chain_joints_into(
             q,
             n,
             &mut m,
@@ -514,16 +638,17 @@ fn ccd(w: &mut Work, q: &mut [f64], _trial: &mut [f64], max_it: usize) -> Attemp
             },
             |_, _| {},
         );
-        let mut p = Vector3::new(w.t[12], w.t[13], w.t[14]);
-        let mut r = Matrix3::new(w.t[0], w.t[4], w.t[8], w.t[1], w.t[5], w.t[9], w.t[2], w.t[6], w.t[10]);
+        let t = &s.now.pose;
+        let mut p = Vector3::new(t[12], t[13], t[14]);
+        let mut r = Matrix3::new(t[0], t[4], t[8], t[1], t[5], t[9], t[2], t[6], t[10]);
         for i in (0..n).rev() {
             let o = Vector3::new(axes[6 * i], axes[6 * i + 1], axes[6 * i + 2]);
             let z = Vector3::new(axes[6 * i + 3], axes[6 * i + 4], axes[6 * i + 5]);
             let old = q[i];
-            if w.robot.links[i].joint == Joint::Prismatic {
-                q[i] += wp * z.dot(&(w.pt - p));
-                if w.limits {
-                    limit_joint(&w.robot.links[i], &mut q[i]);
+            if s.robot.links[i].joint == Joint::Prismatic {
+                q[i] += position_weight * z.dot(&(s.target_position - p));
+                if s.limits {
+                    limit_joint(&s.robot.links[i], &mut q[i]);
                 }
                 p += z * (q[i] - old);
                 continue;
@@ -535,21 +660,21 @@ fn ccd(w: &mut Work, q: &mut [f64], _trial: &mut [f64], max_it: usize) -> Attemp
                 ca += weight * uu.dot(&vv);
                 sb += weight * z.dot(&vv.cross(&uu));
             };
-            add(w.pt - o, p - o, wp);
+            add(s.target_position - o, p - o, position_weight);
             for c in 0..3 {
-                add(w.rt.column(c).into_owned(), r.column(c).into_owned(), wo);
+                add(s.target_rotation.column(c).into_owned(), r.column(c).into_owned(), orientation_weight);
             }
             q[i] += sb.atan2(ca);
-            if w.limits {
-                limit_joint(&w.robot.links[i], &mut q[i]);
+            if s.limits {
+                limit_joint(&s.robot.links[i], &mut q[i]);
             }
             let turn = super::geometry::rot(&z, q[i] - old);
             p = o + turn * (p - o);
             r = turn * r;
         }
     }
-    w.eval(q);
-    a.converged = w.converged();
+    s.evaluate(q);
+    a.converged = s.converged();
     a
 }
 
@@ -580,46 +705,21 @@ fn random_q(robot: &Robot, reference: &[f64], rng: &mut SplitMix64, q: &mut [f64
     }
 }
 
-/// Milliseconds since the solve began (`Instant` natively; it panics on wasm32, where
-/// `Date.now()` serves).
-struct Clock {
-    #[cfg(not(target_arch = "wasm32"))]
-    start: std::time::Instant,
-    #[cfg(target_arch = "wasm32")]
-    start: f64,
-}
-
-impl Clock {
-    fn new() -> Clock {
-        #[cfg(not(target_arch = "wasm32"))]
-        return Clock { start: std::time::Instant::now() };
-        #[cfg(target_arch = "wasm32")]
-        return Clock { start: js_sys::Date::now() };
-    }
-
-    fn elapsed_ms(&self) -> f64 {
-        #[cfg(not(target_arch = "wasm32"))]
-        return self.start.elapsed().as_secs_f64() * 1e3;
-        #[cfg(target_arch = "wasm32")]
-        return js_sys::Date::now() - self.start;
-    }
-}
-
-fn run(method: IkMethod, w: &mut Work, q: &mut [f64], trial: &mut [f64], max_it: usize, extend: bool) -> Attempt {
+fn run(method: IkMethod, s: &mut Solver, q: &mut [f64], trial: &mut [f64], max_iterations: usize, extend: bool) -> Attempt {
     match method {
-        IkMethod::Lm => lm(w, q, trial, Budget::new(max_it, extend)),
-        IkMethod::Nr => nr(w, q, trial, Budget::new(max_it, extend)),
-        IkMethod::Jt => jt(w, q, trial, max_it),
-        IkMethod::Ccd => ccd(w, q, trial, max_it),
+        IkMethod::Lm => lm(s, q, trial, IterationCap::new(max_iterations, extend)),
+        IkMethod::Nr => nr(s, q, trial, IterationCap::new(max_iterations, extend)),
+        IkMethod::Jt => jt(s, q, trial, max_iterations),
+        IkMethod::Ccd => ccd(s, q, max_iterations),
     }
 }
 
 /// A few undamped Levenberg-Marquardt steps (no limits) to bring a nearly exact closed-form
 /// solution to full accuracy.
 pub(crate) fn polish(robot: &Robot, q: &mut [f64], target: &Matrix4<f64>, mask: &[f64; 6]) {
-    let mut w = Work::new(robot, target, *mask, None, 1e-14, false);
+    let mut s = Solver::new(robot, target, *mask, None, 1e-14, false, Deadline::start(None));
     let mut trial = q.to_vec();
-    lm(&mut w, q, &mut trial, Budget::new(8, false));
+    lm(&mut s, q, &mut trial, IterationCap::new(8, false));
 }
 
 fn fmt_limit_violation(robot: &Robot, q: &[f64]) -> String {
@@ -638,30 +738,32 @@ fn fmt_limit_violation(robot: &Robot, q: &[f64]) -> String {
 
 /// The solver behind [`Robot::ikine`] (options already validated).
 pub(crate) fn solve(robot: &Robot, target: &Matrix4<f64>, opt: &IkOptions) -> IkReport {
+    let budget = opt.time_budget_ms.zip(opt.clock).map(|(ms, clock)| TimeBudget { ms, clock });
+    let deadline = Deadline::start(budget);
     let n = robot.dof();
     let binary_mask = opt.mask.map(|m| if m != 0.0 { 1.0 } else { 0.0 });
     let reference = opt.q0.clone().unwrap_or_else(|| default_reference(robot));
-    let report = |q: Vec<f64>, success: bool, iterations: usize, restarts: usize, reason: String| {
+    let report = |q: Vec<f64>, status: IkStatus, iterations: usize, restarts: usize, reason: String| {
+        let success = status == IkStatus::Reached;
         let residual = residual_of(robot, &q, target, &binary_mask);
         let branch = if success { branch_of(robot, &q) } else { None };
-        IkReport { q, success, iterations, restarts, residual, reason, method: opt.method, branch }
+        IkReport { q, success, status, iterations, restarts, residual, reason, method: opt.method, branch }
     };
-    let pt = Vector3::new(target[(0, 3)], target[(1, 3)], target[(2, 3)]);
+    let target_position = Vector3::new(target[(0, 3)], target[(1, 3)], target[(2, 3)]);
     if opt.mask[..3].iter().all(|m| *m != 0.0) {
-        let (dist, most) = reach(robot, &pt);
+        let (dist, most) = reach(robot, &target_position);
         if dist > most * (1.0 + 1e-9) + opt.tolerance {
             return report(
                 reference.clone(),
-                false,
+                IkStatus::Unreachable,
                 0,
                 0,
                 format!("target is {dist:.3} m from the shoulder (joint 1's axis); the links reach at most {most:.3} m from there, so it is out of reach"),
             );
         }
     }
-    let max_it = opt.max_iterations.unwrap_or(opt.method.default_iterations());
-    let mut w = Work::new(robot, target, opt.mask, opt.weights.as_deref(), opt.tolerance, true);
-    let clock = Clock::new();
+    let max_iterations = opt.max_iterations.unwrap_or(opt.method.default_iterations());
+    let mut s = Solver::new(robot, target, opt.mask, opt.weights.as_deref(), opt.tolerance, true, deadline);
     let mut rng = SplitMix64(opt.seed);
     let mut q = vec![0.0; n];
     let mut trial = vec![0.0; n];
@@ -669,7 +771,6 @@ pub(crate) fn solve(robot: &Robot, target: &Matrix4<f64>, opt: &IkOptions) -> Ik
     let mut out_of_limits: Option<Vec<f64>> = None;
     let mut best: (f64, Vec<f64>) = (f64::INFINITY, reference.clone());
     let (mut iterations, mut damped, mut attempts) = (0, 0, 0);
-    let mut timed_out = false;
     for attempt in 0..=opt.max_restarts {
         if attempt == 0 {
             q.copy_from_slice(&reference);
@@ -678,7 +779,7 @@ pub(crate) fn solve(robot: &Robot, target: &Matrix4<f64>, opt: &IkOptions) -> Ik
             random_q(robot, &reference, &mut rng, &mut q);
         }
         attempts += 1;
-        let a = run(opt.method, &mut w, &mut q, &mut trial, max_it, opt.max_iterations.is_none());
+        let a = run(opt.method, &mut s, &mut q, &mut trial, max_iterations, opt.max_iterations.is_none());
         iterations += a.iterations;
         damped += a.damped;
         if a.converged {
@@ -689,41 +790,220 @@ pub(crate) fn solve(robot: &Robot, target: &Matrix4<f64>, opt: &IkOptions) -> Ik
                 if damped > 0 {
                     reason.push_str(&format!("; {damped} near-singular steps were damped"));
                 }
-                return report(q, true, iterations, attempts - 1, reason);
+                return report(q, IkStatus::Reached, iterations, attempts - 1, reason);
             }
             if out_of_limits.is_none() {
                 out_of_limits = Some(q.clone());
             }
-        } else if w.cost < best.0 {
-            best = (w.cost, q.clone());
+        } else if s.cost < best.0 {
+            best = (s.cost, q.clone());
         }
-        if opt.time_budget_ms.is_some_and(|t| clock.elapsed_ms() > t) {
-            timed_out = true;
+        s.deadline.check_now();
+        if s.deadline.expired() {
             break;
         }
     }
     let restarts = attempts - 1;
-    let budget = if timed_out { format!(" (stopped by the time budget of {} ms)", opt.time_budget_ms.unwrap_or(0.0)) } else { String::new() };
+    let timed_out = s.deadline.expired();
+    let stopped = match s.deadline.budget_ms() {
+        Some(ms) if timed_out => format!(" (stopped by the time budget of {ms} ms after {iterations} iterations)"),
+        _ => String::new(),
+    };
     if let Some(q) = out_of_limits {
         let why = fmt_limit_violation(robot, &q);
-        return report(
-            q,
-            false,
-            iterations,
-            restarts,
-            format!("the pose is reachable only beyond joint limits in {attempts} attempts{budget}: {why}; no solution within limits was found"),
-        );
+        let status = if timed_out { IkStatus::TimeBudgetExhausted } else { IkStatus::OutsideLimits };
+        return report(q, status, iterations, restarts, format!("the pose is reachable only beyond joint limits in {attempts} attempts{stopped}: {why}; no solution within limits was found"));
     }
     let task = opt.mask.iter().filter(|m| **m != 0.0).count();
     let res = residual_of(robot, &best.1, target, &binary_mask);
-    let mut reason = format!(
-        "did not reach the target within tolerance {:.0e} in {attempts} attempts, {iterations} iterations{budget} (closest: position error {:.2e}, orientation error {:.2e} rad); the target may be outside the workspace or need joints beyond their limits",
-        opt.tolerance, res.position, res.orientation
-    );
+    let mut reason = if timed_out {
+        format!(
+            "did not reach the target within tolerance {:.0e}: stopped by the time budget of {} ms after {attempts} attempts, {iterations} iterations (closest: position error {:.2e}, orientation error {:.2e} rad); a larger timeBudgetMs may reach it",
+            opt.tolerance,
+            s.deadline.budget_ms().unwrap_or(0.0),
+            res.position,
+            res.orientation
+        )
+    } else {
+        format!(
+            "did not reach the target within tolerance {:.0e} in {attempts} attempts, {iterations} iterations (closest: position error {:.2e}, orientation error {:.2e} rad); the target may be outside the workspace or need joints beyond their limits",
+            opt.tolerance, res.position, res.orientation
+        )
+    };
     if n < task {
         reason.push_str(&format!(
             "; the arm has {n} joints but the task has {task} components, so most such targets are out of reach: pass a mask, e.g. [1, 1, 1, 0, 0, 0] for position only or [1, 1, 0, 0, 0, 1] for planar x, y, phi"
         ));
     }
-    report(best.1, false, iterations, restarts, reason)
+    let status = if timed_out { IkStatus::TimeBudgetExhausted } else { IkStatus::AttemptsExhausted };
+    report(best.1, status, iterations, restarts, reason)
+}
+
+#[cfg(all(test, not(target_arch = "wasm32")))]
+mod tests {
+    use super::*;
+    use crate::chain::presets::preset;
+    use crate::chain::Convention;
+    use crate::limits::MAX_JOINTS;
+    use std::time::Instant;
+
+    const METHODS: [IkMethod; 4] = [IkMethod::Lm, IkMethod::Nr, IkMethod::Jt, IkMethod::Ccd];
+
+    /// A target inside the Puma's bounding sphere that it cannot reach: every attempt fails.
+    fn puma_and_a_target_it_cannot_reach() -> (Robot, Matrix4<f64>) {
+        let r = preset("puma560").unwrap();
+        let mut t = r.fkine(&[0.0; 6]).unwrap();
+        t[(0, 3)] = 0.95;
+        t[(2, 3)] = 0.67;
+        (r, t)
+    }
+
+    /// The largest robot accepted: a 1000-joint snake, every iteration ~35-110 us.
+    fn snake(n: usize) -> Robot {
+        let links = (0..n).map(|i| Link::revolute(1.0 / n as f64, if i % 2 == 0 { 1.5 } else { -1.5 }, 0.0, 0.0).with_qlim(-2.0, 2.0)).collect();
+        Robot::new("snake", Convention::Standard, links, Matrix4::identity(), Matrix4::identity()).unwrap()
+    }
+
+    /// Solves with a 5 ms budget and iteration counts that would take hours; checks that the call
+    /// returns within the budget (design target 5 ms more; 50 ms more asserted, for loaded test
+    /// machines) and says why it stopped.
+    fn stops_within_budget(r: &Robot, t: &Matrix4<f64>, method: IkMethod, tolerance: f64) {
+        let o = IkOptions { method, max_iterations: Some(1 << 40), max_restarts: 1 << 40, time_budget_ms: Some(5.0), tolerance, ..Default::default() };
+        let start = Instant::now();
+        let rep = r.ikine(t, &o).unwrap();
+        let ms = start.elapsed().as_secs_f64() * 1e3;
+        assert!(ms < 55.0, "{method:?} on {} joints took {ms:.1} ms for a 5 ms budget", r.dof());
+        assert!(!rep.success && rep.status == IkStatus::TimeBudgetExhausted, "{method:?}: {:?} {}", rep.status, rep.reason);
+        assert!(rep.reason.contains("stopped by the time budget of 5 ms after"), "{}", rep.reason);
+        assert!(rep.q.iter().all(|v| v.is_finite()));
+    }
+
+    #[test]
+    fn a_5_ms_budget_stops_every_method_on_a_6_joint_arm_within_the_budget() {
+        let (r, t) = puma_and_a_target_it_cannot_reach();
+        for m in METHODS {
+            stops_within_budget(&r, &t, m, 1e-10);
+        }
+    }
+
+    #[test]
+    fn a_5_ms_budget_stops_every_method_inside_the_long_iterations_of_the_largest_robot() {
+        let r = snake(MAX_JOINTS);
+        let t = r.fkine(&vec![0.3; MAX_JOINTS]).unwrap();
+        // a tolerance no iterate meets, so that only the budget ends the search
+        for m in METHODS {
+            stops_within_budget(&r, &t, m, 1e-300);
+        }
+    }
+
+    thread_local! {
+        static READINGS: std::cell::Cell<u32> = const { std::cell::Cell::new(0) };
+    }
+
+    /// A clock at 0 for its first reading (the start of the budget) and far later afterwards.
+    fn expires_after_the_first_reading() -> f64 {
+        READINGS.with(|r| {
+            r.set(r.get() + 1);
+            if r.get() == 1 {
+                0.0
+            } else {
+                1e12
+            }
+        })
+    }
+
+    #[test]
+    fn one_attempt_is_cut_short_inside_its_iterations_after_check_every_units_of_work() {
+        // one attempt of jt (a first-order method, which creeps for thousands of iterations)
+        // whose first reading after the start finds the budget spent: it must stop after about
+        // CHECK_EVERY units of work, not at the end of its 100 000 iterations
+        let r = snake(50);
+        let t = r.fkine(&[0.3; 50]).unwrap();
+        READINGS.with(|r| r.set(0));
+        let o = IkOptions {
+            method: IkMethod::Jt,
+            max_iterations: Some(100_000),
+            max_restarts: 0,
+            time_budget_ms: Some(5.0),
+            clock: Some(Clock::new(expires_after_the_first_reading)),
+            tolerance: 1e-300,
+            ..Default::default()
+        };
+        let rep = r.ikine(&t, &o).unwrap();
+        let per_iteration = IkMethod::Jt.iteration_units(50) as usize;
+        assert!(rep.iterations <= crate::clock::CHECK_EVERY / per_iteration + 1, "{} iterations", rep.iterations);
+        assert_eq!(rep.status, IkStatus::TimeBudgetExhausted, "{}", rep.reason);
+        let unbudgeted = r.ikine(&t, &IkOptions { clock: None, time_budget_ms: None, ..o }).unwrap();
+        assert!(unbudgeted.iterations > 10 * rep.iterations, "{} iterations without a budget", unbudgeted.iterations);
+        assert_eq!(unbudgeted.status, IkStatus::AttemptsExhausted);
+    }
+
+    #[test]
+    fn a_budget_without_a_clock_is_refused_by_name() {
+        let (r, t) = puma_and_a_target_it_cannot_reach();
+        let e = r.ikine(&t, &IkOptions { time_budget_ms: Some(5.0), clock: None, ..Default::default() }).unwrap_err();
+        assert_eq!(e.arg, "options.timeBudgetMs");
+    }
+
+    #[test]
+    fn planned_work_beyond_the_limit_is_refused_unless_a_time_budget_bounds_it() {
+        let (r, t) = puma_and_a_target_it_cannot_reach();
+        // the defaults pass on every method
+        for m in METHODS {
+            assert!(IkOptions { method: m, ..Default::default() }.validate(&r).is_ok(), "{m:?}");
+        }
+        let huge = IkOptions { max_iterations: Some(usize::MAX), max_restarts: usize::MAX, ..Default::default() };
+        let e = r.ikine(&t, &huge).unwrap_err();
+        assert_eq!(e.arg, "options.maxIterations");
+        assert!(e.message.contains("at most 5e7") && e.message.contains("timeBudgetMs"), "{e}");
+        let e = r.ikine(&t, &IkOptions { max_restarts: 10_000_000, ..Default::default() }).unwrap_err();
+        assert_eq!(e.arg, "options.maxRestarts", "{e}");
+        // the defaults of jt on the largest robot plan seconds: refused, with the way out
+        let big = snake(MAX_JOINTS);
+        let e = IkOptions { method: IkMethod::Jt, ..Default::default() }.validate(&big).unwrap_err();
+        assert!(e.message.contains("the jt default"), "{e}");
+        assert!(IkOptions { method: IkMethod::Jt, time_budget_ms: Some(100.0), ..Default::default() }.validate(&big).is_ok());
+        // the lm defaults pass on it, the nr ones up to ~550 joints
+        assert!(IkOptions::default().validate(&big).is_ok());
+        assert!(IkOptions { method: IkMethod::Nr, ..Default::default() }.validate(&snake(500)).is_ok());
+    }
+
+    #[test]
+    fn the_status_names_how_each_solve_ended() {
+        let (r, t) = puma_and_a_target_it_cannot_reach();
+        let rep = r.ikine(&t, &IkOptions { max_restarts: 3, ..Default::default() }).unwrap();
+        assert_eq!((rep.success, rep.status), (false, IkStatus::AttemptsExhausted));
+        let mut far = t;
+        far[(0, 3)] = 5.0;
+        assert_eq!(r.ikine(&far, &IkOptions::default()).unwrap().status, IkStatus::Unreachable);
+        let good = r.fkine(&[0.1, 0.2, 0.3, 0.4, 0.5, 0.6]).unwrap();
+        let rep = r.ikine(&good, &IkOptions::default()).unwrap();
+        assert!(rep.success && rep.status == IkStatus::Reached);
+        // a planar 2R elbow that may only bend one way, asked for the other branch's full pose
+        let p = preset("planar2").unwrap();
+        let p = Robot::new("2R", p.convention, vec![p.links[0].clone().with_qlim(-PI, PI), p.links[1].clone().with_qlim(0.0, 2.5)], p.base, p.tool).unwrap();
+        let t = p.fkine(&[0.2, -0.9]).unwrap();
+        let rep = p.ikine(&t, &IkOptions { mask: [1.0, 1.0, 0.0, 0.0, 0.0, 1.0], ..Default::default() }).unwrap();
+        assert!(!rep.success && matches!(rep.status, IkStatus::OutsideLimits | IkStatus::AttemptsExhausted), "{:?}", rep.status);
+        assert_eq!(IkStatus::OutsideLimits.as_str(), "outsideLimits");
+    }
+
+    #[test]
+    fn the_iteration_cap_extends_only_while_the_error_falls_tenfold_per_5_iterations() {
+        let mut cap = IterationCap::new(10, true);
+        for i in 0..10 {
+            cap.observe(i, 1.0);
+            assert!(cap.allows(i));
+        }
+        // at 5 iterations the mark was 1.0; at 10 the cost must be below 1e-2
+        cap.observe(10, 1e-3);
+        assert!(cap.allows(10));
+        cap.observe(15, 1e-4);
+        assert!(!cap.allows(15), "fell only tenfold in cost, not a hundredfold");
+        let mut nan = IterationCap::new(10, true);
+        nan.observe(5, 1.0);
+        nan.observe(10, f64::NAN);
+        assert!(!nan.allows(10));
+        assert!(!IterationCap::new(10, false).allows(10));
+    }
 }
