@@ -11,6 +11,9 @@
 use crate::chain::link::{Convention, Joint, Link};
 use crate::chain::robot::Robot;
 use crate::error::{Error, Result};
+#[cfg(doc)]
+use crate::limits::MAX_JOINTS;
+use crate::limits::MAX_DESCRIPTION_BYTES;
 use nalgebra::Matrix4;
 use serde_json::{json, Map, Value};
 
@@ -102,7 +105,8 @@ fn link_from_value(v: &Value) -> Result<Link> {
 }
 
 impl Robot {
-    /// Reads a description; every error names the field (`links[2].joint`, `base[1]`, ...).
+    /// Reads a description; every error names the field (`links[2].joint`, `base[1]`, ...). At
+    /// most [`MAX_JOINTS`] links, refused before any link is read.
     pub fn from_value(v: &Value) -> Result<Robot> {
         let o = v.as_object().ok_or_else(|| Error::new("description", format!("must be an object with name, convention and links, got {}", kind(v))))?;
         for key in o.keys() {
@@ -123,6 +127,8 @@ impl Robot {
         };
         let links_v = o.get("links").ok_or_else(|| Error::new("links", "missing: a robot needs an array of links"))?;
         let arr = links_v.as_array().ok_or_else(|| Error::new("links", format!("must be an array of links, got {}", kind(links_v))))?;
+        // before any link is read
+        crate::limits::check_joints(arr.len())?;
         let links = arr.iter().enumerate().map(|(i, l)| link_from_value(l).map_err(|e| e.within(&format!("links[{i}]")))).collect::<Result<Vec<_>>>()?;
         let mat = |k: &str| -> Result<Matrix4<f64>> {
             match o.get(k) {
@@ -145,8 +151,12 @@ impl Robot {
         Ok(robot)
     }
 
-    /// Parses a JSON text description (see [`Robot::from_value`]).
+    /// Parses a JSON text description (see [`Robot::from_value`]) of at most
+    /// [`MAX_DESCRIPTION_BYTES`] bytes, refused before parsing.
     pub fn from_json(text: &str) -> Result<Robot> {
+        if text.len() > MAX_DESCRIPTION_BYTES {
+            return Err(Error::new("description", format!("is {} bytes of JSON; at most {MAX_DESCRIPTION_BYTES}", text.len())));
+        }
         let v: Value = serde_json::from_str(text).map_err(|e| Error::new("description", format!("not valid JSON: {e}")))?;
         Robot::from_value(&v)
     }
@@ -221,5 +231,20 @@ mod tests {
             let e = Robot::from_json(text).unwrap_err();
             assert_eq!(e.arg, arg, "{text}: {e}");
         }
+    }
+
+    #[test]
+    fn descriptions_beyond_the_size_limits_are_refused_before_their_links_are_read() {
+        use crate::limits::{MAX_DESCRIPTION_BYTES, MAX_JOINTS};
+        // the links are not even valid: the count is refused first
+        let links: Vec<Value> = (0..=MAX_JOINTS).map(|_| json!({"joint": "X"})).collect();
+        let e = Robot::from_value(&json!({"convention": "standard", "links": links})).unwrap_err();
+        assert_eq!(e.to_string(), "links: has 1001 links; at most 1000");
+        let ok: Vec<Value> = (0..MAX_JOINTS).map(|_| json!({"a": 0.001})).collect();
+        assert_eq!(Robot::from_value(&json!({"convention": "standard", "links": ok})).unwrap().dof(), MAX_JOINTS);
+        let text = format!("{{\"convention\":\"standard\",\"links\":[{{}}],\"name\":\"{}\"}}", "x".repeat(MAX_DESCRIPTION_BYTES));
+        let e = Robot::from_json(&text).unwrap_err();
+        assert_eq!(e.arg, "description");
+        assert!(e.message.contains("at most 4194304"), "{e}");
     }
 }

@@ -2,6 +2,8 @@
 
 use crate::chain::link::{Convention, Joint, Link};
 use crate::error::{check_len, Error, Result};
+#[cfg(doc)]
+use crate::limits::MAX_JOINTS;
 use crate::transform::check_rigid;
 use nalgebra::Matrix4;
 
@@ -41,11 +43,12 @@ struct FastLink {
 
 impl Robot {
     /// Builds a robot, checking every link, base and tool; errors name the field
-    /// (`links[2].qlim`, `base`, ...).
+    /// (`links[2].qlim`, `base`, ...). At most [`MAX_JOINTS`] links.
     pub fn new(name: &str, convention: Convention, links: Vec<Link>, base: Matrix4<f64>, tool: Matrix4<f64>) -> Result<Self> {
         if links.is_empty() {
             return Err(Error::new("links", "a robot needs at least one link"));
         }
+        crate::limits::check_joints(links.len())?;
         for (i, l) in links.iter().enumerate() {
             l.validate().map_err(|e| e.within(&format!("links[{i}]")))?;
         }
@@ -285,5 +288,12 @@ mod tests {
         bad[(0, 0)] = 3.0;
         assert_eq!(Robot::new("x", Convention::Standard, vec![Link::revolute(0., 0., 0., 0.)], bad, Matrix4::identity()).unwrap_err().arg, "base");
         assert!(Robot::new("x", Convention::Standard, vec![], Matrix4::identity(), Matrix4::identity()).is_err());
+    }
+
+    #[test]
+    fn more_than_max_joints_links_are_refused_by_name() {
+        let links = vec![Link::revolute(0.001, 0.0, 0.0, 0.0); crate::limits::MAX_JOINTS + 1];
+        let e = Robot::new("long", Convention::Standard, links, Matrix4::identity(), Matrix4::identity()).unwrap_err();
+        assert_eq!(e.to_string(), "links: has 1001 links; at most 1000");
     }
 }

@@ -5,6 +5,7 @@
 //! [`FrameTree::advance`] the clock.
 
 use crate::error::{Error, Result};
+use crate::limits::MAX_FRAMES;
 use crate::transform::exp_se3;
 use nalgebra::{Isometry3, Point3, Vector3, Vector6};
 
@@ -61,8 +62,12 @@ impl FrameTree {
     }
 
     /// Adds frame `name` under `parent` with `parent_T_name = transform`. Names are unique and
-    /// non-empty; the parent must exist (so the tree can never hold a cycle).
+    /// non-empty; the parent must exist (so the tree can never hold a cycle). A tree holds at
+    /// most [`MAX_FRAMES`] frames, the world included.
     pub fn add_frame(&mut self, name: &str, parent: &str, transform: Isometry3<f64>) -> Result<()> {
+        if self.frames.len() >= MAX_FRAMES {
+            return Err(Error::new("name", format!("cannot be added: the tree has {} frames; at most {MAX_FRAMES}", self.frames.len())));
+        }
         if name.is_empty() {
             return Err(Error::new("name", "a frame needs a non-empty name"));
         }
@@ -241,5 +246,15 @@ mod tests {
         // the circle of radius v / w = 2 about (0, 2): after 2 s the heading is 1 rad
         let p = t.transform_point("car", "world", &Point3::origin()).unwrap();
         assert!((p.x - 2.0 * 1f64.sin()).abs() < 1e-12 && (p.y - 2.0 * (1.0 - 1f64.cos())).abs() < 1e-12, "{p}");
+    }
+
+    #[test]
+    fn a_tree_holds_at_most_max_frames() {
+        let mut t = FrameTree::new();
+        for i in 1..crate::limits::MAX_FRAMES {
+            t.add_frame(&format!("f{i}"), WORLD, Isometry3::identity()).unwrap();
+        }
+        let e = t.add_frame("one more", WORLD, Isometry3::identity()).unwrap_err();
+        assert!(e.message.contains("at most 10000"), "{e}");
     }
 }

@@ -14,9 +14,9 @@ use std::cmp::Ordering;
 /// coefficient this close to 0, 1 or -1 is snapped to it (cos(pi/2) is 6e-17 in floating point).
 pub const COEFFICIENT_TOLERANCE: f64 = 1e-12;
 
-/// The most joints a symbolic chain may have (angles are fixed-size arrays, so factors are
-/// `Copy` and cheap to compare).
-pub const MAX_JOINTS: usize = 16;
+/// The most joints a symbolic chain may have: [`crate::limits::MAX_SYMBOLIC_JOINTS`] (angles
+/// are fixed-size arrays, so factors are `Copy` and cheap to compare).
+pub const MAX_JOINTS: usize = crate::limits::MAX_SYMBOLIC_JOINTS;
 
 /// A signed sum of joint angles `sum_j n_j theta_j`: `self.0[j - 1]` is the multiple `n_j` of
 /// joint j (1-based). Kept with a positive first multiple (cos is even, sin odd), so `c_{A}` and

@@ -28,8 +28,9 @@ use crate::chain::{Convention, Joint, Robot};
 use crate::error::Result;
 use nalgebra::Matrix4;
 
-/// The most terms one entry of an intermediate `0T_k` may have (see [`symbolic_fkine`]).
-pub const MAX_TERMS: usize = 100;
+/// The most terms one entry of an intermediate `0T_k` may have (see [`symbolic_fkine`]):
+/// [`crate::limits::MAX_SYMBOLIC_TERMS`].
+pub const MAX_TERMS: usize = crate::limits::MAX_SYMBOLIC_TERMS;
 
 /// A 4x4 matrix of expressions, as rows.
 pub type SymbolicMatrix = [[Expr; 4]; 4];

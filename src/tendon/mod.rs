@@ -21,6 +21,7 @@
 //! gives zero joint torque `B^T f = 0` (Tsai's condition).
 
 use crate::error::{Error, Result};
+use crate::limits::{check_count, MAX_TENDONS, MAX_TENDON_JOINTS};
 use nalgebra::DMatrix;
 use serde_json::Value;
 
@@ -62,15 +63,18 @@ fn number(v: &Value, arg: &str) -> Result<f64> {
 
 impl Routing {
     /// Checks shapes, radii (finite, >= 0, the driving pulley on joint 1 positive) and signs
-    /// (+1 or -1 where a tendon passes). Errors name the entry: `routing[1].radii[0]`.
+    /// (+1 or -1 where a tendon passes). Errors name the entry: `routing[1].radii[0]`. At most
+    /// [`MAX_TENDONS`] tendons over [`MAX_TENDON_JOINTS`] joints.
     pub fn new(radii: Vec<Vec<f64>>, signs: Vec<Vec<i8>>) -> Result<Routing> {
         if radii.is_empty() {
             return Err(Error::new("routing", "needs at least one tendon"));
         }
+        check_count("routing", "tendons", radii.len(), MAX_TENDONS)?;
         let n = radii[0].len();
         if n == 0 {
             return Err(Error::new("routing[0].radii", "needs one radius per joint (at least one joint)"));
         }
+        check_count("routing[0].radii", "radii (joints)", n, MAX_TENDON_JOINTS)?;
         if signs.len() != radii.len() {
             return Err(Error::new("routing", format!("{} tendons have radii but {} have signs", radii.len(), signs.len())));
         }
@@ -103,9 +107,15 @@ impl Routing {
             Value::Object(o) => o.get("tendons").and_then(|t| t.as_array()).ok_or_else(|| Error::new("routing", "must be an array of tendons [{ radii, signs }] or { tendons: [...] }"))?,
             _ => return Err(Error::new("routing", "must be an array of tendons [{ radii: [r1, ..., rn], signs: [+1 or -1, ...] }]")),
         };
+        // sizes before any entry is read
+        check_count("routing", "tendons", list.len(), MAX_TENDONS)?;
         let (mut radii, mut signs) = (Vec::new(), Vec::new());
         for (k, t) in list.iter().enumerate() {
-            let get = |key: &str| t.get(key).and_then(|x| x.as_array()).ok_or_else(|| Error::new(format!("routing[{k}].{key}"), "missing: an array with one number per joint"));
+            let get = |key: &str| {
+                let a = t.get(key).and_then(|x| x.as_array()).ok_or_else(|| Error::new(format!("routing[{k}].{key}"), "missing: an array with one number per joint"))?;
+                check_count(&format!("routing[{k}].{key}"), &format!("{key} (joints)"), a.len(), MAX_TENDON_JOINTS)?;
+                Ok::<_, Error>(a)
+            };
             let r = get("radii")?.iter().enumerate().map(|(i, x)| number(x, &format!("routing[{k}].radii[{i}]"))).collect::<Result<Vec<_>>>()?;
             let s = get("signs")?
                 .iter()
@@ -326,5 +336,17 @@ mod tests {
         assert_eq!(Routing::from_value(&v).unwrap_err().arg, "routing[0].radii[1]");
         assert!(finger().map(&[1.0]).is_err());
         assert_eq!(finger().map(&[1e308, 1e308]).unwrap_err().arg, "q");
+    }
+
+    #[test]
+    fn routings_beyond_the_size_limits_are_refused_by_name() {
+        use crate::limits::{MAX_TENDONS, MAX_TENDON_JOINTS};
+        let tendon = |n: usize| serde_json::json!({"radii": vec![1.0; n], "signs": vec![1; n]});
+        let many: Vec<Value> = (0..=MAX_TENDONS).map(|_| tendon(1)).collect();
+        assert_eq!(Routing::from_value(&Value::Array(many)).unwrap_err().arg, "routing");
+        let wide = Routing::from_value(&serde_json::json!([tendon(MAX_TENDON_JOINTS + 1)])).unwrap_err();
+        assert_eq!(wide.arg, "routing[0].radii");
+        assert!(wide.message.contains("at most 256"), "{wide}");
+        assert_eq!(Routing::new(vec![vec![1.0; MAX_TENDON_JOINTS + 1]], vec![vec![1; MAX_TENDON_JOINTS + 1]]).unwrap_err().arg, "routing[0].radii");
     }
 }
