@@ -16,7 +16,10 @@
 //! images in the plane of the sphere centres; the lower one is the assembled robot, hanging below
 //! its elbows).
 
+use crate::clock::{Deadline, TimeBudget};
 use crate::error::{Error, Result};
+#[cfg(doc)]
+use crate::limits::MAX_WORKSPACE_SAMPLES;
 use nalgebra::{Matrix3, Rotation3, Vector3};
 use std::f64::consts::PI;
 
@@ -290,17 +293,31 @@ impl Delta {
 
     /// `count` reachable platform positions: motor angles drawn uniformly within the limits
     /// (reproducible from `seed`), kept where the robot assembles. Returns the points and, per
-    /// point, the smallest singularity measure (0 = singular; for colouring).
+    /// point, the smallest singularity measure (0 = singular; for colouring). At most
+    /// [`MAX_WORKSPACE_SAMPLES`] points.
     pub fn workspace(&self, count: usize, seed: u64) -> Result<(Vec<Vector3<f64>>, Vec<f64>)> {
-        if count > crate::workspace::MAX_SAMPLES {
-            return Err(Error::new("count", format!("{count} is more than the {} samples allowed", crate::workspace::MAX_SAMPLES)));
-        }
+        let w = self.sample(count, seed, Deadline::start(None))?;
+        Ok((w.points, w.measure))
+    }
+
+    /// [`Delta::workspace`] that stops when `budget` runs out, returning the points found so far
+    /// with `complete: false`.
+    pub fn workspace_within(&self, count: usize, seed: u64, budget: TimeBudget) -> Result<DeltaWorkspace> {
+        self.sample(count, seed, Deadline::start(Some(budget)))
+    }
+
+    fn sample(&self, count: usize, seed: u64, mut deadline: Deadline) -> Result<DeltaWorkspace> {
+        crate::workspace::check_sample_count(count, 3)?;
         let mut rng = crate::workspace::Rng::new(seed);
         let [lo, hi] = self.params.limits;
-        let (mut points, mut measure) = (Vec::with_capacity(count), Vec::with_capacity(count));
+        let mut w = DeltaWorkspace { points: Vec::with_capacity(count), measure: Vec::with_capacity(count), complete: true };
         // a cap on attempts so that a robot that rarely assembles still returns
         for _ in 0..count.saturating_mul(4) {
-            if points.len() == count {
+            if w.points.len() == count {
+                break;
+            }
+            if deadline.expired() {
+                w.complete = false;
                 break;
             }
             let theta = [rng.uniform(lo, hi), rng.uniform(lo, hi), rng.uniform(lo, hi)];
@@ -308,12 +325,27 @@ impl Delta {
             if let Some(k) = fk.chosen {
                 let p = fk.solutions[k];
                 let s = self.singularity(&p, &theta)?;
-                points.push(p);
-                measure.push(s.inverse.iter().copied().fold(s.direct, f64::min));
+                w.points.push(p);
+                w.measure.push(s.inverse.iter().copied().fold(s.direct, f64::min));
             }
+            deadline.charge(SAMPLE_UNITS);
         }
-        Ok((points, measure))
+        Ok(w)
     }
+}
+
+/// Work units (see [`crate::clock`]) of one workspace sample: ~0.3 us natively.
+const SAMPLE_UNITS: usize = 30;
+
+/// The result of [`Delta::workspace_within`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct DeltaWorkspace {
+    /// Platform positions.
+    pub points: Vec<Vector3<f64>>,
+    /// The smallest singularity measure at each (0 = singular).
+    pub measure: Vec<f64>,
+    /// False when the time budget ran out before `count` points were found.
+    pub complete: bool,
 }
 
 #[cfg(test)]
@@ -423,5 +455,18 @@ mod tests {
             let fd = (fa.solutions[fa.chosen.unwrap()] - fb.solutions[fb.chosen.unwrap()]) / (2.0 * h);
             assert!((fd - jac.column(k)).norm() < 1e-6, "{k}");
         }
+    }
+
+    #[cfg(not(target_arch = "wasm32"))]
+    #[test]
+    fn a_5_ms_budget_stops_the_workspace_sampler_within_the_budget() {
+        let d = Delta::new(DeltaParams::default()).unwrap();
+        let budget = TimeBudget::new(5.0, crate::clock::Clock::system().unwrap()).unwrap();
+        let start = std::time::Instant::now();
+        let w = d.workspace_within(crate::limits::MAX_WORKSPACE_SAMPLES, 1, budget).unwrap();
+        let ms = start.elapsed().as_secs_f64() * 1e3;
+        assert!(ms < 55.0 && !w.complete && !w.points.is_empty(), "{ms:.1} ms");
+        assert_eq!(d.workspace(10, 1).unwrap().0, w.points[..10].to_vec());
+        assert_eq!(d.workspace(crate::limits::MAX_WORKSPACE_SAMPLES + 1, 1).unwrap_err().arg, "count");
     }
 }

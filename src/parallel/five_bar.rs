@@ -10,6 +10,7 @@
 //! - assembly mode (forward kinematics) `sign cross(E_2 - E_1, P - E_1)`, default `+1`: P on the left
 //!   of E_1 -> E_2, i.e. above the elbows in the usual pose.
 
+use crate::clock::{Deadline, TimeBudget};
 use crate::error::{Error, Result};
 use crate::workspace::Grid2;
 use nalgebra::Vector2;
@@ -225,22 +226,43 @@ impl FiveBar {
     /// The workspace of the working mode within the limits, as a filled grid: each cell centre is
     /// tested with `ikine` (exact, no sampling holes). About `resolution` cells across.
     pub fn workspace(&self, resolution: usize) -> Result<Grid2> {
+        self.grid(resolution, Deadline::start(None))
+    }
+
+    /// [`FiveBar::workspace`] that stops when `budget` runs out: the cells not yet tested stay 0
+    /// and the grid has `complete: false`.
+    pub fn workspace_within(&self, resolution: usize, budget: TimeBudget) -> Result<Grid2> {
+        self.grid(resolution, Deadline::start(Some(budget)))
+    }
+
+    fn grid(&self, resolution: usize, mut deadline: Deadline) -> Result<Grid2> {
         let pr = &self.params;
         let reach = (pr.proximal[0] + pr.distal[0]).max(pr.proximal[1] + pr.distal[1]);
         let half = pr.base / 2.0 + reach;
         let mut g = Grid2::covering(-half, half, -reach, reach, resolution)?;
-        for iy in 0..g.ny {
+        let mut rows = 0;
+        'rows: for iy in 0..g.ny {
+            rows = iy + 1;
             for ix in 0..g.nx {
+                if deadline.expired() {
+                    g.complete = false;
+                    break 'rows;
+                }
                 let (x, y) = g.centre(ix, iy);
                 if self.ikine(&Vector2::new(x, y))?.reachable {
                     g.cells[iy * g.nx + ix] = 1;
                 }
+                deadline.charge(CELL_UNITS);
             }
         }
-        g.mark_boundary();
+        // only the rows tested can hold reached cells
+        g.mark_boundary_rows(0..rows);
         Ok(g)
     }
 }
+
+/// Work units (see [`crate::clock`]) of testing one grid cell: ~0.2 us natively.
+const CELL_UNITS: usize = 20;
 
 #[cfg(test)]
 mod tests {
@@ -302,5 +324,19 @@ mod tests {
             }
         }
         assert!(reached > 100);
+    }
+
+    #[cfg(not(target_arch = "wasm32"))]
+    #[test]
+    fn a_5_ms_budget_stops_the_largest_grid_within_the_budget() {
+        let f = FiveBar::new(FiveBarParams::default()).unwrap();
+        let budget = TimeBudget::new(5.0, crate::clock::Clock::system().unwrap()).unwrap();
+        let start = std::time::Instant::now();
+        let g = f.workspace_within(crate::limits::MAX_GRID_RESOLUTION, budget).unwrap();
+        let ms = start.elapsed().as_secs_f64() * 1e3;
+        // the full grid takes ~0.65 s; design target within 5 ms of the budget, 50 asserted
+        assert!(ms < 55.0 && !g.complete, "{ms:.1} ms");
+        assert!(f.workspace(20).unwrap().complete);
+        assert_eq!(f.workspace(crate::limits::MAX_GRID_RESOLUTION + 1).unwrap_err().arg, "resolution");
     }
 }

@@ -11,7 +11,7 @@ pub mod delta;
 pub mod five_bar;
 
 pub use crate::chain::dof::{gruebler_kutzbach, loops, parallel_connectivity_sum, MechanismSpace};
-pub use delta::{Delta, DeltaFk, DeltaIk, DeltaParams, DeltaSingularity};
+pub use delta::{Delta, DeltaFk, DeltaIk, DeltaParams, DeltaSingularity, DeltaWorkspace};
 pub use five_bar::{FiveBar, FiveBarFk, FiveBarIk, FiveBarParams, FiveBarSingularity};
 
 /// Loops of a symmetric parallel manipulator of `limbs` limbs: `L = m - 1` (the lecture). It is

@@ -2,18 +2,47 @@
 //! manipulability measure for colouring (low values mark the singular surfaces); for planar arms a
 //! 2D occupancy grid with its boundary (a filled region).
 //!
-//! Sampling is reproducible: the same `seed` gives the same points (splitmix64, no crate).
+//! Sampling is reproducible: the same `seed` gives the same points (splitmix64, no crate). Sizes
+//! are bounded ([`MAX_WORKSPACE_SAMPLES`] samples, [`MAX_WORKSPACE_JOINT_VALUES`] samples x joints,
+//! [`MAX_GRID_RESOLUTION`] cells across a grid) and refused before any work; the `_within`
+//! variants also stop at a [`TimeBudget`], returning what they have with `complete: false`.
 
 use crate::chain::{Joint, Robot};
+use crate::clock::{Deadline, TimeBudget};
 use crate::error::{Error, Result};
+use crate::limits::{MAX_GRID_RESOLUTION, MAX_WORKSPACE_JOINT_VALUES, MAX_WORKSPACE_SAMPLES};
 use nalgebra::{DMatrix, Vector3};
 use std::f64::consts::PI;
 
-/// The most samples one call may ask for (keeps a page from freezing itself by a typo).
-pub const MAX_SAMPLES: usize = 500_000;
+/// Work units (see [`crate::clock`]) of one sample: ~0.6 us plus ~65 ns per joint natively.
+fn sample_units(joints: usize) -> usize {
+    60 + 7 * joints
+}
 
-/// The most cells across a 2D workspace grid (so at most about 2000^2 cells).
-pub const MAX_RESOLUTION: usize = 2000;
+/// Refuses more than [`MAX_WORKSPACE_SAMPLES`] samples, or more than
+/// [`MAX_WORKSPACE_JOINT_VALUES`] joint values (`count x joints`); the error names `count`.
+pub fn check_sample_count(count: usize, joints: usize) -> Result<()> {
+    if count > MAX_WORKSPACE_SAMPLES {
+        return Err(Error::new("count", format!("is {count} samples; at most {MAX_WORKSPACE_SAMPLES}")));
+    }
+    // in u64: on wasm32 the usize product of two plausible counts can overflow
+    let values = (count as u64).saturating_mul(joints as u64);
+    if values > MAX_WORKSPACE_JOINT_VALUES as u64 {
+        return Err(Error::new(
+            "count",
+            format!("is {count} samples of {joints} joints, {values} joint values; at most {MAX_WORKSPACE_JOINT_VALUES} (so at most {} samples of this robot)", MAX_WORKSPACE_JOINT_VALUES / joints.max(1)),
+        ));
+    }
+    Ok(())
+}
+
+/// Refuses a grid resolution outside `2..=`[`MAX_GRID_RESOLUTION`] (the error names `resolution`).
+pub fn check_resolution(resolution: usize) -> Result<()> {
+    if !(2..=MAX_GRID_RESOLUTION).contains(&resolution) {
+        return Err(Error::new("resolution", format!("{resolution} must be between 2 and {MAX_GRID_RESOLUTION}")));
+    }
+    Ok(())
+}
 
 /// A small reproducible generator (splitmix64).
 #[derive(Debug, Clone)]
@@ -67,6 +96,9 @@ pub struct WorkspaceSamples {
     pub measure: Measure,
     /// The joint vectors sampled, `dof` numbers each, back to back.
     pub q: Vec<f64>,
+    /// False when a time budget ran out before all the samples asked for were drawn (the ones
+    /// drawn are all here).
+    pub complete: bool,
 }
 
 /// The sampling interval of each joint: its limits, or `[-pi, pi]` for a revolute joint without
@@ -110,13 +142,32 @@ fn rank_of(sv: &[f64]) -> usize {
 }
 
 /// `count` random joint vectors within the limits (see [`sampling_limits`]), reproducible from
-/// `seed`, with the tool position and manipulability of each.
+/// `seed`, with the tool position and manipulability of each. At most [`MAX_WORKSPACE_SAMPLES`]
+/// samples and [`MAX_WORKSPACE_JOINT_VALUES`] joint values (see [`check_sample_count`]).
 pub fn sample_workspace(robot: &Robot, count: usize, seed: u64) -> Result<WorkspaceSamples> {
-    if count > MAX_SAMPLES {
-        return Err(Error::new("count", format!("{count} is more than the {MAX_SAMPLES} samples allowed")));
-    }
-    let limits = sampling_limits(robot)?;
+    sample(robot, count, seed, Deadline::start(None))
+}
+
+/// [`sample_workspace`] that stops when `budget` runs out (checked about every 0.1 ms of work),
+/// returning the samples drawn so far with `complete: false`; they are the first samples of the
+/// unbudgeted call.
+///
+/// ```
+/// # #[cfg(not(target_arch = "wasm32"))] {
+/// use armature::{chain::presets::preset, clock::{Clock, TimeBudget}, workspace};
+/// let budget = TimeBudget::new(1000.0, Clock::system().unwrap()).unwrap();
+/// let s = workspace::sample_workspace_within(&preset("puma560").unwrap(), 100, 1, budget).unwrap();
+/// assert!(s.complete && s.points.len() == 100);
+/// # }
+/// ```
+pub fn sample_workspace_within(robot: &Robot, count: usize, seed: u64, budget: TimeBudget) -> Result<WorkspaceSamples> {
+    sample(robot, count, seed, Deadline::start(Some(budget)))
+}
+
+fn sample(robot: &Robot, count: usize, seed: u64, mut deadline: Deadline) -> Result<WorkspaceSamples> {
     let n = robot.dof();
+    check_sample_count(count, n)?;
+    let limits = sampling_limits(robot)?;
     let mut rng = Rng::new(seed);
     let draw = |rng: &mut Rng| limits.iter().map(|&[lo, hi]| rng.uniform(lo, hi)).collect::<Vec<f64>>();
     let measure = if n >= 6 {
@@ -131,8 +182,12 @@ pub fn sample_workspace(robot: &Robot, count: usize, seed: u64) -> Result<Worksp
         }
         Measure::Translational { rank }
     };
-    let mut out = WorkspaceSamples { points: Vec::with_capacity(count), manipulability: Vec::with_capacity(count), measure, q: Vec::with_capacity(count * n) };
+    let mut out = WorkspaceSamples { points: Vec::with_capacity(count), manipulability: Vec::with_capacity(count), measure, q: Vec::with_capacity(count * n), complete: true };
     for _ in 0..count {
+        if deadline.expired() {
+            out.complete = false;
+            break;
+        }
         let q = draw(&mut rng);
         let t = robot.fkine(&q)?;
         out.points.push(Vector3::new(t[(0, 3)], t[(1, 3)], t[(2, 3)]));
@@ -141,6 +196,7 @@ pub fn sample_workspace(robot: &Robot, count: usize, seed: u64) -> Result<Worksp
             Measure::Translational { rank } => top_product(translational_singular_values(robot, &q)?, rank),
         });
         out.q.extend_from_slice(&q);
+        deadline.charge(sample_units(n));
     }
     Ok(out)
 }
@@ -162,15 +218,16 @@ pub struct Grid2 {
     pub ny: usize,
     /// Row-major (y rows, x columns), values 0, 1, 2.
     pub cells: Vec<u8>,
+    /// False when a time budget ran out before every sample or cell was processed: the grid
+    /// then covers only part of the workspace.
+    pub complete: bool,
 }
 
 impl Grid2 {
     /// An empty grid over `[xmin, xmax] x [ymin, ymax]` with about `resolution` cells along the
     /// longer side.
     pub fn covering(xmin: f64, xmax: f64, ymin: f64, ymax: f64, resolution: usize) -> Result<Grid2> {
-        if !(2..=MAX_RESOLUTION).contains(&resolution) {
-            return Err(Error::new("resolution", format!("{resolution} must be between 2 and {MAX_RESOLUTION}")));
-        }
+        check_resolution(resolution)?;
         if ![xmin, xmax, ymin, ymax].iter().all(|v| v.is_finite()) || xmax < xmin || ymax < ymin {
             return Err(Error::new("bounds", format!("[{xmin}, {xmax}] x [{ymin}, {ymax}] is not a finite box")));
         }
@@ -178,7 +235,7 @@ impl Grid2 {
         let cell = span / resolution as f64;
         let nx = (((xmax - xmin) / cell).ceil() as usize).clamp(1, resolution + 1);
         let ny = (((ymax - ymin) / cell).ceil() as usize).clamp(1, resolution + 1);
-        Ok(Grid2 { xmin, ymin, cell, nx, ny, cells: vec![0; nx * ny] })
+        Ok(Grid2 { xmin, ymin, cell, nx, ny, cells: vec![0; nx * ny], complete: true })
     }
 
     /// The cell holding `(x, y)`, if on the grid.
@@ -198,16 +255,30 @@ impl Grid2 {
 
     /// Marks reached cells on the boundary with 2 (see the type docs).
     pub fn mark_boundary(&mut self) {
-        let (nx, ny) = (self.nx, self.ny);
-        let reached = |c: &[u8], ix: isize, iy: isize| ix >= 0 && iy >= 0 && (ix as usize) < nx && (iy as usize) < ny && c[iy as usize * nx + ix as usize] != 0;
-        let before = self.cells.clone();
-        for iy in 0..ny as isize {
-            for ix in 0..nx as isize {
-                let i = iy as usize * nx + ix as usize;
-                if before[i] != 0 && [(1, 0), (-1, 0), (0, 1), (0, -1)].iter().any(|(dx, dy)| !reached(&before, ix + dx, iy + dy)) {
-                    self.cells[i] = 2;
-                }
-            }
+        self.mark_boundary_rows(0..self.ny);
+    }
+
+    /// [`Grid2::mark_boundary`] where every reached cell lies in `rows` (a grid of up to 4
+    /// million cells whose budget ran out early is then not scanned whole).
+    pub(crate) fn mark_boundary_rows(&mut self, rows: std::ops::Range<usize>) {
+        let nx = self.nx;
+        for i in rows.flat_map(|iy| iy * nx..(iy + 1) * nx) {
+            self.mark_if_boundary(i);
+        }
+    }
+
+    /// Marks cell `i` with 2 if it is reached and a 4-neighbour is not (or is off the grid). In
+    /// place: a cell marked 2 still counts as reached for its neighbours, so the order of the
+    /// cells visited does not matter.
+    #[inline]
+    fn mark_if_boundary(&mut self, i: usize) {
+        let (nx, ny, c) = (self.nx, self.ny, &mut self.cells);
+        if c[i] == 0 {
+            return;
+        }
+        let (ix, iy) = (i % nx, i / nx);
+        if ix == 0 || iy == 0 || ix + 1 == nx || iy + 1 == ny || c[i - 1] == 0 || c[i + 1] == 0 || c[i - nx] == 0 || c[i + nx] == 0 {
+            c[i] = 2;
         }
     }
 
@@ -221,8 +292,23 @@ impl Grid2 {
 /// `count` random samples within the limits marked on a grid of about `resolution` cells across.
 /// A region sampled too sparsely has holes; ask for several samples per cell.
 pub fn planar_workspace(robot: &Robot, count: usize, seed: u64, resolution: usize) -> Result<Grid2> {
-    let s = sample_workspace(robot, count, seed)?;
+    planar(robot, count, seed, resolution, Deadline::start(None))
+}
+
+/// [`planar_workspace`] that stops sampling when `budget` runs out: the grid then holds the
+/// samples drawn so far and has `complete: false`.
+pub fn planar_workspace_within(robot: &Robot, count: usize, seed: u64, resolution: usize, budget: TimeBudget) -> Result<Grid2> {
+    planar(robot, count, seed, resolution, Deadline::start(Some(budget)))
+}
+
+fn planar(robot: &Robot, count: usize, seed: u64, resolution: usize, deadline: Deadline) -> Result<Grid2> {
+    // refused before the sampling, which may take a while
+    check_resolution(resolution)?;
+    let s = sample(robot, count, seed, deadline)?;
     if s.points.is_empty() {
+        if !s.complete {
+            return Err(Error::new("timeBudgetMs", "ran out before the first sample"));
+        }
         return Err(Error::new("count", "at least one sample is needed"));
     }
     let (mut lo, mut hi) = (s.points[0], s.points[0]);
@@ -240,7 +326,14 @@ pub fn planar_workspace(robot: &Robot, count: usize, seed: u64, resolution: usiz
             g.cells[i] = 1;
         }
     }
-    g.mark_boundary();
+    // the reached cells are the samples' cells: visiting those instead of the whole grid (up
+    // to 4 million cells) keeps a budgeted call with few samples within its budget
+    for p in &s.points {
+        if let Some(i) = g.index(p.x, p.y) {
+            g.mark_if_boundary(i);
+        }
+    }
+    g.complete = s.complete;
     Ok(g)
 }
 
@@ -282,8 +375,51 @@ mod tests {
         assert!(g.cells.contains(&2));
         // a Puma is not planar
         assert_eq!(planar_workspace(&preset("puma560").unwrap(), 100, 1, 20).unwrap_err().arg, "robot");
-        assert!(sample_workspace(&r, MAX_SAMPLES + 1, 1).is_err());
+        assert!(sample_workspace(&r, MAX_WORKSPACE_SAMPLES + 1, 1).is_err());
         let wide = Robot::new("w", crate::chain::Convention::Standard, vec![crate::chain::Link::revolute(1.0, 0.0, 0.0, 0.0).with_qlim(-1e308, 1e308)], nalgebra::Matrix4::identity(), nalgebra::Matrix4::identity()).unwrap();
         assert_eq!(sample_workspace(&wide, 10, 1).unwrap_err().arg, "links[0].qlim");
+    }
+
+    #[cfg(not(target_arch = "wasm32"))]
+    fn five_ms() -> TimeBudget {
+        TimeBudget::new(5.0, crate::clock::Clock::system().unwrap()).unwrap()
+    }
+
+    #[cfg(not(target_arch = "wasm32"))]
+    #[test]
+    fn a_5_ms_budget_stops_the_samplers_within_the_budget_with_the_first_samples() {
+        use std::time::Instant;
+        let r = preset("puma560").unwrap();
+        let start = Instant::now();
+        let s = sample_workspace_within(&r, MAX_WORKSPACE_SAMPLES, 7, five_ms()).unwrap();
+        let ms = start.elapsed().as_secs_f64() * 1e3;
+        // design target: within 5 ms of the budget; 50 asserted for loaded test machines
+        assert!(ms < 55.0, "{ms:.1} ms");
+        assert!(!s.complete && !s.points.is_empty() && s.points.len() < MAX_WORKSPACE_SAMPLES);
+        assert_eq!(s.q.len(), 6 * s.points.len());
+        assert_eq!(sample_workspace(&r, 20, 7).unwrap().points, s.points[..20].to_vec());
+        let start = Instant::now();
+        let g = planar_workspace_within(&preset("planar2").unwrap(), MAX_WORKSPACE_SAMPLES, 3, 100, five_ms()).unwrap();
+        let ms = start.elapsed().as_secs_f64() * 1e3;
+        assert!(ms < 55.0 && !g.complete, "{ms:.1} ms");
+        assert!(planar_workspace(&preset("planar2").unwrap(), 100, 3, 20).unwrap().complete);
+    }
+
+    #[test]
+    fn sample_counts_and_resolutions_beyond_the_limits_are_refused_before_any_sampling() {
+        let r = preset("puma560").unwrap();
+        let e = sample_workspace(&r, MAX_WORKSPACE_SAMPLES + 1, 1).unwrap_err();
+        assert_eq!(e.arg, "count");
+        assert!(e.message.contains("at most 500000"), "{e}");
+        assert_eq!(sample_workspace(&r, usize::MAX, 1).unwrap_err().arg, "count");
+        // 1000 joints x 500 000 samples would be 4 GB of q: refused by the joint-value limit
+        let big = Robot::new("big", crate::chain::Convention::Standard, vec![crate::chain::Link::revolute(0.001, 0.0, 0.0, 0.0); 1000], nalgebra::Matrix4::identity(), nalgebra::Matrix4::identity()).unwrap();
+        let e = sample_workspace(&big, 500_000, 1).unwrap_err();
+        assert_eq!(e.arg, "count");
+        assert!(e.message.contains("at most 5000 samples of this robot"), "{e}");
+        assert_eq!(sample_workspace(&big, 5000, 1).unwrap().points.len(), 5000);
+        // the resolution is checked before the (long) sampling
+        assert_eq!(planar_workspace(&preset("planar2").unwrap(), MAX_WORKSPACE_SAMPLES, 1, MAX_GRID_RESOLUTION + 1).unwrap_err().arg, "resolution");
+        assert_eq!(planar_workspace(&preset("planar2").unwrap(), 10, 1, usize::MAX).unwrap_err().arg, "resolution");
     }
 }
