@@ -106,6 +106,7 @@ pub fn symbolic_fkine(#[wasm_bindgen(unchecked_param_type = r#"RobotDescription"
     if description.is_undefined() || description.is_null() {
         return Err(js_error(Error::new("description", "missing: pass a robot description object (or call robot.symbolicFkine())")));
     }
+    super::robot::check_links_length(&description)?;
     let v = super::json_value("description", &description).map_err(js_error)?;
     let robot = crate::chain::Robot::from_value(&v).map_err(js_error)?;
     symbolic_out(&symbolic::symbolic_fkine(&robot).map_err(js_error)?)

@@ -84,7 +84,7 @@ const IK_TYPES: &str = r#"
 /** Options of robot.ikine; all optional. Units: radians, the robot's length units, milliseconds. */
 export interface IkOptions { method?: "lm" | "nr" | "jt" | "ccd"; q0?: ArrayLike<number>; tolerance?: number; maxIterations?: number; maxRestarts?: number; timeBudgetMs?: number; seed?: number; mask?: ArrayLike<number>; weights?: ArrayLike<number>; }
 /** The result of robot.ikine: success only if fkine(q) reaches T within tolerance and limits. */
-export interface IkReport { q: number[]; success: boolean; iterations: number; restarts: number; residual: { position: number; orientation: number }; reason: string; method: "lm" | "nr" | "jt" | "ccd"; branch: string | null; }
+export interface IkReport { q: number[]; success: boolean; status: "reached" | "unreachable" | "outsideLimits" | "timeBudgetExhausted" | "attemptsExhausted"; iterations: number; restarts: number; residual: { position: number; orientation: number }; reason: string; method: "lm" | "nr" | "jt" | "ccd"; branch: string | null; }
 /** One closed-form solution of robot.ikineAll. */
 export interface IkSolution { q: Float64Array; branch: string; withinLimits: boolean; }
 "#;
@@ -93,8 +93,8 @@ export interface IkSolution { q: Float64Array; branch: string; withinLimits: boo
 // from Rust costs a boundary crossing per field (about 0.7 us per solution in node), a generic
 // serialiser more; a plain JS function given the numbers and one string is several times cheaper.
 #[wasm_bindgen(inline_js = r#"
-export function ikReport(q, success, iterations, restarts, position, orientation, reason, method, branch) {
-  return { q: Array.from(q), success, iterations, restarts, residual: { position, orientation }, reason, method, branch: branch === '' ? null : branch };
+export function ikReport(q, success, status, iterations, restarts, position, orientation, reason, method, branch) {
+  return { q: Array.from(q), success, status, iterations, restarts, residual: { position, orientation }, reason, method, branch: branch === '' ? null : branch };
 }
 export function ikSolutions(q, n, count, labels, within) {
   const names = count > 0 ? labels.split('|') : [];
@@ -106,7 +106,7 @@ export function ikSolutions(q, n, count, labels, within) {
 extern "C" {
     #[wasm_bindgen(js_name = ikReport)]
     #[allow(clippy::too_many_arguments)]
-    fn ik_report(q: &[f64], success: bool, iterations: f64, restarts: f64, position: f64, orientation: f64, reason: &str, method: &str, branch: &str) -> JsValue;
+    fn ik_report(q: &[f64], success: bool, status: &str, iterations: f64, restarts: f64, position: f64, orientation: f64, reason: &str, method: &str, branch: &str) -> JsValue;
     #[wasm_bindgen(js_name = ikSolutions)]
     fn ik_solutions(q: &[f64], n: usize, count: usize, labels: &str, within: &[u8]) -> JsValue;
 }
@@ -121,14 +121,19 @@ impl JsRobot {
     /// descent); `q0` the current q (first seed; solutions are turned by whole turns to lie nearest
     /// it); `tolerance` (default 1e-10, length units for position and radians for orientation,
     /// both must be met); `maxIterations` per attempt; `maxRestarts` (default 100) random restarts
-    /// within limits; `timeBudgetMs`; `seed` (default 1: the same call gives the same answer);
+    /// within limits; `timeBudgetMs` (checked inside the iterations: the call returns within about a
+    /// millisecond of it); `seed` (default 1: the same call gives the same answer);
     /// `mask` six weights of `[x, y, z, rx, ry, rz]` in world axes, 0 drops a component
     /// (`[1,1,1,0,0,0]` position only, `[1,1,0,0,0,1]` planar x, y, phi); `weights` one positive
-    /// weight per joint (heavier joints move less).
+    /// weight per joint (heavier joints move less). Without `timeBudgetMs`, options that plan more
+    /// than about half a second of work (`maxRestarts + 1` attempts of `maxIterations` on this arm)
+    /// throw, naming `options.maxIterations` or `options.maxRestarts`.
     ///
-    /// Returns `{ q, success, iterations, restarts, residual: { position, orientation }, reason,
-    /// method, branch }`. `success` is true only if `fkine(q)` reaches `T` within tolerance on the
-    /// masked components and q is within the joint limits; otherwise `reason` says why, e.g.
+    /// Returns `{ q, success, status, iterations, restarts, residual: { position, orientation },
+    /// reason, method, branch }`. `success` is true only if `fkine(q)` reaches `T` within tolerance
+    /// on the masked components and q is within the joint limits; `status` says how the solve
+    /// ended (`"reached"`, `"unreachable"`, `"outsideLimits"`, `"timeBudgetExhausted"`,
+    /// `"attemptsExhausted"`) and `reason` the same in words, e.g.
     /// `"target is 3.200 m from the shoulder ...; the links reach at most 1.015 m"`. `branch` is the
     /// closed-form branch of q (e.g. `"right arm, elbow up, no flip"`) when the arm has one, else
     /// null. Throws only for bad arguments (naming `T` or `options.<field>`).
@@ -144,6 +149,7 @@ impl JsRobot {
         Ok(ik_report(
             &r.q,
             r.success,
+            r.status.as_str(),
             r.iterations as f64,
             r.restarts as f64,
             r.residual.position,

@@ -17,6 +17,16 @@ pub struct JsRobot {
     jacobian: Vec<f64>,
 }
 
+/// Refuses a description whose `links` array is longer than [`crate::limits::MAX_JOINTS`] before
+/// the description is copied into wasm memory (10^8 links would fill it and trap).
+pub(crate) fn check_links_length(description: &JsValue) -> Result<(), JsError> {
+    let links = js_sys::Reflect::get(description, &JsValue::from_str("links")).unwrap_or(JsValue::UNDEFINED);
+    match links.dyn_ref::<js_sys::Array>() {
+        Some(a) => crate::limits::check_joints(a.length() as usize).map_err(js_error),
+        None => Ok(()),
+    }
+}
+
 impl JsRobot {
     pub(crate) fn from_core(inner: CoreRobot) -> JsRobot {
         let n = inner.dof();
@@ -43,13 +53,15 @@ impl JsRobot {
 #[wasm_bindgen(js_class = Robot)]
 impl JsRobot {
     /// Builds a robot from a description `{ name, convention: "standard" | "modified", links:
-    /// [{ joint: "R" | "P", a, alpha, d, theta, qlim: [lo, hi] }], base, tool, configurations }`.
-    /// Throws an Error naming the bad field (e.g. `links[2].qlim: lower limit ... above upper`).
+    /// [{ joint: "R" | "P", a, alpha, d, theta, qlim: [lo, hi] }], base, tool, configurations }`
+    /// of at most 1000 links. Throws an Error naming the bad field (e.g. `links[2].qlim: lower
+    /// limit ... above upper`, `links: has 1000001 links; at most 1000`).
     #[wasm_bindgen(constructor)]
     pub fn new(#[wasm_bindgen(unchecked_param_type = "RobotDescription")] description: JsValue) -> Result<JsRobot, JsError> {
         if description.is_undefined() || description.is_null() {
             return Err(js_error(Error::new("description", "missing: pass an object with convention and links")));
         }
+        check_links_length(&description)?;
         let v = super::json_value("description", &description).map_err(js_error)?;
         Ok(JsRobot::from_core(CoreRobot::from_value(&v).map_err(js_error)?))
     }

@@ -265,6 +265,11 @@ test('workspace sampling: points are fkine of their q, within limits; planar reg
   assert.ok(g.cells[Math.floor(g.ny / 2) * g.nx + Math.floor(g.nx / 2)] !== 0 && g.cells[0] === 0);
   throwsNaming(() => pkg.planarWorkspace(robot, 100, 1, 20), 'robot', 'not planar');
   throwsNaming(() => pkg.sampleWorkspace(robot, 1.5, 1), 'count', 'fractional count');
+  // 500 000 samples of a 1000-joint arm would be 4 GB of q (it trapped): refused before sampling
+  const long = new pkg.Robot({ convention: 'standard', links: new Array(1000).fill({ a: 0.001 }) });
+  throwsNaming(() => pkg.sampleWorkspace(long, 500000, 1), 'count', 'samples x joints over the limit');
+  throwsNaming(() => pkg.sampleWorkspace(robot, 500001, 1), 'count', 'too many samples');
+  throwsNaming(() => pkg.symbolicFkine({ convention: 'standard', links: new Array(1e6).fill({}) }), 'links', '10^6 links');
 });
 
 // ---------------------------------------------------------------------------------------------

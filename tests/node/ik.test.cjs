@@ -174,4 +174,36 @@ for (const name of ['puma560', 'ur5', 'panda', 'irb140', 'stanford']) {
   checks++;
 }
 
+// time budgets: checked inside the iterations (measured by Date.now through the binding), so a
+// 5 ms budget with iteration counts that would take hours returns within the budget (design
+// target 5 ms more; 50 ms more asserted for loaded machines) and says so
+{
+  const r = Robot.preset('puma560');
+  const T = Array.from(r.fkine([0, 0, 0, 0, 0, 0]));
+  T[12] = 0.95; T[14] = 0.67; // inside the bounding sphere, out of reach: every attempt fails
+  for (const method of ['lm', 'nr', 'jt', 'ccd']) {
+    const start = Date.now();
+    const rep = r.ikine(T, { method, maxIterations: 1e12, maxRestarts: 1e12, timeBudgetMs: 5 });
+    const ms = Date.now() - start;
+    assert.ok(ms < 55, `${method}: ${ms} ms for a 5 ms budget`);
+    assert.strictEqual(rep.success, false);
+    assert.strictEqual(rep.status, 'timeBudgetExhausted', rep.reason);
+    assert.ok(/stopped by the time budget of 5 ms after/.test(rep.reason), rep.reason);
+  }
+  assert.strictEqual(r.ikine(r.fkine([0.1, 0.2, 0.3, 0.4, 0.5, 0.6])).status, 'reached');
+  T[12] = 3.2;
+  assert.strictEqual(r.ikine(T).status, 'unreachable');
+  // without a budget, planned work beyond about half a second is refused up front
+  throwsNaming(() => r.ikine(T, { maxIterations: 1e12 }), 'options.maxIterations', 'unbounded iterations');
+  checks++;
+}
+
+// sizes beyond the limits are refused by name before the description is copied into wasm
+{
+  throwsNaming(() => new Robot({ convention: 'standard', links: new Array(1e6).fill({}) }), 'links', '10^6 links');
+  throwsNaming(() => new Robot({ convention: 'standard', links: new Array(1001).fill({ a: 0.001 }) }), 'links', '1001 links');
+  assert.strictEqual(new Robot({ convention: 'standard', links: new Array(1000).fill({ a: 0.001 }) }).dof, 1000);
+  checks++;
+}
+
 console.log(`ik.test: ${checks} checks passed`);
