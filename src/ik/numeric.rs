@@ -19,6 +19,12 @@
 //! reaches the range, otherwise clamped; a prismatic joint clamped); joints without limits keep
 //! their true values. An attempt that stalls or runs out of iterations is restarted from a
 //! random q within limits drawn from a seeded generator, so results are reproducible.
+//!
+//! Time budgets: every evaluation and step is charged to a deadline (see [`crate::clock`]) that
+//! reads the caller's clock about every 0.1 ms of work, inside the iterations and line searches
+//! as well as between attempts; a solve that runs out stops within about a millisecond with
+//! [`IkStatus::TimeBudgetExhausted`]. Without a budget nothing reads a clock and the results do
+//! not depend on time.
 
 use super::{branch_of, default_reference, pose_error, reach, residual_of, settle_turns, IkReport, IkStatus, LIMIT_TOLERANCE};
 use crate::chain::robot::affine_from;
