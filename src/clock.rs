@@ -6,7 +6,7 @@
 //! function returning milliseconds (the JS binding passes one that calls `Date.now()`); natively
 //! [`Clock::system`] (`std::time::Instant`) is the default.
 //!
-//! Loops do not read the clock at every step: they charge the work they do to a [`Deadline`] in
+//! Loops do not read the clock at every step: they charge the work they do to a deadline in
 //! *work units* of about 10 ns natively (one joint of forward kinematics and Jacobian is 4 units),
 //! and the clock is read once every [`CHECK_EVERY`] units, about every 0.1 ms natively (0.2 ms in
 //! the browser). A budget of B ms therefore returns within about B + 1 ms; the design target is
