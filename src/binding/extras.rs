@@ -30,30 +30,11 @@ use std::cell::{Ref, RefCell, RefMut};
 use tsify_next::Tsify;
 use wasm_bindgen::prelude::*;
 
-/// The most samples one `sampleWorkspace`, `planarWorkspace` or `Delta.workspace` call draws.
-/// Measured on the full package in node (x86-64, a shared 2-core machine): 200 000 samples take
-/// 0.3 to 0.6 s (Puma 560 0.4 s, a planar 2R arm's SVDs 0.5 s, a Delta 0.3 s), so a call stays
-/// under a second; the core's own ceiling ([`crate::workspace::MAX_SAMPLES`]) is higher.
-pub const MAX_WORKSPACE_SAMPLES: usize = 200_000;
-
-/// The most joint values one `sampleWorkspace` call returns (`count * dof`): 2 * 10^6 numbers are
-/// 16 MB, and bound the work for long chains, whose samples cost in proportion to their joints
-/// (20 000 samples of a 100-joint arm: 0.3 s, measured as above).
-pub const MAX_WORKSPACE_JOINT_VALUES: usize = 2_000_000;
-
-/// The most cells across a workspace grid (`FiveBar.workspace`, `planarWorkspace`): at most about
-/// 1000 x 1000 cells, 8 MB of `Float64Array`; a five-bar tests every cell centre with its inverse
-/// kinematics, 0.35 s at 1000 (measured as above).
-pub const MAX_GRID_RESOLUTION: usize = 1000;
+use crate::limits::{MAX_GRID_RESOLUTION, MAX_TENDONS, MAX_TENDON_JOINTS, MAX_WORKSPACE_JOINT_VALUES, MAX_WORKSPACE_SAMPLES};
 
 /// The largest seed of the workspace samplers: whole numbers below 2^32 (as many distinct
 /// sequences as a page needs, and the same range on every target).
 pub const MAX_SEED: usize = u32::MAX as usize;
-
-/// The most tendons, and joints per tendon, of a routing: tendon-driven fingers have a handful;
-/// elimination on the m x n structure matrix is O(m n min(m, n)), so 100 x 100 stays in
-/// milliseconds (a routing of the JSON size limit, millions of radii, would take hours).
-pub const MAX_TENDONS: usize = 100;
 
 /// The error for an object whose state is borrowed by a call that has not returned. Borrows are
 /// never held while JS runs, so this only turns an impossible case into an Error instead of a
@@ -1140,11 +1121,11 @@ fn read_routing(v: &JsValue) -> Result<Routing> {
             format!("has {} tendons; at most {MAX_TENDONS}", tendons.len()),
         ));
     }
-    if let Some(k) = tendons.iter().position(|t| t.radii.len() > MAX_TENDONS) {
+    if let Some(k) = tendons.iter().position(|t| t.radii.len() > MAX_TENDON_JOINTS) {
         return Err(Error::new(
             format!("routing[{k}].radii"),
             format!(
-                "has {} joints; at most {MAX_TENDONS}",
+                "has {} joints; at most {MAX_TENDON_JOINTS}",
                 tendons[k].radii.len()
             ),
         ));

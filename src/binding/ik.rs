@@ -26,10 +26,10 @@ pub struct IkineOptions {
     tolerance: Option<f64>,
     /// Iterations per attempt.
     #[tsify(optional)]
-    max_iterations: Option<usize>,
+    max_iterations: Option<u64>,
     /// Random restarts within limits; default 100.
     #[tsify(optional)]
-    max_restarts: Option<usize>,
+    max_restarts: Option<u64>,
     /// Wall-clock budget in milliseconds.
     #[tsify(optional)]
     time_budget_ms: Option<f64>,
@@ -46,7 +46,8 @@ pub struct IkineOptions {
 
 impl IkineOptions {
     fn into_core(self) -> Result<IkOptions> {
-        let mut o = IkOptions::default();
+        // the core has no clock of its own on wasm32: time budgets are measured by Date.now
+        let mut o = IkOptions { clock: Some(crate::clock::Clock::new(js_sys::Date::now)), ..IkOptions::default() };
         if let Some(m) = self.method {
             o.method = IkMethod::parse(&m)?;
         }
@@ -54,9 +55,12 @@ impl IkineOptions {
         if let Some(t) = self.tolerance {
             o.tolerance = t;
         }
-        o.max_iterations = self.max_iterations;
+        // u64, not usize (32 bits in wasm): a huge count is a request for "until the budget",
+        // which the core's work limit or time budget then bounds
+        let saturate = |x: u64| usize::try_from(x).unwrap_or(usize::MAX);
+        o.max_iterations = self.max_iterations.map(saturate);
         if let Some(r) = self.max_restarts {
-            o.max_restarts = r;
+            o.max_restarts = saturate(r);
         }
         o.time_budget_ms = self.time_budget_ms;
         if let Some(s) = self.seed {
@@ -84,6 +88,9 @@ pub struct IkReport<'a> {
     #[tsify(type = "Float64Array")]
     q: Vector,
     success: bool,
+    /// Why the solver stopped, for code to branch on (`reason` says it in words).
+    #[tsify(type = r#""reached" | "unreachable" | "outsideLimits" | "timeBudgetExhausted" | "attemptsExhausted""#)]
+    status: &'a str,
     iterations: usize,
     restarts: usize,
     residual: Residual,
@@ -123,14 +130,19 @@ impl JsRobot {
     /// descent); `q0` the current q (first seed; solutions are turned by whole turns to lie nearest
     /// it); `tolerance` (default 1e-10, length units for position and radians for orientation,
     /// both must be met); `maxIterations` per attempt; `maxRestarts` (default 100) random restarts
-    /// within limits; `timeBudgetMs`; `seed` (default 1: the same call gives the same answer);
+    /// within limits; `timeBudgetMs` (checked inside the iterations: the call returns within about a
+    /// millisecond of it); `seed` (default 1: the same call gives the same answer);
     /// `mask` six weights of `[x, y, z, rx, ry, rz]` in world axes, 0 drops a component
     /// (`[1,1,1,0,0,0]` position only, `[1,1,0,0,0,1]` planar x, y, phi); `weights` one positive
-    /// weight per joint (heavier joints move less).
+    /// weight per joint (heavier joints move less). Without `timeBudgetMs`, options that plan more
+    /// than about half a second of work (`maxRestarts + 1` attempts of `maxIterations` on this arm)
+    /// throw, naming `options.maxIterations` or `options.maxRestarts`.
     ///
-    /// Returns `{ q, success, iterations, restarts, residual: { position, orientation }, reason,
-    /// method, branch }`. `success` is true only if `fkine(q)` reaches `T` within tolerance on the
-    /// masked components and q is within the joint limits; otherwise `reason` says why, e.g.
+    /// Returns `{ q, success, status, iterations, restarts, residual: { position, orientation },
+    /// reason, method, branch }`. `success` is true only if `fkine(q)` reaches `T` within tolerance
+    /// on the masked components and q is within the joint limits; `status` says how the solve
+    /// ended (`"reached"`, `"unreachable"`, `"outsideLimits"`, `"timeBudgetExhausted"`,
+    /// `"attemptsExhausted"`) and `reason` the same in words, e.g.
     /// `"target is 3.200 m from the shoulder ...; the links reach at most 1.015 m"`. `branch` is the
     /// closed-form branch of q (e.g. `"right arm, elbow up, no flip"`) when the arm has one, else
     /// null. Throws only for bad arguments (naming `T` or `options.<field>`).
@@ -147,6 +159,7 @@ impl JsRobot {
         to_js(&IkReport {
             q: Vector::new(&r.q),
             success: r.success,
+            status: r.status.as_str(),
             iterations: r.iterations,
             restarts: r.restarts,
             residual: Residual { position: r.residual.position, orientation: r.residual.orientation },

@@ -269,19 +269,23 @@ pub fn from_copy<T: for<'de> serde::Deserialize<'de> + Default>(arg: &str, copy:
         return Err(Error::new(format!("{arg}.{k}"), format!("unknown field (want {})", fields.join(", "))));
     }
     serde_wasm_bindgen::from_value(copy.clone()).map_err(|e| {
-        // serde-wasm-bindgen does not say which field was wrong. The culprit is the field whose
-        // removal changes the error (into success, or into "missing field", for a required one).
+        // serde-wasm-bindgen does not say which field was wrong: find it by reading parts
         let words = e.to_string();
-        for k in &keys {
-            let without = js_sys::Object::new();
-            for other in keys.iter().filter(|o| *o != k) {
-                let key = JsValue::from_str(other);
-                let _ = js_sys::Reflect::set(&without, &key, &js_sys::Reflect::get(obj, &key).unwrap_or(JsValue::UNDEFINED));
+        let only = |keep: &dyn Fn(&String) -> bool| {
+            let o = js_sys::Object::new();
+            for key in keys.iter().filter(|k| keep(k)) {
+                let key = JsValue::from_str(key);
+                let _ = js_sys::Reflect::set(&o, &key, &js_sys::Reflect::get(obj, &key).unwrap_or(JsValue::UNDEFINED));
             }
-            match serde_wasm_bindgen::from_value::<T>(without.into()) {
-                Err(e2) if e2.to_string() == words => continue,
-                _ => return Error::new(format!("{arg}.{k}"), field_words(&words)),
-            }
+            serde_wasm_bindgen::from_value::<T>(o.into()).map_err(|e| e.to_string())
+        };
+        // a field that gives the same error on its own (options, whose fields are all optional)
+        if let Some(k) = keys.iter().find(|k| only(&|o| o == *k).err().as_deref() == Some(words.as_str())) {
+            return Error::new(format!("{arg}.{k}"), field_words(&words));
+        }
+        // else the field whose removal changes the error (a required one's gives "missing field")
+        if let Some(k) = keys.iter().find(|k| only(&|o| o != *k).err().as_deref() != Some(words.as_str())) {
+            return Error::new(format!("{arg}.{k}"), field_words(&words));
         }
         Error::new(arg, field_words(&words))
     })

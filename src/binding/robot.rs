@@ -5,11 +5,8 @@ use super::{js_error, to_js};
 use crate::chain::{presets, Convention, Robot as CoreRobot};
 use crate::error::Error;
 use js_sys::Float64Array;
+use crate::limits::MAX_BATCH_POSES;
 use wasm_bindgen::prelude::*;
-
-/// The most poses one `fkineBatch` call computes (k * dof joint values at most
-/// [`input::MAX_ARRAY_NUMBERS`] as well): 10^6 poses are 128 MB of results.
-pub const MAX_BATCH_POSES: usize = 1_000_000;
 
 /// Poses per chunk of `fkineBatch`: joint values and poses cross the boundary this many at a time,
 /// so a batch of any size holds at most this much in wasm memory.
@@ -47,8 +44,9 @@ impl JsRobot {
 #[wasm_bindgen(js_class = Robot)]
 impl JsRobot {
     /// Builds a robot from a description `{ name, convention: "standard" | "modified", links:
-    /// [{ joint: "R" | "P", a, alpha, d, theta, qlim: [lo, hi] }], base, tool, configurations }`.
-    /// Throws an Error naming the bad field (e.g. `links[2].qlim: lower limit ... above upper`).
+    /// [{ joint: "R" | "P", a, alpha, d, theta, qlim: [lo, hi] }], base, tool, configurations }`
+    /// of at most 1000 links. Throws an Error naming the bad field (e.g. `links[2].qlim: lower
+    /// limit ... above upper`, `links: has 1000001 links; at most 1000`).
     #[wasm_bindgen(constructor)]
     pub fn new(#[wasm_bindgen(unchecked_param_type = "RobotDescription")] description: JsValue) -> Result<JsRobot, JsError> {
         if is_absent(&description) {

@@ -351,8 +351,8 @@ for (const [what, make] of hostileObjects({ tendons: routing }, 'tendons')) {
 hostile('routing with a throwing getter in a tendon', 'routing', () => pkg.tendonValidate([routing[0], { get radii() { throw new Error('boom'); }, signs: [1, 1] }]));
 hostile('routing with a string radius', 'routing[1].radii', () => pkg.tendonValidate([routing[0], { radii: ['0.01', 0.008], signs: [1, 1] }]));
 hostile('routing with an unknown field', 'routing[0].radius', () => pkg.tendonValidate([{ radius: [0.01], radii: [0.01], signs: [1] }]));
-hostile('routing of 101 tendons', 'routing', () => pkg.tendonValidate(Array.from({ length: 101 }, () => ({ radii: [0.01], signs: [1] }))));
-hostile('routing of 101 joints', 'routing[0].radii', () => pkg.tendonValidate([{ radii: new Array(101).fill(0.01), signs: new Array(101).fill(1) }]));
+hostile('routing of 257 tendons', 'routing', () => pkg.tendonValidate(Array.from({ length: 257 }, () => ({ radii: [0.01], signs: [1] }))));
+hostile('routing of 257 joints', 'routing[0].radii', () => pkg.tendonValidate([{ radii: new Array(257).fill(0.01), signs: new Array(257).fill(1) }]));
 for (const [what, make] of hostileArrays([0.4, -0.7])) {
   const q = make();
   hostile(`${what} as q (tendonMap)`, 'q', () => pkg.tendonMap(routing, q));

@@ -296,6 +296,11 @@ test('workspace sampling: points are fkine of their q, within limits; planar reg
   // the free functions of earlier versions are gone: a freed robot cannot reach wasm through them
   assert.strictEqual(pkg.sampleWorkspace, undefined);
   assert.strictEqual(pkg.planarWorkspace, undefined);
+  // 500 000 samples of a 1000-joint arm would be 4 GB of q (it trapped): refused before sampling
+  const long1000 = new pkg.Robot({ convention: 'standard', links: new Array(1000).fill({ a: 0.001 }) });
+  throwsNaming(() => long1000.sampleWorkspace(500000, 1), 'count', 'samples x joints over the limit');
+  long1000.free();
+  throwsNaming(() => pkg.symbolicFkine({ convention: 'standard', links: new Array(1e6).fill({}) }), 'description', '10^6 links');
 });
 
 // ---------------------------------------------------------------------------------------------
