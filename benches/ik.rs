@@ -42,7 +42,12 @@ fn stats(mut us: Vec<f64>) -> (f64, f64, f64) {
 /// processes' load does not inflate; `None` elsewhere. Updated at scheduler ticks, so only
 /// meaningful over a long run.
 fn cpu_ns() -> Option<u64> {
-    std::fs::read_to_string("/proc/thread-self/schedstat").ok()?.split_whitespace().next()?.parse().ok()
+    std::fs::read_to_string("/proc/thread-self/schedstat")
+        .ok()?
+        .split_whitespace()
+        .next()?
+        .parse()
+        .ok()
 }
 
 /// Microseconds per call of `f` over `items`: the fastest of 20 batches of 200 calls (wall time;
@@ -83,10 +88,22 @@ fn main() {
         let r = preset(name).unwrap();
         let targets: Vec<_> = (0..2000).map(|_| r.fkine(&rng.q(&r)).unwrap()).collect();
         let cf = ClosedForm::new(&r).unwrap();
-        let count: usize = targets.iter().map(|t| cf.solve(&r, t, None, None).len()).sum();
-        let pre = fastest_batch(&targets, |t| black_box(cf.solve(&r, black_box(t), None, None)).len());
-        let full = fastest_batch(&targets, |t| black_box(r.ikine_all(black_box(t), None).unwrap()).len());
-        println!("  {name:18} ikine_all {}   solver recognised once {}   mean solutions {:.2}", both(full), both(pre), count as f64 / targets.len() as f64);
+        let count: usize = targets
+            .iter()
+            .map(|t| cf.solve(&r, t, None, None).len())
+            .sum();
+        let pre = fastest_batch(&targets, |t| {
+            black_box(cf.solve(&r, black_box(t), None, None)).len()
+        });
+        let full = fastest_batch(&targets, |t| {
+            black_box(r.ikine_all(black_box(t), None).unwrap()).len()
+        });
+        println!(
+            "  {name:18} ikine_all {}   solver recognised once {}   mean solutions {:.2}",
+            both(full),
+            both(pre),
+            count as f64 / targets.len() as f64
+        );
     }
     println!("numerical, Levenberg-Marquardt, random reachable targets within limits (per target: fastest of 3 runs)");
     for name in ["puma560", "ur5", "panda", "irb140", "stanford"] {
@@ -117,7 +134,10 @@ fn main() {
         }
         // the CPU-time mean includes the fkine check after each solve (one fkine, see the yardstick)
         let cpu_mean = match (c0, cpu_ns()) {
-            (Some(a), Some(z)) => format!(" (cpu {:6.2} us)", (z - a) as f64 / 1e3 / (3 * count) as f64),
+            (Some(a), Some(z)) => format!(
+                " (cpu {:6.2} us)",
+                (z - a) as f64 / 1e3 / (3 * count) as f64
+            ),
             _ => String::new(),
         };
         let (median, mean, p99) = stats(times);

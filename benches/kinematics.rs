@@ -28,7 +28,13 @@ fn main() {
     for name in ["puma560", "panda"] {
         let r = preset(name).unwrap();
         let n = r.dof();
-        let qs: Vec<Vec<f64>> = (0..1000).map(|k| (0..n).map(|i| ((k * 7 + i * 3) as f64 * 0.37).sin() * 2.0).collect()).collect();
+        let qs: Vec<Vec<f64>> = (0..1000)
+            .map(|k| {
+                (0..n)
+                    .map(|i| ((k * 7 + i * 3) as f64 * 0.37).sin() * 2.0)
+                    .collect()
+            })
+            .collect();
         let mut out = [0.0; 16];
         let mut jac = vec![0.0; 6 * n];
         // cycle through 1000 configurations so that no result can be hoisted out of the loop

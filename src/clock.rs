@@ -63,7 +63,11 @@ impl Clock {
 #[cfg(not(target_arch = "wasm32"))]
 fn system_now_ms() -> f64 {
     static ORIGIN: std::sync::OnceLock<std::time::Instant> = std::sync::OnceLock::new();
-    ORIGIN.get_or_init(std::time::Instant::now).elapsed().as_secs_f64() * 1e3
+    ORIGIN
+        .get_or_init(std::time::Instant::now)
+        .elapsed()
+        .as_secs_f64()
+        * 1e3
 }
 
 impl fmt::Debug for Clock {
@@ -103,7 +107,10 @@ impl TimeBudget {
     /// ```
     pub fn new(ms: f64, clock: Clock) -> Result<TimeBudget> {
         if !(ms.is_finite() && ms > 0.0) {
-            return Err(Error::new("timeBudgetMs", format!("is {ms} (must be a positive number of milliseconds)")));
+            return Err(Error::new(
+                "timeBudgetMs",
+                format!("is {ms} (must be a positive number of milliseconds)"),
+            ));
         }
         Ok(TimeBudget { ms, clock })
     }
@@ -123,7 +130,12 @@ impl Deadline {
     /// A deadline `budget.ms` from now; `None` never expires (and never reads a clock).
     pub(crate) fn start(budget: Option<TimeBudget>) -> Deadline {
         let end_ms = budget.map_or(f64::INFINITY, |b| b.clock.now_ms() + b.ms);
-        Deadline { budget, end_ms, work: 0, expired: false }
+        Deadline {
+            budget,
+            end_ms,
+            work: 0,
+            expired: false,
+        }
     }
 
     /// Charges `units` of work done; reads the clock once every [`CHECK_EVERY`] units.

@@ -19,7 +19,10 @@ pub struct Error {
 impl Error {
     /// An error about argument `arg`.
     pub fn new(arg: impl Into<String>, message: impl Into<String>) -> Self {
-        Error { arg: arg.into(), message: message.into() }
+        Error {
+            arg: arg.into(),
+            message: message.into(),
+        }
     }
 
     /// The same error, with its argument path nested under `parent` (`links[2]` + `qlim` ->
@@ -51,14 +54,20 @@ pub type Result<T> = std::result::Result<T, Error>;
 pub fn check_finite(arg: &str, values: &[f64]) -> Result<()> {
     match values.iter().position(|v| !v.is_finite()) {
         None => Ok(()),
-        Some(i) => Err(Error::new(arg, format!("element {i} is {} (every number must be finite)", values[i]))),
+        Some(i) => Err(Error::new(
+            arg,
+            format!("element {i} is {} (every number must be finite)", values[i]),
+        )),
     }
 }
 
 /// Checks that `values` has exactly `want` numbers, all finite.
 pub fn check_len(arg: &str, values: &[f64], want: usize) -> Result<()> {
     if values.len() != want {
-        return Err(Error::new(arg, format!("expected {want} numbers, got {}", values.len())));
+        return Err(Error::new(
+            arg,
+            format!("expected {want} numbers, got {}", values.len()),
+        ));
     }
     check_finite(arg, values)
 }
@@ -70,13 +79,22 @@ mod tests {
     #[test]
     fn message_names_argument_and_nested_path() {
         let e = Error::new("qlim", "lower limit 2 is above upper limit 1").within("links[2]");
-        assert_eq!(e.to_string(), "links[2].qlim: lower limit 2 is above upper limit 1");
+        assert_eq!(
+            e.to_string(),
+            "links[2].qlim: lower limit 2 is above upper limit 1"
+        );
     }
 
     #[test]
     fn finiteness_and_length_are_checked() {
         assert!(check_len("q", &[1.0, 2.0], 2).is_ok());
-        assert!(check_len("q", &[1.0], 2).unwrap_err().message.contains("expected 2"));
-        assert!(check_finite("q", &[1.0, f64::NAN]).unwrap_err().message.contains("element 1"));
+        assert!(check_len("q", &[1.0], 2)
+            .unwrap_err()
+            .message
+            .contains("expected 2"));
+        assert!(check_finite("q", &[1.0, f64::NAN])
+            .unwrap_err()
+            .message
+            .contains("element 1"));
     }
 }

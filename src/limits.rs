@@ -92,7 +92,10 @@ pub const MAX_SYMBOLIC_TERMS: usize = 100;
 /// ```
 pub fn check_count(arg: &str, what: &str, count: usize, max: usize) -> Result<()> {
     if count > max {
-        return Err(Error::new(arg, format!("has {count} {what}; at most {max}")));
+        return Err(Error::new(
+            arg,
+            format!("has {count} {what}; at most {max}"),
+        ));
     }
     Ok(())
 }

@@ -22,7 +22,14 @@ fn lecture_puma() -> Robot {
         Link::revolute(0.0, FRAC_PI_2, 0.0, 0.0),
         Link::revolute(0.0, -FRAC_PI_2, 0.0, 0.0),
     ];
-    Robot::new("Puma 560 (lecture / Craig)", Convention::Modified, links, Matrix4::identity(), Matrix4::identity()).unwrap()
+    Robot::new(
+        "Puma 560 (lecture / Craig)",
+        Convention::Modified,
+        links,
+        Matrix4::identity(),
+        Matrix4::identity(),
+    )
+    .unwrap()
 }
 
 fn random_q(seed: u64, n: usize) -> Vec<f64> {
@@ -35,7 +42,8 @@ fn random_q(seed: u64, n: usize) -> Vec<f64> {
             z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
             z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
             z ^= z >> 31;
-            ((z >> 11) as f64 / (1u64 << 53) as f64) * 2.0 * std::f64::consts::PI - std::f64::consts::PI
+            ((z >> 11) as f64 / (1u64 << 53) as f64) * 2.0 * std::f64::consts::PI
+                - std::f64::consts::PI
         })
         .collect()
 }
@@ -45,11 +53,32 @@ fn random_q(seed: u64, n: usize) -> Vec<f64> {
 fn craig_puma_0t6() -> [[Expr; 4]; 4] {
     let c = |j: &[u8]| Expr::c(j);
     let s = |j: &[u8]| Expr::s(j);
-    let a = |label: u8| Expr::factor(Factor::Param { kind: Length::A, label, link: label });
-    let d = |label: u8| Expr::factor(Factor::Param { kind: Length::D, label, link: label - 1 });
+    let a = |label: u8| {
+        Expr::factor(Factor::Param {
+            kind: Length::A,
+            label,
+            link: label,
+        })
+    };
+    let d = |label: u8| {
+        Expr::factor(Factor::Param {
+            kind: Length::D,
+            label,
+            link: label - 1,
+        })
+    };
     let m = |xs: &[&Expr]| xs.iter().fold(Expr::constant(1.0), |acc, x| acc.mul(x));
     let (c1, s1, c23, s23) = (c(&[1]), s(&[1]), c(&[2, 3]), s(&[2, 3]));
-    let (c2, s2, c4, s4, c5, s5, c6, s6) = (c(&[2]), s(&[2]), c(&[4]), s(&[4]), c(&[5]), s(&[5]), c(&[6]), s(&[6]));
+    let (c2, s2, c4, s4, c5, s5, c6, s6) = (
+        c(&[2]),
+        s(&[2]),
+        c(&[4]),
+        s(&[4]),
+        c(&[5]),
+        s(&[5]),
+        c(&[6]),
+        s(&[6]),
+    );
     // n: c4c5c6 - s4s6 and s4c5c6 + c4s6 recur
     let u = m(&[&c4, &c5, &c6]).sub(&m(&[&s4, &s6]));
     let v = m(&[&s4, &c5, &c6]).add(&m(&[&c4, &s6]));
@@ -70,12 +99,22 @@ fn craig_puma_0t6() -> [[Expr; 4]; 4] {
     let ay = m(&[&s1, &y]).scale(-1.0).add(&m(&[&c1, &s4, &s5]));
     let az = m(&[&s23, &c4, &s5]).sub(&m(&[&c23, &c5]));
     // p: c1(a2c2 + a3c23 - d4s23) - d3s1, ...
-    let r = m(&[&a(2), &c2]).add(&m(&[&a(3), &c23])).sub(&m(&[&d(4), &s23]));
+    let r = m(&[&a(2), &c2])
+        .add(&m(&[&a(3), &c23]))
+        .sub(&m(&[&d(4), &s23]));
     let px = m(&[&c1, &r]).sub(&m(&[&d(3), &s1]));
     let py = m(&[&s1, &r]).add(&m(&[&d(3), &c1]));
-    let pz = m(&[&a(3), &s23]).scale(-1.0).sub(&m(&[&a(2), &s2])).sub(&m(&[&d(4), &c23]));
+    let pz = m(&[&a(3), &s23])
+        .scale(-1.0)
+        .sub(&m(&[&a(2), &s2]))
+        .sub(&m(&[&d(4), &c23]));
     let (z, one) = (Expr::zero(), Expr::constant(1.0));
-    [[nx, sx, ax, px], [ny, sy, ay, py], [nz, sz, az, pz], [z.clone(), z.clone(), z, one]]
+    [
+        [nx, sx, ax, px],
+        [ny, sy, ay, py],
+        [nz, sz, az, pz],
+        [z.clone(), z.clone(), z, one],
+    ]
 }
 
 #[test]
@@ -88,7 +127,10 @@ fn craig_puma_expressions_themselves_match_numeric_fkine() {
         let q = random_q(seed, 6);
         let numeric = robot.fkine(&q).unwrap();
         let craig = fk.evaluate(&want, &q).unwrap();
-        assert!((craig - numeric).abs().max() < 1e-12, "seed {seed}: {craig} vs {numeric}");
+        assert!(
+            (craig - numeric).abs().max() < 1e-12,
+            "seed {seed}: {craig} vs {numeric}"
+        );
     }
 }
 
@@ -96,7 +138,12 @@ fn craig_puma_expressions_themselves_match_numeric_fkine() {
 fn symbolic_puma_matches_craig_term_by_term() {
     let fk = symbolic_fkine(&lecture_puma()).unwrap();
     let want = craig_puma_0t6();
-    let names = [["n_x", "s_x", "a_x", "p_x"], ["n_y", "s_y", "a_y", "p_y"], ["n_z", "s_z", "a_z", "p_z"], ["0", "0", "0", "1"]];
+    let names = [
+        ["n_x", "s_x", "a_x", "p_x"],
+        ["n_y", "s_y", "a_y", "p_y"],
+        ["n_z", "s_z", "a_z", "p_z"],
+        ["0", "0", "0", "1"],
+    ];
     for r in 0..4 {
         for c in 0..4 {
             assert_eq!(
@@ -110,7 +157,10 @@ fn symbolic_puma_matches_craig_term_by_term() {
         }
     }
     // and the terms read as Craig writes them
-    assert_eq!(armature::symbolic::latex(&fk.total[2][3]), "-a_{2} s_{2} - a_{3} s_{23} - d_{4} c_{23}");
+    assert_eq!(
+        armature::symbolic::latex(&fk.total[2][3]),
+        "-a_{2} s_{2} - a_{3} s_{23} - d_{4} c_{23}"
+    );
 }
 
 #[test]
@@ -120,7 +170,10 @@ fn symbolic_puma_evaluates_to_numeric_fkine_at_random_q() {
     for seed in 100..150 {
         let q = random_q(seed, 6);
         let sym = fk.evaluate(&fk.total, &q).unwrap();
-        assert!((sym - robot.fkine(&q).unwrap()).abs().max() < 1e-12, "seed {seed}");
+        assert!(
+            (sym - robot.fkine(&q).unwrap()).abs().max() < 1e-12,
+            "seed {seed}"
+        );
     }
 }
 
@@ -149,7 +202,11 @@ use nalgebra::{Vector2, Vector3};
 fn delta_fk_of_ik_is_the_identity_over_the_workspace() {
     let d = Delta::new(DeltaParams::default()).unwrap();
     let (points, measure) = d.workspace(400, 9).unwrap();
-    assert!(points.len() > 300, "only {} of 400 samples assembled", points.len());
+    assert!(
+        points.len() > 300,
+        "only {} of 400 samples assembled",
+        points.len()
+    );
     let mut checked = 0;
     for (p, m) in points.iter().zip(&measure) {
         let ik = d.ikine(p).unwrap();
@@ -161,13 +218,19 @@ fn delta_fk_of_ik_is_the_identity_over_the_workspace() {
         };
         // independent check 1: every forearm has its length (the loop-closure equations)
         for i in 0..3 {
-            let attach = nalgebra::Rotation3::from_axis_angle(&Vector3::z_axis(), 2.0 * std::f64::consts::PI * i as f64 / 3.0) * Vector3::new(d.params.effector_radius, 0.0, 0.0);
+            let attach = nalgebra::Rotation3::from_axis_angle(
+                &Vector3::z_axis(),
+                2.0 * std::f64::consts::PI * i as f64 / 3.0,
+            ) * Vector3::new(d.params.effector_radius, 0.0, 0.0);
             assert!(((p + attach - d.elbow(i, th[i])).norm() - d.params.forearm).abs() < 1e-10);
         }
         // 2: forward kinematics of those angles gives the point back
         let fk = d.fkine(&th).unwrap();
         let back = fk.solutions[fk.chosen.unwrap()];
-        assert!((back - p).norm() < 1e-9 * (1.0 + 1.0 / m.max(1e-3)), "{p} -> {back}");
+        assert!(
+            (back - p).norm() < 1e-9 * (1.0 + 1.0 / m.max(1e-3)),
+            "{p} -> {back}"
+        );
         checked += 1;
     }
     assert!(checked > 200, "only {checked} points checked");
@@ -212,7 +275,9 @@ fn five_bar_fk_of_ik_is_the_identity_over_its_workspace() {
 
 #[test]
 fn mechanism_counts_of_the_lecture() {
-    use armature::parallel::{gruebler_kutzbach, loops, parallel_connectivity_sum, symmetric_loops, MechanismSpace};
+    use armature::parallel::{
+        gruebler_kutzbach, loops, parallel_connectivity_sum, symmetric_loops, MechanismSpace,
+    };
     // Delta: per limb R (motor) + parallelogram (4 R) + 2 universal-like joints; counted the
     // usual way as R-(4R loop)-... is special geometry; the lecture's symmetric count still holds:
     // 3 limbs for 3 DOF gives L = 2 loops and connectivities summing to 7 * 3 - 6 = 15
@@ -238,7 +303,13 @@ fn random_twist(seed: u64) -> Vector6<f64> {
 #[test]
 fn frame_tree_transforms_equal_explicit_products_for_every_pair() {
     // world -> a -> b -> c, world -> d -> e: parent_T_child = exp(twist)
-    let edges = [("a", "world"), ("b", "a"), ("c", "b"), ("d", "world"), ("e", "d")];
+    let edges = [
+        ("a", "world"),
+        ("b", "a"),
+        ("c", "b"),
+        ("d", "world"),
+        ("e", "d"),
+    ];
     let mut tree = FrameTree::new();
     let mut world_t: Vec<(&str, Matrix4<f64>)> = vec![("world", Matrix4::identity())];
     for (k, (name, parent)) in edges.iter().enumerate() {
@@ -268,21 +339,34 @@ fn tendon_inverse_of_map_is_the_identity_for_random_solvable_routings() {
         let m = n + (seed % 2) as usize;
         let r = random_q(1000 + seed, m * n);
         let s = random_q(2000 + seed, m * n);
-        let radii: Vec<Vec<f64>> = (0..m).map(|k| (0..n).map(|i| 0.005 + r[k * n + i].abs() * 0.01).collect()).collect();
-        let signs: Vec<Vec<i8>> = (0..m).map(|k| (0..n).map(|i| if s[k * n + i] >= 0.0 { 1 } else { -1 }).collect()).collect();
+        let radii: Vec<Vec<f64>> = (0..m)
+            .map(|k| (0..n).map(|i| 0.005 + r[k * n + i].abs() * 0.01).collect())
+            .collect();
+        let signs: Vec<Vec<i8>> = (0..m)
+            .map(|k| {
+                (0..n)
+                    .map(|i| if s[k * n + i] >= 0.0 { 1 } else { -1 })
+                    .collect()
+            })
+            .collect();
         let routing = Routing::new(radii.clone(), signs.clone()).unwrap();
         let q = random_q(3000 + seed, n);
         let (x, angles) = routing.map(&q).unwrap();
         // the circuit equation written out: x_k = sum_i sign r q_i, angle = x_k / r_k1
         for k in 0..m {
-            let want: f64 = (0..n).map(|i| signs[k][i] as f64 * radii[k][i] * q[i]).sum();
+            let want: f64 = (0..n)
+                .map(|i| signs[k][i] as f64 * radii[k][i] * q[i])
+                .sum();
             assert!((x[k] - want).abs() < 1e-15 && (angles[k] - want / radii[k][0]).abs() < 1e-12);
         }
         if routing.validate().solvable {
             solvable += 1;
             let back = routing.inverse(&angles).unwrap();
             for i in 0..n {
-                assert!((back[i] - q[i]).abs() < 1e-8, "seed {seed}: {back:?} vs {q:?}");
+                assert!(
+                    (back[i] - q[i]).abs() < 1e-8,
+                    "seed {seed}: {back:?} vs {q:?}"
+                );
             }
         } else {
             assert_eq!(routing.inverse(&angles).unwrap_err().arg, "routing");
@@ -301,5 +385,8 @@ fn planar_3r_workspace_is_the_disc_of_radius_three() {
     // stretched there, so allow a few per cent)
     let g = armature::workspace::planar_workspace(&r, 100_000, 6, 40).unwrap();
     let area = g.area();
-    assert!((area - 9.0 * std::f64::consts::PI).abs() < 0.06 * 9.0 * std::f64::consts::PI, "{area}");
+    assert!(
+        (area - 9.0 * std::f64::consts::PI).abs() < 0.06 * 9.0 * std::f64::consts::PI,
+        "{area}"
+    );
 }

@@ -10,13 +10,20 @@ use serde_json::Value;
 use std::path::PathBuf;
 
 fn load(name: &str) -> Value {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data").join(name);
-    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("cannot read {}: {e}", path.display()));
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/data")
+        .join(name);
+    let text = std::fs::read_to_string(&path)
+        .unwrap_or_else(|e| panic!("cannot read {}: {e}", path.display()));
     serde_json::from_str(&text).unwrap()
 }
 
 fn nums(v: &Value) -> Vec<f64> {
-    v.as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect()
+    v.as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect()
 }
 
 fn rows3(v: &Value) -> Matrix3<f64> {
@@ -69,12 +76,22 @@ fn quaternion_and_axis_angle_vectors() {
     for c in v["quaternion"].as_array().unwrap() {
         let q = nums(&c["q"]);
         let r = rows3(&c["R"]);
-        let u = unit_quaternion("q", &nalgebra::Quaternion::new(q[0], q[1], q[2], q[3]), true).unwrap();
+        let u = unit_quaternion(
+            "q",
+            &nalgebra::Quaternion::new(q[0], q[1], q[2], q[3]),
+            true,
+        )
+        .unwrap();
         assert!((quaternion_to_rotation(&u).matrix() - r).abs().max() < 1e-12);
-        let back = quaternion_to_array(rotation_to_quaternion(&nalgebra::Rotation3::from_matrix_unchecked(r)).quaternion());
+        let back = quaternion_to_array(
+            rotation_to_quaternion(&nalgebra::Rotation3::from_matrix_unchecked(r)).quaternion(),
+        );
         let d = (0..4).map(|i| (back[i] - q[i]).abs()).fold(0.0, f64::max);
         let dn = (0..4).map(|i| (back[i] + q[i]).abs()).fold(0.0, f64::max);
-        assert!(d < 1e-9 || (q[0].abs() < 1e-9 && dn < 1e-9), "{c}: {back:?}");
+        assert!(
+            d < 1e-9 || (q[0].abs() < 1e-9 && dn < 1e-9),
+            "{c}: {back:?}"
+        );
     }
     for c in v["axis_angle"].as_array().unwrap() {
         let ax = nums(&c["axis"]);
@@ -86,15 +103,22 @@ fn quaternion_and_axis_angle_vectors() {
         assert!((t2 - angle).abs() < 1e-9);
         if angle > 1e-6 {
             let want = Vector3::new(ax[0], ax[1], ax[2]);
-            assert!((a2 - want).norm() < 1e-7 || (std::f64::consts::PI - angle < 1e-6 && (a2 + want).norm() < 1e-7));
+            assert!(
+                (a2 - want).norm() < 1e-7
+                    || (std::f64::consts::PI - angle < 1e-6 && (a2 + want).norm() < 1e-7)
+            );
         }
     }
     for c in v["quaternion_product"].as_array().unwrap() {
         let (a, b, ab) = (nums(&c["a"]), nums(&c["b"]), nums(&c["ab"]));
-        let p = quaternion_multiply(&nalgebra::Quaternion::new(a[0], a[1], a[2], a[3]), &nalgebra::Quaternion::new(b[0], b[1], b[2], b[3]));
+        let p = quaternion_multiply(
+            &nalgebra::Quaternion::new(a[0], a[1], a[2], a[3]),
+            &nalgebra::Quaternion::new(b[0], b[1], b[2], b[3]),
+        );
         let p = quaternion_to_array(&p);
         // scipy returns the product with w >= 0; q and -q are the same rotation
-        let same = (0..4).all(|i| (p[i] - ab[i]).abs() < 1e-12) || (0..4).all(|i| (p[i] + ab[i]).abs() < 1e-12);
+        let same = (0..4).all(|i| (p[i] - ab[i]).abs() < 1e-12)
+            || (0..4).all(|i| (p[i] + ab[i]).abs() < 1e-12);
         assert!(same, "{c}: {p:?}");
     }
 }
@@ -121,14 +145,27 @@ fn robot_vectors_from_the_robotics_toolbox() {
         for c in entry["cases"].as_array().unwrap() {
             let q = nums(&c["q"]);
             let name = &r.name;
-            assert!((r.fkine(&q).unwrap() - rows4(&c["T"])).abs().max() < 1e-10, "{name} fkine");
+            assert!(
+                (r.fkine(&q).unwrap() - rows4(&c["T"])).abs().max() < 1e-10,
+                "{name} fkine"
+            );
             let frames = r.fkine_all(&q).unwrap();
             for (f, want) in frames.iter().zip(c["frames"].as_array().unwrap()) {
                 assert!((f - rows4(want)).abs().max() < 1e-10, "{name} fkineAll");
             }
-            assert!((r.jacob0(&q).unwrap() - rows(&c["jacob0"])).abs().max() < 1e-10, "{name} jacob0");
-            assert!((r.jacobe(&q).unwrap() - rows(&c["jacobe"])).abs().max() < 1e-10, "{name} jacobe");
-            assert!((r.manipulability(&q).unwrap() - c["manipulability"].as_f64().unwrap()).abs() < 1e-9, "{name} manipulability");
+            assert!(
+                (r.jacob0(&q).unwrap() - rows(&c["jacob0"])).abs().max() < 1e-10,
+                "{name} jacob0"
+            );
+            assert!(
+                (r.jacobe(&q).unwrap() - rows(&c["jacobe"])).abs().max() < 1e-10,
+                "{name} jacobe"
+            );
+            assert!(
+                (r.manipulability(&q).unwrap() - c["manipulability"].as_f64().unwrap()).abs()
+                    < 1e-9,
+                "{name} manipulability"
+            );
             cases += 1;
         }
     }
@@ -138,14 +175,32 @@ fn robot_vectors_from_the_robotics_toolbox() {
 #[test]
 fn presets_match_the_toolbox_models_in_the_vectors() {
     let v = load("robots.json");
-    let pairs = [("Puma 560", "puma560"), ("Puma 560", "puma560_modified"), ("Panda", "panda"), ("Stanford arm", "stanford"), ("Planar 3 link", "planar3"), ("Cobra600", "cobra600")];
+    let pairs = [
+        ("Puma 560", "puma560"),
+        ("Puma 560", "puma560_modified"),
+        ("Panda", "panda"),
+        ("Stanford arm", "stanford"),
+        ("Planar 3 link", "planar3"),
+        ("Cobra600", "cobra600"),
+    ];
     for (vector_name, preset_name) in pairs {
-        let entry = v.as_array().unwrap().iter().find(|e| e["robot"]["name"] == vector_name).unwrap();
+        let entry = v
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|e| e["robot"]["name"] == vector_name)
+            .unwrap();
         let r = armature::chain::presets::preset(preset_name).unwrap();
         for c in entry["cases"].as_array().unwrap() {
             let q = nums(&c["q"]);
-            assert!((r.fkine(&q).unwrap() - rows4(&c["T"])).abs().max() < 1e-10, "{preset_name}");
-            assert!((r.jacob0(&q).unwrap() - rows(&c["jacob0"])).abs().max() < 1e-10, "{preset_name}");
+            assert!(
+                (r.fkine(&q).unwrap() - rows4(&c["T"])).abs().max() < 1e-10,
+                "{preset_name}"
+            );
+            assert!(
+                (r.jacob0(&q).unwrap() - rows(&c["jacob0"])).abs().max() < 1e-10,
+                "{preset_name}"
+            );
         }
     }
 }

@@ -30,7 +30,10 @@ use std::cell::{Ref, RefCell, RefMut};
 use tsify_next::Tsify;
 use wasm_bindgen::prelude::*;
 
-use crate::limits::{MAX_GRID_RESOLUTION, MAX_TENDONS, MAX_TENDON_JOINTS, MAX_WORKSPACE_JOINT_VALUES, MAX_WORKSPACE_SAMPLES};
+use crate::limits::{
+    MAX_GRID_RESOLUTION, MAX_TENDONS, MAX_TENDON_JOINTS, MAX_WORKSPACE_JOINT_VALUES,
+    MAX_WORKSPACE_SAMPLES,
+};
 
 /// The largest seed of the workspace samplers: whole numbers below 2^32 (as many distinct
 /// sequences as a page needs, and the same range on every target).
@@ -1112,7 +1115,8 @@ fn read_routing(v: &JsValue) -> Result<Routing> {
         // the object's own fields first, then each tendon as the array form reads it (so unknown
         // fields inside a tendon are refused there too)
         let _: TendonObject = input::from_copy("routing", &copy)?;
-        let list = js_sys::Reflect::get(&copy, &JsValue::from_str("tendons")).unwrap_or(JsValue::UNDEFINED);
+        let list = js_sys::Reflect::get(&copy, &JsValue::from_str("tendons"))
+            .unwrap_or(JsValue::UNDEFINED);
         input::list_from_copy("routing.tendons", &list)?
     };
     if tendons.len() > MAX_TENDONS {
@@ -1121,7 +1125,10 @@ fn read_routing(v: &JsValue) -> Result<Routing> {
             format!("has {} tendons; at most {MAX_TENDONS}", tendons.len()),
         ));
     }
-    if let Some(k) = tendons.iter().position(|t| t.radii.len() > MAX_TENDON_JOINTS) {
+    if let Some(k) = tendons
+        .iter()
+        .position(|t| t.radii.len() > MAX_TENDON_JOINTS)
+    {
         return Err(Error::new(
             format!("routing[{k}].radii"),
             format!(

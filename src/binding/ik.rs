@@ -47,7 +47,10 @@ pub struct IkineOptions {
 impl IkineOptions {
     fn into_core(self) -> Result<IkOptions> {
         // the core has no clock of its own on wasm32: time budgets are measured by Date.now
-        let mut o = IkOptions { clock: Some(crate::clock::Clock::new(js_sys::Date::now)), ..IkOptions::default() };
+        let mut o = IkOptions {
+            clock: Some(crate::clock::Clock::new(js_sys::Date::now)),
+            ..IkOptions::default()
+        };
         if let Some(m) = self.method {
             o.method = IkMethod::parse(&m)?;
         }
@@ -89,7 +92,9 @@ pub struct IkReport<'a> {
     q: Vector,
     success: bool,
     /// Why the solver stopped, for code to branch on (`reason` says it in words).
-    #[tsify(type = r#""reached" | "unreachable" | "outsideLimits" | "timeBudgetExhausted" | "attemptsExhausted""#)]
+    #[tsify(
+        type = r#""reached" | "unreachable" | "outsideLimits" | "timeBudgetExhausted" | "attemptsExhausted""#
+    )]
     status: &'a str,
     iterations: usize,
     restarts: usize,
@@ -154,7 +159,9 @@ impl JsRobot {
     ) -> std::result::Result<JsValue, JsError> {
         let options = options.unwrap_or_default();
         let target = rigid("T", &t).map_err(js_error)?;
-        let o = input::object::<IkineOptions>("options", &options).and_then(IkineOptions::into_core).map_err(js_error)?;
+        let o = input::object::<IkineOptions>("options", &options)
+            .and_then(IkineOptions::into_core)
+            .map_err(js_error)?;
         let r = self.core().ikine(&target, &o).map_err(js_error)?;
         to_js(&IkReport {
             q: Vector::new(&r.q),
@@ -162,7 +169,10 @@ impl JsRobot {
             status: r.status.as_str(),
             iterations: r.iterations,
             restarts: r.restarts,
-            residual: Residual { position: r.residual.position, orientation: r.residual.orientation },
+            residual: Residual {
+                position: r.residual.position,
+                orientation: r.residual.orientation,
+            },
             reason: &r.reason,
             method: r.method.as_str(),
             branch: r.branch.as_deref(),
@@ -186,8 +196,18 @@ impl JsRobot {
         let q = q.unwrap_or_default();
         let target = rigid("T", &t).map_err(js_error)?;
         let current = current_q(self, &q)?;
-        let sols = self.core().ikine_all(&target, current.as_deref()).map_err(js_error)?;
-        let out: Vec<IkSolution> = sols.iter().map(|s| IkSolution { q: Vector::new(&s.q), branch: &s.branch, within_limits: s.within_limits }).collect();
+        let sols = self
+            .core()
+            .ikine_all(&target, current.as_deref())
+            .map_err(js_error)?;
+        let out: Vec<IkSolution> = sols
+            .iter()
+            .map(|s| IkSolution {
+                q: Vector::new(&s.q),
+                branch: &s.branch,
+                within_limits: s.within_limits,
+            })
+            .collect();
         to_js(&out)
     }
 
@@ -209,14 +229,27 @@ impl JsRobot {
         let out = out.unwrap_or_default();
         let target = rigid("T", &t).map_err(js_error)?;
         let current = current_q(self, &q)?;
-        let room = if is_absent(&out) { None } else { Some(input::target_length(&out).map_err(js_error)?) };
+        let room = if is_absent(&out) {
+            None
+        } else {
+            Some(input::target_length(&out).map_err(js_error)?)
+        };
         let robot = self.core();
         let n = robot.dof();
-        let sols = robot.ikine_all(&target, current.as_deref()).map_err(js_error)?;
+        let sols = robot
+            .ikine_all(&target, current.as_deref())
+            .map_err(js_error)?;
         let flat: Vec<f64> = sols.iter().flat_map(|s| s.q.iter().copied()).collect();
         match room {
             None => Ok(input::float64_array(&flat).unchecked_into()),
-            Some(have) if have < flat.len() => Err(js_error(Error::new("out", format!("has {have} numbers; {} solutions of {n} joints need {}", sols.len(), flat.len())))),
+            Some(have) if have < flat.len() => Err(js_error(Error::new(
+                "out",
+                format!(
+                    "has {have} numbers; {} solutions of {n} joints need {}",
+                    sols.len(),
+                    flat.len()
+                ),
+            ))),
             Some(_) => {
                 input::write_at(&out, 0, &flat).map_err(js_error)?;
                 input::prefix(&out, flat.len()).map_err(js_error)

@@ -24,7 +24,12 @@ extern "C" {
     #[wasm_bindgen(catch, js_name = lengthOf)]
     fn length_of(src: &JsValue) -> std::result::Result<f64, JsValue>;
     #[wasm_bindgen(catch, js_name = readRange)]
-    fn read_range(src: &JsValue, from: usize, len: usize, ptr: *mut f64) -> std::result::Result<f64, JsValue>;
+    fn read_range(
+        src: &JsValue,
+        from: usize,
+        len: usize,
+        ptr: *mut f64,
+    ) -> std::result::Result<f64, JsValue>;
     #[wasm_bindgen(catch, js_name = readMatrix)]
     fn read_matrix(src: &JsValue, n: usize, ptr: *mut f64) -> std::result::Result<f64, JsValue>;
     #[wasm_bindgen(catch, js_name = numberOf)]
@@ -36,13 +41,23 @@ extern "C" {
     #[wasm_bindgen(catch, js_name = targetLength)]
     fn target_length_raw(out: &JsValue) -> std::result::Result<f64, JsValue>;
     #[wasm_bindgen(catch, js_name = copyInto)]
-    fn copy_into(out: &JsValue, from: usize, ptr: *const f64, len: usize) -> std::result::Result<JsValue, JsValue>;
+    fn copy_into(
+        out: &JsValue,
+        from: usize,
+        ptr: *const f64,
+        len: usize,
+    ) -> std::result::Result<JsValue, JsValue>;
     #[wasm_bindgen(catch, js_name = prefixOf)]
     fn prefix_of(out: &JsValue, len: usize) -> std::result::Result<JsValue, JsValue>;
     #[wasm_bindgen(catch, js_name = itemsOf)]
     fn items_of(src: &JsValue, max_items: usize) -> std::result::Result<JsValue, JsValue>;
     #[wasm_bindgen(catch, js_name = plainCopy)]
-    fn plain_copy(v: &JsValue, max_items: usize, max_values: usize, max_depth: usize) -> std::result::Result<JsValue, JsValue>;
+    fn plain_copy(
+        v: &JsValue,
+        max_items: usize,
+        max_values: usize,
+        max_depth: usize,
+    ) -> std::result::Result<JsValue, JsValue>;
 }
 
 /// The largest array the library reads from JS (numbers or description items).
@@ -68,7 +83,14 @@ fn memory_ready() {
 /// The boundary's words for its last failure, as an error naming `arg`.
 fn problem(arg: &str) -> Error {
     let words = take_problem().unwrap_or_default();
-    Error::new(arg, if words.is_empty() { "could not be read".to_string() } else { words })
+    Error::new(
+        arg,
+        if words.is_empty() {
+            "could not be read".to_string()
+        } else {
+            words
+        },
+    )
 }
 
 /// A status from the boundary: `Ok` for a non-negative count, else the error naming `arg`.
@@ -90,7 +112,10 @@ pub fn read_into(arg: &str, v: &JsValue, dst: &mut [f64]) -> Result<()> {
 pub fn length(arg: &str, v: &JsValue) -> Result<usize> {
     let n = status(arg, length_of(v))?;
     if n > MAX_ARRAY_NUMBERS {
-        return Err(Error::new(arg, format!("has {n} numbers; at most {MAX_ARRAY_NUMBERS}")));
+        return Err(Error::new(
+            arg,
+            format!("has {n} numbers; at most {MAX_ARRAY_NUMBERS}"),
+        ));
     }
     Ok(n)
 }
@@ -183,7 +208,10 @@ pub fn count(arg: &str, v: &JsValue, limit: usize) -> Result<usize> {
 /// A whole number in `0..=limit`, already read as a number.
 pub fn whole(arg: &str, x: f64, limit: usize) -> Result<usize> {
     if x < 0.0 || x.fract() != 0.0 || x > limit as f64 {
-        return Err(Error::new(arg, format!("must be a whole number from 0 to {limit}, got {x}")));
+        return Err(Error::new(
+            arg,
+            format!("must be a whole number from 0 to {limit}, got {x}"),
+        ));
     }
     Ok(x as usize)
 }
@@ -210,7 +238,8 @@ fn describe(v: &JsValue) -> &'static str {
 
 /// A string argument (anything else is an error naming `arg`).
 pub fn string(arg: &str, v: &JsValue) -> Result<String> {
-    v.as_string().ok_or_else(|| Error::new(arg, format!("must be a string, got {}", describe(v))))
+    v.as_string()
+        .ok_or_else(|| Error::new(arg, format!("must be a string, got {}", describe(v))))
 }
 
 /// An optional string argument: `undefined` / `null` give `None`.
@@ -242,7 +271,8 @@ pub fn plain(arg: &str, v: &JsValue) -> Result<Option<JsValue>> {
 /// strings "NaN", "Infinity" and "-Infinity", which the number readers refuse by name.
 pub fn json_value(arg: &str, v: &JsValue) -> Result<serde_json::Value> {
     let copy = plain(arg, v)?.ok_or_else(|| Error::new(arg, "missing: pass an object"))?;
-    serde_wasm_bindgen::from_value(copy).map_err(|e| Error::new(arg, format!("is not plain JSON-like data: {e}")))
+    serde_wasm_bindgen::from_value(copy)
+        .map_err(|e| Error::new(arg, format!("is not plain JSON-like data: {e}")))
 }
 
 /// Reads a JS object as the serde struct `T` (`undefined` or `null`: `T::default()`): unknown
@@ -257,16 +287,28 @@ pub fn object<T: for<'de> serde::Deserialize<'de> + Default>(arg: &str, v: &JsVa
 }
 
 /// [`object`] on a copy [`plain`] already made.
-pub fn from_copy<T: for<'de> serde::Deserialize<'de> + Default>(arg: &str, copy: &JsValue) -> Result<T> {
+pub fn from_copy<T: for<'de> serde::Deserialize<'de> + Default>(
+    arg: &str,
+    copy: &JsValue,
+) -> Result<T> {
     if !copy.is_object() || js_sys::Array::is_array(copy) {
-        return Err(Error::new(arg, format!("must be an object, got {}", describe(copy))));
+        return Err(Error::new(
+            arg,
+            format!("must be an object, got {}", describe(copy)),
+        ));
     }
     // the copy is ours: listing and reading it runs no caller code
     let obj: &js_sys::Object = copy.unchecked_ref();
     let fields = field_names::<T>();
-    let keys: Vec<String> = js_sys::Object::keys(obj).iter().filter_map(|k| k.as_string()).collect();
+    let keys: Vec<String> = js_sys::Object::keys(obj)
+        .iter()
+        .filter_map(|k| k.as_string())
+        .collect();
     if let Some(k) = keys.iter().find(|k| !fields.contains(&k.as_str())) {
-        return Err(Error::new(format!("{arg}.{k}"), format!("unknown field (want {})", fields.join(", "))));
+        return Err(Error::new(
+            format!("{arg}.{k}"),
+            format!("unknown field (want {})", fields.join(", ")),
+        ));
     }
     serde_wasm_bindgen::from_value(copy.clone()).map_err(|e| {
         // serde-wasm-bindgen does not say which field was wrong: find it by reading parts
@@ -275,16 +317,26 @@ pub fn from_copy<T: for<'de> serde::Deserialize<'de> + Default>(arg: &str, copy:
             let o = js_sys::Object::new();
             for key in keys.iter().filter(|k| keep(k)) {
                 let key = JsValue::from_str(key);
-                let _ = js_sys::Reflect::set(&o, &key, &js_sys::Reflect::get(obj, &key).unwrap_or(JsValue::UNDEFINED));
+                let _ = js_sys::Reflect::set(
+                    &o,
+                    &key,
+                    &js_sys::Reflect::get(obj, &key).unwrap_or(JsValue::UNDEFINED),
+                );
             }
             serde_wasm_bindgen::from_value::<T>(o.into()).map_err(|e| e.to_string())
         };
         // a field that gives the same error on its own (options, whose fields are all optional)
-        if let Some(k) = keys.iter().find(|k| only(&|o| o == *k).err().as_deref() == Some(words.as_str())) {
+        if let Some(k) = keys
+            .iter()
+            .find(|k| only(&|o| o == *k).err().as_deref() == Some(words.as_str()))
+        {
             return Error::new(format!("{arg}.{k}"), field_words(&words));
         }
         // else the field whose removal changes the error (a required one's gives "missing field")
-        if let Some(k) = keys.iter().find(|k| only(&|o| o != *k).err().as_deref() != Some(words.as_str())) {
+        if let Some(k) = keys
+            .iter()
+            .find(|k| only(&|o| o != *k).err().as_deref() != Some(words.as_str()))
+        {
             return Error::new(format!("{arg}.{k}"), field_words(&words));
         }
         Error::new(arg, field_words(&words))
@@ -293,12 +345,22 @@ pub fn from_copy<T: for<'de> serde::Deserialize<'de> + Default>(arg: &str, copy:
 
 /// An array of objects, each read as [`from_copy`] (errors name `arg[i].field`), from a copy
 /// [`plain`] already made.
-pub fn list_from_copy<T: for<'de> serde::Deserialize<'de> + Default>(arg: &str, copy: &JsValue) -> Result<Vec<T>> {
+pub fn list_from_copy<T: for<'de> serde::Deserialize<'de> + Default>(
+    arg: &str,
+    copy: &JsValue,
+) -> Result<Vec<T>> {
     if !js_sys::Array::is_array(copy) {
-        return Err(Error::new(arg, format!("must be an array, got {}", describe(copy))));
+        return Err(Error::new(
+            arg,
+            format!("must be an array, got {}", describe(copy)),
+        ));
     }
     let items: &js_sys::Array = copy.unchecked_ref();
-    items.iter().enumerate().map(|(i, item)| from_copy(&format!("{arg}[{i}]"), &item)).collect()
+    items
+        .iter()
+        .enumerate()
+        .map(|(i, item)| from_copy(&format!("{arg}[{i}]"), &item))
+        .collect()
 }
 
 /// serde's words for a bad field, with the non-finite numbers (which the boundary spells as
@@ -319,10 +381,18 @@ fn field_names<T: for<'de> serde::Deserialize<'de>>() -> &'static [&'static str]
     struct Names(&'static [&'static str]);
     impl<'de> serde::Deserializer<'de> for &mut Names {
         type Error = serde::de::value::Error;
-        fn deserialize_any<V: serde::de::Visitor<'de>>(self, _: V) -> std::result::Result<V::Value, Self::Error> {
+        fn deserialize_any<V: serde::de::Visitor<'de>>(
+            self,
+            _: V,
+        ) -> std::result::Result<V::Value, Self::Error> {
             Err(serde::de::Error::custom("not a struct"))
         }
-        fn deserialize_struct<V: serde::de::Visitor<'de>>(self, _: &'static str, fields: &'static [&'static str], _: V) -> std::result::Result<V::Value, Self::Error> {
+        fn deserialize_struct<V: serde::de::Visitor<'de>>(
+            self,
+            _: &'static str,
+            fields: &'static [&'static str],
+            _: V,
+        ) -> std::result::Result<V::Value, Self::Error> {
             self.0 = fields;
             Err(serde::de::Error::custom("names only"))
         }
@@ -367,7 +437,9 @@ pub fn result(values: &[f64], out: &JsValue) -> Result<js_sys::Float64Array> {
 /// Writes `values` into the checked target `out` from index `from` (the batch paths).
 pub fn write_at(out: &JsValue, from: usize, values: &[f64]) -> Result<()> {
     memory_ready();
-    copy_into(out, from, values.as_ptr(), values.len()).map(|_| ()).map_err(|_| Error::new("out", "could not be written"))
+    copy_into(out, from, values.as_ptr(), values.len())
+        .map(|_| ())
+        .map_err(|_| Error::new("out", "could not be written"))
 }
 
 /// The first `len` numbers of the checked target `out`, as a view of it.
@@ -395,7 +467,11 @@ pub struct Scratch {
 impl Scratch {
     /// `len` zeros.
     pub fn zeros(len: usize) -> Scratch {
-        Scratch { small: [0.0; 32], large: if len > 32 { vec![0.0; len] } else { Vec::new() }, len }
+        Scratch {
+            small: [0.0; 32],
+            large: if len > 32 { vec![0.0; len] } else { Vec::new() },
+            len,
+        }
     }
 }
 

@@ -51,5 +51,9 @@ pub(crate) fn js_error(e: crate::error::Error) -> JsError {
 pub(crate) fn to_js<T: serde::Serialize + ?Sized>(value: &T) -> Result<JsValue, JsError> {
     value
         .serialize(&serde_wasm_bindgen::Serializer::json_compatible())
-        .map_err(|e| JsError::new(&format!("internal: could not convert the result to JS: {e}")))
+        .map_err(|e| {
+            JsError::new(&format!(
+                "internal: could not convert the result to JS: {e}"
+            ))
+        })
 }

@@ -4,8 +4,8 @@ use super::input::{self, count, is_absent, numbers, result, string, whole, Scrat
 use super::{js_error, to_js};
 use crate::chain::{presets, Convention, Robot as CoreRobot};
 use crate::error::Error;
-use js_sys::Float64Array;
 use crate::limits::MAX_BATCH_POSES;
+use js_sys::Float64Array;
 use wasm_bindgen::prelude::*;
 
 /// Poses per chunk of `fkineBatch`: joint values and poses cross the boundary this many at a time,
@@ -48,23 +48,37 @@ impl JsRobot {
     /// of at most 1000 links. Throws an Error naming the bad field (e.g. `links[2].qlim: lower
     /// limit ... above upper`, `links: has 1000001 links; at most 1000`).
     #[wasm_bindgen(constructor)]
-    pub fn new(#[wasm_bindgen(unchecked_param_type = "RobotDescription")] description: JsValue) -> Result<JsRobot, JsError> {
+    pub fn new(
+        #[wasm_bindgen(unchecked_param_type = "RobotDescription")] description: JsValue,
+    ) -> Result<JsRobot, JsError> {
         if is_absent(&description) {
-            return Err(js_error(Error::new("description", "missing: pass an object with convention and links")));
+            return Err(js_error(Error::new(
+                "description",
+                "missing: pass an object with convention and links",
+            )));
         }
         let v = input::json_value("description", &description).map_err(js_error)?;
-        Ok(JsRobot::from_core(CoreRobot::from_value(&v).map_err(js_error)?))
+        Ok(JsRobot::from_core(
+            CoreRobot::from_value(&v).map_err(js_error)?,
+        ))
     }
 
     /// A ready-made robot: see `Robot.presets()` for the names.
-    pub fn preset(#[wasm_bindgen(unchecked_param_type = "string")] name: JsValue) -> Result<JsRobot, JsError> {
+    pub fn preset(
+        #[wasm_bindgen(unchecked_param_type = "string")] name: JsValue,
+    ) -> Result<JsRobot, JsError> {
         let name = string("name", &name).map_err(js_error)?;
-        Ok(JsRobot::from_core(presets::preset(&name).map_err(js_error)?))
+        Ok(JsRobot::from_core(
+            presets::preset(&name).map_err(js_error)?,
+        ))
     }
 
     /// The preset names (`"puma560"`, `"puma560_modified"`, `"panda"`, `"ur5"`, ...).
     pub fn presets() -> Vec<String> {
-        presets::preset_names().iter().map(|s| s.to_string()).collect()
+        presets::preset_names()
+            .iter()
+            .map(|s| s.to_string())
+            .collect()
     }
 
     /// Number of joints.
@@ -118,18 +132,30 @@ impl JsRobot {
         let n = self.inner.dof();
         let len = input::length("qs", &qs).map_err(js_error)?;
         if len % n != 0 {
-            return Err(js_error(Error::new("qs", format!("length {len} is not a multiple of dof = {n}"))));
+            return Err(js_error(Error::new(
+                "qs",
+                format!("length {len} is not a multiple of dof = {n}"),
+            )));
         }
         let k = len / n;
         if k > MAX_BATCH_POSES {
-            return Err(js_error(Error::new("qs", format!("holds {k} poses; at most {MAX_BATCH_POSES} per call"))));
+            return Err(js_error(Error::new(
+                "qs",
+                format!("holds {k} poses; at most {MAX_BATCH_POSES} per call"),
+            )));
         }
         let target: JsValue = if is_absent(&out) {
             Float64Array::new_with_length((16 * k) as u32).into()
         } else {
             let have = input::target_length(&out).map_err(js_error)?;
             if have != 16 * k {
-                return Err(js_error(Error::new("out", format!("has {have} numbers; the result (16 per pose, {k} poses) is {} numbers", 16 * k))));
+                return Err(js_error(Error::new(
+                    "out",
+                    format!(
+                        "has {have} numbers; the result (16 per pose, {k} poses) is {} numbers",
+                        16 * k
+                    ),
+                )));
             }
             out
         };
@@ -160,7 +186,10 @@ impl JsRobot {
         let out = out.unwrap_or_default();
         let q = self.read_q(&q)?;
         let frames = self.inner.fkine_all(&q).map_err(js_error)?;
-        let flat: Vec<f64> = frames.iter().flat_map(|m| m.as_slice().iter().copied()).collect();
+        let flat: Vec<f64> = frames
+            .iter()
+            .flat_map(|m| m.as_slice().iter().copied())
+            .collect();
         result(&flat, &out).map_err(js_error)
     }
 
@@ -173,7 +202,9 @@ impl JsRobot {
     ) -> Result<Float64Array, JsError> {
         let out = out.unwrap_or_default();
         let q = self.read_q(&q)?;
-        let flat: Vec<f64> = (0..self.inner.dof()).flat_map(|i| self.inner.link_transform(i, q[i]).as_slice().to_vec()).collect();
+        let flat: Vec<f64> = (0..self.inner.dof())
+            .flat_map(|i| self.inner.link_transform(i, q[i]).as_slice().to_vec())
+            .collect();
         result(&flat, &out).map_err(js_error)
     }
 
@@ -204,7 +235,10 @@ impl JsRobot {
     }
 
     /// Yoshikawa's manipulability `sqrt(det(J J^T))` (0 for fewer than 6 joints).
-    pub fn manipulability(&self, #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue) -> Result<f64, JsError> {
+    pub fn manipulability(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue,
+    ) -> Result<f64, JsError> {
         let q = self.read_q(&q)?;
         self.inner.manipulability(&q).map_err(js_error)
     }
@@ -213,7 +247,10 @@ impl JsRobot {
     /// causes }`: causes in words, e.g. "joints 4 and 6 axes are collinear (wrist singularity)".
     /// `condition` is `null` when infinite.
     #[wasm_bindgen(unchecked_return_type = "SingularityReport")]
-    pub fn singularity(&self, #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue) -> Result<JsValue, JsError> {
+    pub fn singularity(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue,
+    ) -> Result<JsValue, JsError> {
         let q = self.read_q(&q)?;
         let r = self.inner.singularity(&q).map_err(js_error)?;
         to_js(&super::robot_state::SingularityReport::from(&r))
@@ -221,14 +258,22 @@ impl JsRobot {
 
     /// True if every joint of `q` is within its limits.
     #[wasm_bindgen(js_name = withinLimits)]
-    pub fn within_limits(&self, #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue) -> Result<bool, JsError> {
+    pub fn within_limits(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue,
+    ) -> Result<bool, JsError> {
         let q = self.read_q(&q)?;
         Ok(self.inner.within_limits(&q, 0.0))
     }
 
     /// Joint limits as 2n numbers `[lo1, hi1, lo2, hi2, ...]` (`-Infinity, Infinity` where none).
     pub fn qlim(&self) -> Float64Array {
-        let flat: Vec<f64> = self.inner.links.iter().flat_map(|l| l.qlim.unwrap_or([f64::NEG_INFINITY, f64::INFINITY])).collect();
+        let flat: Vec<f64> = self
+            .inner
+            .links
+            .iter()
+            .flat_map(|l| l.qlim.unwrap_or([f64::NEG_INFINITY, f64::INFINITY]))
+            .collect();
         input::float64_array(&flat).unchecked_into()
     }
 
@@ -236,7 +281,10 @@ impl JsRobot {
     pub fn configurations(&self) -> Result<JsValue, JsError> {
         struct Named<'a>(&'a [(String, Vec<f64>)]);
         impl serde::Serialize for Named<'_> {
-            fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+            fn serialize<S: serde::Serializer>(
+                &self,
+                s: S,
+            ) -> std::result::Result<S::Ok, S::Error> {
                 s.collect_map(self.0.iter().map(|(k, q)| (k, Vector::new(q))))
             }
         }
@@ -245,12 +293,20 @@ impl JsRobot {
 
     /// The same arm in the other DH convention (`"standard"` or `"modified"`): fkine agrees for
     /// every q; the leftover factors move into base or tool.
-    pub fn converted(&self, #[wasm_bindgen(unchecked_param_type = r#""standard" | "modified""#)] convention: JsValue) -> Result<JsRobot, JsError> {
+    pub fn converted(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = r#""standard" | "modified""#)] convention: JsValue,
+    ) -> Result<JsRobot, JsError> {
         let convention = string("convention", &convention).map_err(js_error)?;
         let c = match convention.as_str() {
             "standard" => Convention::Standard,
             "modified" => Convention::Modified,
-            other => return Err(js_error(Error::new("convention", format!("must be \"standard\" or \"modified\", got {other:?}")))),
+            other => {
+                return Err(js_error(Error::new(
+                    "convention",
+                    format!("must be \"standard\" or \"modified\", got {other:?}"),
+                )))
+            }
         };
         Ok(JsRobot::from_core(self.inner.converted(c)))
     }
@@ -269,11 +325,17 @@ impl Vector {
 }
 
 /// `"spatial"` or `"planar"`, the space a mechanism moves in.
-pub(crate) fn mechanism_space(arg: &str, v: &JsValue) -> Result<crate::chain::MechanismSpace, JsError> {
+pub(crate) fn mechanism_space(
+    arg: &str,
+    v: &JsValue,
+) -> Result<crate::chain::MechanismSpace, JsError> {
     match string(arg, v).map_err(js_error)?.as_str() {
         "spatial" => Ok(crate::chain::MechanismSpace::Spatial),
         "planar" => Ok(crate::chain::MechanismSpace::Planar),
-        other => Err(js_error(Error::new(arg, format!("must be \"spatial\" or \"planar\", got {other:?}")))),
+        other => Err(js_error(Error::new(
+            arg,
+            format!("must be \"spatial\" or \"planar\", got {other:?}"),
+        ))),
     }
 }
 
@@ -293,7 +355,10 @@ pub fn gruebler_kutzbach(
     let n = count("links", &links, MAX_MECHANISM_PARTS).map_err(js_error)?;
     let f = numbers("jointFreedoms", &joint_freedoms).map_err(js_error)?;
     if f.len() > MAX_MECHANISM_PARTS {
-        return Err(js_error(Error::new("jointFreedoms", format!("has {} joints; at most {MAX_MECHANISM_PARTS}", f.len()))));
+        return Err(js_error(Error::new(
+            "jointFreedoms",
+            format!("has {} joints; at most {MAX_MECHANISM_PARTS}", f.len()),
+        )));
     }
     let f = f
         .iter()

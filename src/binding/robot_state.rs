@@ -86,7 +86,10 @@ impl JsRobot {
     /// unit semi-axes as columns), lengths (3, largest first) } }`, the translational velocity
     /// ellipsoid of the tool point. All matrices column-major.
     #[wasm_bindgen(unchecked_return_type = "RobotState")]
-    pub fn state(&self, #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue) -> Result<JsValue, JsError> {
+    pub fn state(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue,
+    ) -> Result<JsValue, JsError> {
         let q: Scratch = self.read_q(&q)?;
         let s = self.core().state(&q).map_err(js_error)?;
         let p = &s.pose;
@@ -98,7 +101,10 @@ impl JsRobot {
             links: Vector::new(&s.links),
             jacobian: Vector::new(&s.jacobian),
             singularity: SingularityReport::from(&s.singularity),
-            ellipsoid: VelocityEllipsoid { axes: Vector::new(s.ellipsoid.axes.as_slice()), lengths: Vector::new(s.ellipsoid.lengths.as_slice()) },
+            ellipsoid: VelocityEllipsoid {
+                axes: Vector::new(s.ellipsoid.axes.as_slice()),
+                lengths: Vector::new(s.ellipsoid.lengths.as_slice()),
+            },
         })
     }
 

@@ -24,25 +24,50 @@ impl Robot {
             Convention::Modified => {
                 let links: Vec<Link> = (0..n)
                     .map(|i| {
-                        let (a, alpha) = if i == 0 { (0.0, 0.0) } else { (self.links[i - 1].a, self.links[i - 1].alpha) };
-                        Link { a, alpha, ..self.links[i].clone() }
+                        let (a, alpha) = if i == 0 {
+                            (0.0, 0.0)
+                        } else {
+                            (self.links[i - 1].a, self.links[i - 1].alpha)
+                        };
+                        Link {
+                            a,
+                            alpha,
+                            ..self.links[i].clone()
+                        }
                     })
                     .collect();
                 let last = &self.links[n - 1];
-                (links, self.base, trans(last.a, 0.0, 0.0) * rot_x4(last.alpha) * self.tool)
+                (
+                    links,
+                    self.base,
+                    trans(last.a, 0.0, 0.0) * rot_x4(last.alpha) * self.tool,
+                )
             }
             Convention::Standard => {
                 let links: Vec<Link> = (0..n)
                     .map(|i| {
-                        let (a, alpha) = if i + 1 < n { (self.links[i + 1].a, self.links[i + 1].alpha) } else { (0.0, 0.0) };
-                        Link { a, alpha, ..self.links[i].clone() }
+                        let (a, alpha) = if i + 1 < n {
+                            (self.links[i + 1].a, self.links[i + 1].alpha)
+                        } else {
+                            (0.0, 0.0)
+                        };
+                        Link {
+                            a,
+                            alpha,
+                            ..self.links[i].clone()
+                        }
                     })
                     .collect();
                 let first = &self.links[0];
-                (links, self.base * rot_x4(first.alpha) * trans(first.a, 0.0, 0.0), self.tool)
+                (
+                    links,
+                    self.base * rot_x4(first.alpha) * trans(first.a, 0.0, 0.0),
+                    self.tool,
+                )
             }
         };
-        let mut r = Robot::new(&self.name, target, links, base, tool).expect("conversion of a valid robot is valid");
+        let mut r = Robot::new(&self.name, target, links, base, tool)
+            .expect("conversion of a valid robot is valid");
         r.configurations = self.configurations.clone();
         r.source = self.source.clone();
         r
@@ -58,11 +83,17 @@ mod tests {
     fn conversion_keeps_fkine_for_every_preset_both_ways() {
         for name in crate::chain::presets::preset_names() {
             let r = preset(name).unwrap();
-            let other = if r.convention == Convention::Standard { Convention::Modified } else { Convention::Standard };
+            let other = if r.convention == Convention::Standard {
+                Convention::Modified
+            } else {
+                Convention::Standard
+            };
             let c = r.converted(other);
             let back = c.converted(r.convention);
             for k in 0..20 {
-                let q: Vec<f64> = (0..r.dof()).map(|i| ((k * 7 + i * 3) as f64 * 0.77).sin() * 1.5).collect();
+                let q: Vec<f64> = (0..r.dof())
+                    .map(|i| ((k * 7 + i * 3) as f64 * 0.77).sin() * 1.5)
+                    .collect();
                 let t = r.fkine(&q).unwrap();
                 assert!((c.fkine(&q).unwrap() - t).abs().max() < 1e-12, "{name}");
                 assert!((back.fkine(&q).unwrap() - t).abs().max() < 1e-12, "{name}");

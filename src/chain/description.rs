@@ -11,9 +11,9 @@
 use crate::chain::link::{Convention, Joint, Link};
 use crate::chain::robot::Robot;
 use crate::error::{Error, Result};
+use crate::limits::MAX_DESCRIPTION_BYTES;
 #[cfg(doc)]
 use crate::limits::MAX_JOINTS;
-use crate::limits::MAX_DESCRIPTION_BYTES;
 use nalgebra::Matrix4;
 use serde_json::{json, Map, Value};
 
@@ -21,7 +21,10 @@ fn number(v: &Value, arg: &str) -> Result<f64> {
     match v.as_f64() {
         Some(x) if x.is_finite() => Ok(x),
         Some(x) => Err(Error::new(arg, format!("is {x} (must be a finite number)"))),
-        None => Err(Error::new(arg, format!("must be a number, got {}", kind(v)))),
+        None => Err(Error::new(
+            arg,
+            format!("must be a number, got {}", kind(v)),
+        )),
     }
 }
 
@@ -37,19 +40,35 @@ fn kind(v: &Value) -> String {
 }
 
 fn numbers(v: &Value, arg: &str) -> Result<Vec<f64>> {
-    let a = v.as_array().ok_or_else(|| Error::new(arg, format!("must be an array of numbers, got {}", kind(v))))?;
-    a.iter().enumerate().map(|(i, x)| number(x, &format!("{arg}[{i}]"))).collect()
+    let a = v
+        .as_array()
+        .ok_or_else(|| Error::new(arg, format!("must be an array of numbers, got {}", kind(v))))?;
+    a.iter()
+        .enumerate()
+        .map(|(i, x)| number(x, &format!("{arg}[{i}]")))
+        .collect()
 }
 
 /// A 4x4 from nested rows (`[[r11, r12, r13, px], ...]`) or 16 numbers column-major.
 pub fn matrix4_from_value(v: &Value, arg: &str) -> Result<Matrix4<f64>> {
-    let a = v.as_array().ok_or_else(|| Error::new(arg, format!("must be a 4x4 matrix (nested rows or 16 numbers column-major), got {}", kind(v))))?;
+    let a = v.as_array().ok_or_else(|| {
+        Error::new(
+            arg,
+            format!(
+                "must be a 4x4 matrix (nested rows or 16 numbers column-major), got {}",
+                kind(v)
+            ),
+        )
+    })?;
     if a.len() == 4 && a.iter().all(|r| r.is_array()) {
         let mut m = Matrix4::zeros();
         for (i, row) in a.iter().enumerate() {
             let r = numbers(row, &format!("{arg}[{i}]"))?;
             if r.len() != 4 {
-                return Err(Error::new(format!("{arg}[{i}]"), format!("a row of a 4x4 matrix has 4 numbers, got {}", r.len())));
+                return Err(Error::new(
+                    format!("{arg}[{i}]"),
+                    format!("a row of a 4x4 matrix has 4 numbers, got {}", r.len()),
+                ));
             }
             for (j, x) in r.iter().enumerate() {
                 m[(i, j)] = *x;
@@ -59,33 +78,57 @@ pub fn matrix4_from_value(v: &Value, arg: &str) -> Result<Matrix4<f64>> {
     }
     let flat = numbers(v, arg)?;
     if flat.len() != 16 {
-        return Err(Error::new(arg, format!("a 4x4 matrix is 4 rows or 16 numbers column-major, got {} numbers", flat.len())));
+        return Err(Error::new(
+            arg,
+            format!(
+                "a 4x4 matrix is 4 rows or 16 numbers column-major, got {} numbers",
+                flat.len()
+            ),
+        ));
     }
     Ok(Matrix4::from_column_slice(&flat))
 }
 
 fn rows(m: &Matrix4<f64>) -> Value {
-    Value::Array((0..4).map(|i| json!([m[(i, 0)], m[(i, 1)], m[(i, 2)], m[(i, 3)]])).collect())
+    Value::Array(
+        (0..4)
+            .map(|i| json!([m[(i, 0)], m[(i, 1)], m[(i, 2)], m[(i, 3)]]))
+            .collect(),
+    )
 }
 
 fn link_from_value(v: &Value) -> Result<Link> {
     let o = v.as_object().ok_or_else(|| Error::new("", format!("a link must be an object like {{\"joint\": \"R\", \"a\": 0, \"alpha\": 0, \"d\": 0, \"theta\": 0}}, got {}", kind(v))))?;
     for key in o.keys() {
         if !["joint", "a", "alpha", "d", "theta", "qlim"].contains(&key.as_str()) {
-            return Err(Error::new(key.as_str(), "unknown link field (want joint, a, alpha, d, theta, qlim)"));
+            return Err(Error::new(
+                key.as_str(),
+                "unknown link field (want joint, a, alpha, d, theta, qlim)",
+            ));
         }
     }
     let joint = match o.get("joint") {
         None | Some(Value::Null) => Joint::Revolute,
         Some(Value::String(s)) if s == "R" || s == "r" => Joint::Revolute,
         Some(Value::String(s)) if s == "P" || s == "p" => Joint::Prismatic,
-        Some(other) => return Err(Error::new("joint", format!("unknown joint type {} (want \"R\" for revolute or \"P\" for prismatic)", kind(other)))),
+        Some(other) => {
+            return Err(Error::new(
+                "joint",
+                format!(
+                    "unknown joint type {} (want \"R\" for revolute or \"P\" for prismatic)",
+                    kind(other)
+                ),
+            ))
+        }
     };
     let get = |k: &str| -> Result<f64> {
         match o.get(k) {
             None => Ok(0.0),
             // NaN and Infinity arrive from JS as null: refuse rather than read them as 0
-            Some(Value::Null) => Err(Error::new(k, "is null or not finite (must be a finite number; leave the field out for 0)")),
+            Some(Value::Null) => Err(Error::new(
+                k,
+                "is null or not finite (must be a finite number; leave the field out for 0)",
+            )),
             Some(x) => number(x, k),
         }
     };
@@ -94,12 +137,22 @@ fn link_from_value(v: &Value) -> Result<Link> {
         Some(x) => {
             let l = numbers(x, "qlim")?;
             if l.len() != 2 {
-                return Err(Error::new("qlim", format!("must be [lo, hi], got {} numbers", l.len())));
+                return Err(Error::new(
+                    "qlim",
+                    format!("must be [lo, hi], got {} numbers", l.len()),
+                ));
             }
             Some([l[0], l[1]])
         }
     };
-    let link = Link { joint, a: get("a")?, alpha: get("alpha")?, d: get("d")?, theta: get("theta")?, qlim };
+    let link = Link {
+        joint,
+        a: get("a")?,
+        alpha: get("alpha")?,
+        d: get("d")?,
+        theta: get("theta")?,
+        qlim,
+    };
     link.validate()?;
     Ok(link)
 }
@@ -108,16 +161,39 @@ impl Robot {
     /// Reads a description; every error names the field (`links[2].joint`, `base[1]`, ...). At
     /// most [`MAX_JOINTS`] links, refused before any link is read.
     pub fn from_value(v: &Value) -> Result<Robot> {
-        let o = v.as_object().ok_or_else(|| Error::new("description", format!("must be an object with name, convention and links, got {}", kind(v))))?;
+        let o = v.as_object().ok_or_else(|| {
+            Error::new(
+                "description",
+                format!(
+                    "must be an object with name, convention and links, got {}",
+                    kind(v)
+                ),
+            )
+        })?;
         for key in o.keys() {
-            if !["name", "convention", "links", "base", "tool", "configurations", "source"].contains(&key.as_str()) {
+            if ![
+                "name",
+                "convention",
+                "links",
+                "base",
+                "tool",
+                "configurations",
+                "source",
+            ]
+            .contains(&key.as_str())
+            {
                 return Err(Error::new(key.as_str(), "unknown description field (want name, convention, links, base, tool, configurations, source)"));
             }
         }
         let name = match o.get("name") {
             None | Some(Value::Null) => "robot".to_string(),
             Some(Value::String(s)) => s.clone(),
-            Some(other) => return Err(Error::new("name", format!("must be a string, got {}", kind(other)))),
+            Some(other) => {
+                return Err(Error::new(
+                    "name",
+                    format!("must be a string, got {}", kind(other)),
+                ))
+            }
         };
         let convention = match o.get("convention") {
             None | Some(Value::Null) => return Err(Error::new("convention", "missing: say \"standard\" or \"modified\" (the two DH conventions give different arms)")),
@@ -125,11 +201,22 @@ impl Robot {
             Some(Value::String(s)) if s == "modified" => Convention::Modified,
             Some(other) => return Err(Error::new("convention", format!("must be \"standard\" or \"modified\", got {}", kind(other)))),
         };
-        let links_v = o.get("links").ok_or_else(|| Error::new("links", "missing: a robot needs an array of links"))?;
-        let arr = links_v.as_array().ok_or_else(|| Error::new("links", format!("must be an array of links, got {}", kind(links_v))))?;
+        let links_v = o
+            .get("links")
+            .ok_or_else(|| Error::new("links", "missing: a robot needs an array of links"))?;
+        let arr = links_v.as_array().ok_or_else(|| {
+            Error::new(
+                "links",
+                format!("must be an array of links, got {}", kind(links_v)),
+            )
+        })?;
         // before any link is read
         crate::limits::check_joints(arr.len())?;
-        let links = arr.iter().enumerate().map(|(i, l)| link_from_value(l).map_err(|e| e.within(&format!("links[{i}]")))).collect::<Result<Vec<_>>>()?;
+        let links = arr
+            .iter()
+            .enumerate()
+            .map(|(i, l)| link_from_value(l).map_err(|e| e.within(&format!("links[{i}]"))))
+            .collect::<Result<Vec<_>>>()?;
         let mat = |k: &str| -> Result<Matrix4<f64>> {
             match o.get(k) {
                 None | Some(Value::Null) => Ok(Matrix4::identity()),
@@ -138,7 +225,12 @@ impl Robot {
         };
         let mut robot = Robot::new(&name, convention, links, mat("base")?, mat("tool")?)?;
         if let Some(c) = o.get("configurations").filter(|c| !c.is_null()) {
-            let map = c.as_object().ok_or_else(|| Error::new("configurations", "must be an object mapping names to joint vectors"))?;
+            let map = c.as_object().ok_or_else(|| {
+                Error::new(
+                    "configurations",
+                    "must be an object mapping names to joint vectors",
+                )
+            })?;
             for (k, q) in map {
                 let q = numbers(q, &format!("configurations.{k}"))?;
                 robot = robot.with_configuration(k, &q)?;
@@ -155,9 +247,16 @@ impl Robot {
     /// [`MAX_DESCRIPTION_BYTES`] bytes, refused before parsing.
     pub fn from_json(text: &str) -> Result<Robot> {
         if text.len() > MAX_DESCRIPTION_BYTES {
-            return Err(Error::new("description", format!("is {} bytes of JSON; at most {MAX_DESCRIPTION_BYTES}", text.len())));
+            return Err(Error::new(
+                "description",
+                format!(
+                    "is {} bytes of JSON; at most {MAX_DESCRIPTION_BYTES}",
+                    text.len()
+                ),
+            ));
         }
-        let v: Value = serde_json::from_str(text).map_err(|e| Error::new("description", format!("not valid JSON: {e}")))?;
+        let v: Value = serde_json::from_str(text)
+            .map_err(|e| Error::new("description", format!("not valid JSON: {e}")))?;
         Robot::from_value(&v)
     }
 
@@ -186,7 +285,11 @@ impl Robot {
         o.insert("base".into(), rows(&self.base));
         o.insert("tool".into(), rows(&self.tool));
         if !self.configurations.is_empty() {
-            let c: Map<String, Value> = self.configurations.iter().map(|(k, q)| (k.clone(), json!(q))).collect();
+            let c: Map<String, Value> = self
+                .configurations
+                .iter()
+                .map(|(k, q)| (k.clone(), json!(q)))
+                .collect();
             o.insert("configurations".into(), Value::Object(c));
         }
         if let Some(s) = &self.source {
@@ -213,19 +316,43 @@ mod tests {
     #[test]
     fn errors_name_the_field() {
         let cases = [
-            (r#"{"convention":"standard","links":[{"joint":"X"}]}"#, "links[0].joint"),
-            (r#"{"convention":"standard","links":[{"a":"long"}]}"#, "links[0].a"),
-            (r#"{"convention":"standard","links":[{"qlim":[1,-1]}]}"#, "links[0].qlim"),
+            (
+                r#"{"convention":"standard","links":[{"joint":"X"}]}"#,
+                "links[0].joint",
+            ),
+            (
+                r#"{"convention":"standard","links":[{"a":"long"}]}"#,
+                "links[0].a",
+            ),
+            (
+                r#"{"convention":"standard","links":[{"qlim":[1,-1]}]}"#,
+                "links[0].qlim",
+            ),
             (r#"{"convention":"standard","links":[]}"#, "links"),
             (r#"{"convention":"standard"}"#, "links"),
             (r#"{"convention":"craig","links":[{}]}"#, "convention"),
             (r#"{"links":[{}]}"#, "convention"),
-            (r#"{"convention":"standard","links":[{}],"base":[[1,0,0],[0,1,0]]}"#, "base[0]"),
-            (r#"{"convention":"standard","links":[{}],"tool":[[2,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]}"#, "tool"),
-            (r#"{"convention":"standard","links":[{"lenght":1}]}"#, "links[0].lenght"),
-            (r#"{"convention":"standard","links":[{}],"configurations":{"qz":[0,0]}}"#, "configurations.qz"),
+            (
+                r#"{"convention":"standard","links":[{}],"base":[[1,0,0],[0,1,0]]}"#,
+                "base[0]",
+            ),
+            (
+                r#"{"convention":"standard","links":[{}],"tool":[[2,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]}"#,
+                "tool",
+            ),
+            (
+                r#"{"convention":"standard","links":[{"lenght":1}]}"#,
+                "links[0].lenght",
+            ),
+            (
+                r#"{"convention":"standard","links":[{}],"configurations":{"qz":[0,0]}}"#,
+                "configurations.qz",
+            ),
             (r#"[1,2]"#, "description"),
-            (r#"{"convention":"standard","links":[{"d":null}]}"#, "links[0].d"),
+            (
+                r#"{"convention":"standard","links":[{"d":null}]}"#,
+                "links[0].d",
+            ),
         ];
         for (text, arg) in cases {
             let e = Robot::from_json(text).unwrap_err();
@@ -241,8 +368,16 @@ mod tests {
         let e = Robot::from_value(&json!({"convention": "standard", "links": links})).unwrap_err();
         assert_eq!(e.to_string(), "links: has 1001 links; at most 1000");
         let ok: Vec<Value> = (0..MAX_JOINTS).map(|_| json!({"a": 0.001})).collect();
-        assert_eq!(Robot::from_value(&json!({"convention": "standard", "links": ok})).unwrap().dof(), MAX_JOINTS);
-        let text = format!("{{\"convention\":\"standard\",\"links\":[{{}}],\"name\":\"{}\"}}", "x".repeat(MAX_DESCRIPTION_BYTES));
+        assert_eq!(
+            Robot::from_value(&json!({"convention": "standard", "links": ok}))
+                .unwrap()
+                .dof(),
+            MAX_JOINTS
+        );
+        let text = format!(
+            "{{\"convention\":\"standard\",\"links\":[{{}}],\"name\":\"{}\"}}",
+            "x".repeat(MAX_DESCRIPTION_BYTES)
+        );
         let e = Robot::from_json(&text).unwrap_err();
         assert_eq!(e.arg, "description");
         assert!(e.message.contains("at most 4194304"), "{e}");

@@ -64,7 +64,10 @@ mod tests {
     fn lecture_count_matches_gruebler_with_the_ground_added() {
         for n in 1..8 {
             assert_eq!(lecture_dof(n, n), n as i64);
-            assert_eq!(lecture_dof(n, n), gruebler_kutzbach(MechanismSpace::Spatial, n + 1, &vec![1; n]));
+            assert_eq!(
+                lecture_dof(n, n),
+                gruebler_kutzbach(MechanismSpace::Spatial, n + 1, &vec![1; n])
+            );
         }
     }
 

@@ -25,7 +25,13 @@ impl Robot {
         self.check_q(q)?;
         let mut axes = Vec::with_capacity(self.dof());
         let mut m = affine_from(&self.base);
-        self.chain_joints_into(q, self.dof(), &mut m, |_, f| axes.push(axis_of(f)), |_, _| {});
+        self.chain_joints_into(
+            q,
+            self.dof(),
+            &mut m,
+            |_, f| axes.push(axis_of(f)),
+            |_, _| {},
+        );
         Ok((axes, self.finish(&m)))
     }
 
@@ -88,7 +94,9 @@ impl Robot {
         let mut t = [0.0; 16];
         let mut j = vec![0.0; 6 * self.dof()];
         self.fkine_jacob0_into(q, &mut t, &mut j);
-        let r = Matrix4::from_column_slice(&t).fixed_view::<3, 3>(0, 0).transpose();
+        let r = Matrix4::from_column_slice(&t)
+            .fixed_view::<3, 3>(0, 0)
+            .transpose();
         let mut je = DMatrix::from_vec(6, self.dof(), j);
         for mut col in je.column_iter_mut() {
             let v = r * Vector3::new(col[0], col[1], col[2]);
@@ -129,7 +137,10 @@ pub fn manipulability_of(j: &DMatrix<f64>) -> f64 {
 }
 
 fn axis_of(f: &[f64; 12]) -> JointAxis {
-    JointAxis { origin: Vector3::new(f[9], f[10], f[11]), direction: Vector3::new(f[6], f[7], f[8]) }
+    JointAxis {
+        origin: Vector3::new(f[9], f[10], f[11]),
+        direction: Vector3::new(f[6], f[7], f[8]),
+    }
 }
 
 /// Relative threshold on singular values (times the largest) below which a direction is lost.
@@ -157,7 +168,12 @@ pub struct SingularityReport {
     pub causes: Vec<String>,
 }
 
-fn diagnose(robot: &Robot, j: &DMatrix<f64>, axes: &[JointAxis], tool: &Matrix4<f64>) -> SingularityReport {
+fn diagnose(
+    robot: &Robot,
+    j: &DMatrix<f64>,
+    axes: &[JointAxis],
+    tool: &Matrix4<f64>,
+) -> SingularityReport {
     let n = j.ncols();
     let full = n.min(6);
     let svd = j.clone().svd(false, true);
@@ -172,9 +188,16 @@ fn diagnose(robot: &Robot, j: &DMatrix<f64>, axes: &[JointAxis], tool: &Matrix4<
     }
     let sv: Vec<f64> = idx.iter().map(|&i| svd.singular_values[i]).collect();
     let smax = sv.first().copied().unwrap_or(0.0);
-    let rank = sv.iter().filter(|s| **s > RANK_TOLERANCE * smax.max(1e-300)).count();
+    let rank = sv
+        .iter()
+        .filter(|s| **s > RANK_TOLERANCE * smax.max(1e-300))
+        .count();
     let smin = sv.get(full - 1).copied().unwrap_or(0.0);
-    let condition = if smin > RANK_TOLERANCE * smax { smax / smin } else { f64::INFINITY };
+    let condition = if smin > RANK_TOLERANCE * smax {
+        smax / smin
+    } else {
+        f64::INFINITY
+    };
     let singular = rank < full;
     let mut null_motions = Vec::new();
     let mut causes = Vec::new();
@@ -182,8 +205,16 @@ fn diagnose(robot: &Robot, j: &DMatrix<f64>, axes: &[JointAxis], tool: &Matrix4<
         // rows of V^T for the directions lost among the first min(6, n)
         for &row in idx.iter().take(full).skip(rank) {
             let v: Vec<f64> = v_t.row(row).iter().copied().collect();
-            let joints: Vec<String> = v.iter().enumerate().filter(|(_, c)| c.abs() > 0.05).map(|(i, _)| (i + 1).to_string()).collect();
-            causes.push(format!("joints {} can move together without moving the tool (a lost direction)", joints.join(", ")));
+            let joints: Vec<String> = v
+                .iter()
+                .enumerate()
+                .filter(|(_, c)| c.abs() > 0.05)
+                .map(|(i, _)| (i + 1).to_string())
+                .collect();
+            causes.push(format!(
+                "joints {} can move together without moving the tool (a lost direction)",
+                joints.join(", ")
+            ));
             null_motions.push(v);
         }
     }
@@ -191,7 +222,16 @@ fn diagnose(robot: &Robot, j: &DMatrix<f64>, axes: &[JointAxis], tool: &Matrix4<
         causes.splice(0..0, geometric_causes(robot, axes, tool));
     }
     let determinant = if n == 6 { Some(j.determinant()) } else { None };
-    SingularityReport { singular, rank, singular_values: sv, condition, manipulability: manipulability_of(j), determinant, null_motions, causes }
+    SingularityReport {
+        singular,
+        rank,
+        singular_values: sv,
+        condition,
+        manipulability: manipulability_of(j),
+        determinant,
+        null_motions,
+        causes,
+    }
 }
 
 fn lines_collinear(a: &JointAxis, b: &JointAxis) -> bool {
@@ -226,17 +266,28 @@ fn closest_point(a: &JointAxis, b: &JointAxis) -> Option<Vector3<f64>> {
 
 fn geometric_causes(robot: &Robot, axes: &[JointAxis], tool: &Matrix4<f64>) -> Vec<String> {
     let mut out = Vec::new();
-    let revolute: Vec<usize> = (0..axes.len()).filter(|&i| robot.links[i].joint == Joint::Revolute).collect();
+    let revolute: Vec<usize> = (0..axes.len())
+        .filter(|&i| robot.links[i].joint == Joint::Revolute)
+        .collect();
     for (ai, &i) in revolute.iter().enumerate() {
         for &k in &revolute[ai + 1..] {
             if lines_collinear(&axes[i], &axes[k]) {
-                let kind = if i + 3 >= axes.len() { " (wrist singularity)" } else { "" };
+                let kind = if i + 3 >= axes.len() {
+                    " (wrist singularity)"
+                } else {
+                    ""
+                };
                 out.push(format!("joints {} and {} axes are collinear{kind}: they turn the tool about the same line", i + 1, k + 1));
             }
         }
     }
-    let point = wrist_centre(axes).unwrap_or_else(|| Vector3::new(tool[(0, 3)], tool[(1, 3)], tool[(2, 3)]));
-    let label = if wrist_centre(axes).is_some() { "wrist centre" } else { "tool point" };
+    let point = wrist_centre(axes)
+        .unwrap_or_else(|| Vector3::new(tool[(0, 3)], tool[(1, 3)], tool[(2, 3)]));
+    let label = if wrist_centre(axes).is_some() {
+        "wrist centre"
+    } else {
+        "tool point"
+    };
     // elbow: two consecutive parallel revolute axes (the arm's plane) with the point in their plane
     for w in 0..axes.len().saturating_sub(1).min(3) {
         let (a, b) = (&axes[w], &axes[w + 1]);
@@ -253,7 +304,11 @@ fn geometric_causes(robot: &Robot, axes: &[JointAxis], tool: &Matrix4<f64>) -> V
                 (None, None) => point,
             };
             if normal.norm() > 1e-9 && (p - a.origin).dot(&normal.normalize()).abs() < 1e-6 {
-                let what = if wrist_centre(axes).is_some() || w + 2 >= axes.len() { label.to_string() } else { format!("axis of joint {}", w + 3) };
+                let what = if wrist_centre(axes).is_some() || w + 2 >= axes.len() {
+                    label.to_string()
+                } else {
+                    format!("axis of joint {}", w + 3)
+                };
                 out.push(format!("elbow singularity: the {what} lies in the plane of the parallel axes of joints {} and {} (arm fully stretched or folded)", w + 1, w + 2));
             }
         }
@@ -297,7 +352,13 @@ mod tests {
         let r = preset("puma560").unwrap();
         let rep = r.singularity(&[0.3, 0.6, -0.4, 0.7, 0.0, -0.2]).unwrap();
         assert!(rep.singular && rep.rank == 5);
-        assert!(rep.causes.iter().any(|c| c.contains("joints 4 and 6") && c.contains("wrist")), "{:?}", rep.causes);
+        assert!(
+            rep.causes
+                .iter()
+                .any(|c| c.contains("joints 4 and 6") && c.contains("wrist")),
+            "{:?}",
+            rep.causes
+        );
         assert!(rep.condition.is_infinite() && rep.determinant.unwrap().abs() < 1e-12);
         // the lost motion turns joints 4 and 6 against each other
         let v = &rep.null_motions[0];
@@ -311,12 +372,20 @@ mod tests {
         let q = det_root(&r, vec![0.2, 0.5, 0.0, 0.4, 0.7, 0.1], 2, -2.5, 0.5);
         let rep = r.singularity(&q).unwrap();
         assert!(rep.singular, "{:?}", rep.singular_values);
-        assert!(rep.causes.iter().any(|c| c.starts_with("elbow")), "{:?}", rep.causes);
+        assert!(
+            rep.causes.iter().any(|c| c.starts_with("elbow")),
+            "{:?}",
+            rep.causes
+        );
         // shoulder: sweep joint 2 until the wrist centre passes over joint 1's axis plane
         let q = det_root(&r, vec![0.2, 0.0, -2.0, 0.4, 0.7, 0.1], 1, 0.0, 3.0);
         let rep = r.singularity(&q).unwrap();
         assert!(rep.singular, "{:?}", rep.singular_values);
-        assert!(rep.causes.iter().any(|c| c.starts_with("shoulder")), "{:?}", rep.causes);
+        assert!(
+            rep.causes.iter().any(|c| c.starts_with("shoulder")),
+            "{:?}",
+            rep.causes
+        );
     }
 
     #[test]
@@ -324,10 +393,24 @@ mod tests {
         let ur5 = preset("ur5").unwrap();
         let rep = ur5.singularity(&[0.3, -0.7, 0.0, 0.4, 1.1, 0.2]).unwrap();
         assert!(rep.singular);
-        assert!(rep.causes.iter().any(|c| c.starts_with("elbow") && c.contains("joints 2 and 3")), "{:?}", rep.causes);
+        assert!(
+            rep.causes
+                .iter()
+                .any(|c| c.starts_with("elbow") && c.contains("joints 2 and 3")),
+            "{:?}",
+            rep.causes
+        );
         let planar = preset("planar3").unwrap();
         let rep = planar.singularity(&[0.4, 0.0, 0.9]).unwrap();
-        assert!(rep.singular && rep.causes.iter().any(|c| c.starts_with("elbow") && c.contains("joints 1 and 2")), "{:?}", rep.causes);
+        assert!(
+            rep.singular
+                && rep
+                    .causes
+                    .iter()
+                    .any(|c| c.starts_with("elbow") && c.contains("joints 1 and 2")),
+            "{:?}",
+            rep.causes
+        );
     }
 
     #[test]

@@ -61,12 +61,26 @@ pub struct Link {
 impl Link {
     /// A revolute link with no limits.
     pub fn revolute(a: f64, alpha: f64, d: f64, theta: f64) -> Self {
-        Link { joint: Joint::Revolute, a, alpha, d, theta, qlim: None }
+        Link {
+            joint: Joint::Revolute,
+            a,
+            alpha,
+            d,
+            theta,
+            qlim: None,
+        }
     }
 
     /// A prismatic link with no limits.
     pub fn prismatic(a: f64, alpha: f64, d: f64, theta: f64) -> Self {
-        Link { joint: Joint::Prismatic, a, alpha, d, theta, qlim: None }
+        Link {
+            joint: Joint::Prismatic,
+            a,
+            alpha,
+            d,
+            theta,
+            qlim: None,
+        }
     }
 
     /// The same link with limits `[lo, hi]`.
@@ -77,17 +91,33 @@ impl Link {
 
     /// Checks finiteness and `lo <= hi`; errors name the field (`a`, `qlim`, ...).
     pub fn validate(&self) -> Result<()> {
-        for (name, v) in [("a", self.a), ("alpha", self.alpha), ("d", self.d), ("theta", self.theta)] {
+        for (name, v) in [
+            ("a", self.a),
+            ("alpha", self.alpha),
+            ("d", self.d),
+            ("theta", self.theta),
+        ] {
             if !v.is_finite() {
-                return Err(Error::new(name, format!("is {v} (must be a finite number)")));
+                return Err(Error::new(
+                    name,
+                    format!("is {v} (must be a finite number)"),
+                ));
             }
         }
         if let Some([lo, hi]) = self.qlim {
             if !lo.is_finite() || !hi.is_finite() {
-                return Err(Error::new("qlim", format!("[{lo}, {hi}] must be two finite numbers")));
+                return Err(Error::new(
+                    "qlim",
+                    format!("[{lo}, {hi}] must be two finite numbers"),
+                ));
             }
             if lo > hi {
-                return Err(Error::new("qlim", format!("lower limit {lo} is above upper limit {hi} (want [lo, hi] with lo <= hi)")));
+                return Err(Error::new(
+                    "qlim",
+                    format!(
+                        "lower limit {lo} is above upper limit {hi} (want [lo, hi] with lo <= hi)"
+                    ),
+                ));
             }
         }
         Ok(())
@@ -108,14 +138,19 @@ impl Link {
         use crate::transform::{rot_x4, rot_z4, trans};
         let (theta, d) = self.joint_params(q);
         match convention {
-            Convention::Standard => rot_z4(theta) * trans(0.0, 0.0, d) * trans(self.a, 0.0, 0.0) * rot_x4(self.alpha),
-            Convention::Modified => rot_x4(self.alpha) * trans(self.a, 0.0, 0.0) * rot_z4(theta) * trans(0.0, 0.0, d),
+            Convention::Standard => {
+                rot_z4(theta) * trans(0.0, 0.0, d) * trans(self.a, 0.0, 0.0) * rot_x4(self.alpha)
+            }
+            Convention::Modified => {
+                rot_x4(self.alpha) * trans(self.a, 0.0, 0.0) * rot_z4(theta) * trans(0.0, 0.0, d)
+            }
         }
     }
 
     /// True if `q` is within this link's limits (always true without limits).
     pub fn within_limits(&self, q: f64, tolerance: f64) -> bool {
-        self.qlim.map_or(true, |[lo, hi]| q >= lo - tolerance && q <= hi + tolerance)
+        self.qlim
+            .map_or(true, |[lo, hi]| q >= lo - tolerance && q <= hi + tolerance)
     }
 }
 
@@ -130,10 +165,22 @@ mod tests {
         let (t, al): (f64, f64) = (0.1 + q, 0.7);
         let (ct, st, ca, sa) = (t.cos(), t.sin(), al.cos(), al.sin());
         let want = Matrix4::new(
-            ct, -st * ca, st * sa, 0.4 * ct,
-            st, ct * ca, -ct * sa, 0.4 * st,
-            0., sa, ca, 0.2,
-            0., 0., 0., 1.,
+            ct,
+            -st * ca,
+            st * sa,
+            0.4 * ct,
+            st,
+            ct * ca,
+            -ct * sa,
+            0.4 * st,
+            0.,
+            sa,
+            ca,
+            0.2,
+            0.,
+            0.,
+            0.,
+            1.,
         );
         assert!((l.transform(Convention::Standard, q) - want).abs().max() < 1e-15);
     }
@@ -147,8 +194,15 @@ mod tests {
 
     #[test]
     fn limits_are_validated() {
-        assert!(Link::revolute(0., 0., 0., 0.).with_qlim(1.0, -1.0).validate().unwrap_err().message.contains("above"));
+        assert!(Link::revolute(0., 0., 0., 0.)
+            .with_qlim(1.0, -1.0)
+            .validate()
+            .unwrap_err()
+            .message
+            .contains("above"));
         assert!(Link::revolute(f64::NAN, 0., 0., 0.).validate().is_err());
-        assert!(Link::revolute(0., 0., 0., 0.).with_qlim(-1.0, 1.0).within_limits(1.0, 0.0));
+        assert!(Link::revolute(0., 0., 0., 0.)
+            .with_qlim(-1.0, 1.0)
+            .within_limits(1.0, 0.0));
     }
 }

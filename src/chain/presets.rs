@@ -30,8 +30,12 @@ struct Preset {
 
 // The toolbox's qn has q3 = pi, outside its own joint-3 limits [-225, 45] deg; -pi is the same pose
 // within them, so the page opens on qn without a limit warning.
-const PUMA_CONFIGS: &[(&str, &[f64])] =
-    &[("qz", &[0.0; 6]), ("qr", &[0.0, H, -H, 0.0, 0.0, 0.0]), ("qs", &[0.0, 0.0, -H, 0.0, 0.0, 0.0]), ("qn", &[0.0, PI / 4.0, -PI, 0.0, PI / 4.0, 0.0])];
+const PUMA_CONFIGS: &[(&str, &[f64])] = &[
+    ("qz", &[0.0; 6]),
+    ("qr", &[0.0, H, -H, 0.0, 0.0, 0.0]),
+    ("qs", &[0.0, 0.0, -H, 0.0, 0.0, 0.0]),
+    ("qn", &[0.0, PI / 4.0, -PI, 0.0, PI / 4.0, 0.0]),
+];
 
 const PRESETS: &[Preset] = &[
     Preset {
@@ -175,18 +179,33 @@ pub fn preset_names() -> Vec<&'static str> {
 
 /// A preset by name (see [`preset_names`]); the error lists the names there are.
 pub fn preset(name: &str) -> Result<Robot> {
-    let p = PRESETS
-        .iter()
-        .find(|p| p.key == name)
-        .ok_or_else(|| Error::new("name", format!("unknown preset {name:?} (presets: {})", preset_names().join(", "))))?;
+    let p = PRESETS.iter().find(|p| p.key == name).ok_or_else(|| {
+        Error::new(
+            "name",
+            format!(
+                "unknown preset {name:?} (presets: {})",
+                preset_names().join(", ")
+            ),
+        )
+    })?;
     let links = p
         .links
         .iter()
-        .map(|&(joint, a, alpha, d, theta, lim)| Link { joint, a, alpha, d, theta, qlim: lim[0].is_finite().then_some(lim) })
+        .map(|&(joint, a, alpha, d, theta, lim)| Link {
+            joint,
+            a,
+            alpha,
+            d,
+            theta,
+            qlim: lim[0].is_finite().then_some(lim),
+        })
         .collect();
     let (base, tool) = match p.key {
         "puma560_modified" => (trans(0.0, 0.0, 0.67183), Matrix4::identity()),
-        "panda" => (Matrix4::identity(), trans(0.0, 0.0, 0.103) * crate::transform::rot_z4(-PI / 4.0)),
+        "panda" => (
+            Matrix4::identity(),
+            trans(0.0, 0.0, 0.103) * crate::transform::rot_z4(-PI / 4.0),
+        ),
         _ => (Matrix4::identity(), Matrix4::identity()),
     };
     let mut robot = Robot::new(p.name, p.convention, links, base, tool)?;
@@ -231,7 +250,9 @@ mod tests {
         let std = preset("puma560").unwrap();
         let m = preset("puma560_modified").unwrap();
         for k in 0..50 {
-            let q: Vec<f64> = (0..6).map(|i| ((k * 5 + i) as f64 * 0.61).sin() * 2.0).collect();
+            let q: Vec<f64> = (0..6)
+                .map(|i| ((k * 5 + i) as f64 * 0.61).sin() * 2.0)
+                .collect();
             assert!((m.fkine(&q).unwrap() - std.fkine(&q).unwrap()).abs().max() < 1e-12);
         }
         assert_eq!(m.configurations, std.configurations);

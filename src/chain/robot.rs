@@ -44,7 +44,13 @@ struct FastLink {
 impl Robot {
     /// Builds a robot, checking every link, base and tool; errors name the field
     /// (`links[2].qlim`, `base`, ...). At most [`MAX_JOINTS`] links.
-    pub fn new(name: &str, convention: Convention, links: Vec<Link>, base: Matrix4<f64>, tool: Matrix4<f64>) -> Result<Self> {
+    pub fn new(
+        name: &str,
+        convention: Convention,
+        links: Vec<Link>,
+        base: Matrix4<f64>,
+        tool: Matrix4<f64>,
+    ) -> Result<Self> {
         if links.is_empty() {
             return Err(Error::new("links", "a robot needs at least one link"));
         }
@@ -67,7 +73,16 @@ impl Robot {
                 st: l.theta.sin(),
             })
             .collect();
-        Ok(Robot { name: name.to_string(), convention, links, base, tool, configurations: Vec::new(), source: None, fast })
+        Ok(Robot {
+            name: name.to_string(),
+            convention,
+            links,
+            base,
+            tool,
+            configurations: Vec::new(),
+            source: None,
+            fast,
+        })
     }
 
     /// The same robot with a named configuration added (checked for length and finiteness).
@@ -84,17 +99,28 @@ impl Robot {
 
     /// A named configuration's q, if the robot has one by that name.
     pub fn configuration(&self, name: &str) -> Option<&[f64]> {
-        self.configurations.iter().find(|(n, _)| n == name).map(|(_, q)| q.as_slice())
+        self.configurations
+            .iter()
+            .find(|(n, _)| n == name)
+            .map(|(_, q)| q.as_slice())
     }
 
     /// Checks that `q` has one finite number per joint.
     pub fn check_q(&self, q: &[f64]) -> Result<()> {
-        check_len("q", q, self.dof()).map_err(|e| Error::new("q", format!("{} (the robot has {} joints)", e.message, self.dof())))
+        check_len("q", q, self.dof()).map_err(|e| {
+            Error::new(
+                "q",
+                format!("{} (the robot has {} joints)", e.message, self.dof()),
+            )
+        })
     }
 
     /// True if every joint is within its limits (joints without limits always are).
     pub fn within_limits(&self, q: &[f64], tolerance: f64) -> bool {
-        self.links.iter().zip(q).all(|(l, &qi)| l.within_limits(qi, tolerance))
+        self.links
+            .iter()
+            .zip(q)
+            .all(|(l, &qi)| l.within_limits(qi, tolerance))
     }
 
     /// `A_i(q_i)` for link `i` (0-based).
@@ -142,7 +168,13 @@ impl Robot {
     /// `at_joint(i, m)` sees the frame in which joint i acts (its z axis is the joint axis; for
     /// standard DH that is frame i-1, for modified DH frame i); `after_link(i, m)` sees frame i.
     #[inline]
-    pub(crate) fn chain_into(&self, q: &[f64], count: usize, m: &mut [f64; 12], mut after_link: impl FnMut(usize, &[f64; 12])) {
+    pub(crate) fn chain_into(
+        &self,
+        q: &[f64],
+        count: usize,
+        m: &mut [f64; 12],
+        mut after_link: impl FnMut(usize, &[f64; 12]),
+    ) {
         self.chain_joints_into(q, count, m, |_, _| {}, &mut after_link);
     }
 
@@ -206,7 +238,9 @@ fn tx_rx(m: &mut [f64; 12], a: f64, c: f64, s: f64) {
 #[inline]
 pub(crate) fn affine_from(t: &Matrix4<f64>) -> [f64; 12] {
     let s = t.as_slice();
-    [s[0], s[1], s[2], s[4], s[5], s[6], s[8], s[9], s[10], s[12], s[13], s[14]]
+    [
+        s[0], s[1], s[2], s[4], s[5], s[6], s[8], s[9], s[10], s[12], s[13], s[14],
+    ]
 }
 
 /// Product of two 3x4 affine blocks.
@@ -242,7 +276,14 @@ mod tests {
 
     fn planar3() -> Robot {
         let links = (0..3).map(|_| Link::revolute(1.0, 0.0, 0.0, 0.0)).collect();
-        Robot::new("planar", Convention::Standard, links, Matrix4::identity(), Matrix4::identity()).unwrap()
+        Robot::new(
+            "planar",
+            Convention::Standard,
+            links,
+            Matrix4::identity(),
+            Matrix4::identity(),
+        )
+        .unwrap()
     }
 
     #[test]
@@ -269,7 +310,11 @@ mod tests {
             let tool = trans(0.0, 0.0, 0.1) * rot_x4(-1.0);
             let r = Robot::new("t", conv, links, base, tool).unwrap();
             let q = [0.5, 0.2, -1.3];
-            let want = base * r.link_transform(0, q[0]) * r.link_transform(1, q[1]) * r.link_transform(2, q[2]) * tool;
+            let want = base
+                * r.link_transform(0, q[0])
+                * r.link_transform(1, q[1])
+                * r.link_transform(2, q[2])
+                * tool;
             assert!((r.fkine(&q).unwrap() - want).abs().max() < 1e-14);
             let frames = r.fkine_all(&q).unwrap();
             assert_eq!(frames.len(), 4);
@@ -280,20 +325,60 @@ mod tests {
     #[test]
     fn bad_q_and_bad_links_are_refused_with_their_names() {
         let r = planar3();
-        assert!(r.fkine(&[0.0, 0.0]).unwrap_err().message.contains("expected 3"));
-        assert!(r.fkine(&[0.0, f64::INFINITY, 0.0]).unwrap_err().message.contains("element 1"));
-        let e = Robot::new("x", Convention::Standard, vec![Link::revolute(0., 0., 0., 0.).with_qlim(2., 1.)], Matrix4::identity(), Matrix4::identity()).unwrap_err();
+        assert!(r
+            .fkine(&[0.0, 0.0])
+            .unwrap_err()
+            .message
+            .contains("expected 3"));
+        assert!(r
+            .fkine(&[0.0, f64::INFINITY, 0.0])
+            .unwrap_err()
+            .message
+            .contains("element 1"));
+        let e = Robot::new(
+            "x",
+            Convention::Standard,
+            vec![Link::revolute(0., 0., 0., 0.).with_qlim(2., 1.)],
+            Matrix4::identity(),
+            Matrix4::identity(),
+        )
+        .unwrap_err();
         assert_eq!(e.arg, "links[0].qlim");
         let mut bad = Matrix4::identity();
         bad[(0, 0)] = 3.0;
-        assert_eq!(Robot::new("x", Convention::Standard, vec![Link::revolute(0., 0., 0., 0.)], bad, Matrix4::identity()).unwrap_err().arg, "base");
-        assert!(Robot::new("x", Convention::Standard, vec![], Matrix4::identity(), Matrix4::identity()).is_err());
+        assert_eq!(
+            Robot::new(
+                "x",
+                Convention::Standard,
+                vec![Link::revolute(0., 0., 0., 0.)],
+                bad,
+                Matrix4::identity()
+            )
+            .unwrap_err()
+            .arg,
+            "base"
+        );
+        assert!(Robot::new(
+            "x",
+            Convention::Standard,
+            vec![],
+            Matrix4::identity(),
+            Matrix4::identity()
+        )
+        .is_err());
     }
 
     #[test]
     fn more_than_max_joints_links_are_refused_by_name() {
         let links = vec![Link::revolute(0.001, 0.0, 0.0, 0.0); crate::limits::MAX_JOINTS + 1];
-        let e = Robot::new("long", Convention::Standard, links, Matrix4::identity(), Matrix4::identity()).unwrap_err();
+        let e = Robot::new(
+            "long",
+            Convention::Standard,
+            links,
+            Matrix4::identity(),
+            Matrix4::identity(),
+        )
+        .unwrap_err();
         assert_eq!(e.to_string(), "links: has 1001 links; at most 1000");
     }
 }

@@ -41,14 +41,27 @@ impl Robot {
     pub fn state(&self, q: &[f64]) -> Result<RobotState> {
         self.check_q(q)?;
         let n = self.dof();
-        let frames: Vec<f64> = self.fkine_all(q)?.iter().flat_map(|m| m.as_slice().to_vec()).collect();
-        let links: Vec<f64> = (0..n).flat_map(|i| self.link_transform(i, q[i]).as_slice().to_vec()).collect();
+        let frames: Vec<f64> = self
+            .fkine_all(q)?
+            .iter()
+            .flat_map(|m| m.as_slice().to_vec())
+            .collect();
+        let links: Vec<f64> = (0..n)
+            .flat_map(|i| self.link_transform(i, q[i]).as_slice().to_vec())
+            .collect();
         let mut pose = [0.0; 16];
         let mut jacobian = vec![0.0; 6 * n];
         self.fkine_jacob0_into(q, &mut pose, &mut jacobian);
         let singularity = self.singularity(q)?;
         let ellipsoid = velocity_ellipsoid(&DMatrix::from_column_slice(6, n, &jacobian));
-        Ok(RobotState { pose, frames, links, jacobian, singularity, ellipsoid })
+        Ok(RobotState {
+            pose,
+            frames,
+            links,
+            jacobian,
+            singularity,
+            ellipsoid,
+        })
     }
 }
 
@@ -76,7 +89,11 @@ pub fn velocity_ellipsoid(j: &DMatrix<f64>) -> VelocityEllipsoid {
     }
     // fewer than three joints: complete the frame (the missing directions have length 0)
     if k < 2 {
-        let a = if k == 1 { axes.column(0).into_owned() } else { Vector3::x() };
+        let a = if k == 1 {
+            axes.column(0).into_owned()
+        } else {
+            Vector3::x()
+        };
         axes.set_column(0, &a);
         axes.set_column(1, &crate::ik::geometry::any_perpendicular(&a));
     }
@@ -101,13 +118,26 @@ mod tests {
         let r = preset("puma560").unwrap();
         let q = [0.1, 0.7, -0.4, 0.3, 0.9, -1.2];
         let s = r.state(&q).unwrap();
-        assert!((Matrix3::identity() - s.ellipsoid.axes.transpose() * s.ellipsoid.axes).abs().max() < 1e-12);
+        assert!(
+            (Matrix3::identity() - s.ellipsoid.axes.transpose() * s.ellipsoid.axes)
+                .abs()
+                .max()
+                < 1e-12
+        );
         let t = r.fkine(&q).unwrap();
-        assert!(s.pose.iter().zip(t.as_slice()).all(|(a, b)| (a - b).abs() < 1e-14));
+        assert!(s
+            .pose
+            .iter()
+            .zip(t.as_slice())
+            .all(|(a, b)| (a - b).abs() < 1e-14));
         assert_eq!(s.frames.len(), 16 * 7);
         assert_eq!(s.links.len(), 16 * 6);
         let j = r.jacob0(&q).unwrap();
-        assert!(s.jacobian.iter().zip(j.as_slice()).all(|(a, b)| (a - b).abs() < 1e-14));
+        assert!(s
+            .jacobian
+            .iter()
+            .zip(j.as_slice())
+            .all(|(a, b)| (a - b).abs() < 1e-14));
     }
 
     #[test]
@@ -115,7 +145,12 @@ mod tests {
         let one = DMatrix::from_column_slice(6, 1, &[0.0, 2.0, 0.0, 0.0, 0.0, 1.0]);
         let e = velocity_ellipsoid(&one);
         assert!((e.lengths[0] - 2.0).abs() < 1e-12 && e.lengths[1] == 0.0 && e.lengths[2] == 0.0);
-        assert!((Matrix3::identity() - e.axes.transpose() * e.axes).abs().max() < 1e-12);
+        assert!(
+            (Matrix3::identity() - e.axes.transpose() * e.axes)
+                .abs()
+                .max()
+                < 1e-12
+        );
         assert!(e.axes.column(0).y.abs() > 1.0 - 1e-12);
     }
 
@@ -123,7 +158,11 @@ mod tests {
     fn ellipsoid_of_a_planar_2r_arm_is_the_textbook_one() {
         // planar 2R with l1 = l2 = 1 at q = (0, pi/2): J_v = [[-1, -1], [1, 0], [0, 0]]. J_v J_v^T
         // = [[2, -1, 0], [-1, 1, 0], [0, 0, 0]], eigenvalues (3 +- sqrt 5) / 2 and 0.
-        let j = DMatrix::from_column_slice(6, 2, &[-1.0, 1.0, 0.0, 0.0, 0.0, 1.0, -1.0, 0.0, 0.0, 0.0, 0.0, 1.0]);
+        let j = DMatrix::from_column_slice(
+            6,
+            2,
+            &[-1.0, 1.0, 0.0, 0.0, 0.0, 1.0, -1.0, 0.0, 0.0, 0.0, 0.0, 1.0],
+        );
         let e = velocity_ellipsoid(&j);
         let s5 = 5f64.sqrt();
         assert!((e.lengths[0] - ((3.0 + s5) / 2.0).sqrt()).abs() < 1e-12);

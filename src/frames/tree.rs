@@ -40,7 +40,14 @@ impl Default for FrameTree {
 impl FrameTree {
     /// A tree holding only `"world"`.
     pub fn new() -> FrameTree {
-        FrameTree { frames: vec![Frame { name: WORLD.into(), parent: None, transform: Isometry3::identity(), velocity: Vector6::zeros() }] }
+        FrameTree {
+            frames: vec![Frame {
+                name: WORLD.into(),
+                parent: None,
+                transform: Isometry3::identity(),
+                velocity: Vector6::zeros(),
+            }],
+        }
     }
 
     /// The frames, the world first, each after its parent (the order they were added).
@@ -50,10 +57,16 @@ impl FrameTree {
 
     /// The index of frame `name`; the error (about `arg`) lists the frames there are.
     pub fn index(&self, arg: &str, name: &str) -> Result<usize> {
-        self.frames.iter().position(|f| f.name == name).ok_or_else(|| {
-            let names: Vec<&str> = self.frames.iter().map(|f| f.name.as_str()).collect();
-            Error::new(arg, format!("no frame named {name:?} (frames: {})", names.join(", ")))
-        })
+        self.frames
+            .iter()
+            .position(|f| f.name == name)
+            .ok_or_else(|| {
+                let names: Vec<&str> = self.frames.iter().map(|f| f.name.as_str()).collect();
+                Error::new(
+                    arg,
+                    format!("no frame named {name:?} (frames: {})", names.join(", ")),
+                )
+            })
     }
 
     /// True if a frame by that name exists.
@@ -66,16 +79,30 @@ impl FrameTree {
     /// most [`MAX_FRAMES`] frames, the world included.
     pub fn add_frame(&mut self, name: &str, parent: &str, transform: Isometry3<f64>) -> Result<()> {
         if self.frames.len() >= MAX_FRAMES {
-            return Err(Error::new("name", format!("cannot be added: the tree has {} frames; at most {MAX_FRAMES}", self.frames.len())));
+            return Err(Error::new(
+                "name",
+                format!(
+                    "cannot be added: the tree has {} frames; at most {MAX_FRAMES}",
+                    self.frames.len()
+                ),
+            ));
         }
         if name.is_empty() {
             return Err(Error::new("name", "a frame needs a non-empty name"));
         }
         if self.contains(name) {
-            return Err(Error::new("name", format!("a frame named {name:?} already exists (names are unique)")));
+            return Err(Error::new(
+                "name",
+                format!("a frame named {name:?} already exists (names are unique)"),
+            ));
         }
         let p = self.index("parent", parent)?;
-        self.frames.push(Frame { name: name.into(), parent: Some(p), transform, velocity: Vector6::zeros() });
+        self.frames.push(Frame {
+            name: name.into(),
+            parent: Some(p),
+            transform,
+            velocity: Vector6::zeros(),
+        });
         Ok(())
     }
 
@@ -98,7 +125,10 @@ impl FrameTree {
     /// twist, so the motion is expressed in the moving frame, like a vehicle's forward speed).
     pub fn advance(&mut self, dt: f64) -> Result<()> {
         if !dt.is_finite() {
-            return Err(Error::new("dt", format!("is {dt} (must be a finite number of seconds)")));
+            return Err(Error::new(
+                "dt",
+                format!("is {dt} (must be a finite number of seconds)"),
+            ));
         }
         for f in &mut self.frames {
             if f.velocity != Vector6::zeros() {
@@ -111,7 +141,10 @@ impl FrameTree {
 
     fn movable(&self, arg: &str, name: &str) -> Result<usize> {
         match self.index(arg, name)? {
-            0 => Err(Error::new(arg, "the world frame is the fixed root; its transform cannot change")),
+            0 => Err(Error::new(
+                arg,
+                "the world frame is the fixed root; its transform cannot change",
+            )),
             i => Ok(i),
         }
     }
@@ -152,7 +185,13 @@ impl FrameTree {
         let t = self.index("to", to)?;
         let out = self.world_transform_of(t).inverse() * self.world_transform_of(f);
         // finite inputs can still overflow when huge translations are composed
-        if !out.translation.vector.iter().chain(out.rotation.coords.iter()).all(|v| v.is_finite()) {
+        if !out
+            .translation
+            .vector
+            .iter()
+            .chain(out.rotation.coords.iter())
+            .all(|v| v.is_finite())
+        {
             return Err(Error::new("from", format!("the transform from {from:?} to {to:?} overflows (translations too large to compose)")));
         }
         Ok(out)
@@ -179,7 +218,10 @@ fn finite(arg: &str, values: &[f64]) -> Result<()> {
     if values.iter().all(|v| v.is_finite()) {
         Ok(())
     } else {
-        Err(Error::new(arg, "is too large: the re-expressed value overflows"))
+        Err(Error::new(
+            arg,
+            "is too large: the re-expressed value overflows",
+        ))
     }
 }
 
@@ -195,28 +237,54 @@ mod tests {
 
     #[test]
     fn transforms_between_branches_equal_explicit_products() {
-        let (wa, ab, wc) = (trans(1.0, 2.0, 0.0) * rot_z4(0.7), trans(0.0, 0.5, 0.2) * rot_x4(-0.4), trans(-1.0, 0.0, 3.0) * rot_x4(1.1));
+        let (wa, ab, wc) = (
+            trans(1.0, 2.0, 0.0) * rot_z4(0.7),
+            trans(0.0, 0.5, 0.2) * rot_x4(-0.4),
+            trans(-1.0, 0.0, 3.0) * rot_x4(1.1),
+        );
         let mut t = FrameTree::new();
         t.add_frame("a", "world", iso(wa)).unwrap();
         t.add_frame("b", "a", iso(ab)).unwrap();
         t.add_frame("c", "world", iso(wc)).unwrap();
         // c_T_b = (w_T_c)^-1 w_T_a a_T_b
         let want = wc.try_inverse().unwrap() * wa * ab;
-        assert!((t.transform("b", "c").unwrap().to_homogeneous() - want).abs().max() < 1e-14);
+        assert!(
+            (t.transform("b", "c").unwrap().to_homogeneous() - want)
+                .abs()
+                .max()
+                < 1e-14
+        );
         let p = Point3::new(0.3, -0.2, 0.9);
         let wp = want * p.to_homogeneous();
         assert!((t.transform_point("b", "c", &p).unwrap().coords - wp.xyz()).norm() < 1e-14);
         let v = Vector3::new(1.0, 0.0, 0.0);
-        assert!((t.transform_vector("b", "c", &v).unwrap() - want.fixed_view::<3, 3>(0, 0) * v).norm() < 1e-14);
-        assert!((t.transform("a", "a").unwrap().to_homogeneous() - Matrix4::identity()).abs().max() < 1e-15);
+        assert!(
+            (t.transform_vector("b", "c", &v).unwrap() - want.fixed_view::<3, 3>(0, 0) * v).norm()
+                < 1e-14
+        );
+        assert!(
+            (t.transform("a", "a").unwrap().to_homogeneous() - Matrix4::identity())
+                .abs()
+                .max()
+                < 1e-15
+        );
     }
 
     #[test]
     fn bad_names_are_refused() {
         let mut t = FrameTree::new();
         t.add_frame("a", "world", Isometry3::identity()).unwrap();
-        assert_eq!(t.add_frame("a", "world", Isometry3::identity()).unwrap_err().arg, "name");
-        assert!(t.add_frame("b", "nowhere", Isometry3::identity()).unwrap_err().message.contains("frames: world, a"));
+        assert_eq!(
+            t.add_frame("a", "world", Isometry3::identity())
+                .unwrap_err()
+                .arg,
+            "name"
+        );
+        assert!(t
+            .add_frame("b", "nowhere", Isometry3::identity())
+            .unwrap_err()
+            .message
+            .contains("frames: world, a"));
         assert!(t.add_frame("", "world", Isometry3::identity()).is_err());
         assert!(t.set_transform("world", Isometry3::identity()).is_err());
         assert_eq!(t.transform("a", "x").unwrap_err().arg, "to");
@@ -229,7 +297,12 @@ mod tests {
         t.add_frame("a", "world", iso(rot_z4(0.7))).unwrap();
         let huge = Point3::new(1.7e308, 1.7e308, 1.7e308);
         assert_eq!(t.transform_point("a", "world", &huge).unwrap_err().arg, "p");
-        assert_eq!(t.transform_vector("a", "world", &huge.coords).unwrap_err().arg, "v");
+        assert_eq!(
+            t.transform_vector("a", "world", &huge.coords)
+                .unwrap_err()
+                .arg,
+            "v"
+        );
     }
 
     #[test]
@@ -244,17 +317,26 @@ mod tests {
             t.advance(0.02).unwrap();
         }
         // the circle of radius v / w = 2 about (0, 2): after 2 s the heading is 1 rad
-        let p = t.transform_point("car", "world", &Point3::origin()).unwrap();
-        assert!((p.x - 2.0 * 1f64.sin()).abs() < 1e-12 && (p.y - 2.0 * (1.0 - 1f64.cos())).abs() < 1e-12, "{p}");
+        let p = t
+            .transform_point("car", "world", &Point3::origin())
+            .unwrap();
+        assert!(
+            (p.x - 2.0 * 1f64.sin()).abs() < 1e-12
+                && (p.y - 2.0 * (1.0 - 1f64.cos())).abs() < 1e-12,
+            "{p}"
+        );
     }
 
     #[test]
     fn a_tree_holds_at_most_max_frames() {
         let mut t = FrameTree::new();
         for i in 1..crate::limits::MAX_FRAMES {
-            t.add_frame(&format!("f{i}"), WORLD, Isometry3::identity()).unwrap();
+            t.add_frame(&format!("f{i}"), WORLD, Isometry3::identity())
+                .unwrap();
         }
-        let e = t.add_frame("one more", WORLD, Isometry3::identity()).unwrap_err();
+        let e = t
+            .add_frame("one more", WORLD, Isometry3::identity())
+            .unwrap_err();
         assert!(e.message.contains("at most 10000"), "{e}");
     }
 }

@@ -56,7 +56,8 @@ impl MobileManipulator {
         let mut tree = FrameTree::new();
         // the names below are fixed and distinct and each parent is added first: cannot fail
         let mut add = |name: &str, parent: &str, t: Isometry3<f64>| {
-            tree.add_frame(name, parent, t).expect("fixed example frames are valid");
+            tree.add_frame(name, parent, t)
+                .expect("fixed example frames are valid");
         };
         add("base", "world", planar_pose(0.0, 0.0, 0.0));
         add("imu", "base", Self::imu_mount());
@@ -65,17 +66,32 @@ impl MobileManipulator {
         add("arm_base", "arm_mount", to_isometry(&robot.base));
         let n = robot.dof();
         for i in 0..n {
-            let parent = if i == 0 { "arm_base".to_string() } else { format!("link{i}") };
-            add(&format!("link{}", i + 1), &parent, to_isometry(&robot.link_transform(i, 0.0)));
+            let parent = if i == 0 {
+                "arm_base".to_string()
+            } else {
+                format!("link{i}")
+            };
+            add(
+                &format!("link{}", i + 1),
+                &parent,
+                to_isometry(&robot.link_transform(i, 0.0)),
+            );
         }
         add("tool", &format!("link{n}"), to_isometry(&robot.tool));
         add("camera", "tool", Self::camera_mount());
-        MobileManipulator { tree, robot, pose: [0.0; 3], q: vec![0.0; n] }
+        MobileManipulator {
+            tree,
+            robot,
+            pose: [0.0; 3],
+            q: vec![0.0; n],
+        }
     }
 
     /// The example of the page: a UR5 (the `ur5` preset) on the vehicle.
     pub fn example() -> MobileManipulator {
-        MobileManipulator::new(crate::chain::presets::preset("ur5").expect("the ur5 preset is valid"))
+        MobileManipulator::new(
+            crate::chain::presets::preset("ur5").expect("the ur5 preset is valid"),
+        )
     }
 
     /// The frame tree (read-only; change it through the methods below).
@@ -102,7 +118,10 @@ impl MobileManipulator {
     pub fn set_base_pose(&mut self, x: f64, y: f64, heading: f64) -> Result<()> {
         for (name, v) in [("x", x), ("y", y), ("heading", heading)] {
             if !v.is_finite() {
-                return Err(Error::new(name, format!("is {v} (must be a finite number)")));
+                return Err(Error::new(
+                    name,
+                    format!("is {v} (must be a finite number)"),
+                ));
             }
         }
         self.pose = [x, y, heading];
@@ -114,7 +133,10 @@ impl MobileManipulator {
     pub fn drive(&mut self, v: f64, omega: f64, dt: f64) -> Result<()> {
         for (name, x) in [("v", v), ("omega", omega), ("dt", dt)] {
             if !x.is_finite() {
-                return Err(Error::new(name, format!("is {x} (must be a finite number)")));
+                return Err(Error::new(
+                    name,
+                    format!("is {x} (must be a finite number)"),
+                ));
             }
         }
         let [x, y, h] = self.pose;
@@ -124,11 +146,17 @@ impl MobileManipulator {
             (v * dt * h.cos(), v * dt * h.sin())
         } else {
             let r = v / omega;
-            (r * ((h + turn).sin() - h.sin()), -r * ((h + turn).cos() - h.cos()))
+            (
+                r * ((h + turn).sin() - h.sin()),
+                -r * ((h + turn).cos() - h.cos()),
+            )
         };
         let (nx, ny, nh) = (x + dx, y + dy, h + turn);
         if !(nx.is_finite() && ny.is_finite() && nh.is_finite()) {
-            return Err(Error::new("v", "the motion overflows (speed or time too large)"));
+            return Err(Error::new(
+                "v",
+                "the motion overflows (speed or time too large)",
+            ));
         }
         self.set_base_pose(nx, ny, nh)
     }
@@ -137,7 +165,10 @@ impl MobileManipulator {
     pub fn set_joints(&mut self, q: &[f64]) -> Result<()> {
         check_len("q", q, self.robot.dof())?;
         for (i, &qi) in q.iter().enumerate() {
-            self.tree.set_transform(&format!("link{}", i + 1), to_isometry(&self.robot.link_transform(i, qi)))?;
+            self.tree.set_transform(
+                &format!("link{}", i + 1),
+                to_isometry(&self.robot.link_transform(i, qi)),
+            )?;
         }
         self.q = q.to_vec();
         Ok(())
@@ -157,15 +188,31 @@ mod tests {
         m.drive(0.5, 0.2, 3.0).unwrap();
         let [x, y, h] = m.base_pose();
         // world_T_camera = world_T_base base_T_mount fkine(q) tool_T_camera
-        let want = trans(x, y, 0.0) * rot_z4(h) * MobileManipulator::arm_mount().to_homogeneous() * m.robot().fkine(&q).unwrap() * MobileManipulator::camera_mount().to_homogeneous();
-        let got = m.tree().transform("camera", "world").unwrap().to_homogeneous();
+        let want = trans(x, y, 0.0)
+            * rot_z4(h)
+            * MobileManipulator::arm_mount().to_homogeneous()
+            * m.robot().fkine(&q).unwrap()
+            * MobileManipulator::camera_mount().to_homogeneous();
+        let got = m
+            .tree()
+            .transform("camera", "world")
+            .unwrap()
+            .to_homogeneous();
         assert!((got - want).abs().max() < 1e-12);
         // a lidar return 4 m ahead of the lidar lands 4 m ahead of the mast, in the world
-        let p = m.tree().transform_point("lidar", "world", &Point3::new(4.0, 0.0, 0.0)).unwrap();
-        let mast = Vector3::new(x, y, 0.0) + nalgebra::Rotation3::from_axis_angle(&Vector3::z_axis(), h) * Vector3::new(-0.2, 0.0, 0.8);
+        let p = m
+            .tree()
+            .transform_point("lidar", "world", &Point3::new(4.0, 0.0, 0.0))
+            .unwrap();
+        let mast = Vector3::new(x, y, 0.0)
+            + nalgebra::Rotation3::from_axis_angle(&Vector3::z_axis(), h)
+                * Vector3::new(-0.2, 0.0, 0.8);
         assert!((p.coords - (mast + 4.0 * Vector3::new(h.cos(), h.sin(), 0.0))).norm() < 1e-12);
         // the upside-down IMU's "up" is the world's down
-        let up = m.tree().transform_vector("imu", "world", &Vector3::z()).unwrap();
+        let up = m
+            .tree()
+            .transform_vector("imu", "world", &Vector3::z())
+            .unwrap();
         assert!((up + Vector3::z()).norm() < 1e-12);
     }
 
@@ -178,7 +225,11 @@ mod tests {
         let mut m = MobileManipulator::example();
         m.drive(1.0, 1.0, std::f64::consts::FRAC_PI_2).unwrap();
         let [x, y, h] = m.base_pose();
-        assert!((x - 1.0).abs() < 1e-12 && (y - 1.0).abs() < 1e-12 && (h - std::f64::consts::FRAC_PI_2).abs() < 1e-15);
+        assert!(
+            (x - 1.0).abs() < 1e-12
+                && (y - 1.0).abs() < 1e-12
+                && (h - std::f64::consts::FRAC_PI_2).abs() < 1e-15
+        );
         assert!(m.drive(f64::NAN, 0.0, 1.0).is_err());
         assert_eq!(m.set_joints(&[0.0]).unwrap_err().arg, "q");
     }

@@ -45,11 +45,18 @@ impl Home {
                 axes: axes
                     .iter()
                     .zip(&robot.links)
-                    .map(|(a, l)| HomeAxis { point: a.origin, dir: a.direction, prismatic: l.joint == Joint::Prismatic })
+                    .map(|(a, l)| HomeAxis {
+                        point: a.origin,
+                        dir: a.direction,
+                        prismatic: l.joint == Joint::Prismatic,
+                    })
                     .collect(),
                 tool,
             },
-            Err(_) => Home { axes: Vec::new(), tool: Matrix4::identity() },
+            Err(_) => Home {
+                axes: Vec::new(),
+                tool: Matrix4::identity(),
+            },
         }
     }
 }
@@ -85,7 +92,11 @@ pub(crate) fn perp(v: &Vector3<f64>, k: &Vector3<f64>) -> Vector3<f64> {
 
 /// A unit vector perpendicular to unit `k`.
 pub(crate) fn any_perpendicular(k: &Vector3<f64>) -> Vector3<f64> {
-    let trial = if k.x.abs() < 0.9 { Vector3::x() } else { Vector3::y() };
+    let trial = if k.x.abs() < 0.9 {
+        Vector3::x()
+    } else {
+        Vector3::y()
+    };
     perp(&trial, k).normalize()
 }
 
@@ -155,7 +166,11 @@ pub(crate) struct Two {
 
 impl Default for Two {
     fn default() -> Two {
-        Two { v: [0.0; 2], cs: [(1.0, 0.0); 2], n: 0 }
+        Two {
+            v: [0.0; 2],
+            cs: [(1.0, 0.0); 2],
+            n: 0,
+        }
     }
 }
 
@@ -165,7 +180,11 @@ impl Two {
     }
     /// `(angle, cos, sin)` of each root.
     pub fn iter_cs(&self) -> impl Iterator<Item = Angle> + '_ {
-        self.v.iter().zip(&self.cs).take(self.n).map(|(&a, &(c, s))| (a, c, s))
+        self.v
+            .iter()
+            .zip(&self.cs)
+            .take(self.n)
+            .map(|(&a, &(c, s))| (a, c, s))
     }
     /// The same roots shifted by an angle `theta0` given with its cosine and sine.
     fn shifted(self, theta0: f64, c0: f64, s0: f64) -> Two {
@@ -185,7 +204,14 @@ impl Two {
 pub(crate) fn cos_sin_eq(a: f64, b: f64, c: f64) -> Two {
     let r = a.hypot(b);
     if r < 1e-14 {
-        return if c.abs() < 1e-12 { Two { n: 1, ..Two::default() } } else { Two::default() };
+        return if c.abs() < 1e-12 {
+            Two {
+                n: 1,
+                ..Two::default()
+            }
+        } else {
+            Two::default()
+        };
     }
     let kappa = c / r;
     if kappa.abs() > 1.0 + 1e-12 {
@@ -194,7 +220,11 @@ pub(crate) fn cos_sin_eq(a: f64, b: f64, c: f64) -> Two {
     let kappa = kappa.clamp(-1.0, 1.0);
     let off = kappa.acos();
     let so = (1.0 - kappa * kappa).max(0.0).sqrt();
-    let roots = Two { v: [off, -off], cs: [(kappa, so), (kappa, -so)], n: if off < 1e-12 { 1 } else { 2 } };
+    let roots = Two {
+        v: [off, -off],
+        cs: [(kappa, so), (kappa, -so)],
+        n: if off < 1e-12 { 1 } else { 2 },
+    };
     roots.shifted(b.atan2(a), a / r, b / r)
 }
 
@@ -234,7 +264,12 @@ pub(crate) fn sp4(h: &Vector3<f64>, k: &Vector3<f64>, p: &Vector3<f64>, d: f64) 
 /// Subproblem 2: pairs `(theta1, theta2)` with `R(k1, theta1) R(k2, theta2) p = q`, for
 /// non-parallel unit axes through a common point and vectors relative to it. Up to two pairs,
 /// each angle as `(angle, cos, sin)`.
-pub(crate) fn sp2_cs(k1: &Vector3<f64>, k2: &Vector3<f64>, p: &Vector3<f64>, q: &Vector3<f64>) -> ([(Angle, Angle); 2], usize) {
+pub(crate) fn sp2_cs(
+    k1: &Vector3<f64>,
+    k2: &Vector3<f64>,
+    p: &Vector3<f64>,
+    q: &Vector3<f64>,
+) -> ([(Angle, Angle); 2], usize) {
     // z = R(k2, theta2) p = R(k1, -theta1) q satisfies k2.z = k2.p and k1.z = k1.q
     let k12 = k1.dot(k2);
     let den = 1.0 - k12 * k12;
@@ -246,13 +281,18 @@ pub(crate) fn sp2_cs(k1: &Vector3<f64>, k2: &Vector3<f64>, p: &Vector3<f64>, q: 
     let alpha = (a1 - k12 * a2) / den;
     let beta = (a2 - k12 * a1) / den;
     let c = k1.cross(k2);
-    let g2 = (p.norm_squared() - alpha * alpha - beta * beta - 2.0 * alpha * beta * k12) / c.norm_squared();
+    let g2 = (p.norm_squared() - alpha * alpha - beta * beta - 2.0 * alpha * beta * k12)
+        / c.norm_squared();
     let scale = p.norm_squared().max(q.norm_squared()).max(1e-300);
     if g2 < -1e-10 * scale {
         return (out, 0);
     }
     let gamma = g2.max(0.0).sqrt();
-    let signs: &[f64] = if gamma * gamma < 1e-20 * scale { &[1.0] } else { &[1.0, -1.0] };
+    let signs: &[f64] = if gamma * gamma < 1e-20 * scale {
+        &[1.0]
+    } else {
+        &[1.0, -1.0]
+    };
     for (i, s) in signs.iter().enumerate() {
         let z = k1 * alpha + k2 * beta + c * (s * gamma);
         out[i] = (sp1_cs(k1, &z, q), sp1_cs(k2, p, &z));
@@ -294,14 +334,24 @@ mod tests {
         let q = rot(&k1, -0.7) * rot(&k2, 1.9) * p;
         let (cs, n) = sp2_cs(&k1, &k2, &p, &q);
         assert_eq!(n, 2);
-        let sols: Vec<(f64, f64)> = cs[..n].iter().map(|&((t1, c1, s1), (t2, c2, s2))| {
-            assert!((t1.cos() - c1).abs() < 1e-14 && (t1.sin() - s1).abs() < 1e-14 && (t2.cos() - c2).abs() < 1e-14 && (t2.sin() - s2).abs() < 1e-14);
-            (t1, t2)
-        }).collect();
+        let sols: Vec<(f64, f64)> = cs[..n]
+            .iter()
+            .map(|&((t1, c1, s1), (t2, c2, s2))| {
+                assert!(
+                    (t1.cos() - c1).abs() < 1e-14
+                        && (t1.sin() - s1).abs() < 1e-14
+                        && (t2.cos() - c2).abs() < 1e-14
+                        && (t2.sin() - s2).abs() < 1e-14
+                );
+                (t1, t2)
+            })
+            .collect();
         for &(t1, t2) in &sols {
             assert!((rot(&k1, t1) * rot(&k2, t2) * p - q).norm() < 1e-12);
         }
-        assert!(sols.iter().any(|&(t1, t2)| (wrap(t1 + 0.7)).abs() < 1e-12 && (wrap(t2 - 1.9)).abs() < 1e-12));
+        assert!(sols
+            .iter()
+            .any(|&(t1, t2)| (wrap(t1 + 0.7)).abs() < 1e-12 && (wrap(t2 - 1.9)).abs() < 1e-12));
     }
 
     #[test]

@@ -130,7 +130,11 @@ pub(crate) fn pose_error(t: &[f64; 16], rt: &Matrix3<f64>, pt: &Vector3<f64>) ->
 /// The rotation vector (axis times angle, angle in [0, pi]) of a rotation matrix; exact near pi too.
 #[inline(always)]
 pub(crate) fn rotation_vector(r: &Matrix3<f64>) -> Vector3<f64> {
-    let v = Vector3::new(r[(2, 1)] - r[(1, 2)], r[(0, 2)] - r[(2, 0)], r[(1, 0)] - r[(0, 1)]) * 0.5;
+    let v = Vector3::new(
+        r[(2, 1)] - r[(1, 2)],
+        r[(0, 2)] - r[(2, 0)],
+        r[(1, 0)] - r[(0, 1)],
+    ) * 0.5;
     let c = ((r.trace() - 1.0) * 0.5).clamp(-1.0, 1.0);
     let s = v.norm();
     if c > -0.99 {
@@ -142,7 +146,9 @@ pub(crate) fn rotation_vector(r: &Matrix3<f64>) -> Vector3<f64> {
     // (R + R^T)/2 - cos I = (1 - cos) a a^T, its largest column
     let angle = s.atan2(c);
     let b = (r + r.transpose()) * 0.5 - Matrix3::identity() * c;
-    let i = (0..3).max_by(|&i, &j| b[(i, i)].total_cmp(&b[(j, j)])).unwrap_or(0);
+    let i = (0..3)
+        .max_by(|&i, &j| b[(i, i)].total_cmp(&b[(j, j)]))
+        .unwrap_or(0);
     let col: Vector3<f64> = b.column(i).into_owned();
     let n = col.norm();
     if n < 1e-300 {
@@ -156,7 +162,12 @@ pub(crate) fn rotation_vector(r: &Matrix3<f64>) -> Vector3<f64> {
 }
 
 /// Residual of `q` against `target`, by forward kinematics, over the masked components.
-pub(crate) fn residual_of(robot: &Robot, q: &[f64], target: &Matrix4<f64>, mask: &[f64; 6]) -> Residual {
+pub(crate) fn residual_of(
+    robot: &Robot,
+    q: &[f64],
+    target: &Matrix4<f64>,
+    mask: &[f64; 6],
+) -> Residual {
     let mut t = [0.0; 16];
     robot.fkine_into(q, &mut t);
     let (rt, pt) = crate::transform::split(target);
@@ -166,7 +177,10 @@ pub(crate) fn residual_of(robot: &Robot, q: &[f64], target: &Matrix4<f64>, mask:
 /// The norms of the position and orientation parts of a pose error over the masked components.
 fn masked_residual(e: &[f64; 6], mask: &[f64; 6]) -> Residual {
     let m = |i: usize| if mask[i] != 0.0 { e[i] * e[i] } else { 0.0 };
-    Residual { position: (m(0) + m(1) + m(2)).sqrt(), orientation: (m(3) + m(4) + m(5)).sqrt() }
+    Residual {
+        position: (m(0) + m(1) + m(2)).sqrt(),
+        orientation: (m(3) + m(4) + m(5)).sqrt(),
+    }
 }
 
 /// Every joint's value, revolute ones moved by whole turns to lie within limits (when some turn
@@ -202,13 +216,31 @@ pub const LIMIT_TOLERANCE: f64 = 1e-12;
 
 /// The reference q when the caller gives none: the middle of each joint's range (0 if unlimited).
 pub(crate) fn default_reference(robot: &Robot) -> Vec<f64> {
-    robot.links.iter().map(|l| l.qlim.map_or(0.0, |[lo, hi]| if hi - lo < TAU { 0.5 * (lo + hi) } else { 0.0_f64.clamp(lo, hi) })).collect()
+    robot
+        .links
+        .iter()
+        .map(|l| {
+            l.qlim.map_or(0.0, |[lo, hi]| {
+                if hi - lo < TAU {
+                    0.5 * (lo + hi)
+                } else {
+                    0.0_f64.clamp(lo, hi)
+                }
+            })
+        })
+        .collect()
 }
 
 /// Weighted squared joint-space distance; revolute differences are taken as they are (call
 /// [`settle_turns`] first to pick the nearest turn).
 pub(crate) fn joint_distance(a: &[f64], b: &[f64], weights: Option<&[f64]>) -> f64 {
-    a.iter().zip(b).enumerate().map(|(i, (x, y))| weights.and_then(|w| w.get(i)).copied().unwrap_or(1.0) * (x - y) * (x - y)).sum()
+    a.iter()
+        .zip(b)
+        .enumerate()
+        .map(|(i, (x, y))| {
+            weights.and_then(|w| w.get(i)).copied().unwrap_or(1.0) * (x - y) * (x - y)
+        })
+        .sum()
 }
 
 /// How far the target's position lies from the shoulder and how far the links can reach from it
@@ -217,7 +249,9 @@ pub(crate) fn reach(robot: &Robot, target: &Vector3<f64>) -> (f64, f64) {
     let home = geometry::Home::of(robot);
     let axes = &home.axes;
     let tool = Vector3::new(home.tool[(0, 3)], home.tool[(1, 3)], home.tool[(2, 3)]);
-    let Some(first) = axes.first() else { return (0.0, 0.0) };
+    let Some(first) = axes.first() else {
+        return (0.0, 0.0);
+    };
     // the shoulder: the point of joint 1's axis nearest joint 2's axis (or the tool point)
     let next = axes.get(1).map_or(tool, |a| a.point);
     let shoulder = match axes.get(1).and_then(|a| geometry::intersection(first, a)) {
@@ -238,7 +272,9 @@ pub(crate) fn reach(robot: &Robot, target: &Vector3<f64>) -> (f64, f64) {
     total += (tool - prev).norm();
     for (a, l) in axes.iter().zip(&robot.links) {
         if a.prismatic {
-            total += l.qlim.map_or(f64::INFINITY, |[lo, hi]| lo.abs().max(hi.abs()));
+            total += l
+                .qlim
+                .map_or(f64::INFINITY, |[lo, hi]| lo.abs().max(hi.abs()));
         }
     }
     if first.prismatic {
@@ -305,8 +341,10 @@ impl ClosedForm {
         if ax.len() != 6 {
             return Err(Error::new("robot", "could not read the joint axes"));
         }
-        let parallel_234 = geometry::parallel(&ax[1].dir, &ax[2].dir) && geometry::parallel(&ax[1].dir, &ax[3].dir);
-        let try_wrist = || spherical_wrist::SphericalWrist::new(&home).map(ClosedForm::SphericalWrist);
+        let parallel_234 = geometry::parallel(&ax[1].dir, &ax[2].dir)
+            && geometry::parallel(&ax[1].dir, &ax[3].dir);
+        let try_wrist =
+            || spherical_wrist::SphericalWrist::new(&home).map(ClosedForm::SphericalWrist);
         let try_par = || parallel_axes::ParallelAxes::new(&home).map(ClosedForm::ParallelAxes);
         let (wrist_err, par_err) = if parallel_234 {
             let p = match try_par() {
@@ -350,7 +388,11 @@ impl ClosedForm {
             ClosedForm::SphericalWrist(s) => s.labels(q),
             ClosedForm::ParallelAxes(p) => p.labels(q),
         };
-        Candidate { q: [0.0; 6], branch: parts }.label()
+        Candidate {
+            q: [0.0; 6],
+            branch: parts,
+        }
+        .label()
     }
 
     /// Raw candidates (no limit handling, no verification).
@@ -366,7 +408,13 @@ impl ClosedForm {
     /// the target within [`CLOSED_FORM_TOLERANCE`] on the task components), revolute joints moved by whole
     /// turns into limits and near `reference`, duplicates removed, sorted by weighted distance
     /// to `current` when given.
-    pub fn solve(&self, robot: &Robot, target: &Matrix4<f64>, current: Option<&[f64]>, weights: Option<&[f64]>) -> Vec<IkSolution> {
+    pub fn solve(
+        &self,
+        robot: &Robot,
+        target: &Matrix4<f64>,
+        current: Option<&[f64]>,
+        weights: Option<&[f64]>,
+    ) -> Vec<IkSolution> {
         let n = robot.dof();
         let mut raw = Vec::with_capacity(8);
         self.candidates(target, &mut raw);
@@ -387,19 +435,30 @@ impl ClosedForm {
                 numeric::polish(robot, &mut q, target, &mask);
                 res = residual_of(robot, &q, target, &mask);
             }
-            if !(res.position <= CLOSED_FORM_TOLERANCE && res.orientation <= CLOSED_FORM_TOLERANCE) {
+            if !(res.position <= CLOSED_FORM_TOLERANCE && res.orientation <= CLOSED_FORM_TOLERANCE)
+            {
                 continue;
             }
             let within = settle_turns(robot, &mut q, &reference);
-            let dup = out.iter().any(|s| s.q.iter().zip(&q).all(|(a, b)| (a - b).abs() < 1e-9));
+            let dup = out
+                .iter()
+                .any(|s| s.q.iter().zip(&q).all(|(a, b)| (a - b).abs() < 1e-9));
             if !dup {
-                out.push(IkSolution { q, branch: c.label(), within_limits: within, residual: res });
+                out.push(IkSolution {
+                    q,
+                    branch: c.label(),
+                    within_limits: within,
+                    residual: res,
+                });
             }
         }
         if let Some(cur) = current {
             // at most 8 solutions: an insertion sort, stable (the standard library's stable sort
             // costs ~28 KB of wasm)
-            let key: Vec<f64> = out.iter().map(|s| joint_distance(&s.q, cur, weights)).collect();
+            let key: Vec<f64> = out
+                .iter()
+                .map(|s| joint_distance(&s.q, cur, weights))
+                .collect();
             let mut order: Vec<usize> = (0..out.len()).collect();
             for i in 1..order.len() {
                 let mut k = i;
@@ -435,7 +494,11 @@ impl Robot {
     /// assert_eq!(sols.len(), 8);
     /// assert!(sols[0].q.iter().zip(&q).all(|(a, b)| (a - b).abs() < 1e-9));
     /// ```
-    pub fn ikine_all(&self, target: &Matrix4<f64>, current: Option<&[f64]>) -> Result<Vec<IkSolution>> {
+    pub fn ikine_all(
+        &self,
+        target: &Matrix4<f64>,
+        current: Option<&[f64]>,
+    ) -> Result<Vec<IkSolution>> {
         crate::transform::check_rigid("T", target)?;
         if let Some(c) = current {
             self.check_q(c)?;

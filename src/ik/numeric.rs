@@ -26,7 +26,10 @@
 //! [`IkStatus::TimeBudgetExhausted`]. Without a budget nothing reads a clock and the results do
 //! not depend on time.
 
-use super::{branch_of, default_reference, pose_error, reach, residual_of, settle_turns, IkReport, IkStatus, LIMIT_TOLERANCE};
+use super::{
+    branch_of, default_reference, pose_error, reach, residual_of, settle_turns, IkReport, IkStatus,
+    LIMIT_TOLERANCE,
+};
 use crate::chain::robot::affine_from;
 use crate::chain::{Joint, Link, Robot};
 use crate::clock::{Clock, Deadline, TimeBudget};
@@ -107,7 +110,9 @@ impl IkMethod {
             IkMethod::Jt => (6, 4),
             IkMethod::Ccd => (2, 12),
         };
-        (per_joint as u64).saturating_mul(joints as u64).saturating_add(per_step)
+        (per_joint as u64)
+            .saturating_mul(joints as u64)
+            .saturating_add(per_step)
     }
 
     /// [`IkMethod::iteration_units`] beyond the one evaluation (pose and Jacobian) of the
@@ -182,17 +187,28 @@ impl IkOptions {
     pub fn validate(&self, robot: &Robot) -> Result<()> {
         let n = robot.dof();
         if !(self.tolerance.is_finite() && self.tolerance > 0.0) {
-            return Err(Error::new("options.tolerance", format!("is {} (must be a positive number)", self.tolerance)));
+            return Err(Error::new(
+                "options.tolerance",
+                format!("is {} (must be a positive number)", self.tolerance),
+            ));
         }
         if let Some(q0) = &self.q0 {
-            check_len("options.q0", q0, n).map_err(|e| Error::new("options.q0", format!("{} (the robot has {n} joints)", e.message)))?;
+            check_len("options.q0", q0, n).map_err(|e| {
+                Error::new(
+                    "options.q0",
+                    format!("{} (the robot has {n} joints)", e.message),
+                )
+            })?;
         }
         if self.max_iterations == Some(0) {
             return Err(Error::new("options.maxIterations", "must be at least 1"));
         }
         match self.time_budget_ms {
             Some(t) if !(t.is_finite() && t > 0.0) => {
-                return Err(Error::new("options.timeBudgetMs", format!("is {t} (must be a positive number of milliseconds)")));
+                return Err(Error::new(
+                    "options.timeBudgetMs",
+                    format!("is {t} (must be a positive number of milliseconds)"),
+                ));
             }
             Some(_) if self.clock.is_none() => {
                 return Err(Error::new("options.timeBudgetMs", "needs a clock to measure it by: on wasm32 the core has none of its own, so pass options.clock"));
@@ -201,15 +217,29 @@ impl IkOptions {
             None => self.check_planned_work(n)?,
         }
         if let Some(i) = self.mask.iter().position(|m| !(m.is_finite() && *m >= 0.0)) {
-            return Err(Error::new("options.mask", format!("element {i} is {} (weights must be finite and >= 0)", self.mask[i])));
+            return Err(Error::new(
+                "options.mask",
+                format!(
+                    "element {i} is {} (weights must be finite and >= 0)",
+                    self.mask[i]
+                ),
+            ));
         }
         if self.mask.iter().all(|m| *m == 0.0) {
-            return Err(Error::new("options.mask", "all six weights are 0: nothing to solve for"));
+            return Err(Error::new(
+                "options.mask",
+                "all six weights are 0: nothing to solve for",
+            ));
         }
         if let Some(w) = &self.weights {
-            check_len("options.weights", w, n).map_err(|e| Error::new("options.weights", format!("{} (one per joint)", e.message)))?;
+            check_len("options.weights", w, n).map_err(|e| {
+                Error::new("options.weights", format!("{} (one per joint)", e.message))
+            })?;
             if let Some(i) = w.iter().position(|x| *x <= 0.0) {
-                return Err(Error::new("options.weights", format!("element {i} is {} (joint weights must be positive)", w[i])));
+                return Err(Error::new(
+                    "options.weights",
+                    format!("element {i} is {} (joint weights must be positive)", w[i]),
+                ));
             }
         }
         Ok(())
@@ -219,14 +249,23 @@ impl IkOptions {
     fn check_planned_work(&self, joints: usize) -> Result<()> {
         let per_attempt = self.method.iterations_per_attempt(self.max_iterations);
         let attempts = (self.max_restarts as u64).saturating_add(1);
-        let work = attempts.saturating_mul(per_attempt as u64).saturating_mul(self.method.iteration_units(joints));
+        let work = attempts
+            .saturating_mul(per_attempt as u64)
+            .saturating_mul(self.method.iteration_units(joints));
         if work <= MAX_IK_WORK {
             return Ok(());
         }
-        let arg = if self.max_iterations.is_some() { "options.maxIterations" } else { "options.maxRestarts" };
+        let arg = if self.max_iterations.is_some() {
+            "options.maxIterations"
+        } else {
+            "options.maxRestarts"
+        };
         let iterations = match self.max_iterations {
             Some(m) => format!("{m} iterations"),
-            None => format!("up to {per_attempt} iterations (the {} default)", self.method.as_str()),
+            None => format!(
+                "up to {per_attempt} iterations (the {} default)",
+                self.method.as_str()
+            ),
         };
         Err(Error::new(
             arg,
@@ -263,7 +302,12 @@ struct Evaluation {
 
 impl Evaluation {
     fn new(n: usize) -> Evaluation {
-        Evaluation { pose: [0.0; 16], jacobian: vec![0.0; 6 * n], error: [0.0; 6], raw_error: [0.0; 6] }
+        Evaluation {
+            pose: [0.0; 16],
+            jacobian: vec![0.0; 6 * n],
+            error: [0.0; 6],
+            raw_error: [0.0; 6],
+        }
     }
 
     /// Becomes a copy of `other` (of the same size) without allocating.
@@ -304,10 +348,20 @@ struct Solver<'a> {
 const EVALUATION_UNITS_PER_JOINT: usize = 4;
 
 impl<'a> Solver<'a> {
-    fn new(robot: &'a Robot, target: &Matrix4<f64>, mask: [f64; 6], weights: Option<&[f64]>, tolerance: f64, limits: bool, deadline: Deadline) -> Solver<'a> {
+    fn new(
+        robot: &'a Robot,
+        target: &Matrix4<f64>,
+        mask: [f64; 6],
+        weights: Option<&[f64]>,
+        tolerance: f64,
+        limits: bool,
+        deadline: Deadline,
+    ) -> Solver<'a> {
         let n = robot.dof();
         let (target_rotation, target_position) = crate::transform::split(target);
-        let inverse_weights = (0..n).map(|i| weights.and_then(|w| w.get(i)).map_or(1.0, |w| 1.0 / w)).collect();
+        let inverse_weights = (0..n)
+            .map(|i| weights.and_then(|w| w.get(i)).map_or(1.0, |w| 1.0 / w))
+            .collect();
         Solver {
             robot,
             n,
@@ -331,7 +385,8 @@ impl<'a> Solver<'a> {
     fn evaluate(&mut self, q: &[f64]) -> f64 {
         self.deadline.charge(EVALUATION_UNITS_PER_JOINT * self.n);
         let now = &mut self.now;
-        self.robot.fkine_jacob0_into(q, &mut now.pose, &mut now.jacobian);
+        self.robot
+            .fkine_jacob0_into(q, &mut now.pose, &mut now.jacobian);
         now.raw_error = pose_error(&now.pose, &self.target_rotation, &self.target_position);
         let mut cost = 0.0;
         for i in 0..6 {
@@ -344,7 +399,11 @@ impl<'a> Solver<'a> {
             }
         }
         // a non-finite pose (absurd joint values) must not steer the solver: treat as infinitely bad
-        self.cost = if cost.is_finite() { 0.5 * cost } else { f64::INFINITY };
+        self.cost = if cost.is_finite() {
+            0.5 * cost
+        } else {
+            f64::INFINITY
+        };
         self.cost
     }
 
@@ -362,7 +421,12 @@ impl<'a> Solver<'a> {
     /// Masked position and orientation errors both within tolerance.
     fn converged(&self) -> bool {
         let e = &self.now.raw_error;
-        let part = |r: std::ops::Range<usize>| r.filter(|&i| self.mask[i] != 0.0).map(|i| e[i] * e[i]).sum::<f64>().sqrt();
+        let part = |r: std::ops::Range<usize>| {
+            r.filter(|&i| self.mask[i] != 0.0)
+                .map(|i| e[i] * e[i])
+                .sum::<f64>()
+                .sqrt()
+        };
         part(0..3) <= self.tolerance && part(3..6) <= self.tolerance
     }
 
@@ -395,8 +459,19 @@ impl<'a> Solver<'a> {
     /// `step = W^-1 J^T y`.
     #[inline(always)]
     fn set_step(&mut self, y: &Vector6<f64>) {
-        for ((d, c), iw) in self.step.iter_mut().zip(self.now.jacobian.chunks_exact(6)).zip(&self.inverse_weights) {
-            *d = iw * (c[0] * y[0] + c[1] * y[1] + c[2] * y[2] + c[3] * y[3] + c[4] * y[4] + c[5] * y[5]);
+        for ((d, c), iw) in self
+            .step
+            .iter_mut()
+            .zip(self.now.jacobian.chunks_exact(6))
+            .zip(&self.inverse_weights)
+        {
+            *d = iw
+                * (c[0] * y[0]
+                    + c[1] * y[1]
+                    + c[2] * y[2]
+                    + c[3] * y[3]
+                    + c[4] * y[4]
+                    + c[5] * y[5]);
         }
     }
 
@@ -448,7 +523,11 @@ struct IterationCap {
 
 impl IterationCap {
     fn new(base: usize, extend: bool) -> IterationCap {
-        IterationCap { base, cap: if extend { base.saturating_mul(4) } else { base }, mark: f64::INFINITY }
+        IterationCap {
+            base,
+            cap: if extend { base.saturating_mul(4) } else { base },
+            mark: f64::INFINITY,
+        }
     }
 
     /// Records the cost after `iterations`; past `base`, every 5 iterations, ends the extension
@@ -458,7 +537,8 @@ impl IterationCap {
         if iterations + check == self.base {
             self.mark = cost;
         }
-        if iterations >= self.base && iterations < self.cap && (iterations - self.base) % check == 0 {
+        if iterations >= self.base && iterations < self.cap && (iterations - self.base) % check == 0
+        {
             // written so that a NaN cost ends the attempt
             if cost < 1e-2 * self.mark {
                 self.mark = cost;
@@ -564,7 +644,14 @@ fn nr(s: &mut Solver, q: &mut [f64], trial: &mut [f64], mut cap: IterationCap) -
 /// Takes the step `q + length step` (`step` in `s.step`), halving `length` up to `tries` times
 /// until the cost falls below `cost`; returns the new cost, or `None` (q and `s` unchanged) if no
 /// step lowered it or the time budget ran out first.
-fn backtrack(s: &mut Solver, q: &mut [f64], trial: &mut [f64], cost: f64, mut length: f64, tries: usize) -> Option<f64> {
+fn backtrack(
+    s: &mut Solver,
+    q: &mut [f64],
+    trial: &mut [f64],
+    cost: f64,
+    mut length: f64,
+    tries: usize,
+) -> Option<f64> {
     s.save();
     for _ in 0..tries {
         s.trial_point(q, length, trial);
@@ -611,8 +698,16 @@ fn jt(s: &mut Solver, q: &mut [f64], trial: &mut [f64], max_iterations: usize) -
 fn ccd(s: &mut Solver, q: &mut [f64], max_iterations: usize) -> Attempt {
     let n = s.n;
     let mut a = Attempt::default();
-    let position_weight = if s.mask[..3].iter().any(|m| *m != 0.0) { 1.0 } else { 0.0 };
-    let orientation_weight = if s.mask[3..].iter().any(|m| *m != 0.0) { 1.0 } else { 0.0 };
+    let position_weight = if s.mask[..3].iter().any(|m| *m != 0.0) {
+        1.0
+    } else {
+        0.0
+    };
+    let orientation_weight = if s.mask[3..].iter().any(|m| *m != 0.0) {
+        1.0
+    } else {
+        0.0
+    };
     let mut previous = f64::INFINITY;
     while a.iterations < max_iterations {
         let cost = s.evaluate(q);
@@ -668,7 +763,11 @@ fn ccd(s: &mut Solver, q: &mut [f64], max_iterations: usize) -> Attempt {
             };
             add(s.target_position - o, p - o, position_weight);
             for c in 0..3 {
-                add(s.target_rotation.column(c).into_owned(), r.column(c).into_owned(), orientation_weight);
+                add(
+                    s.target_rotation.column(c).into_owned(),
+                    r.column(c).into_owned(),
+                    orientation_weight,
+                );
             }
             q[i] += sb.atan2(ca);
             if s.limits {
@@ -711,7 +810,14 @@ fn random_q(robot: &Robot, reference: &[f64], rng: &mut SplitMix64, q: &mut [f64
     }
 }
 
-fn run(method: IkMethod, s: &mut Solver, q: &mut [f64], trial: &mut [f64], max_iterations: usize, extend: bool) -> Attempt {
+fn run(
+    method: IkMethod,
+    s: &mut Solver,
+    q: &mut [f64],
+    trial: &mut [f64],
+    max_iterations: usize,
+    extend: bool,
+) -> Attempt {
     match method {
         IkMethod::Lm => lm(s, q, trial, IterationCap::new(max_iterations, extend)),
         IkMethod::Nr => nr(s, q, trial, IterationCap::new(max_iterations, extend)),
@@ -723,7 +829,15 @@ fn run(method: IkMethod, s: &mut Solver, q: &mut [f64], trial: &mut [f64], max_i
 /// A few undamped Levenberg-Marquardt steps (no limits) to bring a nearly exact closed-form
 /// solution to full accuracy.
 pub(crate) fn polish(robot: &Robot, q: &mut [f64], target: &Matrix4<f64>, mask: &[f64; 6]) {
-    let mut s = Solver::new(robot, target, *mask, None, 1e-14, false, Deadline::start(None));
+    let mut s = Solver::new(
+        robot,
+        target,
+        *mask,
+        None,
+        1e-14,
+        false,
+        Deadline::start(None),
+    );
     let mut trial = q.to_vec();
     lm(&mut s, q, &mut trial, IterationCap::new(8, false));
 }
@@ -736,7 +850,10 @@ fn fmt_limit_violation(robot: &Robot, q: &[f64]) -> String {
         .filter(|(_, (qi, l))| !l.within_limits(**qi, LIMIT_TOLERANCE))
         .map(|(i, (qi, l))| {
             let [lo, hi] = l.qlim.unwrap_or([f64::NEG_INFINITY, f64::INFINITY]);
-            format!("joint {} at {qi:.4}, beyond its limits [{lo:.4}, {hi:.4}]", i + 1)
+            format!(
+                "joint {} at {qi:.4}, beyond its limits [{lo:.4}, {hi:.4}]",
+                i + 1
+            )
         })
         .collect();
     bad.join("; ")
@@ -744,17 +861,31 @@ fn fmt_limit_violation(robot: &Robot, q: &[f64]) -> String {
 
 /// The solver behind [`Robot::ikine`] (options already validated).
 pub(crate) fn solve(robot: &Robot, target: &Matrix4<f64>, opt: &IkOptions) -> IkReport {
-    let budget = opt.time_budget_ms.zip(opt.clock).map(|(ms, clock)| TimeBudget { ms, clock });
+    let budget = opt
+        .time_budget_ms
+        .zip(opt.clock)
+        .map(|(ms, clock)| TimeBudget { ms, clock });
     let deadline = Deadline::start(budget);
     let n = robot.dof();
     let binary_mask = opt.mask.map(|m| if m != 0.0 { 1.0 } else { 0.0 });
     let reference = opt.q0.clone().unwrap_or_else(|| default_reference(robot));
-    let report = |q: Vec<f64>, status: IkStatus, iterations: usize, restarts: usize, reason: String| {
-        let success = status == IkStatus::Reached;
-        let residual = residual_of(robot, &q, target, &binary_mask);
-        let branch = if success { branch_of(robot, &q) } else { None };
-        IkReport { q, success, status, iterations, restarts, residual, reason, method: opt.method, branch }
-    };
+    let report =
+        |q: Vec<f64>, status: IkStatus, iterations: usize, restarts: usize, reason: String| {
+            let success = status == IkStatus::Reached;
+            let residual = residual_of(robot, &q, target, &binary_mask);
+            let branch = if success { branch_of(robot, &q) } else { None };
+            IkReport {
+                q,
+                success,
+                status,
+                iterations,
+                restarts,
+                residual,
+                reason,
+                method: opt.method,
+                branch,
+            }
+        };
     let target_position = Vector3::new(target[(0, 3)], target[(1, 3)], target[(2, 3)]);
     if opt.mask[..3].iter().all(|m| *m != 0.0) {
         let (dist, most) = reach(robot, &target_position);
@@ -768,8 +899,18 @@ pub(crate) fn solve(robot: &Robot, target: &Matrix4<f64>, opt: &IkOptions) -> Ik
             );
         }
     }
-    let max_iterations = opt.max_iterations.unwrap_or(opt.method.default_iterations());
-    let mut s = Solver::new(robot, target, opt.mask, opt.weights.as_deref(), opt.tolerance, true, deadline);
+    let max_iterations = opt
+        .max_iterations
+        .unwrap_or(opt.method.default_iterations());
+    let mut s = Solver::new(
+        robot,
+        target,
+        opt.mask,
+        opt.weights.as_deref(),
+        opt.tolerance,
+        true,
+        deadline,
+    );
     let mut rng = SplitMix64(opt.seed);
     let mut q = vec![0.0; n];
     let mut trial = vec![0.0; n];
@@ -785,14 +926,24 @@ pub(crate) fn solve(robot: &Robot, target: &Matrix4<f64>, opt: &IkOptions) -> Ik
             random_q(robot, &reference, &mut rng, &mut q);
         }
         attempts += 1;
-        let a = run(opt.method, &mut s, &mut q, &mut trial, max_iterations, opt.max_iterations.is_none());
+        let a = run(
+            opt.method,
+            &mut s,
+            &mut q,
+            &mut trial,
+            max_iterations,
+            opt.max_iterations.is_none(),
+        );
         iterations += a.iterations;
         damped += a.damped;
         if a.converged {
             let within = settle_turns(robot, &mut q, &reference);
             let res = residual_of(robot, &q, target, &binary_mask);
             if within && res.position <= opt.tolerance && res.orientation <= opt.tolerance {
-                let mut reason = format!("reached the target: position error {:.1e}, orientation error {:.1e} rad", res.position, res.orientation);
+                let mut reason = format!(
+                    "reached the target: position error {:.1e}, orientation error {:.1e} rad",
+                    res.position, res.orientation
+                );
                 if damped > 0 {
                     reason.push_str(&format!("; {damped} near-singular steps were damped"));
                 }
@@ -812,12 +963,18 @@ pub(crate) fn solve(robot: &Robot, target: &Matrix4<f64>, opt: &IkOptions) -> Ik
     let restarts = attempts - 1;
     let timed_out = s.deadline.expired();
     let stopped = match s.deadline.budget_ms() {
-        Some(ms) if timed_out => format!(" (stopped by the time budget of {ms} ms after {iterations} iterations)"),
+        Some(ms) if timed_out => {
+            format!(" (stopped by the time budget of {ms} ms after {iterations} iterations)")
+        }
         _ => String::new(),
     };
     if let Some(q) = out_of_limits {
         let why = fmt_limit_violation(robot, &q);
-        let status = if timed_out { IkStatus::TimeBudgetExhausted } else { IkStatus::OutsideLimits };
+        let status = if timed_out {
+            IkStatus::TimeBudgetExhausted
+        } else {
+            IkStatus::OutsideLimits
+        };
         return report(q, status, iterations, restarts, format!("the pose is reachable only beyond joint limits in {attempts} attempts{stopped}: {why}; no solution within limits was found"));
     }
     let task = opt.mask.iter().filter(|m| **m != 0.0).count();
@@ -841,7 +998,11 @@ pub(crate) fn solve(robot: &Robot, target: &Matrix4<f64>, opt: &IkOptions) -> Ik
             "; the arm has {n} joints but the task has {task} components, so most such targets are out of reach: pass a mask, e.g. [1, 1, 1, 0, 0, 0] for position only or [1, 1, 0, 0, 0, 1] for planar x, y, phi"
         ));
     }
-    let status = if timed_out { IkStatus::TimeBudgetExhausted } else { IkStatus::AttemptsExhausted };
+    let status = if timed_out {
+        IkStatus::TimeBudgetExhausted
+    } else {
+        IkStatus::AttemptsExhausted
+    };
     report(best.1, status, iterations, restarts, reason)
 }
 
@@ -866,21 +1027,59 @@ mod tests {
 
     /// The largest robot accepted: a 1000-joint snake, every iteration ~35-110 us.
     fn snake(n: usize) -> Robot {
-        let links = (0..n).map(|i| Link::revolute(1.0 / n as f64, if i % 2 == 0 { 1.5 } else { -1.5 }, 0.0, 0.0).with_qlim(-2.0, 2.0)).collect();
-        Robot::new("snake", Convention::Standard, links, Matrix4::identity(), Matrix4::identity()).unwrap()
+        let links = (0..n)
+            .map(|i| {
+                Link::revolute(
+                    1.0 / n as f64,
+                    if i % 2 == 0 { 1.5 } else { -1.5 },
+                    0.0,
+                    0.0,
+                )
+                .with_qlim(-2.0, 2.0)
+            })
+            .collect();
+        Robot::new(
+            "snake",
+            Convention::Standard,
+            links,
+            Matrix4::identity(),
+            Matrix4::identity(),
+        )
+        .unwrap()
     }
 
     /// Solves with a 5 ms budget and iteration counts that would take hours; checks that the call
     /// returns within the budget (design target 5 ms more; 50 ms more asserted, for loaded test
     /// machines) and says why it stopped.
     fn stops_within_budget(r: &Robot, t: &Matrix4<f64>, method: IkMethod, tolerance: f64) {
-        let o = IkOptions { method, max_iterations: Some(1 << 40), max_restarts: 1 << 40, time_budget_ms: Some(5.0), tolerance, ..Default::default() };
+        let o = IkOptions {
+            method,
+            max_iterations: Some(1 << 40),
+            max_restarts: 1 << 40,
+            time_budget_ms: Some(5.0),
+            tolerance,
+            ..Default::default()
+        };
         let start = Instant::now();
         let rep = r.ikine(t, &o).unwrap();
         let ms = start.elapsed().as_secs_f64() * 1e3;
-        assert!(ms < 55.0, "{method:?} on {} joints took {ms:.1} ms for a 5 ms budget", r.dof());
-        assert!(!rep.success && rep.status == IkStatus::TimeBudgetExhausted, "{method:?}: {:?} {}", rep.status, rep.reason);
-        assert!(rep.reason.contains("stopped by the time budget of 5 ms after"), "{}", rep.reason);
+        assert!(
+            ms < 55.0,
+            "{method:?} on {} joints took {ms:.1} ms for a 5 ms budget",
+            r.dof()
+        );
+        assert!(
+            !rep.success && rep.status == IkStatus::TimeBudgetExhausted,
+            "{method:?}: {:?} {}",
+            rep.status,
+            rep.reason
+        );
+        assert!(
+            rep.reason
+                .contains("stopped by the time budget of 5 ms after"),
+            "{}",
+            rep.reason
+        );
         assert!(rep.q.iter().all(|v| v.is_finite()));
     }
 
@@ -937,17 +1136,43 @@ mod tests {
         };
         let rep = r.ikine(&t, &o).unwrap();
         let per_iteration = IkMethod::Jt.iteration_units(50) as usize;
-        assert!(rep.iterations <= crate::clock::CHECK_EVERY / per_iteration + 1, "{} iterations", rep.iterations);
+        assert!(
+            rep.iterations <= crate::clock::CHECK_EVERY / per_iteration + 1,
+            "{} iterations",
+            rep.iterations
+        );
         assert_eq!(rep.status, IkStatus::TimeBudgetExhausted, "{}", rep.reason);
-        let unbudgeted = r.ikine(&t, &IkOptions { clock: None, time_budget_ms: None, ..o }).unwrap();
-        assert!(unbudgeted.iterations > 10 * rep.iterations, "{} iterations without a budget", unbudgeted.iterations);
+        let unbudgeted = r
+            .ikine(
+                &t,
+                &IkOptions {
+                    clock: None,
+                    time_budget_ms: None,
+                    ..o
+                },
+            )
+            .unwrap();
+        assert!(
+            unbudgeted.iterations > 10 * rep.iterations,
+            "{} iterations without a budget",
+            unbudgeted.iterations
+        );
         assert_eq!(unbudgeted.status, IkStatus::AttemptsExhausted);
     }
 
     #[test]
     fn a_budget_without_a_clock_is_refused_by_name() {
         let (r, t) = puma_and_a_target_it_cannot_reach();
-        let e = r.ikine(&t, &IkOptions { time_budget_ms: Some(5.0), clock: None, ..Default::default() }).unwrap_err();
+        let e = r
+            .ikine(
+                &t,
+                &IkOptions {
+                    time_budget_ms: Some(5.0),
+                    clock: None,
+                    ..Default::default()
+                },
+            )
+            .unwrap_err();
         assert_eq!(e.arg, "options.timeBudgetMs");
     }
 
@@ -956,41 +1181,120 @@ mod tests {
         let (r, t) = puma_and_a_target_it_cannot_reach();
         // the defaults pass on every method
         for m in METHODS {
-            assert!(IkOptions { method: m, ..Default::default() }.validate(&r).is_ok(), "{m:?}");
+            assert!(
+                IkOptions {
+                    method: m,
+                    ..Default::default()
+                }
+                .validate(&r)
+                .is_ok(),
+                "{m:?}"
+            );
         }
-        let huge = IkOptions { max_iterations: Some(usize::MAX), max_restarts: usize::MAX, ..Default::default() };
+        let huge = IkOptions {
+            max_iterations: Some(usize::MAX),
+            max_restarts: usize::MAX,
+            ..Default::default()
+        };
         let e = r.ikine(&t, &huge).unwrap_err();
         assert_eq!(e.arg, "options.maxIterations");
-        assert!(e.message.contains("at most 5e7") && e.message.contains("timeBudgetMs"), "{e}");
-        let e = r.ikine(&t, &IkOptions { max_restarts: 10_000_000, ..Default::default() }).unwrap_err();
+        assert!(
+            e.message.contains("at most 5e7") && e.message.contains("timeBudgetMs"),
+            "{e}"
+        );
+        let e = r
+            .ikine(
+                &t,
+                &IkOptions {
+                    max_restarts: 10_000_000,
+                    ..Default::default()
+                },
+            )
+            .unwrap_err();
         assert_eq!(e.arg, "options.maxRestarts", "{e}");
         // the defaults of jt on the largest robot plan seconds: refused, with the way out
         let big = snake(MAX_JOINTS);
-        let e = IkOptions { method: IkMethod::Jt, ..Default::default() }.validate(&big).unwrap_err();
+        let e = IkOptions {
+            method: IkMethod::Jt,
+            ..Default::default()
+        }
+        .validate(&big)
+        .unwrap_err();
         assert!(e.message.contains("the jt default"), "{e}");
-        assert!(IkOptions { method: IkMethod::Jt, time_budget_ms: Some(100.0), ..Default::default() }.validate(&big).is_ok());
+        assert!(IkOptions {
+            method: IkMethod::Jt,
+            time_budget_ms: Some(100.0),
+            ..Default::default()
+        }
+        .validate(&big)
+        .is_ok());
         // the lm defaults pass on it, the nr ones up to ~550 joints
         assert!(IkOptions::default().validate(&big).is_ok());
-        assert!(IkOptions { method: IkMethod::Nr, ..Default::default() }.validate(&snake(500)).is_ok());
+        assert!(IkOptions {
+            method: IkMethod::Nr,
+            ..Default::default()
+        }
+        .validate(&snake(500))
+        .is_ok());
     }
 
     #[test]
     fn the_status_names_how_each_solve_ended() {
         let (r, t) = puma_and_a_target_it_cannot_reach();
-        let rep = r.ikine(&t, &IkOptions { max_restarts: 3, ..Default::default() }).unwrap();
-        assert_eq!((rep.success, rep.status), (false, IkStatus::AttemptsExhausted));
+        let rep = r
+            .ikine(
+                &t,
+                &IkOptions {
+                    max_restarts: 3,
+                    ..Default::default()
+                },
+            )
+            .unwrap();
+        assert_eq!(
+            (rep.success, rep.status),
+            (false, IkStatus::AttemptsExhausted)
+        );
         let mut far = t;
         far[(0, 3)] = 5.0;
-        assert_eq!(r.ikine(&far, &IkOptions::default()).unwrap().status, IkStatus::Unreachable);
+        assert_eq!(
+            r.ikine(&far, &IkOptions::default()).unwrap().status,
+            IkStatus::Unreachable
+        );
         let good = r.fkine(&[0.1, 0.2, 0.3, 0.4, 0.5, 0.6]).unwrap();
         let rep = r.ikine(&good, &IkOptions::default()).unwrap();
         assert!(rep.success && rep.status == IkStatus::Reached);
         // a planar 2R elbow that may only bend one way, asked for the other branch's full pose
         let p = preset("planar2").unwrap();
-        let p = Robot::new("2R", p.convention, vec![p.links[0].clone().with_qlim(-PI, PI), p.links[1].clone().with_qlim(0.0, 2.5)], p.base, p.tool).unwrap();
+        let p = Robot::new(
+            "2R",
+            p.convention,
+            vec![
+                p.links[0].clone().with_qlim(-PI, PI),
+                p.links[1].clone().with_qlim(0.0, 2.5),
+            ],
+            p.base,
+            p.tool,
+        )
+        .unwrap();
         let t = p.fkine(&[0.2, -0.9]).unwrap();
-        let rep = p.ikine(&t, &IkOptions { mask: [1.0, 1.0, 0.0, 0.0, 0.0, 1.0], ..Default::default() }).unwrap();
-        assert!(!rep.success && matches!(rep.status, IkStatus::OutsideLimits | IkStatus::AttemptsExhausted), "{:?}", rep.status);
+        let rep = p
+            .ikine(
+                &t,
+                &IkOptions {
+                    mask: [1.0, 1.0, 0.0, 0.0, 0.0, 1.0],
+                    ..Default::default()
+                },
+            )
+            .unwrap();
+        assert!(
+            !rep.success
+                && matches!(
+                    rep.status,
+                    IkStatus::OutsideLimits | IkStatus::AttemptsExhausted
+                ),
+            "{:?}",
+            rep.status
+        );
         assert_eq!(IkStatus::OutsideLimits.as_str(), "outsideLimits");
     }
 
@@ -1005,7 +1309,10 @@ mod tests {
         cap.observe(10, 1e-3);
         assert!(cap.allows(10));
         cap.observe(15, 1e-4);
-        assert!(!cap.allows(15), "fell only tenfold in cost, not a hundredfold");
+        assert!(
+            !cap.allows(15),
+            "fell only tenfold in cost, not a hundredfold"
+        );
         let mut nan = IterationCap::new(10, true);
         nan.observe(5, 1.0);
         nan.observe(10, f64::NAN);

@@ -13,11 +13,14 @@
 //! by where the axis-5/6 point lies relative to joint 1's axis; `elbow up` / `elbow down` by axis
 //! 3 relative to the line from axis 2 to axis 4; `no flip` when `(z4 x z5) . z6 >= 0`.
 
-use super::geometry::{any_perpendicular, intersection, line_distance, move_point, parallel, perp, rot, sp1, sp3_planar, sp4, Home, HomeAxis, GEOMETRY_TOLERANCE};
-use crate::transform::transform_point;
+use super::geometry::{
+    any_perpendicular, intersection, line_distance, move_point, parallel, perp, rot, sp1,
+    sp3_planar, sp4, Home, HomeAxis, GEOMETRY_TOLERANCE,
+};
 use super::spherical_wrist::{elbow_label, flip_coefficients, forward_direction, side_label};
 use super::Candidate;
 use crate::error::{Error, Result};
+use crate::transform::transform_point;
 use nalgebra::{Matrix3, Matrix4, Vector3};
 
 /// A recognised arm with axes 2, 3, 4 parallel.
@@ -33,14 +36,35 @@ pub struct ParallelAxes {
 
 impl ParallelAxes {
     pub(crate) fn new(home: &Home) -> Result<ParallelAxes> {
-        let ax: [HomeAxis; 6] = home.axes.as_slice().try_into().map_err(|_| Error::new("robot", "needs 6 joints"))?;
+        let ax: [HomeAxis; 6] = home
+            .axes
+            .as_slice()
+            .try_into()
+            .map_err(|_| Error::new("robot", "needs 6 joints"))?;
         if let Some(i) = ax.iter().position(|a| a.prismatic) {
-            return Err(Error::new("robot", format!("joint {} is prismatic (this closed form needs six revolute joints)", i + 1)));
+            return Err(Error::new(
+                "robot",
+                format!(
+                    "joint {} is prismatic (this closed form needs six revolute joints)",
+                    i + 1
+                ),
+            ));
         }
         for i in [2, 3] {
             if !parallel(&ax[1].dir, &ax[i].dir) {
-                let angle = ax[1].dir.dot(&ax[i].dir).clamp(-1.0, 1.0).acos().to_degrees();
-                return Err(Error::new("robot", format!("axes 2 and {} are not parallel ({angle:.1} deg apart)", i + 1)));
+                let angle = ax[1]
+                    .dir
+                    .dot(&ax[i].dir)
+                    .clamp(-1.0, 1.0)
+                    .acos()
+                    .to_degrees();
+                return Err(Error::new(
+                    "robot",
+                    format!(
+                        "axes 2 and {} are not parallel ({angle:.1} deg apart)",
+                        i + 1
+                    ),
+                ));
             }
         }
         if parallel(&ax[0].dir, &ax[1].dir) {
@@ -50,16 +74,35 @@ impl ParallelAxes {
             return Err(Error::new("robot", "axis 5 is parallel to axes 2, 3, 4"));
         }
         if parallel(&ax[4].dir, &ax[5].dir) || line_distance(&ax[4], &ax[5]) > GEOMETRY_TOLERANCE {
-            return Err(Error::new("robot", format!("axes 5 and 6 do not intersect (they are {:.4} apart)", line_distance(&ax[4], &ax[5]))));
+            return Err(Error::new(
+                "robot",
+                format!(
+                    "axes 5 and 6 do not intersect (they are {:.4} apart)",
+                    line_distance(&ax[4], &ax[5])
+                ),
+            ));
         }
-        let c56 = intersection(&ax[4], &ax[5]).ok_or_else(|| Error::new("robot", "axes 5 and 6 do not intersect"))?;
-        Ok(ParallelAxes { ax, c56, home_inv: crate::transform::transform_inverse(&home.tool), forward: forward_direction(&ax[0], &ax[1], &c56), flip: flip_coefficients(&ax[3].dir, &ax[4].dir, &ax[5].dir) })
+        let c56 = intersection(&ax[4], &ax[5])
+            .ok_or_else(|| Error::new("robot", "axes 5 and 6 do not intersect"))?;
+        Ok(ParallelAxes {
+            ax,
+            c56,
+            home_inv: crate::transform::transform_inverse(&home.tool),
+            forward: forward_direction(&ax[0], &ax[1], &c56),
+            flip: flip_coefficients(&ax[3].dir, &ax[4].dir, &ax[5].dir),
+        })
     }
 
     /// The branch labels of a joint configuration, by the same geometric tests as [`Self::solve`].
     pub(crate) fn labels(&self, q: &[f64]) -> [&'static str; 3] {
         let ax = &self.ax;
-        let after1 = |x: &Vector3<f64>| move_point(&ax[1], q[1], &move_point(&ax[2], q[2], &move_point(&ax[3], q[3], x)));
+        let after1 = |x: &Vector3<f64>| {
+            move_point(
+                &ax[1],
+                q[1],
+                &move_point(&ax[2], q[2], &move_point(&ax[3], q[3], x)),
+            )
+        };
         let p5 = move_point(&ax[0], q[0], &after1(&self.c56));
         let (s1, c1) = q[0].sin_cos();
         let side = side_label(&ax[0], &self.forward, c1, s1, &p5);
@@ -68,7 +111,11 @@ impl ParallelAxes {
         let elbow = move_point(&ax[1], q[1], &ax[2].point);
         let (s5, c5) = q[4].sin_cos();
         let flip = self.flip.0 + self.flip.1 * c5 + self.flip.2 * s5 < 0.0;
-        [side, elbow_label(&ax[0].dir, &ax[1].dir, &ax[1].point, &elbow, &pp), if flip { "flip" } else { "no flip" }]
+        [
+            side,
+            elbow_label(&ax[0].dir, &ax[1].dir, &ax[1].point, &elbow, &pp),
+            if flip { "flip" } else { "no flip" },
+        ]
     }
 
     pub(crate) fn solve(&self, target: &Matrix4<f64>, out: &mut Vec<Candidate>) {
@@ -76,7 +123,9 @@ impl ParallelAxes {
         let g = target * self.home_inv;
         let rg: Matrix3<f64> = g.fixed_view::<3, 3>(0, 0).into_owned();
         let p5 = transform_point(&g, &self.c56);
-        let [w1, w2, w3, w4, w5, w6] = [ax[0].dir, ax[1].dir, ax[2].dir, ax[3].dir, ax[4].dir, ax[5].dir];
+        let [w1, w2, w3, w4, w5, w6] = [
+            ax[0].dir, ax[1].dir, ax[2].dir, ax[3].dir, ax[4].dir, ax[5].dir,
+        ];
         let (r1, r2, r3, r4) = (ax[0].point, ax[1].point, ax[2].point, ax[3].point);
         let (s3, s4) = (w3.dot(&w2), w4.dot(&w2));
         let v2 = any_perpendicular(&w2);
@@ -102,7 +151,11 @@ impl ParallelAxes {
                     let elbow = r2 + rot(&w2, q2) * (r3 - r2);
                     out.push(Candidate {
                         q: [q1, q2, q3, q4, q5, q6],
-                        branch: [side, elbow_label(&w1, &w2, &r2, &elbow, &pp), if flip { "flip" } else { "no flip" }],
+                        branch: [
+                            side,
+                            elbow_label(&w1, &w2, &r2, &elbow, &pp),
+                            if flip { "flip" } else { "no flip" },
+                        ],
                     });
                 }
             }

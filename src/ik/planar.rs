@@ -13,7 +13,9 @@
 //! Branch: `"elbow up"` when, looking down joint 1's axis, the elbow lies on the
 //! counter-clockwise side of the line from joint 1's axis to the wrist point.
 
-use super::geometry::{any_perpendicular, move_point, parallel, perp, rot, sp1, sp3_planar, Home, HomeAxis};
+use super::geometry::{
+    any_perpendicular, move_point, parallel, perp, rot, sp1, sp3_planar, Home, HomeAxis,
+};
 use super::Candidate;
 use crate::chain::Robot;
 use crate::error::{Error, Result};
@@ -36,12 +38,21 @@ impl Planar {
         let n = robot.dof();
         let axes = &home.axes;
         if n < 2 || axes.len() != n {
-            return Err(Error::new("robot", "a planar arm needs at least two joints"));
+            return Err(Error::new(
+                "robot",
+                "a planar arm needs at least two joints",
+            ));
         }
         let k = axes[0].dir;
         if let Some(i) = axes.iter().position(|a| !parallel(&a.dir, &k)) {
             let angle = k.dot(&axes[i].dir).clamp(-1.0, 1.0).acos().to_degrees();
-            return Err(Error::new("robot", format!("not all axes parallel: joint {}'s axis is at {angle:.1} deg to joint 1's", i + 1)));
+            return Err(Error::new(
+                "robot",
+                format!(
+                    "not all axes parallel: joint {}'s axis is at {angle:.1} deg to joint 1's",
+                    i + 1
+                ),
+            ));
         }
         let revolute: Vec<usize> = (0..n).filter(|&i| !axes[i].prismatic).collect();
         let sliders: Vec<usize> = (0..n).filter(|&i| axes[i].prismatic).collect();
@@ -53,7 +64,13 @@ impl Planar {
         }
         let home_inv = crate::transform::transform_inverse(&home.tool);
         let home_tool_point = Vector3::new(home.tool[(0, 3)], home.tool[(1, 3)], home.tool[(2, 3)]);
-        Ok(Planar { revolute, slider: sliders.first().copied(), axes: axes.clone(), home_inv, home_tool_point })
+        Ok(Planar {
+            revolute,
+            slider: sliders.first().copied(),
+            axes: axes.clone(),
+            home_inv,
+            home_tool_point,
+        })
     }
 
     /// Position always; orientation too with three revolute joints.
@@ -68,7 +85,10 @@ impl Planar {
         let (ia, ib) = (self.revolute[0], self.revolute[1]);
         let (a, b) = (&self.axes[ia], &self.axes[ib]);
         // the point the 2R arm places: the last revolute axis's point, or the tool point
-        let x = self.revolute.get(2).map_or(self.home_tool_point, |&c| self.axes[c].point);
+        let x = self
+            .revolute
+            .get(2)
+            .map_or(self.home_tool_point, |&c| self.axes[c].point);
         let x = self.slider.map_or(x, |s| x + self.axes[s].dir * q[s]);
         let xt = move_point(a, q[ia], &move_point(b, q[ib], &x));
         let elbow = move_point(a, q[ia], &b.point);
@@ -86,9 +106,17 @@ impl Planar {
             let c = &self.axes[self.revolute[2]];
             let rg = g.fixed_view::<3, 3>(0, 0).into_owned();
             let v = any_perpendicular(&k);
-            (c.point, transform_point(&g, &c.point), sp1(&k, &v, &(rg * v)))
+            (
+                c.point,
+                transform_point(&g, &c.point),
+                sp1(&k, &v, &(rg * v)),
+            )
         } else {
-            (self.home_tool_point, Vector3::new(target[(0, 3)], target[(1, 3)], target[(2, 3)]), 0.0)
+            (
+                self.home_tool_point,
+                Vector3::new(target[(0, 3)], target[(1, 3)], target[(2, 3)]),
+                0.0,
+            )
         };
         let mut q = [0.0; 6];
         // the slider commutes with rotations about parallel axes: it supplies the offset along k
@@ -112,7 +140,10 @@ impl Planar {
             }
             let elbow = a.point + rot(&a.dir, qa) * (b.point - a.point);
             let up = k.dot(&(xt - a.point).cross(&(elbow - a.point))) >= 0.0;
-            out.push(Candidate { q, branch: ["", if up { "elbow up" } else { "elbow down" }, ""] });
+            out.push(Candidate {
+                q,
+                branch: ["", if up { "elbow up" } else { "elbow down" }, ""],
+            });
         }
     }
 }

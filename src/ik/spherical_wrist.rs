@@ -21,10 +21,13 @@
 //! - `no flip` when `(z4 x z5) . z6 >= 0` for the world directions of axes 4, 5, 6 (the sign of
 //!   sin(q5) on a wrist that is singular at q5 = 0), `flip` otherwise.
 
-use super::geometry::{any_perpendicular, intersection, line_distance, move_point, parallel, perp, rotv, sp1, sp1_cs, sp2_cs, sp3, sp3_planar, sp4, Home, HomeAxis, GEOMETRY_TOLERANCE};
-use crate::transform::transform_point;
+use super::geometry::{
+    any_perpendicular, intersection, line_distance, move_point, parallel, perp, rotv, sp1, sp1_cs,
+    sp2_cs, sp3, sp3_planar, sp4, Home, HomeAxis, GEOMETRY_TOLERANCE,
+};
 use super::Candidate;
 use crate::error::{Error, Result};
+use crate::transform::transform_point;
 use nalgebra::{Matrix3, Matrix4, Vector3};
 
 /// Joints 1-3 of one solution: values, `(cos, sin)` of each, and the arm and elbow labels.
@@ -38,7 +41,12 @@ struct ArmSolution {
 
 impl Default for ArmSolution {
     fn default() -> Self {
-        ArmSolution { q: [0.0; 3], cs: [(1.0, 0.0); 3], side: "", elbow: "" }
+        ArmSolution {
+            q: [0.0; 3],
+            cs: [(1.0, 0.0); 3],
+            side: "",
+            elbow: "",
+        }
     }
 }
 
@@ -63,43 +71,90 @@ pub struct SphericalWrist {
 }
 
 /// Coefficients of `(z4 x z5) . R(z5, q5) z6` as `a + b cos q5 + c sin q5`.
-pub(crate) fn flip_coefficients(w4: &Vector3<f64>, w5: &Vector3<f64>, w6: &Vector3<f64>) -> (f64, f64, f64) {
+pub(crate) fn flip_coefficients(
+    w4: &Vector3<f64>,
+    w5: &Vector3<f64>,
+    w6: &Vector3<f64>,
+) -> (f64, f64, f64) {
     let u = w4.cross(w5);
     let (uk, vk) = (u.dot(w5), w6.dot(w5));
-    (uk * vk, perp(&u, w5).dot(&perp(w6, w5)), w5.dot(&w6.cross(&u)))
+    (
+        uk * vk,
+        perp(&u, w5).dot(&perp(w6, w5)),
+        w5.dot(&w6.cross(&u)),
+    )
 }
 
 impl SphericalWrist {
     pub(crate) fn new(home: &Home) -> Result<SphericalWrist> {
-        let ax: [HomeAxis; 6] = home.axes.as_slice().try_into().map_err(|_| Error::new("robot", "needs 6 joints"))?;
+        let ax: [HomeAxis; 6] = home
+            .axes
+            .as_slice()
+            .try_into()
+            .map_err(|_| Error::new("robot", "needs 6 joints"))?;
         if let Some(i) = (3..6).find(|&i| ax[i].prismatic) {
-            return Err(Error::new("robot", format!("joint {} is prismatic (a spherical wrist has three revolute joints)", i + 1)));
+            return Err(Error::new(
+                "robot",
+                format!(
+                    "joint {} is prismatic (a spherical wrist has three revolute joints)",
+                    i + 1
+                ),
+            ));
         }
         let meet = |i: usize, j: usize| -> Result<Vector3<f64>> {
             if parallel(&ax[i].dir, &ax[j].dir) {
-                return Err(Error::new("robot", format!("axes {} and {} are parallel, so they cannot meet in a wrist centre", i + 1, j + 1)));
+                return Err(Error::new(
+                    "robot",
+                    format!(
+                        "axes {} and {} are parallel, so they cannot meet in a wrist centre",
+                        i + 1,
+                        j + 1
+                    ),
+                ));
             }
             let d = line_distance(&ax[i], &ax[j]);
             if d > GEOMETRY_TOLERANCE {
-                return Err(Error::new("robot", format!("axes {} and {} do not intersect (they are {d:.4} apart)", i + 1, j + 1)));
+                return Err(Error::new(
+                    "robot",
+                    format!(
+                        "axes {} and {} do not intersect (they are {d:.4} apart)",
+                        i + 1,
+                        j + 1
+                    ),
+                ));
             }
             intersection(&ax[i], &ax[j]).ok_or_else(|| Error::new("robot", "axes do not intersect"))
         };
         let c45 = meet(3, 4)?;
         let c56 = meet(4, 5)?;
         if (c45 - c56).norm() > GEOMETRY_TOLERANCE {
-            return Err(Error::new("robot", format!("axes 4 and 5 meet, and 5 and 6 meet, but {:.4} apart: no common wrist centre", (c45 - c56).norm())));
+            return Err(Error::new(
+                "robot",
+                format!(
+                    "axes 4 and 5 meet, and 5 and 6 meet, but {:.4} apart: no common wrist centre",
+                    (c45 - c56).norm()
+                ),
+            ));
         }
         if ax[0].prismatic || ax[1].prismatic {
-            return Err(Error::new("robot", "joints 1 and 2 must be revolute for this closed form"));
+            return Err(Error::new(
+                "robot",
+                "joints 1 and 2 must be revolute for this closed form",
+            ));
         }
         if parallel(&ax[0].dir, &ax[1].dir) {
-            return Err(Error::new("robot", "axes 1 and 2 are parallel (this closed form needs them to cross)"));
+            return Err(Error::new(
+                "robot",
+                "axes 1 and 2 are parallel (this closed form needs them to cross)",
+            ));
         }
         let arm = if !ax[2].prismatic && parallel(&ax[1].dir, &ax[2].dir) {
             Arm::Parallel23
         } else if line_distance(&ax[0], &ax[1]) <= GEOMETRY_TOLERANCE {
-            Arm::Intersect12(intersection(&ax[0], &ax[1]).ok_or_else(|| Error::new("robot", "axes 1 and 2 do not intersect"))?)
+            Arm::Intersect12(
+                intersection(&ax[0], &ax[1])
+                    .ok_or_else(|| Error::new("robot", "axes 1 and 2 do not intersect"))?,
+            )
         } else {
             return Err(Error::new(
                 "robot",
@@ -110,7 +165,14 @@ impl SphericalWrist {
             ));
         };
         let centre = c45;
-        Ok(SphericalWrist { ax, centre, arm, home_inv: crate::transform::transform_inverse(&home.tool), forward: forward_direction(&ax[0], &ax[1], &centre), flip: flip_coefficients(&ax[3].dir, &ax[4].dir, &ax[5].dir) })
+        Ok(SphericalWrist {
+            ax,
+            centre,
+            arm,
+            home_inv: crate::transform::transform_inverse(&home.tool),
+            forward: forward_direction(&ax[0], &ax[1], &centre),
+            flip: flip_coefficients(&ax[3].dir, &ax[4].dir, &ax[5].dir),
+        })
     }
 
     pub(crate) fn solve(&self, target: &Matrix4<f64>, out: &mut Vec<Candidate>) {
@@ -125,16 +187,24 @@ impl SphericalWrist {
         match self.arm {
             Arm::Parallel23 => {
                 let (r1, r2, r3) = (ax[0].point, ax[1].point, ax[2].point);
-                for (th, c1, s1) in sp4(&w2, &w1, &(pc - r1), w2.dot(&(self.centre - r1))).iter_cs() {
+                for (th, c1, s1) in sp4(&w2, &w1, &(pc - r1), w2.dot(&(self.centre - r1))).iter_cs()
+                {
                     // th = -q1 undoes joint 1
                     let pp = r1 + rotv(&w1, c1, s1, &(pc - r1));
                     let side = self.side(c1, -s1, &pc);
                     let delta = perp(&(pp - r2), &w2).norm();
-                    for (q3, c3, s3) in sp3_planar(&w3, &(self.centre - r3), &(r2 - r3), delta).iter_cs() {
+                    for (q3, c3, s3) in
+                        sp3_planar(&w3, &(self.centre - r3), &(r2 - r3), delta).iter_cs()
+                    {
                         let y = r3 + rotv(&w3, c3, s3, &(self.centre - r3));
                         let (q2, c2, s2) = sp1_cs(&w2, &(y - r2), &(pp - r2));
                         let elbow = r2 + rotv(&w2, c2, s2, &(r3 - r2));
-                        arms[count] = ArmSolution { q: [-th, q2, q3], cs: [(c1, -s1), (c2, s2), (c3, s3)], side, elbow: elbow_label(&up, &w2, &r2, &elbow, &pp) };
+                        arms[count] = ArmSolution {
+                            q: [-th, q2, q3],
+                            cs: [(c1, -s1), (c2, s2), (c3, s3)],
+                            side,
+                            elbow: elbow_label(&up, &w2, &r2, &elbow, &pp),
+                        };
                         count += 1;
                     }
                 }
@@ -162,8 +232,16 @@ impl SphericalWrist {
                     n3 = t.n;
                 }
                 for (i, &q3) in q3s.iter().enumerate().take(n3) {
-                    let (s3, c3) = if ax[2].prismatic { (0.0, 1.0) } else { q3.sin_cos() };
-                    let y = if ax[2].prismatic { self.centre + w3 * q3 } else { r3 + rotv(&w3, c3, s3, &(self.centre - r3)) };
+                    let (s3, c3) = if ax[2].prismatic {
+                        (0.0, 1.0)
+                    } else {
+                        q3.sin_cos()
+                    };
+                    let y = if ax[2].prismatic {
+                        self.centre + w3 * q3
+                    } else {
+                        r3 + rotv(&w3, c3, s3, &(self.centre - r3))
+                    };
                     let (pairs, np) = sp2_cs(&w1, &w2, &(y - r12), &(pc - r12));
                     for &((q1, c1, s1), (q2, c2, s2)) in pairs.iter().take(np) {
                         let elbow_tag = if ax[2].prismatic {
@@ -173,7 +251,12 @@ impl SphericalWrist {
                             let elbow = r12 + rotv(&w2, c2, s2, &(r3 - r12));
                             elbow_label(&up, &Vector3::zeros(), &r12, &elbow, &pp)
                         };
-                        arms[count] = ArmSolution { q: [q1, q2, q3], cs: [(c1, s1), (c2, s2), (c3, s3)], side: self.side(c1, s1, &pc), elbow: elbow_tag };
+                        arms[count] = ArmSolution {
+                            q: [q1, q2, q3],
+                            cs: [(c1, s1), (c2, s2), (c3, s3)],
+                            side: self.side(c1, s1, &pc),
+                            elbow: elbow_tag,
+                        };
                         count += 1;
                     }
                 }
@@ -183,7 +266,13 @@ impl SphericalWrist {
         let v6 = any_perpendicular(&w6);
         // R4 R5 R6 = R123^T Rg: apply the inverse arm rotations to the two vectors needed
         let (a6, b6) = (rg * w6, rg * v6);
-        for &ArmSolution { q: qa, cs, side, elbow } in arms.iter().take(count) {
+        for &ArmSolution {
+            q: qa,
+            cs,
+            side,
+            elbow,
+        } in arms.iter().take(count)
+        {
             let undo = |v: &Vector3<f64>| {
                 let v = rotv(&w1, cs[0].0, -cs[0].1, v);
                 let v = rotv(&w2, cs[1].0, -cs[1].1, &v);
@@ -195,7 +284,10 @@ impl SphericalWrist {
                 let x = rotv(&w5, c5, -s5, &rotv(&w4, c4, -s4, &rwv));
                 let q6 = sp1(&w6, &v6, &x);
                 let flip = self.flip.0 + self.flip.1 * c5 + self.flip.2 * s5 < 0.0;
-                out.push(Candidate { q: [qa[0], qa[1], qa[2], q4, q5, q6], branch: [side, elbow, if flip { "flip" } else { "no flip" }] });
+                out.push(Candidate {
+                    q: [qa[0], qa[1], qa[2], q4, q5, q6],
+                    branch: [side, elbow, if flip { "flip" } else { "no flip" }],
+                });
             }
         }
     }
@@ -209,7 +301,13 @@ impl SphericalWrist {
         let (s1, c1) = q[0].sin_cos();
         let side = self.side(c1, s1, &pc);
         let elbow = match self.arm {
-            Arm::Parallel23 => elbow_label(&ax[0].dir, &ax[1].dir, &ax[1].point, &move_point(&ax[1], q[1], &ax[2].point), &pp),
+            Arm::Parallel23 => elbow_label(
+                &ax[0].dir,
+                &ax[1].dir,
+                &ax[1].point,
+                &move_point(&ax[1], q[1], &ax[2].point),
+                &pp,
+            ),
             Arm::Intersect12(r12) if ax[2].prismatic => {
                 // the two roots of the slider lie either side of -b (see solve)
                 if q[2] >= -ax[2].dir.dot(&(self.centre - r12)) {
@@ -218,7 +316,13 @@ impl SphericalWrist {
                     "slide in"
                 }
             }
-            Arm::Intersect12(r12) => elbow_label(&ax[0].dir, &Vector3::zeros(), &r12, &move_point(&ax[1], q[1], &ax[2].point), &pp),
+            Arm::Intersect12(r12) => elbow_label(
+                &ax[0].dir,
+                &Vector3::zeros(),
+                &r12,
+                &move_point(&ax[1], q[1], &ax[2].point),
+                &pp,
+            ),
         };
         let (s5, c5) = q[4].sin_cos();
         let flip = self.flip.0 + self.flip.1 * c5 + self.flip.2 * s5 < 0.0;
@@ -233,7 +337,11 @@ impl SphericalWrist {
 
 /// The arm's forward direction at q = 0: the common normal of axes 1 and 2, pointing to the side
 /// of axis 1 where `point` (the wrist) is.
-pub(crate) fn forward_direction(a1: &HomeAxis, a2: &HomeAxis, point: &Vector3<f64>) -> Vector3<f64> {
+pub(crate) fn forward_direction(
+    a1: &HomeAxis,
+    a2: &HomeAxis,
+    point: &Vector3<f64>,
+) -> Vector3<f64> {
     let f = a1.dir.cross(&a2.dir).normalize();
     if (point - a1.point).dot(&f) < -GEOMETRY_TOLERANCE {
         -f
@@ -243,7 +351,13 @@ pub(crate) fn forward_direction(a1: &HomeAxis, a2: &HomeAxis, point: &Vector3<f6
 }
 
 /// `right arm` if `wrist` lies ahead of axis 1 along `forward` turned by q1, else `left arm`.
-pub(crate) fn side_label(a1: &HomeAxis, forward: &Vector3<f64>, c1: f64, s1: f64, wrist: &Vector3<f64>) -> &'static str {
+pub(crate) fn side_label(
+    a1: &HomeAxis,
+    forward: &Vector3<f64>,
+    c1: f64,
+    s1: f64,
+    wrist: &Vector3<f64>,
+) -> &'static str {
     if (wrist - a1.point).dot(&rotv(&a1.dir, c1, s1, forward)) >= 0.0 {
         "right arm"
     } else {
@@ -253,11 +367,21 @@ pub(crate) fn side_label(a1: &HomeAxis, forward: &Vector3<f64>, c1: f64, s1: f64
 
 /// `elbow up` if `elbow` lies on the `up` side of the line from `shoulder` to `wrist`, all seen in
 /// the plane perpendicular to `k` (pass zero for no projection).
-pub(crate) fn elbow_label(up: &Vector3<f64>, k: &Vector3<f64>, shoulder: &Vector3<f64>, elbow: &Vector3<f64>, wrist: &Vector3<f64>) -> &'static str {
+pub(crate) fn elbow_label(
+    up: &Vector3<f64>,
+    k: &Vector3<f64>,
+    shoulder: &Vector3<f64>,
+    elbow: &Vector3<f64>,
+    wrist: &Vector3<f64>,
+) -> &'static str {
     let v = perp(&(wrist - shoulder), k);
     let u = perp(&(elbow - shoulder), k);
     let vv = v.norm_squared();
-    let off = if vv > 1e-300 { u - v * (u.dot(&v) / vv) } else { u };
+    let off = if vv > 1e-300 {
+        u - v * (u.dot(&v) / vv)
+    } else {
+        u
+    };
     if off.dot(up) >= 0.0 {
         "elbow up"
     } else {

@@ -12,12 +12,18 @@ use nalgebra::{Matrix3, Rotation3, Unit, UnitQuaternion, Vector3};
 pub fn axis_angle_to_rotation(axis: &Vector3<f64>, angle: f64) -> Result<Rotation3<f64>> {
     let n = axis.norm();
     if n.is_nan() || n <= 1e-12 || !n.is_finite() {
-        return Err(Error::new("axis", "the rotation axis must be a non-zero finite vector"));
+        return Err(Error::new(
+            "axis",
+            "the rotation axis must be a non-zero finite vector",
+        ));
     }
     if !angle.is_finite() {
         return Err(Error::new("angle", "must be a finite number"));
     }
-    Ok(Rotation3::from_axis_angle(&Unit::new_unchecked(axis / n), angle))
+    Ok(Rotation3::from_axis_angle(
+        &Unit::new_unchecked(axis / n),
+        angle,
+    ))
 }
 
 /// `(unit axis, angle)` with angle in `[0, pi]`. The identity returns axis `[0, 0, 1]`, angle 0.
@@ -40,7 +46,11 @@ pub fn skew(w: &Vector3<f64>) -> Matrix3<f64> {
 
 /// The vector of a skew-symmetric matrix (the vee map; the symmetric part is ignored).
 pub fn unskew(m: &Matrix3<f64>) -> Vector3<f64> {
-    Vector3::new(m[(2, 1)] - m[(1, 2)], m[(0, 2)] - m[(2, 0)], m[(1, 0)] - m[(0, 1)]) * 0.5
+    Vector3::new(
+        m[(2, 1)] - m[(1, 2)],
+        m[(0, 2)] - m[(2, 0)],
+        m[(1, 0)] - m[(0, 1)],
+    ) * 0.5
 }
 
 /// `exp([w]x)`: the rotation whose rotation vector is `w` (Rodrigues' formula, the lecture's
@@ -82,7 +92,10 @@ mod tests {
             let (a2, t2) = rotation_to_axis_angle(&r);
             assert!((t2 - angle).abs() < 1e-12, "{angle} -> {t2}");
             if angle > 1e-10 {
-                assert!((a2 - axis).norm() < 1e-8 || (PI - angle < 1e-6 && (a2 + axis).norm() < 1e-8), "{angle}");
+                assert!(
+                    (a2 - axis).norm() < 1e-8 || (PI - angle < 1e-6 && (a2 + axis).norm() < 1e-8),
+                    "{angle}"
+                );
             }
             let back = exp_so3(&log_so3(&r));
             assert!((back.matrix() - r.matrix()).abs().max() < 1e-14);

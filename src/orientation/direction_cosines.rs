@@ -15,15 +15,31 @@ pub fn check_frame_axes(arg: &str, axes: &[Vector3<f64>; 3]) -> Result<()> {
     }
     for (i, a) in axes.iter().enumerate() {
         if (a.norm() - 1.0).abs() > AXES_TOLERANCE {
-            return Err(Error::new(arg, format!("axis {} has length {:.6}, not 1", ["x", "y", "z"][i], a.norm())));
+            return Err(Error::new(
+                arg,
+                format!(
+                    "axis {} has length {:.6}, not 1",
+                    ["x", "y", "z"][i],
+                    a.norm()
+                ),
+            ));
         }
     }
     let g = m.transpose() * m - Matrix3::identity();
     if g.abs().max() > AXES_TOLERANCE {
-        return Err(Error::new(arg, format!("axes are not mutually perpendicular (largest dot product {:.3e})", g.abs().max())));
+        return Err(Error::new(
+            arg,
+            format!(
+                "axes are not mutually perpendicular (largest dot product {:.3e})",
+                g.abs().max()
+            ),
+        ));
     }
     if m.determinant() < 0.0 {
-        return Err(Error::new(arg, "axes are left-handed (x cross y = -z); a frame must be right-handed"));
+        return Err(Error::new(
+            arg,
+            "axes are left-handed (x cross y = -z); a frame must be right-handed",
+        ));
     }
     Ok(())
 }
@@ -40,7 +56,10 @@ pub fn check_frame_axes(arg: &str, axes: &[Vector3<f64>; 3]) -> Result<()> {
 /// let r = rotation_from_direction_cosines(&a, &b).unwrap();
 /// assert!((r.matrix()[(1, 0)] - 1.0).abs() < 1e-15);
 /// ```
-pub fn rotation_from_direction_cosines(a: &[Vector3<f64>; 3], b: &[Vector3<f64>; 3]) -> Result<Rotation3<f64>> {
+pub fn rotation_from_direction_cosines(
+    a: &[Vector3<f64>; 3],
+    b: &[Vector3<f64>; 3],
+) -> Result<Rotation3<f64>> {
     check_frame_axes("a_axes", a)?;
     check_frame_axes("b_axes", b)?;
     let m = Matrix3::from_fn(|i, j| b[j].dot(&a[i]));
@@ -66,10 +85,23 @@ mod tests {
     fn refuses_left_handed_skewed_and_unnormalised_axes() {
         let i = [Vector3::x(), Vector3::y(), Vector3::z()];
         let left = [Vector3::x(), Vector3::y(), -Vector3::z()];
-        assert!(rotation_from_direction_cosines(&i, &left).unwrap_err().message.contains("left-handed"));
-        let skewed = [Vector3::x(), Vector3::new(0.1, 1.0, 0.0).normalize(), Vector3::z()];
-        assert!(rotation_from_direction_cosines(&skewed, &i).unwrap_err().message.contains("perpendicular"));
+        assert!(rotation_from_direction_cosines(&i, &left)
+            .unwrap_err()
+            .message
+            .contains("left-handed"));
+        let skewed = [
+            Vector3::x(),
+            Vector3::new(0.1, 1.0, 0.0).normalize(),
+            Vector3::z(),
+        ];
+        assert!(rotation_from_direction_cosines(&skewed, &i)
+            .unwrap_err()
+            .message
+            .contains("perpendicular"));
         let long = [Vector3::x() * 2.0, Vector3::y(), Vector3::z()];
-        assert_eq!(rotation_from_direction_cosines(&i, &long).unwrap_err().arg, "b_axes");
+        assert_eq!(
+            rotation_from_direction_cosines(&i, &long).unwrap_err().arg,
+            "b_axes"
+        );
     }
 }

@@ -35,7 +35,9 @@ impl EulerSequence {
     /// assert!(EulerSequence::parse("xxy").is_err());
     /// ```
     pub fn parse(seq: &str) -> Result<Self> {
-        let err = |m: &str| Error::new("seq", format!("{m} (got {seq:?}; want three letters from x/y/z, no letter twice in a row, UPPER = intrinsic, lower = extrinsic, e.g. \"ZYX\" or \"xyz\")"));
+        let err = |m: &str| {
+            Error::new("seq", format!("{m} (got {seq:?}; want three letters from x/y/z, no letter twice in a row, UPPER = intrinsic, lower = extrinsic, e.g. \"ZYX\" or \"xyz\")"))
+        };
         let chars: Vec<char> = seq.chars().collect();
         if chars.len() != 3 {
             return Err(err("an Euler sequence has exactly three letters"));
@@ -43,7 +45,9 @@ impl EulerSequence {
         let upper = chars.iter().all(|c| c.is_ascii_uppercase());
         let lower = chars.iter().all(|c| c.is_ascii_lowercase());
         if !upper && !lower {
-            return Err(err("mixed case: all UPPER (intrinsic) or all lower (extrinsic)"));
+            return Err(err(
+                "mixed case: all UPPER (intrinsic) or all lower (extrinsic)",
+            ));
         }
         let mut axes = [0usize; 3];
         for (i, c) in chars.iter().enumerate() {
@@ -57,7 +61,10 @@ impl EulerSequence {
         if axes[0] == axes[1] || axes[1] == axes[2] {
             return Err(err("the same axis twice in a row is one rotation, not two"));
         }
-        Ok(EulerSequence { axes, intrinsic: upper })
+        Ok(EulerSequence {
+            axes,
+            intrinsic: upper,
+        })
     }
 
     /// True for proper Euler sequences (first letter = third, e.g. ZYZ); false for Tait-Bryan.
@@ -99,7 +106,11 @@ fn cross_axis(p: usize, q: usize) -> (usize, f64) {
 /// so it panics on proper sequences such as ZYZ; this is the same closed form written for all 24.)
 pub fn rotation_to_euler(seq: EulerSequence, r: &Rotation3<f64>) -> EulerAngles {
     // An extrinsic sequence is the intrinsic one read backwards: R_k(a2) R_j(a1) R_i(a0).
-    let [i, j, l] = if seq.intrinsic { seq.axes } else { [seq.axes[2], seq.axes[1], seq.axes[0]] };
+    let [i, j, l] = if seq.intrinsic {
+        seq.axes
+    } else {
+        [seq.axes[2], seq.axes[1], seq.axes[0]]
+    };
     let m = r.matrix();
     let (k, eps) = cross_axis(i, j); // the axis not in {i, j}, and the handedness of (i, j, k)
     let (a, b, c);
@@ -116,8 +127,14 @@ pub fn rotation_to_euler(seq: EulerSequence, r: &Rotation3<f64>) -> EulerAngles 
         a = (-eps * m[(j, k)]).atan2(m[(k, k)]);
         c = (-eps * m[(i, j)]).atan2(m[(i, i)]);
     }
-    let mid_limit = if seq.is_proper() { [0.0, PI] } else { [-PI / 2.0, PI / 2.0] };
-    let gimbal_lock = mid_limit.iter().any(|lim| (b - lim).abs() < GIMBAL_LOCK_TOLERANCE);
+    let mid_limit = if seq.is_proper() {
+        [0.0, PI]
+    } else {
+        [-PI / 2.0, PI / 2.0]
+    };
+    let gimbal_lock = mid_limit
+        .iter()
+        .any(|lim| (b - lim).abs() < GIMBAL_LOCK_TOLERANCE);
     let mut angles = if !gimbal_lock {
         [a, b, c]
     } else if seq.intrinsic {
@@ -141,7 +158,10 @@ pub fn rotation_to_euler(seq: EulerSequence, r: &Rotation3<f64>) -> EulerAngles 
             *x = 0.0; // no -0
         }
     }
-    EulerAngles { angles, gimbal_lock }
+    EulerAngles {
+        angles,
+        gimbal_lock,
+    }
 }
 
 /// Within this many radians of the end of its range, the middle angle is treated as gimbal lock.
@@ -177,7 +197,10 @@ impl RpyOrder {
             RpyOrder::Xyz => [2, 1, 0],
             RpyOrder::Yxz => [2, 0, 1],
         };
-        EulerSequence { axes, intrinsic: false }
+        EulerSequence {
+            axes,
+            intrinsic: false,
+        }
     }
 }
 
@@ -235,13 +258,21 @@ mod tests {
             let sq = seq(&s);
             for k in 0..50 {
                 let t = k as f64;
-                let mid = if sq.is_proper() { 0.2 + 2.7 * ((t * 0.37).sin() * 0.5 + 0.5) } else { 1.4 * (t * 0.53).sin() };
+                let mid = if sq.is_proper() {
+                    0.2 + 2.7 * ((t * 0.37).sin() * 0.5 + 0.5)
+                } else {
+                    1.4 * (t * 0.53).sin()
+                };
                 let angles = [3.0 * (t * 0.91).sin(), mid, 3.0 * (t * 1.77).cos()];
                 let r = euler_to_rotation(sq, angles);
                 let back = rotation_to_euler(sq, &r);
                 assert!(!back.gimbal_lock, "{s} {angles:?}");
                 for i in 0..3 {
-                    assert!((back.angles[i] - angles[i]).abs() < 1e-9, "{s} {angles:?} -> {:?}", back.angles);
+                    assert!(
+                        (back.angles[i] - angles[i]).abs() < 1e-9,
+                        "{s} {angles:?} -> {:?}",
+                        back.angles
+                    );
                 }
                 checked += 1;
             }
@@ -253,7 +284,11 @@ mod tests {
     fn gimbal_lock_is_reported_with_third_angle_zero_and_reproduces_the_matrix() {
         for s in all_sequences() {
             let sq = seq(&s);
-            let mid = if sq.is_proper() { 0.0 } else { std::f64::consts::FRAC_PI_2 };
+            let mid = if sq.is_proper() {
+                0.0
+            } else {
+                std::f64::consts::FRAC_PI_2
+            };
             let r = euler_to_rotation(sq, [0.4, mid, -0.9]);
             let back = rotation_to_euler(sq, &r);
             assert!(back.gimbal_lock, "{s}");
@@ -274,11 +309,26 @@ mod tests {
     fn rpy_orders_follow_spatialmath() {
         let (r, p, y) = (0.1, 0.2, 0.3);
         let zyx = rpy_to_rotation(RpyOrder::Zyx, [r, p, y]);
-        assert!((zyx.matrix() - (rot_z(y) * rot_y(p) * rot_x(r)).matrix()).abs().max() < 1e-15);
+        assert!(
+            (zyx.matrix() - (rot_z(y) * rot_y(p) * rot_x(r)).matrix())
+                .abs()
+                .max()
+                < 1e-15
+        );
         let xyz = rpy_to_rotation(RpyOrder::Xyz, [r, p, y]);
-        assert!((xyz.matrix() - (rot_x(y) * rot_y(p) * rot_z(r)).matrix()).abs().max() < 1e-15);
+        assert!(
+            (xyz.matrix() - (rot_x(y) * rot_y(p) * rot_z(r)).matrix())
+                .abs()
+                .max()
+                < 1e-15
+        );
         let yxz = rpy_to_rotation(RpyOrder::Yxz, [r, p, y]);
-        assert!((yxz.matrix() - (rot_y(y) * rot_x(p) * rot_z(r)).matrix()).abs().max() < 1e-15);
+        assert!(
+            (yxz.matrix() - (rot_y(y) * rot_x(p) * rot_z(r)).matrix())
+                .abs()
+                .max()
+                < 1e-15
+        );
         let back = rotation_to_rpy(RpyOrder::Yxz, &yxz);
         assert!((back.angles[0] - r).abs() < 1e-12 && (back.angles[2] - y).abs() < 1e-12);
     }

@@ -20,13 +20,20 @@ pub fn quaternion_to_array(q: &Quaternion<f64>) -> [f64; 4] {
 
 /// The unit quaternion of `q`, refusing zero (and anything that is not near unit norm when
 /// `require_unit` is set, tolerance 1e-6 on the norm).
-pub fn unit_quaternion(arg: &str, q: &Quaternion<f64>, require_unit: bool) -> Result<UnitQuaternion<f64>> {
+pub fn unit_quaternion(
+    arg: &str,
+    q: &Quaternion<f64>,
+    require_unit: bool,
+) -> Result<UnitQuaternion<f64>> {
     let n = q.norm();
     if n < 1e-12 {
         return Err(Error::new(arg, "the zero quaternion is not a rotation"));
     }
     if require_unit && (n - 1.0).abs() > 1e-6 {
-        return Err(Error::new(arg, format!("not a unit quaternion: norm is {n:.9} (normalise it first)")));
+        return Err(Error::new(
+            arg,
+            format!("not a unit quaternion: norm is {n:.9} (normalise it first)"),
+        ));
     }
     Ok(UnitQuaternion::from_quaternion(*q))
 }
@@ -38,7 +45,10 @@ pub fn canonical(q: &UnitQuaternion<f64>) -> UnitQuaternion<f64> {
     let flip = if c.w != 0.0 {
         c.w < 0.0
     } else {
-        [c.i, c.j, c.k].iter().find(|v| **v != 0.0).is_some_and(|v| *v < 0.0)
+        [c.i, c.j, c.k]
+            .iter()
+            .find(|v| **v != 0.0)
+            .is_some_and(|v| *v < 0.0)
     };
     if flip {
         UnitQuaternion::new_unchecked(-c)
@@ -59,7 +69,8 @@ pub fn quaternion_conjugate(q: &Quaternion<f64>) -> Quaternion<f64> {
 
 /// Inverse `q* / |q|^2`; the zero quaternion has none.
 pub fn quaternion_inverse(q: &Quaternion<f64>) -> Result<Quaternion<f64>> {
-    q.try_inverse().ok_or_else(|| Error::new("q", "the zero quaternion has no inverse"))
+    q.try_inverse()
+        .ok_or_else(|| Error::new("q", "the zero quaternion has no inverse"))
 }
 
 /// Rotates vector `p` by unit quaternion `q` as the lecture does: `q (0, p) q*`.
@@ -122,9 +133,15 @@ mod tests {
     fn product_composes_rotations_in_order() {
         let a = UnitQuaternion::from_rotation_matrix(&(rot_z(0.4) * rot_x(1.0)));
         let b = UnitQuaternion::from_rotation_matrix(&(rot_y(-0.8)));
-        let ab = UnitQuaternion::from_quaternion(quaternion_multiply(a.quaternion(), b.quaternion()));
+        let ab =
+            UnitQuaternion::from_quaternion(quaternion_multiply(a.quaternion(), b.quaternion()));
         let want = quaternion_to_rotation(&a) * quaternion_to_rotation(&b);
-        assert!((quaternion_to_rotation(&ab).matrix() - want.matrix()).abs().max() < 1e-14);
+        assert!(
+            (quaternion_to_rotation(&ab).matrix() - want.matrix())
+                .abs()
+                .max()
+                < 1e-14
+        );
     }
 
     #[test]
@@ -133,9 +150,15 @@ mod tests {
         let [e0, e1, e2, e3] = quaternion_to_array(u.quaternion());
         let r = quaternion_to_rotation(&u);
         let want = nalgebra::Matrix3::new(
-            1. - 2. * (e2 * e2 + e3 * e3), 2. * (e1 * e2 - e0 * e3), 2. * (e1 * e3 + e0 * e2),
-            2. * (e1 * e2 + e0 * e3), 1. - 2. * (e1 * e1 + e3 * e3), 2. * (e2 * e3 - e0 * e1),
-            2. * (e1 * e3 - e0 * e2), 2. * (e2 * e3 + e0 * e1), 1. - 2. * (e1 * e1 + e2 * e2),
+            1. - 2. * (e2 * e2 + e3 * e3),
+            2. * (e1 * e2 - e0 * e3),
+            2. * (e1 * e3 + e0 * e2),
+            2. * (e1 * e2 + e0 * e3),
+            1. - 2. * (e1 * e1 + e3 * e3),
+            2. * (e2 * e3 - e0 * e1),
+            2. * (e1 * e3 - e0 * e2),
+            2. * (e2 * e3 + e0 * e1),
+            1. - 2. * (e1 * e1 + e2 * e2),
         );
         assert!((r.matrix() - want).abs().max() < 1e-15);
     }
@@ -150,10 +173,21 @@ mod tests {
 
     #[test]
     fn matrix_round_trip_is_canonical_including_180_degrees() {
-        for r in [rot_x(PI), rot_y(PI), rot_z(PI) * rot_x(PI / 2.0), rot_z(1e-9), rot_x(0.0)] {
+        for r in [
+            rot_x(PI),
+            rot_y(PI),
+            rot_z(PI) * rot_x(PI / 2.0),
+            rot_z(1e-9),
+            rot_x(0.0),
+        ] {
             let u = rotation_to_quaternion(&r);
             assert!(u.w >= 0.0);
-            assert!((quaternion_to_rotation(&u).matrix() - r.matrix()).abs().max() < 1e-14);
+            assert!(
+                (quaternion_to_rotation(&u).matrix() - r.matrix())
+                    .abs()
+                    .max()
+                    < 1e-14
+            );
         }
     }
 

@@ -48,7 +48,10 @@ pub fn rotation_error(m: &Matrix3<f64>) -> f64 {
 /// ```
 pub fn check_rotation(arg: &str, m: &Matrix3<f64>) -> Result<Rotation3<f64>> {
     if let Some(i) = m.iter().position(|v| !v.is_finite()) {
-        return Err(Error::new(arg, format!("element {i} is {} (every number must be finite)", m[i])));
+        return Err(Error::new(
+            arg,
+            format!("element {i} is {} (every number must be finite)", m[i]),
+        ));
     }
     let ortho = (m * m.transpose() - Matrix3::identity()).abs().max();
     if ortho > ROTATION_TOLERANCE {
@@ -77,7 +80,10 @@ pub fn nearest_rotation(m: &Matrix3<f64>) -> Result<Rotation3<f64>> {
     // the dynamic SVD shares its code with the Jacobian's (one instantiation keeps wasm small)
     let svd = nalgebra::DMatrix::from_column_slice(3, 3, m.as_slice()).svd(true, true);
     let (u, v_t) = match (svd.u, svd.v_t) {
-        (Some(u), Some(v_t)) => (Matrix3::from_column_slice(u.as_slice()), Matrix3::from_column_slice(v_t.as_slice())),
+        (Some(u), Some(v_t)) => (
+            Matrix3::from_column_slice(u.as_slice()),
+            Matrix3::from_column_slice(v_t.as_slice()),
+        ),
         _ => return Err(Error::new("R", "SVD failed to converge")),
     };
     let sv = svd.singular_values;
@@ -100,10 +106,25 @@ pub fn normalize_keep_approach(m: &Matrix3<f64>) -> Result<Rotation3<f64>> {
     let n = o.cross(&a);
     let o = a.cross(&n);
     let (nn, on, an) = (n.norm(), o.norm(), a.norm());
-    if nn.is_nan() || on.is_nan() || an.is_nan() || nn <= 1e-12 || on <= 1e-12 || an <= 1e-12 || !nn.is_finite() || !on.is_finite() {
-        return Err(Error::new("R", "second and third columns are parallel or zero: cannot normalise"));
+    if nn.is_nan()
+        || on.is_nan()
+        || an.is_nan()
+        || nn <= 1e-12
+        || on <= 1e-12
+        || an <= 1e-12
+        || !nn.is_finite()
+        || !on.is_finite()
+    {
+        return Err(Error::new(
+            "R",
+            "second and third columns are parallel or zero: cannot normalise",
+        ));
     }
-    Ok(Rotation3::from_matrix_unchecked(Matrix3::from_columns(&[n / nn, o / on, a / an])))
+    Ok(Rotation3::from_matrix_unchecked(Matrix3::from_columns(&[
+        n / nn,
+        o / on,
+        a / an,
+    ])))
 }
 
 #[cfg(test)]
@@ -118,15 +139,31 @@ mod tests {
     #[test]
     fn elementary_rotations_match_the_lecture_matrices() {
         let (c, s) = (0.3f64.cos(), 0.3f64.sin());
-        assert!(close(rot_x(0.3).matrix(), &Matrix3::new(1., 0., 0., 0., c, -s, 0., s, c), 1e-15));
-        assert!(close(rot_y(0.3).matrix(), &Matrix3::new(c, 0., s, 0., 1., 0., -s, 0., c), 1e-15));
-        assert!(close(rot_z(0.3).matrix(), &Matrix3::new(c, -s, 0., s, c, 0., 0., 0., 1.), 1e-15));
+        assert!(close(
+            rot_x(0.3).matrix(),
+            &Matrix3::new(1., 0., 0., 0., c, -s, 0., s, c),
+            1e-15
+        ));
+        assert!(close(
+            rot_y(0.3).matrix(),
+            &Matrix3::new(c, 0., s, 0., 1., 0., -s, 0., c),
+            1e-15
+        ));
+        assert!(close(
+            rot_z(0.3).matrix(),
+            &Matrix3::new(c, -s, 0., s, c, 0., 0., 0., 1.),
+            1e-15
+        ));
     }
 
     #[test]
     fn inverse_is_transpose() {
         let r = rot_z(0.4) * rot_y(-1.1) * rot_x(2.0);
-        assert!(close(&(r.matrix() * r.matrix().transpose()), &Matrix3::identity(), 1e-15));
+        assert!(close(
+            &(r.matrix() * r.matrix().transpose()),
+            &Matrix3::identity(),
+            1e-15
+        ));
         assert!(close(r.inverse().matrix(), &r.matrix().transpose(), 1e-15));
     }
 
@@ -134,13 +171,22 @@ mod tests {
     fn check_rejects_scaled_sheared_and_reflected() {
         let r = *rot_x(FRAC_PI_2).matrix();
         assert!(check_rotation("R", &r).is_ok());
-        assert!(check_rotation("R", &(r * 1.01)).unwrap_err().message.contains("R R^T"));
+        assert!(check_rotation("R", &(r * 1.01))
+            .unwrap_err()
+            .message
+            .contains("R R^T"));
         let mut refl = r;
         refl.column_mut(0).neg_mut();
-        assert!(check_rotation("R", &refl).unwrap_err().message.contains("determinant"));
+        assert!(check_rotation("R", &refl)
+            .unwrap_err()
+            .message
+            .contains("determinant"));
         let mut nan = r;
         nan[(1, 1)] = f64::NAN;
-        assert!(check_rotation("R", &nan).unwrap_err().message.contains("finite"));
+        assert!(check_rotation("R", &nan)
+            .unwrap_err()
+            .message
+            .contains("finite"));
     }
 
     #[test]
@@ -150,7 +196,11 @@ mod tests {
         let fixed = nearest_rotation(&noisy).unwrap();
         assert!(rotation_error(fixed.matrix()) < 1e-14);
         assert!(close(fixed.matrix(), r.matrix(), 1e-3));
-        assert!(close(nearest_rotation(r.matrix()).unwrap().matrix(), r.matrix(), 1e-14));
+        assert!(close(
+            nearest_rotation(r.matrix()).unwrap().matrix(),
+            r.matrix(),
+            1e-14
+        ));
         assert!(nearest_rotation(&Matrix3::zeros()).is_err());
     }
 

@@ -45,7 +45,13 @@ impl Default for DeltaParams {
     /// An illustrative desktop-sized Delta (not a commercial model): R = 0.20, r = 0.05, L = 0.30,
     /// l = 0.80, motors within [-40 deg, 100 deg].
     fn default() -> Self {
-        DeltaParams { base_radius: 0.20, effector_radius: 0.05, upper_arm: 0.30, forearm: 0.80, limits: [-40.0 * PI / 180.0, 100.0 * PI / 180.0] }
+        DeltaParams {
+            base_radius: 0.20,
+            effector_radius: 0.05,
+            upper_arm: 0.30,
+            forearm: 0.80,
+            limits: [-40.0 * PI / 180.0, 100.0 * PI / 180.0],
+        }
     }
 }
 
@@ -113,14 +119,25 @@ impl Delta {
     /// ordered. Errors name the field (`baseRadius`, `limits`, ...).
     pub fn new(params: DeltaParams) -> Result<Delta> {
         let p = params;
-        for (name, v) in [("baseRadius", p.base_radius), ("effectorRadius", p.effector_radius), ("upperArm", p.upper_arm), ("forearm", p.forearm)] {
+        for (name, v) in [
+            ("baseRadius", p.base_radius),
+            ("effectorRadius", p.effector_radius),
+            ("upperArm", p.upper_arm),
+            ("forearm", p.forearm),
+        ] {
             if !v.is_finite() || v <= 0.0 {
-                return Err(Error::new(name, format!("is {v} (must be a positive length)")));
+                return Err(Error::new(
+                    name,
+                    format!("is {v} (must be a positive length)"),
+                ));
             }
         }
         let [lo, hi] = p.limits;
         if !lo.is_finite() || !hi.is_finite() || lo > hi || !(hi - lo).is_finite() {
-            return Err(Error::new("limits", format!("[{lo}, {hi}] must be two finite angles with lo <= hi")));
+            return Err(Error::new(
+                "limits",
+                format!("[{lo}, {hi}] must be two finite angles with lo <= hi"),
+            ));
         }
         Ok(Delta { params })
     }
@@ -128,7 +145,12 @@ impl Delta {
     /// Elbow `J_i` in the base frame.
     pub fn elbow(&self, i: usize, theta: f64) -> Vector3<f64> {
         let p = &self.params;
-        azimuth(i) * Vector3::new(p.base_radius + p.upper_arm * theta.cos(), 0.0, -p.upper_arm * theta.sin())
+        azimuth(i)
+            * Vector3::new(
+                p.base_radius + p.upper_arm * theta.cos(),
+                0.0,
+                -p.upper_arm * theta.sin(),
+            )
     }
 
     /// Motor i's position (where its axis meets the arm's plane), `Rz(phi_i) [R, 0, 0]`.
@@ -147,7 +169,8 @@ impl Delta {
         let pr = &self.params;
         let e = azimuth(i).inverse() * (p + self.attachment(i));
         let dx = e.x - pr.base_radius;
-        let k = pr.forearm * pr.forearm - pr.upper_arm * pr.upper_arm - dx * dx - e.y * e.y - e.z * e.z;
+        let k =
+            pr.forearm * pr.forearm - pr.upper_arm * pr.upper_arm - dx * dx - e.y * e.y - e.z * e.z;
         (-2.0 * pr.upper_arm * dx, 2.0 * pr.upper_arm * e.z, k)
     }
 
@@ -209,7 +232,11 @@ impl Delta {
                 return Ok(DeltaIk {
                     angles: None,
                     reachable: false,
-                    reason: Some(format!("arm {}: motor angle {:.4} rad is outside the limits [{lo:.4}, {hi:.4}]", i + 1, angle)),
+                    reason: Some(format!(
+                        "arm {}: motor angle {:.4} rad is outside the limits [{lo:.4}, {hi:.4}]",
+                        i + 1,
+                        angle
+                    )),
                 });
             }
         }
@@ -223,7 +250,11 @@ impl Delta {
             Some(_) => return Ok(DeltaIk { angles: None, reachable: false, reason: Some("the platform would be in the mirror assembly (above the plane of the elbows), not the robot's".into()) }),
             None => return Ok(DeltaIk { angles: None, reachable: false, reason: fk.reason }),
         }
-        Ok(DeltaIk { angles: Some(angles), reachable: true, reason: None })
+        Ok(DeltaIk {
+            angles: Some(angles),
+            reachable: true,
+            reason: None,
+        })
     }
 
     /// Platform positions for motor angles `theta`: the points at distance `forearm` from the three
@@ -231,7 +262,9 @@ impl Delta {
     /// circumcentre normal to their plane; the assembled robot is the lower one.
     pub fn fkine(&self, theta: &[f64; 3]) -> Result<DeltaFk> {
         crate::error::check_finite("angles", theta)?;
-        let c: Vec<Vector3<f64>> = (0..3).map(|i| self.elbow(i, theta[i]) - self.attachment(i)).collect();
+        let c: Vec<Vector3<f64>> = (0..3)
+            .map(|i| self.elbow(i, theta[i]) - self.attachment(i))
+            .collect();
         let (a, b) = (c[0] - c[2], c[1] - c[2]);
         let n = a.cross(&b);
         let n2 = n.norm_squared();
@@ -244,7 +277,14 @@ impl Delta {
         let h2 = self.params.forearm.powi(2) - (c[0] - centre).norm_squared();
         let tol = 1e-12 * self.params.forearm.powi(2);
         if h2 < -tol {
-            return Ok(DeltaFk { solutions: Vec::new(), chosen: None, reason: Some("cannot assemble: the forearms are too short to meet for these motor angles".into()) });
+            return Ok(DeltaFk {
+                solutions: Vec::new(),
+                chosen: None,
+                reason: Some(
+                    "cannot assemble: the forearms are too short to meet for these motor angles"
+                        .into(),
+                ),
+            });
         }
         let mut solutions = if h2 <= tol {
             vec![centre]
@@ -258,7 +298,11 @@ impl Delta {
         // the assembled robot hangs below its elbows: the lower root (the upper one is its mirror
         // image in the plane of the sphere centres)
         let reason = (solutions.len() == 1).then(|| "the forearms meet in a single point (spheres tangent: a direct-kinematics singularity)".to_string());
-        Ok(DeltaFk { solutions, chosen: Some(0), reason })
+        Ok(DeltaFk {
+            solutions,
+            chosen: Some(0),
+            reason,
+        })
     }
 
     /// Singularity measures and the velocity Jacobian at platform position `p` with motor angles
@@ -284,11 +328,24 @@ impl Delta {
         }
         let direct = (a.determinant() / norms).abs();
         if !direct.is_finite() || inverse.iter().any(|m| !m.is_finite()) {
-            return Err(Error::new("p", "is too far from the robot: the singularity measures overflow"));
+            return Err(Error::new(
+                "p",
+                "is too far from the robot: the singularity measures overflow",
+            ));
         }
-        let singular = direct < SINGULAR_TOLERANCE || inverse.iter().any(|&m| m < SINGULAR_TOLERANCE);
-        let jacobian = if direct < SINGULAR_TOLERANCE { None } else { a.try_inverse().map(|ai| ai * b) };
-        Ok(DeltaSingularity { inverse, direct, singular, jacobian })
+        let singular =
+            direct < SINGULAR_TOLERANCE || inverse.iter().any(|&m| m < SINGULAR_TOLERANCE);
+        let jacobian = if direct < SINGULAR_TOLERANCE {
+            None
+        } else {
+            a.try_inverse().map(|ai| ai * b)
+        };
+        Ok(DeltaSingularity {
+            inverse,
+            direct,
+            singular,
+            jacobian,
+        })
     }
 
     /// `count` reachable platform positions: motor angles drawn uniformly within the limits
@@ -302,7 +359,12 @@ impl Delta {
 
     /// [`Delta::workspace`] that stops when `budget` runs out, returning the points found so far
     /// with `complete: false`.
-    pub fn workspace_within(&self, count: usize, seed: u64, budget: TimeBudget) -> Result<DeltaWorkspace> {
+    pub fn workspace_within(
+        &self,
+        count: usize,
+        seed: u64,
+        budget: TimeBudget,
+    ) -> Result<DeltaWorkspace> {
         self.sample(count, seed, Deadline::start(Some(budget)))
     }
 
@@ -310,7 +372,11 @@ impl Delta {
         crate::workspace::check_sample_count(count, 3)?;
         let mut rng = crate::workspace::Rng::new(seed);
         let [lo, hi] = self.params.limits;
-        let mut w = DeltaWorkspace { points: Vec::with_capacity(count), measure: Vec::with_capacity(count), complete: true };
+        let mut w = DeltaWorkspace {
+            points: Vec::with_capacity(count),
+            measure: Vec::with_capacity(count),
+            complete: true,
+        };
         // a cap on attempts so that a robot that rarely assembles still returns
         for _ in 0..count.saturating_mul(4) {
             if w.points.len() == count {
@@ -320,13 +386,18 @@ impl Delta {
                 w.complete = false;
                 break;
             }
-            let theta = [rng.uniform(lo, hi), rng.uniform(lo, hi), rng.uniform(lo, hi)];
+            let theta = [
+                rng.uniform(lo, hi),
+                rng.uniform(lo, hi),
+                rng.uniform(lo, hi),
+            ];
             let fk = self.fkine(&theta)?;
             if let Some(k) = fk.chosen {
                 let p = fk.solutions[k];
                 let s = self.singularity(&p, &theta)?;
                 w.points.push(p);
-                w.measure.push(s.inverse.iter().copied().fold(s.direct, f64::min));
+                w.measure
+                    .push(s.inverse.iter().copied().fold(s.direct, f64::min));
             }
             deadline.charge(SAMPLE_UNITS);
         }
@@ -358,7 +429,9 @@ mod tests {
 
     /// The loop-closure equations themselves: every forearm has its length.
     fn closes(d: &Delta, p: &Vector3<f64>, theta: &[f64; 3]) -> f64 {
-        (0..3).map(|i| ((p + d.attachment(i) - d.elbow(i, theta[i])).norm() - d.params.forearm).abs()).fold(0.0, f64::max)
+        (0..3)
+            .map(|i| ((p + d.attachment(i) - d.elbow(i, theta[i])).norm() - d.params.forearm).abs())
+            .fold(0.0, f64::max)
     }
 
     #[test]
@@ -385,26 +458,68 @@ mod tests {
         // by hand: centre offset R + L cos t - r, depth L sin t + sqrt(l^2 - offset^2)
         let (pr, t) = (d.params, 0.5f64);
         let off = pr.base_radius + pr.upper_arm * t.cos() - pr.effector_radius;
-        assert!((p.z + pr.upper_arm * t.sin() + (pr.forearm * pr.forearm - off * off).sqrt()).abs() < 1e-12);
+        assert!(
+            (p.z + pr.upper_arm * t.sin() + (pr.forearm * pr.forearm - off * off).sqrt()).abs()
+                < 1e-12
+        );
     }
 
     #[test]
     fn unreachable_and_limited_points_are_honest_statuses() {
         let d = delta();
         let far = d.ikine(&Vector3::new(0.0, 0.0, -5.0)).unwrap();
-        assert!(!far.reachable && far.angles.is_none() && far.reason.unwrap().contains("out of its reach"));
+        assert!(
+            !far.reachable
+                && far.angles.is_none()
+                && far.reason.unwrap().contains("out of its reach")
+        );
         let p = Vector3::new(0.0, 0.0, -0.75);
         let t = d.ikine(&p).unwrap().angles.unwrap()[0];
-        let limited = Delta::new(DeltaParams { limits: [t + 0.1, t + 0.2], ..DeltaParams::default() }).unwrap();
-        assert!(limited.ikine(&p).unwrap().reason.unwrap().contains("outside the limits"));
-        assert!(d.ikine(&Vector3::new(0.0, 0.0, -0.3)).unwrap().reason.unwrap().contains("too close"));
+        let limited = Delta::new(DeltaParams {
+            limits: [t + 0.1, t + 0.2],
+            ..DeltaParams::default()
+        })
+        .unwrap();
+        assert!(limited
+            .ikine(&p)
+            .unwrap()
+            .reason
+            .unwrap()
+            .contains("outside the limits"));
+        assert!(d
+            .ikine(&Vector3::new(0.0, 0.0, -0.3))
+            .unwrap()
+            .reason
+            .unwrap()
+            .contains("too close"));
         assert!(d.ikine(&Vector3::new(f64::NAN, 0.0, 0.0)).is_err());
         // huge but finite input: statuses and errors, never NaN
-        assert!(!d.ikine(&Vector3::new(1e300, -1e300, 1e300)).unwrap().reachable);
-        assert_eq!(d.singularity(&Vector3::new(1e300, 1e300, 1e300), &[0.0; 3]).unwrap_err().arg, "p");
-        assert_eq!(Delta::new(DeltaParams { forearm: -1.0, ..DeltaParams::default() }).unwrap_err().arg, "forearm");
+        assert!(
+            !d.ikine(&Vector3::new(1e300, -1e300, 1e300))
+                .unwrap()
+                .reachable
+        );
+        assert_eq!(
+            d.singularity(&Vector3::new(1e300, 1e300, 1e300), &[0.0; 3])
+                .unwrap_err()
+                .arg,
+            "p"
+        );
+        assert_eq!(
+            Delta::new(DeltaParams {
+                forearm: -1.0,
+                ..DeltaParams::default()
+            })
+            .unwrap_err()
+            .arg,
+            "forearm"
+        );
         // forearms too short to reach each other: no real solution
-        let short = Delta::new(DeltaParams { forearm: 0.05, ..DeltaParams::default() }).unwrap();
+        let short = Delta::new(DeltaParams {
+            forearm: 0.05,
+            ..DeltaParams::default()
+        })
+        .unwrap();
         assert!(short.fkine(&[0.0, 0.0, 0.0]).unwrap().chosen.is_none());
     }
 
@@ -424,7 +539,10 @@ mod tests {
         // swinging the upper arm up and back over the base (theta_1 near -2.2 rad) folds it onto
         // its forearm's line
         let (mut lo, mut hi) = (-2.6, -1.5);
-        assert!(signed(lo).0.signum() != signed(hi).0.signum(), "the sweep must cross the singularity");
+        assert!(
+            signed(lo).0.signum() != signed(hi).0.signum(),
+            "the sweep must cross the singularity"
+        );
         for _ in 0..60 {
             let mid = 0.5 * (lo + hi);
             if signed(mid).0.signum() == signed(lo).0.signum() {
@@ -438,7 +556,10 @@ mod tests {
         assert!(s.inverse[0] < 1e-6 && s.singular, "{s:?}");
         // independently: there the two IK roots of arm 1 merge into one
         let roots = d.arm_angles(0, &p);
-        assert!(roots.len() == 1 || (roots[0] - roots[1]).abs() < 1e-5, "{roots:?}");
+        assert!(
+            roots.len() == 1 || (roots[0] - roots[1]).abs() < 1e-5,
+            "{roots:?}"
+        );
         // a regular point: no singularity, and the Jacobian matches finite differences of fkine
         let th = [0.4, 0.6, 0.2];
         let fk = d.fkine(&th).unwrap();
@@ -452,7 +573,8 @@ mod tests {
             a[k] += h;
             b[k] -= h;
             let (fa, fb) = (d.fkine(&a).unwrap(), d.fkine(&b).unwrap());
-            let fd = (fa.solutions[fa.chosen.unwrap()] - fb.solutions[fb.chosen.unwrap()]) / (2.0 * h);
+            let fd =
+                (fa.solutions[fa.chosen.unwrap()] - fb.solutions[fb.chosen.unwrap()]) / (2.0 * h);
             assert!((fd - jac.column(k)).norm() < 1e-6, "{k}");
         }
     }
@@ -463,10 +585,20 @@ mod tests {
         let d = Delta::new(DeltaParams::default()).unwrap();
         let budget = TimeBudget::new(5.0, crate::clock::Clock::system().unwrap()).unwrap();
         let start = std::time::Instant::now();
-        let w = d.workspace_within(crate::limits::MAX_WORKSPACE_SAMPLES, 1, budget).unwrap();
+        let w = d
+            .workspace_within(crate::limits::MAX_WORKSPACE_SAMPLES, 1, budget)
+            .unwrap();
         let ms = start.elapsed().as_secs_f64() * 1e3;
-        assert!(ms < 55.0 && !w.complete && !w.points.is_empty(), "{ms:.1} ms");
+        assert!(
+            ms < 55.0 && !w.complete && !w.points.is_empty(),
+            "{ms:.1} ms"
+        );
         assert_eq!(d.workspace(10, 1).unwrap().0, w.points[..10].to_vec());
-        assert_eq!(d.workspace(crate::limits::MAX_WORKSPACE_SAMPLES + 1, 1).unwrap_err().arg, "count");
+        assert_eq!(
+            d.workspace(crate::limits::MAX_WORKSPACE_SAMPLES + 1, 1)
+                .unwrap_err()
+                .arg,
+            "count"
+        );
     }
 }

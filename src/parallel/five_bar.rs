@@ -24,7 +24,12 @@ fn cross(u: &Vector2<f64>, v: &Vector2<f64>) -> f64 {
 
 /// The intersections of circle (`c0`, `r0`) and circle (`c1`, `r1`): the one on the left of
 /// `c0 -> c1` first. Empty when they do not meet (or are concentric), one point when tangent.
-pub fn circle_intersections(c0: &Vector2<f64>, r0: f64, c1: &Vector2<f64>, r1: f64) -> Vec<Vector2<f64>> {
+pub fn circle_intersections(
+    c0: &Vector2<f64>,
+    r0: f64,
+    c1: &Vector2<f64>,
+    r1: f64,
+) -> Vec<Vector2<f64>> {
     let v = c1 - c0;
     let d = v.norm();
     let scale = r0.max(r1).max(d);
@@ -68,7 +73,14 @@ impl Default for FiveBarParams {
     /// A symmetric five-bar: d = 0.2, a = 0.2, b = 0.3, motors unlimited, elbows out, P above.
     fn default() -> Self {
         let pi = std::f64::consts::PI;
-        FiveBarParams { base: 0.2, proximal: [0.2, 0.2], distal: [0.3, 0.3], limits: [[-pi, pi], [-pi, pi]], working_mode: [1, -1], assembly_mode: 1 }
+        FiveBarParams {
+            base: 0.2,
+            proximal: [0.2, 0.2],
+            distal: [0.3, 0.3],
+            limits: [[-pi, pi], [-pi, pi]],
+            working_mode: [1, -1],
+            assembly_mode: 1,
+        }
     }
 }
 
@@ -120,18 +132,34 @@ impl FiveBar {
     /// Checks the lengths (positive, finite), limits (ordered) and modes (+1 or -1).
     pub fn new(params: FiveBarParams) -> Result<FiveBar> {
         let p = params;
-        let lengths = [("base", p.base), ("proximal[0]", p.proximal[0]), ("proximal[1]", p.proximal[1]), ("distal[0]", p.distal[0]), ("distal[1]", p.distal[1])];
+        let lengths = [
+            ("base", p.base),
+            ("proximal[0]", p.proximal[0]),
+            ("proximal[1]", p.proximal[1]),
+            ("distal[0]", p.distal[0]),
+            ("distal[1]", p.distal[1]),
+        ];
         for (name, v) in lengths {
             if !v.is_finite() || v <= 0.0 {
-                return Err(Error::new(name, format!("is {v} (must be a positive length)")));
+                return Err(Error::new(
+                    name,
+                    format!("is {v} (must be a positive length)"),
+                ));
             }
         }
         for (i, [lo, hi]) in p.limits.iter().enumerate() {
             if !lo.is_finite() || !hi.is_finite() || lo > hi {
-                return Err(Error::new(format!("limits[{i}]"), format!("[{lo}, {hi}] must be two finite angles with lo <= hi")));
+                return Err(Error::new(
+                    format!("limits[{i}]"),
+                    format!("[{lo}, {hi}] must be two finite angles with lo <= hi"),
+                ));
             }
         }
-        for (name, m) in [("workingMode[0]", p.working_mode[0]), ("workingMode[1]", p.working_mode[1]), ("assemblyMode", p.assembly_mode)] {
+        for (name, m) in [
+            ("workingMode[0]", p.working_mode[0]),
+            ("workingMode[1]", p.working_mode[1]),
+            ("assemblyMode", p.assembly_mode),
+        ] {
             if m != 1 && m != -1 {
                 return Err(Error::new(name, format!("is {m} (must be +1 or -1)")));
             }
@@ -165,12 +193,26 @@ impl FiveBar {
             let a = self.motor(i);
             let elbows = circle_intersections(&a, pr.proximal[i], p, pr.distal[i]);
             if elbows.is_empty() {
-                return Ok(FiveBarIk { angles: None, solutions: Vec::new(), reachable: false, reason: Some(format!("arm {}: the point is out of its reach (|P - A| outside [|a - b|, a + b])", i + 1)) });
+                return Ok(FiveBarIk {
+                    angles: None,
+                    solutions: Vec::new(),
+                    reachable: false,
+                    reason: Some(format!(
+                        "arm {}: the point is out of its reach (|P - A| outside [|a - b|, a + b])",
+                        i + 1
+                    )),
+                });
             }
             for (k, e) in elbows.iter().enumerate() {
                 let d = e - a;
                 // tangent circles give one elbow, which serves both modes
-                let sign = if elbows.len() == 1 { 0 } else if k == 0 { 1 } else { -1 };
+                let sign = if elbows.len() == 1 {
+                    0
+                } else if k == 0 {
+                    1
+                } else {
+                    -1
+                };
                 arms[i].push((sign, d.y.atan2(d.x)));
             }
         }
@@ -180,18 +222,41 @@ impl FiveBar {
                 solutions.push([t1, t2]);
             }
         }
-        let pick = |i: usize| arms[i].iter().find(|(s, _)| *s == pr.working_mode[i] || *s == 0).map(|&(_, t)| t);
+        let pick = |i: usize| {
+            arms[i]
+                .iter()
+                .find(|(s, _)| *s == pr.working_mode[i] || *s == 0)
+                .map(|&(_, t)| t)
+        };
         let (t1, t2) = (pick(0), pick(1));
         let (Some(t1), Some(t2)) = (t1, t2) else {
-            return Ok(FiveBarIk { angles: None, solutions, reachable: false, reason: Some("the working mode has no solution".into()) });
+            return Ok(FiveBarIk {
+                angles: None,
+                solutions,
+                reachable: false,
+                reason: Some("the working mode has no solution".into()),
+            });
         };
         for (i, t) in [t1, t2].iter().enumerate() {
             if !self.within(i, *t) {
                 let [lo, hi] = pr.limits[i];
-                return Ok(FiveBarIk { angles: None, solutions, reachable: false, reason: Some(format!("arm {}: motor angle {t:.4} rad is outside the limits [{lo:.4}, {hi:.4}]", i + 1)) });
+                return Ok(FiveBarIk {
+                    angles: None,
+                    solutions,
+                    reachable: false,
+                    reason: Some(format!(
+                        "arm {}: motor angle {t:.4} rad is outside the limits [{lo:.4}, {hi:.4}]",
+                        i + 1
+                    )),
+                });
             }
         }
-        Ok(FiveBarIk { angles: Some([t1, t2]), solutions, reachable: true, reason: None })
+        Ok(FiveBarIk {
+            angles: Some([t1, t2]),
+            solutions,
+            reachable: true,
+            reason: None,
+        })
     }
 
     /// End points for motor angles `theta`: the intersections of the distal circles around the
@@ -199,13 +264,18 @@ impl FiveBar {
     pub fn fkine(&self, theta: &[f64; 2]) -> Result<FiveBarFk> {
         crate::error::check_finite("angles", theta)?;
         let (e1, e2) = (self.elbow(0, theta[0]), self.elbow(1, theta[1]));
-        let solutions = circle_intersections(&e1, self.params.distal[0], &e2, self.params.distal[1]);
+        let solutions =
+            circle_intersections(&e1, self.params.distal[0], &e2, self.params.distal[1]);
         let (chosen, reason) = match solutions.len() {
             0 => (None, Some("cannot assemble: the distal links cannot reach each other for these motor angles".to_string())),
             1 => (Some(0), Some("the distal links are aligned (a direct-kinematics singularity)".to_string())),
             _ => (Some(if self.params.assembly_mode > 0 { 0 } else { 1 }), None),
         };
-        Ok(FiveBarFk { solutions, chosen, reason })
+        Ok(FiveBarFk {
+            solutions,
+            chosen,
+            reason,
+        })
     }
 
     /// Singularity measures at end point `p` with motor angles `theta` (a consistent pair).
@@ -214,13 +284,23 @@ impl FiveBar {
         crate::error::check_finite("angles", theta)?;
         let pr = &self.params;
         let e = [self.elbow(0, theta[0]), self.elbow(1, theta[1])];
-        let inverse = [0, 1].map(|i| (cross(&(e[i] - self.motor(i)), &(p - e[i])) / (pr.proximal[i] * pr.distal[i])).abs());
+        let inverse = [0, 1].map(|i| {
+            (cross(&(e[i] - self.motor(i)), &(p - e[i])) / (pr.proximal[i] * pr.distal[i])).abs()
+        });
         let direct = (cross(&(p - e[0]), &(p - e[1])) / (pr.distal[0] * pr.distal[1])).abs();
         if !direct.is_finite() || inverse.iter().any(|m| !m.is_finite()) {
-            return Err(Error::new("p", "is too far from the robot: the singularity measures overflow"));
+            return Err(Error::new(
+                "p",
+                "is too far from the robot: the singularity measures overflow",
+            ));
         }
-        let singular = direct < SINGULAR_TOLERANCE || inverse.iter().any(|&m| m < SINGULAR_TOLERANCE);
-        Ok(FiveBarSingularity { inverse, direct, singular })
+        let singular =
+            direct < SINGULAR_TOLERANCE || inverse.iter().any(|&m| m < SINGULAR_TOLERANCE);
+        Ok(FiveBarSingularity {
+            inverse,
+            direct,
+            singular,
+        })
     }
 
     /// The workspace of the working mode within the limits, as a filled grid: each cell centre is
@@ -269,7 +349,9 @@ mod tests {
     use super::*;
 
     fn closes(f: &FiveBar, p: &Vector2<f64>, th: &[f64; 2]) -> f64 {
-        (0..2).map(|i| ((p - f.elbow(i, th[i])).norm() - f.params.distal[i]).abs()).fold(0.0, f64::max)
+        (0..2)
+            .map(|i| ((p - f.elbow(i, th[i])).norm() - f.params.distal[i]).abs())
+            .fold(0.0, f64::max)
     }
 
     #[test]
@@ -300,10 +382,24 @@ mod tests {
         // distal links in line (E_1 = (-0.3, 0), E_2 = (0.3, 0), b_1 + b_2 = 0.6): direct singularity
         let fk = f.fkine(&[std::f64::consts::PI, 0.0]).unwrap();
         assert_eq!(fk.solutions.len(), 1);
-        let s = f.singularity(&fk.solutions[0], &[std::f64::consts::PI, 0.0]).unwrap();
+        let s = f
+            .singularity(&fk.solutions[0], &[std::f64::consts::PI, 0.0])
+            .unwrap();
         assert!(s.direct < 1e-6 && s.singular);
-        assert!(FiveBar::new(FiveBarParams { working_mode: [2, 1], ..FiveBarParams::default() }).is_err());
-        assert_eq!(FiveBar::new(FiveBarParams { distal: [0.3, 0.0], ..FiveBarParams::default() }).unwrap_err().arg, "distal[1]");
+        assert!(FiveBar::new(FiveBarParams {
+            working_mode: [2, 1],
+            ..FiveBarParams::default()
+        })
+        .is_err());
+        assert_eq!(
+            FiveBar::new(FiveBarParams {
+                distal: [0.3, 0.0],
+                ..FiveBarParams::default()
+            })
+            .unwrap_err()
+            .arg,
+            "distal[1]"
+        );
     }
 
     #[test]
@@ -317,7 +413,8 @@ mod tests {
                 // independent test: both distances within [|a - b|, a + b]
                 let ok = (0..2).all(|i| {
                     let r = (Vector2::new(x, y) - f.motor(i)).norm();
-                    r >= (f.params.proximal[i] - f.params.distal[i]).abs() && r <= f.params.proximal[i] + f.params.distal[i]
+                    r >= (f.params.proximal[i] - f.params.distal[i]).abs()
+                        && r <= f.params.proximal[i] + f.params.distal[i]
                 });
                 assert_eq!(g.cells[iy * g.nx + ix] != 0, ok, "cell {ix} {iy}");
                 reached += ok as usize;
@@ -332,11 +429,18 @@ mod tests {
         let f = FiveBar::new(FiveBarParams::default()).unwrap();
         let budget = TimeBudget::new(5.0, crate::clock::Clock::system().unwrap()).unwrap();
         let start = std::time::Instant::now();
-        let g = f.workspace_within(crate::limits::MAX_GRID_RESOLUTION, budget).unwrap();
+        let g = f
+            .workspace_within(crate::limits::MAX_GRID_RESOLUTION, budget)
+            .unwrap();
         let ms = start.elapsed().as_secs_f64() * 1e3;
         // the full grid takes ~0.65 s; design target within 5 ms of the budget, 50 asserted
         assert!(ms < 55.0 && !g.complete, "{ms:.1} ms");
         assert!(f.workspace(20).unwrap().complete);
-        assert_eq!(f.workspace(crate::limits::MAX_GRID_RESOLUTION + 1).unwrap_err().arg, "resolution");
+        assert_eq!(
+            f.workspace(crate::limits::MAX_GRID_RESOLUTION + 1)
+                .unwrap_err()
+                .arg,
+            "resolution"
+        );
     }
 }

@@ -66,12 +66,18 @@ impl Angle {
 
     /// The joints with non-zero multiples, as (joint 1-based, multiple).
     fn terms(&self) -> impl Iterator<Item = (usize, i8)> + '_ {
-        self.0.iter().enumerate().filter(|(_, &n)| n != 0).map(|(i, &n)| (i + 1, n))
+        self.0
+            .iter()
+            .enumerate()
+            .filter(|(_, &n)| n != 0)
+            .map(|(i, &n)| (i + 1, n))
     }
 
     /// The value for joint angles `theta` (`theta[j - 1]` is theta_j, radians).
     pub fn value(&self, theta: &[f64]) -> f64 {
-        self.terms().map(|(j, n)| n as f64 * theta.get(j - 1).copied().unwrap_or(0.0)).sum()
+        self.terms()
+            .map(|(j, n)| n as f64 * theta.get(j - 1).copied().unwrap_or(0.0))
+            .sum()
     }
 
     /// The subscript as the lecture writes it: `23` for theta_2 + theta_3; joints from 10 on are
@@ -152,7 +158,18 @@ pub enum Factor {
 impl Ord for Factor {
     fn cmp(&self, other: &Self) -> Ordering {
         match (self, other) {
-            (Factor::Param { kind: k1, label: l1, .. }, Factor::Param { kind: k2, label: l2, .. }) => (k1, l1).cmp(&(k2, l2)),
+            (
+                Factor::Param {
+                    kind: k1,
+                    label: l1,
+                    ..
+                },
+                Factor::Param {
+                    kind: k2,
+                    label: l2,
+                    ..
+                },
+            ) => (k1, l1).cmp(&(k2, l2)),
             (Factor::Param { .. }, _) => Ordering::Less,
             (_, Factor::Param { .. }) => Ordering::Greater,
             (a, b) => {
@@ -188,8 +205,16 @@ impl Factor {
         match self {
             Factor::Cos(x) => x.value(theta).cos(),
             Factor::Sin(x) => x.value(theta).sin(),
-            Factor::Param { kind: Length::A, link, .. } => a.get(*link as usize).copied().unwrap_or(0.0),
-            Factor::Param { kind: Length::D, link, .. } => d.get(*link as usize).copied().unwrap_or(0.0),
+            Factor::Param {
+                kind: Length::A,
+                link,
+                ..
+            } => a.get(*link as usize).copied().unwrap_or(0.0),
+            Factor::Param {
+                kind: Length::D,
+                link,
+                ..
+            } => d.get(*link as usize).copied().unwrap_or(0.0),
         }
     }
 }
@@ -206,7 +231,10 @@ pub struct Term {
 impl Term {
     fn new(coefficient: f64, mut factors: Vec<Factor>) -> Term {
         sort_small(&mut factors, |a, b| a < b);
-        Term { coefficient: snap(coefficient), factors }
+        Term {
+            coefficient: snap(coefficient),
+            factors,
+        }
     }
 }
 
@@ -239,12 +267,18 @@ impl Expr {
 
     /// A real constant.
     pub fn constant(c: f64) -> Expr {
-        Expr { terms: vec![Term::new(c, Vec::new())] }.simplified()
+        Expr {
+            terms: vec![Term::new(c, Vec::new())],
+        }
+        .simplified()
     }
 
     /// One factor with coefficient 1.
     pub fn factor(f: Factor) -> Expr {
-        Expr { terms: vec![Term::new(1.0, vec![f])] }.simplified()
+        Expr {
+            terms: vec![Term::new(1.0, vec![f])],
+        }
+        .simplified()
     }
 
     /// `cos(theta_{j1} + theta_{j2} + ...)`.
@@ -276,7 +310,14 @@ impl Expr {
 
     /// `k self`.
     pub fn scale(&self, k: f64) -> Expr {
-        Expr { terms: self.terms.iter().map(|t| Term::new(t.coefficient * k, t.factors.clone())).collect() }.simplified()
+        Expr {
+            terms: self
+                .terms
+                .iter()
+                .map(|t| Term::new(t.coefficient * k, t.factors.clone()))
+                .collect(),
+        }
+        .simplified()
     }
 
     /// `self * other`, expanded and simplified.
@@ -295,7 +336,16 @@ impl Expr {
     /// The value for joint angles `theta` (theta_j = `theta[j - 1]`, radians, the full DH angle
     /// including any constant offset) and DH lengths `a`, `d` by table row.
     pub fn value(&self, theta: &[f64], a: &[f64], d: &[f64]) -> f64 {
-        self.terms.iter().map(|t| t.coefficient * t.factors.iter().map(|f| f.value(theta, a, d)).product::<f64>()).sum()
+        self.terms
+            .iter()
+            .map(|t| {
+                t.coefficient
+                    * t.factors
+                        .iter()
+                        .map(|f| f.value(theta, a, d))
+                        .product::<f64>()
+            })
+            .sum()
     }
 
     /// Canonical form: trigonometric factors of zero or negative angles normalised, like terms
@@ -327,7 +377,11 @@ impl Expr {
 
 /// Canonical order of terms: by factors (so `c_1 ...` before `s_1 ...`), then coefficient.
 fn term_order(a: &Term, b: &Term) -> Ordering {
-    a.factors.cmp(&b.factors).then(a.coefficient.partial_cmp(&b.coefficient).unwrap_or(Ordering::Equal))
+    a.factors.cmp(&b.factors).then(
+        a.coefficient
+            .partial_cmp(&b.coefficient)
+            .unwrap_or(Ordering::Equal),
+    )
 }
 
 /// Rewrites `cos(0) = 1`, `sin(0) = 0`, `cos(-A) = cos(A)`, `sin(-A) = -sin(A)`; `None` if the
@@ -416,11 +470,29 @@ fn combine(t1: &Term, t2: &Term) -> Option<Term> {
     let new = if x1.1 == y1.1 {
         // cos case: one term has c_A c_B, the other s_A s_B.
         let k_cc = if x1.1 { t1.coefficient } else { t2.coefficient };
-        (k_cc, Factor::Cos(if same_sign { a.plus(&b, -1) } else { a.plus(&b, 1) }))
+        (
+            k_cc,
+            Factor::Cos(if same_sign {
+                a.plus(&b, -1)
+            } else {
+                a.plus(&b, 1)
+            }),
+        )
     } else {
         // sin case: t1 has s_A c_B or c_A s_B, t2 the other one.
-        let k_sc = if !x1.1 { t1.coefficient } else { t2.coefficient };
-        (k_sc, Factor::Sin(if same_sign { a.plus(&b, 1) } else { a.plus(&b, -1) }))
+        let k_sc = if !x1.1 {
+            t1.coefficient
+        } else {
+            t2.coefficient
+        };
+        (
+            k_sc,
+            Factor::Sin(if same_sign {
+                a.plus(&b, 1)
+            } else {
+                a.plus(&b, -1)
+            }),
+        )
     };
     let mut rest = difference(&t1.factors, &d1, usize::MAX)?;
     rest.push(new.1);
@@ -434,19 +506,27 @@ mod tests {
     #[test]
     fn angle_sum_identities_combine_parallel_axes() {
         // c2 c3 - s2 s3 = c23 and s2 c3 + c2 s3 = s23
-        let c23 = Expr::c(&[2]).mul(&Expr::c(&[3])).sub(&Expr::s(&[2]).mul(&Expr::s(&[3])));
+        let c23 = Expr::c(&[2])
+            .mul(&Expr::c(&[3]))
+            .sub(&Expr::s(&[2]).mul(&Expr::s(&[3])));
         assert_eq!(c23, Expr::c(&[2, 3]));
-        let s23 = Expr::s(&[2]).mul(&Expr::c(&[3])).add(&Expr::c(&[2]).mul(&Expr::s(&[3])));
+        let s23 = Expr::s(&[2])
+            .mul(&Expr::c(&[3]))
+            .add(&Expr::c(&[2]).mul(&Expr::s(&[3])));
         assert_eq!(s23, Expr::s(&[2, 3]));
         // and again with a third angle: c23 c4 - s23 s4 = c234
-        let c234 = Expr::c(&[2, 3]).mul(&Expr::c(&[4])).sub(&Expr::s(&[2, 3]).mul(&Expr::s(&[4])));
+        let c234 = Expr::c(&[2, 3])
+            .mul(&Expr::c(&[4]))
+            .sub(&Expr::s(&[2, 3]).mul(&Expr::s(&[4])));
         assert_eq!(c234, Expr::c(&[2, 3, 4]));
     }
 
     #[test]
     fn difference_forms_and_cancellation() {
         // c1 c2 + s1 s2 = c(1-2); s1 c2 - c1 s2 = s(1-2)
-        let e = Expr::c(&[1]).mul(&Expr::c(&[2])).add(&Expr::s(&[1]).mul(&Expr::s(&[2])));
+        let e = Expr::c(&[1])
+            .mul(&Expr::c(&[2]))
+            .add(&Expr::s(&[1]).mul(&Expr::s(&[2])));
         let th = [0.3, 1.1];
         assert!((e.value(&th, &[], &[]) - (0.3f64 - 1.1).cos()).abs() < 1e-15);
         assert_eq!(e.terms.len(), 1);
@@ -454,7 +534,9 @@ mod tests {
         want[0] = 1;
         want[1] = -1;
         assert_eq!(e.terms[0].factors, vec![Factor::Cos(Angle(want))]);
-        let f = Expr::s(&[1]).mul(&Expr::c(&[2])).sub(&Expr::c(&[1]).mul(&Expr::s(&[2])));
+        let f = Expr::s(&[1])
+            .mul(&Expr::c(&[2]))
+            .sub(&Expr::c(&[1]).mul(&Expr::s(&[2])));
         assert!((f.value(&th, &[], &[]) - (0.3f64 - 1.1).sin()).abs() < 1e-15);
         // x - x = 0, and sin of a cancelled angle is 0
         assert!(e.sub(&e).is_zero());
@@ -472,7 +554,8 @@ mod tests {
         for k in 0..20 {
             let th = [(k as f64 * 0.7).sin() * 3.0, (k as f64 * 1.3).cos() * 2.0];
             let (t1, t2) = (th[0], th[1]);
-            let want = (t1.cos() + 2.0 * t2.sin()) * (t2.cos() - t1.sin()) * (3.0 - (t1 + t2).cos());
+            let want =
+                (t1.cos() + 2.0 * t2.sin()) * (t2.cos() - t1.sin()) * (3.0 - (t1 + t2).cos());
             assert!((e.value(&th, &[], &[]) - want).abs() < 1e-12, "{k}");
         }
     }

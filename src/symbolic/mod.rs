@@ -66,7 +66,11 @@ pub struct SymbolicFk {
 }
 
 fn param(kind: Length, label: usize, link: usize) -> Expr {
-    Expr::factor(Factor::Param { kind, label: label as u8, link: link as u8 })
+    Expr::factor(Factor::Param {
+        kind,
+        label: label as u8,
+        link: link as u8,
+    })
 }
 
 /// A DH length as an expression: the symbol, or 0 when the table has 0 (and it is not a variable).
@@ -83,7 +87,11 @@ fn link_matrix(robot: &Robot, i: usize) -> SymbolicMatrix {
     let l = &robot.links[i];
     let j = i + 1;
     let prismatic = l.joint == Joint::Prismatic;
-    let (ct, st) = if prismatic { (Expr::constant(l.theta.cos()), Expr::constant(l.theta.sin())) } else { (Expr::c(&[j as u8]), Expr::s(&[j as u8])) };
+    let (ct, st) = if prismatic {
+        (Expr::constant(l.theta.cos()), Expr::constant(l.theta.sin()))
+    } else {
+        (Expr::c(&[j as u8]), Expr::s(&[j as u8]))
+    };
     let (ca, sa) = (Expr::constant(l.alpha.cos()), Expr::constant(l.alpha.sin()));
     let d = length(Length::D, l.d, prismatic, j, i);
     let (z, one) = (Expr::zero(), Expr::constant(1.0));
@@ -103,7 +111,12 @@ fn link_matrix(robot: &Robot, i: usize) -> SymbolicMatrix {
             let a = length(Length::A, l.a, false, i, i);
             [
                 [ct.clone(), st.scale(-1.0), z.clone(), a],
-                [st.mul(&ca), ct.mul(&ca), sa.scale(-1.0), sa.mul(&d).scale(-1.0)],
+                [
+                    st.mul(&ca),
+                    ct.mul(&ca),
+                    sa.scale(-1.0),
+                    sa.mul(&d).scale(-1.0),
+                ],
                 [st.mul(&sa), ct.mul(&sa), ca.clone(), ca.mul(&d)],
                 [z.clone(), z.clone(), z, one],
             ]
@@ -113,7 +126,8 @@ fn link_matrix(robot: &Robot, i: usize) -> SymbolicMatrix {
 
 /// Product of two symbolic matrices, each entry simplified.
 pub fn multiply(x: &SymbolicMatrix, y: &SymbolicMatrix) -> SymbolicMatrix {
-    let entry = |r: usize, c: usize| (0..4).fold(Expr::zero(), |acc, k| acc.add(&x[r][k].mul(&y[k][c])));
+    let entry =
+        |r: usize, c: usize| (0..4).fold(Expr::zero(), |acc, k| acc.add(&x[r][k].mul(&y[k][c])));
     [0, 1, 2, 3].map(|r| [0, 1, 2, 3].map(|c| entry(r, c)))
 }
 
@@ -121,7 +135,14 @@ pub fn multiply(x: &SymbolicMatrix, y: &SymbolicMatrix) -> SymbolicMatrix {
 /// [`expr::MAX_JOINTS`] joints.
 pub fn symbolic_fkine(robot: &Robot) -> Result<SymbolicFk> {
     if robot.dof() > expr::MAX_JOINTS {
-        return Err(crate::error::Error::new("robot", format!("has {} joints; symbolic forward kinematics handles up to {}", robot.dof(), expr::MAX_JOINTS)));
+        return Err(crate::error::Error::new(
+            "robot",
+            format!(
+                "has {} joints; symbolic forward kinematics handles up to {}",
+                robot.dof(),
+                expr::MAX_JOINTS
+            ),
+        ));
     }
     let links: Vec<SymbolicMatrix> = (0..robot.dof()).map(|i| link_matrix(robot, i)).collect();
     let mut total = links[0].clone();
@@ -129,7 +150,12 @@ pub fn symbolic_fkine(robot: &Robot) -> Result<SymbolicFk> {
         total = multiply(&total, m);
         // Twists that are not multiples of 90 degrees make the expansion grow geometrically;
         // stop before it takes seconds (simplification is quadratic in the terms of an entry).
-        let widest = total.iter().flatten().map(|e| e.terms.len()).max().unwrap_or(0);
+        let widest = total
+            .iter()
+            .flatten()
+            .map(|e| e.terms.len())
+            .max()
+            .unwrap_or(0);
         if widest > MAX_TERMS {
             return Err(crate::error::Error::new(
                 "robot",
@@ -140,15 +166,34 @@ pub fn symbolic_fkine(robot: &Robot) -> Result<SymbolicFk> {
     let mut symbols = Vec::new();
     for (i, l) in robot.links.iter().enumerate() {
         let j = i + 1;
-        let a_label = if robot.convention == Convention::Modified { i } else { j };
+        let a_label = if robot.convention == Convention::Modified {
+            i
+        } else {
+            j
+        };
         if l.joint == Joint::Revolute {
-            symbols.push(Symbol { name: format!("theta_{j}"), latex: format!("\\theta_{{{j}}}"), value: l.theta, variable: true });
+            symbols.push(Symbol {
+                name: format!("theta_{j}"),
+                latex: format!("\\theta_{{{j}}}"),
+                value: l.theta,
+                variable: true,
+            });
         }
         if l.a != 0.0 {
-            symbols.push(Symbol { name: format!("a_{a_label}"), latex: format!("a_{{{a_label}}}"), value: l.a, variable: false });
+            symbols.push(Symbol {
+                name: format!("a_{a_label}"),
+                latex: format!("a_{{{a_label}}}"),
+                value: l.a,
+                variable: false,
+            });
         }
         if l.d != 0.0 || l.joint == Joint::Prismatic {
-            symbols.push(Symbol { name: format!("d_{j}"), latex: format!("d_{{{j}}}"), value: l.d, variable: l.joint == Joint::Prismatic });
+            symbols.push(Symbol {
+                name: format!("d_{j}"),
+                latex: format!("d_{{{j}}}"),
+                value: l.d,
+                variable: l.joint == Joint::Prismatic,
+            });
         }
     }
     Ok(SymbolicFk {
@@ -207,7 +252,9 @@ mod tests {
     use crate::chain::presets::{preset, preset_names};
 
     fn q_at(k: usize, n: usize) -> Vec<f64> {
-        (0..n).map(|i| ((k * 11 + i * 7) as f64 * 0.731).sin() * 2.5).collect()
+        (0..n)
+            .map(|i| ((k * 11 + i * 7) as f64 * 0.731).sin() * 2.5)
+            .collect()
     }
 
     #[test]
@@ -218,12 +265,18 @@ mod tests {
             for k in 0..10 {
                 let q = q_at(k, r.dof());
                 // fkine includes base and tool; 0T_n does not
-                let numeric = crate::transform::transform_inverse(&r.base) * r.fkine(&q).unwrap() * crate::transform::transform_inverse(&r.tool);
+                let numeric = crate::transform::transform_inverse(&r.base)
+                    * r.fkine(&q).unwrap()
+                    * crate::transform::transform_inverse(&r.tool);
                 let sym = fk.evaluate(&fk.total, &q).unwrap();
                 assert!((sym - numeric).abs().max() < 1e-12, "{name} at {q:?}");
                 for i in 0..r.dof() {
                     let a = fk.evaluate(&fk.links[i], &q).unwrap();
-                    assert!((a - r.link_transform(i, q[i])).abs().max() < 1e-14, "{name} A{}", i + 1);
+                    assert!(
+                        (a - r.link_transform(i, q[i])).abs().max() < 1e-14,
+                        "{name} A{}",
+                        i + 1
+                    );
                 }
             }
         }
@@ -233,24 +286,53 @@ mod tests {
     fn general_twists_are_refused_before_they_explode() {
         use crate::chain::Link;
         // ten joints with twists of 0.3 rad: every product doubles the terms
-        let links = (0..10).map(|i| Link::revolute(0.1, 0.3 + i as f64 * 0.01, 0.05, 0.0)).collect();
-        let r = Robot::new("t", Convention::Standard, links, Matrix4::identity(), Matrix4::identity()).unwrap();
+        let links = (0..10)
+            .map(|i| Link::revolute(0.1, 0.3 + i as f64 * 0.01, 0.05, 0.0))
+            .collect();
+        let r = Robot::new(
+            "t",
+            Convention::Standard,
+            links,
+            Matrix4::identity(),
+            Matrix4::identity(),
+        )
+        .unwrap();
         let e = symbolic_fkine(&r).unwrap_err();
         assert_eq!(e.arg, "robot");
         assert!(e.message.contains("multiples of 90 degrees"), "{e}");
         // a shorter general chain still works and is exact
-        let links = (0..3).map(|i| Link::revolute(0.1, 0.3 + i as f64 * 0.01, 0.05, 0.0)).collect();
-        let r = Robot::new("t", Convention::Standard, links, Matrix4::identity(), Matrix4::identity()).unwrap();
+        let links = (0..3)
+            .map(|i| Link::revolute(0.1, 0.3 + i as f64 * 0.01, 0.05, 0.0))
+            .collect();
+        let r = Robot::new(
+            "t",
+            Convention::Standard,
+            links,
+            Matrix4::identity(),
+            Matrix4::identity(),
+        )
+        .unwrap();
         let fk = symbolic_fkine(&r).unwrap();
         let q = [0.3, -0.4, 1.2];
-        assert!((fk.evaluate(&fk.total, &q).unwrap() - r.fkine(&q).unwrap()).abs().max() < 1e-12);
+        assert!(
+            (fk.evaluate(&fk.total, &q).unwrap() - r.fkine(&q).unwrap())
+                .abs()
+                .max()
+                < 1e-12
+        );
     }
 
     #[test]
     fn presets_stay_well_inside_the_term_limit() {
         for name in preset_names() {
             let fk = symbolic_fkine(&preset(name).unwrap()).unwrap();
-            let widest = fk.total.iter().flatten().map(|e| e.terms.len()).max().unwrap();
+            let widest = fk
+                .total
+                .iter()
+                .flatten()
+                .map(|e| e.terms.len())
+                .max()
+                .unwrap();
             assert!(widest <= 40, "{name}: {widest}");
         }
     }
@@ -259,7 +341,10 @@ mod tests {
     fn planar_arm_shows_angle_sums() {
         let fk = symbolic_fkine(&preset("planar3").unwrap()).unwrap();
         assert_eq!(latex(&fk.total[0][0]), "c_{123}");
-        assert_eq!(latex(&fk.total[1][3]), "a_{1} s_{1} + a_{2} s_{12} + a_{3} s_{123}");
+        assert_eq!(
+            latex(&fk.total[1][3]),
+            "a_{1} s_{1} + a_{2} s_{12} + a_{3} s_{123}"
+        );
         assert_eq!(latex(&fk.total[2][2]), "1");
         assert!(fk.total[2][3].is_zero());
     }

@@ -19,8 +19,16 @@ fn parts(f: &Factor) -> (&'static str, String) {
     match f {
         Factor::Cos(a) => ("c", a.subscript()),
         Factor::Sin(a) => ("s", a.subscript()),
-        Factor::Param { kind: Length::A, label, .. } => ("a", label.to_string()),
-        Factor::Param { kind: Length::D, label, .. } => ("d", label.to_string()),
+        Factor::Param {
+            kind: Length::A,
+            label,
+            ..
+        } => ("a", label.to_string()),
+        Factor::Param {
+            kind: Length::D,
+            label,
+            ..
+        } => ("d", label.to_string()),
     }
 }
 
@@ -28,12 +36,23 @@ fn parts(f: &Factor) -> (&'static str, String) {
 fn coefficient(t: &Term) -> (bool, Option<String>) {
     let negative = t.coefficient < 0.0;
     let m = t.coefficient.abs();
-    let text = if (m - 1.0).abs() < 1e-12 && !t.factors.is_empty() { None } else { Some(number(m)) };
+    let text = if (m - 1.0).abs() < 1e-12 && !t.factors.is_empty() {
+        None
+    } else {
+        Some(number(m))
+    };
     (negative, text)
 }
 
 /// Joins the terms of `e` with `+` and `-`, writing each term's magnitude with `term`.
-fn join(e: &Expr, plus: &str, minus: &str, first_minus: &str, zero: &str, mut term: impl FnMut(Option<String>, &[Factor]) -> String) -> String {
+fn join(
+    e: &Expr,
+    plus: &str,
+    minus: &str,
+    first_minus: &str,
+    zero: &str,
+    mut term: impl FnMut(Option<String>, &[Factor]) -> String,
+) -> String {
     if e.terms.is_empty() {
         return zero.to_string();
     }
@@ -92,7 +111,14 @@ fn mathml_subscript(sub: &str) -> String {
         } else {
             flush(&mut digits, &mut out);
             tokens += 1;
-            out.push_str(&format!("<mo>{}</mo>", if ch == '-' { "&#x2212;".to_string() } else { ch.to_string() }));
+            out.push_str(&format!(
+                "<mo>{}</mo>",
+                if ch == '-' {
+                    "&#x2212;".to_string()
+                } else {
+                    ch.to_string()
+                }
+            ));
         }
     }
     flush(&mut digits, &mut out);
@@ -105,29 +131,49 @@ fn mathml_subscript(sub: &str) -> String {
 
 /// Presentation MathML of an expression (an `<mrow>`, no `<math>` wrapper).
 pub fn mathml(e: &Expr) -> String {
-    let body = join(e, "<mo>+</mo>", "<mo>&#x2212;</mo>", "<mo>&#x2212;</mo>", "<mn>0</mn>", |k, factors| {
-        let mut items: Vec<String> = k.into_iter().map(|k| format!("<mn>{k}</mn>")).collect();
-        items.extend(factors.iter().map(|f| {
-            let (l, sub) = parts(f);
-            format!("<msub><mi>{l}</mi>{}</msub>", mathml_subscript(&sub))
-        }));
-        // U+2062 INVISIBLE TIMES tells the typesetter (and screen readers) these are products.
-        items.join("<mo>&#x2062;</mo>")
-    });
+    let body = join(
+        e,
+        "<mo>+</mo>",
+        "<mo>&#x2212;</mo>",
+        "<mo>&#x2212;</mo>",
+        "<mn>0</mn>",
+        |k, factors| {
+            let mut items: Vec<String> = k.into_iter().map(|k| format!("<mn>{k}</mn>")).collect();
+            items.extend(factors.iter().map(|f| {
+                let (l, sub) = parts(f);
+                format!("<msub><mi>{l}</mi>{}</msub>", mathml_subscript(&sub))
+            }));
+            // U+2062 INVISIBLE TIMES tells the typesetter (and screen readers) these are products.
+            items.join("<mo>&#x2062;</mo>")
+        },
+    );
     format!("<mrow>{body}</mrow>")
 }
 
 /// LaTeX of a 4x4 matrix `^{pre}T_{post} = [...]` (`name` e.g. `A` or `T`).
 pub fn latex_matrix(name: &str, pre: usize, post: usize, m: &[[Expr; 4]; 4]) -> String {
-    let rows: Vec<String> = m.iter().map(|r| r.iter().map(latex).collect::<Vec<_>>().join(" & ")).collect();
-    format!("{{}}^{{{pre}}}{name}_{{{post}}} = \\begin{{bmatrix}} {} \\end{{bmatrix}}", rows.join(" \\\\ "))
+    let rows: Vec<String> = m
+        .iter()
+        .map(|r| r.iter().map(latex).collect::<Vec<_>>().join(" & "))
+        .collect();
+    format!(
+        "{{}}^{{{pre}}}{name}_{{{post}}} = \\begin{{bmatrix}} {} \\end{{bmatrix}}",
+        rows.join(" \\\\ ")
+    )
 }
 
 /// MathML of a 4x4 matrix `^{pre}T_{post} = [...]`, a complete `<math display="block">` element.
 pub fn mathml_matrix(name: &str, pre: usize, post: usize, m: &[[Expr; 4]; 4]) -> String {
     let rows: String = m
         .iter()
-        .map(|r| format!("<mtr>{}</mtr>", r.iter().map(|e| format!("<mtd>{}</mtd>", mathml(e))).collect::<String>()))
+        .map(|r| {
+            format!(
+                "<mtr>{}</mtr>",
+                r.iter()
+                    .map(|e| format!("<mtd>{}</mtd>", mathml(e)))
+                    .collect::<String>()
+            )
+        })
         .collect();
     format!(
         "<math xmlns=\"http://www.w3.org/1998/Math/MathML\" display=\"block\"><mrow><mmultiscripts><mi>{name}</mi><mn>{post}</mn><none/><mprescripts/><none/><mn>{pre}</mn></mmultiscripts><mo>=</mo><mrow><mo>[</mo><mtable>{rows}</mtable><mo>]</mo></mrow></mrow></math>"
@@ -140,11 +186,16 @@ mod tests {
 
     #[test]
     fn lecture_notation_in_all_three_forms() {
-        let e = Expr::c(&[1]).mul(&Expr::c(&[2, 3])).sub(&Expr::s(&[1]).mul(&Expr::s(&[4])).scale(2.0));
+        let e = Expr::c(&[1])
+            .mul(&Expr::c(&[2, 3]))
+            .sub(&Expr::s(&[1]).mul(&Expr::s(&[4])).scale(2.0));
         assert_eq!(latex(&e), "c_{1} c_{23} - 2 s_{1} s_{4}");
         assert_eq!(plain(&e), "c1*c23 - 2*s1*s4");
         let m = mathml(&e);
-        assert!(m.starts_with("<mrow><msub><mi>c</mi><mn>1</mn></msub>"), "{m}");
+        assert!(
+            m.starts_with("<mrow><msub><mi>c</mi><mn>1</mn></msub>"),
+            "{m}"
+        );
         assert!(m.contains("<mo>&#x2212;</mo><mn>2</mn>"), "{m}");
         assert_eq!(latex(&Expr::zero()), "0");
         assert_eq!(latex(&Expr::constant(-1.0)), "-1");

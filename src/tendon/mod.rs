@@ -58,7 +58,9 @@ pub struct RoutingReport {
 }
 
 fn number(v: &Value, arg: &str) -> Result<f64> {
-    v.as_f64().filter(|x| x.is_finite()).ok_or_else(|| Error::new(arg, "must be a finite number"))
+    v.as_f64()
+        .filter(|x| x.is_finite())
+        .ok_or_else(|| Error::new(arg, "must be a finite number"))
 }
 
 impl Routing {
@@ -72,29 +74,51 @@ impl Routing {
         check_count("routing", "tendons", radii.len(), MAX_TENDONS)?;
         let n = radii[0].len();
         if n == 0 {
-            return Err(Error::new("routing[0].radii", "needs one radius per joint (at least one joint)"));
+            return Err(Error::new(
+                "routing[0].radii",
+                "needs one radius per joint (at least one joint)",
+            ));
         }
         check_count("routing[0].radii", "radii (joints)", n, MAX_TENDON_JOINTS)?;
         if signs.len() != radii.len() {
-            return Err(Error::new("routing", format!("{} tendons have radii but {} have signs", radii.len(), signs.len())));
+            return Err(Error::new(
+                "routing",
+                format!(
+                    "{} tendons have radii but {} have signs",
+                    radii.len(),
+                    signs.len()
+                ),
+            ));
         }
         for (k, (r, s)) in radii.iter().zip(&signs).enumerate() {
             if r.len() != n {
-                return Err(Error::new(format!("routing[{k}].radii"), format!("has {} radii, tendon 0 has {n} (one per joint)", r.len())));
+                return Err(Error::new(
+                    format!("routing[{k}].radii"),
+                    format!("has {} radii, tendon 0 has {n} (one per joint)", r.len()),
+                ));
             }
             if s.len() != n {
-                return Err(Error::new(format!("routing[{k}].signs"), format!("has {} signs, want {n} (one per joint)", s.len())));
+                return Err(Error::new(
+                    format!("routing[{k}].signs"),
+                    format!("has {} signs, want {n} (one per joint)", s.len()),
+                ));
             }
             for i in 0..n {
                 if !r[i].is_finite() || r[i] < 0.0 {
                     return Err(Error::new(format!("routing[{k}].radii[{i}]"), format!("is {} (a radius is a finite number >= 0; 0 = the tendon does not pass this joint)", r[i])));
                 }
                 if r[i] > 0.0 && s[i] != 1 && s[i] != -1 {
-                    return Err(Error::new(format!("routing[{k}].signs[{i}]"), format!("is {} (must be +1 or -1 where the tendon passes)", s[i])));
+                    return Err(Error::new(
+                        format!("routing[{k}].signs[{i}]"),
+                        format!("is {} (must be +1 or -1 where the tendon passes)", s[i]),
+                    ));
                 }
             }
             if r[0] <= 0.0 {
-                return Err(Error::new(format!("routing[{k}].radii[0]"), "the driving pulley is on joint 1, so its radius must be positive"));
+                return Err(Error::new(
+                    format!("routing[{k}].radii[0]"),
+                    "the driving pulley is on joint 1, so its radius must be positive",
+                ));
             }
         }
         Ok(Routing { radii, signs })
@@ -104,23 +128,57 @@ impl Routing {
     pub fn from_value(v: &Value) -> Result<Routing> {
         let list = match v {
             Value::Array(a) => a,
-            Value::Object(o) => o.get("tendons").and_then(|t| t.as_array()).ok_or_else(|| Error::new("routing", "must be an array of tendons [{ radii, signs }] or { tendons: [...] }"))?,
-            _ => return Err(Error::new("routing", "must be an array of tendons [{ radii: [r1, ..., rn], signs: [+1 or -1, ...] }]")),
+            Value::Object(o) => o.get("tendons").and_then(|t| t.as_array()).ok_or_else(|| {
+                Error::new(
+                    "routing",
+                    "must be an array of tendons [{ radii, signs }] or { tendons: [...] }",
+                )
+            })?,
+            _ => return Err(Error::new(
+                "routing",
+                "must be an array of tendons [{ radii: [r1, ..., rn], signs: [+1 or -1, ...] }]",
+            )),
         };
         // sizes before any entry is read
         check_count("routing", "tendons", list.len(), MAX_TENDONS)?;
         let (mut radii, mut signs) = (Vec::new(), Vec::new());
         for (k, t) in list.iter().enumerate() {
             let get = |key: &str| {
-                let a = t.get(key).and_then(|x| x.as_array()).ok_or_else(|| Error::new(format!("routing[{k}].{key}"), "missing: an array with one number per joint"))?;
-                check_count(&format!("routing[{k}].{key}"), &format!("{key} (joints)"), a.len(), MAX_TENDON_JOINTS)?;
+                let a = t.get(key).and_then(|x| x.as_array()).ok_or_else(|| {
+                    Error::new(
+                        format!("routing[{k}].{key}"),
+                        "missing: an array with one number per joint",
+                    )
+                })?;
+                check_count(
+                    &format!("routing[{k}].{key}"),
+                    &format!("{key} (joints)"),
+                    a.len(),
+                    MAX_TENDON_JOINTS,
+                )?;
                 Ok::<_, Error>(a)
             };
-            let r = get("radii")?.iter().enumerate().map(|(i, x)| number(x, &format!("routing[{k}].radii[{i}]"))).collect::<Result<Vec<_>>>()?;
+            let r = get("radii")?
+                .iter()
+                .enumerate()
+                .map(|(i, x)| number(x, &format!("routing[{k}].radii[{i}]")))
+                .collect::<Result<Vec<_>>>()?;
             let s = get("signs")?
                 .iter()
                 .enumerate()
-                .map(|(i, x)| number(x, &format!("routing[{k}].signs[{i}]")).map(|x| if x == 1.0 { 1 } else if x == -1.0 { -1 } else if x == 0.0 { 0 } else { 2 }))
+                .map(|(i, x)| {
+                    number(x, &format!("routing[{k}].signs[{i}]")).map(|x| {
+                        if x == 1.0 {
+                            1
+                        } else if x == -1.0 {
+                            -1
+                        } else if x == 0.0 {
+                            0
+                        } else {
+                            2
+                        }
+                    })
+                })
                 .collect::<Result<Vec<i8>>>()?;
             radii.push(r);
             signs.push(s);
@@ -140,7 +198,13 @@ impl Routing {
 
     /// The structure matrix `B` (m x n): `B[k][i] = sigma_{k,i} r_{k,i}`.
     pub fn structure_matrix(&self) -> DMatrix<f64> {
-        DMatrix::from_fn(self.tendons(), self.joints(), |k, i| if self.radii[k][i] > 0.0 { self.signs[k][i] as f64 * self.radii[k][i] } else { 0.0 })
+        DMatrix::from_fn(self.tendons(), self.joints(), |k, i| {
+            if self.radii[k][i] > 0.0 {
+                self.signs[k][i] as f64 * self.radii[k][i]
+            } else {
+                0.0
+            }
+        })
     }
 
     fn scale(&self) -> f64 {
@@ -151,7 +215,9 @@ impl Routing {
     /// matrix product would pull a whole GEMM kernel into the wasm).
     fn apply(&self, theta: &[f64]) -> Vec<f64> {
         let b = self.structure_matrix();
-        (0..self.tendons()).map(|k| (0..self.joints()).map(|i| b[(k, i)] * theta[i]).sum()).collect()
+        (0..self.tendons())
+            .map(|k| (0..self.joints()).map(|i| b[(k, i)] * theta[i]).sum())
+            .collect()
     }
 
     /// Tendon displacements `x = B theta` and driving-pulley angles `x_k / r_{k,1}` for joint
@@ -159,9 +225,16 @@ impl Routing {
     pub fn map(&self, theta: &[f64]) -> Result<(Vec<f64>, Vec<f64>)> {
         crate::error::check_len("q", theta, self.joints())?;
         let x = self.apply(theta);
-        let angles: Vec<f64> = x.iter().enumerate().map(|(k, xk)| xk / self.radii[k][0]).collect();
+        let angles: Vec<f64> = x
+            .iter()
+            .enumerate()
+            .map(|(k, xk)| xk / self.radii[k][0])
+            .collect();
         if !angles.iter().chain(&x).all(|v| v.is_finite()) {
-            return Err(Error::new("q", "is too large: the tendon displacements overflow"));
+            return Err(Error::new(
+                "q",
+                "is too large: the tendon displacements overflow",
+            ));
         }
         Ok((x, angles))
     }
@@ -173,7 +246,15 @@ impl Routing {
         let mut echelon = b.clone();
         let rank = row_reduce(&mut echelon, n, TOLERANCE * self.scale()).len();
         let solvable = rank == n;
-        let mut report = RoutingReport { tendons: m, joints: n, rank, solvable, tension_controllable: None, tensions: None, reason: None };
+        let mut report = RoutingReport {
+            tendons: m,
+            joints: n,
+            rank,
+            solvable,
+            tension_controllable: None,
+            tensions: None,
+            reason: None,
+        };
         if !solvable {
             report.reason = Some(if m < n {
                 format!("not solvable: {m} tendons cannot determine {n} joint angles (need at least {n})")
@@ -194,7 +275,11 @@ impl Routing {
                 f[c] = -bt[r][free];
             }
             let norm = f.iter().map(|x| x * x).sum::<f64>().sqrt();
-            let sign = if f.iter().sum::<f64>() < 0.0 { -1.0 } else { 1.0 };
+            let sign = if f.iter().sum::<f64>() < 0.0 {
+                -1.0
+            } else {
+                1.0
+            };
             f.iter_mut().for_each(|x| *x *= sign / norm);
             let positive = f.iter().all(|&x| x > TOLERANCE);
             report.tension_controllable = Some(positive);
@@ -229,7 +314,10 @@ impl Routing {
         }
         let theta: Vec<f64> = (0..n).map(|r| aug[r][n]).collect();
         if !theta.iter().all(|v| v.is_finite()) {
-            return Err(Error::new("pulleyAngles", "are too large: the joint angles overflow"));
+            return Err(Error::new(
+                "pulleyAngles",
+                "are too large: the joint angles overflow",
+            ));
         }
         Ok(theta)
     }
@@ -237,7 +325,9 @@ impl Routing {
     /// B as rows.
     fn rows(&self) -> Vec<Vec<f64>> {
         let b = self.structure_matrix();
-        (0..self.tendons()).map(|k| (0..self.joints()).map(|i| b[(k, i)]).collect()).collect()
+        (0..self.tendons())
+            .map(|k| (0..self.joints()).map(|i| b[(k, i)]).collect())
+            .collect()
     }
 }
 
@@ -263,7 +353,9 @@ fn row_reduce(a: &mut [Vec<f64>], cols: usize, tol: f64) -> Vec<usize> {
         for (i, row) in a.iter_mut().enumerate() {
             if i != r && row[c] != 0.0 {
                 let k = row[c];
-                row.iter_mut().zip(&pivot_row).for_each(|(x, y)| *x -= k * y);
+                row.iter_mut()
+                    .zip(&pivot_row)
+                    .for_each(|(x, y)| *x -= k * y);
             }
         }
         pivots.push(c);
@@ -279,7 +371,11 @@ mod tests {
     /// A two-joint finger with three tendons (n + 1): tendon 1 over both joints on one side,
     /// tendon 2 crossed at joint 2, tendon 3 anchored to link 1 on the other side.
     fn finger() -> Routing {
-        Routing::new(vec![vec![0.01, 0.008], vec![0.01, 0.008], vec![0.012, 0.0]], vec![vec![1, 1], vec![1, -1], vec![-1, 0]]).unwrap()
+        Routing::new(
+            vec![vec![0.01, 0.008], vec![0.01, 0.008], vec![0.012, 0.0]],
+            vec![vec![1, 1], vec![1, -1], vec![-1, 0]],
+        )
+        .unwrap()
     }
 
     #[test]
@@ -317,23 +413,58 @@ mod tests {
             assert!((0..3).map(|k| b[(k, i)] * f[k]).sum::<f64>().abs() < 1e-12);
         }
         // two tendons on the same side of both joints: rank 1, not solvable
-        let same = Routing::new(vec![vec![0.01, 0.01], vec![0.02, 0.02]], vec![vec![1, 1], vec![1, 1]]).unwrap();
+        let same = Routing::new(
+            vec![vec![0.01, 0.01], vec![0.02, 0.02]],
+            vec![vec![1, 1], vec![1, 1]],
+        )
+        .unwrap();
         let rep = same.validate();
         assert!(!rep.solvable && rep.rank == 1);
         assert_eq!(same.inverse(&[0.0, 0.0]).unwrap_err().arg, "routing");
         // three tendons all pulling the same way at joint 1: solvable, not tension-controllable
-        let one_way = Routing::new(vec![vec![0.01, 0.01], vec![0.01, 0.01], vec![0.01, 0.0]], vec![vec![1, 1], vec![1, -1], vec![1, 0]]).unwrap();
+        let one_way = Routing::new(
+            vec![vec![0.01, 0.01], vec![0.01, 0.01], vec![0.01, 0.0]],
+            vec![vec![1, 1], vec![1, -1], vec![1, 0]],
+        )
+        .unwrap();
         assert_eq!(one_way.validate().tension_controllable, Some(false));
     }
 
     #[test]
     fn malformed_routings_name_the_entry() {
-        assert_eq!(Routing::new(vec![vec![0.01, -1.0]], vec![vec![1, 1]]).unwrap_err().arg, "routing[0].radii[1]");
-        assert_eq!(Routing::new(vec![vec![0.0, 0.01]], vec![vec![1, 1]]).unwrap_err().arg, "routing[0].radii[0]");
-        assert_eq!(Routing::new(vec![vec![0.01, 0.01]], vec![vec![1, 3]]).unwrap_err().arg, "routing[0].signs[1]");
-        assert_eq!(Routing::new(vec![vec![0.01], vec![0.01, 0.01]], vec![vec![1], vec![1, 1]]).unwrap_err().arg, "routing[1].radii");
-        let v: Value = serde_json::from_str(r#"[{"radii": [0.01, "x"], "signs": [1, 1]}]"#).unwrap();
-        assert_eq!(Routing::from_value(&v).unwrap_err().arg, "routing[0].radii[1]");
+        assert_eq!(
+            Routing::new(vec![vec![0.01, -1.0]], vec![vec![1, 1]])
+                .unwrap_err()
+                .arg,
+            "routing[0].radii[1]"
+        );
+        assert_eq!(
+            Routing::new(vec![vec![0.0, 0.01]], vec![vec![1, 1]])
+                .unwrap_err()
+                .arg,
+            "routing[0].radii[0]"
+        );
+        assert_eq!(
+            Routing::new(vec![vec![0.01, 0.01]], vec![vec![1, 3]])
+                .unwrap_err()
+                .arg,
+            "routing[0].signs[1]"
+        );
+        assert_eq!(
+            Routing::new(
+                vec![vec![0.01], vec![0.01, 0.01]],
+                vec![vec![1], vec![1, 1]]
+            )
+            .unwrap_err()
+            .arg,
+            "routing[1].radii"
+        );
+        let v: Value =
+            serde_json::from_str(r#"[{"radii": [0.01, "x"], "signs": [1, 1]}]"#).unwrap();
+        assert_eq!(
+            Routing::from_value(&v).unwrap_err().arg,
+            "routing[0].radii[1]"
+        );
         assert!(finger().map(&[1.0]).is_err());
         assert_eq!(finger().map(&[1e308, 1e308]).unwrap_err().arg, "q");
     }
@@ -343,10 +474,22 @@ mod tests {
         use crate::limits::{MAX_TENDONS, MAX_TENDON_JOINTS};
         let tendon = |n: usize| serde_json::json!({"radii": vec![1.0; n], "signs": vec![1; n]});
         let many: Vec<Value> = (0..=MAX_TENDONS).map(|_| tendon(1)).collect();
-        assert_eq!(Routing::from_value(&Value::Array(many)).unwrap_err().arg, "routing");
-        let wide = Routing::from_value(&serde_json::json!([tendon(MAX_TENDON_JOINTS + 1)])).unwrap_err();
+        assert_eq!(
+            Routing::from_value(&Value::Array(many)).unwrap_err().arg,
+            "routing"
+        );
+        let wide =
+            Routing::from_value(&serde_json::json!([tendon(MAX_TENDON_JOINTS + 1)])).unwrap_err();
         assert_eq!(wide.arg, "routing[0].radii");
         assert!(wide.message.contains("at most 256"), "{wide}");
-        assert_eq!(Routing::new(vec![vec![1.0; MAX_TENDON_JOINTS + 1]], vec![vec![1; MAX_TENDON_JOINTS + 1]]).unwrap_err().arg, "routing[0].radii");
+        assert_eq!(
+            Routing::new(
+                vec![vec![1.0; MAX_TENDON_JOINTS + 1]],
+                vec![vec![1; MAX_TENDON_JOINTS + 1]]
+            )
+            .unwrap_err()
+            .arg,
+            "routing[0].radii"
+        );
     }
 }

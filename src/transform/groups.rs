@@ -36,15 +36,34 @@ pub struct TransformClass {
 }
 
 const PLANE_INVARIANTS: [&[&str]; 4] = [
-    &["concurrency", "collinearity", "order of contact (intersection, tangency, inflection)", "cross ratio"],
-    &["parallelism", "ratio of areas", "ratio of lengths on collinear or parallel lines", "linear combinations of vectors (centroids)", "the line at infinity"],
+    &[
+        "concurrency",
+        "collinearity",
+        "order of contact (intersection, tangency, inflection)",
+        "cross ratio",
+    ],
+    &[
+        "parallelism",
+        "ratio of areas",
+        "ratio of lengths on collinear or parallel lines",
+        "linear combinations of vectors (centroids)",
+        "the line at infinity",
+    ],
     &["ratio of lengths", "angle", "the circular points I, J"],
     &["length", "area"],
 ];
 
 const SPACE_INVARIANTS: [&[&str]; 4] = [
-    &["intersection and tangency of surfaces in contact", "sign of Gaussian curvature"],
-    &["parallelism of planes", "volume ratios", "centroids", "the plane at infinity"],
+    &[
+        "intersection and tangency of surfaces in contact",
+        "sign of Gaussian curvature",
+    ],
+    &[
+        "parallelism of planes",
+        "volume ratios",
+        "centroids",
+        "the plane at infinity",
+    ],
     &["angles", "ratios of lengths", "the absolute conic"],
     &["volume", "length"],
 ];
@@ -54,18 +73,33 @@ const SPACE_INVARIANTS: [&[&str]; 4] = [
 pub fn classify_transform(h: &DMatrix<f64>, tolerance: f64) -> Result<TransformClass> {
     let n = h.nrows();
     if h.ncols() != n || !(n == 3 || n == 4) {
-        return Err(Error::new("H", format!("expected a 3x3 (plane) or 4x4 (space) matrix, got {}x{}", h.nrows(), h.ncols())));
+        return Err(Error::new(
+            "H",
+            format!(
+                "expected a 3x3 (plane) or 4x4 (space) matrix, got {}x{}",
+                h.nrows(),
+                h.ncols()
+            ),
+        ));
     }
     if h.iter().any(|v| !v.is_finite()) {
         return Err(Error::new("H", "contains a non-finite number"));
     }
     if h.determinant().abs() < 1e-12 * h.abs().max().powi(n as i32).max(1e-300) {
-        return Err(Error::new("H", "singular matrix: not an invertible transformation"));
+        return Err(Error::new(
+            "H",
+            "singular matrix: not an invertible transformation",
+        ));
     }
     let d = n - 1;
-    let (invariants_table, dofs) = if d == 2 { (PLANE_INVARIANTS, [8, 6, 4, 3]) } else { (SPACE_INVARIANTS, [15, 12, 7, 6]) };
+    let (invariants_table, dofs) = if d == 2 {
+        (PLANE_INVARIANTS, [8, 6, 4, 3])
+    } else {
+        (SPACE_INVARIANTS, [15, 12, 7, 6])
+    };
     let last = h[(d, d)];
-    let bottom_affine = (0..d).all(|j| h[(d, j)].abs() <= tolerance * last.abs().max(1e-300)) && last.abs() > 1e-300;
+    let bottom_affine = (0..d).all(|j| h[(d, j)].abs() <= tolerance * last.abs().max(1e-300))
+        && last.abs() > 1e-300;
     let mut level = 0;
     let mut scale = None;
     let mut reflection = false;
@@ -86,9 +120,24 @@ pub fn classify_transform(h: &DMatrix<f64>, tolerance: f64) -> Result<TransformC
             }
         }
     }
-    let group = [TransformGroup::Projective, TransformGroup::Affine, TransformGroup::Similarity, TransformGroup::Euclidean][level];
-    let invariants = invariants_table[..=level].iter().flat_map(|l| l.iter().copied()).collect();
-    Ok(TransformClass { group, dimension: d, dof: dofs[level], scale, reflection, invariants })
+    let group = [
+        TransformGroup::Projective,
+        TransformGroup::Affine,
+        TransformGroup::Similarity,
+        TransformGroup::Euclidean,
+    ][level];
+    let invariants = invariants_table[..=level]
+        .iter()
+        .flat_map(|l| l.iter().copied())
+        .collect();
+    Ok(TransformClass {
+        group,
+        dimension: d,
+        dof: dofs[level],
+        scale,
+        reflection,
+        invariants,
+    })
 }
 
 #[cfg(test)]
@@ -102,18 +151,35 @@ mod tests {
     #[test]
     fn plane_hierarchy_with_the_lecture_dof_counts() {
         let (c, s) = (0.6f64, 0.8f64);
-        let euclid = classify_transform(&m3([[c, -s, 1.], [s, c, 2.], [0., 0., 1.]]), 1e-9).unwrap();
+        let euclid =
+            classify_transform(&m3([[c, -s, 1.], [s, c, 2.], [0., 0., 1.]]), 1e-9).unwrap();
         assert_eq!((euclid.group, euclid.dof), (TransformGroup::Euclidean, 3));
-        assert!(euclid.invariants.contains(&"length") && euclid.invariants.contains(&"collinearity"));
-        let sim = classify_transform(&m3([[2. * c, -2. * s, 1.], [2. * s, 2. * c, 2.], [0., 0., 1.]]), 1e-9).unwrap();
-        assert_eq!((sim.group, sim.dof, sim.scale.map(|x| (x * 1e9).round() / 1e9)), (TransformGroup::Similarity, 4, Some(2.0)));
+        assert!(
+            euclid.invariants.contains(&"length") && euclid.invariants.contains(&"collinearity")
+        );
+        let sim = classify_transform(
+            &m3([[2. * c, -2. * s, 1.], [2. * s, 2. * c, 2.], [0., 0., 1.]]),
+            1e-9,
+        )
+        .unwrap();
+        assert_eq!(
+            (
+                sim.group,
+                sim.dof,
+                sim.scale.map(|x| (x * 1e9).round() / 1e9)
+            ),
+            (TransformGroup::Similarity, 4, Some(2.0))
+        );
         assert!(!sim.invariants.contains(&"length"));
-        let aff = classify_transform(&m3([[1., 0.5, 0.], [0., 1., 0.], [0., 0., 1.]]), 1e-9).unwrap();
+        let aff =
+            classify_transform(&m3([[1., 0.5, 0.], [0., 1., 0.], [0., 0., 1.]]), 1e-9).unwrap();
         assert_eq!((aff.group, aff.dof), (TransformGroup::Affine, 6));
-        let proj = classify_transform(&m3([[1., 0., 0.], [0., 1., 0.], [0.1, 0., 1.]]), 1e-9).unwrap();
+        let proj =
+            classify_transform(&m3([[1., 0., 0.], [0., 1., 0.], [0.1, 0., 1.]]), 1e-9).unwrap();
         assert_eq!((proj.group, proj.dof), (TransformGroup::Projective, 8));
         // projective matrices are defined up to scale: 3 * Euclidean is still Euclidean
-        let scaled = classify_transform(&(m3([[c, -s, 1.], [s, c, 2.], [0., 0., 1.]]) * 3.0), 1e-9).unwrap();
+        let scaled =
+            classify_transform(&(m3([[c, -s, 1.], [s, c, 2.], [0., 0., 1.]]) * 3.0), 1e-9).unwrap();
         assert_eq!(scaled.group, TransformGroup::Euclidean);
     }
 
@@ -123,7 +189,10 @@ mod tests {
         assert_eq!(classify_transform(&h, 1e-9).unwrap().dof, 6);
         h[(0, 0)] = -1.0;
         let refl = classify_transform(&h, 1e-9).unwrap();
-        assert_eq!((refl.group, refl.reflection), (TransformGroup::Similarity, true));
+        assert_eq!(
+            (refl.group, refl.reflection),
+            (TransformGroup::Similarity, true)
+        );
         h[(0, 0)] = 2.0;
         assert_eq!(classify_transform(&h, 1e-9).unwrap().dof, 12);
         h[(3, 1)] = 0.3;

@@ -2,11 +2,16 @@
 
 use crate::error::{Error, Result};
 use crate::orientation::{check_rotation, rot_x, rot_y, rot_z, ROTATION_TOLERANCE};
-use nalgebra::{Isometry3, Matrix3, Matrix4, Point3, Rotation3, Translation3, UnitQuaternion, Vector3, Vector4};
+use nalgebra::{
+    Isometry3, Matrix3, Matrix4, Point3, Rotation3, Translation3, UnitQuaternion, Vector3, Vector4,
+};
 
 /// `[[R, p], [0, 0, 0, 1]]` as an isometry.
 pub fn transform_from_parts(r: &Rotation3<f64>, p: &Vector3<f64>) -> Isometry3<f64> {
-    Isometry3::from_parts(Translation3::from(*p), UnitQuaternion::from_rotation_matrix(r))
+    Isometry3::from_parts(
+        Translation3::from(*p),
+        UnitQuaternion::from_rotation_matrix(r),
+    )
 }
 
 /// The lecture's `Trans(u, v, w)`: a pure translation.
@@ -33,27 +38,42 @@ pub fn rot_z4(theta: f64) -> Matrix4<f64> {
 /// [`ROTATION_TOLERANCE`]. The error names `arg` and says which part fails.
 pub fn check_rigid(arg: &str, m: &Matrix4<f64>) -> Result<Matrix4<f64>> {
     if let Some(i) = m.iter().position(|v| !v.is_finite()) {
-        return Err(Error::new(arg, format!("element {i} (column-major) is {} (every number must be finite)", m[i])));
+        return Err(Error::new(
+            arg,
+            format!(
+                "element {i} (column-major) is {} (every number must be finite)",
+                m[i]
+            ),
+        ));
     }
     let bottom = m.fixed_view::<1, 4>(3, 0);
-    let dev = (bottom - nalgebra::RowVector4::new(0.0, 0.0, 0.0, 1.0)).abs().max();
+    let dev = (bottom - nalgebra::RowVector4::new(0.0, 0.0, 0.0, 1.0))
+        .abs()
+        .max();
     if dev > ROTATION_TOLERANCE {
         return Err(Error::new(
             arg,
             format!(
                 "not a rigid transform: bottom row is [{}, {}, {}, {}], want [0, 0, 0, 1]",
-                m[(3, 0)], m[(3, 1)], m[(3, 2)], m[(3, 3)]
+                m[(3, 0)],
+                m[(3, 1)],
+                m[(3, 2)],
+                m[(3, 3)]
             ),
         ));
     }
     let r: Matrix3<f64> = m.fixed_view::<3, 3>(0, 0).into_owned();
-    check_rotation(arg, &r).map_err(|e| Error::new(arg, format!("rotation block: {}", e.message)))?;
+    check_rotation(arg, &r)
+        .map_err(|e| Error::new(arg, format!("rotation block: {}", e.message)))?;
     Ok(*m)
 }
 
 /// Rotation block and translation of a 4x4 (no checks).
 pub fn split(m: &Matrix4<f64>) -> (Matrix3<f64>, Vector3<f64>) {
-    (m.fixed_view::<3, 3>(0, 0).into_owned(), m.fixed_view::<3, 1>(0, 3).into_owned())
+    (
+        m.fixed_view::<3, 3>(0, 0).into_owned(),
+        m.fixed_view::<3, 1>(0, 3).into_owned(),
+    )
 }
 
 /// The inverse of a rigid transform by parts: `[[R^T, -R^T p], [0, 1]]` (ERRATA 4), exact for
@@ -76,11 +96,17 @@ pub fn compose(chain: &[Matrix4<f64>]) -> Matrix4<f64> {
 /// divided out. `rho = 0` is a point at infinity (a direction) and is refused.
 pub fn transform_homogeneous_point(m: &Matrix4<f64>, p: &Vector4<f64>) -> Result<Vector3<f64>> {
     if p[3].abs() < 1e-300 {
-        return Err(Error::new("p", "scale rho is 0: a point at infinity (use transform_vector for directions)"));
+        return Err(Error::new(
+            "p",
+            "scale rho is 0: a point at infinity (use transform_vector for directions)",
+        ));
     }
     let q = m * p;
     if q[3].abs() < 1e-300 {
-        return Err(Error::new("p", "maps to a point at infinity (the transform is projective)"));
+        return Err(Error::new(
+            "p",
+            "maps to a point at infinity (the transform is projective)",
+        ));
     }
     Ok(Vector3::new(q[0] / q[3], q[1] / q[3], q[2] / q[3]))
 }
@@ -116,7 +142,9 @@ mod tests {
     fn lecture_tutorial_problem() {
         // {B} at [0 3 1] in {A}, rotated 90 degrees about x (the solution's matrix).
         let t = trans(0.0, 3.0, 1.0) * rot_x4(FRAC_PI_2);
-        let want = Matrix4::new(1., 0., 0., 0., 0., 0., -1., 3., 0., 1., 0., 1., 0., 0., 0., 1.);
+        let want = Matrix4::new(
+            1., 0., 0., 0., 0., 0., -1., 3., 0., 1., 0., 1., 0., 0., 0., 1.,
+        );
         assert!((t - want).abs().max() < 1e-15);
         let a_p = transform_point(&t, &Vector3::new(0.0, 1.0, 1.0));
         assert!((a_p - Vector3::new(0.0, 2.0, 2.0)).norm() < 1e-15);
@@ -153,10 +181,16 @@ mod tests {
         let mut m = rot_x4(0.3);
         assert!(check_rigid("T", &m).is_ok());
         m[(3, 0)] = 0.5;
-        assert!(check_rigid("T", &m).unwrap_err().message.contains("bottom row"));
+        assert!(check_rigid("T", &m)
+            .unwrap_err()
+            .message
+            .contains("bottom row"));
         let mut s = rot_x4(0.3);
         s[(0, 0)] = 2.0;
-        assert!(check_rigid("T", &s).unwrap_err().message.contains("rotation block"));
+        assert!(check_rigid("T", &s)
+            .unwrap_err()
+            .message
+            .contains("rotation block"));
         assert!(transform_homogeneous_point(&s, &Vector4::new(1., 1., 1., 0.)).is_err());
     }
 }

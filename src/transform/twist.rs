@@ -20,7 +20,10 @@ fn left_jacobian(w: &Vector3<f64>) -> Matrix3<f64> {
     let k = skew(w);
     let t2 = t * t;
     let (b, c) = if t < SMALL_ANGLE {
-        (0.5 - t2 / 24.0 + t2 * t2 / 720.0, 1.0 / 6.0 - t2 / 120.0 + t2 * t2 / 5040.0)
+        (
+            0.5 - t2 / 24.0 + t2 * t2 / 720.0,
+            1.0 / 6.0 - t2 / 120.0 + t2 * t2 / 5040.0,
+        )
     } else {
         // 1 - cos t written as 2 sin^2(t/2): no cancellation
         (2.0 * (0.5 * t).sin().powi(2) / t2, (t - t.sin()) / (t2 * t))
@@ -82,9 +85,18 @@ pub fn screw_from_transform(m: &Matrix4<f64>) -> Result<Screw> {
     if angle < 1e-12 {
         let d = p.norm();
         if d < 1e-12 {
-            return Err(Error::new("T", "the identity displacement has no screw axis"));
+            return Err(Error::new(
+                "T",
+                "the identity displacement has no screw axis",
+            ));
         }
-        return Ok(Screw { axis: p / d, point: Vector3::zeros(), angle: 0.0, translation: d, pitch: f64::INFINITY });
+        return Ok(Screw {
+            axis: p / d,
+            point: Vector3::zeros(),
+            angle: 0.0,
+            translation: d,
+            pitch: f64::INFINITY,
+        });
     }
     let axis = w / angle;
     let translation = axis.dot(&p);
@@ -92,7 +104,13 @@ pub fn screw_from_transform(m: &Matrix4<f64>) -> Result<Screw> {
     // Solve (I - R) q = p_perp with q perpendicular to the axis:
     // q = (p_perp + cot(angle / 2) axis x p_perp) / 2.
     let point = (p_perp + axis.cross(&p_perp) / (angle / 2.0).tan()) * 0.5;
-    Ok(Screw { axis, point, angle, translation, pitch: translation / angle })
+    Ok(Screw {
+        axis,
+        point,
+        angle,
+        translation,
+        pitch: translation / angle,
+    })
 }
 
 #[cfg(test)]
@@ -109,8 +127,10 @@ mod tests {
     fn exp_matches_the_matrix_series() {
         let x = tw([0.3, -0.2, 0.5], [0.4, 0.1, -0.7]);
         let mut xi = Matrix4::zeros();
-        xi.fixed_view_mut::<3, 3>(0, 0).copy_from(&skew(&Vector3::new(x[3], x[4], x[5])));
-        xi.fixed_view_mut::<3, 1>(0, 3).copy_from(&Vector3::new(x[0], x[1], x[2]));
+        xi.fixed_view_mut::<3, 3>(0, 0)
+            .copy_from(&skew(&Vector3::new(x[3], x[4], x[5])));
+        xi.fixed_view_mut::<3, 1>(0, 3)
+            .copy_from(&Vector3::new(x[0], x[1], x[2]));
         let (mut term, mut sum) = (Matrix4::identity(), Matrix4::identity());
         for n in 1..30 {
             term = term * xi / n as f64;
@@ -121,7 +141,13 @@ mod tests {
 
     #[test]
     fn log_inverts_exp_near_zero_and_near_pi() {
-        for (w, scale) in [([0.0, 0.0, 0.0], 1.0), ([1e-9, 0.0, 0.0], 1.0), ([0.3, 0.2, -0.1], 1.0), ([0.0, 0.0, PI - 1e-9], 1.0), ([1.0, 1.0, 1.0], 1.5)] {
+        for (w, scale) in [
+            ([0.0, 0.0, 0.0], 1.0),
+            ([1e-9, 0.0, 0.0], 1.0),
+            ([0.3, 0.2, -0.1], 1.0),
+            ([0.0, 0.0, PI - 1e-9], 1.0),
+            ([1.0, 1.0, 1.0], 1.5),
+        ] {
             let x = tw([0.1, 0.5, -0.3], [w[0] * scale, w[1] * scale, w[2] * scale]);
             let t = exp_se3(&x);
             let back = exp_se3(&log_se3(&t));

@@ -23,7 +23,10 @@ fn sample_units(joints: usize) -> usize {
 /// [`MAX_WORKSPACE_JOINT_VALUES`] joint values (`count x joints`); the error names `count`.
 pub fn check_sample_count(count: usize, joints: usize) -> Result<()> {
     if count > MAX_WORKSPACE_SAMPLES {
-        return Err(Error::new("count", format!("is {count} samples; at most {MAX_WORKSPACE_SAMPLES}")));
+        return Err(Error::new(
+            "count",
+            format!("is {count} samples; at most {MAX_WORKSPACE_SAMPLES}"),
+        ));
     }
     // in u64: on wasm32 the usize product of two plausible counts can overflow
     let values = (count as u64).saturating_mul(joints as u64);
@@ -39,7 +42,10 @@ pub fn check_sample_count(count: usize, joints: usize) -> Result<()> {
 /// Refuses a grid resolution outside `2..=`[`MAX_GRID_RESOLUTION`] (the error names `resolution`).
 pub fn check_resolution(resolution: usize) -> Result<()> {
     if !(2..=MAX_GRID_RESOLUTION).contains(&resolution) {
-        return Err(Error::new("resolution", format!("{resolution} must be between 2 and {MAX_GRID_RESOLUTION}")));
+        return Err(Error::new(
+            "resolution",
+            format!("{resolution} must be between 2 and {MAX_GRID_RESOLUTION}"),
+        ));
     }
     Ok(())
 }
@@ -110,10 +116,16 @@ pub fn sampling_limits(robot: &Robot) -> Result<Vec<[f64; 2]>> {
         .enumerate()
         .map(|(i, l)| match (l.qlim, l.joint) {
             // a span that overflows would make the samples infinite or NaN
-            (Some([lo, hi]), _) if !(hi - lo).is_finite() => Err(Error::new(format!("links[{i}].qlim"), format!("[{lo}, {hi}] is too wide to sample"))),
+            (Some([lo, hi]), _) if !(hi - lo).is_finite() => Err(Error::new(
+                format!("links[{i}].qlim"),
+                format!("[{lo}, {hi}] is too wide to sample"),
+            )),
             (Some(q), _) => Ok(q),
             (None, Joint::Revolute) => Ok([-PI, PI]),
-            (None, Joint::Prismatic) => Err(Error::new(format!("links[{i}].qlim"), "a prismatic joint needs limits to sample its workspace")),
+            (None, Joint::Prismatic) => Err(Error::new(
+                format!("links[{i}].qlim"),
+                "a prismatic joint needs limits to sample its workspace",
+            )),
         })
         .collect()
 }
@@ -122,14 +134,28 @@ pub fn sampling_limits(robot: &Robot) -> Result<Vec<[f64; 2]>> {
 fn translational_singular_values(robot: &Robot, q: &[f64]) -> Result<Vec<f64>> {
     let j = robot.jacob0(q)?;
     let jv: DMatrix<f64> = j.rows(0, 3).into_owned();
-    Ok(jv.svd(false, false).singular_values.iter().copied().collect())
+    Ok(jv
+        .svd(false, false)
+        .singular_values
+        .iter()
+        .copied()
+        .collect())
 }
 
 /// The product of the `k` largest of `sv` (picked by selection: there are at most three).
 fn top_product(mut sv: Vec<f64>, k: usize) -> f64 {
     let mut p = 1.0;
     for _ in 0..k.min(sv.len()) {
-        let (i, &m) = sv.iter().enumerate().fold((0, &f64::NEG_INFINITY), |best, (i, s)| if *s > *best.1 { (i, s) } else { best });
+        let (i, &m) = sv
+            .iter()
+            .enumerate()
+            .fold((0, &f64::NEG_INFINITY), |best, (i, s)| {
+                if *s > *best.1 {
+                    (i, s)
+                } else {
+                    best
+                }
+            });
         p *= m;
         sv.swap_remove(i);
     }
@@ -160,16 +186,31 @@ pub fn sample_workspace(robot: &Robot, count: usize, seed: u64) -> Result<Worksp
 /// assert!(s.complete && s.points.len() == 100);
 /// # }
 /// ```
-pub fn sample_workspace_within(robot: &Robot, count: usize, seed: u64, budget: TimeBudget) -> Result<WorkspaceSamples> {
+pub fn sample_workspace_within(
+    robot: &Robot,
+    count: usize,
+    seed: u64,
+    budget: TimeBudget,
+) -> Result<WorkspaceSamples> {
     sample(robot, count, seed, Deadline::start(Some(budget)))
 }
 
-fn sample(robot: &Robot, count: usize, seed: u64, mut deadline: Deadline) -> Result<WorkspaceSamples> {
+fn sample(
+    robot: &Robot,
+    count: usize,
+    seed: u64,
+    mut deadline: Deadline,
+) -> Result<WorkspaceSamples> {
     let n = robot.dof();
     check_sample_count(count, n)?;
     let limits = sampling_limits(robot)?;
     let mut rng = Rng::new(seed);
-    let draw = |rng: &mut Rng| limits.iter().map(|&[lo, hi]| rng.uniform(lo, hi)).collect::<Vec<f64>>();
+    let draw = |rng: &mut Rng| {
+        limits
+            .iter()
+            .map(|&[lo, hi]| rng.uniform(lo, hi))
+            .collect::<Vec<f64>>()
+    };
     let measure = if n >= 6 {
         Measure::Full
     } else {
@@ -178,11 +219,20 @@ fn sample(robot: &Robot, count: usize, seed: u64, mut deadline: Deadline) -> Res
         let mut probe = Rng::new(seed ^ 0xA5A5_A5A5);
         let mut rank = 0;
         for _ in 0..8 {
-            rank = rank.max(rank_of(&translational_singular_values(robot, &draw(&mut probe))?));
+            rank = rank.max(rank_of(&translational_singular_values(
+                robot,
+                &draw(&mut probe),
+            )?));
         }
         Measure::Translational { rank }
     };
-    let mut out = WorkspaceSamples { points: Vec::with_capacity(count), manipulability: Vec::with_capacity(count), measure, q: Vec::with_capacity(count * n), complete: true };
+    let mut out = WorkspaceSamples {
+        points: Vec::with_capacity(count),
+        manipulability: Vec::with_capacity(count),
+        measure,
+        q: Vec::with_capacity(count * n),
+        complete: true,
+    };
     for _ in 0..count {
         if deadline.expired() {
             out.complete = false;
@@ -190,10 +240,13 @@ fn sample(robot: &Robot, count: usize, seed: u64, mut deadline: Deadline) -> Res
         }
         let q = draw(&mut rng);
         let t = robot.fkine(&q)?;
-        out.points.push(Vector3::new(t[(0, 3)], t[(1, 3)], t[(2, 3)]));
+        out.points
+            .push(Vector3::new(t[(0, 3)], t[(1, 3)], t[(2, 3)]));
         out.manipulability.push(match measure {
             Measure::Full => robot.manipulability(&q)?,
-            Measure::Translational { rank } => top_product(translational_singular_values(robot, &q)?, rank),
+            Measure::Translational { rank } => {
+                top_product(translational_singular_values(robot, &q)?, rank)
+            }
         });
         out.q.extend_from_slice(&q);
         deadline.charge(sample_units(n));
@@ -226,16 +279,33 @@ pub struct Grid2 {
 impl Grid2 {
     /// An empty grid over `[xmin, xmax] x [ymin, ymax]` with about `resolution` cells along the
     /// longer side.
-    pub fn covering(xmin: f64, xmax: f64, ymin: f64, ymax: f64, resolution: usize) -> Result<Grid2> {
+    pub fn covering(
+        xmin: f64,
+        xmax: f64,
+        ymin: f64,
+        ymax: f64,
+        resolution: usize,
+    ) -> Result<Grid2> {
         check_resolution(resolution)?;
         if ![xmin, xmax, ymin, ymax].iter().all(|v| v.is_finite()) || xmax < xmin || ymax < ymin {
-            return Err(Error::new("bounds", format!("[{xmin}, {xmax}] x [{ymin}, {ymax}] is not a finite box")));
+            return Err(Error::new(
+                "bounds",
+                format!("[{xmin}, {xmax}] x [{ymin}, {ymax}] is not a finite box"),
+            ));
         }
         let span = (xmax - xmin).max(ymax - ymin).max(1e-12);
         let cell = span / resolution as f64;
         let nx = (((xmax - xmin) / cell).ceil() as usize).clamp(1, resolution + 1);
         let ny = (((ymax - ymin) / cell).ceil() as usize).clamp(1, resolution + 1);
-        Ok(Grid2 { xmin, ymin, cell, nx, ny, cells: vec![0; nx * ny], complete: true })
+        Ok(Grid2 {
+            xmin,
+            ymin,
+            cell,
+            nx,
+            ny,
+            cells: vec![0; nx * ny],
+            complete: true,
+        })
     }
 
     /// The cell holding `(x, y)`, if on the grid.
@@ -250,7 +320,10 @@ impl Grid2 {
 
     /// The centre of cell `(ix, iy)`.
     pub fn centre(&self, ix: usize, iy: usize) -> (f64, f64) {
-        (self.xmin + (ix as f64 + 0.5) * self.cell, self.ymin + (iy as f64 + 0.5) * self.cell)
+        (
+            self.xmin + (ix as f64 + 0.5) * self.cell,
+            self.ymin + (iy as f64 + 0.5) * self.cell,
+        )
     }
 
     /// Marks reached cells on the boundary with 2 (see the type docs).
@@ -277,7 +350,15 @@ impl Grid2 {
             return;
         }
         let (ix, iy) = (i % nx, i / nx);
-        if ix == 0 || iy == 0 || ix + 1 == nx || iy + 1 == ny || c[i - 1] == 0 || c[i + 1] == 0 || c[i - nx] == 0 || c[i + nx] == 0 {
+        if ix == 0
+            || iy == 0
+            || ix + 1 == nx
+            || iy + 1 == ny
+            || c[i - 1] == 0
+            || c[i + 1] == 0
+            || c[i - nx] == 0
+            || c[i + nx] == 0
+        {
             c[i] = 2;
         }
     }
@@ -291,23 +372,49 @@ impl Grid2 {
 /// The workspace of a planar arm (every tool position at the same height) as a filled region:
 /// `count` random samples within the limits marked on a grid of about `resolution` cells across.
 /// A region sampled too sparsely has holes; ask for several samples per cell.
-pub fn planar_workspace(robot: &Robot, count: usize, seed: u64, resolution: usize) -> Result<Grid2> {
+pub fn planar_workspace(
+    robot: &Robot,
+    count: usize,
+    seed: u64,
+    resolution: usize,
+) -> Result<Grid2> {
     planar(robot, count, seed, resolution, Deadline::start(None))
 }
 
 /// [`planar_workspace`] that stops sampling when `budget` runs out: the grid then holds the
 /// samples drawn so far and has `complete: false`.
-pub fn planar_workspace_within(robot: &Robot, count: usize, seed: u64, resolution: usize, budget: TimeBudget) -> Result<Grid2> {
-    planar(robot, count, seed, resolution, Deadline::start(Some(budget)))
+pub fn planar_workspace_within(
+    robot: &Robot,
+    count: usize,
+    seed: u64,
+    resolution: usize,
+    budget: TimeBudget,
+) -> Result<Grid2> {
+    planar(
+        robot,
+        count,
+        seed,
+        resolution,
+        Deadline::start(Some(budget)),
+    )
 }
 
-fn planar(robot: &Robot, count: usize, seed: u64, resolution: usize, deadline: Deadline) -> Result<Grid2> {
+fn planar(
+    robot: &Robot,
+    count: usize,
+    seed: u64,
+    resolution: usize,
+    deadline: Deadline,
+) -> Result<Grid2> {
     // refused before the sampling, which may take a while
     check_resolution(resolution)?;
     let s = sample(robot, count, seed, deadline)?;
     if s.points.is_empty() {
         if !s.complete {
-            return Err(Error::new("timeBudgetMs", "ran out before the first sample"));
+            return Err(Error::new(
+                "timeBudgetMs",
+                "ran out before the first sample",
+            ));
         }
         return Err(Error::new("count", "at least one sample is needed"));
     }
@@ -356,7 +463,10 @@ mod tests {
             assert!((s.manipulability[k] - r.manipulability(q).unwrap()).abs() < 1e-15);
         }
         // reproducible
-        assert_eq!(sample_workspace(&r, 20, 7).unwrap().points, s.points[..20].to_vec());
+        assert_eq!(
+            sample_workspace(&r, 20, 7).unwrap().points,
+            s.points[..20].to_vec()
+        );
     }
 
     #[test]
@@ -374,10 +484,25 @@ mod tests {
         assert!((area - 4.0 * PI).abs() < 0.06 * 4.0 * PI, "area {area}");
         assert!(g.cells.contains(&2));
         // a Puma is not planar
-        assert_eq!(planar_workspace(&preset("puma560").unwrap(), 100, 1, 20).unwrap_err().arg, "robot");
+        assert_eq!(
+            planar_workspace(&preset("puma560").unwrap(), 100, 1, 20)
+                .unwrap_err()
+                .arg,
+            "robot"
+        );
         assert!(sample_workspace(&r, MAX_WORKSPACE_SAMPLES + 1, 1).is_err());
-        let wide = Robot::new("w", crate::chain::Convention::Standard, vec![crate::chain::Link::revolute(1.0, 0.0, 0.0, 0.0).with_qlim(-1e308, 1e308)], nalgebra::Matrix4::identity(), nalgebra::Matrix4::identity()).unwrap();
-        assert_eq!(sample_workspace(&wide, 10, 1).unwrap_err().arg, "links[0].qlim");
+        let wide = Robot::new(
+            "w",
+            crate::chain::Convention::Standard,
+            vec![crate::chain::Link::revolute(1.0, 0.0, 0.0, 0.0).with_qlim(-1e308, 1e308)],
+            nalgebra::Matrix4::identity(),
+            nalgebra::Matrix4::identity(),
+        )
+        .unwrap();
+        assert_eq!(
+            sample_workspace(&wide, 10, 1).unwrap_err().arg,
+            "links[0].qlim"
+        );
     }
 
     #[cfg(not(target_arch = "wasm32"))]
@@ -397,12 +522,26 @@ mod tests {
         assert!(ms < 55.0, "{ms:.1} ms");
         assert!(!s.complete && !s.points.is_empty() && s.points.len() < MAX_WORKSPACE_SAMPLES);
         assert_eq!(s.q.len(), 6 * s.points.len());
-        assert_eq!(sample_workspace(&r, 20, 7).unwrap().points, s.points[..20].to_vec());
+        assert_eq!(
+            sample_workspace(&r, 20, 7).unwrap().points,
+            s.points[..20].to_vec()
+        );
         let start = Instant::now();
-        let g = planar_workspace_within(&preset("planar2").unwrap(), MAX_WORKSPACE_SAMPLES, 3, 100, five_ms()).unwrap();
+        let g = planar_workspace_within(
+            &preset("planar2").unwrap(),
+            MAX_WORKSPACE_SAMPLES,
+            3,
+            100,
+            five_ms(),
+        )
+        .unwrap();
         let ms = start.elapsed().as_secs_f64() * 1e3;
         assert!(ms < 55.0 && !g.complete, "{ms:.1} ms");
-        assert!(planar_workspace(&preset("planar2").unwrap(), 100, 3, 20).unwrap().complete);
+        assert!(
+            planar_workspace(&preset("planar2").unwrap(), 100, 3, 20)
+                .unwrap()
+                .complete
+        );
     }
 
     #[test]
@@ -410,16 +549,48 @@ mod tests {
         let r = preset("puma560").unwrap();
         let e = sample_workspace(&r, MAX_WORKSPACE_SAMPLES + 1, 1).unwrap_err();
         assert_eq!(e.arg, "count");
-        assert!(e.message.contains(&format!("at most {MAX_WORKSPACE_SAMPLES}")), "{e}");
-        assert_eq!(sample_workspace(&r, usize::MAX, 1).unwrap_err().arg, "count");
+        assert!(
+            e.message
+                .contains(&format!("at most {MAX_WORKSPACE_SAMPLES}")),
+            "{e}"
+        );
+        assert_eq!(
+            sample_workspace(&r, usize::MAX, 1).unwrap_err().arg,
+            "count"
+        );
         // 1000 joints x 200 000 samples would be 1.6 GB of q: refused by the joint-value limit
-        let big = Robot::new("big", crate::chain::Convention::Standard, vec![crate::chain::Link::revolute(0.001, 0.0, 0.0, 0.0); 1000], nalgebra::Matrix4::identity(), nalgebra::Matrix4::identity()).unwrap();
+        let big = Robot::new(
+            "big",
+            crate::chain::Convention::Standard,
+            vec![crate::chain::Link::revolute(0.001, 0.0, 0.0, 0.0); 1000],
+            nalgebra::Matrix4::identity(),
+            nalgebra::Matrix4::identity(),
+        )
+        .unwrap();
         let e = sample_workspace(&big, MAX_WORKSPACE_SAMPLES, 1).unwrap_err();
         assert_eq!(e.arg, "count");
-        assert!(e.message.contains("at most 2000 samples of this robot"), "{e}");
+        assert!(
+            e.message.contains("at most 2000 samples of this robot"),
+            "{e}"
+        );
         assert_eq!(sample_workspace(&big, 2000, 1).unwrap().points.len(), 2000);
         // the resolution is checked before the (long) sampling
-        assert_eq!(planar_workspace(&preset("planar2").unwrap(), MAX_WORKSPACE_SAMPLES, 1, MAX_GRID_RESOLUTION + 1).unwrap_err().arg, "resolution");
-        assert_eq!(planar_workspace(&preset("planar2").unwrap(), 10, 1, usize::MAX).unwrap_err().arg, "resolution");
+        assert_eq!(
+            planar_workspace(
+                &preset("planar2").unwrap(),
+                MAX_WORKSPACE_SAMPLES,
+                1,
+                MAX_GRID_RESOLUTION + 1
+            )
+            .unwrap_err()
+            .arg,
+            "resolution"
+        );
+        assert_eq!(
+            planar_workspace(&preset("planar2").unwrap(), 10, 1, usize::MAX)
+                .unwrap_err()
+                .arg,
+            "resolution"
+        );
     }
 }
