@@ -12,6 +12,12 @@ if ! rustup target list --installed | grep -qx wasm32-unknown-unknown; then
   say "adding the wasm32-unknown-unknown target"; rustup target add wasm32-unknown-unknown
 fi
 
+for component in clippy rustfmt; do
+  if ! rustup component list --installed | grep -q "^$component"; then
+    say "adding the $component component"; rustup component add "$component"
+  fi
+done
+
 if ! command -v wasm-pack >/dev/null; then
   say "installing wasm-pack (about 2.5 minutes)"; cargo install wasm-pack --locked
 fi

@@ -11,8 +11,14 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 step() { printf '\n\033[1m== %s\033[0m\n' "$*"; }
 
+step "style: cargo fmt --check, cargo clippy -D warnings (both feature sets)"
+cargo fmt --check
+cargo clippy --quiet --all-targets -- -D warnings
+cargo clippy --quiet --all-targets --no-default-features -- -D warnings
+
 step "native: cargo test"
-cargo test --quiet            # unit, integration and doc tests
+cargo test --quiet            # unit, integration and doc tests (default features: with extras)
+cargo test --quiet --no-default-features --lib --tests  # the lean build's feature set
 cargo bench --no-run --quiet  # the benchmarks compile (they are run by hand: see README)
 
 step "wasm: wasm-pack test --node"

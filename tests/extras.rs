@@ -217,6 +217,7 @@ fn delta_fk_of_ik_is_the_identity_over_the_workspace() {
             continue;
         };
         // independent check 1: every forearm has its length (the loop-closure equations)
+        #[allow(clippy::needless_range_loop)] // i is the arm: its angle, attachment and length
         for i in 0..3 {
             let attach = nalgebra::Rotation3::from_axis_angle(
                 &Vector3::z_axis(),
@@ -260,6 +261,7 @@ fn five_bar_fk_of_ik_is_the_identity_over_its_workspace() {
             let p = Vector2::new(x, y);
             let th = f.ikine(&p).unwrap().angles.unwrap();
             // the loop closes: |P - E_i| = b_i
+            #[allow(clippy::needless_range_loop)] // i is the arm: its angle, elbow and length
             for i in 0..2 {
                 assert!(((p - f.elbow(i, th[i])).norm() - f.params.distal[i]).abs() < 1e-10);
             }

@@ -540,7 +540,7 @@ fn fewer_than_six_joints_with_a_full_pose_target_fail_unless_masked() {
     let r = preset("planar3").unwrap();
     let mut t = r.fkine(&[0.3, 0.5, -0.4]).unwrap();
     // tilt the target out of the arm's plane
-    t = t * armature::transform::rot_x4(0.3);
+    t *= armature::transform::rot_x4(0.3);
     let rep = r
         .ikine(
             &t,

@@ -179,8 +179,8 @@ impl Delta {
     pub fn arm_angles(&self, i: usize, p: &Vector3<f64>) -> Vec<f64> {
         let (a, b, k) = self.arm_equation(i, p);
         let rho = a.hypot(b);
-        // negated so that a NaN from overflowing input also counts as out of reach
-        if rho == 0.0 || !(k.abs() <= rho * (1.0 + 1e-12)) {
+        // a NaN from overflowing input also counts as out of reach
+        if rho == 0.0 || rho.is_nan() || k.is_nan() || k.abs() > rho * (1.0 + 1e-12) {
             return Vec::new();
         }
         // a cos + b sin = rho cos(theta - gamma)

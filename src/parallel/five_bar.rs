@@ -189,6 +189,8 @@ impl FiveBar {
         let pr = &self.params;
         // per arm: [elbow left of A_i -> P, elbow right of it], as motor angles
         let mut arms: [Vec<(i8, f64)>; 2] = [Vec::new(), Vec::new()];
+        // i indexes the arm's motor, lengths and solutions together
+        #[allow(clippy::needless_range_loop)]
         for i in 0..2 {
             let a = self.motor(i);
             let elbows = circle_intersections(&a, pr.proximal[i], p, pr.distal[i]);
