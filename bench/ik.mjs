@@ -52,10 +52,9 @@ for (const name of ['puma560', 'puma560_modified', 'ur5', 'irb140', 'stanford'])
   let n = 0;
   for (const T of targets) n += r.ikineAll(T).length; // warm up, and the mean count
   const us = fastestBatch((T) => r.ikineAll(T), targets);
-  const out = new Float64Array(8 * r.dof);
-  const empty = new Float64Array(0);
+  const out16 = new Float64Array(16 * r.dof);
   const typed = targets.map((T) => new Float64Array(T));
-  const into = fastestBatch((T) => r.ikineAllInto(T, empty, out), typed);
+  const into = fastestBatch((T) => r.ikineAllInto(T, undefined, out16), typed);
   console.log(`  ${name.padEnd(16)} ikineAll ${both(us)}   ikineAllInto ${both(into)}   mean solutions ${(n / targets.length).toFixed(2)}`);
 }
 

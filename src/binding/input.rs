@@ -457,9 +457,9 @@ pub fn float64_array(values: &[f64]) -> JsValue {
     copy_out(values.as_ptr(), values.len()).unwrap_or(JsValue::UNDEFINED)
 }
 
-/// A small buffer of joint values: on the stack up to 32 numbers, else on the heap.
+/// A small buffer of numbers (joint values, a Jacobian of up to 10 joints): on the stack up to 64 numbers, else on the heap.
 pub struct Scratch {
-    small: [f64; 32],
+    small: [f64; 64],
     large: Vec<f64>,
     len: usize,
 }
@@ -468,8 +468,8 @@ impl Scratch {
     /// `len` zeros.
     pub fn zeros(len: usize) -> Scratch {
         Scratch {
-            small: [0.0; 32],
-            large: if len > 32 { vec![0.0; len] } else { Vec::new() },
+            small: [0.0; 64],
+            large: if len > 64 { vec![0.0; len] } else { Vec::new() },
             len,
         }
     }
@@ -478,7 +478,7 @@ impl Scratch {
 impl std::ops::Deref for Scratch {
     type Target = [f64];
     fn deref(&self) -> &[f64] {
-        if self.len > 32 {
+        if self.len > 64 {
             &self.large
         } else {
             &self.small[..self.len]
@@ -488,7 +488,7 @@ impl std::ops::Deref for Scratch {
 
 impl std::ops::DerefMut for Scratch {
     fn deref_mut(&mut self) -> &mut [f64] {
-        if self.len > 32 {
+        if self.len > 64 {
             &mut self.large
         } else {
             &mut self.small[..self.len]
