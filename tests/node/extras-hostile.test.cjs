@@ -17,6 +17,7 @@
 const assert = require('assert');
 const path = require('path');
 const { PlainDH } = require('../../bench/dh_plain.cjs');
+const { hostileKit, detachedF64, withGetter, throwingProxy, revoked, valueOfThrows, cyclic } = require('./hostile-kit.cjs');
 
 if (!process.argv[2]) {
   console.error('usage: node tests/node/extras-hostile.test.cjs path/to/guarded/entry.cjs (the extras package with guardAllFreed applied)');
@@ -129,36 +130,7 @@ function stillWorks(what) {
   fresh.free();
 }
 
-let cases = 0;
-/** `fn` throws a plain Error whose message starts with `arg`, REPS times; then all still works. */
-function hostile(what, arg, fn) {
-  let last = null;
-  for (let i = 0; i < REPS; i++) {
-    let err = null;
-    try { fn(); } catch (e) { err = e; }
-    assert.ok(err, `${what}: no error (rep ${i})`);
-    assert.ok(err instanceof Error && !(err instanceof WebAssembly.RuntimeError), `${what}: ${err && err.constructor && err.constructor.name}: ${err && err.message}`);
-    assert.ok(err.message.startsWith(arg), `${what}: "${err.message}" does not name ${arg}`);
-    last = err.message;
-  }
-  stillWorks(what);
-  cases++;
-  if (process.env.VERBOSE) console.log(`  ${what}: ${last}`);
-}
-
-/** `fn` gives a correct answer REPS times (`check` returns true); then all still works. */
-function answers(what, fn, check) {
-  for (let i = 0; i < REPS; i++) assert.ok(check(fn()), `${what}: wrong answer (rep ${i})`);
-  stillWorks(what);
-  cases++;
-}
-
-function detachedF64(n) { const a = new Float64Array(n); structuredClone(a.buffer, { transfer: [a.buffer] }); return a; }
-function withGetter(values, index, get) { const a = values.slice(); Object.defineProperty(a, index, { get, enumerable: true }); return a; }
-const throwingProxy = (target) => new Proxy(target, { get() { throw new Error('boom from a get trap'); }, ownKeys() { throw new Error('boom from ownKeys'); }, getOwnPropertyDescriptor() { throw new Error('boom from a descriptor trap'); } });
-const revoked = (target) => { const p = Proxy.revocable(target, {}); p.revoke(); return p.proxy; };
-const valueOfThrows = { valueOf() { throw new Error('boom from valueOf'); }, toString() { throw new Error('boom from toString'); } };
-const cyclic = (o) => { const c = { ...o }; c.self = c; return c; };
+const { hostile, answers, tally, cases } = hostileKit({ reps: REPS, stillWorks });
 
 /** Hostile versions of an array of `n` numbers like `good`. */
 function hostileArrays(good) {
@@ -378,7 +350,7 @@ for (const [what, v] of [...badWhole, ['1', 1], ['1001', 1001]]) hostile(`${what
   }
   tree.setTransform('a', Twa);
   stillWorks('a getter that grows the wasm memory');
-  cases++;
+  tally();
 }
 {
   const long = new pkg.Robot({ convention: 'standard', links: Array.from({ length: 200 }, () => ({ a: 0.01 })) });
@@ -452,7 +424,7 @@ hostile('10^7 links (mechanismLoops)', 'links', () => pkg.mechanismLoops(1e7, 3)
   const all = new Float64Array(48);
   assert.strictEqual(tree.worldTransforms(all), all);
   assert.ok(maxdiff(all.subarray(32), mul4(Twa, Tab)) < 1e-12);
-  cases++;
+  tally();
 }
 
-console.log(`extras-hostile.test: ${cases} cases, each hostile input sent ${REPS} times; the same objects and the module kept answering correctly`);
+console.log(`extras-hostile.test: ${cases()} cases, each hostile input sent ${REPS} times; the same objects and the module kept answering correctly`);

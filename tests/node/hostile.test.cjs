@@ -12,6 +12,7 @@
 const assert = require('assert');
 const path = require('path');
 const { PlainDH } = require('../../bench/dh_plain.cjs');
+const { hostileKit, detachedF64, withGetter, throwingProxy, revoked, valueOfThrows } = require('./hostile-kit.cjs');
 
 const pkg = require(path.resolve(process.argv[2]));
 const { Robot } = pkg;
@@ -35,35 +36,7 @@ function stillWorks(what) {
   assert.ok(Math.abs(R[0] - Math.cos(0.1) * Math.cos(0.2)) < 1e-15, `${what}: module functions answer wrongly`);
 }
 
-let cases = 0;
-/** `fn` throws a plain Error whose message starts with `arg`, REPS times; then all still works. */
-function hostile(what, arg, fn) {
-  let last = null;
-  for (let i = 0; i < REPS; i++) {
-    let err = null;
-    try { fn(); } catch (e) { err = e; }
-    assert.ok(err, `${what}: no error (rep ${i})`);
-    assert.ok(err instanceof Error && !(err instanceof WebAssembly.RuntimeError), `${what}: ${err && err.constructor && err.constructor.name}: ${err && err.message}`);
-    assert.ok(err.message.startsWith(arg), `${what}: "${err.message}" does not name ${arg}`);
-    last = err.message;
-  }
-  stillWorks(what);
-  cases++;
-  if (process.env.VERBOSE) console.log(`  ${what}: ${last}`);
-}
-
-/** `fn` gives a correct answer REPS times (`check` returns true); then all still works. */
-function answers(what, fn, check) {
-  for (let i = 0; i < REPS; i++) assert.ok(check(fn()), `${what}: wrong answer (rep ${i})`);
-  stillWorks(what);
-  cases++;
-}
-
-function detachedF64(n) { const a = new Float64Array(n); structuredClone(a.buffer, { transfer: [a.buffer] }); return a; }
-function withGetter(values, index, get) { const a = values.slice(); Object.defineProperty(a, index, { get, enumerable: true }); return a; }
-const throwingProxy = (target) => new Proxy(target, { get() { throw new Error('boom from a get trap'); }, ownKeys() { throw new Error('boom from ownKeys'); }, getOwnPropertyDescriptor() { throw new Error('boom from a descriptor trap'); } });
-const revoked = () => { const p = Proxy.revocable([0, 0, 0, 0, 0, 0], {}); p.revoke(); return p.proxy; };
-const valueOfThrows = { valueOf() { throw new Error('boom from valueOf'); } };
+const { hostile, answers, cases } = hostileKit({ reps: REPS, stillWorks });
 const T0 = puma.fkine(qn);
 const T0rows = [0, 1, 2, 3].map((i) => [0, 1, 2, 3].map((j) => T0[4 * j + i]));
 
@@ -73,7 +46,7 @@ for (const [what, make] of [
   ['BigUint64Array as q', () => new BigUint64Array(6)],
   ['detached Float64Array as q', () => detachedF64(6)],
   ['Proxy whose get throws as q', () => throwingProxy([0, 0, 0, 0, 0, 0])],
-  ['revoked Proxy as q', revoked],
+  ['revoked Proxy as q', () => revoked([0, 0, 0, 0, 0, 0])],
   ['getter that throws in q', () => withGetter(qn, 2, () => { throw new Error('boom from a getter'); })],
   ['getter returning a Symbol in q', () => withGetter(qn, 1, () => Symbol('s'))],
   ['object whose valueOf throws in q', () => withGetter(qn, 4, () => valueOfThrows)],
@@ -204,7 +177,6 @@ hostile('fkineBatch of 2 * 10^6 poses', 'qs', () => puma.fkineBatch(manyQs));
     assert.ok(f.byteOffset === 0 && f.buffer.byteLength === 8 * 16 * (n + 1));
     r.free();
   }
-  cases++;
 }
 
-console.log(`hostile.test: ${cases} cases, each hostile input sent ${REPS} times; the same robot and the module kept answering correctly`);
+console.log(`hostile.test: ${cases()} cases, each hostile input sent ${REPS} times; the same robot and the module kept answering correctly`);
