@@ -30,6 +30,7 @@ use std::cell::{Ref, RefCell, RefMut};
 use tsify_next::Tsify;
 use wasm_bindgen::prelude::*;
 
+use crate::clock::{Clock, TimeBudget};
 use crate::limits::{
     MAX_GRID_RESOLUTION, MAX_TENDONS, MAX_TENDON_JOINTS, MAX_WORKSPACE_JOINT_VALUES,
     MAX_WORKSPACE_SAMPLES,
@@ -186,6 +187,8 @@ pub struct WorkspaceSamples {
     /// The joint vectors sampled, dof numbers each.
     #[tsify(type = "Float64Array")]
     q: Vector,
+    /// False when the time budget ran out first (the samples are then the first ones drawn).
+    complete: bool,
 }
 
 /// A 2D occupancy grid: `cells[iy * nx + ix]` is 0 (not reached), 1 (reached) or 2 (reached, on
@@ -199,6 +202,8 @@ pub struct WorkspaceGrid {
     ny: usize,
     #[tsify(type = "Float64Array")]
     cells: Vector,
+    /// False when the time budget ran out first.
+    complete: bool,
 }
 
 impl From<&Grid2> for WorkspaceGrid {
@@ -211,8 +216,16 @@ impl From<&Grid2> for WorkspaceGrid {
             nx: g.nx,
             ny: g.ny,
             cells: Vector::new(&cells),
+            complete: g.complete,
         }
     }
+}
+
+/// The optional `timeBudgetMs` of a sampler (milliseconds, measured by `Date.now`).
+fn time_budget(v: &Option<JsValue>) -> Result<Option<TimeBudget>> {
+    let ms = input::optional_number("timeBudgetMs", &v.clone().unwrap_or_default())?;
+    ms.map(|ms| TimeBudget::new(ms, Clock::new(js_sys::Date::now)))
+        .transpose()
 }
 
 /// A sample count in `0..=MAX_WORKSPACE_SAMPLES`.
@@ -246,20 +259,27 @@ impl JsRobot {
     /// Float64Array(k dof) }`. `full` is Yoshikawa's measure (6+ joints); arms with fewer joints
     /// get the product of the `rank` largest singular values of the translational Jacobian. Low
     /// values mark the singular surfaces. At most 200 000 samples and 2 * 10^6 joint values
-    /// (`count * dof`) per call.
+    /// (`count * dof`) per call. With `timeBudgetMs` it stops when the budget runs out, returning
+    /// the samples drawn so far with `complete: false`.
     #[wasm_bindgen(js_name = sampleWorkspace, unchecked_return_type = "WorkspaceSamples")]
     pub fn sample_workspace(
         &self,
         #[wasm_bindgen(unchecked_param_type = "number")] count: JsValue,
         #[wasm_bindgen(unchecked_param_type = "number")] seed: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "number")] time_budget_ms: Option<JsValue>,
     ) -> std::result::Result<JsValue, JsError> {
         let k = samples(&count).map_err(js_error)?;
         let seed = self::seed(&seed).map_err(js_error)?;
+        let budget = time_budget(&time_budget_ms).map_err(js_error)?;
         let dof = self.core().dof();
         if k.saturating_mul(dof) > MAX_WORKSPACE_JOINT_VALUES {
             return Err(js_error(Error::new("count", format!("{k} samples of a {dof}-joint arm are {} joint values; at most {MAX_WORKSPACE_JOINT_VALUES} per call", k * dof))));
         }
-        let s = crate::workspace::sample_workspace(self.core(), k, seed).map_err(js_error)?;
+        let s = match budget {
+            Some(b) => crate::workspace::sample_workspace_within(self.core(), k, seed, b),
+            None => crate::workspace::sample_workspace(self.core(), k, seed),
+        }
+        .map_err(js_error)?;
         let (measure, rank) = match s.measure {
             Measure::Full => ("full", 6),
             Measure::Translational { rank } => ("translational", rank),
@@ -270,6 +290,7 @@ impl JsRobot {
             measure,
             rank,
             q: Vector::new(&s.q),
+            complete: s.complete,
         })
     }
 
@@ -277,18 +298,23 @@ impl JsRobot {
     /// most 200 000) marked on a grid about `resolution` cells across (2 to 1000): `{ xmin, ymin,
     /// cell, nx, ny, cells: Float64Array(nx ny) }`, cell (ix, iy) at `cells[iy * nx + ix]`: 0 not
     /// reached, 1 reached, 2 reached and on the boundary. Throws (`robot`) if the arm is not
-    /// planar.
+    /// planar. With `timeBudgetMs` it stops when the budget runs out (`complete: false`).
     #[wasm_bindgen(js_name = planarWorkspace, unchecked_return_type = "WorkspaceGrid")]
     pub fn planar_workspace(
         &self,
         #[wasm_bindgen(unchecked_param_type = "number")] count: JsValue,
         #[wasm_bindgen(unchecked_param_type = "number")] seed: JsValue,
         #[wasm_bindgen(unchecked_param_type = "number")] resolution: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "number")] time_budget_ms: Option<JsValue>,
     ) -> std::result::Result<JsValue, JsError> {
         let k = samples(&count).map_err(js_error)?;
         let seed = self::seed(&seed).map_err(js_error)?;
         let r = self::resolution(&resolution).map_err(js_error)?;
-        let g = crate::workspace::planar_workspace(self.core(), k, seed, r).map_err(js_error)?;
+        let g = match time_budget(&time_budget_ms).map_err(js_error)? {
+            Some(b) => crate::workspace::planar_workspace_within(self.core(), k, seed, r, b),
+            None => crate::workspace::planar_workspace(self.core(), k, seed, r),
+        }
+        .map_err(js_error)?;
         to_js(&WorkspaceGrid::from(&g))
     }
 }
@@ -686,6 +712,8 @@ pub struct DeltaWorkspace {
     points: Vector,
     #[tsify(type = "Float64Array")]
     measure: Vector,
+    /// False when the time budget ran out first.
+    complete: bool,
 }
 
 /// `delta.geometry`: points for drawing, 3 numbers each.
@@ -799,19 +827,32 @@ impl JsDelta {
     /// `count` reachable platform positions (at most 200 000) from motor angles drawn within the
     /// limits (reproducible by `seed`, a whole number below 2^32): `{ points: Float64Array(3k),
     /// measure: Float64Array(k) }`, measure = the smallest singularity measure at each point
-    /// (0 = singular). A robot that rarely assembles may return fewer points.
+    /// (0 = singular). A robot that rarely assembles may return fewer points. With
+    /// `timeBudgetMs` it stops when the budget runs out (`complete: false`).
     #[wasm_bindgen(unchecked_return_type = "DeltaWorkspace")]
     pub fn workspace(
         &self,
         #[wasm_bindgen(unchecked_param_type = "number")] count: JsValue,
         #[wasm_bindgen(unchecked_param_type = "number")] seed: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "number")] time_budget_ms: Option<JsValue>,
     ) -> std::result::Result<JsValue, JsError> {
         let k = samples(&count).map_err(js_error)?;
         let seed = self::seed(&seed).map_err(js_error)?;
-        let (points, measure) = self.inner.workspace(k, seed).map_err(js_error)?;
+        let w = match time_budget(&time_budget_ms).map_err(js_error)? {
+            Some(b) => self.inner.workspace_within(k, seed, b).map_err(js_error)?,
+            None => {
+                let (points, measure) = self.inner.workspace(k, seed).map_err(js_error)?;
+                crate::parallel::DeltaWorkspace {
+                    points,
+                    measure,
+                    complete: true,
+                }
+            }
+        };
         to_js(&DeltaWorkspace {
-            points: flat(&points),
-            measure: Vector::new(&measure),
+            points: flat(&w.points),
+            measure: Vector::new(&w.measure),
+            complete: w.complete,
         })
     }
 
@@ -1012,15 +1053,20 @@ impl JsFiveBar {
 
     /// The workspace of the working mode as a grid about `resolution` cells across (2 to 1000),
     /// each cell centre tested by inverse kinematics: see `robot.planarWorkspace` for the layout.
+    /// With `timeBudgetMs` it stops when the budget runs out (untested cells 0, `complete: false`).
     #[wasm_bindgen(unchecked_return_type = "WorkspaceGrid")]
     pub fn workspace(
         &self,
         #[wasm_bindgen(unchecked_param_type = "number")] resolution: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "number")] time_budget_ms: Option<JsValue>,
     ) -> std::result::Result<JsValue, JsError> {
         let r = self::resolution(&resolution).map_err(js_error)?;
-        to_js(&WorkspaceGrid::from(
-            &self.inner.workspace(r).map_err(js_error)?,
-        ))
+        let g = match time_budget(&time_budget_ms).map_err(js_error)? {
+            Some(b) => self.inner.workspace_within(r, b),
+            None => self.inner.workspace(r),
+        }
+        .map_err(js_error)?;
+        to_js(&WorkspaceGrid::from(&g))
     }
 
     /// Points for drawing: `{ motors: Float64Array(4), elbows: Float64Array(4), end:

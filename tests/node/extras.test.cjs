@@ -293,6 +293,31 @@ test('workspace sampling: points are fkine of their q, within limits; planar reg
   const long = new pkg.Robot({ convention: 'standard', links: Array.from({ length: 100 }, () => ({ a: 0.1 })) });
   throwsNaming(() => long.sampleWorkspace(20001, 1), 'count', 'too many joint values');
   long.free();
+  // time budgets: every sampler stops inside its loop (design target: budget + 5 ms; 50 ms more
+  // asserted for a loaded machine), says it did not finish, and what it returns is still right
+  const delta = new pkg.Delta(), five = new pkg.FiveBar();
+  const long200 = new pkg.Robot({ convention: 'standard', links: Array.from({ length: 10 }, () => ({ a: 0.1, alpha: 0.3 })) });
+  for (const [what, run] of [
+    ['sampleWorkspace', () => long200.sampleWorkspace(200000, 1, 5)],
+    ['planarWorkspace', () => planar.planarWorkspace(200000, 1, 1000, 5)],
+    ['Delta.workspace', () => delta.workspace(200000, 1, 5)],
+    ['FiveBar.workspace', () => five.workspace(1000, 5)],
+  ]) {
+    run(); // warm up
+    const start = Date.now();
+    const r = run();
+    const ms = Date.now() - start;
+    assert.ok(ms < 55, `${what}: ${ms} ms for a 5 ms budget`);
+    assert.strictEqual(r.complete, false, `${what} finished 200 000 samples in 5 ms?`);
+  }
+  const part = long200.sampleWorkspace(200000, 1, 5);
+  const n10 = part.q.length / 10;
+  assert.ok(n10 > 0 && part.points.length === 3 * n10, 'the samples drawn before the budget ran out');
+  const T10 = long200.fkine(part.q.subarray(0, 10));
+  close(Array.from(part.points.subarray(0, 3)), [T10[12], T10[13], T10[14]], 1e-12, 'a budgeted sample is fkine(q)');
+  assert.strictEqual(long200.sampleWorkspace(10, 1, 1000).complete, true);
+  for (const bad of [0, -1, NaN, '5', 5n]) throwsNaming(() => long200.sampleWorkspace(10, 1, bad), 'timeBudgetMs', `timeBudgetMs ${String(bad)}`);
+  long200.free(); delta.free(); five.free();
   // the free functions of earlier versions are gone: a freed robot cannot reach wasm through them
   assert.strictEqual(pkg.sampleWorkspace, undefined);
   assert.strictEqual(pkg.planarWorkspace, undefined);
