@@ -160,7 +160,7 @@ await check('cell parsing and number formatting', async () => {
   const r = await page.evaluate(async () => {
     const { parseNumber, fmt, cellText } = await import('./js/format.js');
     const ok = { '0.4318': 0.4318, 'pi/2': Math.PI / 2, '-3*pi/4': -3 * Math.PI / 4, '2pi': 2 * Math.PI, 'π': Math.PI, '1e-3': 1e-3, '(1+2)*3': 9, ' 90 ': 90, '−90': -90 };
-    const bad = ['', 'abc', '0.15x', '1/0', 'pi pi)', '--', '1,5'];
+    const bad = ['', 'abc', '0.15x', '1/0', 'pi pi)', '--', '1,5', '--1', '+-1', '2 - -1'];
     return {
       ok: Object.entries(ok).filter(([t, v]) => parseNumber(t).value !== v).map(([t]) => t),
       bad: bad.filter((t) => !parseNumber(t).error),
@@ -260,6 +260,44 @@ await check('editing a DH cell changes the matrices', async () => {
   await page.fill('#dh-body input[data-row="1"][data-field="a"]', '0.4318');
   await settle(page);
   assert(maxDiff(await toolPose(page), T) < 1e-15, 'restoring the cell does not restore the pose');
+});
+
+await check('pi means radians in degrees mode: pi/2 in a DH cell and a joint cell is pi/2 rad, shown as 90°', async () => {
+  assert(await page.evaluate(() => window.__armature.units) === 'deg', 'not in degrees mode');
+  const sel = '#dh-body input[data-row="0"][data-field="theta"]';
+  await page.fill(sel, 'pi/2');
+  await settle(page);
+  const dh = await page.$eval(sel, (el) => {
+    const app = window.__armature;
+    const msg = document.getElementById(el.getAttribute('aria-describedby'));
+    const desc = app.robot.description();
+    desc.links[0].theta = Math.PI / 2;
+    const want = Array.from(new app.core.Robot(desc).fkine(app.q));
+    return { theta: app.desc.links[0].theta, text: el.value, note: msg.hidden ? '' : msg.textContent, invalid: el.getAttribute('aria-invalid'), T: Array.from(app.lastT), want };
+  });
+  assert(dh.theta === Math.PI / 2, `theta = ${dh.theta}, want pi/2`);
+  assert(dh.text === 'pi/2' && dh.note === '= 90°' && dh.invalid === null, JSON.stringify(dh));
+  assert(maxDiff(dh.T, dh.want) < 1e-15, 'tool pose is not fkine with theta = pi/2');
+  await shot(page, '02b-pi-cell', { clip: await page.$eval('#panel-table', (e) => { const r = e.getBoundingClientRect(); return { x: r.x, y: r.y + window.scrollY, width: r.width, height: Math.min(r.height, 260) }; }), fullPage: true });
+  await page.fill(sel, '0');
+  await settle(page);
+  const num = '#joints .joint:nth-child(2) .num input';
+  await page.fill(num, 'pi/2');
+  await settle(page);
+  const j = await page.$eval(num, (el) => {
+    const app = window.__armature;
+    const msg = document.getElementById(el.getAttribute('aria-describedby'));
+    return { q1: app.q[1], note: msg.hidden ? '' : msg.textContent, T: Array.from(app.lastT), want: Array.from(app.robot.fkine(app.q)) };
+  });
+  assert(j.q1 === Math.PI / 2 && j.note === '= 90°', JSON.stringify({ q1: j.q1, note: j.note }));
+  assert(maxDiff(j.T, j.want) < 1e-15, 'tool pose is not fkine at the typed q');
+  await page.fill(num, '--1');
+  await settle(page);
+  const dbl = await page.$eval(num, (el) => ({ invalid: el.getAttribute('aria-invalid'), msg: document.getElementById(el.getAttribute('aria-describedby')).textContent, q1: window.__armature.q[1] }));
+  assert(dbl.invalid === 'true' && /two signs/.test(dbl.msg) && dbl.q1 === Math.PI / 2, JSON.stringify(dbl));
+  await page.click('button[data-config="qn"]');
+  await settle(page);
+  return `DH theta1 "pi/2" ${dh.note}; joint 2 "pi/2" ${j.note}; "--1": ${dbl.msg}`;
 });
 
 await check('a bad cell is flagged and loses nothing', async () => {

@@ -3,7 +3,7 @@
 // nothing is applied; a cell that parses is applied through `app.applyDescription`, which asks the
 // core and, if the core says no, leaves the arm as it was and returns the error to show.
 
-import { DEG, cellText, parseNumber, markInvalid } from './format.js';
+import { DEG, cellText, readCell, markInvalid, markNote } from './format.js';
 
 const COLUMNS = {
   standard: [
@@ -27,7 +27,6 @@ export const FORMULA = {
 
 const unitLabel = (units) => (units === 'deg' ? '°' : 'rad');
 const toDisplay = (x, angle, units) => (angle && units === 'deg' ? x / DEG : x);
-const fromDisplay = (x, angle, units) => (angle && units === 'deg' ? x * DEG : x);
 
 export function createDhTable(els, app) {
   // Text the user typed that does not parse yet, by "row:field", so a re-render keeps it.
@@ -77,23 +76,22 @@ export function createDhTable(els, app) {
         delete link.qlim;
         return apply(desc, input, msg, key);
       }
-      const r = parseNumber(text);
+      const ang = link.joint === 'R';
+      const r = readCell(text, ang, app.units);
       if (r.error) return invalid(input, msg, key, text, r.error);
       const other = field === 'qlo' ? hi : lo;
-      const ro = parseNumber(other.input.value);
+      const ro = readCell(other.input.value, ang, app.units);
       if (ro.error) return invalid(input, msg, key, text, null, 'set the other limit too (or clear both for no limits)');
       pending.delete(`${i}:qlo`); pending.delete(`${i}:qhi`);
-      markInvalid(other.input, other.msg, null);
-      const ang = link.joint === 'R';
-      const v = fromDisplay(r.value, ang, app.units), vo = fromDisplay(ro.value, ang, app.units);
-      link.qlim = field === 'qlo' ? [v, vo] : [vo, v];
-      return apply(desc, input, msg, key);
+      markNote(other.input, other.msg, ro.note);
+      link.qlim = field === 'qlo' ? [r.value, ro.value] : [ro.value, r.value];
+      return apply(desc, input, msg, key, r.note);
     }
-    const r = parseNumber(text);
+    const r = readCell(text, angle, app.units);
     if (r.error) return invalid(input, msg, key, text, r.error);
-    link[field] = fromDisplay(r.value, angle, app.units);
+    link[field] = r.value;
     pending.delete(key);
-    apply(desc, input, msg, key);
+    apply(desc, input, msg, key, r.note);
   }
 
   function invalid(input, msg, key, text, message, soft) {
@@ -102,14 +100,14 @@ export function createDhTable(els, app) {
     showError(`Link ${Number(key.split(':')[0]) + 1}: ${message || soft}. The arm keeps its last valid state until this is fixed.`);
   }
 
-  function apply(desc, input, msg, key) {
+  function apply(desc, input, msg, key, note) {
     const err = app.applyDescription(desc, { keepTable: true });
     if (err) {
       pending.set(key, { text: input.value, message: err });
       markInvalid(input, msg, err);
       showError(`${err}. The arm keeps its last valid state.`);
     } else {
-      markInvalid(input, msg, null);
+      markNote(input, msg, note);
       showError(pending.size ? `${pending.size} cell(s) still need fixing.` : '');
     }
   }
@@ -169,7 +167,7 @@ export function createDhTable(els, app) {
       th.textContent = h;
       hr.appendChild(th);
     }
-    els.caption.textContent = `Revolute (R): θᵢ = θ + qᵢ, so θ is the joint's offset; prismatic (P): dᵢ = d + qᵢ. Limits in ${u} for R joints, m for P joints; empty limits = none. Cells accept numbers or pi expressions (pi/2).`;
+    els.caption.textContent = `Revolute (R): θᵢ = θ + qᵢ, so θ is the joint's offset; prismatic (P): dᵢ = d + qᵢ. Limits in ${u} for R joints, m for P joints; empty limits = none. Cells accept numbers or pi expressions (pi/2); pi always means radians, in either unit.`;
     els.body.textContent = '';
     desc.links.forEach((link, i) => {
       const tr = els.body.insertRow();
@@ -266,14 +264,15 @@ export function createDhTable(els, app) {
   function onBaseTool(which, fields, changed) {
     const values = [];
     for (const f of fields) {
-      const r = parseNumber(f.input.value);
+      const r = readCell(f.input.value, f.angle, app.units);
       if (r.error) {
         if (f === changed) { pending.set(f.key, { text: f.input.value, message: r.error }); markInvalid(f.input, f.msg, r.error); showError(`${which} ${f.key.split(':')[1]}: ${r.error}. The arm keeps its last valid state.`); }
         return;
       }
-      values.push(fromDisplay(r.value, f.angle, app.units));
+      values.push(r.value);
+      f.note = r.note;
     }
-    for (const f of fields) { pending.delete(f.key); markInvalid(f.input, f.msg, null); }
+    for (const f of fields) { pending.delete(f.key); markNote(f.input, f.msg, f.note); }
     const R = app.core.rpyToMatrix(values.slice(3), 'zyx');
     const desc = structuredClone(app.desc);
     // 16 numbers column-major, as descriptions accept; the core's description() gives rows back.

@@ -1,6 +1,6 @@
 // Numbers in and out of the page's fields: formatting with fixed decimals (values that would print
 // as zero shown as "0", never "-0.0000"; units beside the number), parsing what a student types
-// ("pi/2"), and marking a field whose text does not parse.
+// ("pi/2", always radians), and marking a field whose text does not parse.
 
 export const DEG = Math.PI / 180;
 
@@ -42,6 +42,8 @@ export function cellText(x) {
 export function parseNumber(text) {
   const src = String(text).trim().toLowerCase().replace(/π/g, 'pi').replace(/−/g, '-');
   if (src === '') return { error: 'empty: type a number' };
+  // "--1" or "+-1" is a typo far more often than a double negation: say so instead of guessing
+  if (/[-+]\s*[-+]/.test(src)) return { error: `two signs in a row in "${String(text).trim()}": keep one` };
   let i = 0;
   const peek = () => src[i];
   const skip = () => { while (src[i] === ' ') i++; };
@@ -82,6 +84,26 @@ export function parseNumber(text) {
   }
 }
 
+/**
+ * Reads a cell holding an angle (`angle` true) or a length, to radians / metres. `pi` always means
+ * radians: an angle cell whose text contains pi is read in radians whatever the display unit, and
+ * comes back with a `note` giving its value in that unit ("= 90°"); any other angle is read in
+ * `units` ('deg' or 'rad'). Returns { value, note? } or { error } (never throws).
+ */
+export function readCell(text, angle, units) {
+  const r = parseNumber(text);
+  if (r.error || !angle) return r;
+  if (!/pi|π/i.test(String(text))) return { value: units === 'deg' ? r.value * DEG : r.value };
+  return { value: r.value, note: units === 'deg' ? `= ${cellText(r.value / DEG)}°` : `= ${cellText(r.value)} rad` };
+}
+
+/** Shows `note` (a reading of the cell, not an error) in `msg` beside `input`, or clears it. */
+export function markNote(input, msg, note) {
+  markInvalid(input, msg, null);
+  msg.classList.toggle('note', Boolean(note));
+  if (note) { msg.textContent = note; msg.hidden = false; }
+}
+
 /** Element (row i, column j) of a column-major 4x4 at `offset` in `m`. */
 export function at4(m, i, j, offset = 0) {
   return m[offset + 4 * j + i];
@@ -93,6 +115,7 @@ export const subscript = (n) => String(n).split('').map((c) => SUB[+c] ?? c).joi
 
 /** Marks `input` invalid with `message` shown in the element `msg`, or clears both (message null). */
 export function markInvalid(input, msg, message) {
+  msg.classList.remove('note');
   if (message) {
     input.setAttribute('aria-invalid', 'true');
     msg.textContent = message;

@@ -1,7 +1,7 @@
 // Inverse kinematics for the page: the core's `robot.ikine` / `robot.ikineAll`. The panel: a typed target pose, the solver status (honest about
 // unreachable targets) and, for arms with a closed form, every solution by branch.
 
-import { DEG, fmt, parseNumber, markInvalid } from './format.js';
+import { DEG, fmt, readCell, markInvalid, markNote } from './format.js';
 
 /** The task components each IK mode solves for, as the core's mask [x, y, z, rx, ry, rz]. */
 export const IK_MASKS = {
@@ -52,10 +52,10 @@ export function createIkPanel(els, app) {
   els.form.querySelector('#ik-solve').addEventListener('click', () => {
     const v = [];
     for (const f of fields) {
-      const r = parseNumber(f.input.value);
+      const r = readCell(f.input.value, f.angle, app.units);
       if (r.error) { markInvalid(f.input, f.msg, r.error); f.input.focus(); return; }
-      markInvalid(f.input, f.msg, null);
-      v.push(f.angle && app.units === 'deg' ? r.value * DEG : r.value);
+      markNote(f.input, f.msg, r.note);
+      v.push(r.value);
     }
     const R = app.core.rpyToMatrix(v.slice(3), app.rpyOrder);
     app.solveTarget(R, v.slice(0, 3));

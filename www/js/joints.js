@@ -1,7 +1,7 @@
 // Joint controls: per joint a labelled range slider within its limits plus a number field, and
 // the robot's named configurations (qz, qr, qn, ...) as buttons.
 
-import { DEG, parseNumber, subscript, markInvalid } from './format.js';
+import { DEG, readCell, subscript, markInvalid, markNote } from './format.js';
 
 /** Slider bounds of a joint in radians or metres (a joint without limits gets ±180° / ±1 m). */
 export function sliderBounds(link) {
@@ -57,17 +57,17 @@ export function createJoints(els, app) {
         app.setQ(q);
       });
       num.addEventListener('input', () => {
-        const r = parseNumber(num.value);
+        const r = readCell(num.value, link.joint === 'R', app.units);
         if (r.error) { markInvalid(num, msg, r.error); return; }
-        markInvalid(num, msg, null);
+        markNote(num, msg, r.note);
         const q = Float64Array.from(app.q);
-        q[i] = internal(r.value, link);
+        q[i] = r.value;
         app.setQ(q);
       });
       num.addEventListener('change', () => { if (!num.hasAttribute('aria-invalid')) update(); });
       div.append(label, range, numWrap, ends);
       els.joints.appendChild(div);
-      return { range, num, link };
+      return { range, num, msg, link };
     });
     renderConfigs();
   }
@@ -100,7 +100,7 @@ export function createJoints(els, app) {
       if (r.range.value !== rv && document.activeElement !== r.range) r.range.value = rv;
       if (document.activeElement !== r.num) {
         const text = (+v.toFixed(decimals(r.link))).toString();
-        if (r.num.value !== text) r.num.value = text;
+        if (r.num.value !== text) { r.num.value = text; markInvalid(r.num, r.msg, null); }
         r.num.removeAttribute('aria-invalid');
       }
     });
