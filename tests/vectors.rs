@@ -2,7 +2,7 @@
 //! The reference vectors (scipy, roboticstoolbox-python, modern_robotics), natively.
 //! Read from `tests/data/` (see its README for where they come from).
 
-use armature::chain::Robot;
+use armature::chain::{Robot, TaskRows};
 use armature::orientation::*;
 use armature::transform::*;
 use nalgebra::{Matrix3, Matrix4, Vector3, Vector6};
@@ -161,11 +161,17 @@ fn robot_vectors_from_the_robotics_toolbox() {
                 (r.jacobe(&q).unwrap() - rows(&c["jacobe"])).abs().max() < 1e-10,
                 "{name} jacobe"
             );
-            assert!(
-                (r.manipulability(&q).unwrap() - c["manipulability"].as_f64().unwrap()).abs()
-                    < 1e-9,
-                "{name} manipulability"
-            );
+            // the toolbox judges all six rows (0 below 6 joints); by default the same for 6+
+            // joints, while arms with fewer are judged on their task rows (Robot::task_rows)
+            let want = c["manipulability"].as_f64().unwrap();
+            let all = r.manipulability_in(&q, Some(TaskRows::ALL)).unwrap();
+            assert!((all - want).abs() < 1e-9, "{name} manipulability");
+            if r.dof() >= 6 {
+                assert!(
+                    (r.manipulability(&q).unwrap() - want).abs() < 1e-9,
+                    "{name} default rows"
+                );
+            }
             cases += 1;
         }
     }

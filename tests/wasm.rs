@@ -143,7 +143,10 @@ fn se3_and_robot_vectors_through_the_binding() {
                 ) < 1e-9
             );
             assert!(
-                (r.manipulability(get(&c, "q")).unwrap()
+                // over all six rows, the toolbox's measure (0 below 6 joints); by default the same
+                // for 6+ joints (arms with fewer are judged on their task rows)
+                (r.manipulability(get(&c, "q"), Some(JsValue::from_str("all")))
+                    .unwrap()
                     - get(&c, "manipulability").as_f64().unwrap())
                 .abs()
                     < 1e-8

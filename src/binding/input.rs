@@ -251,6 +251,23 @@ pub fn optional_string(arg: &str, v: &JsValue) -> Result<Option<String>> {
     }
 }
 
+/// An optional argument that names something or lists numbers (`rows`: `"planar"` or `[0, 1, 5]`).
+pub enum NameOrNumbers {
+    Name(String),
+    Numbers(Vec<f64>),
+}
+
+/// `undefined` / `null` give `None`, a string its text, anything else is read as numbers.
+pub fn optional_name_or_numbers(arg: &str, v: &JsValue) -> Result<Option<NameOrNumbers>> {
+    if is_absent(v) {
+        return Ok(None);
+    }
+    Ok(Some(match v.as_string() {
+        Some(s) => NameOrNumbers::Name(s),
+        None => NameOrNumbers::Numbers(numbers(arg, v)?),
+    }))
+}
+
 /// A plain JS object (a description, options, parameters) copied by the boundary into plain
 /// data of our own (typed arrays as arrays), which serde then reads without running caller code.
 /// `None` for `undefined`. Cycles, BigInts, throwing getters, arrays over [`MAX_OBJECT_ITEMS`],

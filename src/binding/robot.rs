@@ -2,7 +2,7 @@
 
 use super::input::{self, count, is_absent, numbers, result, string, whole, Scratch};
 use super::{js_error, to_js};
-use crate::chain::{presets, Convention, Robot as CoreRobot};
+use crate::chain::{presets, Convention, Robot as CoreRobot, TaskRows};
 use crate::error::Error;
 use crate::limits::MAX_BATCH_POSES;
 use js_sys::Float64Array;
@@ -234,25 +234,38 @@ impl JsRobot {
         result(self.inner.jacobe(&q).map_err(js_error)?.as_slice(), &out).map_err(js_error)
     }
 
-    /// Yoshikawa's manipulability `sqrt(det(J J^T))` (0 for fewer than 6 joints).
+    /// Yoshikawa's manipulability over the Jacobian rows `rows` (see [`read_rows`]; by default
+    /// all six for 6+ joints, x, y, phi for a planar arm, x, y, z otherwise).
     pub fn manipulability(
         &self,
         #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue,
+        #[wasm_bindgen(
+            unchecked_optional_param_type = "\"planar\" | \"position\" | \"all\" | ArrayLike<number>"
+        )]
+        rows: Option<JsValue>,
     ) -> Result<f64, JsError> {
+        let rows = read_rows(rows)?;
         let q = self.read_q(&q)?;
-        self.inner.manipulability(&q).map_err(js_error)
+        self.inner.manipulability_in(&q, rows).map_err(js_error)
     }
 
-    /// `{ singular, rank, singularValues, condition, manipulability, determinant, nullMotions,
-    /// causes }`: causes in words, e.g. "joints 4 and 6 axes are collinear (wrist singularity)".
-    /// `condition` is `null` when infinite.
+    /// `{ rows, singular, rank, full, singularValues, condition, manipulability, determinant,
+    /// nullMotions, causes }` judged on the Jacobian rows `rows` (as for manipulability; the
+    /// report's `rows` names them, e.g. "x, y, phi"; `full` = min(rows, joints)): causes in
+    /// words, e.g. "joints 4 and 6 axes are collinear (wrist singularity)". `condition` is `null`
+    /// when infinite.
     #[wasm_bindgen(unchecked_return_type = "SingularityReport")]
     pub fn singularity(
         &self,
         #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue,
+        #[wasm_bindgen(
+            unchecked_optional_param_type = "\"planar\" | \"position\" | \"all\" | ArrayLike<number>"
+        )]
+        rows: Option<JsValue>,
     ) -> Result<JsValue, JsError> {
+        let rows = read_rows(rows)?;
         let q = self.read_q(&q)?;
-        let r = self.inner.singularity(&q).map_err(js_error)?;
+        let r = self.inner.singularity_in(&q, rows).map_err(js_error)?;
         to_js(&super::robot_state::SingularityReport::from(&r))
     }
 
@@ -379,4 +392,18 @@ pub fn lecture_dof(
     let n = count("movingLinks", &moving_links, MAX_MECHANISM_PARTS).map_err(js_error)?;
     let m = count("oneDofJoints", &one_dof_joints, MAX_MECHANISM_PARTS).map_err(js_error)?;
     Ok(crate::chain::lecture_dof(n, m) as f64)
+}
+
+/// The optional `rows` of manipulability and singularity: `"planar"` (x, y, phi: rows vx, vy, wz),
+/// `"position"` (vx, vy, vz), `"all"`, or row indices 0..5 of `[vx, vy, vz, wx, wy, wz]`;
+/// absent: the robot's default (`Robot::task_rows` in the core).
+fn read_rows(v: Option<JsValue>) -> Result<Option<TaskRows>, JsError> {
+    use input::NameOrNumbers::*;
+    let rows = match input::optional_name_or_numbers("rows", &v.unwrap_or_default()) {
+        Ok(None) => return Ok(None),
+        Ok(Some(Name(s))) => TaskRows::try_from_name(&s),
+        Ok(Some(Numbers(x))) => TaskRows::try_from_indices(&x),
+        Err(e) => Err(e),
+    };
+    rows.map(Some).map_err(js_error)
 }

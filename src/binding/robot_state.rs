@@ -14,8 +14,12 @@ use wasm_bindgen::prelude::*;
 #[derive(serde::Serialize, Tsify)]
 #[serde(rename_all = "camelCase")]
 pub struct SingularityReport<'a> {
+    /// The Jacobian rows judged, e.g. "x, y, phi".
+    rows: String,
     singular: bool,
     rank: usize,
+    /// The full rank: min(rows, joints).
+    full: usize,
     #[tsify(type = "Float64Array")]
     singular_values: Vector,
     #[tsify(type = "number | null")]
@@ -31,8 +35,10 @@ pub struct SingularityReport<'a> {
 impl<'a> From<&'a CoreSingularityReport> for SingularityReport<'a> {
     fn from(r: &'a CoreSingularityReport) -> Self {
         SingularityReport {
+            rows: r.rows.label(),
             singular: r.singular,
             rank: r.rank,
+            full: r.full,
             singular_values: Vector::new(&r.singular_values),
             condition: r.condition.is_finite().then_some(r.condition),
             manipulability: r.manipulability,
@@ -84,7 +90,8 @@ impl JsRobot {
     /// position (3), frames (16 (n + 1): base, base A1, ..., no tool), links (16 n: A1 ... An),
     /// jacobian (6 n, world frame), singularity (as robot.singularity), ellipsoid: { axes (9,
     /// unit semi-axes as columns), lengths (3, largest first) } }`, the translational velocity
-    /// ellipsoid of the tool point. All matrices column-major.
+    /// ellipsoid of the tool point. All matrices column-major. The singularity report judges the
+    /// robot's default rows (robot.singularity(q) without rows).
     #[wasm_bindgen(unchecked_return_type = "RobotState")]
     pub fn state(
         &self,

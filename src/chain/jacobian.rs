@@ -7,7 +7,7 @@
 
 use crate::chain::robot::{affine_from, affine_mul, Robot};
 use crate::chain::Joint;
-use crate::error::Result;
+use crate::error::{Error, Result};
 use nalgebra::{DMatrix, Matrix4, Vector3};
 
 /// A joint axis as a line in the world frame.
@@ -106,20 +106,152 @@ impl Robot {
         Ok(je)
     }
 
-    /// Yoshikawa's manipulability `sqrt(det(J J^T))` over all six rows; 0 for fewer than six joints
-    /// (J J^T is then singular by construction).
+    /// Yoshikawa's manipulability `sqrt(det(J_r J_r^T))` over the task rows `J_r` of the Jacobian
+    /// (the robot's [`Robot::task_rows`]; over all six rows exactly the toolbox's value): 0 when
+    /// there are more rows than joints, as then `J_r J_r^T` is singular by construction.
+    ///
+    /// ```
+    /// # use armature::chain::presets::preset;
+    /// let r = preset("planar2").unwrap(); // l1 = l2 = 1
+    /// assert!((r.manipulability(&[0.3, 0.5]).unwrap() - 0.5f64.sin()).abs() < 1e-12);
+    /// ```
     pub fn manipulability(&self, q: &[f64]) -> Result<f64> {
-        let j = self.jacob0(q)?;
-        Ok(manipulability_of(&j))
+        self.manipulability_in(q, None)
     }
 
-    /// What the Jacobian says about `q`: singular values, rank, condition number, manipulability,
-    /// and in words which joint axes have lost independence.
+    /// [`Robot::manipulability`] over the rows `rows` (`None`: [`Robot::task_rows`]).
+    pub fn manipulability_in(&self, q: &[f64], rows: Option<TaskRows>) -> Result<f64> {
+        let j = self.jacob0(q)?;
+        let rows = match rows {
+            Some(r) => r,
+            None => self.task_rows(&self.joint_axes(q)?.0),
+        };
+        Ok(manipulability_rows(&j, rows))
+    }
+
+    /// What the Jacobian says about `q`, judged on the robot's [`Robot::task_rows`]: singular
+    /// values, rank, condition number, manipulability, and in words which joint axes have lost
+    /// independence.
     pub fn singularity(&self, q: &[f64]) -> Result<SingularityReport> {
+        self.singularity_in(q, None)
+    }
+
+    /// [`Robot::singularity`] judged on the rows `rows` (`None`: [`Robot::task_rows`]).
+    pub fn singularity_in(&self, q: &[f64], rows: Option<TaskRows>) -> Result<SingularityReport> {
         let j = self.jacob0(q)?;
         let (axes, t) = self.joint_axes(q)?;
-        Ok(diagnose(self, &j, &axes, &t))
+        let rows = rows.unwrap_or_else(|| self.task_rows(&axes));
+        Ok(diagnose(self, &j, rows, &axes, &t))
     }
+
+    /// The Jacobian rows an arm is judged on when none are named. An arm that moves in the world
+    /// x-y plane (every revolute axis parallel to z, every prismatic axis perpendicular to it, at
+    /// `axes`), with any number of joints: [`TaskRows::PLANAR`] (x, y, phi), or x, y for one or two
+    /// joints (a 2R places its tip, it cannot also choose phi). Any other arm: all six rows with
+    /// six or more joints, [`TaskRows::POSITION`] (x, y, z) with fewer. Judged on all six rows, a
+    /// planar arm or one with fewer than six joints would be singular everywhere.
+    pub fn task_rows(&self, axes: &[JointAxis]) -> TaskRows {
+        let n = axes.len();
+        let planar = self.links.iter().zip(axes).all(|(l, a)| {
+            let d = a.direction;
+            match l.joint {
+                Joint::Revolute => d.x.abs() < 1e-9 && d.y.abs() < 1e-9,
+                Joint::Prismatic => d.z.abs() < 1e-9,
+            }
+        });
+        match (planar, n) {
+            (true, 3..) => TaskRows::PLANAR,
+            (true, _) => TaskRows(0b11),
+            (false, 6..) => TaskRows::ALL,
+            _ => TaskRows::POSITION,
+        }
+    }
+}
+
+/// A set of rows of the 6 x n Jacobian `[vx, vy, vz, wx, wy, wz]` (indices 0..5): the task-space
+/// directions that manipulability, condition number, rank, `det J` and the singular flag judge.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct TaskRows(u8);
+
+impl TaskRows {
+    /// All six rows.
+    pub const ALL: TaskRows = TaskRows(0b11_1111);
+    /// The linear velocity: vx, vy, vz.
+    pub const POSITION: TaskRows = TaskRows(0b111);
+    /// Motion in the x-y plane: vx, vy and the rotation about z, wz (named x, y, phi).
+    pub const PLANAR: TaskRows = TaskRows(0b10_0011);
+
+    /// `"all"`, `"position"` or `"planar"`.
+    pub fn try_from_name(name: &str) -> Result<TaskRows> {
+        match name {
+            "all" => Ok(TaskRows::ALL),
+            "position" => Ok(TaskRows::POSITION),
+            "planar" => Ok(TaskRows::PLANAR),
+            _ => Err(Error::new(
+                "rows",
+                "want \"planar\", \"position\", \"all\" or row indices 0..5",
+            )),
+        }
+    }
+
+    /// Row indices 0..5 (0 = vx ... 5 = wz; whole numbers, as JS gives them), each at most once,
+    /// at least one.
+    pub fn try_from_indices(rows: &[f64]) -> Result<TaskRows> {
+        let mut bits = 0u8;
+        for &x in rows {
+            let r = x as u32; // saturating: NaN -> 0, caught by the check below
+            if x != r as f64 || r > 5 || bits & (1 << r) != 0 {
+                return Err(Error::new(
+                    "rows",
+                    "row indices must be 0..5, each at most once",
+                ));
+            }
+            bits |= 1 << r;
+        }
+        if bits == 0 {
+            return Err(Error::new("rows", "name at least one row"));
+        }
+        Ok(TaskRows(bits))
+    }
+
+    /// The row indices, in order.
+    pub fn indices(self) -> Vec<usize> {
+        (0..6).filter(|r| self.0 & (1 << r) != 0).collect()
+    }
+
+    /// The rows in words: "x, y, phi" for [`TaskRows::PLANAR`], else "x, y, z, wx, wy, wz" or part.
+    pub fn label(self) -> String {
+        if self == TaskRows::PLANAR {
+            return "x, y, phi".into();
+        }
+        let mut out = String::new();
+        for r in self.indices() {
+            if !out.is_empty() {
+                out.push_str(", ");
+            }
+            out.push_str(["x", "y", "z", "wx", "wy", "wz"][r]);
+        }
+        out
+    }
+
+    /// The chosen rows of `j`.
+    pub fn select(self, j: &DMatrix<f64>) -> DMatrix<f64> {
+        let rows = self.indices();
+        DMatrix::from_fn(rows.len(), j.ncols(), |r, c| j[(rows[r], c)])
+    }
+}
+
+/// Manipulability of `j` over `rows` (see [`Robot::manipulability`]).
+pub fn manipulability_rows(j: &DMatrix<f64>, rows: TaskRows) -> f64 {
+    if rows == TaskRows::ALL {
+        return manipulability_of(j);
+    }
+    let jr = rows.select(j);
+    if jr.nrows() > jr.ncols() {
+        return 0.0; // J_r J_r^T is singular by construction
+    }
+    // k <= n: the product of the k singular values is sqrt(det(J_r J_r^T))
+    jr.svd(false, true).singular_values.iter().product()
 }
 
 /// `sqrt(det(J J^T))` for a 6 x n Jacobian (0 when n < 6).
@@ -149,17 +281,22 @@ pub const RANK_TOLERANCE: f64 = 1e-8;
 /// The result of [`Robot::singularity`].
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct SingularityReport {
-    /// True when the Jacobian has rank below `min(6, n)`.
+    /// The Jacobian rows judged (k of them; see [`Robot::task_rows`]).
+    #[serde(skip)]
+    pub rows: TaskRows,
+    /// The full rank, `min(k, n)`.
+    pub full: usize,
+    /// True when the judged rows have rank below `min(k, n)`.
     pub singular: bool,
     /// Numerical rank (singular values above `RANK_TOLERANCE` times the largest).
     pub rank: usize,
     /// Singular values, largest first.
     pub singular_values: Vec<f64>,
-    /// `sigma_max / sigma_min` over the `min(6, n)` largest; infinite at a singularity.
+    /// `sigma_max / sigma_min` over the `min(k, n)` largest; infinite at a singularity.
     pub condition: f64,
-    /// Yoshikawa's measure.
+    /// Yoshikawa's measure over the judged rows ([`Robot::manipulability`]).
     pub manipulability: f64,
-    /// `det J` for a square (6-joint) Jacobian.
+    /// `det J_r` when the judged rows are square (k = n).
     pub determinant: Option<f64>,
     /// Joint-space motions that move the tool not at all (unit vectors, one per lost direction
     /// for square or wide Jacobians), with the joints that take part in each.
@@ -171,12 +308,14 @@ pub struct SingularityReport {
 fn diagnose(
     robot: &Robot,
     j: &DMatrix<f64>,
+    rows: TaskRows,
     axes: &[JointAxis],
     tool: &Matrix4<f64>,
 ) -> SingularityReport {
-    let n = j.ncols();
-    let full = n.min(6);
-    let svd = j.clone().svd(false, true);
+    let jr = rows.select(j);
+    let (k, n) = jr.shape();
+    let full = n.min(k);
+    let svd = jr.clone().svd(false, true);
     let mut idx: Vec<usize> = (0..svd.singular_values.len()).collect();
     // at most 6 values: an insertion sort (the standard library's stable sort costs ~30 KB of wasm)
     for i in 1..idx.len() {
@@ -221,13 +360,15 @@ fn diagnose(
     if singular {
         causes.splice(0..0, geometric_causes(robot, axes, tool));
     }
-    let determinant = if n == 6 { Some(j.determinant()) } else { None };
+    let determinant = if n == k { Some(jr.determinant()) } else { None };
     SingularityReport {
+        rows,
+        full,
         singular,
         rank,
         singular_values: sv,
         condition,
-        manipulability: manipulability_of(j),
+        manipulability: manipulability_rows(j, rows),
         determinant,
         null_motions,
         causes,
@@ -328,6 +469,7 @@ fn geometric_causes(robot: &Robot, axes: &[JointAxis], tool: &Matrix4<f64>) -> V
 mod tests {
     use super::*;
     use crate::chain::presets::preset;
+    use crate::chain::Link;
 
     /// Bisects det J along joint `k` (others fixed) for a sign change in `[lo, hi]`.
     fn det_root(r: &Robot, mut q: Vec<f64>, k: usize, mut lo: f64, mut hi: f64) -> Vec<f64> {
@@ -411,6 +553,102 @@ mod tests {
             "{:?}",
             rep.causes
         );
+    }
+
+    fn planar_2r(l1: f64, l2: f64) -> Robot {
+        let links = vec![
+            Link::revolute(l1, 0.0, 0.0, 0.0),
+            Link::revolute(l2, 0.0, 0.0, 0.0),
+        ];
+        let i = Matrix4::identity();
+        Robot::new("2R", crate::chain::Convention::Standard, links, i, i).unwrap()
+    }
+
+    #[test]
+    fn a_planar_2r_is_judged_on_x_y_with_det_j_l1_l2_sin_q2() {
+        let r = planar_2r(0.7, 0.4);
+        for q in [[0.3, 0.9], [-1.2, -2.1], [2.0, 0.4]] {
+            let rep = r.singularity(&q).unwrap();
+            let want = 0.7 * 0.4 * q[1].sin();
+            assert_eq!((rep.rows, rep.full, rep.rank), (TaskRows(0b11), 2, 2));
+            assert!((rep.determinant.unwrap() - want).abs() < 1e-15, "{rep:?}");
+            assert!((rep.manipulability - want.abs()).abs() < 1e-15);
+            assert!((r.manipulability(&q).unwrap() - want.abs()).abs() < 1e-15);
+            assert!(!rep.singular && rep.condition.is_finite());
+        }
+        let rep = r.singularity(&[0.4, 0.0]).unwrap();
+        assert!(rep.singular && rep.rank == 1 && rep.condition.is_infinite());
+        assert!(rep.determinant.unwrap().abs() < 1e-15 && rep.manipulability < 1e-15);
+        assert_eq!(rep.rows.label(), "x, y");
+    }
+
+    #[test]
+    fn a_20_link_planar_arm_is_judged_on_x_y_phi_by_default_and_is_regular_when_bent() {
+        let links = (0..20)
+            .map(|_| Link::revolute(0.1, 0.0, 0.0, 0.0))
+            .collect();
+        let i = Matrix4::identity();
+        let r = Robot::new("20R", crate::chain::Convention::Standard, links, i, i).unwrap();
+        let q: Vec<f64> = (0..20).map(|k| 0.1 + 0.01 * k as f64).collect();
+        let rep = r.singularity(&q).unwrap();
+        assert_eq!(rep, r.singularity_in(&q, Some(TaskRows::PLANAR)).unwrap());
+        assert!(r.singularity_in(&q, Some(TaskRows::ALL)).unwrap().singular);
+        assert!(!rep.singular && rep.rank == 3 && rep.full == 3 && rep.manipulability > 0.0);
+        assert_eq!(rep.rows.label(), "x, y, phi");
+        let stretched = r.singularity(&[0.0; 20]).unwrap();
+        assert!(stretched.singular && stretched.rank == 2);
+    }
+
+    #[test]
+    fn default_rows_planar_position_or_all() {
+        let rows = |name: &str| {
+            let r = preset(name).unwrap();
+            let q = vec![0.2; r.dof()];
+            r.singularity(&q).unwrap().rows
+        };
+        assert_eq!(rows("planar3"), TaskRows::PLANAR);
+        assert_eq!(rows("rrp"), TaskRows::POSITION); // its slider moves along z
+        assert_eq!(rows("puma560"), TaskRows::ALL);
+        assert_eq!(rows("panda"), TaskRows::ALL);
+        // the rrp's x, y, z Jacobian is square: det = l1 l2 sin q2 times the slider's 1 (sign aside)
+        let r = preset("rrp").unwrap();
+        let d = r
+            .singularity(&[0.3, 0.8, 0.1])
+            .unwrap()
+            .determinant
+            .unwrap();
+        assert!((d.abs() - 0.8f64.sin()).abs() < 1e-14);
+    }
+
+    #[test]
+    fn rows_by_name_and_index_and_bad_rows_are_refused() {
+        assert_eq!(TaskRows::try_from_name("planar").unwrap(), TaskRows::PLANAR);
+        assert_eq!(
+            TaskRows::try_from_indices(&[5.0, 0.0, 1.0]).unwrap(),
+            TaskRows::PLANAR
+        );
+        assert_eq!(
+            TaskRows::try_from_indices(&[0.0, 1.0, 2.0]).unwrap(),
+            TaskRows::POSITION
+        );
+        assert!(TaskRows::try_from_name("xy").is_err());
+        assert!(TaskRows::try_from_indices(&[0.0, 0.0]).is_err());
+        assert!(TaskRows::try_from_indices(&[6.0]).is_err());
+        assert!(TaskRows::try_from_indices(&[]).is_err());
+        assert!(
+            TaskRows::try_from_indices(&[1.5]).is_err()
+                && TaskRows::try_from_indices(&[-1.0]).is_err()
+        );
+        assert_eq!(
+            TaskRows::try_from_indices(&[3.0, 4.0]).unwrap().label(),
+            "wx, wy"
+        );
+        // all six rows and 6 joints: unchanged, the toolbox's sqrt(det(J J^T))
+        let r = preset("puma560").unwrap();
+        let qn = r.configuration("qn").unwrap().to_vec();
+        let all = r.manipulability_in(&qn, Some(TaskRows::ALL)).unwrap();
+        assert_eq!(all, manipulability_of(&r.jacob0(&qn).unwrap()));
+        assert_eq!(all, r.manipulability(&qn).unwrap());
     }
 
     #[test]

@@ -37,7 +37,8 @@ pub struct RobotState {
 
 impl Robot {
     /// The tool pose, every frame, the link transforms, the Jacobian, its singularity report and
-    /// the velocity ellipsoid at `q`: what the page draws each frame, in one call.
+    /// the velocity ellipsoid at `q`: what the page draws each frame, in one call. The singularity
+    /// report is [`Robot::singularity`]'s, judged on the robot's [`Robot::task_rows`].
     pub fn state(&self, q: &[f64]) -> Result<RobotState> {
         self.check_q(q)?;
         let n = self.dof();

@@ -556,6 +556,44 @@ await check('a singular configuration is named in the Jacobian panel', async () 
   return w.text.slice(0, 110);
 });
 
+await check('planar arms are judged on their task rows: a 2R on x, y (det J = l1 l2 sin q2), a 20-link planar arm on x, y, phi', async () => {
+  const stats = (p) => p.$$eval('#jac-stats dt', (dts) => Object.fromEntries(dts.map((dt) => [dt.textContent, dt.nextElementSibling.textContent])));
+  const p2 = await openPage('#robot=planar2&q=0.3,0.9');
+  const st = await stats(p2);
+  const core = await p2.evaluate(() => {
+    const r = window.__armature.robot, q = [0.3, 0.9];
+    const a = r.singularity(q), b = r.state(q).singularity;
+    return { a: { ...a, singularValues: Array.from(a.singularValues), nullMotions: [] }, same: JSON.stringify({ ...a, singularValues: Array.from(a.singularValues), nullMotions: a.nullMotions.map(Array.from) }) === JSON.stringify({ ...b, singularValues: Array.from(b.singularValues), nullMotions: b.nullMotions.map(Array.from) }), m: r.manipulability(q), mAll: r.manipulability(q, 'all'), mPlanar: r.manipulability(q, 'planar'), mIdx: r.manipulability(q, [0, 1]) };
+  });
+  const want = Math.sin(0.9); // l1 = l2 = 1
+  assert(core.a.rows === 'x, y' && core.a.rank === 2 && core.a.full === 2 && !core.a.singular, JSON.stringify(core.a));
+  assert(Math.abs(core.a.determinant - want) < 1e-15 && Math.abs(core.m - want) < 1e-15 && core.mIdx === core.m, `det ${core.a.determinant}, w ${core.m}, want ${want}`);
+  assert(core.same, 'robot.state(q).singularity differs from robot.singularity(q)');
+  assert(core.mAll === 0 && core.mPlanar === 0, `all ${core.mAll}, planar ${core.mPlanar} (3 rows, 2 joints)`);
+  assert(st['judged on rows'] === 'x, y' && st.rank === '2 of 2' && st['det J'] === want.toFixed(4) && st['manipulability √det(J Jᵀ)'] === want.toFixed(4), JSON.stringify(st));
+  const bad = await p2.evaluate(() => ['xy', [0, 0], [6], [1.5], []].map((rows) => { try { window.__armature.robot.singularity([0, 0], rows); return 'accepted'; } catch (e) { return e.message; } }));
+  assert(bad.every((m) => /^rows/.test(m)), JSON.stringify(bad));
+  // stretched: singular, rank 1 of 2, named in the panel
+  await p2.goto(BASE + '#robot=planar2&q=0.3,0');
+  await p2.reload();
+  await p2.waitForSelector('body[data-ready=true]');
+  await settle(p2);
+  const st0 = await stats(p2);
+  const w0 = await p2.$eval('#singular-warning', (e) => (e.hidden ? '' : e.textContent));
+  assert(st0.rank === '1 of 2' && /Singular/.test(w0), JSON.stringify({ st0, w0 }));
+  await shot(p2, '10b-planar2-stretched-jacobian', { clip: await p2.$eval('#panel-jacobian', (e) => { const r = e.getBoundingClientRect(); return { x: r.x, y: r.y + window.scrollY, width: r.width, height: r.height }; }), fullPage: true });
+  await p2.close();
+  const links = Array.from({ length: 20 }, () => ({ joint: 'R', a: 0.1, alpha: 0, d: 0, theta: 0 }));
+  const q = Array.from({ length: 20 }, (_, k) => (0.1 + 0.01 * k).toFixed(3)).join(',');
+  const p20 = await openPage(`#desc=${encodeURIComponent(JSON.stringify({ name: 'Planar 20R', convention: 'standard', links }))}&q=${q}`);
+  const st20 = await stats(p20);
+  const w20 = await p20.$eval('#singular-warning', (e) => (e.hidden ? '' : e.textContent));
+  assert(st20['judged on rows'] === 'x, y, phi' && st20.rank === '3 of 3' && !/Singular/.test(w20), JSON.stringify({ st20, w20 }));
+  await shot(p20, '10c-planar20-jacobian', { clip: await p20.$eval('#panel-jacobian', (e) => { const r = e.getBoundingClientRect(); return { x: r.x, y: r.y + window.scrollY, width: Math.min(r.width, 1200), height: Math.min(r.height, 400) }; }), fullPage: true });
+  await p20.close();
+  return `2R at q2 = 0.9: rows ${st['judged on rows']}, rank ${st.rank}, det J ${st['det J']} (sin 0.9 = ${want.toFixed(4)}); stretched: rank ${st0.rank}; 20R: rows ${st20['judged on rows']}, rank ${st20.rank}; bad rows: ${bad[0]}`;
+});
+
 await check('the velocity ellipsoid is drawn from the core: semi-axes are robot.state\'s and span J_v J_vᵀ (planar 2R)', async () => {
   await page.evaluate(() => { location.hash = 'robot=planar2&q=0.3,1.2&view=xy&ell=1'; });
   await page.waitForFunction(() => window.__armature.desc.name === 'Planar 2R' && window.__armature.q[1] === 1.2);

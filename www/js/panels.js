@@ -161,10 +161,13 @@ export function createJacobianPanel(els) {
     /** `J`: 6n column-major; `s`: the core's singularity report. */
     update(J, s) {
       for (let i = 0; i < 6; i++) for (let j = 0; j < n; j++) setText(cells[n * i + j], fmt(J[6 * j + i], 4));
+      // the core judges the task rows it names (all six for 6+ joints, x, y, phi for a planar arm)
+      const k = s.rows.split(',').length;
       const rows = [
-        ['rank', `${s.rank} of ${Math.min(6, n)}`],
-        ['det J', s.determinant === null || s.determinant === undefined ? `— (J is 6 × ${n}, not square)` : fmtSci(s.determinant)],
-        ['manipulability √det(J Jᵀ)', n < 6 ? '0 (fewer than 6 joints)' : fmtSci(s.manipulability)],
+        ['judged on rows', s.rows],
+        ['rank', `${s.rank} of ${s.full}`],
+        ['det J', s.determinant === null || s.determinant === undefined ? `— (${k} rows × ${n} joints, not square)` : fmtSci(s.determinant)],
+        ['manipulability √det(J Jᵀ)', k > n ? `0 (${k} rows, ${n} joints)` : fmtSci(s.manipulability)],
         ['condition number σmax/σmin', s.condition === null ? '∞ (singular)' : fmtSci(s.condition)],
         ['singular values', s.singularValues.map((x) => fmtSci(x)).join(', ')],
       ];
@@ -178,7 +181,7 @@ export function createJacobianPanel(els) {
       }
       rows.forEach(([, v], i) => setText(dl.children[2 * i + 1], v));
       let warning = '';
-      if (s.singular) warning = `Singular: the Jacobian has rank ${s.rank} < ${Math.min(6, n)}. ${s.causes.join('. ')}.`;
+      if (s.singular) warning = `Singular: the Jacobian rows ${s.rows} have rank ${s.rank} < ${s.full}. ${s.causes.join('. ')}.`;
       else if (s.condition !== null && s.condition > 1e3) warning = `Close to a singularity: condition number ${fmtSci(s.condition)} (small joint-space steps can need large joint speeds).`;
       els.warning.hidden = warning === '';
       setText(els.warning, warning);
