@@ -530,6 +530,31 @@ await check('a bad URL fragment falls back to the default with a message', async
   return s2.msg.slice(0, 100);
 });
 
+await check('oversized links: a 2 MB fragment gives a small message box; a 20 000-link #desc is refused quickly and the arm on screen stays', async () => {
+  const big = await openPage(`#robot=${'x'.repeat(2_000_000)}`);
+  const m = await big.evaluate(() => ({ name: window.__armature.desc.name, text: document.getElementById('message-text').textContent, h: document.getElementById('message').getBoundingClientRect().height }));
+  assert(m.name === 'Puma 560' && /unknown preset "x{200}…"/.test(m.text), m.text.slice(0, 300));
+  assert(m.text.length < 600 && m.h < 150, `message ${m.text.length} characters, ${m.h} px tall`);
+  await shot(big, '08b-2mb-fragment', { clip: { x: 0, y: 0, width: 1280, height: 260 } });
+  await big.close();
+  const p = await openPage('#robot=planar2');
+  const links = Array.from({ length: 20000 }, () => ({ joint: 'R', a: 0.01, alpha: 0, d: 0, theta: 0 }));
+  const hash = `#desc=${encodeURIComponent(JSON.stringify({ name: 'huge', convention: 'standard', links }))}`;
+  const t = await p.evaluate(async (h) => {
+    const t0 = performance.now();
+    location.hash = h;
+    await new Promise((r) => window.addEventListener('hashchange', () => setTimeout(r, 0), { once: true }));
+    return { ms: performance.now() - t0, name: window.__armature.desc.name, dof: window.__armature.robot.dof, text: document.getElementById('message-text').textContent, nodes: document.getElementsByTagName('*').length, rows: document.querySelectorAll('#dh-body tr').length };
+  }, hash);
+  assert(t.name === 'Planar 2R' && t.dof === 2 && t.rows === 2, JSON.stringify({ ...t, text: t.text.slice(0, 200) }));
+  assert(/20000 links; this page shows at most 100/.test(t.text) && /unchanged/.test(t.text), t.text.slice(0, 300));
+  assert(t.ms < 3000 && t.nodes < 5000, `${t.ms.toFixed(0)} ms, ${t.nodes} DOM nodes`);
+  await settle(p);
+  await shot(p, '08c-20000-links', { clip: { x: 0, y: 0, width: 1280, height: 500 } });
+  await p.close();
+  return `2 MB: ${m.text.length} characters, ${m.h.toFixed(0)} px tall; 20 000 links: ${t.ms.toFixed(0)} ms, ${t.nodes} DOM nodes, "${t.text.slice(0, 120)}"`;
+});
+
 await check('every preset loads and draws', async () => {
   const names = await page.evaluate(() => [...document.querySelectorAll('#preset option')].map((o) => o.value).filter(Boolean));
   assert(names.length >= 10, `only ${names.length} presets`);

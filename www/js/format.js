@@ -28,6 +28,12 @@ export function fmtSci(x, digits = 3) {
   return x.toExponential(digits - 1).replace('-', '−');
 }
 
+/** At most `max` characters of `text` (a value echoed back in a message), "…" marking a cut. */
+export function clip(text, max = 200) {
+  const t = String(text);
+  return t.length > max ? `${t.slice(0, max)}…` : t;
+}
+
 /** A number as the text of an editable cell: short, exact enough to read back (6 decimals). */
 export function cellText(x) {
   if (!Number.isFinite(x)) return String(x);
@@ -43,7 +49,7 @@ export function parseNumber(text) {
   const src = String(text).trim().toLowerCase().replace(/π/g, 'pi').replace(/−/g, '-');
   if (src === '') return { error: 'empty: type a number' };
   // "--1" or "+-1" is a typo far more often than a double negation: say so instead of guessing
-  if (/[-+]\s*[-+]/.test(src)) return { error: `two signs in a row in "${String(text).trim()}": keep one` };
+  if (/[-+]\s*[-+]/.test(src)) return { error: `two signs in a row in "${clip(String(text).trim(), 40)}": keep one` };
   let i = 0;
   const peek = () => src[i];
   const skip = () => { while (src[i] === ' ') i++; };
@@ -55,7 +61,7 @@ export function parseNumber(text) {
     if (peek() === '+') { i++; return atom(); }
     if (src.startsWith('pi', i)) { i += 2; return Math.PI; }
     const m = /^(\d+\.?\d*|\.\d+)(e[-+]?\d+)?/.exec(src.slice(i));
-    if (!m) fail(`not a number: "${text.trim()}"`);
+    if (!m) fail(`not a number: "${clip(String(text).trim(), 40)}"`);
     i += m[0].length;
     return Number(m[0]);
   }
@@ -76,7 +82,7 @@ export function parseNumber(text) {
   try {
     const v = sum();
     skip();
-    if (i < src.length) fail(`not a number: "${text.trim()}"`);
+    if (i < src.length) fail(`not a number: "${clip(String(text).trim(), 40)}"`);
     if (!Number.isFinite(v)) fail('must be finite');
     return { value: v };
   } catch (e) {

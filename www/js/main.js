@@ -12,8 +12,12 @@ import { createJoints } from './joints.js';
 import { createTransformsPanel, createPosePanel, createJacobianPanel } from './panels.js';
 import { createIkPanel, solveIk } from './ik.js';
 import { encodeState, decodeState, embedOptions, PANELS } from './url-state.js';
+import { clip } from './format.js';
 
 const DEFAULT_PRESET = 'puma560';
+// The most links the page builds controls for (about 70 DOM nodes each, and a drawing per frame):
+// checked before the core or any DOM sees a description, so a huge one cannot hang the tab.
+export const MAX_PAGE_LINKS = 100;
 const PRESET_LABELS = {
   puma560: 'Puma 560 (standard DH)', puma560_modified: 'Puma 560 (modified DH)', panda: 'Franka Panda (7 DOF)', ur5: 'UR5', irb140: 'ABB IRB 140',
   stanford: 'Stanford arm (RRPRRR)', cobra600: 'SCARA: Adept Cobra 600', planar2: 'Planar 2R', planar3: 'Planar 3R', rrp: 'RRP (planar + slider)',
@@ -39,7 +43,8 @@ let urlTimer = 0;
 function showMessage(text) {
   const m = $('message');
   m.hidden = !text;
-  $('message-text').textContent = text || '';
+  // values echoed inside are clipped where they are quoted; this is the backstop for the whole
+  $('message-text').textContent = clip(text || '', 4000);
 }
 
 /** True for an arm whose joint axes are all vertical and offsets in the plane (planar 2R, 3R). */
@@ -52,6 +57,8 @@ function isPlanar(desc) {
  * previous robot then stays). Options: q (joint values), presetName, keepTable, resetView.
  */
 app.applyDescription = function applyDescription(desc, opts = {}) {
+  const count = Array.isArray(desc?.links) ? desc.links.length : 0;
+  if (count > MAX_PAGE_LINKS) return `links: ${count} links; this page shows at most ${MAX_PAGE_LINKS} (the library itself takes up to 1000)`;
   let robot;
   try {
     robot = new core.Robot(desc);
@@ -241,9 +248,11 @@ function writeUrl() {
   $('open-full').href = `${location.pathname}#${frag}`;
 }
 
-/** Applies a link's fragment; on any problem falls back to the default arm and says why. */
+/** Applies a link's fragment; on any problem keeps the arm on screen (or, at start, shows the default) and says why. */
 function loadFromFragment(fragment) {
   let s;
+  // the settings a failed link must not leave half-changed when an arm is already on screen
+  const keep = app.robot && { units: app.units, frames: app.frames, ellipsoid: app.ellipsoid, rpyOrder: app.rpyOrder, shownFrames: app.shownFrames };
   try {
     s = decodeState(fragment);
     if (!s) { loadPreset(DEFAULT_PRESET); return; }
@@ -254,7 +263,7 @@ function loadFromFragment(fragment) {
     app.shownFrames = new Set(s.shown ?? []);
     syncSettingControls();
     if (s.presetName) {
-      if (!core.Robot.presets().includes(s.presetName)) throw new Error(`robot: unknown preset "${s.presetName}"`);
+      if (!core.Robot.presets().includes(s.presetName)) throw new Error(`robot: unknown preset "${clip(s.presetName)}"`);
       if (s.q && s.q.length !== core.Robot.preset(s.presetName).dof) throw new Error(`q: ${s.q.length} values for a ${s.presetName} arm`);
       loadPreset(s.presetName, { q: s.q, keepShown: true });
     } else {
@@ -269,7 +278,17 @@ function loadFromFragment(fragment) {
     if (s.selected !== undefined && s.selected < app.robot.dof) { app.selected = s.selected; table.render(); }
     app.requestRender();
   } catch (e) {
-    showMessage(`This link's state could not be used (${e.message}); showing the default ${PRESET_LABELS[DEFAULT_PRESET]} at qn instead.`);
+    const why = clip(e.message, 300);
+    if (keep) {
+      // a link pasted over a working arm: the arm on screen stays
+      Object.assign(app, keep);
+      syncSettingControls();
+      writeUrl(); // the address bar shows the arm on screen again, not the refused link
+      showMessage(`This link's state could not be used (${why}); the arm on screen is unchanged.`);
+      app.requestRender();
+      return;
+    }
+    showMessage(`This link's state could not be used (${why}); showing the default ${PRESET_LABELS[DEFAULT_PRESET]} at qn instead.`);
     app.units = 'deg'; app.frames = 'ends'; app.ellipsoid = true; app.rpyOrder = 'zyx'; app.selected = -1;
     syncSettingControls();
     loadPreset(DEFAULT_PRESET);
@@ -349,7 +368,7 @@ function wireControls() {
     table.reset();
     const err = app.applyDescription(desc, { resetView: true });
     box.hidden = !err;
-    box.textContent = err ? `${err}. The arm is unchanged.` : '';
+    box.textContent = err ? `${clip(err, 300)}. The arm is unchanged.` : '';
     if (err) $('json-text').setAttribute('aria-invalid', 'true'); else $('json-text').removeAttribute('aria-invalid');
   });
   $('message-close').addEventListener('click', () => showMessage(''));

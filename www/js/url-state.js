@@ -4,6 +4,8 @@
 // Numbers are written with String(x), which reads back to the same double.
 // The query string chooses embed mode: ?embed&panels=view,joints (for an <iframe>).
 
+import { clip } from './format.js';
+
 export const PANELS = ['view', 'joints', 'table', 'pose', 'jacobian', 'ik', 'transforms'];
 
 /** The fragment text for `s` = { presetName, desc, q, units, cam, frames, selected, ellipsoid, rpyOrder }. */
@@ -41,15 +43,15 @@ export function decodeState(fragment) {
   const out = {};
   if (p.has('robot')) out.presetName = p.get('robot');
   else if (p.has('desc')) {
-    try { out.desc = JSON.parse(p.get('desc')); } catch (e) { throw new Error(`desc: not valid JSON (${e.message})`); }
+    try { out.desc = JSON.parse(p.get('desc')); } catch (e) { throw new Error(`desc: not valid JSON (${clip(e.message)})`); }
   } else throw new Error('the link names no robot (robot=... or desc=...)');
   if (p.has('q')) out.q = numberList(p.get('q'), 'q');
   if (p.has('units')) {
     out.units = p.get('units');
-    if (!['deg', 'rad'].includes(out.units)) throw new Error(`units: "${out.units}" (want deg or rad)`);
+    if (!['deg', 'rad'].includes(out.units)) throw new Error(`units: "${clip(out.units)}" (want deg or rad)`);
   }
   const mode = p.get('view') ?? undefined;
-  if (mode !== undefined && !['3d', 'xy', 'xz', 'yz'].includes(mode)) throw new Error(`view: "${mode}" (want 3d, xy, xz or yz)`);
+  if (mode !== undefined && !['3d', 'xy', 'xz', 'yz'].includes(mode)) throw new Error(`view: "${clip(mode)}" (want 3d, xy, xz or yz)`);
   if (p.has('cam')) {
     const c = numberList(p.get('cam'), 'cam');
     if (c.length !== 6 || c[2] <= 0) throw new Error('cam: want yaw,pitch,distance,x,y,z with distance > 0');
@@ -57,13 +59,13 @@ export function decodeState(fragment) {
   } else out.mode = mode;
   if (p.has('frames')) {
     out.frames = p.get('frames');
-    if (!['none', 'ends', 'all'].includes(out.frames)) throw new Error(`frames: "${out.frames}" (want none, ends or all)`);
+    if (!['none', 'ends', 'all'].includes(out.frames)) throw new Error(`frames: "${clip(out.frames)}" (want none, ends or all)`);
   }
   if (p.has('sel')) out.selected = Math.trunc(Number(p.get('sel'))) || -1;
   if (p.has('ell')) out.ellipsoid = p.get('ell') !== '0';
   if (p.has('rpy')) {
     out.rpyOrder = p.get('rpy');
-    if (!['zyx', 'xyz', 'yxz'].includes(out.rpyOrder)) throw new Error(`rpy: "${out.rpyOrder}" (want zyx, xyz or yxz)`);
+    if (!['zyx', 'xyz', 'yxz'].includes(out.rpyOrder)) throw new Error(`rpy: "${clip(out.rpyOrder)}" (want zyx, xyz or yxz)`);
   }
   if (p.has('show')) {
     out.shown = numberList(p.get('show'), 'show');
