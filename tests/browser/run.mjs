@@ -424,7 +424,27 @@ await check('IK: closed-form solutions are listed by branch and clicking one swi
   await settle(page);
   const T = await toolPose(page);
   assert(maxDiff(T, want) < 1e-6, `branch ${labels[1]} moves the tool by ${maxDiff(T, want)}`);
-  return `${labels.length} branches: ${labels.join('; ')}`;
+  // the status names the branch now shown; each branch's q is readable as text, in degrees here
+  const after = await page.evaluate(() => ({
+    status: document.getElementById('ik-status').textContent,
+    qTexts: [...document.querySelectorAll('#ik-branches .branch-q')].map((e) => e.textContent),
+    q: Array.from(window.__armature.q),
+    pressed: [...document.querySelectorAll('#ik-branches button')].map((b) => b.getAttribute('aria-pressed')),
+  }));
+  const branch1 = labels[1].replace(' (outside limits)', '');
+  assert(after.status.includes(`Switched to branch ${branch1}`) && !after.status.includes('Reached'), after.status);
+  assert(after.qTexts.length === labels.length && after.pressed[1] === 'true' && after.pressed.filter((x) => x === 'true').length === 1, JSON.stringify(after));
+  const shown = after.qTexts[1].replace(/^q = \[|\]$/g, '').split(', ').map((t) => parseFloat(t.replace('−', '-')));
+  assert(maxDiff(shown, after.q.map((x) => x * 180 / Math.PI)) < 0.051, `${after.qTexts[1]} vs ${after.q}`);
+  await shot(page, '06b-ik-branch-switched', { clip: await page.$eval('#panel-ik', (e) => { const r = e.getBoundingClientRect(); return { x: r.x, y: r.y + window.scrollY, width: r.width, height: r.height }; }), fullPage: true });
+  // moving a slider by hand: the report and the branches no longer apply and go
+  const slider = await page.$('#q-range-0');
+  await slider.focus();
+  await page.keyboard.press('ArrowRight');
+  await settle(page);
+  const moved = await page.evaluate(() => ({ status: document.getElementById('ik-status').textContent, branches: document.querySelectorAll('#ik-branches button').length }));
+  assert(moved.status === '' && moved.branches === 0, JSON.stringify(moved));
+  return `${labels.length} branches: ${labels.join('; ')}; after a click: "${after.status.slice(0, 90)}…"`;
 });
 
 await check('IK on the planar 3R holds x, y and the angle in the plane', async () => {

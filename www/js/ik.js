@@ -1,7 +1,7 @@
 // Inverse kinematics for the page: the core's `robot.ikine` / `robot.ikineAll`. The panel: a typed target pose, the solver status (honest about
 // unreachable targets) and, for arms with a closed form, every solution by branch.
 
-import { DEG, fmt, readCell, markInvalid, markNote } from './format.js';
+import { DEG, fmt, fmtAngle, readCell, markInvalid, markNote } from './format.js';
 
 /** The task components each IK mode solves for, as the core's mask [x, y, z, rx, ry, rz]. */
 export const IK_MASKS = {
@@ -68,6 +68,11 @@ export function createIkPanel(els, app) {
     fields.forEach((f, k) => { f.input.value = String(+(f.angle && app.units === 'deg' ? vals[k] / DEG : vals[k]).toFixed(6)); markInvalid(f.input, f.msg, null); });
   }
 
+  /** Joint values as text: revolute in the page's angle unit, prismatic in metres. */
+  function qList(q) {
+    return Array.from(q, (x, i) => (app.desc.links[i]?.joint === 'P' ? `${fmt(x, 3)} m` : fmtAngle(x, app.units, app.units === 'deg' ? 1 : 3))).join(', ');
+  }
+
   return {
     /** Labels and solver note for the current robot and units. */
     render() {
@@ -87,6 +92,12 @@ export function createIkPanel(els, app) {
       });
       els.form.querySelector('#ik-solver').textContent = `Orientation typed as roll-pitch-yaw, order ${app.rpyOrder} (see Tool pose). Solver: the core's robot.ikine.`;
       if (app.state) fillFromPose(app.state);
+      els.branches.textContent = '';
+      els.status.textContent = '';
+      els.status.className = 'ik-status';
+    },
+    /** Forgets the last report and branches (the arm was moved by hand: they no longer apply). */
+    clear() {
       els.branches.textContent = '';
       els.status.textContent = '';
       els.status.className = 'ik-status';
@@ -114,19 +125,29 @@ export function createIkPanel(els, app) {
       box.className = 'branches';
       box.setAttribute('role', 'group');
       box.setAttribute('aria-label', 'Closed-form solutions');
-      for (const s of list) {
+      list.forEach((s, k) => {
+        const row = document.createElement('div');
+        row.className = 'branch';
         const b = document.createElement('button');
         b.type = 'button';
         const outside = s.withinLimits === false;
         b.textContent = outside ? `${s.branch} (outside limits)` : s.branch;
-        b.title = `q = [${Array.from(s.q, (x) => fmt(x, 3)).join(', ')}] (rad / m)`;
+        // the joint values as text beside the button, in the page's units (not only in a tooltip)
+        const qText = document.createElement('span');
+        qText.className = 'branch-q muted';
+        qText.id = `branch-q-${k}`;
+        qText.textContent = `q = [${qList(s.q)}]`;
+        b.setAttribute('aria-describedby', qText.id);
         b.setAttribute('aria-pressed', String(current !== null && s.q.every((x, i) => Math.abs(x - current[i]) < 1e-6)));
         b.addEventListener('click', () => {
           app.setQ(Float64Array.from(s.q), { keepTarget: true });
-          for (const o of box.children) o.setAttribute('aria-pressed', String(o === b));
+          for (const o of box.querySelectorAll('button')) o.setAttribute('aria-pressed', String(o === b));
+          els.status.className = `ik-status ${outside ? 'warn' : 'ok'}`;
+          els.status.textContent = `Switched to branch ${s.branch}${outside ? ' (outside the joint limits)' : ''}: the same tool pose, q = [${qList(s.q)}].`;
         });
-        box.appendChild(b);
-      }
+        row.append(b, qText);
+        box.appendChild(row);
+      });
       els.branches.append(h, box);
     },
   };

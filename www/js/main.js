@@ -134,7 +134,8 @@ function syncConventionControls() {
 
 app.setQ = function setQ(q, opts = {}) {
   app.q = Float64Array.from(q);
-  if (!opts.keepTarget) app.target = null;
+  // moved by hand (slider, field, named configuration): the last IK report and branches are stale
+  if (!opts.keepTarget) { app.target = null; ik.clear(); }
   app.requestRender();
   scheduleUrl();
 };
