@@ -517,6 +517,19 @@ await check('link fragment: #robot=planar3 and #desc=<JSON> choose the symbolic 
   return 'preset, description, and a broken link (reported, Puma shown)';
 });
 
+await check('pi means radians in a degree field: five-bar motor angles pi/2 and pi/4 are 90° and 45°', async () => {
+  const p = await openPage();
+  await p.locator('#sec-fivebar').scrollIntoViewIfNeeded();
+  await p.fill('#fb-t1', 'pi/2');
+  await p.fill('#fb-t2', '45');
+  await p.click('#fivebar-fk-form button[type=submit]');
+  await settle(p);
+  const a = await p.evaluate(() => Array.from(window.__extras.sections.fivebar.state.angles));
+  await p.close();
+  assert(Math.abs(a[0] - Math.PI / 2) < 1e-15 && Math.abs(a[1] - Math.PI / 4) < 1e-15, `angles ${a}`);
+  return `θ = [${a.map((x) => (x * 180 / Math.PI).toFixed(1)).join(', ')}]°`;
+});
+
 await check('usable at 360 px: no horizontal page scroll, sections stacked', async () => {
   const p = await openPage('', { width: 360, height: 780 });
   await settle(p);

@@ -1,7 +1,7 @@
 // Small DOM helpers for the extras page: inline messages, reading typed numbers (the main page's
 // parser: "pi/2", "0.4318", "-3*pi/4"), marking bad fields without touching their text.
 
-import { parseNumber, fmt, DEG } from '../format.js';
+import { parseNumber, readCell, fmt, DEG } from '../format.js';
 
 export const $ = (id) => document.getElementById(id);
 
@@ -12,21 +12,24 @@ export function say(el, text) {
 }
 
 /**
- * Reads the numbers typed in `inputs` (`scale` multiplies each, e.g. DEG). Marks bad fields with
+ * Reads the numbers typed in `inputs` (`scale` multiplies each; DEG reads degrees, with `pi` still
+ * radians as on the main page). Marks bad fields with
  * aria-invalid and returns { values } or { error } naming the field by its label text.
  */
 export function readNumbers(inputs, scale = 1) {
   const values = [];
   let error = null;
   for (const input of inputs) {
-    const r = parseNumber(input.value);
+    // fields in degrees read through readCell: pi always means radians (pi/2 is 90°, not 1.57°)
+    const angle = scale === DEG;
+    const r = angle ? readCell(input.value, true, 'deg') : parseNumber(input.value);
     const name = input.dataset.name || input.closest('label')?.textContent.trim() || input.name || input.id;
     if (r.error) {
       input.setAttribute('aria-invalid', 'true');
       if (!error) error = `${name}: ${r.error}`;
     } else {
       input.removeAttribute('aria-invalid');
-      values.push(r.value * scale);
+      values.push(angle ? r.value : r.value * scale);
     }
   }
   return error ? { error } : { values };
