@@ -160,7 +160,7 @@ await check('cell parsing and number formatting', async () => {
   const r = await page.evaluate(async () => {
     const { parseNumber, fmt, cellText } = await import('./js/format.js');
     const ok = { '0.4318': 0.4318, 'pi/2': Math.PI / 2, '-3*pi/4': -3 * Math.PI / 4, '2pi': 2 * Math.PI, 'π': Math.PI, '1e-3': 1e-3, '(1+2)*3': 9, ' 90 ': 90, '−90': -90 };
-    const bad = ['', 'abc', '0.15x', '1/0', 'pi pi)', '--', '1,5'];
+    const bad = ['', 'abc', '0.15x', '1/0', 'pi pi)', '--', '1,5', '--1', '+-1', '2 - -1'];
     return {
       ok: Object.entries(ok).filter(([t, v]) => parseNumber(t).value !== v).map(([t]) => t),
       bad: bad.filter((t) => !parseNumber(t).error),
@@ -260,6 +260,44 @@ await check('editing a DH cell changes the matrices', async () => {
   await page.fill('#dh-body input[data-row="1"][data-field="a"]', '0.4318');
   await settle(page);
   assert(maxDiff(await toolPose(page), T) < 1e-15, 'restoring the cell does not restore the pose');
+});
+
+await check('pi means radians in degrees mode: pi/2 in a DH cell and a joint cell is pi/2 rad, shown as 90°', async () => {
+  assert(await page.evaluate(() => window.__armature.units) === 'deg', 'not in degrees mode');
+  const sel = '#dh-body input[data-row="0"][data-field="theta"]';
+  await page.fill(sel, 'pi/2');
+  await settle(page);
+  const dh = await page.$eval(sel, (el) => {
+    const app = window.__armature;
+    const msg = document.getElementById(el.getAttribute('aria-describedby'));
+    const desc = app.robot.description();
+    desc.links[0].theta = Math.PI / 2;
+    const want = Array.from(new app.core.Robot(desc).fkine(app.q));
+    return { theta: app.desc.links[0].theta, text: el.value, note: msg.hidden ? '' : msg.textContent, invalid: el.getAttribute('aria-invalid'), T: Array.from(app.lastT), want };
+  });
+  assert(dh.theta === Math.PI / 2, `theta = ${dh.theta}, want pi/2`);
+  assert(dh.text === 'pi/2' && dh.note === '= 90°' && dh.invalid === null, JSON.stringify(dh));
+  assert(maxDiff(dh.T, dh.want) < 1e-15, 'tool pose is not fkine with theta = pi/2');
+  await shot(page, '02b-pi-cell', { clip: await page.$eval('#panel-table', (e) => { const r = e.getBoundingClientRect(); return { x: r.x, y: r.y + window.scrollY, width: r.width, height: Math.min(r.height, 260) }; }), fullPage: true });
+  await page.fill(sel, '0');
+  await settle(page);
+  const num = '#joints .joint:nth-child(2) .num input';
+  await page.fill(num, 'pi/2');
+  await settle(page);
+  const j = await page.$eval(num, (el) => {
+    const app = window.__armature;
+    const msg = document.getElementById(el.getAttribute('aria-describedby'));
+    return { q1: app.q[1], note: msg.hidden ? '' : msg.textContent, T: Array.from(app.lastT), want: Array.from(app.robot.fkine(app.q)) };
+  });
+  assert(j.q1 === Math.PI / 2 && j.note === '= 90°', JSON.stringify({ q1: j.q1, note: j.note }));
+  assert(maxDiff(j.T, j.want) < 1e-15, 'tool pose is not fkine at the typed q');
+  await page.fill(num, '--1');
+  await settle(page);
+  const dbl = await page.$eval(num, (el) => ({ invalid: el.getAttribute('aria-invalid'), msg: document.getElementById(el.getAttribute('aria-describedby')).textContent, q1: window.__armature.q[1] }));
+  assert(dbl.invalid === 'true' && /two signs/.test(dbl.msg) && dbl.q1 === Math.PI / 2, JSON.stringify(dbl));
+  await page.click('button[data-config="qn"]');
+  await settle(page);
+  return `DH theta1 "pi/2" ${dh.note}; joint 2 "pi/2" ${j.note}; "--1": ${dbl.msg}`;
 });
 
 await check('a bad cell is flagged and loses nothing', async () => {
@@ -386,7 +424,27 @@ await check('IK: closed-form solutions are listed by branch and clicking one swi
   await settle(page);
   const T = await toolPose(page);
   assert(maxDiff(T, want) < 1e-6, `branch ${labels[1]} moves the tool by ${maxDiff(T, want)}`);
-  return `${labels.length} branches: ${labels.join('; ')}`;
+  // the status names the branch now shown; each branch's q is readable as text, in degrees here
+  const after = await page.evaluate(() => ({
+    status: document.getElementById('ik-status').textContent,
+    qTexts: [...document.querySelectorAll('#ik-branches .branch-q')].map((e) => e.textContent),
+    q: Array.from(window.__armature.q),
+    pressed: [...document.querySelectorAll('#ik-branches button')].map((b) => b.getAttribute('aria-pressed')),
+  }));
+  const branch1 = labels[1].replace(' (outside limits)', '');
+  assert(after.status.includes(`Switched to branch ${branch1}`) && !after.status.includes('Reached'), after.status);
+  assert(after.qTexts.length === labels.length && after.pressed[1] === 'true' && after.pressed.filter((x) => x === 'true').length === 1, JSON.stringify(after));
+  const shown = after.qTexts[1].replace(/^q = \[|\]$/g, '').split(', ').map((t) => parseFloat(t.replace('−', '-')));
+  assert(maxDiff(shown, after.q.map((x) => x * 180 / Math.PI)) < 0.051, `${after.qTexts[1]} vs ${after.q}`);
+  await shot(page, '06b-ik-branch-switched', { clip: await page.$eval('#panel-ik', (e) => { const r = e.getBoundingClientRect(); return { x: r.x, y: r.y + window.scrollY, width: r.width, height: r.height }; }), fullPage: true });
+  // moving a slider by hand: the report and the branches no longer apply and go
+  const slider = await page.$('#q-range-0');
+  await slider.focus();
+  await page.keyboard.press('ArrowRight');
+  await settle(page);
+  const moved = await page.evaluate(() => ({ status: document.getElementById('ik-status').textContent, branches: document.querySelectorAll('#ik-branches button').length }));
+  assert(moved.status === '' && moved.branches === 0, JSON.stringify(moved));
+  return `${labels.length} branches: ${labels.join('; ')}; after a click: "${after.status.slice(0, 90)}…"`;
 });
 
 await check('IK on the planar 3R holds x, y and the angle in the plane', async () => {
@@ -492,6 +550,31 @@ await check('a bad URL fragment falls back to the default with a message', async
   return s2.msg.slice(0, 100);
 });
 
+await check('oversized links: a 2 MB fragment gives a small message box; a 20 000-link #desc is refused quickly and the arm on screen stays', async () => {
+  const big = await openPage(`#robot=${'x'.repeat(2_000_000)}`);
+  const m = await big.evaluate(() => ({ name: window.__armature.desc.name, text: document.getElementById('message-text').textContent, h: document.getElementById('message').getBoundingClientRect().height }));
+  assert(m.name === 'Puma 560' && /unknown preset "x{200}…"/.test(m.text), m.text.slice(0, 300));
+  assert(m.text.length < 600 && m.h < 150, `message ${m.text.length} characters, ${m.h} px tall`);
+  await shot(big, '08b-2mb-fragment', { clip: { x: 0, y: 0, width: 1280, height: 260 } });
+  await big.close();
+  const p = await openPage('#robot=planar2');
+  const links = Array.from({ length: 20000 }, () => ({ joint: 'R', a: 0.01, alpha: 0, d: 0, theta: 0 }));
+  const hash = `#desc=${encodeURIComponent(JSON.stringify({ name: 'huge', convention: 'standard', links }))}`;
+  const t = await p.evaluate(async (h) => {
+    const t0 = performance.now();
+    location.hash = h;
+    await new Promise((r) => window.addEventListener('hashchange', () => setTimeout(r, 0), { once: true }));
+    return { ms: performance.now() - t0, name: window.__armature.desc.name, dof: window.__armature.robot.dof, text: document.getElementById('message-text').textContent, nodes: document.getElementsByTagName('*').length, rows: document.querySelectorAll('#dh-body tr').length };
+  }, hash);
+  assert(t.name === 'Planar 2R' && t.dof === 2 && t.rows === 2, JSON.stringify({ ...t, text: t.text.slice(0, 200) }));
+  assert(/20000 links; this page shows at most 100/.test(t.text) && /unchanged/.test(t.text), t.text.slice(0, 300));
+  assert(t.ms < 3000 && t.nodes < 5000, `${t.ms.toFixed(0)} ms, ${t.nodes} DOM nodes`);
+  await settle(p);
+  await shot(p, '08c-20000-links', { clip: { x: 0, y: 0, width: 1280, height: 500 } });
+  await p.close();
+  return `2 MB: ${m.text.length} characters, ${m.h.toFixed(0)} px tall; 20 000 links: ${t.ms.toFixed(0)} ms, ${t.nodes} DOM nodes, "${t.text.slice(0, 120)}"`;
+});
+
 await check('every preset loads and draws', async () => {
   const names = await page.evaluate(() => [...document.querySelectorAll('#preset option')].map((o) => o.value).filter(Boolean));
   assert(names.length >= 10, `only ${names.length} presets`);
@@ -516,6 +599,44 @@ await check('a singular configuration is named in the Jacobian panel', async () 
   const w = await page.$eval('#singular-warning', (e) => ({ hidden: e.hidden, text: e.textContent }));
   assert(!w.hidden && /Singular/.test(w.text) && /joints/.test(w.text), JSON.stringify(w));
   return w.text.slice(0, 110);
+});
+
+await check('planar arms are judged on their task rows: a 2R on x, y (det J = l1 l2 sin q2), a 20-link planar arm on x, y, phi', async () => {
+  const stats = (p) => p.$$eval('#jac-stats dt', (dts) => Object.fromEntries(dts.map((dt) => [dt.textContent, dt.nextElementSibling.textContent])));
+  const p2 = await openPage('#robot=planar2&q=0.3,0.9');
+  const st = await stats(p2);
+  const core = await p2.evaluate(() => {
+    const r = window.__armature.robot, q = [0.3, 0.9];
+    const a = r.singularity(q), b = r.state(q).singularity;
+    return { a: { ...a, singularValues: Array.from(a.singularValues), nullMotions: [] }, same: JSON.stringify({ ...a, singularValues: Array.from(a.singularValues), nullMotions: a.nullMotions.map(Array.from) }) === JSON.stringify({ ...b, singularValues: Array.from(b.singularValues), nullMotions: b.nullMotions.map(Array.from) }), m: r.manipulability(q), mAll: r.manipulability(q, 'all'), mPlanar: r.manipulability(q, 'planar'), mIdx: r.manipulability(q, [0, 1]) };
+  });
+  const want = Math.sin(0.9); // l1 = l2 = 1
+  assert(core.a.rows === 'x, y' && core.a.rank === 2 && core.a.full === 2 && !core.a.singular, JSON.stringify(core.a));
+  assert(Math.abs(core.a.determinant - want) < 1e-15 && Math.abs(core.m - want) < 1e-15 && core.mIdx === core.m, `det ${core.a.determinant}, w ${core.m}, want ${want}`);
+  assert(core.same, 'robot.state(q).singularity differs from robot.singularity(q)');
+  assert(core.mAll === 0 && core.mPlanar === 0, `all ${core.mAll}, planar ${core.mPlanar} (3 rows, 2 joints)`);
+  assert(st['judged on rows'] === 'x, y' && st.rank === '2 of 2' && st['det J'] === want.toFixed(4) && st['manipulability √det(J Jᵀ)'] === want.toFixed(4), JSON.stringify(st));
+  const bad = await p2.evaluate(() => ['xy', [0, 0], [6], [1.5], []].map((rows) => { try { window.__armature.robot.singularity([0, 0], rows); return 'accepted'; } catch (e) { return e.message; } }));
+  assert(bad.every((m) => /^rows/.test(m)), JSON.stringify(bad));
+  // stretched: singular, rank 1 of 2, named in the panel
+  await p2.goto(BASE + '#robot=planar2&q=0.3,0');
+  await p2.reload();
+  await p2.waitForSelector('body[data-ready=true]');
+  await settle(p2);
+  const st0 = await stats(p2);
+  const w0 = await p2.$eval('#singular-warning', (e) => (e.hidden ? '' : e.textContent));
+  assert(st0.rank === '1 of 2' && /Singular/.test(w0), JSON.stringify({ st0, w0 }));
+  await shot(p2, '10b-planar2-stretched-jacobian', { clip: await p2.$eval('#panel-jacobian', (e) => { const r = e.getBoundingClientRect(); return { x: r.x, y: r.y + window.scrollY, width: r.width, height: r.height }; }), fullPage: true });
+  await p2.close();
+  const links = Array.from({ length: 20 }, () => ({ joint: 'R', a: 0.1, alpha: 0, d: 0, theta: 0 }));
+  const q = Array.from({ length: 20 }, (_, k) => (0.1 + 0.01 * k).toFixed(3)).join(',');
+  const p20 = await openPage(`#desc=${encodeURIComponent(JSON.stringify({ name: 'Planar 20R', convention: 'standard', links }))}&q=${q}`);
+  const st20 = await stats(p20);
+  const w20 = await p20.$eval('#singular-warning', (e) => (e.hidden ? '' : e.textContent));
+  assert(st20['judged on rows'] === 'x, y, phi' && st20.rank === '3 of 3' && !/Singular/.test(w20), JSON.stringify({ st20, w20 }));
+  await shot(p20, '10c-planar20-jacobian', { clip: await p20.$eval('#panel-jacobian', (e) => { const r = e.getBoundingClientRect(); return { x: r.x, y: r.y + window.scrollY, width: Math.min(r.width, 1200), height: Math.min(r.height, 400) }; }), fullPage: true });
+  await p20.close();
+  return `2R at q2 = 0.9: rows ${st['judged on rows']}, rank ${st.rank}, det J ${st['det J']} (sin 0.9 = ${want.toFixed(4)}); stretched: rank ${st0.rank}; 20R: rows ${st20['judged on rows']}, rank ${st20.rank}; bad rows: ${bad[0]}`;
 });
 
 await check('the velocity ellipsoid is drawn from the core: semi-axes are robot.state\'s and span J_v J_vᵀ (planar 2R)', async () => {
