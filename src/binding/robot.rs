@@ -234,8 +234,10 @@ impl JsRobot {
         result(self.inner.jacobe(&q).map_err(js_error)?.as_slice(), &out).map_err(js_error)
     }
 
-    /// Yoshikawa's manipulability over the Jacobian rows `rows` (see [`read_rows`]; by default
-    /// all six for 6+ joints, x, y, phi for a planar arm, x, y, z otherwise).
+    /// Yoshikawa's manipulability `sqrt(det(J J^T))`, by default over all six rows of the
+    /// Jacobian (the contract's value: 0 for fewer than six joints); with `rows` (see
+    /// [`read_rows`]) over those task rows, e.g. `"planar"` for x, y, phi. `robot.singularity(q)`
+    /// judges an arm on its own task rows by default and says which.
     pub fn manipulability(
         &self,
         #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue,
@@ -246,7 +248,10 @@ impl JsRobot {
     ) -> Result<f64, JsError> {
         let rows = read_rows(rows)?;
         let q = self.read_q(&q)?;
-        self.inner.manipulability_in(&q, rows).map_err(js_error)
+        let rows = rows.unwrap_or(crate::chain::TaskRows::ALL);
+        self.inner
+            .manipulability_in(&q, Some(rows))
+            .map_err(js_error)
     }
 
     /// `{ rows, singular, rank, full, singularValues, condition, manipulability, determinant,

@@ -106,20 +106,25 @@ impl Robot {
         Ok(je)
     }
 
-    /// Yoshikawa's manipulability `sqrt(det(J_r J_r^T))` over the task rows `J_r` of the Jacobian
-    /// (the robot's [`Robot::task_rows`]; over all six rows exactly the toolbox's value): 0 when
-    /// there are more rows than joints, as then `J_r J_r^T` is singular by construction.
+    /// Yoshikawa's manipulability `sqrt(det(J J^T))` over all six rows of the Jacobian, the
+    /// contract's (CONVENTIONS.md) and the toolbox's value: 0 for fewer than six joints, as then
+    /// `J J^T` is singular by construction. [`Robot::manipulability_in`] judges chosen task rows.
     ///
     /// ```
     /// # use armature::chain::presets::preset;
+    /// # use armature::chain::TaskRows;
     /// let r = preset("planar2").unwrap(); // l1 = l2 = 1
-    /// assert!((r.manipulability(&[0.3, 0.5]).unwrap() - 0.5f64.sin()).abs() < 1e-12);
+    /// assert_eq!(r.manipulability(&[0.3, 0.5]).unwrap(), 0.0);
+    /// // on its task rows x, y: |det J| = l1 l2 |sin q2|
+    /// assert!((r.manipulability_in(&[0.3, 0.5], None).unwrap() - 0.5f64.sin()).abs() < 1e-12);
     /// ```
     pub fn manipulability(&self, q: &[f64]) -> Result<f64> {
-        self.manipulability_in(q, None)
+        self.manipulability_in(q, Some(TaskRows::ALL))
     }
 
-    /// [`Robot::manipulability`] over the rows `rows` (`None`: [`Robot::task_rows`]).
+    /// Yoshikawa's manipulability `sqrt(det(J_r J_r^T))` over the rows `J_r` of the Jacobian given
+    /// by `rows` (`None`: the robot's [`Robot::task_rows`], e.g. x, y, phi for a planar arm): 0
+    /// when there are more rows than joints.
     pub fn manipulability_in(&self, q: &[f64], rows: Option<TaskRows>) -> Result<f64> {
         let j = self.jacob0(q)?;
         let rows = match rows {
@@ -573,7 +578,9 @@ mod tests {
             assert_eq!((rep.rows, rep.full, rep.rank), (TaskRows(0b11), 2, 2));
             assert!((rep.determinant.unwrap() - want).abs() < 1e-15, "{rep:?}");
             assert!((rep.manipulability - want.abs()).abs() < 1e-15);
-            assert!((r.manipulability(&q).unwrap() - want.abs()).abs() < 1e-15);
+            assert!((r.manipulability_in(&q, None).unwrap() - want.abs()).abs() < 1e-15);
+            // without rows, manipulability is the contract's, over all six rows: 0 for two joints
+            assert_eq!(r.manipulability(&q).unwrap(), 0.0);
             assert!(!rep.singular && rep.condition.is_finite());
         }
         let rep = r.singularity(&[0.4, 0.0]).unwrap();

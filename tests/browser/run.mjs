@@ -608,13 +608,14 @@ await check('planar arms are judged on their task rows: a 2R on x, y (det J = l1
   const core = await p2.evaluate(() => {
     const r = window.__armature.robot, q = [0.3, 0.9];
     const a = r.singularity(q), b = r.state(q).singularity;
-    return { a: { ...a, singularValues: Array.from(a.singularValues), nullMotions: [] }, same: JSON.stringify({ ...a, singularValues: Array.from(a.singularValues), nullMotions: a.nullMotions.map(Array.from) }) === JSON.stringify({ ...b, singularValues: Array.from(b.singularValues), nullMotions: b.nullMotions.map(Array.from) }), m: r.manipulability(q), mAll: r.manipulability(q, 'all'), mPlanar: r.manipulability(q, 'planar'), mIdx: r.manipulability(q, [0, 1]) };
+    return { a: { ...a, singularValues: Array.from(a.singularValues), nullMotions: [] }, same: JSON.stringify({ ...a, singularValues: Array.from(a.singularValues), nullMotions: a.nullMotions.map(Array.from) }) === JSON.stringify({ ...b, singularValues: Array.from(b.singularValues), nullMotions: b.nullMotions.map(Array.from) }), m: r.manipulability(q, [0, 1]), mAll: r.manipulability(q, 'all'), mDefault: r.manipulability(q), mPlanar: r.manipulability(q, 'planar'), mReport: a.manipulability };
   });
   const want = Math.sin(0.9); // l1 = l2 = 1
   assert(core.a.rows === 'x, y' && core.a.rank === 2 && core.a.full === 2 && !core.a.singular, JSON.stringify(core.a));
-  assert(Math.abs(core.a.determinant - want) < 1e-15 && Math.abs(core.m - want) < 1e-15 && core.mIdx === core.m, `det ${core.a.determinant}, w ${core.m}, want ${want}`);
+  assert(Math.abs(core.a.determinant - want) < 1e-15 && Math.abs(core.m - want) < 1e-15 && Math.abs(core.mReport - core.m) < 1e-15, `det ${core.a.determinant}, w ${core.m}, report ${core.mReport}, want ${want}`);
   assert(core.same, 'robot.state(q).singularity differs from robot.singularity(q)');
-  assert(core.mAll === 0 && core.mPlanar === 0, `all ${core.mAll}, planar ${core.mPlanar} (3 rows, 2 joints)`);
+  // manipulability(q) without rows is the contract's, over all six rows: 0 for two joints
+  assert(core.mAll === 0 && core.mDefault === 0 && core.mPlanar === 0, `all ${core.mAll}, default ${core.mDefault}, planar ${core.mPlanar} (3 rows, 2 joints)`);
   assert(st['judged on rows'] === 'x, y' && st.rank === '2 of 2' && st['det J'] === want.toFixed(4) && st['manipulability √det(J Jᵀ)'] === want.toFixed(4), JSON.stringify(st));
   const bad = await p2.evaluate(() => ['xy', [0, 0], [6], [1.5], []].map((rows) => { try { window.__armature.robot.singularity([0, 0], rows); return 'accepted'; } catch (e) { return e.message; } }));
   assert(bad.every((m) => /^rows/.test(m)), JSON.stringify(bad));

@@ -76,10 +76,7 @@ for (const { robot, cases } of robots) {
     check('fkineAll', () => maxdiff(r.fkineAll(c.q), c.frames.flatMap(cm)) < TOL || `${robot.name}`);
     check('jacob0', () => maxdiff(r.jacob0(c.q), cm(c.jacob0)) < 1e-8 || `${robot.name} ${maxdiff(r.jacob0(c.q), cm(c.jacob0))}`);
     check('jacobe', () => maxdiff(r.jacobe(c.q), cm(c.jacobe)) < 1e-8 || `${robot.name}`);
-    // the toolbox judges all six rows (0 below 6 joints): rows "all"; by default the same for 6+
-    // joints, while arms with fewer are judged on their task rows (x, y, phi or x, y, z)
-    check('manipulability', () => Math.abs(r.manipulability(c.q, 'all') - c.manipulability) < 1e-7 || `${robot.name} ${r.manipulability(c.q, 'all')} want ${c.manipulability}`);
-    if (n >= 6) check('manipulability (default rows, 6+ joints)', () => Math.abs(r.manipulability(c.q) - c.manipulability) < 1e-7 || `${robot.name} ${r.manipulability(c.q)} want ${c.manipulability}`);
+    check('manipulability', () => Math.abs(r.manipulability(c.q) - c.manipulability) < 1e-7 || `${robot.name} ${r.manipulability(c.q)} want ${c.manipulability}`);
   }
   if (r.free) r.free();
 }
