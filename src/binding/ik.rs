@@ -241,7 +241,7 @@ impl JsRobot {
             .map_err(js_error)?;
         let flat: Vec<f64> = sols.iter().flat_map(|s| s.q.iter().copied()).collect();
         match room {
-            None => Ok(input::float64_array(&flat).unchecked_into()),
+            None => Ok(input::float64_array(&flat)),
             Some(have) if have < flat.len() => Err(js_error(Error::new(
                 "out",
                 format!(

@@ -467,11 +467,12 @@ pub fn prefix(out: &JsValue, len: usize) -> Result<js_sys::Float64Array> {
     }
 }
 
-/// A numeric result as a `JsValue` (for result objects built with serde, which carry it through
-/// `serde_wasm_bindgen::preserve`).
-pub fn float64_array(values: &[f64]) -> JsValue {
+/// A fresh `Float64Array` of `values` (owning its buffer): a numeric result without a target.
+pub fn float64_array(values: &[f64]) -> js_sys::Float64Array {
     memory_ready();
-    copy_out(values.as_ptr(), values.len()).unwrap_or(JsValue::UNDEFINED)
+    copy_out(values.as_ptr(), values.len())
+        .unwrap_or(JsValue::UNDEFINED)
+        .unchecked_into()
 }
 
 /// A small buffer of numbers (joint values, a Jacobian of up to 10 joints): on the stack up to 64 numbers, else on the heap.

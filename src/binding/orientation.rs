@@ -10,11 +10,17 @@ use nalgebra::{Rotation3, UnitQuaternion};
 use wasm_bindgen::prelude::*;
 
 fn rot_out(r: &Rotation3<f64>) -> Float64Array {
-    out(r.matrix().as_slice())
+    float64_array(r.matrix().as_slice())
+}
+
+/// The optional roll-pitch-yaw `order` (default `"zyx"`).
+fn rpy_order(order: Option<JsValue>) -> Result<o::RpyOrder, JsError> {
+    let order = optional_string("order", &order.unwrap_or_default()).map_err(js_error)?;
+    o::RpyOrder::parse(order.as_deref().unwrap_or("zyx")).map_err(js_error)
 }
 
 fn quat_out(q: &UnitQuaternion<f64>) -> Float64Array {
-    out(&o::quaternion_to_array(o::canonical(q).quaternion()))
+    float64_array(&o::quaternion_to_array(o::canonical(q).quaternion()))
 }
 
 fn quat_in(arg: &str, q: &JsValue) -> Result<nalgebra::Quaternion<f64>, JsError> {
@@ -49,7 +55,7 @@ pub fn matrix_to_euler(
 ) -> Result<Float64Array, JsError> {
     let s = o::EulerSequence::parse(&string("seq", &seq).map_err(js_error)?).map_err(js_error)?;
     let r = rotation("R", &r).map_err(js_error)?;
-    Ok(out(&o::rotation_to_euler(s, &r).angles))
+    Ok(float64_array(&o::rotation_to_euler(s, &r).angles))
 }
 
 /// Like `matrixToEuler` but returns `{ angles: [a, b, c], gimbalLock: boolean }`: at gimbal lock
@@ -85,14 +91,7 @@ pub fn rpy_to_matrix(
     )]
     order: Option<JsValue>,
 ) -> Result<Float64Array, JsError> {
-    let order = order.unwrap_or_default();
-    let ord = o::RpyOrder::parse(
-        optional_string("order", &order)
-            .map_err(js_error)?
-            .as_deref()
-            .unwrap_or("zyx"),
-    )
-    .map_err(js_error)?;
+    let ord = rpy_order(order)?;
     let a = numbers_n("rpy", &rpy, 3).map_err(js_error)?;
     Ok(rot_out(&o::rpy_to_rotation(ord, [a[0], a[1], a[2]])))
 }
@@ -106,16 +105,9 @@ pub fn matrix_to_rpy(
     )]
     order: Option<JsValue>,
 ) -> Result<Float64Array, JsError> {
-    let order = order.unwrap_or_default();
-    let ord = o::RpyOrder::parse(
-        optional_string("order", &order)
-            .map_err(js_error)?
-            .as_deref()
-            .unwrap_or("zyx"),
-    )
-    .map_err(js_error)?;
+    let ord = rpy_order(order)?;
     let r = rotation("R", &r).map_err(js_error)?;
-    Ok(out(&o::rotation_to_rpy(ord, &r).angles))
+    Ok(float64_array(&o::rotation_to_rpy(ord, &r).angles))
 }
 
 /// Rotation about x by `theta` radians (9 numbers, column-major).
@@ -223,7 +215,7 @@ pub fn quaternion_multiply(
     #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] b: JsValue,
 ) -> Result<Float64Array, JsError> {
     let p = o::quaternion_multiply(&quat_in("a", &a)?, &quat_in("b", &b)?);
-    Ok(out(&o::quaternion_to_array(&p)))
+    Ok(float64_array(&o::quaternion_to_array(&p)))
 }
 
 /// Conjugate `[w, -x, -y, -z]`.
@@ -231,9 +223,9 @@ pub fn quaternion_multiply(
 pub fn quaternion_conjugate(
     #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue,
 ) -> Result<Float64Array, JsError> {
-    Ok(out(&o::quaternion_to_array(&o::quaternion_conjugate(
-        &quat_in("q", &q)?,
-    ))))
+    Ok(float64_array(&o::quaternion_to_array(
+        &o::quaternion_conjugate(&quat_in("q", &q)?),
+    )))
 }
 
 /// Inverse `q* / |q|^2` (error for the zero quaternion).
@@ -242,7 +234,7 @@ pub fn quaternion_inverse(
     #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue,
 ) -> Result<Float64Array, JsError> {
     let inv = o::quaternion_inverse(&quat_in("q", &q)?).map_err(js_error)?;
-    Ok(out(&o::quaternion_to_array(&inv)))
+    Ok(float64_array(&o::quaternion_to_array(&inv)))
 }
 
 /// Euclidean norm of `[w, x, y, z]`.
@@ -270,7 +262,7 @@ pub fn quaternion_rotate(
 ) -> Result<Float64Array, JsError> {
     let u = unit_in("q", &q)?;
     let p = vector3("p", &p).map_err(js_error)?;
-    Ok(out(o::quaternion_rotate(&u, &p).as_slice()))
+    Ok(float64_array(o::quaternion_rotate(&u, &p).as_slice()))
 }
 
 /// Spherical linear interpolation from unit `a` (t = 0) to `b` (t = 1), shorter arc; safe at 180 deg.
@@ -308,7 +300,7 @@ pub fn matrix_to_axis_angle(
 ) -> Result<Float64Array, JsError> {
     let r = rotation("R", &r).map_err(js_error)?;
     let (a, t) = o::rotation_to_axis_angle(&r);
-    Ok(out(&[a.x, a.y, a.z, t]))
+    Ok(float64_array(&[a.x, a.y, a.z, t]))
 }
 
 /// `exp([w]x)`: the rotation of rotation vector `w` (angle * axis), 9 numbers column-major.
@@ -325,7 +317,7 @@ pub fn log_so3(
     #[wasm_bindgen(unchecked_param_type = "Matrix3Like")] r: JsValue,
 ) -> Result<Float64Array, JsError> {
     let r = rotation("R", &r).map_err(js_error)?;
-    Ok(out(o::log_so3(&r).as_slice()))
+    Ok(float64_array(o::log_so3(&r).as_slice()))
 }
 
 /// The skew-symmetric matrix `[w]x` (9 numbers column-major): `[w]x v = w x v`.
@@ -333,17 +325,13 @@ pub fn log_so3(
 pub fn skew(
     #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] w: JsValue,
 ) -> Result<Float64Array, JsError> {
-    Ok(out(o::skew(&vector3("w", &w).map_err(js_error)?).as_slice()))
+    Ok(float64_array(
+        o::skew(&vector3("w", &w).map_err(js_error)?).as_slice(),
+    ))
 }
 
 /// All 24 Euler sequences (12 intrinsic UPPER, 12 extrinsic lower).
 #[wasm_bindgen(js_name = eulerSequences)]
 pub fn euler_sequences() -> Vec<String> {
     o::all_sequences()
-}
-
-/// A fresh `Float64Array` of `values`.
-fn out(values: &[f64]) -> Float64Array {
-    use wasm_bindgen::JsCast;
-    float64_array(values).unchecked_into()
 }

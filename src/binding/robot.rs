@@ -292,7 +292,7 @@ impl JsRobot {
             .iter()
             .flat_map(|l| l.qlim.unwrap_or([f64::NEG_INFINITY, f64::INFINITY]))
             .collect();
-        input::float64_array(&flat).unchecked_into()
+        input::float64_array(&flat)
     }
 
     /// The named configurations as `{ qz: Float64Array, qr: Float64Array, ... }`.
@@ -338,7 +338,7 @@ pub(crate) struct Vector(#[serde(with = "serde_wasm_bindgen::preserve")] JsValue
 
 impl Vector {
     pub(crate) fn new(values: &[f64]) -> Vector {
-        Vector(input::float64_array(values))
+        Vector(input::float64_array(values).into())
     }
 }
 

@@ -117,11 +117,11 @@ impl JsRobot {
 
     /// The base transform (16 numbers, column-major).
     pub fn base(&self) -> js_sys::Float64Array {
-        super::input::float64_array(self.core().base.as_slice()).into()
+        super::input::float64_array(self.core().base.as_slice())
     }
 
     /// The tool transform (16 numbers, column-major).
     pub fn tool(&self) -> js_sys::Float64Array {
-        super::input::float64_array(self.core().tool.as_slice()).into()
+        super::input::float64_array(self.core().tool.as_slice())
     }
 }

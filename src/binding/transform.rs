@@ -13,7 +13,7 @@ use nalgebra::{DMatrix, Matrix4, Vector4, Vector6};
 use wasm_bindgen::prelude::*;
 
 fn m4_out(m: &Matrix4<f64>) -> Float64Array {
-    out(m.as_slice())
+    float64_array(m.as_slice())
 }
 
 /// `exp` of twist `[vx, vy, vz, wx, wy, wz]` (linear first): a 4x4 rigid transform (16 numbers,
@@ -32,7 +32,7 @@ pub fn log_se3(
     #[wasm_bindgen(unchecked_param_type = "Matrix4Like")] m: JsValue,
 ) -> Result<Float64Array, JsError> {
     let m = rigid("T", &m).map_err(js_error)?;
-    Ok(out(t::log_se3(&m).as_slice()))
+    Ok(float64_array(t::log_se3(&m).as_slice()))
 }
 
 /// Inverse of a rigid transform by parts: `[[R^T, -R^T p], [0, 1]]`.
@@ -135,7 +135,7 @@ pub fn transform_point(
         )),
     }
     .map_err(js_error)?;
-    Ok(out(point.as_slice()))
+    Ok(float64_array(point.as_slice()))
 }
 
 /// Free vector `v` (a direction) mapped by `T`: only the rotation acts.
@@ -146,7 +146,7 @@ pub fn transform_vector(
 ) -> Result<Float64Array, JsError> {
     let m = rigid("T", &m).map_err(js_error)?;
     let v = vector3("v", &v).map_err(js_error)?;
-    Ok(out(t::transform_vector(&m, &v).as_slice()))
+    Ok(float64_array(t::transform_vector(&m, &v).as_slice()))
 }
 
 /// The screw (Chasles) of a rigid displacement: `{ axis, point, angle, translation, pitch }`
@@ -198,10 +198,4 @@ pub fn classify_transform(
         .map_err(js_error)?
         .unwrap_or(1e-9);
     to_js(&t::classify_transform(&m, tol).map_err(js_error)?)
-}
-
-/// A fresh `Float64Array` of `values`.
-fn out(values: &[f64]) -> Float64Array {
-    use wasm_bindgen::JsCast;
-    float64_array(values).unchecked_into()
 }
