@@ -119,6 +119,7 @@ mod tests {
         let r = preset("puma560").unwrap();
         let q = [0.1, 0.7, -0.4, 0.3, 0.9, -1.2];
         let s = r.state(&q).unwrap();
+        assert_eq!(s.singularity, r.singularity(&q).unwrap());
         assert!(
             (Matrix3::identity() - s.ellipsoid.axes.transpose() * s.ellipsoid.axes)
                 .abs()

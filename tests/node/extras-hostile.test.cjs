@@ -17,7 +17,7 @@
 const assert = require('assert');
 const path = require('path');
 const { PlainDH } = require('../../bench/dh_plain.cjs');
-const { hostileKit, detachedF64, withGetter, throwingProxy, revoked, valueOfThrows, cyclic } = require('./hostile-kit.cjs');
+const { hostileKit, hostileTargets, detachedF64, withGetter, throwingProxy, revoked, valueOfThrows, cyclic } = require('./hostile-kit.cjs');
 
 if (!process.argv[2]) {
   console.error('usage: node tests/node/extras-hostile.test.cjs path/to/guarded/entry.cjs (the extras package with guardAllFreed applied)');
@@ -214,14 +214,7 @@ for (const [what, v] of hostileStrings) {
 for (const [what, v] of hostileNumbers) hostile(`${what} as dt (advance)`, 'dt', () => tree.advance(v));
 hostile('nested rows with a throwing getter as T', 'T', () => tree.setTransform('a', [[1, 0, 0, 0], [0, 1, 0, 0], withGetter([0, 0, 1, 0], 2, () => { throw new Error('boom'); }), [0, 0, 0, 1]]));
 hostile('a matrix that is not rigid as T', 'T', () => tree.setTransform('a', [2, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]));
-for (const [what, out] of [
-  ['plain Array', new Array(16).fill(0)],
-  ['Float32Array', new Float32Array(16)],
-  ['short Float64Array', new Float64Array(15)],
-  ['detached Float64Array', detachedF64(16)],
-  ['BigInt64Array', new BigInt64Array(16)],
-  ['Proxy that throws', throwingProxy(new Float64Array(16))],
-]) {
+for (const [what, out] of hostileTargets(16)) {
   hostile(`${what} as out (transform)`, 'out', () => tree.transform('b', 'world', out));
   hostile(`${what} as out (worldTransforms)`, 'out', () => tree.worldTransforms(out));
 }

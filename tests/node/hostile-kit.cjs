@@ -46,4 +46,16 @@ const valueOfThrows = { valueOf() { throw new Error('boom from valueOf'); }, toS
 /** A copy of `o` that refers to itself. */
 const cyclic = (o) => { const c = { ...o }; c.self = c; return c; };
 
-module.exports = { hostileKit, detachedF64, withGetter, throwingProxy, revoked, valueOfThrows, cyclic };
+/** Wrong result targets for a result of `n` numbers (each must give an Error naming `out`). */
+function hostileTargets(n) {
+  return [
+    ['plain Array', new Array(n).fill(0)],
+    ['Float32Array', new Float32Array(n)],
+    ['short Float64Array', new Float64Array(n - 1)],
+    ['detached Float64Array', detachedF64(n)],
+    ['BigInt64Array', new BigInt64Array(n)],
+    ['Proxy that throws', throwingProxy(new Float64Array(n))],
+  ];
+}
+
+module.exports = { hostileKit, hostileTargets, detachedF64, withGetter, throwingProxy, revoked, valueOfThrows, cyclic };

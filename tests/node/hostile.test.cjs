@@ -12,7 +12,7 @@
 const assert = require('assert');
 const path = require('path');
 const { PlainDH } = require('../../bench/dh_plain.cjs');
-const { hostileKit, detachedF64, withGetter, throwingProxy, revoked, valueOfThrows } = require('./hostile-kit.cjs');
+const { hostileKit, hostileTargets, detachedF64, withGetter, throwingProxy, revoked, valueOfThrows } = require('./hostile-kit.cjs');
 
 const pkg = require(path.resolve(process.argv[2]));
 const { Robot } = pkg;
@@ -111,14 +111,7 @@ hostile('10^8 links', 'description', () => new Robot({ convention: 'standard', l
 hostile('BigInt64Array as base', 'description', () => new Robot({ ...desc, base: new BigInt64Array(16) }));
 
 // result targets
-for (const [what, out] of [
-  ['plain Array', new Array(16).fill(0)],
-  ['Float32Array', new Float32Array(16)],
-  ['short Float64Array', new Float64Array(15)],
-  ['detached Float64Array', detachedF64(16)],
-  ['BigInt64Array', new BigInt64Array(16)],
-  ['Proxy that throws', throwingProxy(new Float64Array(16))],
-]) {
+for (const [what, out] of hostileTargets(16)) {
   hostile(`${what} as out (fkine)`, 'out', () => puma.fkine(qn, out));
   hostile(`${what} as out (fkineBatch)`, 'out', () => puma.fkineBatch(new Float64Array(6), out));
   hostile(`${what} as out (ikineAllInto)`, 'out', () => puma.ikineAllInto(T0, undefined, out));
