@@ -25,6 +25,13 @@ pub const MAX_JOINTS: usize = 1000;
 /// named configurations is ~200 KB.
 pub const MAX_DESCRIPTION_BYTES: usize = 4 << 20;
 
+/// The longest URDF text read, characters (8 Mi; in JS the check is on the string's length before
+/// it is copied into wasm).
+///
+/// A URDF refers to its meshes by file name, so even a large robot's file is tens to hundreds of
+/// kilobytes (the Franka Panda's is 11 KB); reading one costs ~10 bytes of memory per byte of text.
+pub const MAX_URDF_LENGTH: usize = 8 << 20;
+
 /// The most samples one workspace call may ask for.
 ///
 /// A sample is one forward kinematics and one manipulability: ~0.9 us natively for a 6-joint arm,

@@ -34,6 +34,8 @@ extern "C" {
     fn read_matrix(src: &JsValue, n: usize, ptr: *mut f64) -> std::result::Result<f64, JsValue>;
     #[wasm_bindgen(catch, js_name = numberOf)]
     fn number_of(v: &JsValue) -> std::result::Result<f64, JsValue>;
+    #[wasm_bindgen(js_name = stringLength)]
+    fn string_length(v: &JsValue) -> f64;
     #[wasm_bindgen(js_name = writeResult)]
     fn write_result(out: &JsValue, ptr: *const f64, len: usize) -> JsValue;
     #[wasm_bindgen(catch, js_name = copyOut)]
@@ -240,6 +242,24 @@ fn describe(v: &JsValue) -> &'static str {
 pub fn string(arg: &str, v: &JsValue) -> Result<String> {
     v.as_string()
         .ok_or_else(|| Error::new(arg, format!("must be a string, got {}", describe(v))))
+}
+
+/// A string of at most `max` characters, its length checked before it is copied into wasm.
+pub fn text(arg: &str, v: &JsValue, max: usize) -> Result<String> {
+    let n = string_length(v);
+    if n < 0.0 {
+        return Err(Error::new(
+            arg,
+            format!("must be a string, got {}", describe(v)),
+        ));
+    }
+    if n > max as f64 {
+        return Err(Error::new(
+            arg,
+            format!("is {n} characters long; at most {max}"),
+        ));
+    }
+    string(arg, v)
 }
 
 /// An optional string argument: `undefined` / `null` give `None`.

@@ -93,7 +93,48 @@ impl JsRobot {
         self.inner.name.clone()
     }
 
-    /// `"standard"` or `"modified"`.
+    /// A robot from the text of a URDF file: the chain from link `options.base` (default: the
+    /// root link) to link `options.tip` (default: the only leaf; when the tree has several, the
+    /// Error lists them). `q` holds its revolute, continuous and prismatic joints from base to tip
+    /// (`jointNames()`), limits come from `<limit lower upper>`, and `fkine(q)` is the tip link's
+    /// pose in the base link's frame. Meshes and `<visual>` are ignored. Bad files throw an Error
+    /// naming the line, the element and what is wrong.
+    #[wasm_bindgen(js_name = fromUrdf)]
+    pub fn from_urdf(
+        #[wasm_bindgen(unchecked_param_type = "string")] text: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "UrdfOptions")] options: Option<JsValue>,
+    ) -> Result<JsRobot, JsError> {
+        let text = input::text("urdf", &text, crate::limits::MAX_URDF_LENGTH).map_err(js_error)?;
+        let o: UrdfOptions =
+            input::object("options", &options.unwrap_or_default()).map_err(js_error)?;
+        Ok(JsRobot::from_core(
+            crate::urdf::robot_from_urdf(&text, o.base.as_deref(), o.tip.as_deref())
+                .map_err(js_error)?,
+        ))
+    }
+
+    /// The names of the joints in q order: the URDF joint names for a robot from URDF, `"q1"`,
+    /// `"q2"`, ... for a DH robot.
+    #[wasm_bindgen(js_name = jointNames)]
+    pub fn joint_names(&self) -> Vec<String> {
+        self.inner.joint_names()
+    }
+
+    /// A DH description (`"standard"` or `"modified"`, with base and tool) of this robot whose
+    /// `fkine(q)` equals this robot's for every q, with the same q: z along each joint axis in its
+    /// own direction, x along the common normals, offsets in theta or d (README, "URDF"). For a
+    /// DH robot in its own convention, its description.
+    #[wasm_bindgen(js_name = dhDescription, unchecked_return_type = "RobotDescription")]
+    pub fn dh_description(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = r#""standard" | "modified""#)] convention: JsValue,
+    ) -> Result<JsValue, JsError> {
+        let c = convention_named(&convention)?;
+        to_js(&self.dh_robot(c)?.to_value())
+    }
+
+    /// `"standard"` or `"modified"` (for a robot from URDF, that of the derived table its
+    /// `description()` gives).
     #[wasm_bindgen(getter)]
     pub fn convention(&self) -> String {
         self.inner.convention.as_str().to_string()
@@ -103,7 +144,7 @@ impl JsRobot {
     /// (base and tool as nested rows), so `JSON.stringify` exports it.
     #[wasm_bindgen(unchecked_return_type = "RobotDescription")]
     pub fn description(&self) -> Result<JsValue, JsError> {
-        to_js(&self.inner.to_value())
+        to_js(&self.dh_robot(self.inner.convention)?.to_value())
     }
 
     /// `base A1 ... An tool` (16 numbers, column-major), into `out` if given.
@@ -315,19 +356,58 @@ impl JsRobot {
         &self,
         #[wasm_bindgen(unchecked_param_type = r#""standard" | "modified""#)] convention: JsValue,
     ) -> Result<JsRobot, JsError> {
-        let convention = string("convention", &convention).map_err(js_error)?;
-        let c = match convention.as_str() {
-            "standard" => Convention::Standard,
-            "modified" => Convention::Modified,
-            other => {
-                return Err(js_error(Error::new(
-                    "convention",
-                    format!("must be \"standard\" or \"modified\", got {other:?}"),
-                )))
-            }
-        };
+        let c = convention_named(&convention)?;
+        if self.inner.is_general() {
+            return Ok(JsRobot::from_core(self.dh_robot(c)?));
+        }
         Ok(JsRobot::from_core(self.inner.converted(c)))
     }
+}
+
+impl JsRobot {
+    /// This robot as a DH robot in `c`: itself, converted, or derived from its URDF joints.
+    fn dh_robot(&self, c: Convention) -> Result<CoreRobot, JsError> {
+        if self.inner.is_general() {
+            self.inner.dh_description(c).map_err(js_error)
+        } else {
+            Ok(self.inner.converted(c))
+        }
+    }
+}
+
+fn convention_named(v: &JsValue) -> Result<Convention, JsError> {
+    match string("convention", v).map_err(js_error)?.as_str() {
+        "standard" => Ok(Convention::Standard),
+        "modified" => Ok(Convention::Modified),
+        other => Err(js_error(Error::new(
+            "convention",
+            format!(
+                "must be \"standard\" or \"modified\", got {:?}",
+                clip(other)
+            ),
+        ))),
+    }
+}
+
+/// At most 80 characters of a caller's string, for messages.
+fn clip(s: &str) -> String {
+    let mut c: String = s.chars().take(80).collect();
+    if c.len() < s.len() {
+        c.push('…');
+    }
+    c
+}
+
+/// Options of `Robot.fromUrdf`.
+#[derive(serde::Deserialize, tsify_next::Tsify, Default)]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
+pub struct UrdfOptions {
+    /// The link the chain starts from (its frame is the base frame); default: the root link.
+    #[tsify(optional)]
+    base: Option<String>,
+    /// The link the chain ends at (fkine is its pose); default: the only leaf below `base`.
+    #[tsify(optional)]
+    tip: Option<String>,
 }
 
 /// A numeric vector inside a result object: serialised as a `Float64Array` (one type for numeric

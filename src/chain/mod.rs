@@ -1,4 +1,5 @@
-//! Serial chains described by Denavit-Hartenberg parameters.
+//! Serial chains described by Denavit-Hartenberg parameters, or joint by joint as URDF gives them
+//! ([`general`]; their DH tables are derived by [`derive_dh`]).
 //!
 //! Conventions (CONVENTIONS.md):
 //! - `Standard`: `A_i = Rz(theta_i) Tz(d_i) Tx(a_i) Rx(alpha_i)`.
@@ -8,8 +9,10 @@
 //! - `fkine(q) = base A_1(q_1) ... A_n(q_n) tool`; Jacobian rows `[vx, vy, vz, wx, wy, wz]`.
 
 pub mod convert;
+pub mod derive_dh;
 pub mod description;
 pub mod dof;
+pub mod general;
 pub mod jacobian;
 pub mod link;
 pub mod presets;
@@ -18,6 +21,7 @@ pub mod sincos;
 pub mod state;
 
 pub use dof::*;
+pub use general::{ChainJoint, ChainJointKind};
 pub use jacobian::*;
 pub use link::*;
 pub use robot::*;

@@ -1,5 +1,6 @@
 //! A serial robot: DH links, base and tool, named configurations; forward kinematics.
 
+use crate::chain::general::GeneralChain;
 use crate::chain::link::{Convention, Joint, Link};
 use crate::error::{check_len, Error, Result};
 #[cfg(doc)]
@@ -26,6 +27,9 @@ pub struct Robot {
     pub source: Option<String>,
     /// Per-link constants of the fused product, derived from `links` (see [`Robot::fkine_into`]).
     fast: Vec<FastLink>,
+    /// For a chain given joint by joint (URDF): its compiled joints, which then define the
+    /// kinematics instead of `links` (see [`crate::chain::general`]).
+    general: Option<GeneralChain>,
 }
 
 /// The constant part of a link: sines and cosines of alpha, and of theta for prismatic joints.
@@ -60,19 +64,7 @@ impl Robot {
         }
         check_rigid("base", &base)?;
         check_rigid("tool", &tool)?;
-        let fast = links
-            .iter()
-            .map(|l| FastLink {
-                prismatic: l.joint == Joint::Prismatic,
-                a: l.a,
-                d: l.d,
-                theta: l.theta,
-                ca: l.alpha.cos(),
-                sa: l.alpha.sin(),
-                ct: l.theta.cos(),
-                st: l.theta.sin(),
-            })
-            .collect();
+        let fast = fast_links(&links);
         Ok(Robot {
             name: name.to_string(),
             convention,
@@ -82,6 +74,7 @@ impl Robot {
             configurations: Vec::new(),
             source: None,
             fast,
+            general: None,
         })
     }
 
@@ -123,9 +116,32 @@ impl Robot {
             .all(|(l, &qi)| l.within_limits(qi, tolerance))
     }
 
-    /// `A_i(q_i)` for link `i` (0-based).
+    /// `A_i(q_i)` for link `i` (0-based): frame i in frame i-1.
     pub fn link_transform(&self, i: usize, qi: f64) -> Matrix4<f64> {
-        self.links[i].transform(self.convention, qi)
+        match &self.general {
+            Some(g) => g.link_transform(i, qi),
+            None => self.links[i].transform(self.convention, qi),
+        }
+    }
+
+    /// True for a chain given joint by joint (URDF) rather than by its DH table.
+    pub fn is_general(&self) -> bool {
+        self.general.is_some()
+    }
+
+    pub(crate) fn general(&self) -> Option<&GeneralChain> {
+        self.general.as_ref()
+    }
+
+    pub(crate) fn set_general(&mut self, g: GeneralChain) {
+        self.general = Some(g);
+    }
+
+    /// Replaces the DH rows of a general chain by `links` (its derived table): they then describe
+    /// it, while its kinematics stay the joints'.
+    pub(crate) fn set_dh_links(&mut self, links: Vec<Link>) {
+        self.fast = fast_links(&links);
+        self.links = links;
     }
 
     /// `base A_1 ... A_n tool` for a checked `q`.
@@ -188,6 +204,9 @@ impl Robot {
         mut at_joint: impl FnMut(usize, &[f64; 12]),
         mut after_link: impl FnMut(usize, &[f64; 12]),
     ) {
+        if let Some(g) = &self.general {
+            return g.chain_joints_into(q, count, m, at_joint, after_link);
+        }
         for (i, l) in self.fast.iter().enumerate().take(count) {
             let (ct, st, d) = if l.prismatic {
                 (l.ct, l.st, l.d + q[i])
@@ -210,6 +229,22 @@ impl Robot {
             after_link(i, m);
         }
     }
+}
+
+fn fast_links(links: &[Link]) -> Vec<FastLink> {
+    links
+        .iter()
+        .map(|l| FastLink {
+            prismatic: l.joint == Joint::Prismatic,
+            a: l.a,
+            d: l.d,
+            theta: l.theta,
+            ca: l.alpha.cos(),
+            sa: l.alpha.sin(),
+            ct: l.theta.cos(),
+            st: l.theta.sin(),
+        })
+        .collect()
 }
 
 /// `m <- m Rz(theta) Tz(d)`: new x = c x + s y, new y = -s x + c y, p += d z.

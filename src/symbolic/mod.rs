@@ -134,6 +134,10 @@ pub fn multiply(x: &SymbolicMatrix, y: &SymbolicMatrix) -> SymbolicMatrix {
 /// The symbolic forward kinematics of `robot` (see the module docs for the notation); at most
 /// [`expr::MAX_JOINTS`] joints.
 pub fn symbolic_fkine(robot: &Robot) -> Result<SymbolicFk> {
+    if robot.is_general() {
+        // a chain from URDF: the symbols are those of its derived standard DH table
+        return symbolic_fkine(&robot.dh_description(crate::chain::Convention::Standard)?);
+    }
     if robot.dof() > expr::MAX_JOINTS {
         return Err(crate::error::Error::new(
             "robot",

@@ -197,6 +197,11 @@ export function readMatrix(src, n, ptr) {
 }
 
 /** A number argument: the number, or NaN (problem set) for anything that is not a finite number. */
+/** The length of a string primitive, -1 for anything else (never throws: no caller code runs). */
+export function stringLength(v) {
+  return typeof v === 'string' ? v.length : -1;
+}
+
 export function numberOf(v) {
   if (typeof v === 'number' && Number.isFinite(v)) return v;
   problem = typeof v === 'number' ? `is ${v} (must be a finite number)` : `must be a finite number, got ${describe(v)}`;

@@ -1,0 +1,422 @@
+//! Robots from URDF (the Unified Robot Description Format of ROS).
+//!
+//! A URDF file is a tree: `<link>` elements joined by `<joint>` elements, each joint with a parent
+//! and a child link, an `<origin xyz rpy>` (the child's joint frame in the parent link's frame:
+//! translation `xyz`, then rotation `Rz(yaw) Ry(pitch) Rx(roll)` for `rpy = "roll pitch yaw"`), an
+//! `<axis xyz>` (unit, in the joint frame; default `1 0 0`) and, for revolute and prismatic joints,
+//! `<limit lower upper>` (radians or metres). The child link's frame is
+//! `parent * origin * motion(q)`, the motion a rotation by q about the axis (revolute, continuous)
+//! or a translation by q along it (prismatic), or nothing (fixed).
+//!
+//! [`robot_from_urdf`] reads the chain from one link (`base`, default the root) to another (`tip`,
+//! default the only leaf below `base`) into a [`Robot`] whose `fkine(q)` is the tip link's pose in
+//! the base link's frame, with `q` the movable joints from base to tip. `<visual>`, `<collision>`,
+//! `<inertial>`, `<transmission>`, materials and meshes are ignored. Joints that a serial chain of
+//! independent joints cannot express (`mimic`, `floating`, `planar`) are refused by name when they
+//! lie on the chain, and allowed elsewhere in the tree (a gripper's fingers, say).
+
+pub mod xml;
+
+use crate::chain::{ChainJoint, ChainJointKind, Robot};
+use crate::error::{Error, Result};
+use crate::limits::MAX_URDF_LENGTH;
+use crate::orientation::euler::{rpy_to_rotation, RpyOrder};
+use nalgebra::{Matrix4, Vector3};
+use xml::Element;
+
+/// How many names an error lists before it says "and N more".
+const LISTED_NAMES: usize = 8;
+
+/// One `<joint>` of the file, read and checked.
+struct UrdfJoint<'a> {
+    element: &'a Element,
+    name: &'a str,
+    parent: &'a str,
+    child: &'a str,
+}
+
+/// Reads `text` and returns the chain from link `base` to link `tip` as a robot. Errors name the
+/// argument (`urdf`, `options.base`, `options.tip`), the element and what is wrong with it.
+pub fn robot_from_urdf(text: &str, base: Option<&str>, tip: Option<&str>) -> Result<Robot> {
+    if text.len() > MAX_URDF_LENGTH {
+        return Err(Error::new(
+            "urdf",
+            format!(
+                "is {} characters long; at most {MAX_URDF_LENGTH} (a URDF with meshes by reference is far smaller)",
+                text.len()
+            ),
+        ));
+    }
+    if text.trim().is_empty() {
+        return Err(Error::new("urdf", "is empty: pass the text of a URDF file"));
+    }
+    let root = xml::parse("urdf", text)?;
+    if root.name != "robot" {
+        return Err(Error::new(
+            "urdf",
+            format!(
+                "the root element is <{}>, not <robot>: this is not a URDF file",
+                root.name
+            ),
+        ));
+    }
+    let links: Vec<&str> = root
+        .children_named("link")
+        .map(|l| required(l, "name"))
+        .collect::<Result<_>>()?;
+    for (i, name) in links.iter().enumerate() {
+        if links[..i].contains(name) {
+            return Err(at(
+                root.children_named("link").nth(i).unwrap_or(&root),
+                format!("link \"{name}\" is defined twice"),
+            ));
+        }
+    }
+    if links.is_empty() {
+        return Err(Error::new("urdf", "<robot> has no <link> elements"));
+    }
+    let joints: Vec<UrdfJoint> = root
+        .children_named("joint")
+        .map(|j| read_joint(j, &links))
+        .collect::<Result<_>>()?;
+    let parent_of = |link: &str| joints.iter().find(|j| j.child == link);
+    for (i, j) in joints.iter().enumerate() {
+        if let Some(other) = joints[..i].iter().find(|o| o.child == j.child) {
+            return Err(at(
+                j.element,
+                format!(
+                    "link \"{}\" is the child of joint \"{}\" and of joint \"{}\": in a tree each link has one parent",
+                    j.child, other.name, j.name
+                ),
+            ));
+        }
+        if joints[..i].iter().any(|o| o.name == j.name) {
+            return Err(at(
+                j.element,
+                format!("joint \"{}\" is defined twice", j.name),
+            ));
+        }
+    }
+    let roots: Vec<&str> = links
+        .iter()
+        .copied()
+        .filter(|l| parent_of(l).is_none())
+        .collect();
+    let root_link = match roots.as_slice() {
+        [one] => *one,
+        [] => return Err(Error::new(
+            "urdf",
+            "the joints form a cycle: every link is some joint's child, so there is no root link",
+        )),
+        several => {
+            return Err(Error::new(
+                "urdf",
+                format!(
+                    "{} root links ({}): a URDF tree has one; join them with a fixed joint",
+                    several.len(),
+                    list(several)
+                ),
+            ))
+        }
+    };
+    // every link must hang from the root: one that does not sits on a cycle
+    for l in &links {
+        let mut at_link = *l;
+        let mut steps = 0;
+        while let Some(j) = parent_of(at_link) {
+            at_link = j.parent;
+            steps += 1;
+            if steps > joints.len() {
+                return Err(Error::new(
+                    "urdf",
+                    format!("the joints form a cycle through link \"{l}\""),
+                ));
+            }
+        }
+    }
+    let base = match base {
+        None => root_link,
+        Some(b) => link_named("options.base", b, &links)?,
+    };
+    let below = |link: &str| {
+        // true if `link` is `base` or hangs below it
+        let mut at_link = link;
+        loop {
+            if at_link == base {
+                return true;
+            }
+            match parent_of(at_link) {
+                Some(j) => at_link = j.parent,
+                None => return false,
+            }
+        }
+    };
+    let tip = match tip {
+        Some(t) => {
+            let t = link_named("options.tip", t, &links)?;
+            if !below(t) {
+                return Err(Error::new(
+                    "options.tip",
+                    format!("link \"{t}\" is not below the base link \"{base}\": the chain runs from base down to tip"),
+                ));
+            }
+            t
+        }
+        None => {
+            let leaves: Vec<&str> = links
+                .iter()
+                .copied()
+                .filter(|l| *l != base && below(l) && !joints.iter().any(|j| j.parent == *l))
+                .collect();
+            match leaves.as_slice() {
+                [one] => *one,
+                [] => {
+                    return Err(Error::new(
+                        "urdf",
+                        format!("no link hangs below the base link \"{base}\": no chain to read"),
+                    ))
+                }
+                several => {
+                    return Err(Error::new(
+                        "options.tip",
+                        format!(
+                            "missing: the tree below \"{base}\" has {} leaves ({}); say which one ends the chain, e.g. {{ tip: \"{}\" }}",
+                            several.len(),
+                            list(several),
+                            several[0]
+                        ),
+                    ))
+                }
+            }
+        }
+    };
+    // the joints from base to tip, in order
+    let mut path = Vec::new();
+    let mut at_link = tip;
+    while at_link != base {
+        let Some(j) = parent_of(at_link) else { break };
+        path.push(j);
+        at_link = j.parent;
+    }
+    path.reverse();
+    let chain: Vec<ChainJoint> = path.iter().map(|j| chain_joint(j)).collect::<Result<_>>()?;
+    if !chain.iter().any(|j| j.kind != ChainJointKind::Fixed) {
+        return Err(Error::new(
+            "urdf",
+            format!("the chain from \"{base}\" to \"{tip}\" has no movable joint"),
+        ));
+    }
+    let name = root.attribute("name").unwrap_or("robot");
+    let mut robot = Robot::from_joints(name, chain, Matrix4::identity(), Matrix4::identity())
+        .map_err(|e| Error::new("urdf", e.to_string()))?;
+    robot.source = Some(format!(
+        "URDF robot \"{name}\", chain from link \"{base}\" to link \"{tip}\""
+    ));
+    Ok(robot)
+}
+
+/// An error about element `e`, naming its line.
+fn at(e: &Element, what: impl std::fmt::Display) -> Error {
+    let name = e
+        .attribute("name")
+        .map(|n| format!(" name=\"{n}\""))
+        .unwrap_or_default();
+    Error::new(
+        "urdf",
+        format!("line {}: <{}{name}>: {what}", e.line, e.name),
+    )
+}
+
+fn required<'a>(e: &'a Element, attribute: &str) -> Result<&'a str> {
+    e.attribute(attribute)
+        .ok_or_else(|| at(e, format!("has no {attribute} attribute")))
+}
+
+/// The first few of `names`, quoted, with a count of the rest.
+fn list(names: &[&str]) -> String {
+    let mut s: Vec<String> = names
+        .iter()
+        .take(LISTED_NAMES)
+        .map(|n| format!("\"{n}\""))
+        .collect();
+    if names.len() > LISTED_NAMES {
+        s.push(format!("and {} more", names.len() - LISTED_NAMES));
+    }
+    s.join(", ")
+}
+
+fn link_named<'a>(arg: &str, name: &str, links: &[&'a str]) -> Result<&'a str> {
+    links.iter().copied().find(|l| *l == name).ok_or_else(|| {
+        let shown: String = name.chars().take(80).collect();
+        Error::new(
+            arg,
+            format!(
+                "\"{shown}\" is not a link of this URDF (its links: {})",
+                list(links)
+            ),
+        )
+    })
+}
+
+fn read_joint<'a>(j: &'a Element, links: &[&str]) -> Result<UrdfJoint<'a>> {
+    let name = required(j, "name")?;
+    let kind = required(j, "type")?;
+    if !matches!(
+        kind,
+        "revolute" | "continuous" | "prismatic" | "fixed" | "floating" | "planar"
+    ) {
+        return Err(at(
+            j,
+            format!("unknown joint type \"{kind}\" (URDF has revolute, continuous, prismatic, fixed, floating and planar)"),
+        ));
+    }
+    let link_of = |tag: &str| -> Result<&'a str> {
+        let e = j
+            .child(tag)
+            .ok_or_else(|| at(j, format!("has no <{tag} link=\"...\"/>")))?;
+        let l = required(e, "link")?;
+        if !links.contains(&l) {
+            return Err(at(
+                j,
+                format!("its {tag} link \"{l}\" is not a <link> of this URDF"),
+            ));
+        }
+        Ok(l)
+    };
+    let parent = link_of("parent")?;
+    let child = link_of("child")?;
+    if parent == child {
+        return Err(at(j, format!("joins link \"{parent}\" to itself")));
+    }
+    Ok(UrdfJoint {
+        element: j,
+        name,
+        parent,
+        child,
+    })
+}
+
+/// Three finite numbers from attribute `attribute` of `e` (absent: `default`).
+fn triple(e: &Element, attribute: &str, default: [f64; 3], joint: &Element) -> Result<[f64; 3]> {
+    let Some(text) = e.attribute(attribute) else {
+        return Ok(default);
+    };
+    let mut out = [0.0; 3];
+    let mut words = text.split_ascii_whitespace();
+    for slot in out.iter_mut() {
+        let w = words.next().ok_or_else(|| {
+            at(
+                joint,
+                format!("<{} {attribute}=\"{text}\">: needs three numbers", e.name),
+            )
+        })?;
+        *slot = finite(w).ok_or_else(|| {
+            let shown: String = w.chars().take(40).collect();
+            at(
+                joint,
+                format!(
+                    "<{} {attribute}>: \"{shown}\" is not a finite number",
+                    e.name
+                ),
+            )
+        })?;
+    }
+    if words.next().is_some() {
+        return Err(at(
+            joint,
+            format!(
+                "<{} {attribute}=\"{text}\">: needs exactly three numbers",
+                e.name
+            ),
+        ));
+    }
+    Ok(out)
+}
+
+/// A finite number written as XML Schema doubles are (no `inf`, `nan`, or hex).
+fn finite(w: &str) -> Option<f64> {
+    if !w
+        .bytes()
+        .all(|b| b.is_ascii_digit() || matches!(b, b'+' | b'-' | b'.' | b'e' | b'E'))
+    {
+        return None;
+    }
+    w.parse::<f64>().ok().filter(|x| x.is_finite())
+}
+
+fn chain_joint(j: &UrdfJoint) -> Result<ChainJoint> {
+    let e = j.element;
+    let kind = match e.attribute("type").unwrap_or("") {
+        "revolute" => ChainJointKind::Revolute,
+        "continuous" => ChainJointKind::Continuous,
+        "prismatic" => ChainJointKind::Prismatic,
+        "fixed" => ChainJointKind::Fixed,
+        other => {
+            return Err(at(
+                e,
+                format!("a {other} joint is on the chain, and a serial chain of single-axis joints cannot express it"),
+            ))
+        }
+    };
+    if let Some(m) = e.child("mimic") {
+        return Err(at(
+            e,
+            format!(
+                "mimics joint \"{}\": a joint that follows another is not an independent joint, and mimic joints on the chain are not supported",
+                m.attribute("joint").unwrap_or("?")
+            ),
+        ));
+    }
+    let (xyz, rpy) = match e.child("origin") {
+        Some(o) => (
+            triple(o, "xyz", [0.0; 3], e)?,
+            triple(o, "rpy", [0.0; 3], e)?,
+        ),
+        None => ([0.0; 3], [0.0; 3]),
+    };
+    let mut origin = rpy_to_rotation(RpyOrder::Zyx, rpy).to_homogeneous();
+    origin[(0, 3)] = xyz[0];
+    origin[(1, 3)] = xyz[1];
+    origin[(2, 3)] = xyz[2];
+    let axis = match e.child("axis") {
+        Some(a) if kind != ChainJointKind::Fixed => {
+            let v = Vector3::from(triple(a, "xyz", [1.0, 0.0, 0.0], e)?);
+            let n = v.norm();
+            if n <= 1e-9 {
+                return Err(at(
+                    e,
+                    "<axis xyz>: the axis is zero; give a unit direction such as \"0 0 1\"",
+                ));
+            }
+            v / n
+        }
+        _ => Vector3::x(),
+    };
+    let qlim = match (kind, e.child("limit")) {
+        (ChainJointKind::Revolute | ChainJointKind::Prismatic, Some(l)) => {
+            let read = |attribute: &str| match l.attribute(attribute) {
+                None => Ok(0.0), // the URDF specification's default
+                Some(w) => finite(w).ok_or_else(|| {
+                    let shown: String = w.chars().take(40).collect();
+                    at(
+                        e,
+                        format!("<limit {attribute}>: \"{shown}\" is not a finite number"),
+                    )
+                }),
+            };
+            let (lo, hi) = (read("lower")?, read("upper")?);
+            if lo > hi {
+                return Err(at(e, format!("<limit>: lower {lo} is above upper {hi}")));
+            }
+            Some([lo, hi])
+        }
+        _ => None,
+    };
+    Ok(ChainJoint {
+        name: j.name.to_string(),
+        kind,
+        origin,
+        axis,
+        qlim,
+    })
+}
