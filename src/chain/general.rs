@@ -197,36 +197,36 @@ impl GeneralChain {
     /// `m <- m pre_i motion_i(q_i)` for each joint, with the hooks of
     /// [`Robot::chain_joints_into`]: `at_joint` sees the running frame (z along the joint axis,
     /// origin on it), `after_link` the link frame `m Q_i^T`. Leaves `m` at link `count`'s frame.
-    #[inline(always)]
+    /// The hooks are `dyn` so that this loop is compiled once, not at every caller (the lean
+    /// package's size budget); [`GeneralChain::fkine_into`] is the hook-free fast path.
     pub(crate) fn chain_joints_into(
         &self,
         q: &[f64],
         count: usize,
         m: &mut [f64; 12],
-        mut at_joint: impl FnMut(usize, &[f64; 12]),
-        mut after_link: impl FnMut(usize, &[f64; 12]),
+        at_joint: &mut dyn FnMut(usize, &[f64; 12]),
+        after_link: &mut dyn FnMut(usize, &[f64; 12]),
     ) {
-        let mut last_post = None;
         for (i, l) in self.links.iter().enumerate().take(count) {
             *m = affine_mul(m, &l.pre);
             at_joint(i, m);
-            if l.prismatic {
-                for r in 0..3 {
-                    m[9 + r] += q[i] * m[6 + r];
-                }
-            } else {
-                let (s, c) = crate::chain::sincos::sin_cos(q[i]);
-                for r in 0..3 {
-                    let (x, y) = (m[r], m[3 + r]);
-                    m[r] = c * x + s * y;
-                    m[3 + r] = c * y - s * x;
-                }
-            }
+            move_joint(m, l.prismatic, q[i]);
             after_link(i, &link_frame(m, &l.post));
-            last_post = Some(&l.post);
         }
-        if let Some(post) = last_post {
-            *m = link_frame(m, post);
+        if let Some(l) = count.checked_sub(1).and_then(|i| self.links.get(i)) {
+            *m = link_frame(m, &l.post);
+        }
+    }
+
+    /// `m <- m pre_1 motion_1(q_1) ... pre_n motion_n(q_n) Q_n^T`: the product of forward
+    /// kinematics without hooks.
+    pub(crate) fn fkine_into(&self, q: &[f64], m: &mut [f64; 12]) {
+        for (l, &qi) in self.links.iter().zip(q) {
+            *m = affine_mul(m, &l.pre);
+            move_joint(m, l.prismatic, qi);
+        }
+        if let Some(l) = self.links.last() {
+            *m = link_frame(m, &l.post);
         }
     }
 
@@ -244,10 +244,27 @@ impl GeneralChain {
             links: vec![self.links[i].clone()],
             names: Vec::new(),
         };
-        one.chain_joints_into(&[qi], 1, &mut m, |_, _| {}, |_, _| {});
+        one.fkine_into(&[qi], &mut m);
         let mut o = [0.0; 16];
         crate::chain::robot::write_homogeneous(&m, &mut o);
         Matrix4::from_column_slice(&o)
+    }
+}
+
+/// `m <- m Tz(q)` (prismatic) or `m <- m Rz(q)` (revolute).
+#[inline(always)]
+fn move_joint(m: &mut [f64; 12], prismatic: bool, q: f64) {
+    if prismatic {
+        for r in 0..3 {
+            m[9 + r] += q * m[6 + r];
+        }
+    } else {
+        let (s, c) = crate::chain::sincos::sin_cos(q);
+        for r in 0..3 {
+            let (x, y) = (m[r], m[3 + r]);
+            m[r] = c * x + s * y;
+            m[3 + r] = c * y - s * x;
+        }
     }
 }
 

@@ -160,7 +160,10 @@ impl Robot {
     #[inline]
     pub fn fkine_into(&self, q: &[f64], out: &mut [f64; 16]) {
         let mut m = affine_from(&self.base);
-        self.chain_into(q, self.fast.len(), &mut m, |_, _| {});
+        match &self.general {
+            Some(g) => g.fkine_into(q, &mut m),
+            None => self.chain_into(q, self.fast.len(), &mut m, |_, _| {}),
+        }
         let t = affine_from(&self.tool);
         let m = affine_mul(&m, &t);
         write_homogeneous(&m, out);
@@ -205,7 +208,7 @@ impl Robot {
         mut after_link: impl FnMut(usize, &[f64; 12]),
     ) {
         if let Some(g) = &self.general {
-            return g.chain_joints_into(q, count, m, at_joint, after_link);
+            return g.chain_joints_into(q, count, m, &mut at_joint, &mut after_link);
         }
         for (i, l) in self.fast.iter().enumerate().take(count) {
             let (ct, st, d) = if l.prismatic {

@@ -333,15 +333,103 @@ fn triple(e: &Element, attribute: &str, default: [f64; 3], joint: &Element) -> R
     Ok(out)
 }
 
-/// A finite number written as XML Schema doubles are (no `inf`, `nan`, or hex).
-fn finite(w: &str) -> Option<f64> {
-    if !w
-        .bytes()
-        .all(|b| b.is_ascii_digit() || matches!(b, b'+' | b'-' | b'.' | b'e' | b'E'))
-    {
+/// `m 10^e` in two steps, so that no power of ten under- or overflows before `m` is applied
+/// (within a few units in the last place).
+fn scaled(m: u64, e: i64) -> f64 {
+    let e = e.clamp(-800, 800) as i32;
+    m as f64 * 10f64.powi(e / 2) * 10f64.powi(e - e / 2)
+}
+
+/// A finite decimal number (`-0.25`, `1e-3`, `.5`; no `inf`, `nan` or hex), or `None`.
+///
+/// Read here rather than by `str::parse::<f64>`, whose correctly rounded algorithm brings ~15 KB of
+/// tables into the wasm: up to 19 significant digits are kept exactly and scaled by a power of
+/// ten in 128-bit integers, so the result is correctly rounded when the power is 10^-19 to 10^19
+/// (which covers what URDF files hold: `0.027150932643082104`, `1.9373154697137058`, `1e-3`),
+/// and within a few units in the last place beyond that.
+pub(crate) fn finite(w: &str) -> Option<f64> {
+    let b = w.as_bytes();
+    let mut i = 0;
+    let negative = matches!(b.first(), Some(b'-'));
+    if matches!(b.first(), Some(b'-' | b'+')) {
+        i = 1;
+    }
+    let (mut mantissa, mut exponent, mut digits, mut kept) = (0u64, 0i64, 0usize, 0usize);
+    let mut point = false;
+    while i < b.len() {
+        match b[i] {
+            c @ b'0'..=b'9' => {
+                digits += 1;
+                if kept < 19 {
+                    if mantissa > 0 || c != b'0' {
+                        kept += 1;
+                    }
+                    mantissa = mantissa * 10 + u64::from(c - b'0');
+                    if point {
+                        exponent -= 1;
+                    }
+                } else if !point {
+                    exponent += 1;
+                }
+            }
+            b'.' if !point => point = true,
+            _ => break,
+        }
+        i += 1;
+    }
+    if digits == 0 {
         return None;
     }
-    w.parse::<f64>().ok().filter(|x| x.is_finite())
+    if i < b.len() {
+        if !matches!(b[i], b'e' | b'E') {
+            return None;
+        }
+        i += 1;
+        let sign = match b.get(i) {
+            Some(b'-') => {
+                i += 1;
+                -1
+            }
+            Some(b'+') => {
+                i += 1;
+                1
+            }
+            _ => 1,
+        };
+        let start = i;
+        let mut e = 0i64;
+        while let Some(c @ b'0'..=b'9') = b.get(i) {
+            e = (e * 10 + i64::from(c - b'0')).min(100_000);
+            i += 1;
+        }
+        if i == start || i < b.len() {
+            return None;
+        }
+        exponent += sign * e;
+    }
+    let x = if mantissa == 0 {
+        0.0
+    } else if (0..=19).contains(&exponent) {
+        // an integer below 2^128: u128 to f64 rounds correctly
+        let p = 10u128.pow(exponent as u32);
+        match u128::from(mantissa).checked_mul(p) {
+            Some(n) => n as f64,
+            None => scaled(mantissa, exponent),
+        }
+    } else if (-19..0).contains(&exponent) {
+        // m / 10^k with m normalised to 64 bits: the quotient has at least 64 significant bits,
+        // and a nonzero remainder sets a sticky bit below the rounding bit
+        let shift = mantissa.leading_zeros();
+        let numerator = u128::from(mantissa << shift) << 64;
+        let p = 10u128.pow((-exponent) as u32);
+        let (quotient, remainder) = (numerator / p, numerator % p);
+        let sticky = quotient | u128::from(remainder != 0);
+        sticky as f64 * 2f64.powi(-(64 + shift as i32))
+    } else {
+        scaled(mantissa, exponent)
+    };
+    let x = if negative { -x } else { x };
+    x.is_finite().then_some(x)
 }
 
 fn chain_joint(j: &UrdfJoint) -> Result<ChainJoint> {
@@ -419,4 +507,63 @@ fn chain_joint(j: &UrdfJoint) -> Result<ChainJoint> {
         axis,
         qlim,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::finite;
+
+    #[test]
+    fn decimal_numbers_read_as_the_standard_parser_reads_them() {
+        let words = [
+            "0",
+            "-0",
+            "1",
+            "-1.5",
+            "+2",
+            ".5",
+            "5.",
+            "0.333",
+            "1.9373154697137058",
+            "-3.141592653589793",
+            "0.43180000063142665",
+            "1e-3",
+            "2.5E+2",
+            "6.02214076e23",
+            "1e-310",
+            "123456789012345678901234",
+            "0.000000000000000000000000000123",
+            "9007199254740993",
+            "1.5e300",
+        ];
+        for w in words {
+            let want: f64 = w.parse().unwrap();
+            let got = finite(w).unwrap_or_else(|| panic!("{w} refused"));
+            let ulps = (got - want).abs() / (want.abs() * f64::EPSILON).max(f64::MIN_POSITIVE);
+            assert!(ulps <= 4.0, "{w}: {got:e} vs {want:e}");
+        }
+        // what URDF files hold is read exactly
+        let mut seed = 7u64;
+        for _ in 0..100_000 {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            let x = ((seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * 4.0;
+            for w in [format!("{x}"), format!("{x:.6}"), format!("{x:.4e}")] {
+                let (got, want) = (finite(&w).unwrap(), w.parse::<f64>().unwrap());
+                if x.abs() >= 0.01 {
+                    // 17 digits from 10^-2 up: at most 10^-19 scaling, correctly rounded
+                    assert_eq!(got, want, "{w}");
+                } else {
+                    assert!((got - want).abs() <= 2.0 * f64::EPSILON * want.abs(), "{w}");
+                }
+            }
+        }
+        for bad in [
+            "", "-", ".", "e5", "1e", "1e+", "NaN", "inf", "Infinity", "0x10", "1.2.3", "1e999",
+            "--1", "1 2", "1e5x",
+        ] {
+            assert_eq!(finite(bad), None, "{bad}");
+        }
+    }
 }
