@@ -312,12 +312,12 @@ await check('a bad cell is flagged and loses nothing', async () => {
   assert(!(await page.$eval('#table-error', (e) => e.hidden)), 'no table message');
   assert(maxDiff(await toolPose(page), T) === 0, 'arm changed');
   await shot(page, '03-bad-cell', { clip: await page.$eval('#panel-table', (e) => { const r = e.getBoundingClientRect(); return { x: r.x, y: r.y + window.scrollY, width: r.width, height: Math.min(r.height, 700) }; }), fullPage: true });
-  // the core rejects a limit pair with lo > hi: flagged the same way, arm unchanged
+  // a limit pair with lo > hi is refused, said in the table's unit (degrees here): arm unchanged
   const lo = '#dh-body input[data-row="0"][data-field="qlo"]';
   await page.fill(lo, '170');
   await settle(page);
-  const core = await page.$eval(lo, (el) => ({ invalid: el.getAttribute('aria-invalid'), value: el.value, table: document.getElementById('table-error').textContent }));
-  assert(core.invalid === 'true' && core.value === '170' && /qlim/.test(core.table), `core error not shown: ${core.table}`);
+  const core = await page.$eval(lo, (el) => ({ invalid: el.getAttribute('aria-invalid'), value: el.value, table: document.getElementById('table-error').textContent, cell: document.getElementById(el.getAttribute('aria-describedby')).textContent }));
+  assert(core.invalid === 'true' && core.value === '170' && /q min 170° is above q max 160°/.test(core.cell) && /q min 170°/.test(core.table) && !/rad/.test(core.table), `limit error not shown in degrees: ${core.cell} / ${core.table}`);
   assert(maxDiff(await toolPose(page), T) === 0, 'arm changed');
   await page.fill(lo, '-160');
   await page.fill(sel, '0.15005');
@@ -371,7 +371,7 @@ await check('IK: dragging the target reaches a reachable target', async () => {
   await page.mouse.up();
   await settle(page);
   const r = await page.evaluate(() => ({ target: window.__armature.target, T: Array.from(window.__armature.lastT), status: document.getElementById('ik-status').textContent }));
-  assert(r.target && r.target.reachable, `not reached: ${r.status}`);
+  assert(r.target && r.target.reachable, `not reached: ${r.status} (${r.target?.reason}; q ${await page.evaluate(() => Array.from(window.__armature.q))})`);
   const moved = Math.hypot(r.target.p[0] - start.p[0], r.target.p[1] - start.p[1], r.target.p[2] - start.p[2]);
   assert(moved > 0.02, `target moved only ${moved}`);
   const err = Math.hypot(r.T[12] - r.target.p[0], r.T[13] - r.target.p[1], r.T[14] - r.target.p[2]);
@@ -391,10 +391,24 @@ await check('IK: dragging the target reaches a reachable target', async () => {
   for (let k = 1; k <= 10; k++) await page.mouse.move(cur[0] + 60 * k, cur[1] - 10 * k);
   await page.mouse.up();
   await settle(page);
-  const f = await page.evaluate(() => ({ target: window.__armature.target, status: document.getElementById('ik-status').textContent }));
+  const f = await page.evaluate(() => {
+    const over = document.getElementById('view-status');
+    return {
+      target: window.__armature.target, status: document.getElementById('ik-status').textContent,
+      over: document.getElementById('view-status-text').textContent, overHeight: over.getBoundingClientRect().height,
+      detailsOpen: document.getElementById('view-status-details').open, why: document.getElementById('view-status-why').textContent,
+    };
+  });
   assert(f.target && f.target.reachable === false, 'far target reported reachable');
-  assert(/not reached/.test(f.status), f.status);
+  // one plain sentence over the canvas (one line), the solver's detail behind a closed <details>
+  assert(/^✖ Out of reach[^.]*\.$/.test(f.over) && f.overHeight < 40, `over the canvas: "${f.over}" (${f.overHeight} px tall)`);
+  assert(!f.detailsOpen && f.why === f.target.reason && f.why.length > 20, `details: ${f.detailsOpen} "${f.why}"`);
+  assert(/^Out of reach/.test(f.status), f.status);
   await shot(page, '06-ik-unreachable-view');
+  await page.click('#view-status-details summary');
+  assert(await page.$eval('#view-status-details', (d) => d.open && d.querySelector('p').getBoundingClientRect().height > 10), 'details do not open');
+  await shot(page, '06a-ik-unreachable-details-open');
+  await page.click('#view-status-details summary');
   return `moved ${(moved * 1000).toFixed(0)} mm, residual ${(err * 1e9).toFixed(2)} nm; far target: "${f.status.slice(0, 90)}…"`;
 });
 
@@ -497,14 +511,17 @@ await check('a shared URL reproduces the state', async () => {
   return `${url.length} characters`;
 });
 
-await check('the embed code button gives an iframe of the current state', async () => {
+await check('the Embed dialog gives an iframe of the current state', async () => {
   await page.click('#embed-code');
-  await page.waitForFunction(() => document.getElementById('message-text').textContent.includes('<iframe'), null, { timeout: 5000 });
-  const msg = await page.$eval('#message-text', (e) => e.textContent);
-  const m = /<iframe src="([^"]+)"/.exec(msg);
+  await page.waitForFunction(() => document.getElementById('embed-dialog').open && document.getElementById('embed-snippet').value.includes('<iframe'), null, { timeout: 5000 });
+  const msg = await page.$eval('#embed-snippet', (e) => e.value);
+  const m = /<iframe src="([^"]+)" width="(\d+)" height="(\d+)"/.exec(msg);
   assert(m, `no iframe in "${msg.slice(0, 80)}"`);
   const src = m[1].replace(/&amp;/g, '&');
   assert(src.includes('?embed&panels=view,joints#') && src.includes('robot=') === false && src.includes('desc='), src.slice(0, 120));
+  assert(m[2] === '720' && m[3] === '620', `size ${m[2]} x ${m[3]}`);
+  await page.click('#embed-close');
+  assert(!(await page.$eval('#embed-dialog', (d) => d.open)), 'the dialog did not close');
   return src.slice(0, 90) + '…';
 });
 

@@ -5,18 +5,20 @@
 
 import { DEG, cellText, readCell, markInvalid, markNote } from './format.js';
 
+// `head` is what the header shows, `spoken` what a screen reader says for it (the subscripts
+// read aloud as "alpha sub i minus 1", not as the characters of "a_{i-1}").
 const COLUMNS = {
   standard: [
-    { field: 'theta', head: (u) => `θᵢ (${u})`, angle: true, name: 'theta_i' },
-    { field: 'd', head: () => 'dᵢ (m)', name: 'd_i' },
-    { field: 'a', head: () => 'aᵢ (m)', name: 'a_i' },
-    { field: 'alpha', head: (u) => `αᵢ (${u})`, angle: true, name: 'alpha_i' },
+    { field: 'theta', head: (u) => `θᵢ (${u})`, angle: true, spoken: 'theta sub i' },
+    { field: 'd', head: () => 'dᵢ (m)', spoken: 'd sub i' },
+    { field: 'a', head: () => 'aᵢ (m)', spoken: 'a sub i' },
+    { field: 'alpha', head: (u) => `αᵢ (${u})`, angle: true, spoken: 'alpha sub i' },
   ],
   modified: [
-    { field: 'alpha', head: (u) => `αᵢ₋₁ (${u})`, angle: true, name: 'alpha_{i-1}' },
-    { field: 'a', head: () => 'aᵢ₋₁ (m)', name: 'a_{i-1}' },
-    { field: 'theta', head: (u) => `θᵢ (${u})`, angle: true, name: 'theta_i' },
-    { field: 'd', head: () => 'dᵢ (m)', name: 'd_i' },
+    { field: 'alpha', head: (u) => `αᵢ₋₁ (${u})`, angle: true, spoken: 'alpha sub i minus 1' },
+    { field: 'a', head: () => 'aᵢ₋₁ (m)', spoken: 'a sub i minus 1' },
+    { field: 'theta', head: (u) => `θᵢ (${u})`, angle: true, spoken: 'theta sub i' },
+    { field: 'd', head: () => 'dᵢ (m)', spoken: 'd sub i' },
   ],
 };
 
@@ -26,6 +28,7 @@ export const FORMULA = {
 };
 
 const unitLabel = (units) => (units === 'deg' ? '°' : 'rad');
+const unitWord = (units) => (units === 'deg' ? 'degrees' : 'radians');
 const toDisplay = (x, angle, units) => (angle && units === 'deg' ? x / DEG : x);
 
 export function createDhTable(els, app) {
@@ -85,6 +88,11 @@ export function createDhTable(els, app) {
       pending.delete(`${i}:qlo`); pending.delete(`${i}:qhi`);
       markNote(other.input, other.msg, ro.note);
       link.qlim = field === 'qlo' ? [r.value, ro.value] : [ro.value, r.value];
+      if (link.qlim[0] > link.qlim[1]) {
+        // said here in the table's units (the core's message would give radians)
+        const show = (x) => (ang ? `${cellText(toDisplay(x, true, app.units))}${app.units === 'deg' ? '°' : ' rad'}` : `${cellText(x)} m`);
+        return invalid(input, msg, key, text, `q min ${show(link.qlim[0])} is above q max ${show(link.qlim[1])} (want q min ≤ q max)`);
+      }
       return apply(desc, input, msg, key, r.note);
     }
     const r = readCell(text, angle, app.units);
@@ -94,6 +102,13 @@ export function createDhTable(els, app) {
     apply(desc, input, msg, key, r.note);
   }
 
+  /** The edit's name for undo: "link 2 a", "link 1 q max". */
+  const editOf = (key) => {
+    const [row, field] = key.split(':');
+    const col = COLUMNS[app.desc.convention].find((c) => c.field === field);
+    return { label: `DH cell: link ${Number(row) + 1} ${col ? col.spoken : field === 'qlo' ? 'q min' : 'q max'}`, group: `cell:${key}` };
+  };
+
   function invalid(input, msg, key, text, message, soft) {
     pending.set(key, { text, message: message || soft });
     markInvalid(input, msg, message || soft);
@@ -101,7 +116,7 @@ export function createDhTable(els, app) {
   }
 
   function apply(desc, input, msg, key, note) {
-    const err = app.applyDescription(desc, { keepTable: true });
+    const err = app.applyDescription(desc, { keepTable: true, edit: editOf(key) });
     if (err) {
       pending.set(key, { text: input.value, message: err });
       markInvalid(input, msg, err);
@@ -119,7 +134,7 @@ export function createDhTable(els, app) {
     // A limit in radians means nothing for a slider in metres (and back): start from a default.
     link.qlim = link.joint === 'P' ? [0, 0.5] : [-Math.PI, Math.PI];
     pending.delete(`${i}:qlo`); pending.delete(`${i}:qhi`);
-    const err = app.applyDescription(desc);
+    const err = app.applyDescription(desc, { edit: { label: `link ${i + 1} joint type ${link.joint}` } });
     showError(err ? `${err}. The arm keeps its last valid state.` : '');
   }
 
@@ -137,7 +152,7 @@ export function createDhTable(els, app) {
     }
     pending = new Map();
     delete desc.configurations; // named configurations no longer fit a reshaped chain
-    const err = app.applyDescription(desc, { q });
+    const err = app.applyDescription(desc, { q, edit: { label: `${action === 'remove' ? 'remove' : `move ${action}`} link ${i + 1}` } });
     showError(err ? `${err}.` : '');
     const focusRow = action === 'remove' ? Math.min(i, desc.links.length - 1) : action === 'up' ? i - 1 : i + 1;
     els.body.querySelector(`tr[data-row="${focusRow}"] button[data-action="${action === 'remove' ? 'remove' : action}"]`)?.focus();
@@ -148,7 +163,7 @@ export function createDhTable(els, app) {
     desc.links.push({ joint: 'R', a: 0.2, alpha: 0, d: 0, theta: 0, qlim: [-Math.PI, Math.PI] });
     delete desc.configurations;
     const q = Array.from(app.q).concat([0]);
-    const err = app.applyDescription(desc, { q });
+    const err = app.applyDescription(desc, { q, edit: { label: 'add a link' } });
     showError(err ? `${err}.` : '');
   }
   els.add.addEventListener('click', addRow);
@@ -160,11 +175,19 @@ export function createDhTable(els, app) {
     inputs = new Map();
     els.head.textContent = '';
     const hr = els.head.insertRow();
-    const heads = ['i (show frame)', 'joint', ...cols.map((c) => c.head(u)), 'q min', 'q max', 'row'];
-    for (const h of heads) {
+    const heads = [['i (show frame)'], ['joint'], ...cols.map((c) => [c.head(u), `${c.spoken}, ${c.angle ? unitWord(app.units) : 'metres'}`]), ['q min'], ['q max'], ['row']];
+    for (const [h, spoken] of heads) {
       const th = document.createElement('th');
       th.scope = 'col';
-      th.textContent = h;
+      if (spoken) {
+        const shown = document.createElement('span');
+        shown.setAttribute('aria-hidden', 'true');
+        shown.textContent = h;
+        const said = document.createElement('span');
+        said.className = 'visually-hidden';
+        said.textContent = spoken;
+        th.append(shown, said);
+      } else th.textContent = h;
       hr.appendChild(th);
     }
     els.caption.textContent = `Revolute (R): θᵢ = θ + qᵢ, so θ is the joint's offset; prismatic (P): dᵢ = d + qᵢ. Limits in ${u} for R joints, m for P joints; empty limits = none. Cells accept numbers or pi expressions (pi/2); pi always means radians, in either unit.`;
@@ -186,7 +209,7 @@ export function createDhTable(els, app) {
       tdj.appendChild(sel);
       for (const c of cols) {
         const variable = (c.field === 'theta' && link.joint === 'R') || (c.field === 'd' && link.joint === 'P');
-        const label = `Link ${i + 1} ${c.name}${variable ? ' offset (plus q' + (i + 1) + ')' : ''}, ${c.angle ? (app.units === 'deg' ? 'degrees' : 'radians') : 'metres'}`;
+        const label = `Link ${i + 1} ${c.spoken}${variable ? ` offset (plus q ${i + 1})` : ''}, ${c.angle ? unitWord(app.units) : 'metres'}`;
         tr.appendChild(cellInput(i, c.field, link[c.field], !!c.angle, label));
       }
       const ang = link.joint === 'R';
@@ -277,7 +300,7 @@ export function createDhTable(els, app) {
     const desc = structuredClone(app.desc);
     // 16 numbers column-major, as descriptions accept; the core's description() gives rows back.
     desc[which] = Array.from(app.core.transformFromParts(R, values.slice(0, 3)));
-    const err = app.applyDescription(desc, { keepTable: true });
+    const err = app.applyDescription(desc, { keepTable: true, edit: { label: `${which} ${changed.key.split(':')[1]}`, group: `bt:${changed.key}` } });
     if (err) { markInvalid(changed.input, changed.msg, err); showError(`${err}.`); } else showError('');
   }
 

@@ -132,3 +132,34 @@ export function markInvalid(input, msg, message) {
     msg.hidden = true;
   }
 }
+
+/** One plain sentence for an IK solve that did not reach its target, by the core's status. */
+export function unreachedSentence(status) {
+  if (status === 'unreachable') return 'Out of reach: the arm cannot get the tool to this target.';
+  if (status === 'outsideLimits') return 'Out of reach within the joint limits.';
+  return 'Not reached: the solver found no way to this target.';
+}
+
+/**
+ * A description as JSON text that reads like the table: one link per line, one matrix row per
+ * line (JSON.stringify with indentation puts every number on its own line).
+ */
+export function descriptionJson(desc) {
+  const one = (v) => {
+    if (Array.isArray(v)) return `[${v.map(one).join(', ')}]`;
+    if (v && typeof v === 'object') return `{ ${Object.entries(v).map(([k, x]) => `${JSON.stringify(k)}: ${one(x)}`).join(', ')} }`;
+    return JSON.stringify(v);
+  };
+  const lines = Object.entries(desc).map(([key, value]) => {
+    const name = JSON.stringify(key);
+    if (Array.isArray(value) && value.length && typeof value[0] === 'object') {
+      return `  ${name}: [\n${value.map((v) => `    ${one(v)}`).join(',\n')}\n  ]`;
+    }
+    if (value && typeof value === 'object' && !Array.isArray(value)) {
+      const inner = Object.entries(value).map(([k, v]) => `    ${JSON.stringify(k)}: ${one(v)}`);
+      return `  ${name}: {\n${inner.join(',\n')}\n  }`;
+    }
+    return `  ${name}: ${one(value)}`;
+  });
+  return `{\n${lines.join(',\n')}\n}\n`;
+}

@@ -1,7 +1,8 @@
 // Inverse kinematics for the page: the core's `robot.ikine` / `robot.ikineAll`. The panel: a typed target pose, the solver status (honest about
 // unreachable targets) and, for arms with a closed form, every solution by branch.
 
-import { DEG, fmt, fmtAngle, readCell, markInvalid, markNote } from './format.js';
+import { DEG, fmt, fmtAngle, readCell, markInvalid, markNote, unreachedSentence } from './format.js';
+import { wrapToRange } from './joints.js';
 
 /** The task components each IK mode solves for, as the core's mask [x, y, z, rx, ry, rz]. */
 export const IK_MASKS = {
@@ -22,50 +23,92 @@ export function solveIk(app, Tt, mode, interactive = false) {
   }
 }
 
+/** The joints of `q` beyond their limits, as text in the page's units ("joint 3 at 240.0°, limits [−160°, 160°]"). */
+export function limitBreaches(q, links, units) {
+  const show = (x, link) => (link.joint === 'P' ? `${fmt(x, 3)} m` : fmtAngle(x, units, units === 'deg' ? 1 : 3));
+  return Array.from(q).flatMap((x, i) => {
+    const link = links[i];
+    if (!link?.qlim || (x >= link.qlim[0] - 1e-9 && x <= link.qlim[1] + 1e-9)) return [];
+    return [`joint ${i + 1} at ${show(x, link)}, limits [${show(link.qlim[0], link)}, ${show(link.qlim[1], link)}]`];
+  });
+}
+
 export function createIkPanel(els, app) {
-  const names = ['x', 'y', 'z', 'roll', 'pitch', 'yaw'];
+  // the task fields; a planar arm has x, y and, when it can hold it, φ (its angle in the plane)
+  const names = ['x', 'y', 'z', 'roll', 'pitch', 'yaw', 'phi'];
   els.form.innerHTML = `
+    <form id="ik-task" novalidate>
     <fieldset class="inline"><legend>Solve for</legend>
       <label><input type="radio" name="ik-mode" value="pose"> <span id="ik-pose-label">position and orientation</span></label>
       <label><input type="radio" name="ik-mode" value="position"> position only</label></fieldset>
     <div class="bt-grid" id="ik-fields"></div>
-    <div class="row-actions"><button type="button" id="ik-solve">Solve</button><button type="button" id="ik-current">Use current tool pose</button></div>
+    <div class="row-actions"><button type="submit" id="ik-solve">Solve</button><button type="button" id="ik-current">Use current tool pose</button></div>
+    </form>
     <p class="muted" id="ik-solver"></p>`;
   const grid = els.form.querySelector('#ik-fields');
-  const fields = names.map((name, k) => {
+  const fields = names.map((name) => {
     const label = document.createElement('label');
     const span = document.createElement('span');
     const input = document.createElement('input');
     input.type = 'text';
     input.id = `ik-${name}`;
+    input.autocomplete = 'off';
     const msg = document.createElement('span');
     msg.className = 'cell-msg';
+    msg.id = `ik-${name}-msg`;
     msg.hidden = true;
+    input.setAttribute('aria-describedby', msg.id);
     label.append(span, input, msg);
     grid.appendChild(label);
-    return { name, span, input, msg, angle: k >= 3 };
+    return { name, label, span, input, msg, angle: ['roll', 'pitch', 'yaw', 'phi'].includes(name) };
   });
+  const field = (name) => fields.find((f) => f.name === name);
+  const why = document.createElement('details');
+  why.className = 'ik-details';
+  why.hidden = true;
+  why.innerHTML = '<summary>Details</summary><p></p>';
+  els.status.after(why);
+
+  /** The fields this arm and mode use: x, y (and φ) for a planar arm, else the whole pose. */
+  function shownFields() {
+    if (!app.planar) return fields.filter((f) => f.name !== 'phi');
+    return fields.filter((f) => f.name === 'x' || f.name === 'y' || (f.name === 'phi' && app.ikMode() === 'planar'));
+  }
+  function showFields() {
+    const shown = new Set(shownFields());
+    for (const f of fields) f.label.hidden = !shown.has(f);
+  }
+
   const modeInputs = els.form.querySelectorAll('input[name=ik-mode]');
-  modeInputs.forEach((r) => r.addEventListener('change', () => { app.ikPositionOnly = r.value === 'position'; }));
+  modeInputs.forEach((r) => r.addEventListener('change', () => { app.ikPositionOnly = r.value === 'position'; showFields(); }));
   // (the mode itself is app.ikMode(): 'pose', 'planar' or 'position')
   els.form.querySelector('#ik-current').addEventListener('click', () => fillFromPose(app.state));
-  els.form.querySelector('#ik-solve').addEventListener('click', () => {
-    const v = [];
-    for (const f of fields) {
+  // Solve, by the button or Enter in any field (the fields are one form)
+  els.form.querySelector('#ik-task').addEventListener('submit', (e) => {
+    e.preventDefault();
+    const v = {};
+    for (const f of shownFields()) {
       const r = readCell(f.input.value, f.angle, app.units);
       if (r.error) { markInvalid(f.input, f.msg, r.error); f.input.focus(); return; }
       markNote(f.input, f.msg, r.note);
-      v.push(r.value);
+      v[f.name] = r.value;
     }
-    const R = app.core.rpyToMatrix(v.slice(3), app.rpyOrder);
-    app.solveTarget(R, v.slice(0, 3));
+    if (app.planar) {
+      // the plane's z stays the tool's; the rotation is Rz(φ), or the tool's own when only x, y count
+      const R = 'phi' in v ? app.core.rotZ(v.phi) : app.state.rotation;
+      app.solveTarget(R, [v.x, v.y, app.state.position[2]]);
+      return;
+    }
+    const R = app.core.rpyToMatrix([v.roll, v.pitch, v.yaw], app.rpyOrder);
+    app.solveTarget(R, [v.x, v.y, v.z]);
   });
 
   /** Fills the fields with the tool pose of `state` (the core's robot.state(q)). */
   function fillFromPose(state) {
     const rpy = app.core.matrixToRpy(state.rotation, app.rpyOrder);
-    const vals = [...state.position, ...rpy];
-    fields.forEach((f, k) => { f.input.value = String(+(f.angle && app.units === 'deg' ? vals[k] / DEG : vals[k]).toFixed(6)); markInvalid(f.input, f.msg, null); });
+    const phi = app.core.matrixToRpy(state.rotation, 'zyx')[2]; // about z, for a planar arm
+    const vals = { x: state.position[0], y: state.position[1], z: state.position[2], roll: rpy[0], pitch: rpy[1], yaw: rpy[2], phi };
+    fields.forEach((f) => { f.input.value = String(+(f.angle && app.units === 'deg' ? vals[f.name] / DEG : vals[f.name]).toFixed(6)); markInvalid(f.input, f.msg, null); });
   }
 
   /** Joint values as text: revolute in the page's angle unit, prismatic in metres. */
@@ -73,11 +116,18 @@ export function createIkPanel(els, app) {
     return Array.from(q, (x, i) => (app.desc.links[i]?.joint === 'P' ? `${fmt(x, 3)} m` : fmtAngle(x, app.units, app.units === 'deg' ? 1 : 3))).join(', ');
   }
 
+  function setStatus(kind, text, detail = '') {
+    els.status.className = `ik-status${kind ? ` ${kind}` : ''}`;
+    els.status.textContent = text;
+    why.hidden = !detail;
+    why.querySelector('p').textContent = detail;
+  }
+
   return {
     /** Labels and solver note for the current robot and units. */
     render() {
       const u = app.units === 'deg' ? '°' : 'rad';
-      fields.forEach((f) => { f.span.textContent = `${f.name} (${f.angle ? u : 'm'})`; });
+      fields.forEach((f) => { f.span.textContent = `${f.name === 'phi' ? 'φ' : f.name} (${f.angle ? u : 'm'})`; });
       // Fewer than six joints cannot hold a full pose in general: position only, and say so; a
       // planar arm with three or more joints can hold x, y and its angle in the plane.
       const mode = app.ikMode();
@@ -90,25 +140,29 @@ export function createIkPanel(els, app) {
           r.parentElement.title = r.disabled ? `needs 6 joints, or 3 in a plane (this arm has ${app.robot.dof})` : '';
         }
       });
-      els.form.querySelector('#ik-solver').textContent = `Orientation typed as roll-pitch-yaw, order ${app.rpyOrder} (see Tool pose). Solver: the core's robot.ikine.`;
+      showFields();
+      els.form.querySelector('#ik-solver').textContent = app.planar
+        ? 'A planar arm: the target lies in its xy plane (z stays the tool\'s); φ is the tool\'s angle about z. Solver: the core\'s robot.ikine.'
+        : `Orientation typed as roll-pitch-yaw, order ${app.rpyOrder} (see Tool pose). Solver: the core's robot.ikine.`;
       if (app.state) fillFromPose(app.state);
       els.branches.textContent = '';
-      els.status.textContent = '';
-      els.status.className = 'ik-status';
+      setStatus('', '');
     },
     /** Forgets the last report and branches (the arm was moved by hand: they no longer apply). */
     clear() {
       els.branches.textContent = '';
-      els.status.textContent = '';
-      els.status.className = 'ik-status';
+      setStatus('', '');
     },
-    /** Shows a solver report. */
+    /** Shows a solver report: one sentence, the solver's detail on demand. */
     report(r) {
       const res = r.residual || {};
-      els.status.className = `ik-status ${r.success ? 'ok' : 'fail'}`;
-      els.status.textContent = r.success
-        ? `Reached (${r.method}${r.branch ? `, branch: ${r.branch}` : ''}): ${r.iterations} iterations, residual ${fmt((res.position ?? 0) * 1000, 4)} mm, ${fmt((res.orientation ?? 0) / DEG, 4)}°.`
-        : `Target not reached: ${r.reason}`;
+      if (r.success) {
+        setStatus('ok', `Reached (${r.method}${r.branch ? `, branch: ${r.branch}` : ''}): ${r.iterations} iterations, residual ${fmt((res.position ?? 0) * 1000, 4)} mm, ${fmt((res.orientation ?? 0) / DEG, 4)}°.`);
+        return;
+      }
+      // joints beyond their limits said in the page's units (the core's reason gives radians)
+      const breaches = r.status === 'outsideLimits' ? limitBreaches(r.q, app.desc.links, app.units) : [];
+      setStatus('fail', `${unreachedSentence(r.status)}${breaches.length ? ` Nearest solution: ${breaches.join('; ')}.` : ''}`, r.reason ?? '');
     },
     /** Lists closed-form solutions (or says why there are none). */
     branches(T) {
@@ -126,6 +180,8 @@ export function createIkPanel(els, app) {
       box.setAttribute('role', 'group');
       box.setAttribute('aria-label', 'Closed-form solutions');
       list.forEach((s, k) => {
+        // shown, and applied, as the sliders can show them (see wrapToRange)
+        const q = wrapToRange(s.q, app.desc.links);
         const row = document.createElement('div');
         row.className = 'branch';
         const b = document.createElement('button');
@@ -136,14 +192,14 @@ export function createIkPanel(els, app) {
         const qText = document.createElement('span');
         qText.className = 'branch-q muted';
         qText.id = `branch-q-${k}`;
-        qText.textContent = `q = [${qList(s.q)}]`;
+        qText.textContent = `q = [${qList(q)}]`;
         b.setAttribute('aria-describedby', qText.id);
-        b.setAttribute('aria-pressed', String(current !== null && s.q.every((x, i) => Math.abs(x - current[i]) < 1e-6)));
+        b.setAttribute('aria-pressed', String(current !== null && q.every((x, i) => Math.abs(x - current[i]) < 1e-6)));
         b.addEventListener('click', () => {
-          app.setQ(Float64Array.from(s.q), { keepTarget: true });
+          app.setQ(q, { keepTarget: true, edit: { label: `IK branch ${s.branch}` } });
           for (const o of box.querySelectorAll('button')) o.setAttribute('aria-pressed', String(o === b));
-          els.status.className = `ik-status ${outside ? 'warn' : 'ok'}`;
-          els.status.textContent = `Switched to branch ${s.branch}${outside ? ' (outside the joint limits)' : ''}: the same tool pose, q = [${qList(s.q)}].`;
+          const breaches = outside ? limitBreaches(q, app.desc.links, app.units) : [];
+          setStatus(outside ? 'warn' : 'ok', `Switched to branch ${s.branch}${outside ? ` (outside the joint limits: ${breaches.join('; ')})` : ''}: the same tool pose, q = [${qList(q)}].`);
         });
         row.append(b, qText);
         box.appendChild(row);
@@ -152,5 +208,3 @@ export function createIkPanel(els, app) {
     },
   };
 }
-
-

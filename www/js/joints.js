@@ -9,6 +9,26 @@ export function sliderBounds(link) {
   return link.joint === 'P' ? [-1, 1] : [-Math.PI, Math.PI];
 }
 
+/**
+ * Joint values as the page shows them: a revolute joint with limits turned by whole turns into
+ * them where that is possible, one without limits wrapped into (-pi, pi], so that its slider
+ * (±180°) can show it; prismatic joints as they are. The same pose (a revolute joint is periodic).
+ */
+export function wrapToRange(q, links) {
+  const turn = 2 * Math.PI;
+  return Float64Array.from(q, (x, i) => {
+    const link = links[i];
+    if (!link || link.joint !== 'R' || !Number.isFinite(x)) return x;
+    if (!link.qlim) return x - turn * Math.ceil((x - Math.PI) / turn);
+    const [lo, hi] = link.qlim;
+    if (x >= lo && x <= hi) return x;
+    // the whole turn that lands inside [lo, hi], if there is one; otherwise leave it
+    const y = x + turn * Math.ceil((lo - x) / turn);
+    if (y <= hi) return y;
+    return x;
+  });
+}
+
 export function createJoints(els, app) {
   let rows = [];
 
@@ -54,7 +74,7 @@ export function createJoints(els, app) {
       range.addEventListener('input', () => {
         const q = Float64Array.from(app.q);
         q[i] = internal(Number(range.value), link);
-        app.setQ(q);
+        app.setQ(q, { edit: { label: `joint ${i + 1}`, group: `q${i}` } });
       });
       num.addEventListener('input', () => {
         const r = readCell(num.value, link.joint === 'R', app.units);
@@ -62,7 +82,7 @@ export function createJoints(els, app) {
         markNote(num, msg, r.note);
         const q = Float64Array.from(app.q);
         q[i] = r.value;
-        app.setQ(q);
+        app.setQ(q, { edit: { label: `joint ${i + 1}`, group: `q${i}` } });
       });
       num.addEventListener('change', () => { if (!num.hasAttribute('aria-invalid')) update(); });
       div.append(label, range, numWrap, ends);
@@ -87,7 +107,7 @@ export function createJoints(els, app) {
       b.textContent = name;
       b.dataset.config = name;
       b.title = `q = [${Array.from(configs[name], (x) => +x.toFixed(4)).join(', ')}] (rad / m)`;
-      b.addEventListener('click', () => app.setQ(Float64Array.from(configs[name]), { config: name }));
+      b.addEventListener('click', () => app.setQ(Float64Array.from(configs[name]), { edit: { label: `configuration ${name}` } }));
       els.configs.appendChild(b);
     }
   }

@@ -4,15 +4,18 @@
 
 // The package entry (the generated glue with the freed-object guard), as users of the package get it.
 import init, * as core from '../pkg/index.js';
-import { defaultCamera } from './camera.js';
+import { defaultCamera, projector } from './camera.js';
 import { buildScene, drawScene, drawGrid, armSize } from './draw.js';
 import { createView } from './view.js';
 import { createDhTable, FORMULA } from './dh-table.js';
 import { createJoints } from './joints.js';
 import { createTransformsPanel, createPosePanel, createJacobianPanel } from './panels.js';
 import { createIkPanel, solveIk } from './ik.js';
-import { encodeState, decodeState, embedOptions, PANELS } from './url-state.js';
-import { clip } from './format.js';
+import { encodeState, decodeState, embedOptions } from './url-state.js';
+import { clip, unreachedSentence, descriptionJson } from './format.js';
+import { createHistory, snapshotOf } from './history.js';
+import { createEmbedDialog } from './embed-dialog.js';
+import { wrapToRange } from './joints.js';
 
 const DEFAULT_PRESET = 'puma560';
 // The most links the page builds controls for (about 70 DOM nodes each, and a drawing per frame):
@@ -35,11 +38,17 @@ const app = {
 window.__armature = app; // for the browser tests and for curious students in the console
 app.renderNow = () => renderNow();
 
-let view, table, joints, transforms, pose, jacobian, ik;
+let view, table, joints, transforms, pose, jacobian, ik, embedDialog;
+const undoHistory = createHistory();
+let restoring = false; // true while undo / redo puts a stored state back (that is not a new edit)
 let renderQueued = false;
 let urlTimer = 0;
 
-/** The message bar under the header; stays until dismissed or replaced. */
+/**
+ * The message bar under the header, for what concerns the whole page (a link that could not be
+ * used, a page that could not start or draw); it stays in view while the page scrolls. Messages
+ * about one control are shown beside that control instead.
+ */
 function showMessage(text) {
   const m = $('message');
   m.hidden = !text;
@@ -54,7 +63,9 @@ function isPlanar(desc) {
 
 /**
  * Makes `desc` the robot (through the core). Returns null, or the core's error message (the
- * previous robot then stays). Options: q (joint values), presetName, keepTable, resetView.
+ * previous robot then stays). Options: q (joint values), presetName, keepTable, resetView (fit
+ * the camera anew), fitView (fit the camera to the arm, keeping the view's angles), edit: { label,
+ * group } naming the edit for undo (see history.js).
  */
 app.applyDescription = function applyDescription(desc, opts = {}) {
   const count = Array.isArray(desc?.links) ? desc.links.length : 0;
@@ -87,14 +98,77 @@ app.applyDescription = function applyDescription(desc, opts = {}) {
   jacobian.rebuild(app.desc);
   app.target = null;
   if (opts.resetView || !app.cam) resetCamera(opts.mode);
+  else if (opts.fitView) resetCamera(app.cam.mode, { keepAngles: true });
   $('robot-name').textContent = `— ${app.desc.name}`;
+  $('bar-robot-name').textContent = app.desc.name;
   renderNow();
   ik.render();
   scheduleUrl();
+  commitEdit(opts.edit);
   return null;
 };
 
-function resetCamera(mode) {
+/** Records the state an edit produced, for undo (not while undo itself restores one). */
+function commitEdit(edit = {}) {
+  if (restoring || !app.robot) return;
+  undoHistory.commit(snapshotOf(app), edit.label ?? 'edit', edit.group ?? null);
+  syncHistoryButtons();
+}
+
+function syncHistoryButtons() {
+  const next = undoHistory.next();
+  for (const [id, label, verb] of [['undo', next.undo, 'Undo'], ['redo', next.redo, 'Redo']]) {
+    const b = $(id);
+    // aria-disabled, not disabled: the button stays in the Tab order and says why it does nothing
+    b.setAttribute('aria-disabled', String(label === null));
+    b.title = label === null ? `Nothing to ${verb.toLowerCase()}` : `${verb}: ${label} (${id === 'undo' ? 'Ctrl+Z' : 'Ctrl+Shift+Z or Ctrl+Y'})`;
+  }
+}
+
+/** Puts a stored state back: its description, preset and q (undo and redo). */
+function restoreState(state) {
+  const desc = JSON.parse(state.desc);
+  const robotChanged = state.presetName !== app.presetName || desc.links.length !== app.desc.links.length;
+  restoring = true;
+  try {
+    table.reset();
+    const err = app.applyDescription(desc, { q: state.q, presetName: state.presetName ?? undefined, resetView: robotChanged });
+    if (err) showMessage(`Could not restore this step: ${err}`);
+    $('preset').value = app.presetName ?? '';
+  } finally {
+    restoring = false;
+  }
+}
+
+function undo() {
+  const step = undoHistory.undo();
+  if (!step) return;
+  restoreState(step.state);
+  $('history-msg').textContent = `Undone: ${step.label}`;
+  syncHistoryButtons();
+}
+function redo() {
+  const step = undoHistory.redo();
+  if (!step) return;
+  restoreState(step.state);
+  $('history-msg').textContent = `Redone: ${step.label}`;
+  syncHistoryButtons();
+}
+app.undo = undo;
+app.redo = redo;
+
+/** True for a field with its own text undo (the browser's Ctrl+Z applies there, not the page's). */
+function hasOwnUndo(el) {
+  if (!el) return false;
+  if (el.isContentEditable || el.tagName === 'TEXTAREA') return true;
+  return el.tagName === 'INPUT' && ['text', 'number', 'search', 'url', 'email', 'tel', 'password'].includes(el.type);
+}
+
+/**
+ * Fits the camera to the arm as it stands now (the box around its frames and tool). `keepAngles`
+ * keeps the spatial view's yaw and pitch (a refit), otherwise the view starts from its defaults.
+ */
+function resetCamera(mode, { keepAngles = false } = {}) {
   const m = mode ?? (app.planar ? 'xy' : '3d');
   // Fit the arm as it stands now: the box around its frames and tool.
   const { frames, position } = app.robot.state(app.q);
@@ -105,9 +179,27 @@ function resetCamera(mode) {
   const hi = [0, 1, 2].map((i) => Math.max(...pts.map((p) => p[i])));
   const centre = lo.map((l, i) => (l + hi[i]) / 2);
   const radius = Math.max(Math.hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]) / 2, 0.35 * app.size) * 1.1;
-  app.cam = { ...defaultCamera(m, app.size, centre), dist: view.fitDistance(radius) };
+  const start = keepAngles && app.cam ? { ...app.cam, mode: m } : defaultCamera(m, app.size, centre);
+  app.cam = { ...start, target: centre, dist: view.fitDistance(radius) };
   $('view-mode').value = m;
 }
+
+/** True when every frame origin and the tool project inside the canvas. */
+function armInView() {
+  const [w, h] = view.size();
+  const { frames, position } = app.robot.state(app.q);
+  const P = projector(app.cam, w, h);
+  const pts = [position];
+  for (let k = 0; k < frames.length / 16; k++) pts.push(frames.subarray(16 * k + 12, 16 * k + 15));
+  return pts.every((p) => { const [x, y] = P.project(p); return x >= 0 && x <= w && y >= 0 && y <= h; });
+}
+/** After the canvas changed size (a window resize, a rotated phone): refit if the arm left the view. */
+app.onViewResize = function onViewResize() {
+  if (!app.robot || !app.cam || armInView()) return;
+  resetCamera(app.cam.mode, { keepAngles: true });
+  app.requestRender();
+  scheduleUrl();
+};
 
 function loadPreset(name, opts = {}) {
   const robot = core.Robot.preset(name);
@@ -118,7 +210,7 @@ function loadPreset(name, opts = {}) {
   table.reset();
   app.selected = -1;
   if (!opts.keepShown) app.shownFrames = new Set();
-  const err = app.applyDescription(desc, { q, presetName: name, resetView: true });
+  const err = app.applyDescription(desc, { q, presetName: name, resetView: true, edit: opts.edit ?? { label: `robot ${PRESET_LABELS[name] ?? name}` } });
   if (err) throw new Error(err);
   $('preset').value = name;
 }
@@ -138,6 +230,7 @@ app.setQ = function setQ(q, opts = {}) {
   if (!opts.keepTarget) { app.target = null; ik.clear(); }
   app.requestRender();
   scheduleUrl();
+  commitEdit(opts.edit ?? { label: 'joint values' });
 };
 app.setCam = function setCam(cam) { app.cam = cam; app.requestRender(); scheduleUrl(); };
 app.select = function select(i) {
@@ -162,28 +255,40 @@ app.setRpyOrder = function setRpyOrder(o) { app.rpyOrder = o; ik.render(); app.r
 
 // IK target: shown at the tool until dragged; red when the solver cannot reach it.
 app.targetPoint = () => (app.target ? app.target.p : app.state ? Array.from(app.state.position) : null);
+let targetMoves = 0; // numbers each drag (or run of key presses), one undo step each
 app.startTargetDrag = () => {
+  targetMoves += 1;
   app.target = { p: Array.from(app.state.position), R: app.state.rotation, reachable: true };
 };
 app.dragTarget = (p) => {
   app.target.p = p;
-  solveAndShow(core.transformFromParts(app.target.R, p), false, true);
+  solveAndShow(core.transformFromParts(app.target.R, p), false, true, { label: 'IK target drag', group: `ik-drag-${targetMoves}` });
+};
+/** Moves the IK target by `dp` (metres, world frame) and solves: the keyboard's drag. */
+app.nudgeTarget = (dp) => {
+  if (!app.target) app.target = { p: Array.from(app.state.position), R: app.state.rotation, reachable: true };
+  const p = app.target.p.map((x, i) => x + dp[i]);
+  app.target.p = p;
+  solveAndShow(core.transformFromParts(app.target.R, p), false, true, { label: 'IK target moved by keys', group: 'ik-keys' });
 };
 app.endTargetDrag = () => { if (app.target?.reachable) ik.branches(app.lastT); };
 /** Solves for the tool pose with rotation `R` (9, column-major) at position `p` (3). */
 app.solveTarget = (R, p) => {
   app.target = { p: Array.from(p), R: Float64Array.from(R), reachable: true };
-  solveAndShow(core.transformFromParts(R, p), true);
+  solveAndShow(core.transformFromParts(R, p), true, false, { label: 'IK solve' });
 };
 
-function solveAndShow(Tt, listBranches, interactive = false) {
+function solveAndShow(Tt, listBranches, interactive, edit) {
   const r = solveIk(app, Tt, app.ikMode(), interactive);
   app.target.reachable = !!r.success;
   app.target.reason = r.reason;
-  if (r.success) app.q = Float64Array.from(r.q);
+  app.target.status = r.status;
+  // revolute joints without limits shown in (-180°, 180°], as their sliders are
+  if (r.success) app.q = wrapToRange(r.q, app.desc.links);
   ik.report(r);
   app.requestRender();
   scheduleUrl();
+  if (r.success) commitEdit(edit);
   if (listBranches) ik.branches(Tt);
 }
 
@@ -229,13 +334,23 @@ function renderFrame() {
   if (app.firstDrawMs === null) { app.firstDrawMs = t2; performance.mark('armature-first-draw'); }
 }
 
-/** A one-line status over the canvas (so an embedded view alone still says what is wrong). */
+/**
+ * A one-line status over the canvas (so an embedded view alone still says what is wrong): one
+ * plain sentence, and the solver's or the singularity report's detail behind "Details".
+ */
 function viewStatus(sing) {
-  let text = '';
-  if (app.target && !app.target.reachable) text = `✖ IK target not reached: ${app.target.reason}`;
-  else if (sing.singular) text = `⚠ Singular: ${sing.causes[0] ?? `rank ${sing.rank}`}`;
+  const failed = app.target && !app.target.reachable;
+  let text = '', why = '';
+  if (failed) { text = `✖ ${unreachedSentence(app.target.status)}`; why = app.target.reason ?? ''; }
+  else if (sing.singular) { text = '⚠ Singular: the tool cannot move in every direction here.'; why = sing.causes.length ? sing.causes.join('. ') : `rank ${sing.rank} of ${sing.full}`; }
   const el = $('view-status');
-  if (el.textContent !== text) { el.textContent = text; el.hidden = !text; el.className = `view-status${app.target && !app.target.reachable ? ' fail' : ''}`; }
+  if ($('view-status-text').textContent !== text) {
+    $('view-status-text').textContent = text;
+    el.hidden = !text;
+    el.className = `view-status${failed ? ' fail' : ''}`;
+  }
+  if ($('view-status-why').textContent !== why) $('view-status-why').textContent = why;
+  $('view-status-details').hidden = !why;
 }
 
 function scheduleUrl() {
@@ -266,12 +381,12 @@ function loadFromFragment(fragment) {
     if (s.presetName) {
       if (!core.Robot.presets().includes(s.presetName)) throw new Error(`robot: unknown preset "${clip(s.presetName)}"`);
       if (s.q && s.q.length !== core.Robot.preset(s.presetName).dof) throw new Error(`q: ${s.q.length} values for a ${s.presetName} arm`);
-      loadPreset(s.presetName, { q: s.q, keepShown: true });
+      loadPreset(s.presetName, { q: s.q, keepShown: true, edit: { label: 'link' } });
     } else {
       table.reset();
       const n = s.desc && Array.isArray(s.desc.links) ? s.desc.links.length : 0;
       if (s.q && s.q.length !== n) throw new Error(`q: ${s.q.length} values for a ${n}-link arm`);
-      const err = app.applyDescription(s.desc, { q: s.q, resetView: true, mode: s.cam?.mode ?? s.mode });
+      const err = app.applyDescription(s.desc, { q: s.q, resetView: true, mode: s.cam?.mode ?? s.mode, edit: { label: 'link' } });
       if (err) throw new Error(`desc: ${err}`);
     }
     if (s.cam) { app.cam = s.cam; $('view-mode').value = s.cam.mode; }
@@ -315,7 +430,7 @@ function wireControls() {
     o.textContent = PRESET_LABELS[name] ?? name;
     sel.appendChild(o);
   }
-  sel.addEventListener('change', () => { if (sel.value) { showMessage(''); loadPreset(sel.value); } });
+  sel.addEventListener('change', () => { if (sel.value) { showMessage(''); conventionNote(''); loadPreset(sel.value); } });
   for (const r of document.querySelectorAll('input[name=units]')) {
     r.addEventListener('change', () => { app.units = r.value; table.render(); joints.render(); ik.render(); app.requestRender(); scheduleUrl(); });
   }
@@ -324,19 +439,21 @@ function wireControls() {
       const desc = structuredClone(app.desc);
       desc.convention = r.value;
       table.reset();
-      const err = app.applyDescription(desc);
-      showMessage(err || `The same numbers read as ${r.value} DH: a different arm (the tool moved). To keep the arm and re-express it, use "Convert" instead.`);
+      // the same numbers make a different arm, which can stand outside the old view: refit
+      const err = app.applyDescription(desc, { fitView: true, edit: { label: `convention ${r.value}` } });
+      if (err) syncConventionControls();
+      conventionNote(err ? `${err}. The arm is unchanged.` : `The same numbers read as ${r.value} DH: a different arm (the tool moved). To keep the arm and re-express it, use "Convert" instead.`, Boolean(err));
     });
   }
   $('convert').addEventListener('click', () => {
     const other = app.desc.convention === 'standard' ? 'modified' : 'standard';
     let converted;
-    try { converted = app.robot.converted(other); } catch (e) { showMessage(e.message); return; }
+    try { converted = app.robot.converted(other); } catch (e) { conventionNote(`${e.message}. The arm is unchanged.`, true); return; }
     const desc = converted.description();
     converted.free();
     table.reset();
-    const err = app.applyDescription(desc);
-    showMessage(err ? err : `Converted to ${other} DH: the same arm, the same tool pose; the joint frames in between moved, and leftover factors went into the ${other === 'modified' ? 'tool' : 'base'} transform.`);
+    const err = app.applyDescription(desc, { edit: { label: `convert to ${other} DH` } });
+    conventionNote(err ? `${err}. The arm is unchanged.` : `Converted to ${other} DH: the same arm, the same tool pose; the joint frames in between moved, and leftover factors went into the ${other === 'modified' ? 'tool' : 'base'} transform.`, Boolean(err));
   });
   $('view-mode').addEventListener('change', () => { resetCamera($('view-mode').value); app.requestRender(); scheduleUrl(); });
   $('view-reset').addEventListener('click', () => { resetCamera(app.cam.mode); app.requestRender(); scheduleUrl(); });
@@ -345,17 +462,15 @@ function wireControls() {
   $('ellipsoid-note').textContent = 'Manipulability (velocity) ellipsoid, translational part (purple): the tool speeds {J_v q̇ : |q̇| = 1}, drawn at 0.25 m per m/s.';
   $('share').addEventListener('click', async () => {
     writeUrl();
-    try { await navigator.clipboard.writeText(location.href); showMessage('Link copied: it reproduces this arm, pose and view.'); } catch { showMessage(`Copy this link: ${location.href}`); }
+    const note = $('share-msg');
+    try { await navigator.clipboard.writeText(location.href); note.textContent = 'Link copied: it reproduces this arm, pose and view.'; } catch { note.textContent = 'Copy the address from the address bar: it reproduces this arm.'; }
+    clearTimeout(note.timer);
+    note.timer = setTimeout(() => { note.textContent = ''; }, 6000);
   });
-  $('embed-code').addEventListener('click', async () => {
-    writeUrl();
-    const src = `${location.origin}${location.pathname}?embed&panels=view,joints#${encodeState(app)}`;
-    const code = `<iframe src="${src.replace(/&/g, '&amp;').replace(/"/g, '&quot;')}" width="720" height="620" style="border:0; max-width:100%" title="Armature: ${app.desc.name.replace(/[<>&"]/g, '')}" loading="lazy"></iframe>`;
-    try { await navigator.clipboard.writeText(code); showMessage(`Embed code copied (change panels= to any of ${PANELS.join(', ')}): ${code}`); } catch { showMessage(`Embed code (panels= any of ${PANELS.join(', ')}): ${code}`); }
-  });
-  $('json-export').addEventListener('click', () => { $('json-text').value = JSON.stringify(app.desc, null, 2); });
+  $('embed-code').addEventListener('click', () => { writeUrl(); embedDialog.open(); });
+  $('json-export').addEventListener('click', () => { $('json-text').value = descriptionJson(app.desc); });
   $('json-download').addEventListener('click', () => {
-    const blob = new Blob([JSON.stringify(app.desc, null, 2)], { type: 'application/json' });
+    const blob = new Blob([descriptionJson(app.desc)], { type: 'application/json' });
     const a = document.createElement('a');
     a.href = URL.createObjectURL(blob);
     a.download = `${app.desc.name.replace(/[^a-z0-9]+/gi, '_')}.json`;
@@ -367,20 +482,60 @@ function wireControls() {
     let desc;
     try { desc = JSON.parse($('json-text').value); } catch (e) { box.hidden = false; box.textContent = `Not valid JSON: ${e.message}`; $('json-text').setAttribute('aria-invalid', 'true'); return; }
     table.reset();
-    const err = app.applyDescription(desc, { resetView: true });
+    const err = app.applyDescription(desc, { resetView: true, edit: { label: 'JSON import' } });
     box.hidden = !err;
     box.textContent = err ? `${clip(err, 300)}. The arm is unchanged.` : '';
     if (err) $('json-text').setAttribute('aria-invalid', 'true'); else $('json-text').removeAttribute('aria-invalid');
   });
   $('message-close').addEventListener('click', () => showMessage(''));
-  window.addEventListener('hashchange', () => { showMessage(''); loadFromFragment(location.hash.slice(1)); });
+  window.addEventListener('hashchange', () => {
+    // a panel link (#panel-ik) is not a state: the links themselves move the focus (below)
+    if (/^panel-/.test(location.hash.slice(1))) return;
+    showMessage('');
+    loadFromFragment(location.hash.slice(1));
+  });
+  // the panel links: focus the panel (so the next Tab is inside it) without touching the state in the URL
+  for (const a of document.querySelectorAll('#panel-nav a[href^="#panel-"]')) {
+    a.addEventListener('click', (e) => {
+      const target = $(a.getAttribute('href').slice(1));
+      if (!target || target.hidden) return;
+      e.preventDefault();
+      target.focus();
+    });
+  }
+  $('undo').addEventListener('click', undo);
+  $('redo').addEventListener('click', redo);
+  document.addEventListener('keydown', (e) => {
+    if (!(e.ctrlKey || e.metaKey) || e.altKey) return;
+    const key = e.key.toLowerCase();
+    const wantsUndo = key === 'z' && !e.shiftKey;
+    const wantsRedo = (key === 'z' && e.shiftKey) || (key === 'y' && !e.shiftKey);
+    if (!wantsUndo && !wantsRedo) return;
+    if (hasOwnUndo(e.target)) return; // the field's own text undo
+    e.preventDefault();
+    if (wantsUndo) undo(); else redo();
+  });
+}
+
+/** The note beside the convention controls (what a switch or a conversion did, or why not). */
+function conventionNote(text, isError = false) {
+  const el = $('convention-msg');
+  el.hidden = !text;
+  el.textContent = text;
+  el.classList.toggle('error', isError);
 }
 
 async function boot() {
   const opts = embedOptions(location.search);
   if (opts.embed) {
     document.body.classList.add('embed');
+    document.body.classList.toggle('locked', opts.lock);
     for (const s of document.querySelectorAll('[data-panel]')) s.hidden = !opts.panels.has(s.dataset.panel);
+    // the view takes the room the other panels leave: they go into one column beside or under it
+    const side = document.createElement('div');
+    side.className = 'embed-side';
+    for (const s of document.querySelectorAll('[data-panel]:not([data-panel=view])')) if (!s.hidden) side.appendChild(s);
+    if (side.children.length) $('layout').appendChild(side);
   }
   await init();
   view = createView($('canvas'), $('grid-canvas'), app);
@@ -390,9 +545,12 @@ async function boot() {
   pose = createPosePanel($('pose'), app);
   jacobian = createJacobianPanel({ table: $('jacobian'), stats: $('jac-stats'), warning: $('singular-warning') });
   ik = createIkPanel({ form: $('ik-form'), status: $('ik-status'), branches: $('ik-branches') }, app);
+  embedDialog = createEmbedDialog(app);
   wireControls();
   view.resize();
   loadFromFragment(location.hash.slice(1));
+  undoHistory.reset(snapshotOf(app)); // nothing to undo before the arm the page opened with
+  syncHistoryButtons();
   document.body.dataset.ready = 'true';
 }
 

@@ -2,7 +2,8 @@
 //   #robot=puma560&q=0,0.785,3.14,0,0.785,0&units=deg&view=3d&cam=yaw,pitch,dist,x,y,z&frames=ends&sel=-1&ell=1&rpy=zyx
 // `show=1,3` adds the triads of chosen frames. `robot=` names an unmodified preset; an edited arm travels whole as `desc=<JSON description>`.
 // Numbers are written with String(x), which reads back to the same double.
-// The query string chooses embed mode: ?embed&panels=view,joints (for an <iframe>).
+// The query string chooses embed mode: ?embed&panels=view,joints (for an <iframe>); `&lock` leaves
+// out the robot chooser.
 
 import { clip } from './format.js';
 
@@ -74,10 +75,29 @@ export function decodeState(fragment) {
   return out;
 }
 
-/** Embed mode from the query string: { embed: bool, panels: Set of panel names }. */
+/** Embed mode from the query string: { embed: bool, panels: Set of panel names, lock: bool }. */
 export function embedOptions(search) {
   const p = new URLSearchParams(search);
   const embed = p.has('embed');
   const requested = (p.get('panels') ?? 'view,joints').split(',').map((s) => s.trim()).filter((s) => PANELS.includes(s));
-  return { embed, panels: new Set(embed ? (requested.length ? requested : ['view', 'joints']) : PANELS) };
+  return { embed, panels: new Set(embed ? (requested.length ? requested : ['view', 'joints']) : PANELS), lock: embed && p.has('lock') };
+}
+
+/** The embed sizes the Embed dialog offers (CSS pixels of the iframe). */
+export const EMBED_SIZES = [
+  { name: 'column', width: 720, height: 620, label: '720 × 620 (a page column)' },
+  { name: 'phone', width: 360, height: 620, label: '360 × 620 (a phone)' },
+];
+
+/** The embed address for page `pageUrl` (origin and path), fragment `fragment`, { panels: [...], lock }. */
+export function embedUrl(pageUrl, fragment, { panels, lock }) {
+  const chosen = PANELS.filter((p) => panels.includes(p));
+  return `${pageUrl}?embed&panels=${chosen.join(',')}${lock ? '&lock' : ''}#${fragment}`;
+}
+
+const attr = (text) => String(text).replace(/&/g, '&amp;').replace(/"/g, '&quot;').replace(/</g, '&lt;').replace(/>/g, '&gt;');
+
+/** The <iframe> snippet for a course page: embed address `src`, `width` x `height` px, a title for screen readers. */
+export function embedSnippet(src, width, height, title) {
+  return `<iframe src="${attr(src)}" width="${width}" height="${height}" style="border:0; max-width:100%" title="${attr(title)}" loading="lazy"></iframe>`;
 }

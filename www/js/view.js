@@ -1,7 +1,7 @@
 // The canvas: sizing for high-DPI screens and window resizes, and the pointer / wheel / keyboard
 // controls (orbit, pan, zoom, drag the IK target). Drawing itself is in draw.js.
 
-import { orbit, pan, zoom, projector, unproject, FOV } from './camera.js';
+import { orbit, pan, zoom, projector, unproject, basis, FOV } from './camera.js';
 
 export function createView(canvas, gridCanvas, app) {
   const ctx = canvas.getContext('2d');
@@ -12,6 +12,7 @@ export function createView(canvas, gridCanvas, app) {
   function resize() {
     const r = canvas.getBoundingClientRect();
     const dpr = window.devicePixelRatio || 1;
+    const changed = cssW > 1 && cssH > 1 && (Math.abs(cssW - r.width) > 1 || Math.abs(cssH - r.height) > 1);
     cssW = Math.max(1, r.width);
     cssH = Math.max(1, r.height);
     const w = Math.round(cssW * dpr), h = Math.round(cssH * dpr);
@@ -20,6 +21,7 @@ export function createView(canvas, gridCanvas, app) {
       cx.setTransform(dpr, 0, 0, dpr, 0, 0);
     }
     gridKey = '';
+    if (changed) app.onViewResize?.();
     app.requestRender();
   }
 
@@ -49,6 +51,7 @@ export function createView(canvas, gridCanvas, app) {
   const local = (e) => { const r = canvas.getBoundingClientRect(); return [e.clientX - r.left, e.clientY - r.top]; };
 
   canvas.addEventListener('pointerdown', (e) => {
+    canvas.focus({ preventScroll: true }); // a click gives the view the wheel (see below)
     canvas.setPointerCapture(e.pointerId);
     const [x, y] = local(e);
     pointers.set(e.pointerId, [x, y]);
@@ -91,22 +94,52 @@ export function createView(canvas, gridCanvas, app) {
   canvas.addEventListener('pointerup', end);
   canvas.addEventListener('pointercancel', end);
   canvas.addEventListener('contextmenu', (e) => e.preventDefault());
+  // The wheel zooms only a view that has focus (a click or Tab gives it), so that scrolling a
+  // course page that embeds this one is never taken over by the canvas under the pointer.
+  let hintTimer = 0;
   canvas.addEventListener('wheel', (e) => {
+    if (document.activeElement !== canvas) {
+      const hint = document.getElementById('view-hint');
+      hint.hidden = false;
+      clearTimeout(hintTimer);
+      hintTimer = setTimeout(() => { hint.hidden = true; }, 1800);
+      return; // the page scrolls
+    }
     e.preventDefault();
     app.setCam(zoom(app.cam, Math.exp(e.deltaY * 0.0015)));
   }, { passive: false });
+  canvas.addEventListener('focus', () => { document.getElementById('view-hint').hidden = true; });
   canvas.addEventListener('keydown', (e) => {
     const step = 12;
     const planar = app.cam.mode !== '3d';
     const moves = { ArrowLeft: [-step, 0], ArrowRight: [step, 0], ArrowUp: [0, -step], ArrowDown: [0, step] };
-    if (moves[e.key]) {
+    if (e.shiftKey && (moves[e.key] || ((e.key === 'PageUp' || e.key === 'PageDown') && !planar))) {
+      app.nudgeTarget(targetStep(e.key));
+    } else if (moves[e.key]) {
       const [dx, dy] = moves[e.key];
-      app.setCam(planar || e.shiftKey ? pan(app.cam, dx, dy, cssH) : orbit(app.cam, dx, dy));
+      app.setCam(planar || e.ctrlKey ? pan(app.cam, dx, dy, cssH) : orbit(app.cam, dx, dy));
+    } else if ((e.key === 'PageUp' || e.key === 'PageDown') && !planar && !e.ctrlKey) {
+      app.nudgeTarget(targetStep(e.key));
     } else if (e.key === '+' || e.key === '=') app.setCam(zoom(app.cam, 1 / 1.15));
     else if (e.key === '-' || e.key === '_') app.setCam(zoom(app.cam, 1.15));
     else return;
     e.preventDefault();
   });
+
+  /**
+   * One key press of the IK target (shift + arrows, Page Up / Down), in metres in the world frame:
+   * a hundredth of the arm's size, along world x and y in the spatial view (Page Up / Down: z), and
+   * along the screen's right and up in a planar view.
+   */
+  function targetStep(key) {
+    const d = app.size / 100;
+    if (app.cam.mode === '3d') {
+      return { ArrowLeft: [-d, 0, 0], ArrowRight: [d, 0, 0], ArrowUp: [0, d, 0], ArrowDown: [0, -d, 0], PageUp: [0, 0, d], PageDown: [0, 0, -d] }[key];
+    }
+    const { right, up } = basis(app.cam);
+    const along = (v, s) => v.map((x) => x * s * d);
+    return { ArrowLeft: along(right, -1), ArrowRight: along(right, 1), ArrowUp: along(up, 1), ArrowDown: along(up, -1) }[key];
+  }
 
   return {
     ctx,

@@ -1,0 +1,62 @@
+// Undo and redo for the page's edits: a list of the arm's states (description, q, preset) and the
+// position in it. Every edit commits the state it produced; edits of one kind in a row (typing in
+// one cell, dragging one slider, one IK drag) within `COALESCE_MS` merge into one step, so that
+// undo goes back a whole edit, not a keystroke. Pure data, no DOM.
+
+const COALESCE_MS = 1500;
+
+/** A state to store: what undo gives back (the view, units and panels are not edits). */
+export function snapshotOf(app) {
+  return { desc: JSON.stringify(app.desc), q: Array.from(app.q), presetName: app.presetName ?? null };
+}
+
+const sameState = (a, b) => a.desc === b.desc && a.presetName === b.presetName && a.q.length === b.q.length && a.q.every((x, i) => x === b.q[i]);
+
+export function createHistory(limit = 200) {
+  let entries = [];
+  let index = -1;
+  let last = { group: null, time: 0 };
+
+  return {
+    /** Starts over from `state` (no undo before it). */
+    reset(state) {
+      entries = [{ state, label: 'start' }];
+      index = 0;
+      last = { group: null, time: 0 };
+    },
+    /**
+     * Records `state`, the result of an edit named `label`. `group` names edits that merge when
+     * they follow each other (e.g. 'cell:2:a'); null for an edit that is always its own step.
+     */
+    commit(state, label, group = null, now = Date.now()) {
+      if (index < 0) { this.reset(state); return; }
+      if (sameState(entries[index].state, state)) return;
+      const merge = group !== null && group === last.group && now - last.time < COALESCE_MS && index > 0;
+      last = { group, time: now };
+      if (merge) { entries[index] = { state, label }; entries.length = index + 1; return; }
+      entries.length = index + 1;
+      entries.push({ state, label });
+      if (entries.length > limit) entries.shift();
+      index = entries.length - 1;
+    },
+    /** The state before the current one (and moves there), or null. */
+    undo() {
+      if (index <= 0) return null;
+      const undone = entries[index].label;
+      index -= 1;
+      last = { group: null, time: 0 };
+      return { state: entries[index].state, label: undone };
+    },
+    /** The state after the current one (and moves there), or null. */
+    redo() {
+      if (index >= entries.length - 1) return null;
+      index += 1;
+      last = { group: null, time: 0 };
+      return { state: entries[index].state, label: entries[index].label };
+    },
+    /** Labels of the step undo would take back and the one redo would do again (or null). */
+    next() {
+      return { undo: index > 0 ? entries[index].label : null, redo: index < entries.length - 1 ? entries[index + 1].label : null };
+    },
+  };
+}
