@@ -7,7 +7,9 @@ import { projector, depthOrder, dot } from './camera.js';
 import { subscript } from './format.js';
 
 
-const COLOURS = { x: '#d62728', y: '#2ca02c', z: '#1f5fd6', link: [120, 128, 140], revolute: [70, 130, 200], prismatic: [230, 140, 40], prismaticRod: [245, 190, 110], edited: [240, 170, 0], base: [90, 90, 100] };
+// axis colours as the page's CSS (--axis-x, -y, -z): at least 4.5:1 against the canvas background as text
+export const AXIS_COLOURS = { x: '#c81e1e', y: '#1e7d1e', z: '#1f5fd6' };
+const COLOURS = { ...AXIS_COLOURS, link: [120, 128, 140], revolute: [70, 130, 200], prismatic: [230, 140, 40], prismaticRod: [245, 190, 110], edited: [240, 170, 0], base: [90, 90, 100] };
 
 const add = (a, b) => [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
 const sub = (a, b) => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];

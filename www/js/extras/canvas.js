@@ -99,7 +99,7 @@ export function polyline(ctx, pts, style, width = 2) {
 /** A coordinate triad for a column-major 4x4 `T` at `offset`, axes `len` long. */
 export function triad(ctx, pr, T, offset, len, width = 2) {
   const o = [T[offset + 12], T[offset + 13], T[offset + 14]];
-  const colours = ['#d62728', '#2ca02c', '#1f5fd6'];
+  const colours = ['#c81e1e', '#1e7d1e', '#1f5fd6']; // as the main page's axes (4.5:1 as text)
   const p0 = pr.project(o);
   for (let a = 0; a < 3; a++) {
     const e = [o[0] + len * T[offset + 4 * a], o[1] + len * T[offset + 4 * a + 1], o[2] + len * T[offset + 4 * a + 2]];

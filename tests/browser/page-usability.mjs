@@ -1,0 +1,618 @@
+// The page as people use it (issue 10): an embed that fits the iframe a course page gives it, the
+// Embed dialog, a wheel that never takes over a course page's scrolling, IK angles within the
+// sliders' range, messages beside the control that caused them, the keyboard (panel links, the IK
+// target by keys, Enter solves), contrast, spoken table headers, matrices that fit, undo / redo,
+// and two tasks done as a student and an instructor would, with screenshots.
+//
+// usage: node tests/browser/page-usability.mjs   (after scripts/build.sh web)
+
+import path from 'node:path';
+import { startHarness, assert, settle, shot, clipOf, contrast, shots } from './lib/harness.mjs';
+
+const { base, check, openPage, openHost, finish } = await startHarness();
+console.log('browser tests (page usability): Chromium at /usr/bin/chromium');
+
+const README_EMBED = '?embed&panels=view,joints#robot=planar2&q=0.5236,1.0472&view=xy';
+const DEG = Math.PI / 180;
+
+/** The app's frame inside iframe `#embed` of a host page, ready and drawn. */
+async function embedFrame(host) {
+  const frame = await (await host.$('#embed')).contentFrame();
+  await frame.waitForSelector('body[data-ready=true]', { timeout: 10000 });
+  await settle(frame);
+  return frame;
+}
+
+/** Layout facts of an embed from inside its frame. */
+const embedLayout = (frame) => frame.evaluate(() => {
+  const d = document.documentElement;
+  const box = (el) => { const r = el.getBoundingClientRect(); return { top: r.top, bottom: r.bottom, left: r.left, right: r.right, height: r.height }; };
+  return {
+    scrollHeight: d.scrollHeight, clientHeight: d.clientHeight, scrollWidth: d.scrollWidth, clientWidth: d.clientWidth,
+    innerScroll: [...document.querySelectorAll('main, .embed-side')].map((el) => el.scrollHeight - el.clientHeight),
+    sliders: [...document.querySelectorAll('#joints input[type=range]')].map(box),
+    canvas: box(document.getElementById('canvas')),
+    width: innerWidth, height: innerHeight,
+  };
+});
+
+// --- 1. the embed fits its iframe ------------------------------------------------------------------
+for (const [w, h] of [[720, 620], [360, 620]]) {
+  for (const [arm, url] of [['planar 2R (the README\'s embed)', README_EMBED], ['Puma 560, six sliders', '?embed&panels=view,joints#robot=puma560']]) {
+    await check(`embed ${w} x ${h}, ${arm}: no scrolling, every slider inside the iframe`, async () => {
+      const host = await openHost(`<iframe id="embed" src="${base}${url}" width="${w}" height="${h}" style="border:0; display:block" title="Armature"></iframe>`, { width: w + 40, height: h + 40 });
+      const frame = await embedFrame(host);
+      const L = await embedLayout(frame);
+      await shot(host, `20-embed-${w}x${h}-${arm.startsWith('planar') ? 'planar2' : 'puma560'}`, { clip: { x: 0, y: 0, width: w, height: h } });
+      await host.close();
+      assert(L.width === w && L.height === h, `frame is ${L.width} x ${L.height}`);
+      assert(L.scrollHeight <= L.clientHeight && L.scrollWidth <= L.clientWidth, `content ${L.scrollWidth} x ${L.scrollHeight} in ${L.clientWidth} x ${L.clientHeight}`);
+      assert(L.innerScroll.every((x) => x <= 0), `a panel column scrolls inside: ${L.innerScroll}`);
+      assert(L.sliders.length >= 2 && L.sliders.every((s) => s.top >= 0 && s.bottom <= h && s.left >= 0 && s.right <= w), `sliders at ${JSON.stringify(L.sliders.map((s) => [Math.round(s.top), Math.round(s.bottom)]))}`);
+      assert(L.canvas.height >= 150, `canvas only ${L.canvas.height} px tall`);
+      return `content ${L.scrollWidth} x ${L.scrollHeight}; last slider ends at ${Math.round(L.sliders.at(-1).bottom)} px; canvas ${Math.round(L.canvas.height)} px tall`;
+    });
+  }
+}
+
+await check('the wheel over an unfocused embed scrolls the course page; once the canvas has focus it zooms', async () => {
+  const host = await openHost(`<p style="height:120px">Course text before the embed.</p><iframe id="embed" src="${base}${README_EMBED}" width="720" height="620" style="border:0; display:block" title="Armature"></iframe><p style="height:1600px">Course text after.</p>`, { width: 1000, height: 900 });
+  const frame = await embedFrame(host);
+  const canvasCentre = async () => {
+    const f = await (await host.$('#embed')).boundingBox();
+    const c = await frame.$eval('#canvas', (el) => { const r = el.getBoundingClientRect(); return { x: r.x, y: r.y, w: r.width, h: r.height }; });
+    return { x: f.x + c.x + c.w * 0.25, y: f.y + c.y + c.h * 0.75 }; // off the arm and its target
+  };
+  const dist = () => frame.evaluate(() => window.__armature.cam.dist);
+  const d0 = await dist();
+  let at = await canvasCentre();
+  await host.mouse.move(at.x, at.y);
+  await host.mouse.wheel(0, 240);
+  await host.waitForTimeout(300);
+  const scrolled = await host.evaluate(() => scrollY);
+  const d1 = await dist();
+  const hint = await frame.$eval('#view-hint', (e) => !e.hidden);
+  assert(scrolled > 100 && d1 === d0, `unfocused: page scrolled ${scrolled} px, camera distance ${d0} -> ${d1}`);
+  assert(hint, 'no hint that a click gives the view the wheel');
+  at = await canvasCentre();
+  await host.mouse.click(at.x, at.y);
+  assert(await frame.evaluate(() => document.activeElement === document.getElementById('canvas')), 'a click did not focus the canvas');
+  const before = await host.evaluate(() => scrollY);
+  await host.mouse.wheel(0, 240);
+  await host.waitForTimeout(300);
+  const d2 = await dist();
+  const after = await host.evaluate(() => scrollY);
+  await host.close();
+  assert(d2 > d0 * 1.2 && after === before, `focused: camera distance ${d0} -> ${d2}, page scroll ${before} -> ${after}`);
+  return `unfocused: page scrolled ${scrolled} px, zoom unchanged; focused: zoom ×${(d2 / d0).toFixed(2)}, page still`;
+});
+
+await check('on the full page too the wheel scrolls the page until the canvas has focus (Tab), then zooms', async () => {
+  const page = await openPage('#robot=planar3&view=xy');
+  const c = await page.$eval('#canvas', (el) => { const r = el.getBoundingClientRect(); return { x: r.x + 30, y: r.y + r.height - 30 }; });
+  const d0 = await page.evaluate(() => window.__armature.cam.dist);
+  await page.mouse.move(c.x, c.y);
+  await page.mouse.wheel(0, 300);
+  await page.waitForTimeout(300);
+  const s1 = await page.evaluate(() => ({ y: scrollY, d: window.__armature.cam.dist }));
+  assert(s1.y > 100 && s1.d === d0, `page scroll ${s1.y}, distance ${d0} -> ${s1.d}`);
+  // keyboard: the View panel link, then Tab through the view's controls to the canvas
+  await page.evaluate(() => { scrollTo(0, 0); document.activeElement?.blur(); });
+  await page.keyboard.press('Tab');
+  await page.keyboard.press('Enter');
+  let tabs = 0;
+  while (tabs < 10 && !(await page.evaluate(() => document.activeElement?.id === 'canvas'))) { await page.keyboard.press('Tab'); tabs++; }
+  assert(await page.evaluate(() => document.activeElement?.id === 'canvas'), 'Tab did not reach the canvas');
+  const c2 = await page.$eval('#canvas', (el) => { const r = el.getBoundingClientRect(); return { x: r.x + 30, y: r.y + r.height - 30 }; });
+  await page.mouse.move(c2.x, c2.y);
+  const y0 = await page.evaluate(() => scrollY);
+  await page.mouse.wheel(0, 300);
+  await page.waitForTimeout(300);
+  const s2 = await page.evaluate(() => ({ y: scrollY, d: window.__armature.cam.dist }));
+  await page.close();
+  assert(s2.d > d0 * 1.2 && s2.y === y0, `focused: distance ${d0} -> ${s2.d}, scroll ${y0} -> ${s2.y}`);
+  return `the canvas is ${tabs} Tabs after the View link; zoom ×${(s2.d / d0).toFixed(2)}`;
+});
+
+await check('Embed dialog: panels, size presets, custom size (bad size flagged beside it), lock, live preview, snippet', async () => {
+  const page = await openPage('#robot=planar2&q=0.5236,1.0472&view=xy');
+  await page.click('#embed-code');
+  await page.waitForFunction(() => document.getElementById('embed-dialog').open);
+  const snippet = () => page.$eval('#embed-snippet', (e) => e.value);
+  const parse = (s) => { const m = /<iframe src="([^"]+)" width="(\d+)" height="(\d+)"/.exec(s); return m && { src: m[1].replace(/&amp;/g, '&'), w: +m[2], h: +m[3] }; };
+  const first = parse(await snippet());
+  assert(first && first.w === 720 && first.h === 620 && first.src.includes('?embed&panels=view,joints#robot=planar2'), `default snippet ${JSON.stringify(first)}`);
+  await page.check('input[name=embed-panel][value=ik]');
+  await page.check('input[name=embed-size][value=phone]');
+  await page.check('#embed-lock');
+  const second = parse(await snippet());
+  assert(second.w === 360 && second.h === 620 && second.src.includes('panels=view,joints,ik&lock#'), `after choosing: ${JSON.stringify(second)}`);
+  // the preview is the snippet's address at the snippet's size
+  await page.waitForFunction((src) => document.getElementById('embed-preview').src === src, second.src);
+  const preview = await page.$eval('#embed-preview', (f) => ({ w: f.offsetWidth, h: f.offsetHeight }));
+  assert(preview.w === 360 && preview.h === 620, `preview ${preview.w} x ${preview.h}`);
+  const pf = await (await page.$('#embed-preview')).contentFrame();
+  await pf.waitForSelector('body[data-ready=true]');
+  const inPreview = await pf.evaluate(() => ({ chooser: getComputedStyle(document.getElementById('preset-field')).display, name: document.getElementById('bar-robot-name').textContent, ik: !document.getElementById('panel-ik').hidden }));
+  assert(inPreview.chooser === 'none' && inPreview.name === 'Planar 2R' && inPreview.ik, `locked preview: ${JSON.stringify(inPreview)}`);
+  await settle(page);
+  await page.waitForTimeout(300);
+  await shot(page, '21-embed-dialog');
+  // a custom size out of range: flagged beside the fields, the last good snippet stays
+  await page.check('input[name=embed-size][value=custom]');
+  await page.fill('#embed-width', '50');
+  const bad = await page.$eval('#embed-width', (e) => ({ invalid: e.getAttribute('aria-invalid'), msg: document.getElementById('embed-size-msg').textContent, visible: !document.getElementById('embed-size-msg').hidden }));
+  assert(bad.invalid === 'true' && bad.visible && /200 to 2000/.test(bad.msg), JSON.stringify(bad));
+  assert(parse(await snippet()).w === 360, 'a bad size changed the snippet');
+  await page.fill('#embed-width', '500');
+  await page.fill('#embed-height', '400');
+  const custom = parse(await snippet());
+  assert(custom.w === 500 && custom.h === 400, JSON.stringify(custom));
+  await page.keyboard.press('Escape');
+  assert(!(await page.$eval('#embed-dialog', (d) => d.open)), 'Escape did not close the dialog');
+  await page.close();
+  return `${second.src.slice(second.src.indexOf('?'), second.src.indexOf('#'))} at ${second.w} x ${second.h}; bad width: "${bad.msg}"`;
+});
+
+// --- 2. IK angles within the sliders' range ----------------------------------------------------------
+await check('IK angles within slider range: planar 2R to (0.5, 1.2), "elbow up": every angle in (−180°, 180°], slider = shown value', async () => {
+  const page = await openPage('#robot=planar2&q=0.3,0.5&view=xy');
+  await page.fill('#ik-x', '0.5');
+  await page.fill('#ik-y', '1.2');
+  await page.press('#ik-y', 'Enter'); // Enter in an IK field solves
+  await settle(page);
+  const status = await page.$eval('#ik-status', (e) => e.textContent);
+  assert(/^Reached/.test(status), `Enter did not solve: ${status}`);
+  const raw = await page.evaluate(() => {
+    const app = window.__armature;
+    return app.robot.ikineAll(app.lastT, app.q).map((s) => ({ branch: s.branch, q: Array.from(s.q) }));
+  });
+  const up = (await page.$$('#ik-branches button')).length;
+  assert(up === 2, `${up} branches listed`);
+  await page.click('#ik-branches button:text("elbow up")');
+  await settle(page);
+  const s = await page.evaluate(() => {
+    const app = window.__armature;
+    return {
+      q: Array.from(app.q), p: Array.from(app.state.position),
+      fields: [...document.querySelectorAll('#joints .num input')].map((e) => Number(e.value)),
+      sliders: [...document.querySelectorAll('#joints input[type=range]')].map((e) => ({ v: Number(e.value), min: Number(e.min), max: Number(e.max) })),
+      branchText: [...document.querySelectorAll('#ik-branches .branch-q')].map((e) => e.textContent),
+    };
+  });
+  await shot(page, '22-ik-elbow-up-in-range', { clip: await clipOf(page, '#panel-joints') });
+  await page.close();
+  assert(Math.hypot(s.p[0] - 0.5, s.p[1] - 1.2) < 1e-9, `tool at ${s.p}`);
+  s.fields.forEach((v, i) => {
+    assert(v > -180 && v <= 180, `q${i + 1} shown as ${v}°`);
+    assert(Math.abs(s.sliders[i].v - v) <= 0.05 && v >= s.sliders[i].min && v <= s.sliders[i].max, `q${i + 1}: slider ${s.sliders[i].v}, field ${v}`);
+    assert(Math.abs(s.q[i] / DEG - v) < 0.006, `q${i + 1}: ${s.q[i] / DEG}° shown as ${v}`);
+  });
+  for (const t of s.branchText) for (const x of t.replace(/^q = \[|\]$/g, '').split(', ').map((v) => parseFloat(v.replace('−', '-')))) assert(x > -180 && x <= 180, `branch text ${t}`);
+  const rawUp = raw.find((r) => /elbow up/.test(r.branch));
+  return `the core's elbow-up q = [${rawUp.q.map((x) => (x / DEG).toFixed(2)).join(', ')}]°, shown [${s.fields.join(', ')}]°, sliders [${s.sliders.map((x) => x.v).join(', ')}]`;
+});
+
+// --- 3. feedback beside the control ------------------------------------------------------------------
+/** The message `msgSel` is shown, inside the viewport, and within `gap` px (vertically) of `controlSel`. */
+async function besideControl(page, controlSel, msgSel, gap = 120) {
+  return page.evaluate(([c, m, g]) => {
+    const control = document.querySelector(c), msg = document.querySelector(m);
+    const a = control.getBoundingClientRect(), b = msg.getBoundingClientRect();
+    const shown = !msg.hidden && b.height > 0 && msg.textContent.trim() !== '';
+    const inView = b.top >= 0 && b.bottom <= innerHeight;
+    const distance = b.top > a.bottom ? b.top - a.bottom : a.top > b.bottom ? a.top - b.bottom : 0;
+    return { ok: shown && inView && distance <= g, shown, inView, distance: Math.round(distance), text: msg.textContent.slice(0, 90), topBar: !document.getElementById('message').hidden };
+  }, [controlSel, msgSel, gap]);
+}
+
+await check('each message appears beside the control that caused it (DH cell, joint field, IK field, JSON import, convention switch); a bad URL stays in view', async () => {
+  const page = await openPage('#robot=puma560');
+  const out = [];
+  const expectBeside = async (what, controlSel, msgSel) => {
+    await page.$eval(controlSel, (e) => e.scrollIntoView({ block: 'center' }));
+    const r = await besideControl(page, controlSel, msgSel);
+    assert(r.ok && !r.topBar, `${what}: ${JSON.stringify(r)}`);
+    out.push(`${what} ${r.distance} px`);
+  };
+  const cell = '#dh-body input[data-row="1"][data-field="a"]';
+  await page.fill(cell, '0.4x');
+  await expectBeside('DH cell', cell, '#msg-1-a');
+  await shot(page, '23-message-beside-dh-cell', { clip: await clipOf(page, '#panel-table') });
+  await page.fill(cell, '0.4318');
+  const joint = '#joints .joint:nth-child(2) .num input';
+  await page.fill(joint, '1x');
+  await expectBeside('joint field', joint, '#q-msg-1');
+  await page.click('button[data-config="qn"]');
+  await page.fill('#ik-x', 'far');
+  await page.press('#ik-x', 'Enter');
+  await expectBeside('IK field', '#ik-x', '#ik-x-msg');
+  await page.click('#ik-current');
+  await page.evaluate(() => { document.getElementById('json-io').open = true; });
+  await page.fill('#json-text', '{"links": [');
+  await page.click('#json-import');
+  await expectBeside('JSON import', '#json-import', '#json-error');
+  await page.check('input[name=convention][value=modified]');
+  await expectBeside('convention switch', 'input[name=convention][value=modified]', '#convention-msg');
+  await shot(page, '23b-message-beside-convention', { clip: await clipOf(page, '#panel-table') });
+  // a link that cannot be used, pasted while the page is scrolled down: the page-level bar is in view
+  await page.evaluate(() => scrollTo(0, document.body.scrollHeight));
+  await page.evaluate(() => { location.hash = 'robot=puma999'; });
+  await page.waitForFunction(() => !document.getElementById('message').hidden);
+  const url = await page.$eval('#message', (e) => { const b = e.getBoundingClientRect(); return { top: b.top, bottom: b.bottom, y: scrollY, text: e.textContent }; });
+  assert(url.y > 500 && url.top >= 0 && url.bottom <= 900 && /puma999/.test(url.text), JSON.stringify(url));
+  await shot(page, '23c-bad-link-scrolled');
+  out.push(`URL: bar at ${Math.round(url.top)} px while scrolled ${Math.round(url.y)} px`);
+  await page.close();
+  return out.join('; ');
+});
+
+/** Whether every frame origin and the tool project inside the canvas for camera `cam` (the app's own if null). */
+const armInView = (page, cam = null) => page.evaluate(async (c) => {
+  const { projector } = await import('./js/camera.js');
+  const app = window.__armature;
+  const el = document.getElementById('canvas').getBoundingClientRect();
+  const P = projector(c ?? app.cam, el.width, el.height);
+  const s = app.robot.state(app.q);
+  const pts = [s.position];
+  for (let k = 0; k < s.frames.length / 16; k++) pts.push(s.frames.subarray(16 * k + 12, 16 * k + 15));
+  return pts.every((p) => { const [x, y] = P.project(p); return x >= 0 && x <= el.width && y >= 0 && y <= el.height; });
+}, cam);
+
+await check('the camera is refitted after a convention switch and after a window resize that left the arm outside', async () => {
+  // an arm whose modified reading stands far from its standard one (long a and d, alpha 90°)
+  const desc = { name: 'L arm', convention: 'standard', links: [{ joint: 'R', a: 0, alpha: Math.PI / 2, d: 1.2, theta: 0 }, { joint: 'R', a: 1.4, alpha: 0, d: 0, theta: 0 }, { joint: 'R', a: 0.2, alpha: Math.PI / 2, d: 0, theta: 0 }] };
+  const page = await openPage(`#desc=${encodeURIComponent(JSON.stringify(desc))}&q=0,0.3,0`);
+  await page.click('#view-mode');
+  await page.selectOption('#view-mode', 'xz');
+  await settle(page);
+  const before = await page.evaluate(() => structuredClone(window.__armature.cam));
+  await page.check('input[name=convention][value=modified]');
+  await settle(page);
+  const oldCamFits = await armInView(page, before);
+  const fits = await armInView(page);
+  assert(fits, 'after the switch the arm is not all in view');
+  await shot(page, '24-refit-after-convention', { clip: await clipOf(page, '#panel-view') });
+  // resize: a wide window, then a narrow one; the wide window's camera would cut the arm off
+  await page.setViewportSize({ width: 1280, height: 900 });
+  await page.click('#view-reset');
+  await settle(page);
+  const wide = await page.evaluate(() => structuredClone(window.__armature.cam));
+  await page.setViewportSize({ width: 360, height: 900 });
+  await page.waitForTimeout(300);
+  await settle(page);
+  const wideFitsNarrow = await armInView(page, wide);
+  const fitsNarrow = await armInView(page);
+  await shot(page, '24b-refit-after-resize', { clip: await clipOf(page, '#panel-view') });
+  await page.close();
+  assert(!wideFitsNarrow, 'the test arm fits the narrow canvas even with the wide camera: the check would prove nothing');
+  assert(fitsNarrow, 'after the resize the arm is not all in view');
+  return `switch: old camera ${oldCamFits ? 'would still have fit' : 'would have cut the arm off'}, refitted fits; resize 1280 → 360 px: the old camera would cut the arm off, refitted fits`;
+});
+
+// --- 4. keyboard and contrast ----------------------------------------------------------------------
+await check('keyboard only: the IK panel link, then a few Tabs reach Solve, and Enter solves', async () => {
+  const page = await openPage('#robot=puma560');
+  let tabs = 0;
+  const active = () => page.evaluate(() => ({ id: document.activeElement?.id, text: document.activeElement?.textContent?.trim().slice(0, 30) }));
+  while (tabs < 20 && (await active()).text !== 'IK') { await page.keyboard.press('Tab'); tabs++; }
+  assert((await active()).text === 'IK', 'no IK panel link in the first 20 Tabs');
+  const toLink = tabs;
+  await page.keyboard.press('Enter');
+  assert(await page.evaluate(() => document.activeElement?.id === 'panel-ik'), 'the link did not move the focus to the IK panel');
+  while (tabs < 40 && (await active()).id !== 'ik-solve') { await page.keyboard.press('Tab'); tabs++; }
+  assert((await active()).id === 'ik-solve', 'Tab did not reach Solve');
+  assert(tabs <= 15, `${tabs} Tabs to Solve`);
+  await shot(page, '25-keyboard-solve-focused', { clip: await clipOf(page, '#panel-ik') });
+  await page.keyboard.press('Enter');
+  await settle(page);
+  const status = await page.$eval('#ik-status', (e) => e.textContent);
+  await page.close();
+  assert(/^Reached/.test(status), status);
+  return `${toLink} Tabs to the IK link, Enter, ${tabs - toLink} Tabs to Solve (${tabs} in all; it was 105): "${status.slice(0, 50)}…"`;
+});
+
+await check('the IK target moves with shift + arrow keys on the focused canvas; the focus ring is drawn inside the canvas with 3:1 contrast', async () => {
+  const page = await openPage('#robot=puma560');
+  await page.keyboard.press('Tab'); // the View panel link
+  await page.keyboard.press('Enter');
+  for (let k = 0; k < 10 && !(await page.evaluate(() => document.activeElement?.id === 'canvas')); k++) await page.keyboard.press('Tab');
+  assert(await page.evaluate(() => document.activeElement?.id === 'canvas'), 'Tab did not reach the canvas');
+  const p0 = await page.evaluate(() => Array.from(window.__armature.state.position));
+  const step = await page.evaluate(() => window.__armature.size / 100);
+  for (let k = 0; k < 5; k++) await page.keyboard.press('Shift+ArrowRight');
+  await page.keyboard.press('Shift+ArrowUp');
+  await page.keyboard.press('PageUp');
+  await settle(page);
+  const r = await page.evaluate(() => ({ target: window.__armature.target, p: Array.from(window.__armature.state.position), status: document.getElementById('ik-status').textContent }));
+  const want = [p0[0] + 5 * step, p0[1] + step, p0[2] + step];
+  assert(r.target && r.target.reachable && Math.hypot(...r.target.p.map((x, i) => x - want[i])) < 1e-9, `target ${r.target?.p} want ${want}: ${r.status}`);
+  assert(Math.hypot(...r.p.map((x, i) => x - want[i])) < 1e-6, `tool at ${r.p}, target ${want}`);
+  // the ring: its colour against the canvas background, inside the clipping wrap, and in the picture
+  const ring = await page.evaluate(() => {
+    const s = getComputedStyle(document.getElementById('canvas'));
+    return { colour: s.outlineColor, width: parseFloat(s.outlineWidth), offset: parseFloat(s.outlineOffset), style: s.outlineStyle, bg: getComputedStyle(document.querySelector('.canvas-wrap')).backgroundColor };
+  });
+  const ratio = contrast(ring.colour, ring.bg);
+  assert(ring.style !== 'none' && ring.width >= 2 && ring.offset + ring.width <= 0, `ring ${JSON.stringify(ring)} is clipped or missing`);
+  assert(ratio >= 3, `ring ${ring.colour} on ${ring.bg}: ${ratio.toFixed(2)}:1`);
+  const clip = await clipOf(page, '.canvas-wrap');
+  const png = await page.screenshot({ clip, fullPage: true });
+  await shot(page, '26-canvas-focus-ring', { clip });
+  const px = await page.evaluate(async ({ b64, inset }) => {
+    const img = new Image();
+    img.src = `data:image/png;base64,${b64}`;
+    await img.decode();
+    const c = document.createElement('canvas');
+    c.width = img.width; c.height = img.height;
+    const cx = c.getContext('2d', { willReadFrequently: true });
+    cx.drawImage(img, 0, 0);
+    const at = (x, y) => Array.from(cx.getImageData(x, y, 1, 1).data.slice(0, 3));
+    const k = Math.round(inset * 2); // device pixels (scale factor 2)
+    return [at(k, img.height / 2), at(img.width - 1 - k, img.height / 2), at(img.width / 2, k), at(img.width / 2, img.height - 1 - k)];
+  }, { b64: png.toString('base64'), inset: 3.5 }); // the wrap's 1 px border, then the middle of the ring
+  await page.close();
+  const ringRgb = ring.colour;
+  for (const p of px) assert(contrast(`rgb(${p.join(',')})`, ring.bg) >= 3, `the picture has ${p} where the ring should be (ring ${ringRgb})`);
+  return `target moved 5 right, 1 up, 1 z step (${(step * 1000).toFixed(0)} mm each), reached; ring ${ring.colour} ${ratio.toFixed(1)}:1, seen on all four edges of the screenshot`;
+});
+
+await check('green (and red, blue) axis text has at least 4.5:1 contrast, computed from the page\'s colours', async () => {
+  const page = await openPage('#robot=puma560');
+  const r = await page.evaluate(async () => {
+    const { AXIS_COLOURS } = await import('./js/draw.js');
+    const background = (el) => { for (let e = el; e; e = e.parentElement) { const c = getComputedStyle(e).backgroundColor; if (!/rgba\(0, 0, 0, 0\)|transparent/.test(c)) return c; } return 'rgb(255, 255, 255)'; };
+    const legend = ['x', 'y', 'z'].map((a) => { const el = document.querySelector(`.legend .axis-${a}`); return { a, colour: getComputedStyle(el).color, bg: background(el) }; });
+    return { legend, canvas: AXIS_COLOURS, canvasBg: getComputedStyle(document.querySelector('.canvas-wrap')).backgroundColor };
+  });
+  await page.close();
+  const out = [];
+  for (const l of r.legend) {
+    const ratio = contrast(l.colour, l.bg);
+    assert(ratio >= 4.5, `legend ${l.a}: ${l.colour} on ${l.bg} is ${ratio.toFixed(2)}:1`);
+    out.push(`legend ${l.a} ${ratio.toFixed(2)}`);
+  }
+  for (const [a, c] of Object.entries(r.canvas)) {
+    const ratio = contrast(c, r.canvasBg);
+    assert(ratio >= 4.5, `canvas label ${a}: ${c} on ${r.canvasBg} is ${ratio.toFixed(2)}:1`);
+    out.push(`canvas ${a} ${ratio.toFixed(2)}`);
+  }
+  return out.join(', ');
+});
+
+await check('DH table headers are read aloud by name ("alpha sub i minus 1, degrees"), not as "a_{i-1}"', async () => {
+  const page = await openPage('#robot=puma560_modified');
+  const modified = await page.locator('#dh-head').ariaSnapshot();
+  const cellName = await page.$eval('#dh-body input[data-row="0"][data-field="alpha"]', (e) => e.getAttribute('aria-label'));
+  await page.selectOption('#preset', 'puma560');
+  await settle(page);
+  const standard = await page.locator('#dh-head').ariaSnapshot();
+  await page.close();
+  for (const name of ['alpha sub i minus 1, degrees', 'a sub i minus 1, metres', 'theta sub i, degrees', 'd sub i, metres']) assert(modified.includes(`columnheader "${name}"`), `modified headers:\n${modified}`);
+  for (const name of ['theta sub i, degrees', 'alpha sub i, degrees']) assert(standard.includes(`columnheader "${name}"`), `standard headers:\n${standard}`);
+  assert(!/[_{}ᵢ₋₁]/.test(modified + standard + cellName), `symbols read aloud: ${modified}`);
+  assert(cellName === 'Link 1 alpha sub i minus 1, degrees', cellName);
+  return modified.split('\n').filter((l) => /sub/.test(l)).map((l) => l.trim()).join(' | ');
+});
+
+// --- 5. the low items -------------------------------------------------------------------------------
+await check('the transforms (⁰T₇ of the Panda) fit their panel at 360 px, in an embed and on the wide page', async () => {
+  const out = [];
+  for (const [url, viewport] of [['#robot=panda', { width: 360, height: 740 }], ['#robot=panda', { width: 1000, height: 800 }], ['?embed&panels=transforms#robot=panda', { width: 360, height: 620 }]]) {
+    const page = await openPage(url, viewport);
+    const r = await page.evaluate(() => {
+      const panel = document.getElementById('panel-transforms').getBoundingClientRect();
+      const figs = [...document.querySelectorAll('#transforms figure.mat')];
+      const cut = figs.filter((f) => f.getBoundingClientRect().right > panel.right + 0.5 || (f.scrollWidth > f.clientWidth && getComputedStyle(f).overflowX !== 'auto'));
+      return { n: figs.length, cut: cut.map((f) => f.dataset.key), doc: document.documentElement.scrollWidth, width: innerWidth };
+    });
+    const el = await page.$('#transforms figure[data-key="0Tn"]');
+    await el.scrollIntoViewIfNeeded();
+    await el.screenshot({ path: path.join(shots, `27-0T7-${viewport.width}${url.startsWith('?') ? '-embed' : ''}.png`) });
+    await page.close();
+    assert(r.cut.length === 0 && r.doc <= r.width, `${url} at ${viewport.width}: cut off ${r.cut}, page ${r.doc} px`);
+    out.push(`${viewport.width} px${url.startsWith('?') ? ' embed' : ''}: ${r.n} matrices inside`);
+  }
+  return out.join('; ');
+});
+
+await check('planar arms get x, y (and φ when the arm can hold it) as IK fields, no z, roll, pitch', async () => {
+  const out = [];
+  for (const [robot, want] of [['planar2', 'x,y'], ['planar3', 'x,y,phi'], ['puma560', 'x,y,z,roll,pitch,yaw']]) {
+    const page = await openPage(`#robot=${robot}`);
+    const shown = await page.$$eval('#ik-fields input', (ins) => ins.filter((i) => i.offsetParent !== null).map((i) => i.id.slice(3)).join(','));
+    if (robot === 'planar3') {
+      // planar 3R: x, y, φ solved (the angle held), and Enter solves
+      await page.fill('#ik-x', '1.2');
+      await page.fill('#ik-y', '1.1');
+      await page.fill('#ik-phi', '60');
+      await page.press('#ik-phi', 'Enter');
+      await settle(page);
+      const r = await page.evaluate(() => ({ p: Array.from(window.__armature.state.position), R: Array.from(window.__armature.state.rotation), status: document.getElementById('ik-status').textContent }));
+      assert(/^Reached/.test(r.status) && Math.hypot(r.p[0] - 1.2, r.p[1] - 1.1) < 1e-6 && Math.abs(Math.atan2(r.R[1], r.R[0]) - 60 * DEG) < 1e-6, JSON.stringify(r));
+      await shot(page, '28-planar3-ik-fields', { clip: await clipOf(page, '#panel-ik') });
+    }
+    await page.close();
+    assert(shown === want, `${robot}: fields ${shown}, want ${want}`);
+    out.push(`${robot}: ${shown}`);
+  }
+  return out.join('; ');
+});
+
+await check('JSON export is compact (one link, one matrix row per line) and loads back', async () => {
+  const page = await openPage('#robot=panda');
+  await page.evaluate(() => { document.getElementById('json-io').open = true; });
+  await page.click('#json-export');
+  const text = await page.$eval('#json-text', (e) => e.value);
+  const lines = text.trim().split('\n');
+  const lone = lines.filter((l) => /^\s*-?[\d.e+-]+,?\s*$/.test(l));
+  const desc = await page.evaluate(() => window.__armature.desc);
+  assert(lone.length === 0, `lines holding one number: ${lone.length}`);
+  assert(JSON.stringify(JSON.parse(text)) === JSON.stringify(desc), 'the text is not the description');
+  assert(lines.length <= 2 * desc.links.length + 20, `${lines.length} lines for ${desc.links.length} links`);
+  await page.fill('#json-text', text.replace('"Panda"', '"Panda again"'));
+  await page.click('#json-import');
+  await settle(page);
+  const name = await page.evaluate(() => window.__armature.desc.name);
+  await page.close();
+  assert(name === 'Panda again', name);
+  return `${lines.length} lines, e.g. ${lines.find((l) => l.includes('"joint"')).trim().slice(0, 80)}…`;
+});
+
+await check('the extras page is linked from the header\'s navigation', async () => {
+  const page = await openPage('');
+  const r = await page.evaluate(() => {
+    const a = document.querySelector('header #panel-nav a[href="extras.html"]');
+    const b = a?.getBoundingClientRect();
+    return a && { text: a.textContent, top: b.top, visible: b.width > 0 && b.height > 0 };
+  });
+  assert(r && r.visible && r.top < 120, JSON.stringify(r));
+  await page.click('header #panel-nav a[href="extras.html"]');
+  await page.waitForURL(/extras\.html/);
+  await page.close();
+  return `"${r.text}" at ${Math.round(r.top)} px`;
+});
+
+// --- 6. undo and redo ------------------------------------------------------------------------------
+await check('undo / redo every kind of edit: DH cell, joint value, convention, robot, JSON import, IK solve (keys and buttons)', async () => {
+  const page = await openPage('#robot=puma560');
+  const state = () => page.evaluate(() => ({ desc: JSON.stringify(window.__armature.desc), q: Array.from(window.__armature.q), preset: window.__armature.presetName, cellA2: document.querySelector('#dh-body input[data-row="1"][data-field="a"]')?.value }));
+  const states = [await state()];
+  const idle = () => page.evaluate(() => document.activeElement?.blur());
+  // 1. a DH cell (typing in one cell is one edit)
+  await page.click('#dh-body input[data-row="1"][data-field="a"]');
+  await page.keyboard.press('End');
+  await page.keyboard.type('9');
+  for (let k = 0; k < 3; k++) await page.keyboard.press('Backspace');
+  await page.keyboard.type('25');
+  await settle(page);
+  states.push(await state());
+  assert(JSON.parse(states[1].desc).links[1].a === 0.4325, `a2 = ${JSON.parse(states[1].desc).links[1].a}`);
+  // 2. a joint by its slider (keys on the slider: one edit)
+  await page.focus('#q-range-0');
+  for (let k = 0; k < 5; k++) await page.keyboard.press('ArrowRight');
+  states.push(await state());
+  // 3. the convention switch
+  await page.check('input[name=convention][value=modified]');
+  states.push(await state());
+  // 4. the robot
+  await page.selectOption('#preset', 'planar3');
+  await settle(page);
+  states.push(await state());
+  // 5. a JSON import
+  await page.evaluate(() => { document.getElementById('json-io').open = true; });
+  await page.click('#json-export');
+  await page.fill('#json-text', (await page.$eval('#json-text', (e) => e.value)).replace('"Planar 3R"', '"Imported 3R"'));
+  await page.click('#json-import');
+  states.push(await state());
+  // 6. an IK solve applied
+  await page.fill('#ik-x', '1.5');
+  await page.press('#ik-x', 'Enter');
+  await settle(page);
+  states.push(await state());
+  assert(new Set(states.map((s) => JSON.stringify(s))).size === states.length, 'an edit did not change the state');
+  // Ctrl+Z inside a text field is the field's own undo: the page's history does not move
+  await page.fill('#ik-y', '0.77');
+  await page.focus('#ik-y');
+  await page.keyboard.press('Control+z');
+  const field = await page.$eval('#ik-y', (e) => e.value);
+  const afterFieldUndo = await state();
+  assert(JSON.stringify(afterFieldUndo) === JSON.stringify(states[6]), 'Ctrl+Z in a text field undid a page edit');
+  await idle();
+  const names = [];
+  for (let k = states.length - 2; k >= 0; k--) {
+    await page.keyboard.press(k % 2 ? 'Control+z' : 'Control+Z');
+    await settle(page);
+    const s = await state();
+    assert(JSON.stringify(s) === JSON.stringify(states[k]), `undo to step ${k}: ${JSON.stringify(s).slice(0, 200)} vs ${JSON.stringify(states[k]).slice(0, 200)}`);
+    names.push(await page.$eval('#history-msg', (e) => e.textContent));
+  }
+  await shot(page, '29-undo-back-to-start', { clip: { x: 0, y: 0, width: 1280, height: 700 } });
+  assert(await page.$eval('#undo', (b) => b.getAttribute('aria-disabled') === 'true'), 'Undo is not marked disabled at the start');
+  await page.keyboard.press('Control+Shift+Z');
+  assert(JSON.stringify(await state()) === JSON.stringify(states[1]), 'Ctrl+Shift+Z did not redo');
+  await page.keyboard.press('Control+y');
+  assert(JSON.stringify(await state()) === JSON.stringify(states[2]), 'Ctrl+Y did not redo');
+  await page.click('#redo');
+  assert(JSON.stringify(await state()) === JSON.stringify(states[3]), 'the Redo button did not redo');
+  await page.click('#undo');
+  assert(JSON.stringify(await state()) === JSON.stringify(states[2]), 'the Undo button did not undo');
+  const title = await page.$eval('#undo', (b) => b.title);
+  await page.close();
+  return `6 edits undone in turn (${names.join('; ')}); field undo left "${field}" in the field and the arm alone; redo by Ctrl+Shift+Z, Ctrl+Y, button; Undo says "${title}"`;
+});
+
+// --- as a person would -----------------------------------------------------------------------------
+await check('a student: picks the Puma, types pi/2 in a degrees cell, solves IK, undoes the solve', async () => {
+  const page = await openPage('#robot=planar2&view=xy');
+  await page.selectOption('#preset', 'puma560');
+  await settle(page);
+  const cell = '#dh-body input[data-row="0"][data-field="theta"]';
+  await page.click(cell);
+  await page.fill(cell, '');
+  await page.keyboard.type('pi/2');
+  await settle(page);
+  const note = await page.$eval('#msg-0-theta', (e) => (e.hidden ? '' : e.textContent));
+  assert(note === '= 90°', `note beside the cell: "${note}"`);
+  await shot(page, '30-student-pi-cell', { clip: await clipOf(page, '#panel-table') });
+  const beforeIk = await page.evaluate(() => ({ q: Array.from(window.__armature.q), theta: window.__armature.desc.links[0].theta }));
+  assert(beforeIk.theta === Math.PI / 2, `theta1 = ${beforeIk.theta}`);
+  await page.click('#ik-current');
+  const x = +(Number(await page.$eval('#ik-x', (e) => e.value)) - 0.1).toFixed(4);
+  await page.fill('#ik-x', String(x));
+  await page.press('#ik-x', 'Enter');
+  await settle(page);
+  const solved = await page.evaluate(() => ({ q: Array.from(window.__armature.q), status: document.getElementById('ik-status').textContent, p: Array.from(window.__armature.state.position) }));
+  assert(/^Reached/.test(solved.status) && Math.abs(solved.p[0] - x) < 1e-6, `${solved.status} x ${solved.p[0]} want ${x}`);
+  await page.$eval('#panel-ik', (e) => e.scrollIntoView());
+  await shot(page, '30b-student-ik-solved');
+  await page.click('#undo');
+  await settle(page);
+  const undone = await page.evaluate(() => ({ q: Array.from(window.__armature.q), theta: window.__armature.desc.links[0].theta, cell: document.querySelector('#dh-body input[data-row="0"][data-field="theta"]').value }));
+  await page.evaluate(() => scrollTo(0, 0));
+  await shot(page, '30c-student-after-undo');
+  await page.close();
+  assert(undone.q.every((v, i) => v === beforeIk.q[i]) && undone.theta === Math.PI / 2 && undone.cell === '90', JSON.stringify(undone));
+  return `cell "pi/2" ${note}; IK reached x = ${x}; undo put q back, θ₁ stays 90°`;
+});
+
+await check('an instructor at 360 px: makes a 360 x 620 embed with the dialog and pastes it into a course page', async () => {
+  const page = await openPage('#robot=planar3&q=0.3,0.6,-0.4&view=xy', { width: 360, height: 740 });
+  await page.click('#embed-code');
+  await page.waitForFunction(() => document.getElementById('embed-dialog').open);
+  await page.check('input[name=embed-size][value=phone]');
+  await page.check('#embed-lock');
+  const snippet = await page.$eval('#embed-snippet', (e) => e.value);
+  await page.waitForFunction(() => document.getElementById('embed-preview').src.includes('lock'));
+  const pf = await (await page.$('#embed-preview')).contentFrame();
+  await pf.waitForSelector('body[data-ready=true]');
+  await page.waitForTimeout(300);
+  const dialog = await page.evaluate(() => {
+    const d = document.getElementById('embed-dialog').getBoundingClientRect();
+    const box = document.getElementById('embed-preview-box').getBoundingClientRect();
+    return { left: d.left, right: d.right, boxRight: box.right, boxWidth: box.width, doc: document.documentElement.scrollWidth, note: document.getElementById('embed-preview-note').textContent };
+  });
+  await shot(page, '31-instructor-dialog-360');
+  await page.$eval('#embed-preview-box', (e) => e.scrollIntoView());
+  await shot(page, '31b-instructor-dialog-360-preview');
+  await page.click('#embed-copy');
+  const copied = await page.$eval('#embed-copy-msg', (e) => e.textContent);
+  await page.close();
+  assert(dialog.left >= 0 && dialog.right <= 360 && dialog.boxRight <= dialog.right && dialog.doc <= 360, JSON.stringify(dialog));
+  assert(/width="360" height="620"/.test(snippet) && /&amp;lock#/.test(snippet), snippet.slice(0, 160));
+  assert(copied.length > 5, 'no word on the copy');
+  // the course page: the pasted snippet, as is
+  const host = await openHost(`<h1 style="font-size:18px">Week 3: the planar 3R arm</h1>${snippet.replace(' loading="lazy"', '')}<p>Move the sliders.</p>`, { width: 360, height: 740 });
+  const frame = await (await host.$('iframe')).contentFrame();
+  await frame.waitForSelector('body[data-ready=true]');
+  await settle(frame);
+  const L = await embedLayout(frame);
+  const chooser = await frame.$eval('#preset-field', (e) => getComputedStyle(e).display);
+  await shot(host, '31c-instructor-course-page');
+  await host.close();
+  assert(L.scrollHeight <= L.clientHeight && L.scrollWidth <= L.clientWidth && L.sliders.every((s) => s.bottom <= 620), JSON.stringify(L));
+  assert(chooser === 'none', `robot chooser shown (${chooser})`);
+  return `dialog ${Math.round(dialog.right - dialog.left)} px wide, ${dialog.note}; course page: embed ${L.clientWidth} x ${L.clientHeight}, no scrolling, no chooser; "${copied}"`;
+});
+
+await finish();
