@@ -262,15 +262,13 @@ const armInView = (page, cam = null) => page.evaluate(async (c) => {
 await check('the camera is refitted after a convention switch and after a window resize that left the arm outside', async () => {
   // an arm whose modified reading stands far from its standard one (long a and d, alpha 90°)
   const desc = { name: 'L arm', convention: 'standard', links: [{ joint: 'R', a: 0, alpha: Math.PI / 2, d: 1.2, theta: 0 }, { joint: 'R', a: 1.4, alpha: 0, d: 0, theta: 0 }, { joint: 'R', a: 0.2, alpha: Math.PI / 2, d: 0, theta: 0 }] };
-  const page = await openPage(`#desc=${encodeURIComponent(JSON.stringify(desc))}&q=0,0.3,0`);
-  await page.click('#view-mode');
-  await page.selectOption('#view-mode', 'xz');
-  await settle(page);
+  const page = await openPage(`#desc=${encodeURIComponent(JSON.stringify(desc))}&q=0,0.3,0.5&view=3d`);
   const before = await page.evaluate(() => structuredClone(window.__armature.cam));
   await page.check('input[name=convention][value=modified]');
   await settle(page);
   const oldCamFits = await armInView(page, before);
   const fits = await armInView(page);
+  assert(!oldCamFits, 'the modified reading fits the old camera: the check would prove nothing');
   assert(fits, 'after the switch the arm is not all in view');
   await shot(page, '24-refit-after-convention', { clip: await clipOf(page, '#panel-view') });
   // resize: a wide window, then a narrow one; the wide window's camera would cut the arm off
@@ -287,7 +285,7 @@ await check('the camera is refitted after a convention switch and after a window
   await page.close();
   assert(!wideFitsNarrow, 'the test arm fits the narrow canvas even with the wide camera: the check would prove nothing');
   assert(fitsNarrow, 'after the resize the arm is not all in view');
-  return `switch: old camera ${oldCamFits ? 'would still have fit' : 'would have cut the arm off'}, refitted fits; resize 1280 → 360 px: the old camera would cut the arm off, refitted fits`;
+  return `switch: the old camera would cut the arm off, refitted fits; resize 1280 → 360 px: the old camera would cut the arm off, refitted fits`;
 });
 
 // --- 4. keyboard and contrast ----------------------------------------------------------------------
