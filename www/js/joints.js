@@ -94,11 +94,14 @@ export function createJoints(els, app) {
 
   /** Brings the sliders and fields to app.q (leaving a field alone while the user types in it). */
   function update() {
+    // the focused control of the tree the joints live in (the document, or a custom element's
+    // shadow root, where document.activeElement is only the host)
+    const active = els.joints.getRootNode().activeElement;
     rows.forEach((r, i) => {
       const v = display(app.q[i], r.link);
       const rv = String(v);
-      if (r.range.value !== rv && document.activeElement !== r.range) r.range.value = rv;
-      if (document.activeElement !== r.num) {
+      if (r.range.value !== rv && active !== r.range) r.range.value = rv;
+      if (active !== r.num) {
         const text = (+v.toFixed(decimals(r.link))).toString();
         if (r.num.value !== text) { r.num.value = text; markInvalid(r.num, r.msg, null); }
         r.num.removeAttribute('aria-invalid');

@@ -3,7 +3,12 @@
 
 import { orbit, pan, zoom, projector, unproject, FOV } from './camera.js';
 
-export function createView(canvas, gridCanvas, app) {
+/**
+ * The view on `canvas` (the arm) over `gridCanvas` (the grid). Options: `wheelNeedsFocus` (default
+ * false): the wheel zooms only while the canvas has focus, so a view embedded in a longer page never
+ * takes the page's scrolling (the <armature-arm> element sets it).
+ */
+export function createView(canvas, gridCanvas, app, { wheelNeedsFocus = false } = {}) {
   const ctx = canvas.getContext('2d');
   const gridCtx = gridCanvas.getContext('2d', { alpha: false });
   let cssW = 0, cssH = 0;
@@ -92,6 +97,7 @@ export function createView(canvas, gridCanvas, app) {
   canvas.addEventListener('pointercancel', end);
   canvas.addEventListener('contextmenu', (e) => e.preventDefault());
   canvas.addEventListener('wheel', (e) => {
+    if (wheelNeedsFocus && canvas.getRootNode().activeElement !== canvas) return; // the page scrolls
     e.preventDefault();
     app.setCam(zoom(app.cam, Math.exp(e.deltaY * 0.0015)));
   }, { passive: false });
