@@ -292,6 +292,7 @@ export class ArmatureArm extends HTMLElement {
         // a bug of ours, not the course page's: still said inside the element, never thrown
         this.#problems.set('element', `could not show this arm (${e.message})`);
         this.#showProblems();
+        this.#settleReady();
       });
     });
   }
