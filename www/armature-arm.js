@@ -73,10 +73,11 @@ TEMPLATE.innerHTML = `
     font: 14px/1.45 system-ui, -apple-system, "Segoe UI", Roboto, sans-serif; color: #1d1f24; text-align: left;
     --fg: #1d1f24; --muted: #5b616e; --line: #d7dae0; --accent: #1f5fd6; --warn: #8a5a00; --warnbg: #fff4d6; --err: #b3261e; --errbg: #fdecea; --ok: #0a7d32;
   }
+  /* wide: the view on the left and the other panels beside it (when there are any) */
   @container (min-width: 720px) {
-    .root { grid-template-columns: minmax(0, 1fr) minmax(0, 1fr); align-items: start; }
-    .root > .message { grid-column: 1 / -1; }
-    section.view { grid-row: span 6; }
+    .root.beside { grid-template-columns: minmax(0, 1fr) minmax(0, 1fr); align-items: start; }
+    .root.beside > .message { grid-column: 1 / -1; }
+    .root.beside section.view { grid-row: span 6; }
   }
   * { box-sizing: border-box; }
   [hidden] { display: none !important; }
@@ -500,6 +501,7 @@ export class ArmatureArm extends HTMLElement {
       s.hidden = !this.#panels.has(s.dataset.panel);
       s.style.order = String(order.indexOf(s.dataset.panel));
     }
+    this.#els.root.classList.toggle('beside', this.#panels.has('view') && this.#panels.size > 1);
     const ik = this.#panels.has('ik');
     this.#els.legend.textContent = `Drag to orbit (planar views: to pan), shift-drag to pan; click the view, then wheel or + / − zoom and arrow keys orbit.${ik ? ' Drag the ⊕ target to solve IK.' : ''}`;
   }
