@@ -477,10 +477,13 @@ export class ArmatureArm extends HTMLElement {
       const names = text.split(',').map((s) => s.trim()).filter((s) => s !== '');
       const unknown = names.filter((s) => !PANELS.includes(s));
       const known = names.filter((s) => PANELS.includes(s));
+      // like every bad value, one unknown name changes nothing
       if (unknown.length || !known.length) {
         this.#problems.set('panels', `panels: ${unknown.length ? `unknown ${unknown.map((s) => `"${clip(s, 30)}"`).join(', ')}` : 'none named'} (want any of ${PANELS.join(', ')})`);
-      } else this.#problems.delete('panels');
-      this.#panels = new Set(known.length ? known : [...this.#panels]);
+      } else {
+        this.#problems.delete('panels');
+        this.#panels = new Set(known);
+      }
     }
     this.#showPanels();
   }
