@@ -38,6 +38,9 @@ const FRAMES = ['none', 'ends', 'all'];
 const UNITS = ['deg', 'rad'];
 const DEFAULT_PANELS = ['view', 'joints'];
 const DEFAULT_PRESET = 'puma560';
+// The element's width from which the panels go beside the view. A ResizeObserver, not a container
+// query: size containment would give the element no width of its own in a flex row of the page.
+const WIDE = 720;
 // As on the page: a description is refused before anything is built for it beyond this many links.
 const MAX_LINKS = 100;
 
@@ -66,19 +69,17 @@ class AttributeProblem extends Error {}
 const TEMPLATE = document.createElement('template');
 TEMPLATE.innerHTML = `
 <style>
-  :host { display: block; container-type: inline-size; }
+  :host { display: block; }
   :host([hidden]) { display: none; }
   .root {
     all: initial; display: grid; grid-template-columns: minmax(0, 1fr); gap: 8px;
     font: 14px/1.45 system-ui, -apple-system, "Segoe UI", Roboto, sans-serif; color: #1d1f24; text-align: left;
     --fg: #1d1f24; --muted: #5b616e; --line: #d7dae0; --accent: #1f5fd6; --warn: #8a5a00; --warnbg: #fff4d6; --err: #b3261e; --errbg: #fdecea; --ok: #0a7d32;
   }
-  /* wide: the view on the left and the other panels beside it (when there are any) */
-  @container (min-width: 720px) {
-    .root.beside { grid-template-columns: minmax(0, 1fr) minmax(0, 1fr); align-items: start; }
-    .root.beside > .message { grid-column: 1 / -1; }
-    .root.beside section.view { grid-row: span 6; }
-  }
+  /* wide (720 px and more, see WIDE): the view on the left and the other panels beside it */
+  .root.wide.beside { grid-template-columns: minmax(0, 1fr) minmax(0, 1fr); align-items: start; }
+  .root.wide.beside > .message { grid-column: 1 / -1; }
+  .root.wide.beside section.view { grid-row: span 6; }
   * { box-sizing: border-box; }
   [hidden] { display: none !important; }
   h3 { font-size: 14px; margin: 0 0 6px; }
@@ -157,37 +158,37 @@ TEMPLATE.innerHTML = `
     </div>
     <p class="legend"></p>
   </section>
-  <section class="panel" data-panel="joints" aria-label="Joints">
+  <section class="panel" data-panel="joints">
     <h3>Joints</h3>
     <div class="configs" role="group" aria-label="Named configurations"></div>
     <div class="joints"></div>
     <p class="warn limits" hidden></p>
   </section>
-  <section class="panel" data-panel="table" aria-label="DH table">
+  <section class="panel" data-panel="table">
     <h3>DH table</h3>
     <p class="formula"></p>
     <div class="table-wrap"><table class="dh"></table></div>
     <p class="muted small dh-caption"></p>
   </section>
-  <section class="panel" data-panel="pose" aria-label="Tool pose">
+  <section class="panel" data-panel="pose">
     <h3>Tool pose</h3>
     <div class="pose"></div>
   </section>
-  <section class="panel" data-panel="jacobian" aria-label="Jacobian and singularity">
+  <section class="panel" data-panel="jacobian">
     <h3>Jacobian and singularity</h3>
     <div class="warn singular" role="alert" hidden></div>
     <dl class="stats jac-stats"></dl>
     <p class="muted small">J₀ (6 × n) of the tool point in the world frame; rows [vx, vy, vz, ωx, ωy, ωz], column j = joint j.</p>
     <div class="table-wrap"><table class="matrix jacobian"></table></div>
   </section>
-  <section class="panel" data-panel="ik" aria-label="Inverse kinematics">
+  <section class="panel" data-panel="ik">
     <h3>Inverse kinematics</h3>
     <p class="muted small">Drag the ⊕ target in the view, or type a tool pose and press Solve.</p>
     <div class="ik-form"></div>
     <p class="ik-status" role="status" aria-live="polite"></p>
     <div class="ik-branches"></div>
   </section>
-  <section class="panel" data-panel="transforms" aria-label="Transforms">
+  <section class="panel" data-panel="transforms">
     <h3>Transforms</h3>
     <p class="muted small tf-note"></p>
     <div class="matrices"></div>
@@ -241,6 +242,9 @@ export class ArmatureArm extends HTMLElement {
     this.#transforms = createTransformsPanel($('.matrices'), $('.tf-note'));
     this.#ik = createIkPanel({ form: $('.ik-form'), status: $('.ik-status'), branches: $('.ik-branches') }, app);
     this.#showPanels();
+    new ResizeObserver(([entry]) => {
+      this.#els.root.classList.toggle('wide', entry.contentRect.width >= WIDE);
+    }).observe(this);
   }
 
   // --- properties -------------------------------------------------------------------------------
