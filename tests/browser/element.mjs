@@ -69,14 +69,19 @@ ${module ? '<script type="module" src="armature-arm.js"></script>' : ''}</head><
 }
 
 /** Opens `url` (a file under www/, or a fixture given as { name, ...fixture options }). */
-async function openPage(url, { viewport = { width: 900, height: 900 }, wasmRequests } = {}) {
+async function openPage(url, { viewport = { width: 900, height: 900 }, wasmRequests, missingWasm = false } = {}) {
   const page = await browser.newPage({ viewport, deviceScaleFactor: 1 });
   let target = url;
   if (typeof url === 'object') {
     target = `${url.name}.html`;
     await page.route(BASE + target, (route) => route.fulfill({ contentType: 'text/html; charset=utf-8', body: fixture(url.name, url) }));
   }
-  page.on('console', (m) => { if (m.type() === 'error' || m.type() === 'warning') consoleProblems.push(`${target}: console ${m.type()}: ${m.text()}`); });
+  // missingWasm: the server answers 404 for the wasm (the browser then logs that one failed load)
+  if (missingWasm) await page.route(/armature_bg\.wasm$/, (route) => route.fulfill({ status: 404, body: 'not found' }));
+  page.on('console', (m) => {
+    if (missingWasm && /Failed to load resource.*404/.test(m.text())) return;
+    if (m.type() === 'error' || m.type() === 'warning') consoleProblems.push(`${target}: console ${m.type()}: ${m.text()}`);
+  });
   page.on('pageerror', (e) => consoleProblems.push(`${target}: uncaught exception: ${e.message}`));
   if (wasmRequests) page.on('request', (r) => { if (r.url().endsWith('armature_bg.wasm')) wasmRequests.push(r.url()); });
   await page.goto(BASE + target);
@@ -143,8 +148,8 @@ await check('course page: three elements drawn from one wasm fetch; ready time m
   assert(pixels.every((p) => p.n > 200), `coloured pixels ${pixels.map((p) => p.n)}`);
   assert(r.arms.map((a) => a.title).join() === 'Planar 3R,Puma 560,Planar 3R', r.arms.map((a) => a.title).join());
   const last = Math.max(...r.draws);
-  measurements.push(`<armature-arm> ready (all three drawn on course.html) ${(last - r.module).toFixed(0)} ms after its module evaluated (first ${(Math.min(...r.draws) - r.module).toFixed(0)} ms), ${(last - r.fileEnd).toFixed(0)} ms after armature-arm.js arrived, ${last.toFixed(0)} ms after navigation start, from localhost`);
-  return `ready ${(last - r.module).toFixed(0)} ms after the module evaluated; one wasm fetch`;
+  measurements.push(`<armature-arm> ready (all three drawn on course.html) ${(last - r.fileEnd).toFixed(0)} ms after armature-arm.js arrived (the first ${(Math.min(...r.draws) - r.fileEnd).toFixed(0)} ms), ${(last - r.module).toFixed(0)} ms after it began to run, ${last.toFixed(0)} ms after navigation start, from localhost`);
+  return `ready ${(last - r.fileEnd).toFixed(0)} ms after armature-arm.js arrived; one wasm fetch`;
 });
 
 await check('elements made after the first share the same wasm instance (still one fetch)', async () => {
@@ -447,6 +452,14 @@ await check('urdf attribute: "URDF needs a newer package" where Robot.fromUrdf i
   await page.close();
   assert(/urdf: URDF needs a newer package/.test(text) && title === 'Planar 2R', `${text} (${title})`);
   return text.split('.')[0];
+});
+
+await check('a wasm that cannot be fetched is said inside each element, without an uncaught exception', async () => {
+  const page = await openPage({ name: 'element-no-wasm', body: '<armature-arm id="a" robot="planar2"></armature-arm><armature-arm id="b" robot="puma560"></armature-arm>' }, { missingWasm: true });
+  const a = await message(page, 'a'), b = await message(page, 'b');
+  await page.close();
+  assert(/could not load the kinematics core \(HTTP 404/.test(a) && /could not load the kinematics core/.test(b), `${a} / ${b}`);
+  return a.split('.')[0];
 });
 
 // --- embedding ----------------------------------------------------------------------------------
