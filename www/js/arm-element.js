@@ -215,7 +215,7 @@ export class ArmatureArm extends HTMLElement {
   #panels = new Set(DEFAULT_PANELS);
   /** Which of robot, desc, urdf gives the arm: the last one set. */
   #source = null;
-  /** The arm on screen: { key, desc, presetName, jointNames }, kept to rebuild it after a reconnect. */
+  /** The arm on screen: { key, desc, jointNames } (the URDF joint names, or null), kept to rebuild it after a reconnect. */
   #arm = null;
   /** Attributes changed since the last sync. */
   #changed = new Set(ArmatureArm.observedAttributes);
@@ -368,7 +368,7 @@ export class ArmatureArm extends HTMLElement {
     const robot = core.Robot.preset(name);
     const desc = robot.description();
     robot.free();
-    return { key: `robot:${name}`, desc, presetName: name, jointNames: null };
+    return { key: `robot:${name}`, desc, jointNames: null };
   }
 
   #descArm(text) {
@@ -380,7 +380,7 @@ export class ArmatureArm extends HTMLElement {
     try { robot = new core.Robot(desc); } catch (e) { throw new AttributeProblem(`desc: ${clip(e.message, 300)}`); }
     const normal = robot.description();
     robot.free();
-    return { key: `desc:${text}`, desc: normal, presetName: null, jointNames: null };
+    return { key: `desc:${text}`, desc: normal, jointNames: null };
   }
 
   /**
@@ -410,7 +410,7 @@ export class ArmatureArm extends HTMLElement {
       const named = new core.Robot({ ...desc, name: desc.name ?? url.split('/').pop() });
       const normal = named.description();
       named.free();
-      return { key, desc: normal, presetName: null, jointNames };
+      return { key, desc: normal, jointNames };
     } catch (e) {
       throw new AttributeProblem(`urdf: ${clip(e.message, 300)}`);
     } finally {
