@@ -462,6 +462,40 @@ await check('a wasm that cannot be fetched is said inside each element, without 
   return a.split('.')[0];
 });
 
+await check('urdf attribute against the contract (a stand-in Robot.fromUrdf): fetched, base/tip passed, joint names on the sliders', async () => {
+  // Robot.fromUrdf, jointNames and dhDescription as CONVENTIONS.md states them, stood in for by the
+  // planar 2R so that the element's side is checked here (the package's own is checked with it)
+  const body = `<armature-arm id="a" urdf="robots/two.urdf" urdf-tip="tool" panels="view,joints,table"></armature-arm>
+<script type="module">
+  import { Robot } from './pkg/index.js';
+  window.__urdfCalls = [];
+  Robot.fromUrdf = (text, options) => {
+    window.__urdfCalls.push({ text, options });
+    const robot = Robot.preset('planar2');
+    robot.jointNames = () => ['shoulder_pan', 'elbow'];
+    robot.dhDescription = (convention) => ({ ...robot.description(), name: undefined, convention });
+    return robot;
+  };
+  await import('./armature-arm.js');
+</script>`;
+  const page = await browser.newPage({ viewport: { width: 900, height: 900 } });
+  await page.route(BASE + 'element-urdf-contract.html', (route) => route.fulfill({ contentType: 'text/html; charset=utf-8', body: fixture('element-urdf-contract', { body, module: false }) }));
+  await page.route(BASE + 'robots/two.urdf', (route) => route.fulfill({ contentType: 'application/xml', body: '<robot name="two"><link name="base"/></robot>' }));
+  page.on('pageerror', (e) => consoleProblems.push(`element-urdf-contract: uncaught exception: ${e.message}`));
+  await page.goto(BASE + 'element-urdf-contract.html');
+  await ready(page);
+  const r = await page.evaluate(() => {
+    const s = document.getElementById('a').shadowRoot;
+    return { calls: window.__urdfCalls, labels: [...s.querySelectorAll('.joint label')].map((l) => l.textContent), title: s.querySelector('.title').textContent, rows: s.querySelectorAll('table.dh tbody tr').length, message: s.querySelector('.message').hidden ? '' : s.querySelector('.message').textContent };
+  });
+  const px = await armPixels(page, 'a');
+  await page.close();
+  assert(r.calls.length === 1 && r.calls[0].text.includes('<robot name="two">') && JSON.stringify(r.calls[0].options) === '{"tip":"tool"}', JSON.stringify(r.calls));
+  assert(r.labels.join() === 'shoulder_pan,elbow', `labels ${r.labels}`);
+  assert(r.title === 'two.urdf' && r.rows === 2 && r.message === '' && px.n > 200, JSON.stringify(r));
+  return `labels ${r.labels.join(', ')}; ${r.rows} DH rows`;
+});
+
 // --- embedding ----------------------------------------------------------------------------------
 
 await check('removed and re-added, the element works again (same arm, same q, sliders live)', async () => {
