@@ -3,6 +3,10 @@
 
 import { orbit, pan, zoom, projector, unproject, basis, FOV } from './camera.js';
 
+/**
+ * The view on `canvas` (the arm) over `gridCanvas` (the grid). The wheel zooms only while the canvas
+ * has focus, so a view in a longer page (an embed, an <armature-arm>) never takes its scrolling.
+ */
 export function createView(canvas, gridCanvas, app) {
   const ctx = canvas.getContext('2d');
   const gridCtx = gridCanvas.getContext('2d', { alpha: false });
@@ -98,12 +102,15 @@ export function createView(canvas, gridCanvas, app) {
   // course page that embeds this one is never taken over by the canvas under the pointer.
   let hintTimer = 0;
   canvas.addEventListener('wheel', (e) => {
-    if (document.activeElement !== canvas) {
-      const hint = document.getElementById('view-hint');
-      hint.hidden = false;
-      clearTimeout(hintTimer);
-      hintTimer = setTimeout(() => { hint.hidden = true; }, 1800);
-      return; // the page scrolls
+    if (canvas.getRootNode().activeElement !== canvas) {
+      // the page scrolls; the main page says how to zoom (an <armature-arm> has no hint)
+      const hint = canvas.ownerDocument.getElementById('view-hint');
+      if (hint && canvas.getRootNode() === canvas.ownerDocument) {
+        hint.hidden = false;
+        clearTimeout(hintTimer);
+        hintTimer = setTimeout(() => { hint.hidden = true; }, 1800);
+      }
+      return;
     }
     e.preventDefault();
     app.setCam(zoom(app.cam, Math.exp(e.deltaY * 0.0015)));
