@@ -5,8 +5,12 @@
 #   scripts/build.sh package  -> both of the above, then the npm package in target/package/
 # Two builds, one crate:
 #   lean  (pkg, pkg-node): the library that course pages load: orientation, transforms, chains and
-#         inverse kinematics, without the cargo feature "extras"; opt-level "z" and wasm-opt -Oz
-#         keep it under 150 KiB of gzipped wasm.
+#         inverse kinematics and URDF import, without the cargo feature "extras"; opt-level "z",
+#         wasm-opt -Oz and std rebuilt for size keep it under 150 KiB of gzipped wasm: nightly's
+#         -Zbuild-std with optimize_for_size, panic=immediate-abort (a panic was already a trap
+#         with panic=abort; this drops the formatting of its message) and -Zlocation-detail=none
+#         (no file names and lines in the wasm). That takes 24 KB off the gzipped wasm. Built in
+#         target/lean, so that it never invalidates the stable builds in target/.
 #   full  (pkg-extras, pkg-node-extras): everything, with the "extras" feature (Delta, five-bar,
 #         frame trees, tendons, symbolic FK, workspaces), at opt-level 3 and wasm-opt -O3: about
 #         twice as fast in IK, and about 230 KB gzipped. www/extras.html loads it.
@@ -26,14 +30,21 @@ build() { # target out-dir wasm-opt-level [cargo args...]
   wasm-opt "$level" $features "$out/armature_bg.wasm" -o "$out/armature_bg.wasm"
 }
 
+# the lean build's cargo settings (see the top of this file)
+lean() {
+  RUSTUP_TOOLCHAIN=nightly CARGO_TARGET_DIR="$root/target/lean" \
+    RUSTFLAGS="-Zunstable-options -Cpanic=immediate-abort -Zlocation-detail=none" \
+    build "$@" -- --no-default-features -Z build-std=std,panic_abort -Z build-std-features=optimize_for_size
+}
+
 web() {
-  build web www/pkg -Oz -- --no-default-features
+  lean web www/pkg -Oz
   CARGO_PROFILE_RELEASE_OPT_LEVEL=3 CARGO_TARGET_DIR="$root/target/full" build web www/pkg-extras -O3
   for out in www/pkg www/pkg-extras; do cp "$js/index.js" "$js/index.d.ts" "$js/freed.js" "$out/"; done
 }
 
 nodejs() {
-  build nodejs target/pkg-node -Oz -- --no-default-features
+  lean nodejs target/pkg-node -Oz
   CARGO_PROFILE_RELEASE_OPT_LEVEL=3 CARGO_TARGET_DIR="$root/target/full" build nodejs target/pkg-node-extras -O3
 }
 

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs what building and testing need, skipping whatever is already there:
-# the wasm32 target, wasm-pack, wasm-bindgen-cli at the version pinned in Cargo.toml, and npm's
+# the wasm32 target, a nightly toolchain with rust-src (the lean build rebuilds std for size), wasm-pack, wasm-bindgen-cli at the version pinned in Cargo.toml, and npm's
 # binaryen (wasm-opt), playwright-core and esbuild. With --browser also Debian's chromium.
 # Source it (". scripts/setup.sh") so that node_modules/.bin lands on PATH.
 set -euo pipefail
@@ -10,6 +10,16 @@ say() { printf '\033[1m[setup]\033[0m %s\n' "$*"; }
 
 if ! rustup target list --installed | grep -qx wasm32-unknown-unknown; then
   say "adding the wasm32-unknown-unknown target"; rustup target add wasm32-unknown-unknown
+fi
+
+# The lean package is built with nightly's -Zbuild-std and panic=immediate-abort (scripts/build.sh):
+# std rebuilt for size takes 24 KB off its gzipped wasm, which is what lets URDF import fit the
+# 150 KiB budget. The rest of the project, and every test, uses the stable toolchain.
+if ! rustup run nightly rustc --version >/dev/null 2>&1; then
+  say "installing a nightly toolchain for the lean build"; rustup toolchain install nightly --profile minimal
+fi
+if ! rustup component list --toolchain nightly --installed | grep -q '^rust-src'; then
+  say "adding rust-src to nightly"; rustup component add rust-src --toolchain nightly
 fi
 
 for component in clippy rustfmt; do

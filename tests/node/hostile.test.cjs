@@ -40,6 +40,36 @@ const { hostile, answers, cases } = hostileKit({ reps: REPS, stillWorks });
 const T0 = puma.fkine(qn);
 const T0rows = [0, 1, 2, 3].map((i) => [0, 1, 2, 3].map((j) => T0[4 * j + i]));
 
+// URDF text and options (Robot.fromUrdf): a string is read only after its length is checked
+{
+  const urdf = '<robot name="r"><link name="a"/><link name="b"/><joint name="j" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/></joint></robot>';
+  const huge = ' '.repeat(100 * 1024 * 1024);
+  for (const [what, arg, make] of [
+    ['a 100 MB string as URDF', 'urdf', () => [huge]],
+    ['a BigInt as URDF', 'urdf', () => [10n]],
+    ['a Symbol as URDF', 'urdf', () => [Symbol('u')]],
+    ['a String object as URDF', 'urdf', () => [new String(urdf)]],
+    ['a Proxy as URDF', 'urdf', () => [throwingProxy({})]],
+    ['a Proxy as URDF options', 'options', () => [urdf, throwingProxy({ tip: 'b' })]],
+    ['a revoked Proxy as URDF options', 'options', () => [urdf, revoked({})]],
+    ['a throwing getter in URDF options', 'options', () => [urdf, Object.defineProperty({}, 'tip', { get() { throw new Error('boom'); }, enumerable: true })]],
+    ['a tip that is a BigInt', 'options.tip', () => [urdf, { tip: 1n }]],
+    ['a tip that is not a link', 'options.tip', () => [urdf, { tip: 'c'.repeat(100000) }]],
+    ['a truncated URDF', 'urdf', () => [urdf.slice(0, 100)]],
+    ['elements nested 100 000 deep', 'urdf', () => ['<robot>' + '<a>'.repeat(100000)]],
+  ]) {
+    const args = make();
+    hostile(what, arg, () => Robot.fromUrdf(...args));
+  }
+  // a getter in the options that calls back into the library while they are read
+  const reentrant = { get tip() { return Robot.fromUrdf(urdf).jointNames()[0] === 'j' ? 'b' : 'x'; } };
+  answers('a getter in URDF options that calls fromUrdf', () => { const r = Robot.fromUrdf(urdf, reentrant); const d = r.dof; r.free(); return d; }, (d) => d === 1);
+  const r = Robot.fromUrdf(urdf);
+  const T = r.fkine([Math.PI / 2]);
+  assert.ok(Math.abs(T[1] - 1) < 1e-15 && Math.abs(T[4] + 1) < 1e-15, 'a URDF robot still answers');
+  r.free();
+}
+
 // joint values
 for (const [what, make] of [
   ['BigInt64Array as q', () => new BigInt64Array(6)],
