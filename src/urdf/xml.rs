@@ -76,7 +76,12 @@ fn is_name_char(b: u8) -> bool {
 
 impl<'a> Reader<'a> {
     fn error(&self, what: impl std::fmt::Display) -> Error {
-        Error::new(self.arg, format!("line {}: {what}", self.line))
+        let end = if self.at >= self.text.len() {
+            " (the file ends there: is it cut off?)"
+        } else {
+            ""
+        };
+        Error::new(self.arg, format!("line {}: {what}{end}", self.line))
     }
 
     fn starts_with(&self, s: &str) -> bool {
@@ -304,7 +309,7 @@ impl<'a> Reader<'a> {
             self.advance(1);
             let Some(len) = self.text[self.at..].iter().position(|&b| b == quote) else {
                 return Err(self.error(format!(
-                    "<{}>: the value of {name} has no closing quote",
+                    "<{}>: the value of {name} has no closing quote: is the file cut off?",
                     e.name
                 )));
             };

@@ -69,6 +69,7 @@ for (const [text, options, arg, words] of [
   ['', undefined, 'urdf', 'empty'],
   ['not xml', undefined, 'urdf', 'text outside the root element'],
   [joint('').slice(0, 70), undefined, 'urdf', 'cut off'],
+  [joint('').slice(0, 120), undefined, 'urdf', 'cut off'],
   [joint('<origin xyz="0 1e999 0"/>'), undefined, 'urdf', '"1e999" is not a finite number'],
   [joint('<origin xyz="NaN 0 0"/>'), undefined, 'urdf', '"NaN" is not a finite number'],
   [joint('<axis xyz="0 0 0"/>'), undefined, 'urdf', 'the axis is zero'],
