@@ -64,4 +64,71 @@ fn main() {
         println!("| {name} | fkine_jacob0_into (pose + 6xn Jacobian) | {t_jac:.0} |");
         println!("| {name} | manipulability | {t_manip:.0} |");
     }
+    urdf_chains(&mut next_q());
+}
+
+fn next_q() -> impl FnMut(usize) -> Vec<f64> {
+    let mut k = 0usize;
+    move |n| {
+        k += 1;
+        (0..n)
+            .map(|i| ((k * 7 + i * 3) as f64 * 0.37).sin() * 2.0)
+            .collect()
+    }
+}
+
+/// fkine of the URDF robots' chains (tests/data/urdf.json) against their own derived DH tables:
+/// the same arm, the same q.
+fn urdf_chains(q_of: &mut impl FnMut(usize) -> Vec<f64>) {
+    let text =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/urdf.json"))
+            .expect("tests/data/urdf.json");
+    let data: serde_json::Value = serde_json::from_str(&text).unwrap();
+    for r in data["robots"].as_array().unwrap() {
+        let urdf = armature::urdf::robot_from_urdf(
+            r["urdf"].as_str().unwrap(),
+            r["base"].as_str(),
+            r["tip"].as_str(),
+        )
+        .unwrap();
+        let dh = urdf
+            .dh_description(armature::chain::Convention::Standard)
+            .unwrap();
+        let n = urdf.dof();
+        let qs: Vec<Vec<f64>> = (0..1000).map(|_| q_of(n)).collect();
+        let mut out = [0.0; 16];
+        let mut k = 0;
+        let mut time = |robot: &armature::chain::Robot| {
+            median_ns(200_000, || {
+                k = (k + 1) % 1000;
+                robot.fkine_into(black_box(&qs[k]), &mut out);
+                black_box(&out);
+            })
+        };
+        let (t_urdf, t_dh) = (time(&urdf), time(&dh));
+        let name = r["name"].as_str().unwrap();
+        println!(
+            "| {name} (URDF) | fkine_into of the URDF chain / of its derived DH table | {t_urdf:.0} / {t_dh:.0} ({:.2}x) |",
+            t_urdf / t_dh
+        );
+        let t_parse = median_ns(2_000, || {
+            black_box(
+                armature::urdf::robot_from_urdf(
+                    r["urdf"].as_str().unwrap(),
+                    r["base"].as_str(),
+                    r["tip"].as_str(),
+                )
+                .unwrap(),
+            );
+        });
+        let t_derive = median_ns(20_000, || {
+            black_box(
+                urdf.dh_description(armature::chain::Convention::Modified)
+                    .unwrap(),
+            );
+        });
+        println!(
+            "| {name} (URDF) | robot_from_urdf / dh_description | {t_parse:.0} / {t_derive:.0} |"
+        );
+    }
 }
