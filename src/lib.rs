@@ -41,5 +41,6 @@ pub mod symbolic;
 #[cfg(feature = "extras")]
 pub mod tendon;
 pub mod transform;
+pub mod value;
 #[cfg(feature = "extras")]
 pub mod workspace;

@@ -141,7 +141,9 @@ fn robot_vectors_from_the_robotics_toolbox() {
     let v = load("robots.json");
     let mut cases = 0;
     for entry in v.as_array().unwrap() {
-        let r = Robot::from_value(&entry["robot"]).unwrap();
+        let description: armature::value::Value =
+            serde_json::from_value(entry["robot"].clone()).unwrap();
+        let r = Robot::from_value(&description).unwrap();
         for c in entry["cases"].as_array().unwrap() {
             let q = nums(&c["q"]);
             let name = &r.name;

@@ -284,9 +284,10 @@ pub fn plain(arg: &str, v: &JsValue) -> Result<Option<JsValue>> {
     }
 }
 
-/// [`plain`] as a JSON value (for the readers of descriptions). NaN and infinities arrive as the
-/// strings "NaN", "Infinity" and "-Infinity", which the number readers refuse by name.
-pub fn json_value(arg: &str, v: &JsValue) -> Result<serde_json::Value> {
+/// [`plain`] as a JSON-like [`Value`](crate::value::Value) (for the readers of descriptions). NaN
+/// and infinities arrive as the strings "NaN", "Infinity" and "-Infinity", which the number readers
+/// refuse by name.
+pub fn json_value(arg: &str, v: &JsValue) -> Result<crate::value::Value> {
     let copy = plain(arg, v)?.ok_or_else(|| Error::new(arg, "missing: pass an object"))?;
     serde_wasm_bindgen::from_value(copy)
         .map_err(|e| Error::new(arg, format!("is not plain JSON-like data: {e}")))

@@ -11,11 +11,12 @@
 use crate::chain::link::{Convention, Joint, Link};
 use crate::chain::robot::Robot;
 use crate::error::{Error, Result};
+#[cfg(any(test, not(target_arch = "wasm32")))]
 use crate::limits::MAX_DESCRIPTION_BYTES;
 #[cfg(doc)]
 use crate::limits::MAX_JOINTS;
+use crate::value::{number_text, Value};
 use nalgebra::Matrix4;
-use serde_json::{json, Map, Value};
 
 fn number(v: &Value, arg: &str) -> Result<f64> {
     match v.as_f64() {
@@ -32,7 +33,7 @@ fn kind(v: &Value) -> String {
     match v {
         Value::Null => "null".into(),
         Value::Bool(b) => format!("the boolean {b}"),
-        Value::Number(n) => format!("the number {n}"),
+        Value::Number(n) => format!("the number {}", number_text(*n)),
         Value::String(s) => format!("the string {s:?}"),
         Value::Array(a) => format!("an array of {}", a.len()),
         Value::Object(_) => "an object".into(),
@@ -92,7 +93,7 @@ pub fn matrix4_from_value(v: &Value, arg: &str) -> Result<Matrix4<f64>> {
 fn rows(m: &Matrix4<f64>) -> Value {
     Value::Array(
         (0..4)
-            .map(|i| json!([m[(i, 0)], m[(i, 1)], m[(i, 2)], m[(i, 3)]]))
+            .map(|i| Value::numbers(&[m[(i, 0)], m[(i, 1)], m[(i, 2)], m[(i, 3)]]))
             .collect(),
     )
 }
@@ -231,7 +232,7 @@ impl Robot {
                     "must be an object mapping names to joint vectors",
                 )
             })?;
-            for (k, q) in map {
+            for (k, q) in map.iter() {
                 let q = numbers(q, &format!("configurations.{k}"))?;
                 robot = robot.with_configuration(k, &q)?;
             }
@@ -244,7 +245,9 @@ impl Robot {
     }
 
     /// Parses a JSON text description (see [`Robot::from_value`]) of at most
-    /// [`MAX_DESCRIPTION_BYTES`] bytes, refused before parsing.
+    /// [`MAX_DESCRIPTION_BYTES`] bytes, refused before parsing. Native only (serde_json is not in
+    /// the wasm, whose callers hand over JS objects: `new Robot(JSON.parse(text))`).
+    #[cfg(any(test, not(target_arch = "wasm32")))]
     pub fn from_json(text: &str) -> Result<Robot> {
         if text.len() > MAX_DESCRIPTION_BYTES {
             return Err(Error::new(
@@ -262,40 +265,43 @@ impl Robot {
 
     /// The description object; `Robot::from_value(&r.to_value())` gives back the same robot.
     pub fn to_value(&self) -> Value {
+        let s = |t: &str| Value::String(t.to_string());
         let links: Vec<Value> = self
             .links
             .iter()
             .map(|l| {
-                let mut m = Map::new();
-                m.insert("joint".into(), json!(l.joint.as_str()));
-                m.insert("a".into(), json!(l.a));
-                m.insert("alpha".into(), json!(l.alpha));
-                m.insert("d".into(), json!(l.d));
-                m.insert("theta".into(), json!(l.theta));
+                let mut m = vec![
+                    ("joint".into(), s(l.joint.as_str())),
+                    ("a".into(), Value::number(l.a)),
+                    ("alpha".into(), Value::number(l.alpha)),
+                    ("d".into(), Value::number(l.d)),
+                    ("theta".into(), Value::number(l.theta)),
+                ];
                 if let Some(q) = l.qlim {
-                    m.insert("qlim".into(), json!(q));
+                    m.push(("qlim".into(), Value::numbers(&q)));
                 }
-                Value::Object(m)
+                Value::object(m)
             })
             .collect();
-        let mut o = Map::new();
-        o.insert("name".into(), json!(self.name));
-        o.insert("convention".into(), json!(self.convention.as_str()));
-        o.insert("links".into(), Value::Array(links));
-        o.insert("base".into(), rows(&self.base));
-        o.insert("tool".into(), rows(&self.tool));
+        let mut o = vec![
+            ("name".into(), s(&self.name)),
+            ("convention".into(), s(self.convention.as_str())),
+            ("links".into(), Value::Array(links)),
+            ("base".into(), rows(&self.base)),
+            ("tool".into(), rows(&self.tool)),
+        ];
         if !self.configurations.is_empty() {
-            let c: Map<String, Value> = self
+            let c = self
                 .configurations
                 .iter()
-                .map(|(k, q)| (k.clone(), json!(q)))
+                .map(|(k, q)| (k.clone(), Value::numbers(q)))
                 .collect();
-            o.insert("configurations".into(), Value::Object(c));
+            o.push(("configurations".into(), Value::object(c)));
         }
-        if let Some(s) = &self.source {
-            o.insert("source".into(), json!(s));
+        if let Some(t) = &self.source {
+            o.push(("source".into(), s(t)));
         }
-        Value::Object(o)
+        Value::object(o)
     }
 }
 
@@ -364,14 +370,24 @@ mod tests {
     fn descriptions_beyond_the_size_limits_are_refused_before_their_links_are_read() {
         use crate::limits::{MAX_DESCRIPTION_BYTES, MAX_JOINTS};
         // the links are not even valid: the count is refused first
-        let links: Vec<Value> = (0..=MAX_JOINTS).map(|_| json!({"joint": "X"})).collect();
-        let e = Robot::from_value(&json!({"convention": "standard", "links": links})).unwrap_err();
+        let json = |v: serde_json::Value| -> Value { serde_json::from_value(v).unwrap() };
+        let links: Vec<_> = (0..=MAX_JOINTS)
+            .map(|_| serde_json::json!({"joint": "X"}))
+            .collect();
+        let e = Robot::from_value(&json(
+            serde_json::json!({"convention": "standard", "links": links}),
+        ))
+        .unwrap_err();
         assert_eq!(e.to_string(), "links: has 1001 links; at most 1000");
-        let ok: Vec<Value> = (0..MAX_JOINTS).map(|_| json!({"a": 0.001})).collect();
+        let ok: Vec<_> = (0..MAX_JOINTS)
+            .map(|_| serde_json::json!({"a": 0.001}))
+            .collect();
         assert_eq!(
-            Robot::from_value(&json!({"convention": "standard", "links": ok}))
-                .unwrap()
-                .dof(),
+            Robot::from_value(&json(
+                serde_json::json!({"convention": "standard", "links": ok})
+            ))
+            .unwrap()
+            .dof(),
             MAX_JOINTS
         );
         let text = format!(

@@ -22,8 +22,8 @@
 
 use crate::error::{Error, Result};
 use crate::limits::{check_count, MAX_TENDONS, MAX_TENDON_JOINTS};
+use crate::value::Value;
 use nalgebra::DMatrix;
-use serde_json::Value;
 
 /// Tolerance for ranks and consistency (relative to the largest radius).
 pub const TOLERANCE: f64 = 1e-9;
@@ -472,14 +472,16 @@ mod tests {
     #[test]
     fn routings_beyond_the_size_limits_are_refused_by_name() {
         use crate::limits::{MAX_TENDONS, MAX_TENDON_JOINTS};
-        let tendon = |n: usize| serde_json::json!({"radii": vec![1.0; n], "signs": vec![1; n]});
+        let json = |v: serde_json::Value| -> Value { serde_json::from_value(v).unwrap() };
+        let tendon =
+            |n: usize| json(serde_json::json!({"radii": vec![1.0; n], "signs": vec![1; n]}));
         let many: Vec<Value> = (0..=MAX_TENDONS).map(|_| tendon(1)).collect();
         assert_eq!(
             Routing::from_value(&Value::Array(many)).unwrap_err().arg,
             "routing"
         );
         let wide =
-            Routing::from_value(&serde_json::json!([tendon(MAX_TENDON_JOINTS + 1)])).unwrap_err();
+            Routing::from_value(&Value::Array(vec![tendon(MAX_TENDON_JOINTS + 1)])).unwrap_err();
         assert_eq!(wide.arg, "routing[0].radii");
         assert!(wide.message.contains("at most 256"), "{wide}");
         assert_eq!(
