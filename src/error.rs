@@ -47,6 +47,19 @@ impl fmt::Display for Error {
 
 impl std::error::Error for Error {}
 
+/// `items` joined by `sep` (one small loop instead of another copy of std's generic `join`, about
+/// 1 KB of wasm each).
+pub(crate) fn join(items: &[&str], sep: &str) -> String {
+    let mut out = String::new();
+    for (i, item) in items.iter().enumerate() {
+        if i > 0 {
+            out.push_str(sep);
+        }
+        out.push_str(item);
+    }
+    out
+}
+
 /// The crate's result type.
 pub type Result<T> = std::result::Result<T, Error>;
 

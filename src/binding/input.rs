@@ -325,7 +325,7 @@ pub fn from_copy<T: for<'de> serde::Deserialize<'de> + Default>(
     if let Some(k) = keys.iter().find(|k| !fields.contains(&k.as_str())) {
         return Err(Error::new(
             format!("{arg}.{k}"),
-            format!("unknown field (want {})", fields.join(", ")),
+            format!("unknown field (want {})", crate::error::join(fields, ", ")),
         ));
     }
     serde_wasm_bindgen::from_value(copy.clone()).map_err(|e| {
@@ -386,7 +386,13 @@ pub fn list_from_copy<T: for<'de> serde::Deserialize<'de> + Default>(
 fn field_words(words: &str) -> String {
     let words = words.strip_prefix("Error: ").unwrap_or(words);
     for word in ["NaN", "Infinity", "-Infinity"] {
-        if words.starts_with("invalid type: string") && words.contains(&format!("\"{word}\"")) {
+        // a plain byte search: str::contains would bring in core's two-way searcher (1.5 KB)
+        let quoted = format!("\"{word}\"");
+        let found = words
+            .as_bytes()
+            .windows(quoted.len())
+            .any(|w| w == quoted.as_bytes());
+        if words.starts_with("invalid type: string") && found {
             return format!("is {word} (must be a finite number)");
         }
     }

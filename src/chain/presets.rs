@@ -184,7 +184,7 @@ pub fn preset(name: &str) -> Result<Robot> {
             "name",
             format!(
                 "unknown preset {name:?} (presets: {})",
-                preset_names().join(", ")
+                crate::error::join(&preset_names(), ", ")
             ),
         )
     })?;
