@@ -37,9 +37,9 @@ pub struct Map(Vec<(String, Value)>);
 
 impl Map {
     /// The object of `entries`: sorted by key; of a repeated key the last value is kept.
-    pub fn from_entries(mut entries: Vec<(String, Value)>) -> Map {
+    pub fn from_entries(entries: Vec<(String, Value)>) -> Map {
         // stable: repeated keys stay in their order, and dedup_by keeps the last one's value
-        entries.sort_by(|a, b| a.0.cmp(&b.0));
+        let mut entries = sorted_by_key(entries);
         entries.dedup_by(|later, kept| {
             let same = later.0 == kept.0;
             if same {
@@ -77,6 +77,38 @@ impl Map {
     pub fn is_empty(&self) -> bool {
         self.0.is_empty()
     }
+}
+
+/// `entries` sorted by key, stably (equal keys keep their order): a plain bottom-up merge sort
+/// of their indices, a few hundred bytes of wasm where std's `sort_by` adds about 4 KB.
+fn sorted_by_key(entries: Vec<(String, Value)>) -> Vec<(String, Value)> {
+    let n = entries.len();
+    let mut order: Vec<usize> = (0..n).collect();
+    let mut merged = vec![0; n];
+    let mut width = 1;
+    while width < n {
+        let mut start = 0;
+        while start < n {
+            let mid = (start + width).min(n);
+            let end = (start + 2 * width).min(n);
+            let (mut a, mut b) = (start, mid);
+            for slot in &mut merged[start..end] {
+                // the left run first on equal keys: stable
+                if a < mid && (b >= end || entries[order[a]].0 <= entries[order[b]].0) {
+                    *slot = order[a];
+                    a += 1;
+                } else {
+                    *slot = order[b];
+                    b += 1;
+                }
+            }
+            start = end;
+        }
+        std::mem::swap(&mut order, &mut merged);
+        width *= 2;
+    }
+    let mut slots: Vec<Option<(String, Value)>> = entries.into_iter().map(Some).collect();
+    order.iter().filter_map(|&i| slots[i].take()).collect()
 }
 
 impl Value {
@@ -355,6 +387,24 @@ mod tests {
             if x.is_finite() {
                 assert_eq!(number_text(x), serde_json_text(x), "{x:e}");
             }
+        }
+    }
+
+    #[test]
+    fn objects_sort_as_a_btree_map_does() {
+        let mut s: u64 = 7;
+        for n in [0, 1, 2, 3, 5, 8, 13, 100, 1000] {
+            let entries: Vec<(String, Value)> = (0..n)
+                .map(|i| {
+                    s = s
+                        .wrapping_mul(6364136223846793005)
+                        .wrapping_add(1442695040888963407);
+                    (format!("k{}", (s >> 33) % 50), Value::Number(i as f64))
+                })
+                .collect();
+            let want: std::collections::BTreeMap<String, Value> = entries.iter().cloned().collect();
+            let got = Map::from_entries(entries);
+            assert_eq!(got.0, want.into_iter().collect::<Vec<_>>(), "{n}");
         }
     }
 
