@@ -20,20 +20,25 @@ cd "$root"
 features="--enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext --enable-mutable-globals --enable-reference-types --enable-multivalue"
 js=src/binding/js
 
-build() { # target out-dir wasm-opt-level [cargo args...]
+# The lean build's wasm-opt passes: -O2 before -Oz (to convergence) and the producers section
+# dropped came out 230 B gzipped smaller than -Oz alone (-Oz --converge alone: no gain).
+lean_opt="-O2 -Oz --converge --strip-producers"
+
+build() { # target out-dir "wasm-opt flags" [cargo args...]
   local target=$1 out=$2 level=$3; shift 3
   wasm-pack build --release --target "$target" --out-dir "$out" --no-pack "$@"
-  wasm-opt "$level" $features "$out/armature_bg.wasm" -o "$out/armature_bg.wasm"
+  # shellcheck disable=SC2086 # the flags are words
+  wasm-opt $level $features "$out/armature_bg.wasm" -o "$out/armature_bg.wasm"
 }
 
 web() {
-  build web www/pkg -Oz -- --no-default-features
+  build web www/pkg "$lean_opt" -- --no-default-features
   CARGO_PROFILE_RELEASE_OPT_LEVEL=3 CARGO_TARGET_DIR="$root/target/full" build web www/pkg-extras -O3
   for out in www/pkg www/pkg-extras; do cp "$js/index.js" "$js/index.d.ts" "$js/freed.js" "$out/"; done
 }
 
 nodejs() {
-  build nodejs target/pkg-node -Oz -- --no-default-features
+  build nodejs target/pkg-node "$lean_opt" -- --no-default-features
   CARGO_PROFILE_RELEASE_OPT_LEVEL=3 CARGO_TARGET_DIR="$root/target/full" build nodejs target/pkg-node-extras -O3
 }
 

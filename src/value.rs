@@ -367,7 +367,7 @@ mod tests {
             (1e-5, "0.00001"),
             (5e-324, "5e-324"),
             // exactly halfway between two 17-digit candidates: the even one
-            (244_596_036_071_921.625, "244596036071921.62"),
+            (244_596_036_071_921.0 + 0.625, "244596036071921.62"),
         ] {
             assert_eq!(number_text(x), want, "{x}");
             assert_eq!(serde_json_text(x), want, "{x}");

@@ -13,7 +13,8 @@ const H: f64 = PI / 2.0;
 const NONE: [f64; 2] = [f64::NEG_INFINITY, f64::INFINITY];
 
 /// One DH row: joint, a, alpha, d, theta, limits (`NONE` for none). Plain data rather than JSON
-/// literals: `serde_json::json!` tables cost 34 KB of wasm.
+/// literals: `serde_json::json!` tables cost 34 KB of wasm (serde_json is no longer in the wasm at
+/// all: see `crate::value`).
 type Row = (Joint, f64, f64, f64, f64, [f64; 2]);
 
 const R: Joint = Joint::Revolute;
