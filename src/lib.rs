@@ -42,5 +42,6 @@ pub mod symbolic;
 pub mod tendon;
 pub mod transform;
 pub mod urdf;
+pub mod value;
 #[cfg(feature = "extras")]
 pub mod workspace;

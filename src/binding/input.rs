@@ -304,9 +304,10 @@ pub fn plain(arg: &str, v: &JsValue) -> Result<Option<JsValue>> {
     }
 }
 
-/// [`plain`] as a JSON value (for the readers of descriptions). NaN and infinities arrive as the
-/// strings "NaN", "Infinity" and "-Infinity", which the number readers refuse by name.
-pub fn json_value(arg: &str, v: &JsValue) -> Result<serde_json::Value> {
+/// [`plain`] as a JSON-like [`Value`](crate::value::Value) (for the readers of descriptions). NaN
+/// and infinities arrive as the strings "NaN", "Infinity" and "-Infinity", which the number readers
+/// refuse by name.
+pub fn json_value(arg: &str, v: &JsValue) -> Result<crate::value::Value> {
     let copy = plain(arg, v)?.ok_or_else(|| Error::new(arg, "missing: pass an object"))?;
     serde_wasm_bindgen::from_value(copy)
         .map_err(|e| Error::new(arg, format!("is not plain JSON-like data: {e}")))
@@ -344,7 +345,7 @@ pub fn from_copy<T: for<'de> serde::Deserialize<'de> + Default>(
     if let Some(k) = keys.iter().find(|k| !fields.contains(&k.as_str())) {
         return Err(Error::new(
             format!("{arg}.{k}"),
-            format!("unknown field (want {})", fields.join(", ")),
+            format!("unknown field (want {})", crate::error::join(fields, ", ")),
         ));
     }
     serde_wasm_bindgen::from_value(copy.clone()).map_err(|e| {
@@ -405,7 +406,13 @@ pub fn list_from_copy<T: for<'de> serde::Deserialize<'de> + Default>(
 fn field_words(words: &str) -> String {
     let words = words.strip_prefix("Error: ").unwrap_or(words);
     for word in ["NaN", "Infinity", "-Infinity"] {
-        if words.starts_with("invalid type: string") && words.contains(&format!("\"{word}\"")) {
+        // a plain byte search: str::contains would bring in core's two-way searcher (1.5 KB)
+        let quoted = format!("\"{word}\"");
+        let found = words
+            .as_bytes()
+            .windows(quoted.len())
+            .any(|w| w == quoted.as_bytes());
+        if words.starts_with("invalid type: string") && found {
             return format!("is {word} (must be a finite number)");
         }
     }
