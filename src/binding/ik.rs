@@ -106,6 +106,18 @@ pub struct IkReport<'a> {
     branch: Option<&'a str>,
 }
 
+/// Options of `robot.ikineAll` (instead of the current q as its second argument).
+#[derive(Deserialize, Tsify, Default)]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
+pub struct IkineAllOptions {
+    /// The current q: solutions are sorted nearest it and turned by whole turns towards it.
+    #[tsify(type = "ArrayLike<number>", optional)]
+    q0: Option<Vec<f64>>,
+    /// A 7-joint arm's free joint value (radians, or length units for a slider).
+    #[tsify(optional)]
+    free: Option<f64>,
+}
+
 /// One closed-form solution of `robot.ikineAll`.
 #[derive(Serialize, Tsify)]
 #[serde(rename_all = "camelCase")]
@@ -187,19 +199,36 @@ impl JsRobot {
     /// reproduces `T` within 1e-9 (checked by forward kinematics); a 2R planar arm (or RRP) solves
     /// for position only. An unreachable target gives `[]`. Throws an Error for an arm with no closed
     /// form, saying which condition failed (e.g. `"axes 4 and 5 do not intersect ..."`).
+    ///
+    /// The second argument may instead be an options object `{ q0?, free? }`: `q0` the current q,
+    /// `free` for a 7-joint arm the value of its free joint (joint 7 for the Franka Panda and for
+    /// S-R-S arms such as the KUKA iiwa), giving every solution with that value; sweeping it traces
+    /// the self-motion.
     #[wasm_bindgen(js_name = ikineAll, unchecked_return_type = "IkSolution[]")]
     pub fn ikine_all(
         &self,
         #[wasm_bindgen(unchecked_param_type = "Matrix4Like")] t: JsValue,
-        #[wasm_bindgen(unchecked_optional_param_type = "ArrayLike<number>")] q: Option<JsValue>,
+        #[wasm_bindgen(unchecked_optional_param_type = "ArrayLike<number> | IkineAllOptions")]
+        q: Option<JsValue>,
     ) -> std::result::Result<JsValue, JsError> {
         let q = q.unwrap_or_default();
         let target = rigid("T", &t).map_err(js_error)?;
-        let current = current_q(self, &q)?;
-        let sols = self
-            .core()
-            .ikine_all(&target, current.as_deref())
-            .map_err(js_error)?;
+        let (current, free) = match input::kind(&q) {
+            input::Kind::Object => {
+                let o: IkineAllOptions = input::object("options", &q).map_err(js_error)?;
+                if let Some(q0) = &o.q0 {
+                    crate::error::check_len("options.q0", q0, self.core().dof())
+                        .map_err(js_error)?;
+                }
+                (o.q0, o.free)
+            }
+            _ => (current_q(self, &q)?.map(|s| s.to_vec()), None),
+        };
+        let sols = match free {
+            Some(v) => self.core().ikine_all_free(&target, v, current.as_deref()),
+            None => self.core().ikine_all(&target, current.as_deref()),
+        }
+        .map_err(js_error)?;
         let out: Vec<IkSolution> = sols
             .iter()
             .map(|s| IkSolution {

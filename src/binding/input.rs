@@ -36,6 +36,8 @@ extern "C" {
     fn number_of(v: &JsValue) -> std::result::Result<f64, JsValue>;
     #[wasm_bindgen(js_name = stringLength)]
     fn string_length(v: &JsValue) -> f64;
+    #[wasm_bindgen(js_name = kindOf)]
+    fn kind_of(v: &JsValue) -> u32;
     #[wasm_bindgen(js_name = writeResult)]
     fn write_result(out: &JsValue, ptr: *const f64, len: usize) -> JsValue;
     #[wasm_bindgen(catch, js_name = copyOut)]
@@ -242,6 +244,29 @@ fn describe(v: &JsValue) -> &'static str {
 pub fn string(arg: &str, v: &JsValue) -> Result<String> {
     v.as_string()
         .ok_or_else(|| Error::new(arg, format!("must be a string, got {}", describe(v))))
+}
+
+/// What kind of value an argument is, as far as choosing how to read it goes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Kind {
+    /// `undefined` or `null`.
+    Absent,
+    /// An Array or a typed array / DataView: read as numbers.
+    List,
+    /// Any other object: read as an options object.
+    Object,
+    /// Anything else (a number, a string, ...), or a value that threw when asked.
+    Other,
+}
+
+/// The [`Kind`] of `v`, asked of the boundary (which catches whatever a Proxy does).
+pub fn kind(v: &JsValue) -> Kind {
+    match kind_of(v) {
+        0 => Kind::Absent,
+        1 => Kind::List,
+        2 => Kind::Object,
+        _ => Kind::Other,
+    }
 }
 
 /// A string of at most `max` characters, its length checked before it is copied into wasm.

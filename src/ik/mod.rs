@@ -24,6 +24,7 @@ pub mod geometry;
 pub mod numeric;
 pub mod parallel_axes;
 pub mod planar;
+pub(crate) mod reduced;
 pub mod spherical_wrist;
 
 use crate::chain::{Joint, Robot};
@@ -294,6 +295,9 @@ pub enum ClosedForm {
     SphericalWrist(spherical_wrist::SphericalWrist),
     /// Six joints, axes 2, 3, 4 parallel and axes 5, 6 meeting.
     ParallelAxes(parallel_axes::ParallelAxes),
+    /// Six joints whose inverse chain (joints in reverse order, target `T^-1`) fits one of the
+    /// above: e.g. the first three axes meet in a point (a spherical shoulder).
+    Reversed(Box<ClosedForm>),
 }
 
 /// A raw closed-form candidate: joint values (any turn) and branch label.
@@ -321,6 +325,12 @@ impl ClosedForm {
     /// Recognises the arm; the error says which condition failed for each family.
     pub fn new(robot: &Robot) -> Result<ClosedForm> {
         let home = geometry::Home::of(robot);
+        if robot.dof() == 7 && robot.free_joint().is_ok() {
+            return Err(Error::new(
+                "robot",
+                "a 7-joint arm reaches a pose in a one-parameter family of ways: give the value of one joint, ikineAll(T, { free: value }) (joint 7's value), for every solution with it",
+            ));
+        }
         if robot.dof() != 6 {
             // planar arms have at most four joints (three revolute, one slider)
             let planar = match planar::Planar::new(robot, &home) {
@@ -336,6 +346,28 @@ impl ClosedForm {
                 ),
             ));
         }
+        ClosedForm::six(&home)
+    }
+
+    /// The closed form of a 6-joint chain from its axes: the direct families, then the same
+    /// families on the inverse chain.
+    pub(crate) fn six(home: &geometry::Home) -> Result<ClosedForm> {
+        match ClosedForm::six_direct(home) {
+            Ok(cf) => Ok(cf),
+            Err(direct) => match ClosedForm::six_direct(&reduced::reversed(home)) {
+                Ok(cf) => Ok(ClosedForm::Reversed(Box::new(cf))),
+                Err(_) => Err(Error::new(
+                    "robot",
+                    format!(
+                        "{} (nor does its inverse chain, joints in reverse order)",
+                        direct.message
+                    ),
+                )),
+            },
+        }
+    }
+
+    fn six_direct(home: &geometry::Home) -> Result<ClosedForm> {
         // try the likelier family first: a failed recognition formats its reason, which costs
         let ax = &home.axes;
         if ax.len() != 6 {
@@ -344,8 +376,8 @@ impl ClosedForm {
         let parallel_234 = geometry::parallel(&ax[1].dir, &ax[2].dir)
             && geometry::parallel(&ax[1].dir, &ax[3].dir);
         let try_wrist =
-            || spherical_wrist::SphericalWrist::new(&home).map(ClosedForm::SphericalWrist);
-        let try_par = || parallel_axes::ParallelAxes::new(&home).map(ClosedForm::ParallelAxes);
+            || spherical_wrist::SphericalWrist::new(home).map(ClosedForm::SphericalWrist);
+        let try_par = || parallel_axes::ParallelAxes::new(home).map(ClosedForm::ParallelAxes);
         let (wrist_err, par_err) = if parallel_234 {
             let p = match try_par() {
                 Ok(cf) => return Ok(cf),
@@ -387,6 +419,11 @@ impl ClosedForm {
             ClosedForm::Planar(p) => p.labels(q),
             ClosedForm::SphericalWrist(s) => s.labels(q),
             ClosedForm::ParallelAxes(p) => p.labels(q),
+            ClosedForm::Reversed(inner) => {
+                let mut r = q.to_vec();
+                r.reverse();
+                return inner.branch(&r);
+            }
         };
         Candidate {
             q: [0.0; 6],
@@ -401,6 +438,13 @@ impl ClosedForm {
             ClosedForm::Planar(p) => p.solve(target, out),
             ClosedForm::SphericalWrist(s) => s.solve(target, out),
             ClosedForm::ParallelAxes(p) => p.solve(target, out),
+            ClosedForm::Reversed(inner) => {
+                let from = out.len();
+                inner.candidates(&crate::transform::transform_inverse(target), out);
+                for c in &mut out[from..] {
+                    c.q.reverse();
+                }
+            }
         }
     }
 
@@ -418,60 +462,75 @@ impl ClosedForm {
         let n = robot.dof();
         let mut raw = Vec::with_capacity(8);
         self.candidates(target, &mut raw);
-        let reference = current.map_or_else(|| default_reference(robot), |c| c.to_vec());
-        let mask = self.task_mask();
-        let (rt, pt) = crate::transform::split(target);
-        let mut t = [0.0; 16];
-        let mut out: Vec<IkSolution> = Vec::with_capacity(raw.len());
-        for c in &raw {
-            let mut q = c.q[..n].to_vec();
-            if q.iter().any(|v| !v.is_finite()) {
-                continue;
-            }
-            robot.fkine_into(&q, &mut t);
-            let mut res = masked_residual(&pose_error(&t, &rt, &pt), &mask);
-            if res.position > POLISH_ABOVE || res.orientation > POLISH_ABOVE {
-                // rounding near a singular configuration: a few Newton steps restore full accuracy
-                numeric::polish(robot, &mut q, target, &mask);
-                res = residual_of(robot, &q, target, &mask);
-            }
-            if !(res.position <= CLOSED_FORM_TOLERANCE && res.orientation <= CLOSED_FORM_TOLERANCE)
-            {
-                continue;
-            }
-            let within = settle_turns(robot, &mut q, &reference);
-            let dup = out
-                .iter()
-                .any(|s| s.q.iter().zip(&q).all(|(a, b)| (a - b).abs() < 1e-9));
-            if !dup {
-                out.push(IkSolution {
-                    q,
-                    branch: c.label(),
-                    within_limits: within,
-                    residual: res,
-                });
-            }
-        }
-        if let Some(cur) = current {
-            // at most 8 solutions: an insertion sort, stable (the standard library's stable sort
-            // costs ~28 KB of wasm)
-            let key: Vec<f64> = out
-                .iter()
-                .map(|s| joint_distance(&s.q, cur, weights))
-                .collect();
-            let mut order: Vec<usize> = (0..out.len()).collect();
-            for i in 1..order.len() {
-                let mut k = i;
-                while k > 0 && key[order[k - 1]] > key[order[k]] {
-                    order.swap(k - 1, k);
-                    k -= 1;
-                }
-            }
-            let mut sorted: Vec<Option<IkSolution>> = out.into_iter().map(Some).collect();
-            out = order.iter().filter_map(|&i| sorted[i].take()).collect();
-        }
-        out
+        let raw: Vec<(Vec<f64>, String)> =
+            raw.iter().map(|c| (c.q[..n].to_vec(), c.label())).collect();
+        verified(robot, target, raw, current, weights, &self.task_mask())
     }
+}
+
+/// The candidates `(q, branch)` that reach `target` by forward kinematics (within
+/// [`CLOSED_FORM_TOLERANCE`] on the masked components, after a few Newton steps if rounding near a
+/// singular configuration needs them), revolute joints moved by whole turns into limits and near
+/// the reference, duplicates removed, sorted by weighted distance to `current` when given.
+pub(crate) fn verified(
+    robot: &Robot,
+    target: &Matrix4<f64>,
+    raw: Vec<(Vec<f64>, String)>,
+    current: Option<&[f64]>,
+    weights: Option<&[f64]>,
+    mask: &[f64; 6],
+) -> Vec<IkSolution> {
+    let reference = current.map_or_else(|| default_reference(robot), |c| c.to_vec());
+    let (rt, pt) = crate::transform::split(target);
+    let mut t = [0.0; 16];
+    let mut out: Vec<IkSolution> = Vec::with_capacity(raw.len());
+    for (q, label) in raw {
+        let mut q = q;
+        if q.iter().any(|v| !v.is_finite()) {
+            continue;
+        }
+        robot.fkine_into(&q, &mut t);
+        let mut res = masked_residual(&pose_error(&t, &rt, &pt), mask);
+        if res.position > POLISH_ABOVE || res.orientation > POLISH_ABOVE {
+            // rounding near a singular configuration: a few Newton steps restore full accuracy
+            numeric::polish(robot, &mut q, target, mask);
+            res = residual_of(robot, &q, target, mask);
+        }
+        if !(res.position <= CLOSED_FORM_TOLERANCE && res.orientation <= CLOSED_FORM_TOLERANCE) {
+            continue;
+        }
+        let within = settle_turns(robot, &mut q, &reference);
+        let dup = out
+            .iter()
+            .any(|s| s.q.iter().zip(&q).all(|(a, b)| (a - b).abs() < 1e-9));
+        if !dup {
+            out.push(IkSolution {
+                q,
+                branch: label,
+                within_limits: within,
+                residual: res,
+            });
+        }
+    }
+    if let Some(cur) = current {
+        // at most 8 solutions: an insertion sort, stable (the standard library's stable sort
+        // costs ~28 KB of wasm)
+        let key: Vec<f64> = out
+            .iter()
+            .map(|s| joint_distance(&s.q, cur, weights))
+            .collect();
+        let mut order: Vec<usize> = (0..out.len()).collect();
+        for i in 1..order.len() {
+            let mut k = i;
+            while k > 0 && key[order[k - 1]] > key[order[k]] {
+                order.swap(k - 1, k);
+                k -= 1;
+            }
+        }
+        let mut sorted: Vec<Option<IkSolution>> = out.into_iter().map(Some).collect();
+        out = order.iter().filter_map(|&i| sorted[i].take()).collect();
+    }
+    out
 }
 
 /// A closed-form solution must reach the target this closely (length units / radians).
@@ -505,6 +564,70 @@ impl Robot {
         }
         let cf = ClosedForm::new(self)?;
         Ok(cf.solve(self, target, current, None))
+    }
+
+    /// Every closed-form solution of a 7-joint arm with the value of one joint given (`free`,
+    /// radians or length units): holding it leaves a 6-joint arm, solved by the closed forms
+    /// (directly or as its inverse chain). The joint held is the last one whose holding leaves a
+    /// chain with a closed form: joint 7 for the Franka Panda and for S-R-S arms such as the KUKA
+    /// iiwa (see [`Robot::free_joint`]). Each solution has the given value at that joint (moved by
+    /// whole turns only into its limits). Sweeping `free` traces the arm's self-motion.
+    pub fn ikine_all_free(
+        &self,
+        target: &Matrix4<f64>,
+        free: f64,
+        current: Option<&[f64]>,
+    ) -> Result<Vec<IkSolution>> {
+        crate::transform::check_rigid("T", target)?;
+        if let Some(c) = current {
+            self.check_q(c)?;
+        }
+        if !free.is_finite() {
+            return Err(Error::new("free", "must be a finite number"));
+        }
+        let k = self.free_joint()?;
+        let home = geometry::Home::of(self);
+        let cf = ClosedForm::six(&reduced::with_joint_held(&home, k, free)).map_err(|e| {
+            Error::new(
+                "free",
+                format!("with joint {} at {free}: {}", k + 1, e.message),
+            )
+        })?;
+        let mut raw = Vec::with_capacity(8);
+        cf.candidates(target, &mut raw);
+        let raw = raw
+            .iter()
+            .map(|c| {
+                let mut q = c.q.to_vec();
+                q.insert(k, free);
+                (q, c.label())
+            })
+            .collect();
+        Ok(verified(self, target, raw, current, None, &[1.0; 6]))
+    }
+
+    /// The joint (0-based) that [`Robot::ikine_all_free`] holds: for a 7-joint arm, the last joint
+    /// whose holding leaves a 6-joint chain with a closed form.
+    pub fn free_joint(&self) -> Result<usize> {
+        if self.dof() != 7 {
+            return Err(Error::new(
+                "free",
+                format!(
+                    "a free joint value is for 7-joint arms; this one has {} joints",
+                    self.dof()
+                ),
+            ));
+        }
+        let home = geometry::Home::of(self);
+        (0..7)
+            .rev()
+            .find(|&k| ClosedForm::six(&reduced::with_joint_held(&home, k, 0.3)).is_ok())
+            .ok_or_else(|| {
+                Error::new(
+                    "robot",
+                    "no closed form for this 7-joint arm with any one joint held; use ikine (numerical)",
+                )
+            })
     }
 
     /// Numerical inverse kinematics of `target` (a rigid 4x4, the tool pose); see [`IkOptions`].

@@ -197,6 +197,20 @@ export function readMatrix(src, n, ptr) {
 }
 
 /** A number argument: the number, or NaN (problem set) for anything that is not a finite number. */
+/**
+ * 0: undefined or null; 1: an Array, typed array or DataView; 2: another object; 3: anything else,
+ * or a value that threw when asked (a revoked Proxy). Never throws.
+ */
+export function kindOf(v) {
+  if (v === undefined || v === null) return 0;
+  if (typeof v !== 'object') return 3;
+  try {
+    return Array.isArray(v) || ArrayBuffer.isView(v) ? 1 : 2;
+  } catch {
+    return 3;
+  }
+}
+
 /** The length of a string primitive, -1 for anything else (never throws: no caller code runs). */
 export function stringLength(v) {
   return typeof v === 'string' ? v.length : -1;

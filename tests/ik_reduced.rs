@@ -1,0 +1,196 @@
+//! Closed forms by rewriting the chain: 6R arms whose first three axes meet (solved as their
+//! inverse chain) and 7-joint arms with one joint's value given (the Franka Panda, a KUKA iiwa).
+//! Every solution is checked by forward kinematics of the returned q (an independent
+//! recomputation), and the generating q must be among them.
+
+use armature::chain::presets::preset;
+use armature::chain::{Convention, Link, Robot};
+use nalgebra::Matrix4;
+use std::f64::consts::{FRAC_PI_2, PI, TAU};
+
+struct Rng(u64);
+impl Rng {
+    fn f(&mut self) -> f64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        (self.0 >> 11) as f64 / (1u64 << 53) as f64
+    }
+    fn range(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + self.f() * (hi - lo)
+    }
+    fn q(&mut self, r: &Robot) -> Vec<f64> {
+        r.links
+            .iter()
+            .map(|l| {
+                let [lo, hi] = l.qlim.unwrap_or([-PI, PI]);
+                self.range(lo, hi)
+            })
+            .collect()
+    }
+}
+
+fn same_angles(a: &[f64], b: &[f64], tol: f64) -> bool {
+    a.iter().zip(b).all(|(x, y)| {
+        let d = x - y;
+        (d - TAU * (d / TAU).round()).abs() < tol
+    })
+}
+
+/// The KUKA LBR iiwa 14 R820, standard DH (an S-R-S arm: shoulder and wrist spherical).
+fn iiwa() -> Robot {
+    let d = [0.36, 0.0, 0.42, 0.0, 0.4, 0.0, 0.126];
+    let alpha = [
+        -FRAC_PI_2, FRAC_PI_2, FRAC_PI_2, -FRAC_PI_2, -FRAC_PI_2, FRAC_PI_2, 0.0,
+    ];
+    let lim = [170.0, 120.0, 170.0, 120.0, 170.0, 120.0, 175.0];
+    let links = (0..7)
+        .map(|i| {
+            let l = lim[i] * PI / 180.0;
+            Link::revolute(0.0, alpha[i], d[i], 0.0).with_qlim(-l, l)
+        })
+        .collect();
+    Robot::new(
+        "iiwa14",
+        Convention::Standard,
+        links,
+        Matrix4::identity(),
+        Matrix4::identity(),
+    )
+    .unwrap()
+}
+
+fn check_free(robot: &Robot, targets: usize, seed: u64) -> (usize, usize) {
+    let mut rng = Rng(seed);
+    let (mut found, mut total) = (0, 0);
+    let k = robot.free_joint().unwrap();
+    assert_eq!(k, 6, "the free joint is q7");
+    for _ in 0..targets {
+        let q = rng.q(robot);
+        let t = robot.fkine(&q).unwrap();
+        let sols = robot.ikine_all_free(&t, q[6], Some(&q)).unwrap();
+        assert!(
+            !sols.is_empty() && sols.len() <= 8,
+            "{} solutions",
+            sols.len()
+        );
+        for s in &sols {
+            let err = (robot.fkine(&s.q).unwrap() - t).abs().max();
+            assert!(err < 1e-9, "a solution misses the target by {err:e}");
+            assert!(
+                same_angles(&s.q[6..], &q[6..], 1e-12),
+                "q7 is the free value"
+            );
+        }
+        total += 1;
+        if sols.iter().any(|s| same_angles(&s.q, &q, 1e-7)) {
+            found += 1;
+        }
+    }
+    (found, total)
+}
+
+#[test]
+fn panda_with_q7_given_gets_every_solution_and_the_generating_one() {
+    let (found, total) = check_free(&preset("panda").unwrap(), 300, 11);
+    assert!(
+        found * 100 >= total * 99,
+        "generating q found on {found} of {total}"
+    );
+}
+
+#[test]
+fn an_srs_arm_with_q7_given_gets_every_solution_and_the_generating_one() {
+    let (found, total) = check_free(&iiwa(), 300, 12);
+    assert!(
+        found * 100 >= total * 99,
+        "generating q found on {found} of {total}"
+    );
+}
+
+#[test]
+fn sweeping_the_free_value_traces_a_continuous_self_motion() {
+    for robot in [preset("panda").unwrap(), iiwa()] {
+        let q0 = vec![0.3, -0.4, 0.2, -1.6, 0.5, 1.4, 0.2];
+        let t = robot.fkine(&q0).unwrap();
+        let mut previous = q0.clone();
+        let steps = 200;
+        for i in 1..=steps {
+            let free = q0[6] + 0.4 * i as f64 / steps as f64;
+            let sols = robot.ikine_all_free(&t, free, Some(&previous)).unwrap();
+            // nearest first: the branch that continues the previous configuration
+            let s = &sols[0];
+            assert!((robot.fkine(&s.q).unwrap() - t).abs().max() < 1e-9);
+            let jump =
+                s.q.iter()
+                    .zip(&previous)
+                    .map(|(a, b)| (a - b).abs())
+                    .fold(0.0, f64::max);
+            assert!(jump < 0.05, "{}: step {i} jumps by {jump}", robot.name);
+            previous = s.q.clone();
+        }
+    }
+}
+
+#[test]
+fn seven_joint_arms_without_a_free_value_are_told_to_give_one() {
+    let panda = preset("panda").unwrap();
+    let t = panda.fkine(&[0.1; 7]).unwrap();
+    let e = panda.ikine_all(&t, None).unwrap_err();
+    assert!(e.message.contains("{ free:"), "{e}");
+    let e = preset("puma560").unwrap().free_joint().unwrap_err();
+    assert_eq!(e.arg, "free");
+}
+
+/// A random 6R arm whose first three axes meet in a point (a spherical shoulder) and whose axes
+/// 5 and 6 meet: neither a spherical wrist nor three parallel axes, but its inverse chain is.
+fn shoulder_arm(rng: &mut Rng) -> Robot {
+    let mut r = |lo, hi| rng.range(lo, hi);
+    let angle = |x: f64| if x < 0.5 { -FRAC_PI_2 } else { FRAC_PI_2 };
+    let links = vec![
+        Link::revolute(0.0, angle(r(0., 1.)), r(0.2, 0.5), r(-1., 1.)),
+        Link::revolute(0.0, angle(r(0., 1.)), 0.0, r(-1., 1.)),
+        Link::revolute(r(0.05, 0.2), r(-2.5, 2.5), r(0.2, 0.5), r(-1., 1.)),
+        Link::revolute(r(0.05, 0.2), r(-2.5, 2.5), r(-0.2, 0.2), r(-1., 1.)),
+        Link::revolute(0.0, r(-2.5, 2.5), r(0.1, 0.3), r(-1., 1.)),
+        Link::revolute(r(0.0, 0.1), r(-1., 1.), r(0.05, 0.2), r(-1., 1.)),
+    ];
+    Robot::new(
+        "shoulder",
+        Convention::Standard,
+        links,
+        Matrix4::identity(),
+        Matrix4::identity(),
+    )
+    .unwrap()
+}
+
+#[test]
+fn six_r_arms_with_a_spherical_shoulder_are_solved_as_their_inverse_chain() {
+    let mut rng = Rng(99);
+    let (mut found, mut total) = (0, 0);
+    for _ in 0..60 {
+        let robot = shoulder_arm(&mut rng);
+        assert!(matches!(
+            armature::ik::ClosedForm::new(&robot).unwrap(),
+            armature::ik::ClosedForm::Reversed(_)
+        ));
+        for _ in 0..10 {
+            let q: Vec<f64> = (0..6).map(|_| rng.range(-PI, PI)).collect();
+            let t = robot.fkine(&q).unwrap();
+            let sols = robot.ikine_all(&t, Some(&q)).unwrap();
+            assert!(sols.len() <= 8);
+            for s in &sols {
+                assert!((robot.fkine(&s.q).unwrap() - t).abs().max() < 1e-9);
+            }
+            total += 1;
+            if sols.iter().any(|s| same_angles(&s.q, &q, 1e-7)) {
+                found += 1;
+            }
+        }
+    }
+    assert!(
+        found * 100 >= total * 99,
+        "generating q found on {found} of {total}"
+    );
+}
