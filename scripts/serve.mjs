@@ -7,7 +7,7 @@ import path from 'node:path';
 const dir = path.resolve(process.argv[2] || 'www');
 const port = Number(process.argv[3] || 8080);
 const types = { '.html': 'text/html; charset=utf-8', '.js': 'text/javascript', '.mjs': 'text/javascript', '.css': 'text/css',
-  '.wasm': 'application/wasm', '.json': 'application/json', '.png': 'image/png', '.svg': 'image/svg+xml', '.ts': 'text/plain' };
+  '.wasm': 'application/wasm', '.json': 'application/json', '.png': 'image/png', '.svg': 'image/svg+xml', '.ts': 'text/plain', '.urdf': 'application/xml', '.xml': 'application/xml' };
 
 export function serve(root, listenPort) {
   const server = http.createServer((req, res) => {
