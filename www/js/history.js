@@ -1,16 +1,20 @@
-// Undo and redo for the page's edits: a list of the arm's states (description, q, preset) and the
+// Undo and redo for the page's edits: a list of the arm's states (description, q, preset, URDF) and the
 // position in it. Every edit commits the state it produced; edits of one kind in a row (typing in
 // one cell, dragging one slider, one IK drag) within `COALESCE_MS` merge into one step, so that
 // undo goes back a whole edit, not a keystroke. Pure data, no DOM.
 
 const COALESCE_MS = 1500;
 
-/** A state to store: what undo gives back (the view, units and panels are not edits). */
+/**
+ * A state to store: what undo gives back (the view, units and panels are not edits). `urdf` is the
+ * page's record of a URDF robot (urdf.js readUrdf: plain data, never changed once made), or null
+ * for a DH robot: undoing a cell edit of a URDF robot brings that record back with its table.
+ */
 export function snapshotOf(app) {
-  return { desc: JSON.stringify(app.desc), q: Array.from(app.q), presetName: app.presetName ?? null };
+  return { desc: JSON.stringify(app.desc), q: Array.from(app.q), presetName: app.presetName ?? null, urdf: app.urdf ?? null };
 }
 
-const sameState = (a, b) => a.desc === b.desc && a.presetName === b.presetName && a.q.length === b.q.length && a.q.every((x, i) => x === b.q[i]);
+const sameState = (a, b) => a.desc === b.desc && a.presetName === b.presetName && (a.urdf ?? null) === (b.urdf ?? null) && a.q.length === b.q.length && a.q.every((x, i) => x === b.q[i]);
 
 export function createHistory(limit = 200) {
   let entries = [];

@@ -23,13 +23,16 @@ export function solveIk(app, Tt, mode, interactive = false) {
   }
 }
 
-/** The joints of `q` beyond their limits, as text in the page's units ("joint 3 at 240.0°, limits [−160°, 160°]"). */
-export function limitBreaches(q, links, units) {
+/**
+ * The joints of `q` beyond their limits, as text in the page's units ("joint 3 at 240.0°, limits
+ * [−160°, 160°]"); with `names` (a URDF's joint names) "joint 3 (elbow) at ...".
+ */
+export function limitBreaches(q, links, units, names = null) {
   const show = (x, link) => (link.joint === 'P' ? `${fmt(x, 3)} m` : fmtAngle(x, units, units === 'deg' ? 1 : 3));
   return Array.from(q).flatMap((x, i) => {
     const link = links[i];
     if (!link?.qlim || (x >= link.qlim[0] - 1e-9 && x <= link.qlim[1] + 1e-9)) return [];
-    return [`joint ${i + 1} at ${show(x, link)}, limits [${show(link.qlim[0], link)}, ${show(link.qlim[1], link)}]`];
+    return [`joint ${i + 1}${names?.[i] ? ` (${names[i]})` : ''} at ${show(x, link)}, limits [${show(link.qlim[0], link)}, ${show(link.qlim[1], link)}]`];
   });
 }
 
@@ -111,9 +114,10 @@ export function createIkPanel(els, app) {
     fields.forEach((f) => { f.input.value = String(+(f.angle && app.units === 'deg' ? vals[f.name] / DEG : vals[f.name]).toFixed(6)); markInvalid(f.input, f.msg, null); });
   }
 
-  /** Joint values as text: revolute in the page's angle unit, prismatic in metres. */
-  function qList(q) {
-    return Array.from(q, (x, i) => (app.desc.links[i]?.joint === 'P' ? `${fmt(x, 3)} m` : fmtAngle(x, app.units, app.units === 'deg' ? 1 : 3))).join(', ');
+  /** Joint values as text: revolute in the page's angle unit, prismatic in metres; `named` puts a URDF's joint names before them. */
+  function qList(q, named = false) {
+    const names = named ? app.urdf?.jointNames : null;
+    return Array.from(q, (x, i) => `${names?.[i] ? `${names[i]} ` : ''}${app.desc.links[i]?.joint === 'P' ? `${fmt(x, 3)} m` : fmtAngle(x, app.units, app.units === 'deg' ? 1 : 3)}`).join(', ');
   }
 
   function setStatus(kind, text, detail = '') {
@@ -161,7 +165,7 @@ export function createIkPanel(els, app) {
         return;
       }
       // joints beyond their limits said in the page's units (the core's reason gives radians)
-      const breaches = r.status === 'outsideLimits' ? limitBreaches(r.q, app.desc.links, app.units) : [];
+      const breaches = r.status === 'outsideLimits' ? limitBreaches(r.q, app.desc.links, app.units, app.urdf?.jointNames) : [];
       setStatus('fail', `${unreachedSentence(r.status)}${breaches.length ? ` Nearest solution: ${breaches.join('; ')}.` : ''}`, r.reason ?? '');
     },
     /** Lists closed-form solutions (or says why there are none). */
@@ -193,13 +197,14 @@ export function createIkPanel(els, app) {
         qText.className = 'branch-q muted';
         qText.id = `branch-q-${k}`;
         qText.textContent = `q = [${qList(q)}]`;
+        if (app.urdf) qText.title = qList(q, true);
         b.setAttribute('aria-describedby', qText.id);
         b.setAttribute('aria-pressed', String(current !== null && q.every((x, i) => Math.abs(x - current[i]) < 1e-6)));
         b.addEventListener('click', () => {
           app.setQ(q, { keepTarget: true, edit: { label: `IK branch ${s.branch}` } });
           for (const o of box.querySelectorAll('button')) o.setAttribute('aria-pressed', String(o === b));
-          const breaches = outside ? limitBreaches(q, app.desc.links, app.units) : [];
-          setStatus(outside ? 'warn' : 'ok', `Switched to branch ${s.branch}${outside ? ` (outside the joint limits: ${breaches.join('; ')})` : ''}: the same tool pose, q = [${qList(q)}].`);
+          const breaches = outside ? limitBreaches(q, app.desc.links, app.units, app.urdf?.jointNames) : [];
+          setStatus(outside ? 'warn' : 'ok', `Switched to branch ${s.branch}${outside ? ` (outside the joint limits: ${breaches.join('; ')})` : ''}: the same tool pose, q = [${qList(q, true)}].`);
         });
         row.append(b, qText);
         box.appendChild(row);

@@ -37,9 +37,13 @@ export function createJoints(els, app) {
   const decimals = (link) => (link.joint === 'R' && app.units === 'deg' ? 2 : 4);
   const unit = (link) => (link.joint === 'P' ? 'm' : app.units === 'deg' ? '°' : 'rad');
 
+  // the URDF's joint names, for a robot read from a URDF (else null: q₁, q₂, ...)
+  const names = () => app.urdf?.jointNames ?? null;
+
   function render() {
     const desc = app.desc;
     els.joints.textContent = '';
+    els.joints.classList.toggle('joints-named', Boolean(names()));
     rows = desc.links.map((link, i) => {
       const [lo, hi] = sliderBounds(link);
       const div = document.createElement('div');
@@ -47,19 +51,21 @@ export function createJoints(els, app) {
       const id = `q-range-${i}`;
       const label = document.createElement('label');
       label.htmlFor = id;
-      label.textContent = `q${subscript(i + 1)} ${link.joint}`;
-      label.title = link.joint === 'R' ? 'revolute joint' : 'prismatic joint';
+      const kind = link.joint === 'R' ? 'revolute' : 'prismatic';
+      const name = names()?.[i];
+      label.textContent = name ?? `q${subscript(i + 1)} ${link.joint}`;
+      label.title = name ? `${name}: q${subscript(i + 1)}, ${kind} joint (its URDF name)` : `${kind} joint`;
       const range = document.createElement('input');
       range.type = 'range';
       range.id = id;
       range.min = String(display(lo, link));
       range.max = String(display(hi, link));
       range.step = link.joint === 'R' && app.units === 'deg' ? '0.1' : '0.001';
-      range.setAttribute('aria-label', `Joint ${i + 1} (${link.joint === 'R' ? 'revolute' : 'prismatic'}) in ${link.joint === 'P' ? 'metres' : app.units === 'deg' ? 'degrees' : 'radians'}`);
+      range.setAttribute('aria-label', `Joint ${i + 1}${name ? ` ${name}` : ''} (${kind}) in ${link.joint === 'P' ? 'metres' : app.units === 'deg' ? 'degrees' : 'radians'}`);
       const num = document.createElement('input');
       num.type = 'text';
       num.inputMode = 'decimal';
-      num.setAttribute('aria-label', `Joint ${i + 1} value in ${link.joint === 'P' ? 'metres' : app.units === 'deg' ? 'degrees' : 'radians'}`);
+      num.setAttribute('aria-label', `Joint ${i + 1}${name ? ` ${name}` : ''} value in ${link.joint === 'P' ? 'metres' : app.units === 'deg' ? 'degrees' : 'radians'}`);
       const msg = document.createElement('span');
       msg.className = 'cell-msg';
       msg.hidden = true;
@@ -130,7 +136,7 @@ export function createJoints(els, app) {
     const outside = rows.map((r, i) => [r, i]).filter(([r, i]) => r.link.qlim && (app.q[i] < r.link.qlim[0] - 1e-12 || app.q[i] > r.link.qlim[1] + 1e-12));
     els.limits.hidden = outside.length === 0;
     const show = (x, link) => `${(+display(x, link).toFixed(decimals(link))).toString()}${link.joint === 'P' ? ' m' : app.units === 'deg' ? '°' : ' rad'}`;
-    els.limits.textContent = outside.length ? `Outside the joint limits (the slider stops at the limit): ${outside.map(([r, i]) => `q${subscript(i + 1)} = ${show(app.q[i], r.link)}, limits [${show(r.link.qlim[0], r.link)}, ${show(r.link.qlim[1], r.link)}]`).join('; ')}.` : '';
+    els.limits.textContent = outside.length ? `Outside the joint limits (the slider stops at the limit): ${outside.map(([r, i]) => `${names()?.[i] ? `${names()[i]} (q${subscript(i + 1)})` : `q${subscript(i + 1)}`} = ${show(app.q[i], r.link)}, limits [${show(r.link.qlim[0], r.link)}, ${show(r.link.qlim[1], r.link)}]`).join('; ')}.` : '';
   }
 
   return { render, update };

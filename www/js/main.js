@@ -16,6 +16,7 @@ import { clip, unreachedSentence, descriptionJson } from './format.js';
 import { createHistory, snapshotOf } from './history.js';
 import { createEmbedDialog } from './embed-dialog.js';
 import { wrapToRange } from './joints.js';
+import { readUrdf, startingQ, fileNameOf as fileNameOfUrl, MAX_URDF_FILE_BYTES } from './urdf.js';
 
 const DEFAULT_PRESET = 'puma560';
 // The most links the page builds controls for (about 70 DOM nodes each, and a drawing per frame):
@@ -29,6 +30,9 @@ const $ = (id) => document.getElementById(id);
 
 const app = {
   core, robot: null, desc: null, presetName: null, q: new Float64Array(0),
+  // urdf: for a robot read from a URDF, the page's record of it (urdf.js readUrdf: the derived
+  // tables, the joint names, the source), else null; the arm itself is its derived DH table
+  urdf: null,
   units: 'deg', cam: null, frames: 'ends', ellipsoid: true, selected: -1, rpyOrder: 'zyx',
   // state: the core's robot.state(q) of the last frame drawn; lastT: its pose (kept for the tests
   // and the console); base, tool: the robot's base and tool transforms (column-major).
@@ -65,7 +69,8 @@ function isPlanar(desc) {
  * Makes `desc` the robot (through the core). Returns null, or the core's error message (the
  * previous robot then stays). Options: q (joint values), presetName, keepTable, resetView (fit
  * the camera anew), fitView (fit the camera to the arm, keeping the view's angles), edit: { label,
- * group } naming the edit for undo (see history.js).
+ * group } naming the edit for undo (see history.js), urdf: the URDF record `desc` is derived from
+ * (without it the arm is an ordinary DH robot: editing a URDF robot's cell makes it one).
  */
 app.applyDescription = function applyDescription(desc, opts = {}) {
   const count = Array.isArray(desc?.links) ? desc.links.length : 0;
@@ -83,6 +88,7 @@ app.applyDescription = function applyDescription(desc, opts = {}) {
   app.base = robot.base();
   app.tool = robot.tool();
   app.presetName = opts.presetName ?? null;
+  app.urdf = opts.urdf ?? null;
   const n = robot.dof;
   let q = opts.q ? Float64Array.from(opts.q) : Float64Array.from(app.q);
   if (q.length !== n) { const r = new Float64Array(n); r.set(q.subarray(0, Math.min(n, q.length))); q = r; }
@@ -99,7 +105,8 @@ app.applyDescription = function applyDescription(desc, opts = {}) {
   app.target = null;
   if (opts.resetView || !app.cam) resetCamera(opts.mode);
   else if (opts.fitView) resetCamera(app.cam.mode, { keepAngles: true });
-  $('robot-name').textContent = `— ${app.desc.name}`;
+  $('robot-name').textContent = `— ${app.desc.name}${app.urdf ? ' · URDF skeleton (meshes are not drawn)' : ''}`;
+  syncUrdfNote();
   $('bar-robot-name').textContent = app.desc.name;
   renderNow();
   ik.render();
@@ -128,11 +135,11 @@ function syncHistoryButtons() {
 /** Puts a stored state back: its description, preset and q (undo and redo). */
 function restoreState(state) {
   const desc = JSON.parse(state.desc);
-  const robotChanged = state.presetName !== app.presetName || desc.links.length !== app.desc.links.length;
+  const robotChanged = state.presetName !== app.presetName || desc.links.length !== app.desc.links.length || (state.urdf && app.urdf && state.urdf !== app.urdf);
   restoring = true;
   try {
     table.reset();
-    const err = app.applyDescription(desc, { q: state.q, presetName: state.presetName ?? undefined, resetView: robotChanged });
+    const err = app.applyDescription(desc, { q: state.q, presetName: state.presetName ?? undefined, urdf: state.urdf ?? undefined, resetView: robotChanged });
     if (err) showMessage(`Could not restore this step: ${err}`);
     $('preset').value = app.presetName ?? '';
   } finally {
@@ -222,6 +229,8 @@ function syncConventionControls() {
   $('convert').textContent = `Convert to ${other} DH (same arm, same pose)`;
   $('formula').textContent = FORMULA[c];
   if (!app.presetName) $('preset').value = '';
+  const custom = $('preset').querySelector('option[value=""]');
+  if (custom) custom.textContent = app.urdf ? `(URDF: ${clip(app.urdf.robotName, 40)})` : '(edited arm)';
 }
 
 app.setQ = function setQ(q, opts = {}) {
@@ -364,8 +373,15 @@ function writeUrl() {
   $('open-full').href = `${location.pathname}#${frag}`;
 }
 
-/** Applies a link's fragment; on any problem keeps the arm on screen (or, at start, shows the default) and says why. */
-function loadFromFragment(fragment) {
+let linkLoads = 0; // numbers the links applied, so that a slow URDF fetch cannot undo a later link
+
+/**
+ * Applies a link's fragment; on any problem keeps the arm on screen (or, at start, shows the
+ * default) and says why. A `urdf=` link fetches its file first (the returned promise settles once
+ * the arm is shown or refused).
+ */
+async function loadFromFragment(fragment) {
+  const token = ++linkLoads;
   let s;
   // the settings a failed link must not leave half-changed when an arm is already on screen
   const keep = app.robot && { units: app.units, frames: app.frames, ellipsoid: app.ellipsoid, rpyOrder: app.rpyOrder, shownFrames: app.shownFrames };
@@ -382,6 +398,17 @@ function loadFromFragment(fragment) {
       if (!core.Robot.presets().includes(s.presetName)) throw new Error(`robot: unknown preset "${clip(s.presetName)}"`);
       if (s.q && s.q.length !== core.Robot.preset(s.presetName).dof) throw new Error(`q: ${s.q.length} values for a ${s.presetName} arm`);
       loadPreset(s.presetName, { q: s.q, keepShown: true, edit: { label: 'link' } });
+    } else if (s.urdf) {
+      const text = await fetchUrdf(s.urdf.url);
+      if (token !== linkLoads) return; // a later link took over while this one was fetched
+      let meta;
+      try { meta = readUrdf(core, text, { source: { url: s.urdf.url }, base: s.urdf.base, tip: s.urdf.tip }); } catch (e) { throw new Error(`urdf: ${clip(fileNameOfUrl(s.urdf.url), 80)}: ${e.message}`); }
+      const desc = meta.derived[s.urdf.convention ?? 'standard'];
+      if (s.q && s.q.length !== desc.links.length) throw new Error(`q: ${s.q.length} values for a ${desc.links.length}-joint URDF chain`);
+      table.reset();
+      const err = app.applyDescription(desc, { q: s.q ?? startingQ(desc), urdf: meta, resetView: true, mode: s.cam?.mode ?? s.mode, edit: { label: 'link' } });
+      if (err) throw new Error(`urdf: ${err}`);
+      clearUrdfMessages();
     } else {
       table.reset();
       const n = s.desc && Array.isArray(s.desc.links) ? s.desc.links.length : 0;
@@ -394,6 +421,7 @@ function loadFromFragment(fragment) {
     if (s.selected !== undefined && s.selected < app.robot.dof) { app.selected = s.selected; table.render(); }
     app.requestRender();
   } catch (e) {
+    if (token !== linkLoads) return;
     const why = clip(e.message, 300);
     if (keep) {
       // a link pasted over a working arm: the arm on screen stays
@@ -436,6 +464,7 @@ function wireControls() {
   }
   for (const r of document.querySelectorAll('input[name=convention]')) {
     r.addEventListener('change', () => {
+      if (app.urdf) { showDerived(r.value); return; }
       const desc = structuredClone(app.desc);
       desc.convention = r.value;
       table.reset();
@@ -447,6 +476,7 @@ function wireControls() {
   }
   $('convert').addEventListener('click', () => {
     const other = app.desc.convention === 'standard' ? 'modified' : 'standard';
+    if (app.urdf) { showDerived(other); return; }
     let converted;
     try { converted = app.robot.converted(other); } catch (e) { conventionNote(`${e.message}. The arm is unchanged.`, true); return; }
     const desc = converted.description();
@@ -468,6 +498,7 @@ function wireControls() {
     note.timer = setTimeout(() => { note.textContent = ''; }, 6000);
   });
   $('embed-code').addEventListener('click', () => { writeUrl(); embedDialog.open(); });
+  wireUrdfControls();
   $('json-export').addEventListener('click', () => { $('json-text').value = descriptionJson(app.desc); });
   $('json-download').addEventListener('click', () => {
     const blob = new Blob([descriptionJson(app.desc)], { type: 'application/json' });
@@ -525,6 +556,208 @@ function conventionNote(text, isError = false) {
   el.classList.toggle('error', isError);
 }
 
+// --- URDF robots: loading (file picker, drop onto the view, paste, #urdf= links) and the note ---
+
+/** A function that shows `text` in the inline message `id` (hidden when empty). */
+const inlineMessage = (id, textId = id) => (text) => {
+  $(id).hidden = !text;
+  $(textId).textContent = text ? clip(text, 600) : '';
+};
+const sayHeader = inlineMessage('urdf-msg');
+const sayView = inlineMessage('drop-msg', 'drop-msg-text');
+const sayDialog = inlineMessage('urdf-paste-msg');
+function clearUrdfMessages() { sayHeader(''); sayView(''); sayDialog(''); }
+
+/** The text of a URDF at `url` (relative to the page); throws an Error that says why not. */
+async function fetchUrdf(url) {
+  let response;
+  try {
+    response = await fetch(new URL(url, document.baseURI));
+  } catch (e) {
+    throw new Error(`urdf: could not fetch "${clip(url, 120)}" (${e.message}; a file on another site must allow this page by CORS)`);
+  }
+  if (!response.ok) throw new Error(`urdf: could not fetch "${clip(url, 120)}" (HTTP ${response.status})`);
+  const size = Number(response.headers.get('content-length'));
+  if (size > MAX_URDF_FILE_BYTES) throw new Error(`urdf: "${clip(url, 120)}" is ${(size / 1048576).toFixed(1)} MB, too big for a URDF`);
+  return response.text();
+}
+
+/**
+ * Shows the URDF record `meta` (urdf.js readUrdf) as the arm, through its derived table in
+ * `convention` (default: the page's current one). Returns true, or says why not with `say`.
+ */
+function applyUrdf(meta, say, { convention, q, edit } = {}) {
+  const desc = meta.derived[convention ?? app.desc?.convention ?? 'standard'];
+  const previous = { selected: app.selected, shownFrames: app.shownFrames };
+  table.reset();
+  app.selected = -1;
+  app.shownFrames = new Set();
+  const err = app.applyDescription(desc, { q: q ?? startingQ(desc), urdf: meta, resetView: true, edit: edit ?? { label: `URDF ${meta.fileName}` } });
+  if (err) {
+    Object.assign(app, previous);
+    say(`Could not show ${meta.fileName}: ${clip(err, 300)}. The arm on screen is unchanged.`);
+    return false;
+  }
+  clearUrdfMessages();
+  showMessage('');
+  conventionNote('');
+  return true;
+}
+
+/** Reads URDF `text` (from a file called `fileName`, or pasted) and shows it; a problem is said by `say`, the arm stays. */
+function loadUrdfText(text, fileName, say) {
+  let meta;
+  try {
+    meta = readUrdf(core, text, { source: { fileName } });
+  } catch (e) {
+    say(`Could not load ${clip(fileName, 80)}: ${clip(e.message, 300)}. The arm on screen is unchanged.`);
+    return false;
+  }
+  return applyUrdf(meta, say);
+}
+
+/** Reads a File (picked or dropped) and shows it; a problem is said by `say`, the arm stays. */
+async function loadUrdfFile(file, say) {
+  if (file.size > MAX_URDF_FILE_BYTES) {
+    say(`Could not load ${clip(file.name, 80)}: it is ${(file.size / 1048576).toFixed(1)} MB, too big for a URDF (the library reads at most 8 388 608 characters). The arm on screen is unchanged.`);
+    return false;
+  }
+  let text;
+  try { text = await file.text(); } catch (e) { say(`Could not read ${clip(file.name, 80)}: ${e.message}. The arm on screen is unchanged.`); return false; }
+  return loadUrdfText(text, file.name, say);
+}
+
+/** A URDF robot's table in the other convention: its derived table there (the same arm), not the same numbers reread. */
+function showDerived(convention) {
+  table.reset();
+  const err = app.applyDescription(app.urdf.derived[convention], { urdf: app.urdf, q: app.q, edit: { label: `derived table in ${convention} DH` } });
+  if (err) syncConventionControls();
+  conventionNote(err ? `${err}. The arm is unchanged.` : `The URDF chain's table derived in ${convention} DH: the same arm and the same tool pose for every q (the joint frames in between differ).`, Boolean(err));
+}
+
+/** The "derived from URDF" note above the DH table (with the tip chooser), the table's mark and the Copy link note. */
+function syncUrdfNote() {
+  const u = app.urdf;
+  const note = $('urdf-note');
+  const hadFocus = document.activeElement?.id === 'urdf-tip';
+  note.hidden = !u;
+  note.textContent = '';
+  $('dh').classList.toggle('derived', Boolean(u));
+  $('dh').querySelector('caption').textContent = u ? `DH parameters derived from the URDF ${u.fileName}, one row per joint` : 'DH parameters, one row per link';
+  $('share-note').hidden = !u || Boolean(u.source.url);
+  if (!u) return;
+  const head = document.createElement('p');
+  const strong = document.createElement('strong');
+  strong.textContent = 'Derived from URDF: ';
+  const where = u.source.url ? `loaded from ${clip(u.source.url, 120)}` : `file ${clip(u.fileName, 80)}`;
+  head.append(strong, `${clip(u.robotName, 80)} (${where}). The chain from ${clip(u.root ?? 'the root link', 60)} to ${clip(u.tip ?? 'its tip', 60)}, ${u.jointNames.length} joints (${u.jointNames.map((n) => clip(n, 30)).join(', ')}), re-expressed as a ${app.desc.convention} DH table (the library's dhDescription): the same tool pose for every q. Meshes and visuals are not drawn: the view shows the skeleton.`);
+  note.appendChild(head);
+  if (u.links.length > 1) {
+    const p = document.createElement('p');
+    const label = document.createElement('label');
+    label.textContent = 'Tip link (the chain ends here) ';
+    const sel = document.createElement('select');
+    sel.id = 'urdf-tip';
+    const leafNames = new Set(u.leaves.map((l) => l.name));
+    const groups = [['leaves', u.leaves], ['other links', u.links.filter((l) => !leafNames.has(l.name))]];
+    for (const [name, links] of groups) {
+      if (!links.length) continue;
+      const g = document.createElement('optgroup');
+      g.label = name;
+      for (const l of links) {
+        const o = document.createElement('option');
+        o.value = l.name;
+        o.textContent = `${clip(l.name, 60)} (${l.movable} joint${l.movable === 1 ? '' : 's'})`;
+        g.appendChild(o);
+      }
+      sel.appendChild(g);
+    }
+    sel.value = u.tip ?? '';
+    const msg = document.createElement('span');
+    msg.id = 'urdf-tip-msg';
+    msg.className = 'cell-msg';
+    msg.hidden = true;
+    sel.setAttribute('aria-describedby', msg.id);
+    sel.addEventListener('change', () => chooseTip(sel.value));
+    label.appendChild(sel);
+    p.append(label, ' ', msg);
+    if (u.leaves.length > 1) p.append(` ${u.leaves.length} leaves; ${u.tipChosen ? 'chosen' : 'the longest chain was taken'}.`);
+    note.appendChild(p);
+    if (hadFocus) sel.focus();
+  }
+  const edit = document.createElement('p');
+  edit.className = 'muted';
+  edit.textContent = 'Editing a cell makes it an ordinary DH robot (Undo brings the URDF robot back).';
+  note.appendChild(edit);
+}
+
+/** Ends the URDF robot's chain at link `tip` (an undoable step). */
+function chooseTip(tip) {
+  const u = app.urdf;
+  const say = (text) => { const m = $('urdf-tip-msg'); if (m) { m.hidden = !text; m.textContent = text; } };
+  let meta;
+  try {
+    meta = readUrdf(core, u.text, { source: u.source, base: u.base ?? undefined, tip });
+  } catch (e) {
+    $('urdf-tip').value = u.tip ?? '';
+    say(`${clip(e.message, 300)}. The arm is unchanged.`);
+    return;
+  }
+  const q = meta.jointNames.length === u.jointNames.length ? app.q : undefined;
+  applyUrdf(meta, say, { convention: app.desc.convention, q, edit: { label: `URDF tip ${tip}` } });
+}
+
+function wireUrdfControls() {
+  const file = $('urdf-file');
+  $('urdf-open').addEventListener('click', () => file.click());
+  file.addEventListener('change', async () => {
+    const f = file.files[0];
+    if (f) await loadUrdfFile(f, sayHeader);
+    file.value = ''; // the same file can be chosen again
+  });
+  const dialog = $('urdf-dialog');
+  $('urdf-paste').addEventListener('click', () => { sayDialog(''); dialog.showModal(); $('urdf-text').focus(); });
+  $('urdf-load').addEventListener('click', () => {
+    if (loadUrdfText($('urdf-text').value, 'pasted text', sayDialog)) dialog.close();
+  });
+  for (const a of dialog.querySelectorAll('a[href^="#urdf="]')) a.addEventListener('click', () => dialog.close());
+  // drop a URDF file (or its text) onto the view
+  const wrap = $('canvas-wrap');
+  const carries = (dt) => dt && [...dt.types].some((t) => t === 'Files' || t === 'text/plain');
+  wrap.addEventListener('dragover', (e) => {
+    if (!carries(e.dataTransfer)) return;
+    e.preventDefault();
+    e.dataTransfer.dropEffect = 'copy';
+    wrap.classList.add('dropping');
+  });
+  wrap.addEventListener('dragleave', () => wrap.classList.remove('dropping'));
+  wrap.addEventListener('drop', (e) => {
+    e.preventDefault();
+    wrap.classList.remove('dropping');
+    const dt = e.dataTransfer;
+    if (dt.files.length) { loadUrdfFile(dt.files[0], sayView); return; }
+    const text = dt.getData('text/plain');
+    if (text.trimStart().startsWith('<')) loadUrdfText(text, 'dropped text', sayView);
+    else sayView('Drop a URDF file (or its XML text) here to load it. The arm on screen is unchanged.');
+  });
+  $('drop-msg-close').addEventListener('click', () => sayView(''));
+  // a file dropped beside the view would make the browser leave the page for it
+  document.addEventListener('dragover', (e) => { if ([...(e.dataTransfer?.types ?? [])].includes('Files')) e.preventDefault(); });
+  document.addEventListener('drop', (e) => {
+    if (wrap.contains(e.target) || ![...(e.dataTransfer?.types ?? [])].includes('Files')) return;
+    e.preventDefault();
+    sayHeader('To load a URDF file, drop it onto the view (the drawing).');
+  });
+  // paste a URDF's text onto the page (not into a field)
+  document.addEventListener('paste', (e) => {
+    if (hasOwnUndo(e.target) || dialog.open) return; // a field takes its own paste
+    const text = e.clipboardData?.getData('text/plain') ?? '';
+    if (!text.trimStart().startsWith('<')) return;
+    e.preventDefault();
+    loadUrdfText(text, 'pasted text', sayHeader);
+  });
+}
+
 async function boot() {
   const opts = embedOptions(location.search);
   if (opts.embed) {
@@ -548,7 +781,7 @@ async function boot() {
   embedDialog = createEmbedDialog(app);
   wireControls();
   view.resize();
-  loadFromFragment(location.hash.slice(1));
+  await loadFromFragment(location.hash.slice(1));
   undoHistory.reset(snapshotOf(app)); // nothing to undo before the arm the page opened with
   syncHistoryButtons();
   document.body.dataset.ready = 'true';

@@ -1,6 +1,10 @@
 // The page state in the URL fragment, so that a link reproduces the exact arm and view:
 //   #robot=puma560&q=0,0.785,3.14,0,0.785,0&units=deg&view=3d&cam=yaw,pitch,dist,x,y,z&frames=ends&sel=-1&ell=1&rpy=zyx
 // `show=1,3` adds the triads of chosen frames. `robot=` names an unmodified preset; an edited arm travels whole as `desc=<JSON description>`.
+// A URDF robot loaded from a URL travels as `urdf=<url>` (relative to the page, or any URL the page
+// may fetch), with `base=` and `tip=` (the chain's ends, when given or chosen) and `dh=standard|modified`
+// (the convention its derived table is shown in); one from a file or pasted text has no URL, so
+// its derived DH table travels as `desc=`.
 // Numbers are written with String(x), which reads back to the same double.
 // The query string chooses embed mode: ?embed&panels=view,joints (for an <iframe>); `&lock` leaves
 // out the robot chooser.
@@ -13,7 +17,12 @@ export const PANELS = ['view', 'joints', 'table', 'pose', 'jacobian', 'ik', 'tra
 export function encodeState(s) {
   const p = new URLSearchParams();
   if (s.presetName) p.set('robot', s.presetName);
-  else p.set('desc', JSON.stringify(s.desc));
+  else if (s.urdf?.source.url) {
+    p.set('urdf', s.urdf.source.url);
+    if (s.urdf.base) p.set('base', s.urdf.base);
+    if (s.urdf.tip && (s.urdf.tipChosen || s.urdf.leaves.length > 1)) p.set('tip', s.urdf.tip);
+    p.set('dh', s.desc.convention);
+  } else p.set('desc', JSON.stringify(s.desc));
   p.set('q', Array.from(s.q, String).join(','));
   p.set('units', s.units);
   p.set('view', s.cam.mode);
@@ -35,7 +44,7 @@ function numberList(text, name) {
 
 /**
  * Reads a fragment (without '#'). Returns null for an empty fragment, otherwise the parts it holds
- * ({ presetName | desc, q, units, cam, frames, selected, ellipsoid, rpyOrder }, each optional
+ * ({ presetName | desc | urdf: { url, base, tip, convention }, q, units, cam, frames, selected, ellipsoid, rpyOrder }, each optional
  * except the robot). Throws an Error naming the bad part; the robot itself is checked by the core.
  */
 export function decodeState(fragment) {
@@ -45,7 +54,14 @@ export function decodeState(fragment) {
   if (p.has('robot')) out.presetName = p.get('robot');
   else if (p.has('desc')) {
     try { out.desc = JSON.parse(p.get('desc')); } catch (e) { throw new Error(`desc: not valid JSON (${clip(e.message)})`); }
-  } else throw new Error('the link names no robot (robot=... or desc=...)');
+  } else if (p.has('urdf')) {
+    out.urdf = { url: p.get('urdf'), base: p.get('base') || undefined, tip: p.get('tip') || undefined };
+    if (out.urdf.url.trim() === '') throw new Error('urdf: an empty URL');
+    if (p.has('dh')) {
+      out.urdf.convention = p.get('dh');
+      if (!['standard', 'modified'].includes(out.urdf.convention)) throw new Error(`dh: "${clip(out.urdf.convention)}" (want standard or modified)`);
+    }
+  } else throw new Error('the link names no robot (robot=..., desc=... or urdf=...)');
   if (p.has('q')) out.q = numberList(p.get('q'), 'q');
   if (p.has('units')) {
     out.units = p.get('units');

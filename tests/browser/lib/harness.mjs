@@ -40,15 +40,20 @@ export async function startHarness() {
     }
   }
 
-  function watch(page, label) {
-    page.on('console', (m) => { if (m.type() === 'error' || m.type() === 'warning') consoleProblems.push(`${label}: console ${m.type()}: ${m.text()}`); });
+  /** Records a page's console errors and warnings, except those matching one of `allowed` (regular expressions a test expects, such as a 404 it asked for). */
+  function watch(page, label, allowed = []) {
+    page.on('console', (m) => {
+      if (m.type() !== 'error' && m.type() !== 'warning') return;
+      if (allowed.some((re) => re.test(m.text()))) return;
+      consoleProblems.push(`${label}: console ${m.type()}: ${m.text()}`);
+    });
     page.on('pageerror', (e) => consoleProblems.push(`${label}: page error: ${e.message}`));
   }
 
-  /** A page of the app at `url` (relative to www/), ready and drawn. */
-  async function openPage(url = '', viewport = { width: 1280, height: 900 }) {
+  /** A page of the app at `url` (relative to www/), ready and drawn; `allowConsole`: console messages the test expects (regular expressions). */
+  async function openPage(url = '', viewport = { width: 1280, height: 900 }, { allowConsole = [] } = {}) {
     const page = await browser.newPage({ viewport, deviceScaleFactor: 2 });
-    watch(page, url || '/');
+    watch(page, url || '/', allowConsole);
     await page.goto(base + url);
     await page.waitForSelector('body[data-ready=true]', { timeout: 10000 });
     await settle(page);

@@ -1,0 +1,310 @@
+// URDF robots on the page (issue 9), in headless Chromium: the three URDFs of tests/data/urdf.json
+// (roboticstoolbox-python 1.5.0's rtb-data, xacro expanded) loaded by dropping a File onto the view
+// (real drop events with a DataTransfer), by the file picker, by pasting their text and by a
+// `#urdf=` link to a served file; the tool pose the page computes against the toolbox's samples to
+// 1e-6 in both derived conventions; the URDF's joint names on the sliders; the table marked as
+// derived; a cell edit that makes it a DH robot, undone back to the URDF robot; the tip chooser of
+// a tree with several leaves and the links that reproduce each robot; bad URDFs (truncated, 50 MB,
+// a missing file) said inline with the arm kept. Screenshots of each robot in screenshots/.
+//
+// usage: node tests/browser/urdf.mjs   (after scripts/build.sh web)
+
+import fs from 'node:fs';
+import path from 'node:path';
+import { startHarness, assert, settle, shot, clipOf, root } from './lib/harness.mjs';
+
+const { base, check, openPage, finish } = await startHarness();
+console.log('browser tests (URDF on the page): Chromium at /usr/bin/chromium');
+
+const data = JSON.parse(fs.readFileSync(path.join(root, 'tests/data/urdf.json'), 'utf8'));
+const FILES = { Panda: 'panda.urdf', Puma560: 'puma560.urdf', px150: 'px150.urdf' };
+const robots = data.robots.map((r) => ({ ...r, file: FILES[r.name] }));
+const byName = (name) => robots.find((r) => r.name === name);
+// the page's example files are the data's URDF texts, unchanged
+for (const r of robots) assert(fs.readFileSync(path.join(root, 'www/robots', r.file), 'utf8') === r.urdf, `www/robots/${r.file} differs from tests/data/urdf.json`);
+
+/** Drops a File holding `text` onto the view's canvas, as a user's drop does (dragenter, dragover, drop). */
+async function dropFile(page, text, name) {
+  await page.evaluate(({ text, name }) => {
+    const dt = new DataTransfer();
+    dt.items.add(new File([text], name, { type: 'application/xml' }));
+    const canvas = document.getElementById('canvas');
+    for (const type of ['dragenter', 'dragover', 'drop']) canvas.dispatchEvent(new DragEvent(type, { bubbles: true, cancelable: true, dataTransfer: dt }));
+  }, { text, name });
+}
+
+/** Waits until the page shows the URDF robot read from `fileName`. */
+async function urdfShown(page, fileName) {
+  await page.waitForFunction((f) => window.__armature.urdf?.fileName === f, fileName, { timeout: 10000 });
+  await settle(page);
+}
+
+/** What the page shows of its arm: the URDF record's facts, the slider labels, the note, the table's mark. */
+const shown = (page) => page.evaluate(() => {
+  const app = window.__armature;
+  return {
+    urdf: app.urdf ? { fileName: app.urdf.fileName, tip: app.urdf.tip, url: app.urdf.source.url ?? null, jointNames: app.urdf.jointNames } : null,
+    convention: app.desc.convention, dof: app.robot.dof, desc: JSON.stringify(app.desc),
+    labels: [...document.querySelectorAll('#joints .joint label')].map((l) => l.textContent),
+    note: document.getElementById('urdf-note').hidden ? '' : document.getElementById('urdf-note').textContent,
+    derivedMark: document.getElementById('dh').classList.contains('derived'),
+    robotName: document.getElementById('robot-name').textContent,
+    heads: [...document.querySelectorAll('#dh-head th')].map((t) => t.textContent),
+    shareNote: !document.getElementById('share-note').hidden,
+  };
+});
+
+/** Largest |page's tool pose - sample T| over the samples of `robot`, each set as the page's q. */
+async function poseError(page, robot) {
+  return page.evaluate(async (samples) => {
+    const app = window.__armature;
+    let worst = 0;
+    for (const s of samples) {
+      app.setQ(s.q);
+      app.renderNow();
+      const T = app.lastT; // column-major: row i, column j at 4 j + i
+      for (let i = 0; i < 4; i++) for (let j = 0; j < 4; j++) worst = Math.max(worst, Math.abs(T[4 * j + i] - s.T[i][j]));
+    }
+    return worst;
+  }, robot.samples);
+}
+
+/** The position the pose panel prints (its numbers, as text). */
+const posePanelPosition = (page) => page.$eval('#pose-p', (e) => e.textContent.replace(/\u2212/g, '-').match(/-?\d+(\.\d+)?(e-?\d+)?/g).map(Number));
+// the console errors of the fetches these tests make fail on purpose
+const EXPECTED_404 = { allowConsole: [/Failed to load resource: the server responded with a status of 404/] };
+
+// --- each robot dropped onto the view, in both conventions ------------------------------------------
+for (const robot of robots) {
+  await check(`${robot.name}: dropped onto the view, ${robot.joints.length} joints named on the sliders, the table marked derived, fkine = the toolbox's samples to 1e-6 in standard and modified DH`, async () => {
+    const page = await openPage();
+    const before = await shown(page);
+    await dropFile(page, robot.urdf, robot.file);
+    await urdfShown(page, robot.file);
+    let s = await shown(page);
+    const leaves = await page.evaluate(() => window.__armature.urdf.leaves.map((l) => l.name));
+    const notes = [];
+    if (leaves.length > 1) {
+      // several leaves: the longest chain is taken and the leaves are offered; choose the sample's tip
+      const options = await page.$$eval('#urdf-tip option', (os) => os.map((o) => o.value));
+      assert(leaves.every((l) => options.includes(l)) && options.includes(robot.tip), `tip options ${options}`);
+      notes.push(`default tip ${s.urdf.tip} of ${leaves.length} leaves`);
+      await page.selectOption('#urdf-tip', robot.tip);
+      await settle(page);
+      s = await shown(page);
+      assert(s.urdf.tip === robot.tip && (await page.$eval('#urdf-tip', (e) => e.value)) === robot.tip, `tip ${s.urdf.tip}`);
+    }
+    assert(before.urdf === null && s.urdf.fileName === robot.file, JSON.stringify(s.urdf));
+    assert(JSON.stringify(s.labels) === JSON.stringify(robot.joints), `slider labels ${s.labels} (want ${robot.joints})`);
+    assert(s.note.includes('Derived from URDF') && s.note.includes(robot.file) && s.note.includes('Meshes and visuals are not drawn') && s.derivedMark, `note "${s.note}", mark ${s.derivedMark}`);
+    assert(/meshes are not drawn/.test(s.robotName), s.robotName);
+    assert(s.convention === 'standard' && s.heads.some((h) => h.startsWith('θᵢ')) && s.heads.some((h) => h.startsWith('aᵢ (m)')), `${s.convention} ${s.heads}`);
+    const errStandard = await poseError(page, robot);
+    assert(errStandard < 1e-6, `standard: max |T - sample| ${errStandard}`);
+    // the pose panel prints the same position (to its 4 decimals)
+    await page.evaluate((q) => window.__armature.setQ(q), robot.samples[3].q);
+    await settle(page);
+    const printed = await posePanelPosition(page);
+    const want = robot.samples[3].T.slice(0, 3).map((row) => row[3]);
+    assert(printed.length >= 3 && want.every((x, i) => Math.abs(printed[i] - x) < 6e-5), `pose panel ${printed} vs ${want}`);
+    await shot(page, `urdf-${robot.name.toLowerCase()}`, { clip: await clipOf(page, '#panel-view') });
+    // modified: the table derived in the other convention; the same arm
+    await page.click('input[name=convention][value=modified]');
+    await settle(page);
+    const m = await shown(page);
+    assert(m.convention === 'modified' && m.urdf?.fileName === robot.file && m.heads.some((h) => h.startsWith('αᵢ₋₁')), `${m.convention} ${m.heads}`);
+    assert(JSON.stringify(m.labels) === JSON.stringify(robot.joints) && m.note.includes('modified DH table') && m.derivedMark, m.note);
+    const errModified = await poseError(page, robot);
+    assert(errModified < 1e-6, `modified: max |T - sample| ${errModified}`);
+    await page.evaluate((q) => window.__armature.setQ(q), robot.samples[5].q);
+    await settle(page);
+    await shot(page, `urdf-${robot.name.toLowerCase()}-modified`, { clip: await clipOf(page, '#panel-view') });
+    await page.close();
+    return `${notes.join('; ')}${notes.length ? '; ' : ''}max |T - sample| ${errStandard.toExponential(1)} (standard), ${errModified.toExponential(1)} (modified) over ${robot.samples.length} samples`;
+  });
+}
+
+await check('a cell edit makes the Panda an ordinary DH robot (one undo step); Undo brings the URDF robot back, redo the edit', async () => {
+  const robot = byName('Panda');
+  const page = await openPage();
+  await dropFile(page, robot.urdf, robot.file);
+  await urdfShown(page, robot.file);
+  await page.selectOption('#urdf-tip', robot.tip);
+  await settle(page);
+  const derived = await shown(page);
+  const cell = page.locator('#dh-body tr[data-row="2"] input[data-field="d"]');
+  await cell.fill('0.4');
+  await settle(page);
+  const edited = await shown(page);
+  assert(edited.urdf === null && edited.note === '' && !edited.derivedMark, `after the edit: ${JSON.stringify(edited.urdf)} "${edited.note}"`);
+  assert(JSON.parse(edited.desc).links[2].d === 0.4 && edited.labels[0].startsWith('q₁'), `${edited.labels}`);
+  const undoTitle = await page.$eval('#undo', (b) => b.title);
+  await page.click('#undo');
+  await settle(page);
+  const back = await shown(page);
+  assert(back.urdf?.fileName === robot.file && back.urdf.tip === robot.tip && back.desc === derived.desc, `after undo: ${JSON.stringify(back.urdf)}`);
+  assert(JSON.stringify(back.labels) === JSON.stringify(robot.joints) && back.note.includes('Derived from URDF') && back.derivedMark, `${back.labels}`);
+  await page.click('#redo');
+  await settle(page);
+  const again = await shown(page);
+  assert(again.urdf === null && JSON.parse(again.desc).links[2].d === 0.4, 'redo');
+  await page.keyboard.press('Control+z');
+  await settle(page);
+  // (the samples are set as q, which are edits of their own: checked last)
+  const err = await poseError(page, robot);
+  assert(err < 1e-6, `after undo: max |T - sample| ${err}`);
+  await page.close();
+  return `undo button said "${undoTitle}"`;
+});
+
+await check('#urdf= with a served file (and tip=, dh=): the Panda at q, joint names, Copy link keeps urdf= and the tip; the link reproduces the arm', async () => {
+  const robot = byName('Panda');
+  const q = robot.samples[4].q;
+  const page = await openPage(`#urdf=robots/panda.urdf&tip=panda_link8&dh=modified&q=${q.join(',')}`);
+  await urdfShown(page, 'panda.urdf');
+  const s = await shown(page);
+  assert(s.urdf.url === 'robots/panda.urdf' && s.urdf.tip === 'panda_link8' && s.convention === 'modified' && JSON.stringify(s.labels) === JSON.stringify(robot.joints), JSON.stringify(s));
+  assert(s.note.includes('loaded from robots/panda.urdf') && !s.shareNote, s.note);
+  const T = await page.evaluate(() => Array.from(window.__armature.lastT));
+  const want = robot.samples[4].T;
+  const err = Math.max(...[0, 1, 2, 3].flatMap((i) => [0, 1, 2, 3].map((j) => Math.abs(T[4 * j + i] - want[i][j]))));
+  assert(err < 1e-6, `max |T - sample| ${err}`);
+  await page.click('#share');
+  await settle(page);
+  const hash = await page.evaluate(() => location.hash);
+  const p = new URLSearchParams(hash.slice(1));
+  assert(p.get('urdf') === 'robots/panda.urdf' && p.get('tip') === 'panda_link8' && p.get('dh') === 'modified' && !p.has('desc'), hash);
+  await page.close();
+  const again = await openPage(hash);
+  await urdfShown(again, 'panda.urdf');
+  const T2 = await again.evaluate(() => Array.from(window.__armature.lastT));
+  const s2 = await shown(again);
+  await again.close();
+  assert(T2.every((x, k) => Math.abs(x - T[k]) < 1e-12) && s2.desc === s.desc, 'the copied link shows another arm');
+  return `copied: #${decodeURIComponent(hash.slice(1, 80))}…`;
+});
+
+await check('px150 by link: the tip chooser lists the leaves; the chosen tip goes into the link', async () => {
+  const robot = byName('px150');
+  const page = await openPage('#urdf=robots/px150.urdf');
+  await urdfShown(page, 'px150.urdf');
+  const first = await shown(page);
+  const leaves = await page.$$eval('#urdf-tip optgroup[label=leaves] option', (os) => os.map((o) => o.value));
+  await page.selectOption('#urdf-tip', robot.tip);
+  await settle(page);
+  await page.click('#share');
+  await settle(page);
+  const hash = await page.evaluate(() => decodeURIComponent(location.hash));
+  const s = await shown(page);
+  const err = await poseError(page, robot);
+  await page.close();
+  assert(leaves.length === 4 && leaves.includes('/ee_gripper_link'), `leaves ${leaves}`);
+  assert(s.urdf.tip === robot.tip && hash.includes('tip=/ee_gripper_link') && hash.includes('urdf=robots/px150.urdf'), hash);
+  assert(JSON.stringify(s.labels) === JSON.stringify(robot.joints) && err < 1e-6, `${s.labels}, err ${err}`);
+  return `default tip ${first.urdf.tip} (${first.dof} joints, the longest chain); leaves ${leaves.join(', ')}`;
+});
+
+await check('a dropped file has no URL: Copy link gives the derived DH table as #desc= and says so beside Copy link', async () => {
+  const robot = byName('Puma560');
+  const page = await openPage();
+  await dropFile(page, robot.urdf, robot.file);
+  await urdfShown(page, robot.file);
+  const s = await shown(page);
+  const noteText = await page.$eval('#share-note', (e) => e.textContent);
+  await page.evaluate((q) => window.__armature.setQ(q), robot.samples[2].q);
+  await page.click('#share');
+  await settle(page);
+  const hash = await page.evaluate(() => location.hash);
+  const T = await page.evaluate(() => Array.from(window.__armature.lastT));
+  await page.close();
+  const p = new URLSearchParams(hash.slice(1));
+  assert(s.shareNote && /the link holds the derived DH table/.test(noteText), noteText);
+  assert(p.has('desc') && !p.has('urdf') && JSON.parse(p.get('desc')).links.length === 6, hash.slice(0, 120));
+  const again = await openPage(hash);
+  const T2 = await again.evaluate(() => Array.from(window.__armature.lastT));
+  const s2 = await shown(again);
+  await again.close();
+  assert(T2.every((x, k) => Math.abs(x - T[k]) < 1e-9) && s2.urdf === null, 'the #desc= link shows another arm');
+  return `"${noteText}"; the link reopens the same pose`;
+});
+
+await check('the file picker (setInputFiles) loads a URDF; the paste dialog loads another', async () => {
+  const page = await openPage();
+  const puma = byName('Puma560'), px = byName('px150');
+  await page.setInputFiles('#urdf-file', { name: puma.file, mimeType: 'application/xml', buffer: Buffer.from(puma.urdf) });
+  await urdfShown(page, puma.file);
+  const a = await shown(page);
+  await page.click('#urdf-paste');
+  await page.locator('#urdf-text').fill(px.urdf);
+  await page.click('#urdf-load');
+  await urdfShown(page, 'pasted text');
+  const b = await shown(page);
+  const open = await page.$eval('#urdf-dialog', (d) => d.open);
+  await page.close();
+  assert(JSON.stringify(a.labels) === JSON.stringify(puma.joints), `${a.labels}`);
+  assert(b.urdf.fileName === 'pasted text' && b.labels.length >= 5 && !open, `${JSON.stringify(b.urdf)} dialog open ${open}`);
+  return `picked: ${a.labels.join(', ')}; pasted: ${b.labels.length} joints ending at ${b.urdf.tip}`;
+});
+
+await check('bad URDFs are said inline beside their control and the arm stays: truncated (dropped, pasted in the dialog), 50 MB pasted onto the page, a missing and a broken #urdf= file', async () => {
+  const robot = byName('Panda');
+  const page = await openPage('', undefined, EXPECTED_404);
+  await dropFile(page, robot.urdf, robot.file);
+  await urdfShown(page, robot.file);
+  const kept = await shown(page);
+  const same = async (what) => { const s = await shown(page); assert(s.desc === kept.desc && s.urdf?.fileName === robot.file, `${what}: the arm changed`); };
+  const out = [];
+  // truncated, dropped onto the view: the message over the view
+  await dropFile(page, robot.urdf.slice(0, 3000), 'cut.urdf');
+  await page.waitForSelector('#drop-msg:not([hidden])');
+  const dropMsg = await page.$eval('#drop-msg-text', (e) => e.textContent);
+  assert(/cut\.urdf: urdf: line \d+/.test(dropMsg) && /unchanged/.test(dropMsg), dropMsg);
+  await same('truncated drop');
+  out.push(dropMsg.slice(0, 70));
+  await shot(page, 'urdf-bad-drop', { clip: await clipOf(page, '#panel-view') });
+  await page.click('#drop-msg-close');
+  // truncated, in the paste dialog: the message in the dialog, which stays open
+  await page.click('#urdf-paste');
+  await page.locator('#urdf-text').fill(robot.urdf.slice(0, 5000));
+  await page.click('#urdf-load');
+  const dialogMsg = await page.$eval('#urdf-paste-msg', (e) => (e.hidden ? '' : e.textContent));
+  assert(/pasted text: urdf: line \d+/.test(dialogMsg) && (await page.$eval('#urdf-dialog', (d) => d.open)), dialogMsg);
+  await same('truncated paste');
+  await page.click('#urdf-dialog-close');
+  // 50 MB of URDF text pasted onto the page (not into a field): the message beside the URDF controls
+  const t0 = Date.now();
+  await page.evaluate((text) => {
+    const big = text.repeat(Math.ceil(50e6 / text.length));
+    const dt = new DataTransfer();
+    dt.setData('text/plain', big);
+    document.body.dispatchEvent(new ClipboardEvent('paste', { clipboardData: dt, bubbles: true, cancelable: true }));
+  }, robot.urdf);
+  const bigMsg = await page.$eval('#urdf-msg', (e) => (e.hidden ? '' : e.textContent));
+  assert(/at most 8388608/.test(bigMsg) && /unchanged/.test(bigMsg), bigMsg);
+  await same('50 MB paste');
+  out.push(`50 MB in ${Date.now() - t0} ms: ${bigMsg.slice(0, 80)}`);
+  // a missing file and a served broken one by link: the page's message bar, the arm kept
+  for (const [url, want] of [['robots/missing.urdf', /HTTP 404/], ['robots/broken.urdf', /broken\.urdf: urdf: line \d+/]]) {
+    await page.route(base + 'robots/broken.urdf', (r) => r.fulfill({ contentType: 'application/xml', body: robot.urdf.replace('<joint name="panda_joint2"', '<joint name="panda_joint2" type="bogus"') }));
+    await page.evaluate((u) => { location.hash = `urdf=${u}`; }, url);
+    await page.waitForSelector('#message:not([hidden])');
+    const msg = await page.$eval('#message-text', (e) => e.textContent);
+    assert(want.test(msg) && /unchanged/.test(msg), msg);
+    await same(url);
+    out.push(msg.slice(0, 90));
+    await page.click('#message-close');
+  }
+  await page.close();
+  return out.join(' | ');
+});
+
+await check('a #urdf= link that cannot be fetched at start shows the default arm and says why', async () => {
+  const page = await openPage('#urdf=robots/nothing-here.urdf', undefined, EXPECTED_404);
+  const msg = await page.$eval('#message-text', (e) => e.textContent);
+  const s = await shown(page);
+  await page.close();
+  assert(/HTTP 404/.test(msg) && /default/.test(msg) && s.urdf === null && s.dof === 6, msg);
+  return msg.slice(0, 100);
+});
+
+await finish();

@@ -1,0 +1,108 @@
+// URDF robots on the page. The library does the parsing and the kinematics (Robot.fromUrdf,
+// jointNames, dhDescription); this file only turns a URDF text into what the page keeps: the
+// derived DH tables in both conventions (the page draws and edits those, and their fkine equals
+// the URDF chain's for every q), the joint names, and, from a small DOMParser pass over the XML,
+// the robot's name and the links a user can choose as the chain's tip.
+
+/** The most bytes the page reads from a file (the library itself takes at most 8 388 608 characters). */
+export const MAX_URDF_FILE_BYTES = 32 * 1024 * 1024;
+
+/**
+ * What the page's controls need from the XML: { name, root, leaves: [{ name, movable }], links }
+ * (`links`: every link below the root, depth first, as { name, movable }; `movable`: the movable
+ * joints on the way from the root to that link), or null when the XML does not parse. Only for the UI: the library
+ * reads the file for real, with line numbers in its errors.
+ */
+export function urdfOutline(text, base) {
+  const doc = new DOMParser().parseFromString(text, 'application/xml');
+  if (doc.getElementsByTagName('parsererror').length) return null;
+  const robot = doc.documentElement;
+  const elements = (tag) => [...robot.children].filter((e) => e.tagName === tag);
+  const linkNames = elements('link').map((l) => l.getAttribute('name'));
+  const childLinks = new Set();
+  const children = new Map();
+  for (const j of elements('joint')) {
+    const parent = j.querySelector(':scope > parent')?.getAttribute('link');
+    const child = j.querySelector(':scope > child')?.getAttribute('link');
+    if (!parent || !child) continue;
+    childLinks.add(child);
+    if (!children.has(parent)) children.set(parent, []);
+    children.get(parent).push({ child, movable: j.getAttribute('type') !== 'fixed' });
+  }
+  const root = base ?? linkNames.find((l) => !childLinks.has(l));
+  const leaves = [], links = [];
+  const seen = new Set([root]);
+  // depth first, children in the file's order (the order the library lists leaves in)
+  const stack = [{ link: root, movable: 0 }];
+  while (stack.length) {
+    const { link, movable } = stack.pop();
+    if (link !== root) links.push({ name: link, movable });
+    const kids = (children.get(link) ?? []).filter((k) => !seen.has(k.child));
+    if (!kids.length && link !== root) leaves.push({ name: link, movable });
+    for (const k of kids) seen.add(k.child);
+    for (let i = kids.length - 1; i >= 0; i--) stack.push({ link: kids[i].child, movable: movable + (kids[i].movable ? 1 : 0) });
+  }
+  return { name: robot.getAttribute('name') || '', root, leaves, links };
+}
+
+/** The tip the page picks when the tree has several leaves: the longest chain (most movable joints), the first such leaf. */
+export function defaultTip(leaves) {
+  let best = leaves[0];
+  for (const l of leaves) if (l.movable > best.movable) best = l;
+  return best.name;
+}
+
+/**
+ * Builds the page's record of a URDF robot from `text`. `source`: { url } (loaded from a URL, as
+ * written in the link) or { fileName } (a file dropped, picked or pasted); `base`, `tip`: the
+ * chain's ends (optional). When the tree has several leaves and no tip is given, the longest chain
+ * is taken (and the leaves are offered for a choice). Throws the library's Error (it names the line
+ * and the element of a bad URDF). The record is plain data, kept by the undo history:
+ * { text, source, fileName, robotName, base, tip, tipChosen, root, leaves, links, jointNames,
+ *   derived: { standard, modified } }.
+ */
+export function readUrdf(core, text, { source, base, tip } = {}) {
+  if (typeof core.Robot.fromUrdf !== 'function') throw new Error('this build of the library has no Robot.fromUrdf');
+  const options = {};
+  if (base) options.base = base;
+  if (tip) options.tip = tip;
+  let robot, outline = null, tipChosen = Boolean(tip);
+  try {
+    robot = core.Robot.fromUrdf(text, options);
+  } catch (e) {
+    // several leaves and no tip: take the longest chain, and let the user choose another
+    if (tip || !/^options\.tip: missing/.test(e.message)) throw e;
+    outline = urdfOutline(text, base);
+    if (!outline || !outline.leaves.length) throw e;
+    options.tip = defaultTip(outline.leaves);
+    robot = core.Robot.fromUrdf(text, options);
+  }
+  try {
+    const jointNames = robot.jointNames();
+    outline ??= urdfOutline(text, base);
+    const fileName = source.fileName ?? fileNameOf(source.url);
+    const robotName = outline?.name || fileName;
+    const name = `${robotName} (from ${fileName})`;
+    const derived = {};
+    for (const convention of ['standard', 'modified']) derived[convention] = { ...robot.dhDescription(convention), name };
+    const leaves = outline?.leaves ?? [];
+    return {
+      text, source, fileName, robotName, base: base ?? null, tip: options.tip ?? (leaves.length === 1 ? leaves[0].name : null), tipChosen,
+      root: outline?.root ?? base ?? null, leaves, links: outline?.links ?? [], jointNames, derived,
+    };
+  } finally {
+    robot.free();
+  }
+}
+
+/** The last part of a URL's path ("robots/panda.urdf" -> "panda.urdf"). */
+export function fileNameOf(url) {
+  const path = String(url).split(/[?#]/)[0];
+  const last = path.split('/').filter(Boolean).pop() ?? path;
+  try { return decodeURIComponent(last) || String(url); } catch { return last || String(url); }
+}
+
+/** Joint values to start a URDF robot at: 0, or the nearer limit where 0 is outside them. */
+export function startingQ(desc) {
+  return desc.links.map((l) => (l.qlim ? Math.min(Math.max(0, l.qlim[0]), l.qlim[1]) : 0));
+}
