@@ -308,7 +308,8 @@ const ikPage = { name: 'element-ik', body: '<armature-arm id="a" robot="planar2"
 
 await check('IK: a typed target fires change with a q whose hand forward kinematics is the target', async () => {
   const page = await openPage(ikPage);
-  for (const [name, value] of [['x', '1.2'], ['y', '0.8'], ['z', '0']]) await page.locator(`#a #ik-${name}`).fill(value);
+  // a planar arm's IK fields are x and y (z stays the tool's; the page's rule since the IK panel's planar fields)
+  for (const [name, value] of [['x', '1.2'], ['y', '0.8']]) await page.locator(`#a #ik-${name}`).fill(value);
   await page.locator('#a #ik-solve').click();
   await settle(page);
   const got = await changes(page);
@@ -350,7 +351,7 @@ await check('IK: dragging the ⊕ target fires change; an unreachable target say
   const dragged = await changes(page);
   const after = await armPixels(page, 'a');
   // now a target far out of reach (the arm is 2 long)
-  for (const [name, value] of [['x', '3'], ['y', '2'], ['z', '0']]) await page.locator(`#a #ik-${name}`).fill(value);
+  for (const [name, value] of [['x', '3'], ['y', '2']]) await page.locator(`#a #ik-${name}`).fill(value);
   const qBefore = await qOf(page, 'a');
   await page.locator('#a #ik-solve').click();
   await settle(page);
@@ -363,7 +364,8 @@ await check('IK: dragging the ⊕ target fires change; an unreachable target say
   assert(dragged.length >= 3 && dragged.every((c) => c.id === 'a' && c.q.length === 2), `${dragged.length} change events while dragging`);
   assert(after.hash !== before.hash, 'the arm did not move');
   assert(none.length === 0 && maxDiff(qBefore, qAfter) === 0, `unreachable: ${none.length} change events, q ${qAfter}`);
-  assert(/not reached/i.test(status) && /not reached/i.test(overlay), `${status} / ${overlay}`);
+  // (the IK panel's one sentence, as on the page: "Out of reach: ...")
+  assert(/out of reach|not reached/i.test(status) && /not reached|out of reach/i.test(overlay), `${status} / ${overlay}`);
   return `${dragged.length} change events while dragging; unreachable: "${status.slice(0, 60)}…"`;
 });
 
@@ -494,6 +496,31 @@ await check('urdf attribute against the contract (a stand-in Robot.fromUrdf): fe
   assert(r.labels.join() === 'shoulder_pan,elbow', `labels ${r.labels}`);
   assert(r.title === 'two.urdf' && r.rows === 2 && r.message === '' && px.n > 200, JSON.stringify(r));
   return `labels ${r.labels.join(', ')}; ${r.rows} DH rows`;
+});
+
+await check('urdf attribute with the real Robot.fromUrdf: the Panda (urdf-tip panda_link8) and the PincherX 150 (urdf-tip /ee_gripper_link); joint names on the sliders, the tool position = the toolbox\'s sample', async () => {
+  const has = await (async () => { const p = await openPage({ name: 'element-urdf-probe', body: '<armature-arm id="a" robot="planar2"></armature-arm>' }); const h = await p.evaluate(async () => typeof (await import('./pkg/index.js')).Robot.fromUrdf === 'function'); await p.close(); return h; })();
+  if (!has) throw new Skip('this package has no Robot.fromUrdf');
+  const data = JSON.parse(fs.readFileSync(path.join(root, 'tests/data/urdf.json'), 'utf8'));
+  const cases = [['Panda', 'robots/panda.urdf'], ['px150', 'robots/px150.urdf']].map(([name, url]) => ({ robot: data.robots.find((r) => r.name === name), url }));
+  const body = cases.map(({ robot, url }, k) => `<armature-arm id="u${k}" urdf="${url}" urdf-tip="${robot.tip}" q="${robot.samples[4].q.join(',')}" panels="view,joints,pose"></armature-arm>`).join('\n');
+  const page = await openPage({ name: 'element-urdf-real', body });
+  const out = [];
+  for (const [k, { robot }] of cases.entries()) {
+    const id = `u${k}`;
+    const labels = await page.evaluate((id) => [...document.getElementById(id).shadowRoot.querySelectorAll('.joint label')].map((l) => l.textContent), id);
+    const p = await posePosition(page, id);
+    const want = robot.samples[4].T.slice(0, 3).map((row) => row[3]);
+    const text = await message(page, id);
+    const px = await armPixels(page, id);
+    assert(text === '' && px.n > 200, `${robot.name}: message "${text}", ${px.n} coloured pixels`);
+    assert(JSON.stringify(labels) === JSON.stringify(robot.joints), `${robot.name}: labels ${labels}`);
+    assert(p.length >= 3 && maxDiff(p.slice(0, 3), want) < 6e-5, `${robot.name}: pose panel ${p} vs ${want}`);
+    out.push(`${robot.name}: ${labels.length} names, tool at ${p.slice(0, 3).join(', ')}`);
+  }
+  await shot(page, 'element-urdf-real', { fullPage: true });
+  await page.close();
+  return out.join('; ');
 });
 
 // --- embedding ----------------------------------------------------------------------------------

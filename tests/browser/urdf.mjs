@@ -107,6 +107,8 @@ for (const robot of robots) {
     const printed = await posePanelPosition(page);
     const want = robot.samples[3].T.slice(0, 3).map((row) => row[3]);
     assert(printed.length >= 3 && want.every((x, i) => Math.abs(printed[i] - x) < 6e-5), `pose panel ${printed} vs ${want}`);
+    await page.click('#view-reset'); // the camera fits the arm at this q
+    await settle(page);
     await shot(page, `urdf-${robot.name.toLowerCase()}`, { clip: await clipOf(page, '#panel-view') });
     // modified: the table derived in the other convention; the same arm
     await page.click('input[name=convention][value=modified]');
@@ -117,6 +119,7 @@ for (const robot of robots) {
     const errModified = await poseError(page, robot);
     assert(errModified < 1e-6, `modified: max |T - sample| ${errModified}`);
     await page.evaluate((q) => window.__armature.setQ(q), robot.samples[5].q);
+    await page.click('#view-reset');
     await settle(page);
     await shot(page, `urdf-${robot.name.toLowerCase()}-modified`, { clip: await clipOf(page, '#panel-view') });
     await page.close();

@@ -115,7 +115,11 @@ export function createView(canvas, gridCanvas, app) {
     e.preventDefault();
     app.setCam(zoom(app.cam, Math.exp(e.deltaY * 0.0015)));
   }, { passive: false });
-  canvas.addEventListener('focus', () => { document.getElementById('view-hint').hidden = true; });
+  canvas.addEventListener('focus', () => {
+    // (an <armature-arm>'s page has no hint)
+    const hint = canvas.ownerDocument.getElementById('view-hint');
+    if (hint) hint.hidden = true;
+  });
   canvas.addEventListener('keydown', (e) => {
     const step = 12;
     const planar = app.cam.mode !== '3d';
