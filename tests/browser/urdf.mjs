@@ -110,6 +110,8 @@ for (const robot of robots) {
     await page.click('#view-reset'); // the camera fits the arm at this q
     await settle(page);
     await shot(page, `urdf-${robot.name.toLowerCase()}`, { clip: await clipOf(page, '#panel-view') });
+    await shot(page, `urdf-${robot.name.toLowerCase()}-table`, { clip: await clipOf(page, '#panel-table') });
+    await shot(page, `urdf-${robot.name.toLowerCase()}-joints`, { clip: await clipOf(page, '#panel-joints') });
     // modified: the table derived in the other convention; the same arm
     await page.click('input[name=convention][value=modified]');
     await settle(page);
