@@ -239,8 +239,10 @@ await check('the file picker (setInputFiles) loads a URDF; the paste dialog load
   await page.setInputFiles('#urdf-file', { name: puma.file, mimeType: 'application/xml', buffer: Buffer.from(puma.urdf) });
   await urdfShown(page, puma.file);
   const a = await shown(page);
+  await shot(page, 'urdf-header', { clip: await clipOf(page, '#bar') });
   await page.click('#urdf-paste');
   await page.locator('#urdf-text').fill(px.urdf);
+  await shot(page, 'urdf-paste-dialog');
   await page.click('#urdf-load');
   await urdfShown(page, 'pasted text');
   const b = await shown(page);

@@ -229,6 +229,8 @@ function syncConventionControls() {
   $('convert').textContent = `Convert to ${other} DH (same arm, same pose)`;
   $('formula').textContent = FORMULA[c];
   if (!app.presetName) $('preset').value = '';
+  // a URDF robot's switch shows its table derived in the other convention (the same arm)
+  $('convention-group').querySelector('legend').textContent = app.urdf ? 'Convention (the URDF chain derived in either: the same arm)' : 'Convention (reinterprets the numbers)';
   const custom = $('preset').querySelector('option[value=""]');
   if (custom) custom.textContent = app.urdf ? `(URDF: ${clip(app.urdf.robotName, 40)})` : '(edited arm)';
 }
