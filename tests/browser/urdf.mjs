@@ -85,7 +85,7 @@ for (const robot of robots) {
     const leaves = await page.evaluate(() => window.__armature.urdf.leaves.map((l) => l.name));
     const notes = [];
     if (leaves.length > 1) {
-      // several leaves: the longest chain is taken and the leaves are offered; choose the sample's tip
+      // several leaves: the chain ends where the tree branches and the leaves are offered; choose the sample's tip
       const options = await page.$$eval('#urdf-tip option', (os) => os.map((o) => o.value));
       assert(leaves.every((l) => options.includes(l)) && options.includes(robot.tip), `tip options ${options}`);
       notes.push(`default tip ${s.urdf.tip} of ${leaves.length} leaves`);
@@ -206,7 +206,8 @@ await check('px150 by link: the tip chooser lists the leaves; the chosen tip goe
   assert(leaves.length === 4 && leaves.includes('/ee_gripper_link'), `leaves ${leaves}`);
   assert(s.urdf.tip === robot.tip && hash.includes('tip=/ee_gripper_link') && hash.includes('urdf=robots/px150.urdf'), hash);
   assert(JSON.stringify(s.labels) === JSON.stringify(robot.joints) && err < 1e-6, `${s.labels}, err ${err}`);
-  return `default tip ${first.urdf.tip} (${first.dof} joints, the longest chain); leaves ${leaves.join(', ')}`;
+  assert(first.urdf.tip === '/ee_arm_link' && first.dof === 5, `default tip ${first.urdf.tip} (${first.dof} joints)`);
+  return `default tip ${first.urdf.tip} (${first.dof} joints, where the tree branches); leaves ${leaves.join(', ')}`;
 });
 
 await check('a dropped file has no URL: Copy link gives the derived DH table as #desc= and says so beside Copy link', async () => {

@@ -683,7 +683,7 @@ function syncUrdfNote() {
     sel.addEventListener('change', () => chooseTip(sel.value));
     label.appendChild(sel);
     p.append(label, ' ', msg);
-    if (u.leaves.length > 1) p.append(` ${u.leaves.length} leaves; ${u.tipChosen ? 'chosen' : 'the longest chain was taken'}.`);
+    if (u.leaves.length > 1) p.append(` ${u.leaves.length} leaves; ${u.tipChosen ? 'chosen' : 'the chain ends where the tree branches'}.`);
     note.appendChild(p);
     if (hadFocus) sel.focus();
   }

@@ -42,21 +42,36 @@ export function urdfOutline(text, base) {
     for (const k of kids) seen.add(k.child);
     for (let i = kids.length - 1; i >= 0; i--) stack.push({ link: kids[i].child, movable: movable + (kids[i].movable ? 1 : 0) });
   }
-  return { name: robot.getAttribute('name') || '', root, leaves, links };
+  // where the tree first branches, walking down from the root through only children: a hand
+  // that carries fingers, the link before a gripper
+  let branch = root;
+  const walked = new Set([root]);
+  while ((children.get(branch) ?? []).length === 1 && !walked.has(children.get(branch)[0].child)) {
+    branch = children.get(branch)[0].child;
+    walked.add(branch);
+  }
+  const branchMovable = links.find((l) => l.name === branch)?.movable ?? 0;
+  return { name: robot.getAttribute('name') || '', root, leaves, links, branch: { name: branch, movable: branchMovable } };
 }
 
-/** The tip the page picks when the tree has several leaves: the longest chain (most movable joints), the first such leaf. */
-export function defaultTip(leaves) {
-  let best = leaves[0];
-  for (const l of leaves) if (l.movable > best.movable) best = l;
+/**
+ * The tip the page picks when the tree has several leaves: the link where the tree first branches
+ * (the Panda's hand, which carries its fingers; the PincherX's ee_arm_link, before its gripper), so
+ * the arm ends where its end effector is mounted; when it branches at the base (or before any
+ * movable joint), the longest chain (most movable joints), the first such leaf.
+ */
+export function defaultTip(outline) {
+  if (outline.branch && outline.branch.name !== outline.root && outline.branch.movable > 0) return outline.branch.name;
+  let best = outline.leaves[0];
+  for (const l of outline.leaves) if (l.movable > best.movable) best = l;
   return best.name;
 }
 
 /**
  * Builds the page's record of a URDF robot from `text`. `source`: { url } (loaded from a URL, as
  * written in the link) or { fileName } (a file dropped, picked or pasted); `base`, `tip`: the
- * chain's ends (optional). When the tree has several leaves and no tip is given, the longest chain
- * is taken (and the leaves are offered for a choice). Throws the library's Error (it names the line
+ * chain's ends (optional). When the tree has several leaves and no tip is given, the chain to the
+ * link where the tree branches is taken (defaultTip) (and the leaves are offered for a choice). Throws the library's Error (it names the line
  * and the element of a bad URDF). The record is plain data, kept by the undo history:
  * { text, source, fileName, robotName, base, tip, tipChosen, root, leaves, links, jointNames,
  *   derived: { standard, modified } }.
@@ -70,11 +85,11 @@ export function readUrdf(core, text, { source, base, tip } = {}) {
   try {
     robot = core.Robot.fromUrdf(text, options);
   } catch (e) {
-    // several leaves and no tip: take the longest chain, and let the user choose another
+    // several leaves and no tip: take the link where the tree branches, and let the user choose another
     if (tip || !/^options\.tip: missing/.test(e.message)) throw e;
     outline = urdfOutline(text, base);
     if (!outline || !outline.leaves.length) throw e;
-    options.tip = defaultTip(outline.leaves);
+    options.tip = defaultTip(outline);
     robot = core.Robot.fromUrdf(text, options);
   }
   try {
