@@ -37,27 +37,8 @@ fn same_angles(a: &[f64], b: &[f64], tol: f64) -> bool {
     })
 }
 
-/// The KUKA LBR iiwa 14 R820, standard DH (an S-R-S arm: shoulder and wrist spherical).
 fn iiwa() -> Robot {
-    let d = [0.36, 0.0, 0.42, 0.0, 0.4, 0.0, 0.126];
-    let alpha = [
-        -FRAC_PI_2, FRAC_PI_2, FRAC_PI_2, -FRAC_PI_2, -FRAC_PI_2, FRAC_PI_2, 0.0,
-    ];
-    let lim = [170.0, 120.0, 170.0, 120.0, 170.0, 120.0, 175.0];
-    let links = (0..7)
-        .map(|i| {
-            let l = lim[i] * PI / 180.0;
-            Link::revolute(0.0, alpha[i], d[i], 0.0).with_qlim(-l, l)
-        })
-        .collect();
-    Robot::new(
-        "iiwa14",
-        Convention::Standard,
-        links,
-        Matrix4::identity(),
-        Matrix4::identity(),
-    )
-    .unwrap()
+    preset("iiwa14").unwrap()
 }
 
 fn check_free(robot: &Robot, targets: usize, seed: u64) -> (usize, usize) {

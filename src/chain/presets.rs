@@ -86,6 +86,22 @@ const PRESETS: &[Preset] = &[
         configurations: &[("qz", &[0.0; 7]), ("qr", &[0.0, -0.3, 0.0, -2.2, 0.0, 2.0, PI / 4.0])],
     },
     Preset {
+        key: "iiwa14",
+        name: "LBR iiwa 14",
+        convention: Convention::Standard,
+        source: "KUKA LBR iiwa 14 R820 datasheet: link lengths 0.36, 0.42, 0.40 m and the 0.126 m flange as standard DH with alternating 90 deg twists (an S-R-S arm: axes 1-3 meet at the shoulder, 5-7 at the wrist); limits +-170/120/170/120/170/120/175 deg",
+        links: &[
+            (R, 0.0, -H, 0.36, 0.0, [-2.9671, 2.9671]),
+            (R, 0.0, H, 0.0, 0.0, [-2.0944, 2.0944]),
+            (R, 0.0, H, 0.42, 0.0, [-2.9671, 2.9671]),
+            (R, 0.0, -H, 0.0, 0.0, [-2.0944, 2.0944]),
+            (R, 0.0, -H, 0.4, 0.0, [-2.9671, 2.9671]),
+            (R, 0.0, H, 0.0, 0.0, [-2.0944, 2.0944]),
+            (R, 0.0, 0.0, 0.126, 0.0, [-3.0543, 3.0543]),
+        ],
+        configurations: &[("qz", &[0.0; 7]), ("qr", &[0.0, 0.5, 0.0, -1.2, 0.0, 1.0, 0.0])],
+    },
+    Preset {
         key: "ur5",
         name: "UR5",
         convention: Convention::Standard,

@@ -71,6 +71,25 @@ const T0rows = [0, 1, 2, 3].map((i) => [0, 1, 2, 3].map((j) => T0[4 * j + i]));
   r.free();
 }
 
+// ikineAll's options object ({ q0, free }) on a 7-joint arm
+{
+  const panda = Robot.preset('panda');
+  const q7 = [0.3, -0.4, 0.2, -1.6, 0.5, 1.4, 0.2];
+  const T7 = panda.fkine(q7);
+  for (const [what, arg, options] of [
+    ['a Proxy as ikineAll options', 'options', throwingProxy({ free: 0.2 })],
+    ['a throwing getter in ikineAll options', 'options', Object.defineProperty({}, 'free', { get() { throw new Error('boom'); }, enumerable: true })],
+    ['free as a BigInt', 'options', { free: 2n }],
+    ['free as NaN', 'options.free', { free: NaN }],
+    ['q0 of the wrong length', 'options.q0', { free: 0.2, q0: [1, 2, 3] }],
+    ['a revoked Proxy as ikineAll options', 'q', revoked({ free: 0.2 })],
+  ]) {
+    hostile(what, arg, () => panda.ikineAll(T7, options));
+  }
+  answers('ikineAll with a free value after the hostile options', () => panda.ikineAll(T7, { free: 0.2 }), (sols) => sols.length > 0 && sols.every((s) => maxdiff(panda.fkine(s.q), T7) < 1e-9));
+  panda.free();
+}
+
 // joint values
 for (const [what, make] of [
   ['BigInt64Array as q', () => new BigInt64Array(6)],
