@@ -9,7 +9,10 @@
 #         wasm-opt -Oz and std rebuilt for size keep it under 150 KiB of gzipped wasm: nightly's
 #         -Zbuild-std with optimize_for_size, panic=immediate-abort (a panic was already a trap
 #         with panic=abort; this drops the formatting of its message) and -Zlocation-detail=none
-#         (no file names and lines in the wasm). That takes 24 KB off the gzipped wasm. Built in
+#         (no file names and lines in the wasm), and -Zfmt-debug=none (Debug formatting compiles
+#         to nothing: the library's messages never use it, and serde's type errors, which quote a
+#         string with Debug, are reworded by binding/input.rs from the value itself). That takes
+#         27 KB off the gzipped wasm. Built in
 #         target/lean, so that it never invalidates the stable builds in target/.
 #   full  (pkg-extras, pkg-node-extras): everything, with the "extras" feature (Delta, five-bar,
 #         frame trees, tendons, symbolic FK, workspaces), at opt-level 3 and wasm-opt -O3: about
@@ -38,7 +41,7 @@ build() { # target out-dir "wasm-opt flags" [cargo args...]
 # the lean build's cargo settings (see the top of this file)
 lean() {
   RUSTUP_TOOLCHAIN=nightly CARGO_TARGET_DIR="$root/target/lean" \
-    RUSTFLAGS="-Zunstable-options -Cpanic=immediate-abort -Zlocation-detail=none" \
+    RUSTFLAGS="-Zunstable-options -Cpanic=immediate-abort -Zlocation-detail=none -Zfmt-debug=none" \
     build "$@" -- --no-default-features -Z build-std=std,panic_abort -Z build-std-features=optimize_for_size
 }
 

@@ -389,20 +389,21 @@ pub fn from_copy<T: for<'de> serde::Deserialize<'de> + Default>(
             serde_wasm_bindgen::from_value::<T>(o.into()).map_err(|e| e.to_string())
         };
         // a field that gives the same error on its own (options, whose fields are all optional)
+        let value_of = |k: &str| js_sys::Reflect::get(obj, &JsValue::from_str(k)).ok();
         if let Some(k) = keys
             .iter()
             .find(|k| only(&|o| o == *k).err().as_deref() == Some(words.as_str()))
         {
-            return Error::new(format!("{arg}.{k}"), field_words(&words));
+            return Error::new(format!("{arg}.{k}"), field_words(&words, value_of(k)));
         }
         // else the field whose removal changes the error (a required one's gives "missing field")
         if let Some(k) = keys
             .iter()
             .find(|k| only(&|o| o != *k).err().as_deref() != Some(words.as_str()))
         {
-            return Error::new(format!("{arg}.{k}"), field_words(&words));
+            return Error::new(format!("{arg}.{k}"), field_words(&words, value_of(k)));
         }
-        Error::new(arg, field_words(&words))
+        Error::new(arg, field_words(&words, None))
     })
 }
 
@@ -428,20 +429,44 @@ pub fn list_from_copy<T: for<'de> serde::Deserialize<'de> + Default>(
 
 /// serde's words for a bad field, with the non-finite numbers (which the boundary spells as
 /// strings) said plainly.
-fn field_words(words: &str) -> String {
+/// serde's words for a field's error, with a wrong type said in ours from the field's `value` (in
+/// the boundary's plain copy, so reading it runs no caller code): "is NaN (must be a finite
+/// number)", "is the string \"x\", expected f64", "element 2 is a boolean, expected f64". (serde
+/// quotes a string with `Debug`, which the lean build compiles without.)
+fn field_words(words: &str, value: Option<JsValue>) -> String {
     let words = words.strip_prefix("Error: ").unwrap_or(words);
-    for word in ["NaN", "Infinity", "-Infinity"] {
-        // a plain byte search: str::contains would bring in core's two-way searcher (1.5 KB)
-        let quoted = format!("\"{word}\"");
-        let found = words
-            .as_bytes()
-            .windows(quoted.len())
-            .any(|w| w == quoted.as_bytes());
-        if words.starts_with("invalid type: string") && found {
-            return format!("is {word} (must be a finite number)");
+    let Some(rest) = words.strip_prefix("invalid type: ") else {
+        return words.to_string();
+    };
+    let expected = match rest.find(", expected ") {
+        Some(i) if &rest[i + 2..] == "expected f64" => "expected a number",
+        Some(i) => &rest[i + 2..],
+        None => "",
+    };
+    let said = |v: &JsValue| match v.as_string() {
+        Some(s) if matches!(s.as_str(), "NaN" | "Infinity" | "-Infinity") => {
+            format!("is {s} (must be a finite number)")
         }
+        Some(s) => {
+            let mut shown: String = s.chars().take(40).collect();
+            if shown.len() < s.len() {
+                shown.push('…');
+            }
+            format!("is the string \"{shown}\", {expected}")
+        }
+        None => format!("is {}, {expected}", describe(v)),
+    };
+    match value {
+        Some(v) if js_sys::Array::is_array(&v) => {
+            let items: &js_sys::Array = v.unchecked_ref();
+            match items.iter().position(|x| x.as_f64().is_none()) {
+                Some(i) => format!("element {i} {}", said(&items.get(i as u32))),
+                None => words.to_string(),
+            }
+        }
+        Some(v) if !v.is_object() => said(&v),
+        _ => words.to_string(),
     }
-    words.to_string()
 }
 
 /// The field names of a serde struct, as its derived `Deserialize` hands them to the

@@ -382,7 +382,7 @@ fn convention_named(v: &JsValue) -> Result<Convention, JsError> {
         other => Err(js_error(Error::new(
             "convention",
             format!(
-                "must be \"standard\" or \"modified\", got {:?}",
+                "must be \"standard\" or \"modified\", got \"{}\"",
                 clip(other)
             ),
         ))),
@@ -432,7 +432,7 @@ pub(crate) fn mechanism_space(
         "planar" => Ok(crate::chain::MechanismSpace::Planar),
         other => Err(js_error(Error::new(
             arg,
-            format!("must be \"spatial\" or \"planar\", got {other:?}"),
+            format!("must be \"spatial\" or \"planar\", got \"{other}\""),
         ))),
     }
 }

@@ -34,7 +34,7 @@ fn kind(v: &Value) -> String {
         Value::Null => "null".into(),
         Value::Bool(b) => format!("the boolean {b}"),
         Value::Number(n) => format!("the number {}", number_text(*n)),
-        Value::String(s) => format!("the string {s:?}"),
+        Value::String(s) => format!("the string \"{s}\""),
         Value::Array(a) => format!("an array of {}", a.len()),
         Value::Object(_) => "an object".into(),
     }

@@ -200,7 +200,7 @@ pub fn preset(name: &str) -> Result<Robot> {
         Error::new(
             "name",
             format!(
-                "unknown preset {name:?} (presets: {})",
+                "unknown preset \"{name}\" (presets: {})",
                 crate::error::join(&preset_names(), ", ")
             ),
         )

@@ -61,7 +61,7 @@ impl IkMethod {
             "ccd" => Ok(IkMethod::Ccd),
             other => Err(Error::new(
                 "options.method",
-                format!("unknown method {other:?} (methods: \"lm\" Levenberg-Marquardt, \"nr\" Newton-Raphson, \"jt\" Jacobian transpose, \"ccd\" cyclic coordinate descent)"),
+                format!("unknown method \"{other}\" (methods: \"lm\" Levenberg-Marquardt, \"nr\" Newton-Raphson, \"jt\" Jacobian transpose, \"ccd\" cyclic coordinate descent)"),
             )),
         }
     }

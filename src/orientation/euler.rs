@@ -36,7 +36,7 @@ impl EulerSequence {
     /// ```
     pub fn parse(seq: &str) -> Result<Self> {
         let err = |m: &str| {
-            Error::new("seq", format!("{m} (got {seq:?}; want three letters from x/y/z, no letter twice in a row, UPPER = intrinsic, lower = extrinsic, e.g. \"ZYX\" or \"xyz\")"))
+            Error::new("seq", format!("{m} (got \"{seq}\"; want three letters from x/y/z, no letter twice in a row, UPPER = intrinsic, lower = extrinsic, e.g. \"ZYX\" or \"xyz\")"))
         };
         let chars: Vec<char> = seq.chars().collect();
         if chars.len() != 3 {
@@ -55,7 +55,7 @@ impl EulerSequence {
                 'x' => 0,
                 'y' => 1,
                 'z' => 2,
-                other => return Err(err(&format!("unknown axis letter {other:?}"))),
+                other => return Err(err(&format!("unknown axis letter '{other}'"))),
             };
         }
         if axes[0] == axes[1] || axes[1] == axes[2] {
@@ -186,7 +186,7 @@ impl RpyOrder {
             "zyx" | "vehicle" => Ok(RpyOrder::Zyx),
             "xyz" | "arm" => Ok(RpyOrder::Xyz),
             "yxz" | "camera" => Ok(RpyOrder::Yxz),
-            _ => Err(Error::new("order", format!("unknown roll-pitch-yaw order {order:?} (want \"zyx\" (vehicle), \"xyz\" (arm) or \"yxz\" (camera))"))),
+            _ => Err(Error::new("order", format!("unknown roll-pitch-yaw order \"{order}\" (want \"zyx\" (vehicle), \"xyz\" (arm) or \"yxz\" (camera))"))),
         }
     }
 
