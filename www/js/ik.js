@@ -127,6 +127,60 @@ export function createIkPanel(els, app) {
     why.querySelector('p').textContent = detail;
   }
 
+  /**
+   * The self-motion of a 7-joint arm at the tool pose T: a slider for joint 7 (the free joint of
+   * robot.ikineAll(T, { free })); moving it, or Sweep, puts the arm on the solution with that q7
+   * nearest the current q, so the tool stays where it is while the elbow swings.
+   */
+  function selfMotion(T) {
+    const box = document.createElement('div');
+    box.className = 'self-motion';
+    const link = app.desc.links[6] ?? {};
+    const [lo, hi] = link.qlim ?? [-Math.PI, Math.PI];
+    const name = app.urdf?.jointNames?.[6] ?? 'q₇';
+    const label = document.createElement('label');
+    label.htmlFor = 'self-motion-q7';
+    label.textContent = `Self-motion: ${name} (the free joint; the tool stays put) `;
+    const slider = document.createElement('input');
+    Object.assign(slider, { type: 'range', id: 'self-motion-q7', min: String(lo), max: String(hi), step: String((hi - lo) / 1000), value: String(app.q[6]) });
+    const sweep = document.createElement('button');
+    sweep.type = 'button';
+    sweep.textContent = 'Sweep';
+    const note = document.createElement('p');
+    note.className = 'muted self-motion-note';
+    note.setAttribute('role', 'status');
+    const show = (v) => (link.joint === 'P' ? `${fmt(v, 3)} m` : fmtAngle(v, app.units, app.units === 'deg' ? 1 : 3));
+    /** Moves the arm to the nearest solution with joint 7 at v; false if there is none. */
+    const follow = (v, editLabel) => {
+      let sols;
+      try { sols = app.robot.ikineAll(T, { free: v, q0: app.q }); } catch (e) { note.textContent = e.message; return false; }
+      if (!sols.length) { note.textContent = `No solution with ${name} = ${show(v)}: the pose is out of reach with that value.`; return false; }
+      app.setQ(wrapToRange(sols[0].q, app.desc.links), { keepTarget: true, edit: { label: editLabel } });
+      note.textContent = `${name} = ${show(v)}: ${sols.length} solution${sols.length === 1 ? '' : 's'}, the nearest shown.`;
+      return true;
+    };
+    slider.addEventListener('input', () => follow(Number(slider.value), `self-motion ${name}`));
+    let playing = 0;
+    sweep.addEventListener('click', () => {
+      if (playing) { cancelAnimationFrame(playing); playing = 0; sweep.textContent = 'Sweep'; return; }
+      // from the current value up to the upper limit, down to the lower, and back, in about 6 s
+      const start = app.q[6], span = hi - lo, t0 = performance.now(), period = 6000;
+      sweep.textContent = 'Stop';
+      const step = (now) => {
+        const u = Math.min(1, (now - t0) / period);
+        const phase = (((start - lo) / span + 2 * u) % 2);
+        const v = lo + span * (phase <= 1 ? phase : 2 - phase);
+        slider.value = String(v);
+        follow(v, `self-motion sweep ${name}`);
+        if (u < 1) playing = requestAnimationFrame(step);
+        else { playing = 0; sweep.textContent = 'Sweep'; }
+      };
+      playing = requestAnimationFrame(step);
+    });
+    box.append(label, slider, sweep, note);
+    return box;
+  }
+
   return {
     /** Labels and solver note for the current robot and units. */
     render() {
@@ -168,14 +222,17 @@ export function createIkPanel(els, app) {
       const breaches = r.status === 'outsideLimits' ? limitBreaches(r.q, app.desc.links, app.units, app.urdf?.jointNames) : [];
       setStatus('fail', `${unreachedSentence(r.status)}${breaches.length ? ` Nearest solution: ${breaches.join('; ')}.` : ''}`, r.reason ?? '');
     },
-    /** Lists closed-form solutions (or says why there are none). */
+    /** Lists closed-form solutions (or says why there are none); for a 7-joint arm, those with its joint 7 as it is, and a slider for joint 7 that moves the arm through its self-motion. */
     branches(T) {
       els.branches.textContent = '';
       if (typeof app.robot.ikineAll !== 'function') return;
+      // a 7-joint arm: every solution with joint 7 at its current value, and the self-motion slider
+      const redundant = app.robot.dof === 7;
       let list;
-      try { list = app.robot.ikineAll(T, app.q); } catch (e) {
+      try { list = redundant ? app.robot.ikineAll(T, { free: app.q[6], q0: app.q }) : app.robot.ikineAll(T, app.q); } catch (e) {
         const p = document.createElement('p'); p.className = 'muted'; p.textContent = `No closed form: ${e.message}`; els.branches.appendChild(p); return;
       }
+      if (redundant) els.branches.appendChild(selfMotion(T));
       const current = Array.from(app.q);
       const h = document.createElement('p');
       h.textContent = list.length ? `Closed-form solutions (${list.length}); choose one:` : 'The closed form finds no solution for this pose.';
