@@ -718,3 +718,542 @@ fn seeded_restarts_are_reproducible_and_the_branch_is_reported() {
     let sols = r.ikine_all(&t, Some(&a.q)).unwrap();
     assert!(same_q(&r, &sols[0].q, &a.q, 1e-7) && sols[0].branch == branch);
 }
+
+// ---------------------------------------------------------------------------------------------
+// Closed forms at and near singular configurations: wrist (q5 -> 0), elbow stretched, shoulder
+// over the base axis. Targets are made by forward kinematics from a generating q; every returned
+// solution is checked by forward kinematics, the generating q must be among them (modulo the
+// self-motion at an exact singularity), the count must be the generic one, and the numerical
+// solver, started from many random seeds, must find nothing the closed form does not list.
+
+/// Which closed-form family an arm belongs to (decides which joints a singular self-motion
+/// leaves fixed).
+#[derive(Clone, Copy, PartialEq, Debug)]
+enum Family {
+    /// Spherical wrist, axes 2 and 3 parallel (Puma 560, IRB 140, KR5): at q5 = 0 the arm
+    /// joints 1-3 stay fixed and q4, q6 turn against each other.
+    Wrist,
+    /// Axes 2, 3, 4 parallel (UR): at q5 = 0 joint 1 stays fixed, the rest move together.
+    Ur,
+}
+
+/// A joint axis in the world at q: a point and a unit direction. Read from the frames of a
+/// standard-DH chain (joint i turns about z of frame i - 1), independently of the solver.
+fn axis_at(r: &Robot, q: &[f64], i: usize) -> (nalgebra::Vector3<f64>, nalgebra::Vector3<f64>) {
+    assert_eq!(r.convention, Convention::Standard);
+    let f = r.fkine_all(q).unwrap()[i];
+    (
+        nalgebra::Vector3::new(f[(0, 3)], f[(1, 3)], f[(2, 3)]),
+        nalgebra::Vector3::new(f[(0, 2)], f[(1, 2)], f[(2, 2)]),
+    )
+}
+
+/// The point of line (p, u) nearest line (r, w) (the lines are not parallel).
+fn nearest_point(
+    (p, u): (nalgebra::Vector3<f64>, nalgebra::Vector3<f64>),
+    (r, w): (nalgebra::Vector3<f64>, nalgebra::Vector3<f64>),
+) -> nalgebra::Vector3<f64> {
+    let d = p - r;
+    let (a, b, c) = (u.dot(&w), u.dot(&d), w.dot(&d));
+    let s = (a * c - b) / (1.0 - a * a);
+    p + u * s
+}
+
+/// The wrist point whose position the arm joints set: the wrist centre (axes 4 and 5 meet) of a
+/// spherical wrist, the point where axes 5 and 6 meet on a UR arm.
+fn wrist_point(r: &Robot, fam: Family, q: &[f64]) -> nalgebra::Vector3<f64> {
+    match fam {
+        Family::Wrist => nearest_point(axis_at(r, q, 3), axis_at(r, q, 4)),
+        Family::Ur => nearest_point(axis_at(r, q, 4), axis_at(r, q, 5)),
+    }
+}
+
+/// A root of `f` in [lo, hi] by bisection (f changes sign there), to full precision.
+fn bisect(mut lo: f64, mut hi: f64, f: impl Fn(f64) -> f64) -> f64 {
+    let flo = f(lo).signum();
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if mid <= lo || mid >= hi {
+            break;
+        }
+        if f(mid).signum() == flo {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    0.5 * (lo + hi)
+}
+
+/// Roots of `f` over [-pi, pi], by a sign scan and bisection.
+fn roots(f: impl Fn(f64) -> f64) -> Vec<f64> {
+    let n = 96;
+    let x = |k: usize| -PI + TAU * k as f64 / n as f64;
+    (0..n)
+        .filter(|&k| f(x(k)).signum() != f(x(k + 1)).signum())
+        .map(|k| bisect(x(k), x(k + 1), &f))
+        .collect()
+}
+
+/// q with joint 3 at the stretched elbow: the wrist point, the elbow (axis 3) and axis 2 in line,
+/// found as the root of the wrist point's velocity under joint 3 along the line from axis 2 (the
+/// in-plane distance from axis 2 is stationary there) with the larger distance.
+fn stretch_elbow(r: &Robot, fam: Family, q: &[f64]) -> Vec<f64> {
+    let at = |q3: f64| {
+        let mut x = q.to_vec();
+        x[2] = q3;
+        x
+    };
+    let g = |q3: f64| {
+        let x = at(q3);
+        let (r2, _) = axis_at(r, &x, 1);
+        let (r3, w3) = axis_at(r, &x, 2);
+        let p = match fam {
+            Family::Wrist => wrist_point(r, fam, &x),
+            Family::Ur => axis_at(r, &x, 3).0,
+        };
+        (p - r2).dot(&w3.cross(&(p - r3)))
+    };
+    let dist = |q3: f64| {
+        let x = at(q3);
+        let (r2, w2) = axis_at(r, &x, 1);
+        let p = match fam {
+            Family::Wrist => wrist_point(r, fam, &x),
+            Family::Ur => axis_at(r, &x, 3).0,
+        };
+        let v = p - r2;
+        (v - w2 * w2.dot(&v)).norm()
+    };
+    let best = roots(g)
+        .into_iter()
+        .max_by(|a, b| dist(*a).total_cmp(&dist(*b)))
+        .expect("the elbow stretches somewhere");
+    at(best)
+}
+
+/// q with joint 2 turned so that the wrist point lies in the plane of joint 1's axis and joint
+/// 2's axis direction (over the base axis when the arm has no offset along axis 2; otherwise
+/// where the two shoulder solutions merge), if some q2 does that.
+fn shoulder_over_base(r: &Robot, fam: Family, q: &[f64]) -> Option<Vec<f64>> {
+    let at = |q2: f64| {
+        let mut x = q.to_vec();
+        x[1] = q2;
+        x
+    };
+    let s = |q2: f64| {
+        let x = at(q2);
+        let (r1, w1) = axis_at(r, &x, 0);
+        let (_, w2) = axis_at(r, &x, 1);
+        (wrist_point(r, fam, &x) - r1).dot(&w1.cross(&w2))
+    };
+    roots(s).first().map(|&q2| at(q2))
+}
+
+/// The distance of the wrist point from joint 1's axis at q.
+fn wrist_from_base_axis(r: &Robot, fam: Family, q: &[f64]) -> f64 {
+    let (r1, w1) = axis_at(r, q, 0);
+    let v = wrist_point(r, fam, q) - r1;
+    (v - w1 * w1.dot(&v)).norm()
+}
+
+/// Difference of two angles modulo 2 pi, in [0, pi].
+fn angle_gap(a: f64, b: f64) -> f64 {
+    let d = a - b;
+    (d - TAU * (d / TAU).round()).abs()
+}
+
+/// True if `b` is the same solution branch as `a` (two solutions of the same pose). Joints that
+/// the pose fixes well (the arm joints: 1-3 with a spherical wrist, 1 on a UR arm, and q5) must
+/// agree within `tol`; the joints that a wrist self-motion moves (q4, q6 with a spherical wrist;
+/// q2, q3, q4, q6 on a UR arm, where axis 6 then lies along axes 2-4) are fixed by the pose only to
+/// about `arm / |sin q5|`, `arm` being how well the pose fixes the arm joints (rounding, or the
+/// square root of it at a double root), so they must agree within `tol + arm / |sin q5|`: exactly
+/// away from the wrist singularity, not at all in it. With the wrist point on joint 1's axis
+/// (`free_q1`) joint 1 turns freely and the wrist follows: only joints 2 and 3 are compared.
+fn same_branch(fam: Family, a: &[f64], b: &[f64], tol: f64, arm: f64, free_q1: bool) -> bool {
+    let split = tol + arm / a[4].sin().abs().max(b[4].sin().abs());
+    let fixed: &[usize] = match (free_q1, fam) {
+        (true, _) => &[1, 2],
+        (false, Family::Wrist) => &[0, 1, 2, 4],
+        (false, Family::Ur) => &[0, 4],
+    };
+    (0..6).all(|j| {
+        let gap = angle_gap(a[j], b[j]);
+        if fixed.contains(&j) {
+            gap < tol
+        } else {
+            free_q1 || gap < split
+        }
+    })
+}
+
+/// UR10 as roboticstoolbox-python 1.5 models it (models.DH.UR10), standard DH.
+fn ur10() -> Robot {
+    let h = PI / 2.0;
+    let links = vec![
+        Link::revolute(0.0, h, 0.1273, 0.0),
+        Link::revolute(-0.612, 0.0, 0.0, 0.0),
+        Link::revolute(-0.5723, 0.0, 0.0, 0.0),
+        Link::revolute(0.0, h, 0.163941, 0.0),
+        Link::revolute(0.0, -h, 0.1157, 0.0),
+        Link::revolute(0.0, 0.0, 0.0922, 0.0),
+    ];
+    Robot::new(
+        "UR10",
+        Convention::Standard,
+        links,
+        Matrix4::identity(),
+        Matrix4::identity(),
+    )
+    .unwrap()
+}
+
+/// A random arm of a family, standard DH, singular at q5 = 0 by construction (alpha_4 and
+/// alpha_5 are each +-pi/2, so at q5 = 0 axis 6 is in line with axis 4), with random offsets,
+/// joint offsets (theta, except joint 5's) and a random tool.
+fn random_arm(rng: &mut Rng, fam: Family, k: usize) -> Robot {
+    use armature::transform::{rot_x4, rot_y4, rot_z4, trans};
+    let h = PI / 2.0;
+    let mut u = |lo: f64, hi: f64| lo + (hi - lo) * rng.f();
+    let sign = |x: f64| if x < 0.5 { -1.0 } else { 1.0 };
+    let links = match fam {
+        Family::Wrist => vec![
+            Link::revolute(u(0.0, 0.15), sign(u(0.0, 1.0)) * h, u(0.2, 0.7), u(-PI, PI)),
+            Link::revolute(u(0.25, 0.6), 0.0, u(-0.2, 0.2), u(-PI, PI)),
+            Link::revolute(
+                u(-0.1, 0.1),
+                sign(u(0.0, 1.0)) * h,
+                u(-0.2, 0.2),
+                u(-PI, PI),
+            ),
+            Link::revolute(0.0, sign(u(0.0, 1.0)) * h, u(0.25, 0.6), u(-PI, PI)),
+            Link::revolute(0.0, sign(u(0.0, 1.0)) * h, 0.0, 0.0),
+            Link::revolute(0.0, 0.0, u(0.0, 0.15), u(-PI, PI)),
+        ],
+        Family::Ur => {
+            let s4 = sign(u(0.0, 1.0));
+            vec![
+                Link::revolute(0.0, sign(u(0.0, 1.0)) * h, u(0.08, 0.2), u(-PI, PI)),
+                Link::revolute(-u(0.3, 0.7), 0.0, u(-0.1, 0.1), u(-PI, PI)),
+                Link::revolute(-u(0.3, 0.6), 0.0, u(-0.1, 0.1), u(-PI, PI)),
+                Link::revolute(0.0, s4 * h, u(0.08, 0.2), u(-PI, PI)),
+                Link::revolute(0.0, -s4 * h, u(0.08, 0.15), 0.0),
+                Link::revolute(0.0, 0.0, u(0.05, 0.15), u(-PI, PI)),
+            ]
+        }
+    };
+    let tool = trans(u(-0.05, 0.05), u(-0.05, 0.05), u(0.0, 0.1))
+        * rot_z4(u(-PI, PI))
+        * rot_y4(u(-1.0, 1.0))
+        * rot_x4(u(-1.0, 1.0));
+    Robot::new(
+        &format!("random {fam:?} arm {k}"),
+        Convention::Standard,
+        links,
+        Matrix4::identity(),
+        tool,
+    )
+    .unwrap()
+}
+
+/// A generating configuration and what is special about it.
+struct SingularTarget {
+    q: Vec<f64>,
+    kind: String,
+    /// q5 was set to this (the wrist singularity at 0, or near it) on an arm away from its
+    /// elbow and shoulder singularities: then the count must be the generic one.
+    q5: Option<f64>,
+    /// How well the pose fixes the arm joints (see [`same_branch`]): 1e-13 rad in general, 1e-6
+    /// at an elbow or shoulder double root (a few times the square root of the rounding).
+    arm: f64,
+}
+
+/// Targets at and near the wrist, elbow and shoulder singularities of an arm, from `count`
+/// random configurations (every joint in [-pi, pi]).
+fn singular_targets(r: &Robot, fam: Family, rng: &mut Rng, count: usize) -> Vec<SingularTarget> {
+    let wrist_values = [0.0, 1e-9, -1e-9, 1e-8, -1e-8, 1e-7, -1e-7, 1e-6, -1e-6];
+    let mut out = Vec::new();
+    let with_q5 = |q: &[f64], v: f64| {
+        let mut x = q.to_vec();
+        x[4] = v;
+        x
+    };
+    for _ in 0..count {
+        let q: Vec<f64> = (0..6).map(|_| -PI + TAU * rng.f()).collect();
+        for &v in &wrist_values {
+            out.push(SingularTarget {
+                q: with_q5(&q, v),
+                kind: format!("q5 = {v:e}"),
+                q5: Some(v),
+                arm: 1e-13,
+            });
+        }
+        let e = stretch_elbow(r, fam, &q);
+        for d in [0.0, 1e-8, -1e-8, 1e-6] {
+            let mut x = e.clone();
+            x[2] += d;
+            out.push(SingularTarget {
+                q: x,
+                kind: format!("elbow stretched {d:e}"),
+                q5: None,
+                arm: 1e-6,
+            });
+        }
+        for v in [0.0, 1e-8] {
+            out.push(SingularTarget {
+                q: with_q5(&e, v),
+                kind: format!("elbow stretched, q5 = {v:e}"),
+                q5: None,
+                arm: 1e-6,
+            });
+        }
+        if let Some(s) = shoulder_over_base(r, fam, &q) {
+            for d in [0.0, 1e-8] {
+                let mut x = s.clone();
+                x[1] += d;
+                out.push(SingularTarget {
+                    q: x,
+                    kind: format!("shoulder {d:e}"),
+                    q5: None,
+                    arm: 1e-6,
+                });
+            }
+            for v in [0.0, 1e-8] {
+                out.push(SingularTarget {
+                    q: with_q5(&s, v),
+                    kind: format!("shoulder, q5 = {v:e}"),
+                    q5: None,
+                    arm: 1e-6,
+                });
+            }
+        }
+    }
+    out
+}
+
+/// Tallies of the singular-target check, per arm.
+#[derive(Default, Debug)]
+struct Tally {
+    targets: usize,
+    bad_pose: usize,
+    generating_missing: usize,
+    count_short: usize,
+    /// At q5 = 0 with the generating q as the reference, the generating q (split included) is
+    /// not among the solutions.
+    split_not_reference: usize,
+    empty: usize,
+    /// Targets with no solution when no reference q is given.
+    empty_without_reference: usize,
+    numeric_unlisted: usize,
+    numeric_solved: usize,
+    /// Numerical answers where the Jacobian is too near singular for them to fix a branch.
+    numeric_undecided: usize,
+}
+
+fn check_singular_targets(
+    r: &Robot,
+    fam: Family,
+    rng: &mut Rng,
+    count: usize,
+    by_kind: &mut std::collections::BTreeMap<String, Tally>,
+) -> Tally {
+    let mut t = Tally::default();
+    let variants = [r.clone(), r.converted(Convention::Modified)];
+    for st in singular_targets(r, fam, rng, count) {
+        let target = r.fkine(&st.q).unwrap();
+        let free_q1 = st.kind.starts_with("shoulder")
+            && !st.kind.starts_with("shoulder 1")
+            && wrist_from_base_axis(r, fam, &st.q) < 1e-9;
+        for (vi, rv) in variants.iter().enumerate() {
+            let before = (t.generating_missing, t.count_short, t.empty, t.bad_pose);
+            t.targets += 1;
+            let sols = rv.ikine_all(&target, Some(&st.q)).unwrap();
+            if sols.is_empty() {
+                t.empty += 1;
+            }
+            for s in &sols {
+                let e = pose_diff(&r.fkine(&s.q).unwrap(), &target);
+                if e.is_nan() || e >= 1e-9 {
+                    t.bad_pose += 1;
+                    eprintln!(
+                        "{} [{}] {}: returned {:?} misses by {e:e}",
+                        r.name, vi, st.kind, s.q
+                    );
+                }
+            }
+            if !sols
+                .iter()
+                .any(|s| same_branch(fam, &s.q, &st.q, 1e-6, st.arm, free_q1))
+            {
+                t.generating_missing += 1;
+                if t.generating_missing <= 5 {
+                    eprintln!(
+                        "{} [{}] {}: generating {:?} not among {:?}",
+                        r.name,
+                        vi,
+                        st.kind,
+                        st.q,
+                        sols.iter().map(|s| &s.q).collect::<Vec<_>>()
+                    );
+                }
+            }
+            // exactly singular: the member of the self-motion picked by the reference (here the
+            // generating q) is listed, so it is the generating q itself, in every joint
+            if st.q5 == Some(0.0)
+                && !sols
+                    .iter()
+                    .any(|s| (0..6).all(|j| angle_gap(s.q[j], st.q[j]) < 1e-6))
+            {
+                t.split_not_reference += 1;
+                eprintln!(
+                    "{} [{}] {}: generating {:?} not among {:?}",
+                    r.name,
+                    vi,
+                    st.kind,
+                    st.q,
+                    sols.iter().map(|s| &s.q).collect::<Vec<_>>()
+                );
+            }
+            // the generic count: the same arm with q5 moved to a regular 1e-3 (the same wrist
+            // point for a spherical wrist, so the same arm solutions with two wrists each)
+            if let Some(v) = st.q5.filter(|v| *v != 0.0) {
+                let mut g = st.q.clone();
+                g[4] = 1e-3_f64.copysign(v);
+                let generic = rv.ikine_all(&r.fkine(&g).unwrap(), Some(&g)).unwrap().len();
+                if sols.len() < generic {
+                    t.count_short += 1;
+                    if t.count_short <= 5 {
+                        eprintln!(
+                            "{} [{}] {}: {} solutions, {generic} at q5 = +-1e-3",
+                            r.name,
+                            vi,
+                            st.kind,
+                            sols.len()
+                        );
+                    }
+                }
+            }
+            let k = by_kind.entry(st.kind.clone()).or_default();
+            k.targets += 1;
+            k.generating_missing += (t.generating_missing > before.0) as usize;
+            k.count_short += (t.count_short > before.1) as usize;
+            k.empty += (t.empty > before.2) as usize;
+            k.bad_pose += (t.bad_pose > before.3) as usize;
+            // without a reference q (the middle of the joint ranges picks the members of a
+            // self-motion) the target must still get valid solutions
+            let plain = rv.ikine_all(&target, None).unwrap();
+            if plain.is_empty() {
+                t.empty_without_reference += 1;
+                k.empty_without_reference += 1;
+            }
+            for s in &plain {
+                let e = pose_diff(&r.fkine(&s.q).unwrap(), &target);
+                if e.is_nan() || e >= 1e-9 {
+                    t.bad_pose += 1;
+                }
+            }
+            if vi > 0 {
+                continue;
+            }
+            // the numerical solver from random seeds: whatever it reaches must be listed
+            for _ in 0..16 {
+                let q0: Vec<f64> = (0..6).map(|_| -PI + TAU * rng.f()).collect();
+                let rep = rv
+                    .ikine(
+                        &target,
+                        &IkOptions {
+                            q0: Some(q0),
+                            max_restarts: 0,
+                            ..Default::default()
+                        },
+                    )
+                    .unwrap();
+                if !rep.success {
+                    continue;
+                }
+                t.numeric_solved += 1;
+                assert!(pose_diff(&r.fkine(&rep.q).unwrap(), &target) < 1e-9);
+                // its answer is within its tolerance (1e-10) of the pose, so it pins the joints
+                // only to about 1e-10 / sigma_min of the Jacobian there, and less than that near
+                // two singularities at once (the residual is then of higher order): within about
+                // 1e-4 of a singular configuration that says nothing (a self-motion), elsewhere
+                // the branch it found must be listed
+                let sigma = rv
+                    .jacob0(&rep.q)
+                    .unwrap()
+                    .singular_values()
+                    .iter()
+                    .copied()
+                    .fold(f64::INFINITY, f64::min);
+                if !sols.is_empty() && sigma < 1e-4 {
+                    t.numeric_undecided += 1;
+                    continue;
+                }
+                let tol = 1e-6 + 1e-9 / sigma;
+                if !sols
+                    .iter()
+                    .any(|s| (0..6).all(|j| angle_gap(s.q[j], rep.q[j]) < tol))
+                {
+                    t.numeric_unlisted += 1;
+                    if t.numeric_unlisted <= 5 {
+                        eprintln!(
+                            "{} {}: numerical {:?} (residual {:?}, sigma_min {sigma:e}, generating {:?}) not among {:?}",
+                            r.name,
+                            st.kind,
+                            rep.q,
+                            rep.residual,
+                            st.q,
+                            sols.iter().map(|s| &s.q).collect::<Vec<_>>()
+                        );
+                    }
+                }
+            }
+        }
+    }
+    t
+}
+
+#[test]
+fn closed_forms_lose_no_branch_at_or_near_wrist_elbow_and_shoulder_singularities() {
+    let mut rng = Rng(0x5106_0a11_2026_0001);
+    let mut arms: Vec<(Robot, Family)> = vec![
+        (preset("puma560").unwrap(), Family::Wrist),
+        (preset("irb140").unwrap(), Family::Wrist),
+        (kr5(), Family::Wrist),
+        (preset("ur5").unwrap(), Family::Ur),
+        (ur10(), Family::Ur),
+    ];
+    for k in 0..3 {
+        arms.push((random_arm(&mut rng, Family::Wrist, k), Family::Wrist));
+        arms.push((random_arm(&mut rng, Family::Ur, k), Family::Ur));
+    }
+    let mut failures = Vec::new();
+    let mut by_kind = std::collections::BTreeMap::new();
+    for (r, fam) in &arms {
+        let t = check_singular_targets(r, *fam, &mut rng, 12, &mut by_kind);
+        eprintln!("{}: {t:?}", r.name);
+        if t.bad_pose
+            + t.generating_missing
+            + t.count_short
+            + t.split_not_reference
+            + t.empty
+            + t.empty_without_reference
+            + t.numeric_unlisted
+            > 0
+        {
+            failures.push(format!("{}: {t:?}", r.name));
+        }
+        assert!(t.numeric_solved > t.targets / 4, "{}: {t:?}", r.name);
+    }
+    for (kind, t) in &by_kind {
+        eprintln!(
+            "{kind:>28}: {} targets, generating q missing {:.1}%, fewer than generic {:.1}%, none {:.1}% (without a reference q {:.1}%)",
+            t.targets,
+            100.0 * t.generating_missing as f64 / t.targets as f64,
+            100.0 * t.count_short as f64 / t.targets as f64,
+            100.0 * t.empty as f64 / t.targets as f64,
+            100.0 * t.empty_without_reference as f64 / t.targets as f64
+        );
+    }
+    assert!(failures.is_empty(), "{failures:#?}");
+}

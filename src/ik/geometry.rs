@@ -153,6 +153,10 @@ pub(crate) fn sp1_cs(k: &Vector3<f64>, p: &Vector3<f64>, q: &Vector3<f64>) -> An
     }
 }
 
+/// How far past 1 `|C| / sqrt(A^2 + B^2)` may be in [`cos_sin_eq`] and still give the double
+/// root (about the square root of the rounding error: a double root is that sensitive).
+const KAPPA_MARGIN: f64 = 1e-7;
+
 /// An angle with its cosine and sine: `(angle, cos, sin)`.
 pub(crate) type Angle = (f64, f64, f64);
 
@@ -200,21 +204,30 @@ impl Two {
 
 /// Solves `A cos(theta) + B sin(theta) = C`: two roots `atan2(B, A) +- acos(C / sqrt(A^2 + B^2))`,
 /// none if `|C| > sqrt(A^2 + B^2)` beyond a rounding margin (then the target is out of reach).
-/// When `A = B = 0` every angle solves it if `C = 0`: 0 is returned (a singular configuration).
-pub(crate) fn cos_sin_eq(a: f64, b: f64, c: f64) -> Two {
+/// When `A = B = 0` every angle solves it if `C = 0` (a singular configuration, where the joint
+/// is part of a self-motion): then `free` and `free + pi` are returned, the limits of the two
+/// roots nearby when `C = 0` (they are `atan2(B, A) +- pi/2`), so a caller passing its reference
+/// angle gets the member of the self-motion nearest it.
+pub(crate) fn cos_sin_eq(a: f64, b: f64, c: f64, free: f64) -> Two {
     let r = a.hypot(b);
-    if r < 1e-14 {
-        return if c.abs() < 1e-12 {
-            Two {
-                n: 1,
-                ..Two::default()
-            }
-        } else {
-            Two::default()
+    // below 1e-12 the angle atan2(B, A) is rounding noise (and any angle misses the equation by
+    // at most about r): a self-motion
+    if r < 1e-12 {
+        if c.abs() >= 1e-12 {
+            return Two::default();
+        }
+        let (s, c) = free.sin_cos();
+        return Two {
+            v: [free, free + std::f64::consts::PI],
+            cs: [(c, s), (-c, -s)],
+            n: 2,
         };
     }
+    // a root a little past tangency is kept as the double root: near a second singularity the
+    // coefficients carry the first one's rounding (the caller's forward-kinematics check and
+    // polish then decide whether it reaches the target)
     let kappa = c / r;
-    if kappa.abs() > 1.0 + 1e-12 {
+    if kappa.abs() > 1.0 + KAPPA_MARGIN {
         return Two::default();
     }
     let kappa = kappa.clamp(-1.0, 1.0);
@@ -240,7 +253,7 @@ pub(crate) fn sp3_planar(k: &Vector3<f64>, p: &Vector3<f64>, q: &Vector3<f64>, d
     // |R pp - qp|^2 = a^2 + b^2 - 2 a b cos(theta - theta0), theta0 the angle from pp to qp
     let (theta0, c0, s0) = sp1_cs(k, &pp, &qp);
     let kappa = (a * a + b * b - delta * delta) / (2.0 * a * b);
-    cos_sin_eq(1.0, 0.0, kappa).shifted(theta0, c0, s0)
+    cos_sin_eq(1.0, 0.0, kappa, 0.0).shifted(theta0, c0, s0)
 }
 
 /// Subproblem 3 in space: angles with `|R(k, theta) p - q| = delta`.
@@ -253,51 +266,17 @@ pub(crate) fn sp3(k: &Vector3<f64>, p: &Vector3<f64>, q: &Vector3<f64>, delta: f
     sp3_planar(k, p, q, d2.max(0.0).sqrt())
 }
 
-/// Subproblem 4: angles with `h . R(k, theta) p = d`.
-pub(crate) fn sp4(h: &Vector3<f64>, k: &Vector3<f64>, p: &Vector3<f64>, d: f64) -> Two {
+/// Subproblem 4: angles with `h . R(k, theta) p = d`. When every angle solves it (`p` along `k`,
+/// or `h` along `k`, and `d` met), `free` and `free + pi` (see [`cos_sin_eq`]).
+///
+/// Numerically stable near that degenerate case: the coefficients are dot products with the
+/// part of `p` perpendicular to `k`, accurate in absolute terms however small it is, so the
+/// roots stay accurate to the pose wherever they are defined (no `acos` of a difference near 1).
+pub(crate) fn sp4(h: &Vector3<f64>, k: &Vector3<f64>, p: &Vector3<f64>, d: f64, free: f64) -> Two {
     let kp = k.dot(p);
     let a = h.dot(&(p - k * kp));
     let b = h.dot(&k.cross(p));
-    cos_sin_eq(a, b, d - kp * h.dot(k))
-}
-
-/// Subproblem 2: pairs `(theta1, theta2)` with `R(k1, theta1) R(k2, theta2) p = q`, for
-/// non-parallel unit axes through a common point and vectors relative to it. Up to two pairs,
-/// each angle as `(angle, cos, sin)`.
-pub(crate) fn sp2_cs(
-    k1: &Vector3<f64>,
-    k2: &Vector3<f64>,
-    p: &Vector3<f64>,
-    q: &Vector3<f64>,
-) -> ([(Angle, Angle); 2], usize) {
-    // z = R(k2, theta2) p = R(k1, -theta1) q satisfies k2.z = k2.p and k1.z = k1.q
-    let k12 = k1.dot(k2);
-    let den = 1.0 - k12 * k12;
-    let mut out = [((0.0, 1.0, 0.0), (0.0, 1.0, 0.0)); 2];
-    if den < 1e-14 {
-        return (out, 0);
-    }
-    let (a1, a2) = (k1.dot(q), k2.dot(p));
-    let alpha = (a1 - k12 * a2) / den;
-    let beta = (a2 - k12 * a1) / den;
-    let c = k1.cross(k2);
-    let g2 = (p.norm_squared() - alpha * alpha - beta * beta - 2.0 * alpha * beta * k12)
-        / c.norm_squared();
-    let scale = p.norm_squared().max(q.norm_squared()).max(1e-300);
-    if g2 < -1e-10 * scale {
-        return (out, 0);
-    }
-    let gamma = g2.max(0.0).sqrt();
-    let signs: &[f64] = if gamma * gamma < 1e-20 * scale {
-        &[1.0]
-    } else {
-        &[1.0, -1.0]
-    };
-    for (i, s) in signs.iter().enumerate() {
-        let z = k1 * alpha + k2 * beta + c * (s * gamma);
-        out[i] = (sp1_cs(k1, &z, q), sp1_cs(k2, p, &z));
-    }
-    (out, signs.len())
+    cos_sin_eq(a, b, d - kp * h.dot(k), free)
 }
 
 /// `theta` wrapped to `(-pi, pi]` (for the tests' comparisons).
@@ -328,33 +307,6 @@ mod tests {
     }
 
     #[test]
-    fn subproblem_2_finds_the_generating_pair_among_two() {
-        let (k1, k2) = (v(0.0, 0.0, 1.0), v(1.0, 0.5, 0.2).normalize());
-        let p = v(0.4, -0.3, 0.9);
-        let q = rot(&k1, -0.7) * rot(&k2, 1.9) * p;
-        let (cs, n) = sp2_cs(&k1, &k2, &p, &q);
-        assert_eq!(n, 2);
-        let sols: Vec<(f64, f64)> = cs[..n]
-            .iter()
-            .map(|&((t1, c1, s1), (t2, c2, s2))| {
-                assert!(
-                    (t1.cos() - c1).abs() < 1e-14
-                        && (t1.sin() - s1).abs() < 1e-14
-                        && (t2.cos() - c2).abs() < 1e-14
-                        && (t2.sin() - s2).abs() < 1e-14
-                );
-                (t1, t2)
-            })
-            .collect();
-        for &(t1, t2) in &sols {
-            assert!((rot(&k1, t1) * rot(&k2, t2) * p - q).norm() < 1e-12);
-        }
-        assert!(sols
-            .iter()
-            .any(|&(t1, t2)| (wrap(t1 + 0.7)).abs() < 1e-12 && (wrap(t2 - 1.9)).abs() < 1e-12));
-    }
-
-    #[test]
     fn subproblems_3_and_4_meet_their_equations() {
         let k = v(0.2, -0.4, 1.0).normalize();
         let (p, q) = (v(1.0, 0.3, -0.2), v(-0.5, 0.8, 0.4));
@@ -368,13 +320,13 @@ mod tests {
         assert!(t.iter().any(|th| wrap(th - 0.9).abs() < 1e-12));
         let h = v(0.0, 1.0, 0.0);
         let d = h.dot(&(rot(&k, -1.2) * p));
-        let t = sp4(&h, &k, &p, d);
+        let t = sp4(&h, &k, &p, d, 0.0);
         assert!(t.iter().any(|th| wrap(th + 1.2).abs() < 1e-12));
         for th in t.iter() {
             assert!((h.dot(&(rot(&k, th) * p)) - d).abs() < 1e-12);
         }
         // out of reach: no roots, no NaN
         assert_eq!(sp3(&k, &p, &q, 100.0).n, 0);
-        assert_eq!(sp4(&h, &k, &p, 100.0).n, 0);
+        assert_eq!(sp4(&h, &k, &p, 100.0, 0.0).n, 0);
     }
 }

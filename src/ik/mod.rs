@@ -395,12 +395,18 @@ impl ClosedForm {
         .label()
     }
 
-    /// Raw candidates (no limit handling, no verification).
-    pub(crate) fn candidates(&self, target: &Matrix4<f64>, out: &mut Vec<Candidate>) {
+    /// Raw candidates (no limit handling, no verification). `reference` (one value per joint)
+    /// picks the members of a self-motion at an exact singularity (see [`geometry::sp4`]).
+    pub(crate) fn candidates(
+        &self,
+        target: &Matrix4<f64>,
+        reference: &[f64],
+        out: &mut Vec<Candidate>,
+    ) {
         match self {
             ClosedForm::Planar(p) => p.solve(target, out),
-            ClosedForm::SphericalWrist(s) => s.solve(target, out),
-            ClosedForm::ParallelAxes(p) => p.solve(target, out),
+            ClosedForm::SphericalWrist(s) => s.solve(target, reference, out),
+            ClosedForm::ParallelAxes(p) => p.solve(target, reference, out),
         }
     }
 
@@ -417,8 +423,8 @@ impl ClosedForm {
     ) -> Vec<IkSolution> {
         let n = robot.dof();
         let mut raw = Vec::with_capacity(8);
-        self.candidates(target, &mut raw);
         let reference = current.map_or_else(|| default_reference(robot), |c| c.to_vec());
+        self.candidates(target, &reference, &mut raw);
         let mask = self.task_mask();
         let (rt, pt) = crate::transform::split(target);
         let mut t = [0.0; 16];

@@ -4,10 +4,17 @@
 //! Rotations about axes parallel to `z2` keep every point's offset along `z2`, so:
 //! 1. the point where axes 5 and 6 meet is fixed by the target; its offset along `z2` (turned by
 //!    joint 1) is that of the chain at home: joint 1 by subproblem 4 (right and left arm);
-//! 2. likewise `z2 . R1^T R z6 = z2 . R5 z6` gives joint 5 (subproblem 4: no flip and flip);
-//! 3. joint 6 by subproblem 1, then the sum `q2 + q3 + q4` (signed by the axis directions);
+//! 2. `R6 R^T R1 z2 = R5^T z2` (rotations about `z2` leave it alone), so
+//!    `z5 . R6 (R^T R1 z2) = z5 . z2` gives joint 6 (subproblem 4: no flip and flip), and
+//!    `R5 (R6 R^T R1 z2) = z2` joint 5 (subproblem 1): no `acos` of a number near 1, so near
+//!    the wrist singularity (q5 -> 0, axis 6 along axes 2-4) both wrists are still found;
+//! 3. the sum `q2 + q3 + q4` (signed by the axis directions) by subproblem 1;
 //! 4. axis 4's point is then known, and joints 2 and 3 are a planar 2R problem (subproblem 3, the
 //!    lecture's kappa: elbow up and down); joint 4 is what remains of the sum.
+//!
+//! Exactly at the wrist singularity q6 and the sum trade freely (the arm joints move with them):
+//! the members with q6 at the reference q's value and at it + pi are returned, or, when the arm
+//! cannot reach those, the members where the elbow just reaches.
 //!
 //! Branch labels as for the spherical wrist ([`super::spherical_wrist`]): `right arm` / `left arm`
 //! by where the axis-5/6 point lies relative to joint 1's axis; `elbow up` / `elbow down` by axis
@@ -118,7 +125,10 @@ impl ParallelAxes {
         ]
     }
 
-    pub(crate) fn solve(&self, target: &Matrix4<f64>, out: &mut Vec<Candidate>) {
+    /// Candidates for `target`; at an exact wrist singularity (q5 = 0 or pi: axis 6 parallel to
+    /// axes 2, 3, 4, joint 6 free) the members of the self-motion with q6 nearest `reference`'s
+    /// (see [`sp4`]).
+    pub(crate) fn solve(&self, target: &Matrix4<f64>, reference: &[f64], out: &mut Vec<Candidate>) {
         let ax = &self.ax;
         let g = target * self.home_inv;
         let rg: Matrix3<f64> = g.fixed_view::<3, 3>(0, 0).into_owned();
@@ -129,34 +139,75 @@ impl ParallelAxes {
         let (r1, r2, r3, r4) = (ax[0].point, ax[1].point, ax[2].point, ax[3].point);
         let (s3, s4) = (w3.dot(&w2), w4.dot(&w2));
         let v2 = any_perpendicular(&w2);
-        for th in sp4(&w2, &w1, &(p5 - r1), w2.dot(&(self.c56 - r1))).iter() {
+        for th in sp4(
+            &w2,
+            &w1,
+            &(p5 - r1),
+            w2.dot(&(self.c56 - r1)),
+            -reference[0],
+        )
+        .iter()
+        {
             let q1 = -th;
             let (s1, c1) = q1.sin_cos();
             let side = side_label(&ax[0], &self.forward, c1, s1, &p5);
             let r1m = rot(&w1, q1);
             let a = r1m.transpose() * rg;
-            for q5 in sp4(&w2, &w5, &w6, w2.dot(&(a * w6))).iter() {
+            // R234 R5 R6 = a with R234 about w2, so R6 a^T w2 = R5^T w2 and
+            // w5 . R6 a^T w2 = w5 . w2: joint 6 by subproblem 4, from dot products with the part
+            // of a^T w2 off axis 6, accurate however small it is (near q5 = 0), then joint 5 by
+            // subproblem 1 (R5 y = w2): no acos of a number near 1
+            let atw2 = a.transpose() * w2;
+            // axis 4's point with joint 1 undone, for a given q2 + q3 + q4 (phi)
+            let p5u = r1 + r1m.transpose() * (p5 - r1);
+            let e = self.c56 - r4;
+            for q6 in sp4(&w5, &w6, &atw2, w5.dot(&w2), reference[5]).iter() {
+                let r6 = rot(&w6, q6);
+                let q5 = sp1(&w5, &(r6 * atw2), &w2);
                 let r5 = rot(&w5, q5);
-                let q6 = sp1(&w6, &(a.transpose() * w2), &(r5.transpose() * w2));
-                let r234 = a * rot(&w6, q6).transpose() * r5.transpose();
+                let r234 = a * r6.transpose() * r5.transpose();
                 let phi = sp1(&w2, &v2, &(r234 * v2));
                 let flip = self.flip.0 + self.flip.1 * q5.cos() + self.flip.2 * q5.sin() < 0.0;
-                let p4 = p5 - r1m * r234 * (self.c56 - r4);
-                let pp = r1 + rot(&w1, -q1) * (p4 - r1);
-                let delta = perp(&(pp - r2), &w2).norm();
-                for q3 in sp3_planar(&w3, &(r4 - r3), &(r2 - r3), delta).iter() {
-                    let y = r3 + rot(&w3, q3) * (r4 - r3);
-                    let q2 = sp1(&w2, &(y - r2), &(pp - r2));
-                    let q4 = s4 * (phi - q2 - s3 * q3);
-                    let elbow = r2 + rot(&w2, q2) * (r3 - r2);
-                    out.push(Candidate {
-                        q: [q1, q2, q3, q4, q5, q6],
-                        branch: [
-                            side,
-                            elbow_label(&w1, &w2, &r2, &elbow, &pp),
-                            if flip { "flip" } else { "no flip" },
-                        ],
-                    });
+                // the sum phi and q6 to try: this one, and where the wrist is exactly singular
+                // and the arm cannot reach it, the members of the self-motion where it just can
+                let mut tries = [(phi, q6); 3];
+                let (mut k, mut m) = (0, 1);
+                while k < m {
+                    let (phi, q6) = tries[k];
+                    k += 1;
+                    let pp = p5u - rot(&w2, phi) * e;
+                    let delta = perp(&(pp - r2), &w2).norm();
+                    let roots = sp3_planar(&w3, &(r4 - r3), &(r2 - r3), delta);
+                    for q3 in roots.iter() {
+                        let y = r3 + rot(&w3, q3) * (r4 - r3);
+                        let q2 = sp1(&w2, &(y - r2), &(pp - r2));
+                        let q4 = s4 * (phi - q2 - s3 * q3);
+                        let elbow = r2 + rot(&w2, q2) * (r3 - r2);
+                        out.push(Candidate {
+                            q: [q1, q2, q3, q4, q5, q6],
+                            branch: [
+                                side,
+                                elbow_label(&w1, &w2, &r2, &elbow, &pp),
+                                if flip { "flip" } else { "no flip" },
+                            ],
+                        });
+                    }
+                    if k == 1 && roots.n == 0 && atw2.cross(&w6).norm() < 1e-12 {
+                        // exactly singular (axis 6 along axes 2-4): phi + s q6 is fixed and the
+                        // member nearest the reference is out of the arm's reach; take those
+                        // where the elbow just reaches (stretched or folded)
+                        let s = w2.dot(&(a * w6)).signum();
+                        let (l2, l3) = (perp(&(r3 - r2), &w2).norm(), perp(&(r4 - r3), &w2).norm());
+                        let edge = if delta > l2 + l3 {
+                            l2 + l3
+                        } else {
+                            (l2 - l3).abs()
+                        };
+                        for phi_b in sp3_planar(&w2, &e, &(p5u - r2), edge).iter() {
+                            tries[m] = (phi_b, q6 + s * (phi - phi_b));
+                            m += 1;
+                        }
+                    }
                 }
             }
         }

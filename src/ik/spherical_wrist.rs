@@ -7,10 +7,17 @@
 //!   along axis 2 (Paden-Kahan subproblem 4, two roots: right and left arm), then a planar 2R
 //!   problem for joints 2 and 3 (subproblem 3, the lecture's kappa: elbow up and down);
 //! - axes 1 and 2 intersecting (Stanford arm, prismatic or revolute third joint): joint 3 from the
-//!   wrist centre's distance to that point, then joints 1 and 2 by subproblem 2.
+//!   wrist centre's distance to that point, then joint 2 by subproblem 4 and joint 1 by
+//!   subproblem 1.
 //!
-//! The wrist: joints 4 and 5 turn axis 6 onto its target direction (subproblem 2, two roots:
-//! flip and no flip), joint 6 the remaining angle (subproblem 1). Up to 8 solutions.
+//! The wrist: joints 4 and 5 turn axis 6 onto its target direction: joint 4 by subproblem 4 (two
+//! roots: flip and no flip), joint 5 then by subproblem 1, joint 6 the remaining angle
+//! (subproblem 1). Up to 8 solutions. Only `atan2`s of dot products: near the wrist singularity
+//! (axis 6 in line with axis 4, q5 -> 0) joint 4 comes from the small part of axis 6's target
+//! off axis 4, which is accurate however small, so both wrists of every arm branch are found
+//! there; exactly at it (q4 and q6 turn against each other) the pair with q4 at the reference q's
+//! value and the one with q4 + pi are returned. Likewise joint 1 with the wrist centre on its
+//! axis (the shoulder singularity of an arm without offset along axis 2).
 //!
 //! Branch labels (geometric, so they mean the same on every arm):
 //! - `right arm` when the wrist centre lies ahead of joint 1's axis (on the side it is at q = 0,
@@ -23,7 +30,7 @@
 
 use super::geometry::{
     any_perpendicular, intersection, line_distance, move_point, parallel, perp, rotv, sp1, sp1_cs,
-    sp2_cs, sp3, sp3_planar, sp4, Home, HomeAxis, GEOMETRY_TOLERANCE,
+    sp3, sp3_planar, sp4, Home, HomeAxis, GEOMETRY_TOLERANCE,
 };
 use super::Candidate;
 use crate::error::{Error, Result};
@@ -175,7 +182,9 @@ impl SphericalWrist {
         })
     }
 
-    pub(crate) fn solve(&self, target: &Matrix4<f64>, out: &mut Vec<Candidate>) {
+    /// Candidates for `target`; at an exact shoulder or wrist singularity (joint 1 or joint 4
+    /// free) the members of the self-motion nearest `reference` (see [`sp4`]).
+    pub(crate) fn solve(&self, target: &Matrix4<f64>, reference: &[f64], out: &mut Vec<Candidate>) {
         let ax = &self.ax;
         let g = target * self.home_inv;
         let rg: Matrix3<f64> = g.fixed_view::<3, 3>(0, 0).into_owned();
@@ -187,7 +196,14 @@ impl SphericalWrist {
         match self.arm {
             Arm::Parallel23 => {
                 let (r1, r2, r3) = (ax[0].point, ax[1].point, ax[2].point);
-                for (th, c1, s1) in sp4(&w2, &w1, &(pc - r1), w2.dot(&(self.centre - r1))).iter_cs()
+                for (th, c1, s1) in sp4(
+                    &w2,
+                    &w1,
+                    &(pc - r1),
+                    w2.dot(&(self.centre - r1)),
+                    -reference[0],
+                )
+                .iter_cs()
                 {
                     // th = -q1 undoes joint 1
                     let pp = r1 + rotv(&w1, c1, s1, &(pc - r1));
@@ -242,8 +258,11 @@ impl SphericalWrist {
                     } else {
                         r3 + rotv(&w3, c3, s3, &(self.centre - r3))
                     };
-                    let (pairs, np) = sp2_cs(&w1, &w2, &(y - r12), &(pc - r12));
-                    for &((q1, c1, s1), (q2, c2, s2)) in pairs.iter().take(np) {
+                    // R1 R2 (y - r12) = pc - r12: w1 . R2 (y - r12) = w1 . (pc - r12) gives joint 2
+                    // (subproblem 4), then joint 1 by subproblem 1
+                    let (p, q) = (y - r12, pc - r12);
+                    for (q2, c2, s2) in sp4(&w1, &w2, &p, w1.dot(&q), reference[1]).iter_cs() {
+                        let (q1, c1, s1) = sp1_cs(&w1, &rotv(&w2, c2, s2, &p), &q);
                         let elbow_tag = if ax[2].prismatic {
                             labels[i]
                         } else {
@@ -279,13 +298,17 @@ impl SphericalWrist {
                 rotv(&w3, cs[2].0, -cs[2].1, &v)
             };
             let (rw6, rwv) = (undo(&a6), undo(&b6));
-            let (pairs, np) = sp2_cs(&w4, &w5, &w6, &rw6);
-            for &((q4, c4, s4), (q5, c5, s5)) in pairs.iter().take(np) {
-                let x = rotv(&w5, c5, -s5, &rotv(&w4, c4, -s4, &rwv));
+            // R4 R5 w6 = rw6, so w5 . R4^T rw6 = w5 . w6: joint 4 by subproblem 4 (th = -q4),
+            // from dot products with the part of rw6 off axis 4, accurate however small it is
+            // (near q5 = 0), then joint 5 by subproblem 1: no acos of a number near 1
+            for (th, c4, s4) in sp4(&w5, &w4, &rw6, w5.dot(&w6), -reference[3]).iter_cs() {
+                let y = rotv(&w4, c4, s4, &rw6);
+                let (q5, c5, s5) = sp1_cs(&w5, &w6, &y);
+                let x = rotv(&w5, c5, -s5, &rotv(&w4, c4, s4, &rwv));
                 let q6 = sp1(&w6, &v6, &x);
                 let flip = self.flip.0 + self.flip.1 * c5 + self.flip.2 * s5 < 0.0;
                 out.push(Candidate {
-                    q: [qa[0], qa[1], qa[2], q4, q5, q6],
+                    q: [qa[0], qa[1], qa[2], -th, q5, q6],
                     branch: [side, elbow, if flip { "flip" } else { "no flip" }],
                 });
             }
