@@ -7,7 +7,7 @@
 use armature::chain::{Convention, Link, Robot};
 use armature::symbolic::{symbolic_fkine, Expr, Factor, Length};
 use nalgebra::Matrix4;
-use std::f64::consts::FRAC_PI_2;
+use std::f64::consts::{FRAC_PI_2, PI};
 
 /// Craig's Puma 560 table exactly as the lecture prints it, read as modified DH (ERRATA 6):
 /// rows (a_{i-1}, alpha_{i-1}, d_i): (0,0,0), (0,-pi/2,0), (a2,0,d3), (a3,-pi/2,d4), (0,pi/2,0),
@@ -391,4 +391,320 @@ fn planar_3r_workspace_is_the_disc_of_radius_three() {
         (area - 9.0 * std::f64::consts::PI).abs() < 0.06 * 9.0 * std::f64::consts::PI,
         "{area}"
     );
+}
+
+// ---------------------------------------------------------------------------------------------
+// Parallel manipulators: `reachable: true` must mean that the mechanism's own forward kinematics,
+// recomputed here independently (circle and sphere intersections written out), gives the target
+// back in the requested working and assembly mode; and every target that an independent inverse
+// solution shows reachable in that mode must be answered reachable.
+
+struct Lcg(u64);
+impl Lcg {
+    fn f(&mut self) -> f64 {
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (self.0 >> 11) as f64 / (1u64 << 53) as f64
+    }
+    fn u(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * self.f()
+    }
+    fn sign(&mut self) -> i8 {
+        if self.f() < 0.5 {
+            -1
+        } else {
+            1
+        }
+    }
+}
+
+fn cross2(u: &Vector2<f64>, v: &Vector2<f64>) -> f64 {
+    u.x * v.y - u.y * v.x
+}
+
+/// The two intersections of circles (c0, r0) and (c1, r1), `[left of c0 -> c1, right]`, if they
+/// meet (the usual construction: the foot on the centre line, then the half chord).
+fn circles(c0: Vector2<f64>, r0: f64, c1: Vector2<f64>, r1: f64) -> Option<[Vector2<f64>; 2]> {
+    let d = (c1 - c0).norm();
+    let x = (r0 * r0 - r1 * r1 + d * d) / (2.0 * d);
+    let h2 = r0 * r0 - x * x;
+    if h2.is_nan() || h2 < 0.0 {
+        return None;
+    }
+    let u = (c1 - c0) / d;
+    let n = Vector2::new(-u.y, u.x);
+    let foot = c0 + u * x;
+    Some([foot + n * h2.sqrt(), foot - n * h2.sqrt()])
+}
+
+#[test]
+fn five_bar_reachable_answers_reproduce_the_target_in_their_working_and_assembly_modes() {
+    let mut rng = Lcg(0x0f1e_2d3c_4b5a_6978);
+    let (mut reachable, mut targets, mut expected, mut refused_margin) = (0, 0, 0, 0);
+    let mut wrong = 0;
+    for set in 0..40 {
+        let limits = if set % 2 == 0 {
+            [[-PI, PI]; 2]
+        } else {
+            let lo = [rng.u(-PI, 0.5), rng.u(-PI, 0.5)];
+            [
+                [lo[0], lo[0] + rng.u(1.0, 3.0)],
+                [lo[1], lo[1] + rng.u(1.0, 3.0)],
+            ]
+        };
+        let params = FiveBarParams {
+            base: rng.u(0.05, 0.4),
+            proximal: [rng.u(0.1, 0.4), rng.u(0.1, 0.4)],
+            distal: [rng.u(0.1, 0.5), rng.u(0.1, 0.5)],
+            limits,
+            working_mode: [rng.sign(), rng.sign()],
+            assembly_mode: rng.sign(),
+        };
+        let f = FiveBar::new(params).unwrap();
+        let motors = [
+            Vector2::new(-0.5 * params.base, 0.0),
+            Vector2::new(0.5 * params.base, 0.0),
+        ];
+        let reach =
+            (params.proximal[0] + params.distal[0]).max(params.proximal[1] + params.distal[1]);
+        // targets: half uniform over the box around the linkage, half assembled from random motor
+        // angles in either assembly mode (both intersections of the distal circles)
+        let mut points = Vec::new();
+        for _ in 0..250 {
+            points.push(Vector2::new(
+                rng.u(-reach - params.base, reach + params.base),
+                rng.u(-reach, reach),
+            ));
+            let th = [rng.u(-PI, PI), rng.u(-PI, PI)];
+            let e = [0, 1]
+                .map(|i| motors[i] + params.proximal[i] * Vector2::new(th[i].cos(), th[i].sin()));
+            if let Some(two) = circles(e[0], params.distal[0], e[1], params.distal[1]) {
+                points.extend(two);
+            }
+        }
+        for p in points {
+            targets += 1;
+            let ik = f.ikine(&p).unwrap();
+            // the independent answer: per arm the elbow on the working mode's side of A_i -> P
+            // (left when sigma_i = +1), within the limits, then P on the assembly mode's side of
+            // E_1 -> E_2; `margin` says whether every sign and limit is decided by more than
+            // rounding
+            let mut theta = [0.0; 2];
+            let mut elbows = [Vector2::zeros(); 2];
+            let mut margin = true;
+            let mut ok = true;
+            for i in 0..2 {
+                match circles(motors[i], params.proximal[i], p, params.distal[i]) {
+                    Some(e) => {
+                        let e = if params.working_mode[i] > 0 {
+                            e[0]
+                        } else {
+                            e[1]
+                        };
+                        let d = e - motors[i];
+                        theta[i] = d.y.atan2(d.x);
+                        elbows[i] = e;
+                        let [lo, hi] = params.limits[i];
+                        ok &= theta[i] >= lo && theta[i] <= hi;
+                        margin &= (theta[i] - lo).abs() > 1e-6 && (theta[i] - hi).abs() > 1e-6;
+                        margin &= cross2(&(p - motors[i]), &d).abs() > 1e-6;
+                    }
+                    None => ok = false,
+                }
+            }
+            if ok {
+                let side = cross2(&(elbows[1] - elbows[0]), &(p - elbows[0]));
+                ok &= side * f64::from(params.assembly_mode) > 0.0;
+                margin &= side.abs() > 1e-6;
+            }
+            if let Some(th) = ik.angles {
+                assert!(ik.reachable);
+                reachable += 1;
+                // forward kinematics from the returned angles: elbows, then the distal circles'
+                // intersection that the assembly mode names, must be the target
+                let e = [0, 1].map(|i| {
+                    motors[i] + params.proximal[i] * Vector2::new(th[i].cos(), th[i].sin())
+                });
+                let ends = circles(e[0], params.distal[0], e[1], params.distal[1])
+                    .unwrap_or_else(|| panic!("{p}: reachable, but the linkage does not assemble"));
+                let end = if params.assembly_mode > 0 {
+                    ends[0]
+                } else {
+                    ends[1]
+                };
+                if (end - p).norm() >= 1e-9 {
+                    wrong += 1;
+                    if wrong <= 5 {
+                        eprintln!("{p}: {th:?} assemble at {end}");
+                    }
+                }
+                for i in 0..2 {
+                    let [lo, hi] = params.limits[i];
+                    assert!(th[i] >= lo - 1e-12 && th[i] <= hi + 1e-12);
+                    let s = cross2(&(p - motors[i]), &(e[i] - motors[i]));
+                    assert!(
+                        s * f64::from(params.working_mode[i]) >= -1e-12,
+                        "{p}: arm {i} in the other working mode"
+                    );
+                }
+            } else {
+                assert!(!ik.reachable && ik.reason.is_some());
+                if ok && margin {
+                    refused_margin += 1;
+                    eprintln!(
+                        "{p}: reachable independently ({theta:?}) but refused: {:?}",
+                        ik.reason
+                    );
+                }
+            }
+            expected += (ok && margin) as usize;
+        }
+    }
+    eprintln!("five-bar: {reachable} of {targets} targets reachable, {expected} clearly reachable independently, {wrong} reachable answers that forward kinematics does not bring back");
+    assert_eq!(wrong, 0);
+    assert_eq!(refused_margin, 0);
+    assert!(reachable > targets / 10, "{reachable} of {targets}");
+}
+
+#[test]
+fn delta_reachable_answers_reproduce_the_target_in_the_assembled_mode() {
+    let mut rng = Lcg(0x1234_fedc_ba98_7654);
+    let (mut reachable, mut targets, mut refused_margin) = (0, 0, 0);
+    let mut wrong = 0;
+    for set in 0..20 {
+        let params = if set == 0 {
+            DeltaParams::default()
+        } else {
+            let lo = rng.u(-1.2, 0.0);
+            DeltaParams {
+                base_radius: rng.u(0.1, 0.3),
+                effector_radius: rng.u(0.02, 0.1),
+                upper_arm: rng.u(0.15, 0.4),
+                forearm: rng.u(0.4, 1.0),
+                limits: [lo, lo + rng.u(1.5, 3.0)],
+            }
+        };
+        let d = Delta::new(params).unwrap();
+        let rz = |i: usize| {
+            nalgebra::Rotation3::from_axis_angle(&Vector3::z_axis(), 2.0 * PI * i as f64 / 3.0)
+        };
+        let span = params.base_radius + params.upper_arm + params.forearm;
+        // targets: half uniform over a box around the robot, half assembled from random motor
+        // angles within the limits, in either assembly (both roots of forward kinematics)
+        let mut points = Vec::new();
+        for _ in 0..250 {
+            points.push(Vector3::new(
+                rng.u(-span, span),
+                rng.u(-span, span),
+                rng.u(-span, 0.3 * span),
+            ));
+            let [lo, hi] = params.limits;
+            let th = [rng.u(lo, hi), rng.u(lo, hi), rng.u(lo, hi)];
+            points.extend(d.fkine(&th).unwrap().solutions);
+        }
+        for p in points {
+            targets += 1;
+            let ik = d.ikine(&p).unwrap();
+            // independently, per arm in its plane (x outward, z up): the elbow circle around the
+            // motor (radius L) meets the forearm sphere around the attachment point cut by the
+            // plane (radius sqrt(l^2 - y^2)); the elbow-out one is the one farther out (larger
+            // cos theta), theta = atan2(-z, x - R)
+            let mut ok = true;
+            let mut margin = true;
+            let mut theta = [0.0; 3];
+            #[allow(clippy::needless_range_loop)] // i is the arm: its azimuth and its angle
+            for i in 0..3 {
+                let e =
+                    rz(i).inverse() * (p + rz(i) * Vector3::new(params.effector_radius, 0.0, 0.0));
+                let rr = params.forearm * params.forearm - e.y * e.y;
+                let hit = (rr > 0.0)
+                    .then(|| {
+                        circles(
+                            Vector2::new(params.base_radius, 0.0),
+                            params.upper_arm,
+                            Vector2::new(e.x, e.z),
+                            rr.sqrt(),
+                        )
+                    })
+                    .flatten();
+                let Some(two) = hit else {
+                    ok = false;
+                    continue;
+                };
+                let t = two.map(|j| (-j.y).atan2(j.x - params.base_radius));
+                theta[i] = if t[0].cos() >= t[1].cos() { t[0] } else { t[1] };
+                margin &= (t[0] - t[1]).abs() > 1e-6;
+                let [lo, hi] = params.limits;
+                ok &= theta[i] >= lo && theta[i] <= hi;
+                margin &= (theta[i] - lo).abs() > 1e-6 && (theta[i] - hi).abs() > 1e-6;
+            }
+            // independent forward kinematics: the points at distance l from the three sphere
+            // centres J_i - r_i (trilateration), the lower one assembled
+            let fk = |th: &[f64; 3]| {
+                let c = [0, 1, 2].map(|i| {
+                    rz(i)
+                        * Vector3::new(
+                            params.base_radius + params.upper_arm * th[i].cos()
+                                - params.effector_radius,
+                            0.0,
+                            -params.upper_arm * th[i].sin(),
+                        )
+                });
+                let ex = (c[1] - c[0]).normalize();
+                let dd = (c[1] - c[0]).norm();
+                let ii = ex.dot(&(c[2] - c[0]));
+                let ey = (c[2] - c[0] - ex * ii).normalize();
+                let jj = ey.dot(&(c[2] - c[0]));
+                let x = dd / 2.0;
+                let y = (ii * ii + jj * jj - 2.0 * ii * x) / (2.0 * jj);
+                let z2 = params.forearm * params.forearm - x * x - y * y;
+                let ez = ex.cross(&ey);
+                let base = c[0] + ex * x + ey * y;
+                (z2 >= 0.0).then(|| {
+                    let (a, b) = (base + ez * z2.sqrt(), base - ez * z2.sqrt());
+                    let low = if a.z < b.z { a } else { b };
+                    (low, z2.sqrt())
+                })
+            };
+            if ok {
+                match fk(&theta) {
+                    Some((low, h)) => {
+                        ok &= (low - p).norm() < 1e-9;
+                        margin &= h > 1e-6 && ((low - p).norm() < 1e-12 || (low - p).norm() > 1e-6);
+                    }
+                    None => ok = false,
+                }
+            }
+            if let Some(th) = ik.angles {
+                assert!(ik.reachable);
+                reachable += 1;
+                let (low, _) =
+                    fk(&th).unwrap_or_else(|| panic!("{p}: reachable, but does not assemble"));
+                if (low - p).norm() >= 1e-9 {
+                    wrong += 1;
+                    if wrong <= 5 {
+                        eprintln!("{p}: {th:?} assemble at {low}");
+                    }
+                }
+                for t in th {
+                    assert!(t >= params.limits[0] - 1e-12 && t <= params.limits[1] + 1e-12);
+                }
+            } else {
+                assert!(!ik.reachable && ik.reason.is_some());
+                if ok && margin {
+                    refused_margin += 1;
+                    eprintln!(
+                        "{p}: reachable independently ({theta:?}) but refused: {:?}",
+                        ik.reason
+                    );
+                }
+            }
+        }
+    }
+    eprintln!("delta: {reachable} of {targets} targets reachable, {wrong} reachable answers that forward kinematics does not bring back");
+    assert_eq!(wrong, 0);
+    assert_eq!(refused_margin, 0);
+    assert!(reachable > targets / 20, "{reachable} of {targets}");
 }

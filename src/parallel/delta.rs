@@ -204,8 +204,11 @@ impl Delta {
     }
 
     /// Motor angles putting the platform centre at `p`: per arm the elbow-out solution of
-    /// `A cos theta + B sin theta = K`. Unreachable points and points outside the motor limits
-    /// are an honest `reachable: false` with the reason.
+    /// `A cos theta + B sin theta = K`. Unreachable points, points outside the motor limits and
+    /// points where those angles assemble the robot with the platform elsewhere (the mirror
+    /// assembly) are an honest `reachable: false` with the reason: `reachable` means that
+    /// [`Delta::fkine`] of `angles` gives `p` back, to 1e-9 in the robot's units (1e-12 of its
+    /// size if that is larger).
     pub fn ikine(&self, p: &Vector3<f64>) -> Result<DeltaIk> {
         crate::error::check_finite("p", p.as_slice())?;
         let pr = &self.params;
@@ -246,7 +249,7 @@ impl Delta {
         let fk = self.fkine(&angles)?;
         let size = pr.base_radius + pr.upper_arm + pr.forearm;
         match fk.chosen {
-            Some(k) if (fk.solutions[k] - p).norm() <= 1e-9 * size => {}
+            Some(k) if (fk.solutions[k] - p).norm() <= super::reach_tolerance(size) => {}
             Some(_) => return Ok(DeltaIk { angles: None, reachable: false, reason: Some("the platform would be in the mirror assembly (above the plane of the elbows), not the robot's".into()) }),
             None => return Ok(DeltaIk { angles: None, reachable: false, reason: fk.reason }),
         }

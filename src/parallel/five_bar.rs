@@ -183,7 +183,10 @@ impl FiveBar {
     }
 
     /// Motor angles putting the end point at `p`: per arm the elbow of the working mode. All real
-    /// solutions are listed too; out of reach or outside the limits is `reachable: false`.
+    /// solutions are listed too; out of reach, outside the limits, or assembling the linkage with
+    /// the end point elsewhere (the other assembly mode) is `reachable: false`: `reachable` means
+    /// that [`FiveBar::fkine`] of `angles` gives `p` back, to 1e-9 in the robot's units (1e-12 of
+    /// its size if that is larger).
     pub fn ikine(&self, p: &Vector2<f64>) -> Result<FiveBarIk> {
         crate::error::check_finite("p", p.as_slice())?;
         let pr = &self.params;
@@ -252,6 +255,26 @@ impl FiveBar {
                     )),
                 });
             }
+        }
+        // the loops also close with P in the other assembly mode, which forward kinematics does
+        // not choose: check it, so that FK(IK(x)) = x whenever IK says reachable
+        let fk = self.fkine(&[t1, t2])?;
+        let size = pr.base + pr.proximal[0] + pr.proximal[1] + pr.distal[0] + pr.distal[1];
+        let tol = super::reach_tolerance(size);
+        if !fk
+            .chosen
+            .is_some_and(|k| (fk.solutions[k] - p).norm() <= tol)
+        {
+            let reason = match fk.chosen {
+                None => fk.reason,
+                Some(_) => Some(format!("the working mode's motor angles put the end point in the other assembly mode (assemblyMode {} picks the other intersection of the distal links)", pr.assembly_mode)),
+            };
+            return Ok(FiveBarIk {
+                angles: None,
+                solutions,
+                reachable: false,
+                reason,
+            });
         }
         Ok(FiveBarIk {
             angles: Some([t1, t2]),
@@ -412,12 +435,25 @@ mod tests {
         for iy in 0..g.ny {
             for ix in 0..g.nx {
                 let (x, y) = g.centre(ix, iy);
-                // independent test: both distances within [|a - b|, a + b]
+                let p = Vector2::new(x, y);
+                // independent test: both distances within [|a - b|, a + b], and the elbows of
+                // the working mode (law of cosines: E = A + a [cos(phi + s g), sin(phi + s g)],
+                // phi the direction of P - A, cos g = (a^2 + r^2 - b^2) / (2 a r)) put P on
+                // the assembly mode's side of E_1 -> E_2
+                let pr = &f.params;
+                let mut elbows = [Vector2::zeros(); 2];
                 let ok = (0..2).all(|i| {
-                    let r = (Vector2::new(x, y) - f.motor(i)).norm();
-                    r >= (f.params.proximal[i] - f.params.distal[i]).abs()
-                        && r <= f.params.proximal[i] + f.params.distal[i]
-                });
+                    let d = p - f.motor(i);
+                    let (r, a, b) = (d.norm(), pr.proximal[i], pr.distal[i]);
+                    let g = ((a * a + r * r - b * b) / (2.0 * a * r))
+                        .clamp(-1.0, 1.0)
+                        .acos();
+                    let t = d.y.atan2(d.x) + f64::from(pr.working_mode[i]) * g;
+                    elbows[i] = f.motor(i) + a * Vector2::new(t.cos(), t.sin());
+                    r >= (a - b).abs() && r <= a + b
+                }) && cross(&(elbows[1] - elbows[0]), &(p - elbows[0]))
+                    * f64::from(pr.assembly_mode)
+                    > 0.0;
                 assert_eq!(g.cells[iy * g.nx + ix] != 0, ok, "cell {ix} {iy}");
                 reached += ok as usize;
             }

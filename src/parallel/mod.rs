@@ -14,6 +14,13 @@ pub use crate::chain::dof::{gruebler_kutzbach, loops, parallel_connectivity_sum,
 pub use delta::{Delta, DeltaFk, DeltaIk, DeltaParams, DeltaSingularity, DeltaWorkspace};
 pub use five_bar::{FiveBar, FiveBarFk, FiveBarIk, FiveBarParams, FiveBarSingularity};
 
+/// How closely forward kinematics of an inverse-kinematics answer must give the target back for
+/// it to count as reachable: 1e-9 in the robot's units, or 1e-12 of `size` (its overall
+/// dimension) if that is larger.
+pub(crate) fn reach_tolerance(size: f64) -> f64 {
+    1e-9 * (size * 1e-3).max(1.0)
+}
+
 /// Loops of a symmetric parallel manipulator of `limbs` limbs: `L = m - 1` (the lecture). It is
 /// [`loops`] for the whole mechanism when each limb is a serial chain from the ground to the
 /// moving platform.
