@@ -21,7 +21,7 @@
 //! 3 relative to the line from axis 2 to axis 4; `no flip` when `(z4 x z5) . z6 >= 0`.
 
 use super::geometry::{
-    any_perpendicular, intersection, line_distance, move_point, parallel, perp, rot, sp1,
+    any_perpendicular, intersection, line_distance, move_point, parallel, perp, rotv, sp1_cs,
     sp3_planar, sp4, Home, HomeAxis, GEOMETRY_TOLERANCE,
 };
 use super::spherical_wrist::{elbow_label, flip_coefficients, forward_direction, side_label};
@@ -139,52 +139,40 @@ impl ParallelAxes {
         let (r1, r2, r3, r4) = (ax[0].point, ax[1].point, ax[2].point, ax[3].point);
         let (s3, s4) = (w3.dot(&w2), w4.dot(&w2));
         let v2 = any_perpendicular(&w2);
-        for th in sp4(
-            &w2,
-            &w1,
-            &(p5 - r1),
-            w2.dot(&(self.c56 - r1)),
-            -reference[0],
-        )
-        .iter()
-        {
-            let q1 = -th;
-            let (s1, c1) = q1.sin_cos();
-            let side = side_label(&ax[0], &self.forward, c1, s1, &p5);
-            let r1m = rot(&w1, q1);
-            let a = r1m.transpose() * rg;
-            // R234 R5 R6 = a with R234 about w2, so R6 a^T w2 = R5^T w2 and
-            // w5 . R6 a^T w2 = w5 . w2: joint 6 by subproblem 4, from dot products with the part
-            // of a^T w2 off axis 6, accurate however small it is (near q5 = 0), then joint 5 by
-            // subproblem 1 (R5 y = w2): no acos of a number near 1
-            let atw2 = a.transpose() * w2;
-            // axis 4's point with joint 1 undone, for a given q2 + q3 + q4 (phi)
-            let p5u = r1 + r1m.transpose() * (p5 - r1);
-            let e = self.c56 - r4;
-            for q6 in sp4(&w5, &w6, &atw2, w5.dot(&w2), reference[5]).iter() {
-                let r6 = rot(&w6, q6);
-                let q5 = sp1(&w5, &(r6 * atw2), &w2);
-                let r5 = rot(&w5, q5);
-                let r234 = a * r6.transpose() * r5.transpose();
-                let phi = sp1(&w2, &v2, &(r234 * v2));
-                let flip = self.flip.0 + self.flip.1 * q5.cos() + self.flip.2 * q5.sin() < 0.0;
-                // the sum phi and q6 to try: this one, and where the wrist is exactly singular
-                // and the arm cannot reach it, the members of the self-motion where it just can
+        let e = self.c56 - r4;
+        let (d1, k1) = (w2.dot(&(self.c56 - r1)), -reference[0]);
+        // th = -q1, with its cosine c1 and sine s1: rotv(w1, c1, s1, .) undoes joint 1
+        for (th, c1, s1) in sp4(&w2, &w1, &(p5 - r1), d1, k1).iter_cs() {
+            let side = side_label(&ax[0], &self.forward, c1, -s1, &p5);
+            // a = R1^T rg = R234 R5 R6, with R234 about w2: R6 a^T w2 = R5^T w2, so
+            // w5 . R6 a^T w2 = w5 . w2 gives joint 6 by subproblem 4, from dot products with the
+            // part of a^T w2 off axis 6, accurate however small it is (near q5 = 0), then joint
+            // 5 by subproblem 1 (R5 R6 a^T w2 = w2): no acos of a number near 1
+            let atw2 = rg.transpose() * rotv(&w1, c1, -s1, &w2);
+            // the point of axes 5 and 6 with joint 1 undone
+            let p5u = r1 + rotv(&w1, c1, s1, &(p5 - r1));
+            for (q6, c6, s6) in sp4(&w5, &w6, &atw2, w5.dot(&w2), reference[5]).iter_cs() {
+                let (q5, c5, s5) = sp1_cs(&w5, &rotv(&w6, c6, s6, &atw2), &w2);
+                // R234 v2 = a R6^T R5^T v2 gives the sum phi = q2 + q3 + q4 (signed)
+                let v = rotv(&w6, c6, -s6, &rotv(&w5, c5, -s5, &v2));
+                let phi = sp1_cs(&w2, &v2, &rotv(&w1, c1, s1, &(rg * v)));
+                let flip = self.flip.0 + self.flip.1 * c5 + self.flip.2 * s5 < 0.0;
+                // the sums to try: this one, and where the wrist is exactly singular and the arm
+                // cannot reach it, the members of the self-motion where it just can
                 let mut tries = [(phi, q6); 3];
                 let (mut k, mut m) = (0, 1);
                 while k < m {
-                    let (phi, q6) = tries[k];
+                    let ((phi, cp, sp), q6) = tries[k];
                     k += 1;
-                    let pp = p5u - rot(&w2, phi) * e;
+                    let pp = p5u - rotv(&w2, cp, sp, &e);
                     let delta = perp(&(pp - r2), &w2).norm();
                     let roots = sp3_planar(&w3, &(r4 - r3), &(r2 - r3), delta);
-                    for q3 in roots.iter() {
-                        let y = r3 + rot(&w3, q3) * (r4 - r3);
-                        let q2 = sp1(&w2, &(y - r2), &(pp - r2));
-                        let q4 = s4 * (phi - q2 - s3 * q3);
-                        let elbow = r2 + rot(&w2, q2) * (r3 - r2);
+                    for (q3, c3, s3r) in roots.iter_cs() {
+                        let y = r3 + rotv(&w3, c3, s3r, &(r4 - r3));
+                        let (q2, c2, s2) = sp1_cs(&w2, &(y - r2), &(pp - r2));
+                        let elbow = r2 + rotv(&w2, c2, s2, &(r3 - r2));
                         out.push(Candidate {
-                            q: [q1, q2, q3, q4, q5, q6],
+                            q: [-th, q2, q3, s4 * (phi - q2 - s3 * q3), q5, q6],
                             branch: [
                                 side,
                                 elbow_label(&w1, &w2, &r2, &elbow, &pp),
@@ -196,15 +184,15 @@ impl ParallelAxes {
                         // exactly singular (axis 6 along axes 2-4): phi + s q6 is fixed and the
                         // member nearest the reference is out of the arm's reach; take those
                         // where the elbow just reaches (stretched or folded)
-                        let s = w2.dot(&(a * w6)).signum();
+                        let s = rotv(&w1, c1, -s1, &w2).dot(&(rg * w6)).signum();
                         let (l2, l3) = (perp(&(r3 - r2), &w2).norm(), perp(&(r4 - r3), &w2).norm());
                         let edge = if delta > l2 + l3 {
                             l2 + l3
                         } else {
                             (l2 - l3).abs()
                         };
-                        for phi_b in sp3_planar(&w2, &e, &(p5u - r2), edge).iter() {
-                            tries[m] = (phi_b, q6 + s * (phi - phi_b));
+                        for phi_b in sp3_planar(&w2, &e, &(p5u - r2), edge).iter_cs() {
+                            tries[m] = (phi_b, q6 + s * (phi - phi_b.0));
                             m += 1;
                         }
                     }
