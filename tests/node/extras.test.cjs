@@ -201,15 +201,27 @@ test('five-bar: FK(IK(x)) = x on the workspace grid, singular pose reported', ()
   for (let iy = 0; iy < g.ny; iy++) for (let ix = 0; ix < g.nx; ix++) {
     const c = g.cells[iy * g.nx + ix];
     const x = g.xmin + (ix + 0.5) * g.cell, y = g.ymin + (iy + 0.5) * g.cell;
-    // independently: reachable iff both |P - A_i| in [|a - b|, a + b]
-    const ok = [-0.1, 0.1].every((ax) => { const r = Math.hypot(x - ax, y); return r >= 0.1 && r <= 0.5; });
+    // independently: reachable iff both |P - A_i| in [|a - b|, a + b] and, with the elbows of
+    // the default working mode [1, -1] (law of cosines: E = A + a [cos(phi + s g), sin(phi + s g)],
+    // phi the direction of P - A, cos g = (a^2 + r^2 - b^2) / (2 a r)), P lies left of E1 -> E2
+    // (the default assembly mode 1)
+    const elbows = [];
+    const inReach = [[-0.1, 1], [0.1, -1]].every(([ax, s]) => {
+      const r = Math.hypot(x - ax, y);
+      const g = Math.acos(Math.max(-1, Math.min(1, (0.04 + r * r - 0.09) / (0.4 * r))));
+      const t = Math.atan2(y, x - ax) + s * g;
+      elbows.push([ax + 0.2 * Math.cos(t), 0.2 * Math.sin(t)]);
+      return r >= 0.1 && r <= 0.5;
+    });
+    const [e1, e2] = elbows;
+    const ok = inReach && (e2[0] - e1[0]) * (y - e1[1]) - (e2[1] - e1[1]) * (x - e1[0]) > 0;
     assert.strictEqual(c !== 0, ok, `cell ${ix},${iy}`);
     if (!ok) continue;
     const ik = f.ikine([x, y]);
+    assert.ok(ik.reachable);
+    // forward kinematics of the answer, in the assembly mode, gives the point back
     const fk = f.fkine(ik.angles);
-    let best = Infinity;
-    for (let k = 0; k < fk.solutions.length; k += 2) best = Math.min(best, Math.hypot(fk.solutions[k] - x, fk.solutions[k + 1] - y));
-    assert.ok(best < 1e-9, 'FK(IK(x))');
+    assert.ok(Math.hypot(fk.position[0] - x, fk.position[1] - y) < 1e-9, 'FK(IK(x))');
     checked++;
   }
   assert.ok(checked > 100);
