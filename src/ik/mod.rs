@@ -432,15 +432,27 @@ impl ClosedForm {
         .label()
     }
 
-    /// Raw candidates (no limit handling, no verification).
-    pub(crate) fn candidates(&self, target: &Matrix4<f64>, out: &mut Vec<Candidate>) {
+    /// Raw candidates (no limit handling, no verification). `reference` (one value per joint)
+    /// picks the members of a self-motion at an exact singularity (see [`geometry::sp4`]).
+    pub(crate) fn candidates(
+        &self,
+        target: &Matrix4<f64>,
+        reference: &[f64],
+        out: &mut Vec<Candidate>,
+    ) {
         match self {
             ClosedForm::Planar(p) => p.solve(target, out),
-            ClosedForm::SphericalWrist(s) => s.solve(target, out),
-            ClosedForm::ParallelAxes(p) => p.solve(target, out),
+            ClosedForm::SphericalWrist(s) => s.solve(target, reference, out),
+            ClosedForm::ParallelAxes(p) => p.solve(target, reference, out),
             ClosedForm::Reversed(inner) => {
                 let from = out.len();
-                inner.candidates(&crate::transform::transform_inverse(target), out);
+                let mut backwards = reference.to_vec();
+                backwards.reverse();
+                inner.candidates(
+                    &crate::transform::transform_inverse(target),
+                    &backwards,
+                    out,
+                );
                 for c in &mut out[from..] {
                     c.q.reverse();
                 }
@@ -461,7 +473,8 @@ impl ClosedForm {
     ) -> Vec<IkSolution> {
         let n = robot.dof();
         let mut raw = Vec::with_capacity(8);
-        self.candidates(target, &mut raw);
+        let reference = current.map_or_else(|| default_reference(robot), |c| c.to_vec());
+        self.candidates(target, &reference, &mut raw);
         let raw: Vec<(Vec<f64>, String)> =
             raw.iter().map(|c| (c.q[..n].to_vec(), c.label())).collect();
         verified(robot, target, raw, current, weights, &self.task_mask())
@@ -594,7 +607,9 @@ impl Robot {
             )
         })?;
         let mut raw = Vec::with_capacity(8);
-        cf.candidates(target, &mut raw);
+        let mut reference = current.map_or_else(|| default_reference(self), |c| c.to_vec());
+        reference.remove(k);
+        cf.candidates(target, &reference, &mut raw);
         let raw = raw
             .iter()
             .map(|c| {
