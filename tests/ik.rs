@@ -7,26 +7,8 @@ use armature::ik::{IkMethod, IkOptions};
 use nalgebra::Matrix4;
 use std::f64::consts::{PI, TAU};
 
-/// A small deterministic generator for test configurations.
-struct Rng(u64);
-impl Rng {
-    fn f(&mut self) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-    /// A q within limits (unlimited revolute joints in [-pi, pi]).
-    fn q(&mut self, r: &Robot) -> Vec<f64> {
-        r.links
-            .iter()
-            .map(|l| {
-                let [lo, hi] = l.qlim.unwrap_or([-PI, PI]);
-                lo + self.f() * (hi - lo)
-            })
-            .collect()
-    }
-}
+mod common;
+use common::Rng;
 
 fn pose_diff(a: &Matrix4<f64>, b: &Matrix4<f64>) -> f64 {
     (a - b).abs().max()

@@ -8,27 +8,8 @@ use armature::chain::{Convention, Link, Robot};
 use nalgebra::Matrix4;
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
-struct Rng(u64);
-impl Rng {
-    fn f(&mut self) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + self.f() * (hi - lo)
-    }
-    fn q(&mut self, r: &Robot) -> Vec<f64> {
-        r.links
-            .iter()
-            .map(|l| {
-                let [lo, hi] = l.qlim.unwrap_or([-PI, PI]);
-                self.range(lo, hi)
-            })
-            .collect()
-    }
-}
+mod common;
+use common::Rng;
 
 fn same_angles(a: &[f64], b: &[f64], tol: f64) -> bool {
     a.iter().zip(b).all(|(x, y)| {

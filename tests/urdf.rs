@@ -9,39 +9,8 @@ use nalgebra::{DMatrix, Matrix4, Rotation3, Unit, Vector3};
 use serde_json::Value;
 use std::f64::consts::PI;
 
-struct Rng(u64);
-impl Rng {
-    fn f(&mut self) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + self.f() * (hi - lo)
-    }
-    fn unit(&mut self) -> Vector3<f64> {
-        loop {
-            let v = Vector3::new(
-                self.range(-1., 1.),
-                self.range(-1., 1.),
-                self.range(-1., 1.),
-            );
-            if v.norm() > 0.2 && v.norm() < 1.0 {
-                return v.normalize();
-            }
-        }
-    }
-    fn q(&mut self, r: &Robot) -> Vec<f64> {
-        r.links
-            .iter()
-            .map(|l| {
-                let [lo, hi] = l.qlim.unwrap_or([-PI, PI]);
-                self.range(lo, hi)
-            })
-            .collect()
-    }
-}
+mod common;
+use common::Rng;
 
 fn data() -> Value {
     let text =
