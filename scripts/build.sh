@@ -29,7 +29,12 @@ js=src/binding/js
 
 # The lean build's wasm-opt passes: -O2 before -Oz (to convergence) and the producers section
 # dropped came out 230 B gzipped smaller than -Oz alone (-Oz --converge alone: no gain).
-lean_opt="-O2 -Oz --converge --strip-producers"
+# --low-memory-unused (1.4 KB smaller): binaryen may fold address arithmetic into load and store
+# offsets, assuming the lowest 1 KiB of memory is never addressed. It is not: Rust lays out wasm32
+# with the stack first, the stack growing down from 1 MiB towards 0, so only a stack within 1 KiB
+# of overflowing (which traps a few frames later anyway) would reach it; emscripten builds make
+# the same assumption by default.
+lean_opt="-O2 -Oz --converge --strip-producers --low-memory-unused"
 
 build() { # target out-dir "wasm-opt flags" [cargo args...]
   local target=$1 out=$2 level=$3; shift 3

@@ -156,3 +156,81 @@ fn six_r_arms_with_a_spherical_shoulder_are_solved_as_their_inverse_chain() {
         "generating q found on {found} of {total}"
     );
 }
+
+/// The iiwa's arm angle computed here from its frames (S = frame 1's origin, E = frame 3's, W =
+/// frame 5's, by its DH table), independently of the solver's geometry: the angle about S->W from
+/// the plane of S->W and joint 1's axis (z) to the plane of S->W and the elbow.
+fn iiwa_arm_angle(robot: &Robot, q: &[f64]) -> f64 {
+    let f = robot.fkine_all(q).unwrap();
+    let o = |i: usize| nalgebra::Vector3::new(f[i][(0, 3)], f[i][(1, 3)], f[i][(2, 3)]);
+    let (s, e, w) = (o(1), o(3), o(5));
+    let u = (w - s).normalize();
+    let perp = |v: nalgebra::Vector3<f64>| (v - u * u.dot(&v)).normalize();
+    let (r, el) = (perp(nalgebra::Vector3::z()), perp(e - s));
+    u.dot(&r.cross(&el)).atan2(r.dot(&el))
+}
+
+#[test]
+fn an_srs_arm_by_arm_angle_gets_every_solution_and_the_generating_one() {
+    let robot = iiwa();
+    let mut rng = Rng(2024);
+    let (mut found, mut total, mut counts) = (0, 0, 0);
+    for _ in 0..400 {
+        let q = rng.q(&robot);
+        let t = robot.fkine(&q).unwrap();
+        let Some(psi) = robot.arm_angle(&q).unwrap() else {
+            continue;
+        };
+        assert!(same_angles(&[psi], &[iiwa_arm_angle(&robot, &q)], 1e-9));
+        let sols = robot.ikine_all_arm_angle(&t, psi, Some(&q)).unwrap();
+        assert!(sols.len() <= 8);
+        for s in &sols {
+            assert!((robot.fkine(&s.q).unwrap() - t).abs().max() < 1e-9);
+            // every solution has the arm angle asked for
+            let a = iiwa_arm_angle(&robot, &s.q);
+            assert!(same_angles(&[a], &[psi], 1e-9), "arm angle {a} for {psi}");
+        }
+        counts += sols.len();
+        total += 1;
+        if sols.iter().any(|s| same_angles(&s.q, &q, 1e-7)) {
+            found += 1;
+        }
+    }
+    assert!(total > 350);
+    assert!(
+        found * 100 >= total * 99,
+        "generating q found on {found} of {total}"
+    );
+    assert!(
+        counts >= 7 * total,
+        "{counts} solutions for {total} targets"
+    );
+}
+
+#[test]
+fn sweeping_the_arm_angle_swings_the_elbow_with_the_tool_kept() {
+    let robot = iiwa();
+    let q0 = vec![0.3, 0.6, 0.2, -1.2, 0.4, 0.9, 0.2];
+    let t = robot.fkine(&q0).unwrap();
+    let psi0 = robot.arm_angle(&q0).unwrap().unwrap();
+    let mut previous = q0.clone();
+    for i in 1..=200 {
+        let psi = psi0 + 1.0 * i as f64 / 200.0;
+        let sols = robot.ikine_all_arm_angle(&t, psi, Some(&previous)).unwrap();
+        let s = &sols[0];
+        assert!((robot.fkine(&s.q).unwrap() - t).abs().max() < 1e-9);
+        let jump =
+            s.q.iter()
+                .zip(&previous)
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0, f64::max);
+        assert!(jump < 0.05, "step {i} jumps by {jump}");
+        previous = s.q.clone();
+    }
+    // the Panda is not an S-R-S arm: said so
+    let e = preset("panda")
+        .unwrap()
+        .ikine_all_arm_angle(&t, 0.1, None)
+        .unwrap_err();
+    assert!(e.message.contains("not an S-R-S arm"), "{e}");
+}

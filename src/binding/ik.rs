@@ -116,6 +116,9 @@ pub struct IkineAllOptions {
     /// A 7-joint arm's free joint value (radians, or length units for a slider).
     #[tsify(optional)]
     free: Option<f64>,
+    /// An S-R-S arm's arm angle (radians): the elbow's angle about the shoulder-wrist line.
+    #[tsify(optional)]
+    arm_angle: Option<f64>,
 }
 
 /// One closed-form solution of `robot.ikineAll`.
@@ -200,10 +203,11 @@ impl JsRobot {
     /// for position only. An unreachable target gives `[]`. Throws an Error for an arm with no closed
     /// form, saying which condition failed (e.g. `"axes 4 and 5 do not intersect ..."`).
     ///
-    /// The second argument may instead be an options object `{ q0?, free? }`: `q0` the current q,
-    /// `free` for a 7-joint arm the value of its free joint (joint 7 for the Franka Panda and for
-    /// S-R-S arms such as the KUKA iiwa), giving every solution with that value; sweeping it traces
-    /// the self-motion.
+    /// The second argument may instead be an options object `{ q0?, free?, armAngle? }`: `q0` the
+    /// current q, `free` for a 7-joint arm the value of its free joint (joint 7 for the Franka
+    /// Panda and for S-R-S arms such as the KUKA iiwa), giving every solution with that value;
+    /// `armAngle` for an S-R-S arm the angle of the elbow about the shoulder-wrist line (0 when the
+    /// elbow is on the side joint 1's axis points to). Sweeping either traces the self-motion.
     #[wasm_bindgen(js_name = ikineAll, unchecked_return_type = "IkSolution[]")]
     pub fn ikine_all(
         &self,
@@ -220,15 +224,31 @@ impl JsRobot {
                     crate::error::check_len("options.q0", q0, self.core().dof())
                         .map_err(js_error)?;
                 }
-                (o.q0, o.free)
+                if o.free.is_some() && o.arm_angle.is_some() {
+                    return Err(js_error(Error::new(
+                        "options",
+                        "give free or armAngle, not both: each fixes the self-motion",
+                    )));
+                }
+                (o.q0, (o.free, o.arm_angle))
             }
-            _ => (current_q(self, &q)?.map(|s| s.to_vec()), None),
+            _ => (current_q(self, &q)?.map(|s| s.to_vec()), (None, None)),
         };
         let sols = match free {
-            Some(v) => self.core().ikine_all_free(&target, v, current.as_deref()),
-            None => self.core().ikine_all(&target, current.as_deref()),
+            (Some(v), _) => self.core().ikine_all_free(&target, v, current.as_deref()),
+            (_, Some(psi)) => self
+                .core()
+                .ikine_all_arm_angle(&target, psi, current.as_deref()),
+            _ => self.core().ikine_all(&target, current.as_deref()),
         }
-        .map_err(js_error)?;
+        .map_err(|e| {
+            // the options' own fields are named as the caller wrote them
+            if e.arg == "free" || e.arg == "armAngle" {
+                js_error(e.within("options"))
+            } else {
+                js_error(e)
+            }
+        })?;
         let out: Vec<IkSolution> = sols
             .iter()
             .map(|s| IkSolution {

@@ -26,6 +26,7 @@ pub mod parallel_axes;
 pub mod planar;
 pub(crate) mod reduced;
 pub mod spherical_wrist;
+pub mod srs;
 
 use crate::chain::{Joint, Robot};
 use crate::error::{Error, Result};

@@ -51,7 +51,45 @@ for (const name of ['panda', 'iiwa14']) {
   }
   r.free();
 }
-// a 6R arm for which free makes no sense
-assert.throws(() => Robot.preset('puma560').ikineAll(Robot.preset('puma560').fkine([0, 0, 0, 0, 0.3, 0]), { free: 0.1 }), (e) => e.message.startsWith('free'));
+// the iiwa by arm angle: the angle computed here from its frames (S, E, W = the origins of frames
+// 1, 3, 5 of its DH table), every solution at that angle, the generating q among them
+{
+  const r = Robot.preset('iiwa14');
+  const lim = r.qlim();
+  const armAngle = (q) => {
+    const f = r.fkineAll(q);
+    const o = (i) => [f[16 * i + 12], f[16 * i + 13], f[16 * i + 14]];
+    const [S, E, W] = [o(1), o(3), o(5)];
+    const sub = (a, b) => a.map((x, i) => x - b[i]);
+    const dot = (a, b) => a.reduce((t, x, i) => t + x * b[i], 0);
+    const cross = (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+    const unit = (a) => { const n = Math.hypot(...a); return a.map((x) => x / n); };
+    const u = unit(sub(W, S));
+    const perp = (v) => unit(v.map((x, i) => x - u[i] * dot(u, v)));
+    const ref = perp([0, 0, 1]), el = perp(sub(E, S));
+    return Math.atan2(dot(u, cross(ref, el)), dot(ref, el));
+  };
+  let found = 0;
+  const count = 200;
+  for (let k = 0; k < count; k++) {
+    const q = Array.from({ length: 7 }, (_, i) => lim[2 * i] + random() * (lim[2 * i + 1] - lim[2 * i]));
+    const T = r.fkine(q);
+    const psi = armAngle(q);
+    const sols = r.ikineAll(T, { armAngle: psi, q0: q });
+    for (const s of sols) {
+      assert.ok(maxdiff(r.fkine(s.q), T) < 1e-9, 'an arm-angle solution misses T');
+      assert.ok(angleDiff(armAngle(s.q), psi) < 1e-9, 'a solution has another arm angle');
+      checks++;
+    }
+    if (sols.some((s) => s.q.every((v, i) => angleDiff(v, q[i]) < 1e-7))) found++;
+  }
+  assert.ok(found >= 0.99 * count, `iiwa by arm angle: the generating q is among the solutions on ${found} of ${count}`);
+  assert.throws(() => Robot.preset('panda').ikineAll(Robot.preset('panda').fkine([0, 0, 0, -1, 0, 1, 0]), { armAngle: 0 }), (e) => e.message.startsWith('options.armAngle') && e.message.includes('not an S-R-S arm'));
+  assert.throws(() => r.ikineAll(r.fkine([0, 0.5, 0, -1, 0, 1, 0]), { armAngle: 0, free: 0 }), (e) => e.message.startsWith('options') && e.message.includes('not both'));
+  r.free();
+}
 
-console.log(`redundant.test: ${checks} checks; every solution of the Panda and the iiwa with q7 given reproduces T, the generating q is among them, the self-motion sweeps continuously`);
+// a 6R arm for which free makes no sense
+assert.throws(() => Robot.preset('puma560').ikineAll(Robot.preset('puma560').fkine([0, 0, 0, 0, 0.3, 0]), { free: 0.1 }), (e) => e.message.startsWith('options.free'));
+
+console.log(`redundant.test: ${checks} checks; every solution of the Panda and the iiwa with q7 given, and of the iiwa at an arm angle, reproduces T, the generating q is among them, the self-motion sweeps continuously`);
