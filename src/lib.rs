@@ -33,6 +33,7 @@ pub mod error;
 pub mod frames;
 pub mod ik;
 pub mod limits;
+pub mod motion;
 pub mod orientation;
 #[cfg(feature = "extras")]
 pub mod parallel;
