@@ -266,12 +266,41 @@ pub fn ikine_path(
             "must be a positive number",
         ));
     }
+    if let Some(i) = options
+        .mask
+        .iter()
+        .position(|m| !(m.is_finite() && *m >= 0.0))
+    {
+        return Err(Error::new(
+            "options.mask",
+            format!("element {i} must be a finite weight >= 0"),
+        ));
+    }
+    if options.mask.iter().all(|m| *m == 0.0) {
+        return Err(Error::new("options.mask", "all six weights are 0"));
+    }
+    // bounded work: each pose may take a whole numerical attempt (at most 80 iterations)
+    let lm = crate::ik::IkMethod::Lm;
+    let per_pose =
+        (lm.iterations_per_attempt(None) as u64).saturating_mul(lm.iteration_units(robot.dof()));
+    let most = (2 * crate::limits::MAX_IK_WORK / per_pose.max(1)) as usize;
+    if poses.len() > most {
+        return Err(Error::new(
+            "poses",
+            format!(
+                "has {} poses; at most {most} for an arm of {} joints (about a second of work)",
+                poses.len(),
+                robot.dof()
+            ),
+        ));
+    }
     for (i, t) in poses.iter().enumerate() {
         crate::transform::check_rigid(&format!("poses[{i}]"), t)?;
     }
     let n = robot.dof();
     let mut prev = q0.map_or_else(|| crate::ik::default_reference(robot), |q| q.to_vec());
     let cf = ClosedForm::new(robot).ok();
+    let rows = robot.task_rows(&robot.joint_axes(&prev)?.0);
     let k = poses.len();
     let mut r = PathReport {
         q: Vec::with_capacity(k * n),
@@ -323,14 +352,23 @@ pub fn ikine_path(
             None => (prev.clone(), false),
         };
         let step = max_step(&q, &prev);
-        let sing = robot.singularity_in(&q, None)?;
+        // the task rows' singular values: their product is the manipulability, and a
+        // smallest below RANK_TOLERANCE times the largest is a lost direction
+        let jr = rows.select(&robot.jacob0(&q)?);
+        let full = jr.nrows() <= jr.ncols();
+        let sv = jr.svd(false, false).singular_values;
+        let (hi, lo) = sv
+            .iter()
+            .fold((0.0, f64::INFINITY), |(h, l), &x| (x.max(h), x.min(l)));
         r.success.push(ok);
         r.jump.push(step > options.jump_threshold);
         r.step.push(step);
         r.within_limits
             .push(robot.within_limits(&q, crate::ik::LIMIT_TOLERANCE));
-        r.manipulability.push(sing.manipulability);
-        r.singular.push(sing.singular);
+        r.manipulability
+            .push(if full { sv.iter().product() } else { 0.0 });
+        r.singular
+            .push(lo <= crate::chain::RANK_TOLERANCE * hi || lo.is_nan());
         r.q.extend_from_slice(&q);
         prev = q;
     }

@@ -18,6 +18,7 @@
 pub mod extras;
 pub mod ik;
 pub mod input;
+pub mod motion;
 pub mod orientation;
 pub mod robot;
 pub mod robot_state;
