@@ -24,7 +24,7 @@
 use crate::chain::Robot;
 use crate::error::{Error, Result};
 use crate::ik::{ClosedForm, IkOptions};
-use nalgebra::{Matrix3, Matrix4, Rotation3, Vector3};
+use nalgebra::{Matrix3, Matrix4, Vector3};
 
 /// The most samples of one trajectory (`jtraj`, `ctraj`, `trinterp`).
 pub const MAX_TRAJECTORY_SAMPLES: usize = 100_000;
@@ -137,22 +137,21 @@ pub fn jtraj(
             Samples::Times(t) => t.clone(),
             Samples::Count(_) => tau.clone(),
         },
-        q: Vec::with_capacity(k * n),
-        qd: Vec::with_capacity(k * n),
-        qdd: Vec::with_capacity(k * n),
+        q: vec![0.0; k * n],
+        qd: vec![0.0; k * n],
+        qdd: vec![0.0; k * n],
     };
-    for &s in &tau {
-        for j in 0..n {
-            let d = q1[j] - q0[j];
-            let a = 6.0 * d - 3.0 * (v1[j] + v0[j]) * scale;
-            let b = -15.0 * d + (8.0 * v0[j] + 7.0 * v1[j]) * scale;
-            let c = 10.0 * d - (6.0 * v0[j] + 4.0 * v1[j]) * scale;
-            let e = v0[j] * scale;
-            out.q.push((((a * s + b) * s + c) * s * s + e) * s + q0[j]);
-            out.qd
-                .push(((((5.0 * a * s + 4.0 * b) * s + 3.0 * c) * s * s) + e) / scale);
-            out.qdd
-                .push(((20.0 * a * s + 12.0 * b) * s + 6.0 * c) * s / (scale * scale));
+    for j in 0..n {
+        let d = q1[j] - q0[j];
+        let a = 6.0 * d - 3.0 * (v1[j] + v0[j]) * scale;
+        let b = -15.0 * d + (8.0 * v0[j] + 7.0 * v1[j]) * scale;
+        let c = 10.0 * d - (6.0 * v0[j] + 4.0 * v1[j]) * scale;
+        let e = v0[j] * scale;
+        for (i, &s) in tau.iter().enumerate() {
+            let at = i * n + j;
+            out.q[at] = (((a * s + b) * s + c) * s * s + e) * s + q0[j];
+            out.qd[at] = (((5.0 * a * s + 4.0 * b) * s + 3.0 * c) * s * s + e) / scale;
+            out.qdd[at] = ((20.0 * a * s + 12.0 * b) * s + 6.0 * c) * s / (scale * scale);
         }
     }
     Ok(out)
@@ -182,7 +181,7 @@ pub fn interp(t0: &Matrix4<f64>, t1: &Matrix4<f64>, s: f64) -> Matrix4<f64> {
     let (r0, p0) = crate::transform::split(t0);
     let (r1, p1) = crate::transform::split(t1);
     let w = crate::ik::rotation_vector(&(r0.transpose() * r1));
-    let r: Matrix3<f64> = r0 * Rotation3::from_scaled_axis(w * s).into_inner();
+    let r: Matrix3<f64> = r0 * crate::orientation::axis_angle::exp_so3(&(w * s)).into_inner();
     let p: Vector3<f64> = p0 * (1.0 - s) + p1 * s;
     let mut m = Matrix4::identity();
     m.fixed_view_mut::<3, 3>(0, 0).copy_from(&r);
@@ -200,26 +199,6 @@ pub fn ctraj(t0: &Matrix4<f64>, t1: &Matrix4<f64>, samples: &Samples) -> Result<
         .iter()
         .map(|&x| interp(&t0, &t1, trapezoidal_s(x)))
         .collect())
-}
-
-/// Options of [`ikine_path`].
-#[derive(Debug, Clone, PartialEq)]
-pub struct PathOptions {
-    /// The task components `[x, y, z, rx, ry, rz]` (world axes) the numerical solver matches;
-    /// default all. (A closed form solves its own task: the position for a 2R arm.)
-    pub mask: [f64; 6],
-    /// A step larger than this in any joint between consecutive samples is a branch jump;
-    /// default [`DEFAULT_JUMP_THRESHOLD`].
-    pub jump_threshold: f64,
-}
-
-impl Default for PathOptions {
-    fn default() -> Self {
-        PathOptions {
-            mask: [1.0; 6],
-            jump_threshold: DEFAULT_JUMP_THRESHOLD,
-        }
-    }
 }
 
 /// Inverse kinematics along a path ([`ikine_path`]); every vector has one entry per pose except
@@ -249,35 +228,23 @@ pub struct PathReport {
 /// Inverse kinematics of each pose in order, each from the previous sample's q (the first from
 /// `q0`, default the middle of the joint ranges): with a closed form, the solution nearest the
 /// previous q (preferring one within limits), else Levenberg-Marquardt seeded at the previous q
-/// without restarts (a restart would land on any branch). A failed sample keeps the previous q.
+/// without restarts (a restart would land on any branch), on the robot's task components (its
+/// [`Robot::task_rows`]: the whole pose for six or more joints, x, y, phi for a planar arm, else
+/// the position). A failed sample keeps the previous q. A step of more than `jump_threshold`
+/// (radians, or length units for a slider; [`DEFAULT_JUMP_THRESHOLD`] is 0.5) in any joint
+/// between consecutive samples is a jump.
 pub fn ikine_path(
     robot: &Robot,
     poses: &[Matrix4<f64>],
     q0: Option<&[f64]>,
-    options: &PathOptions,
+    jump_threshold: f64,
 ) -> Result<PathReport> {
     crate::limits::check_count("poses", "poses", poses.len(), MAX_PATH_POSES)?;
     if let Some(q) = q0 {
         robot.check_q(q).map_err(|e| Error::new("q0", e.message))?;
     }
-    if !(options.jump_threshold > 0.0 && options.jump_threshold.is_finite()) {
-        return Err(Error::new(
-            "options.jumpThreshold",
-            "must be a positive number",
-        ));
-    }
-    if let Some(i) = options
-        .mask
-        .iter()
-        .position(|m| !(m.is_finite() && *m >= 0.0))
-    {
-        return Err(Error::new(
-            "options.mask",
-            format!("element {i} must be a finite weight >= 0"),
-        ));
-    }
-    if options.mask.iter().all(|m| *m == 0.0) {
-        return Err(Error::new("options.mask", "all six weights are 0"));
+    if !(jump_threshold > 0.0 && jump_threshold.is_finite()) {
+        return Err(Error::new("jumpThreshold", "must be a positive number"));
     }
     // bounded work: each pose may take a whole numerical attempt (at most 80 iterations)
     let lm = crate::ik::IkMethod::Lm;
@@ -295,7 +262,7 @@ pub fn ikine_path(
         ));
     }
     for (i, t) in poses.iter().enumerate() {
-        crate::transform::check_rigid(&format!("poses[{i}]"), t)?;
+        crate::transform::check_rigid("", t).map_err(|e| e.within(&format!("poses[{i}]")))?;
     }
     let n = robot.dof();
     let mut prev = q0.map_or_else(|| crate::ik::default_reference(robot), |q| q.to_vec());
@@ -312,9 +279,13 @@ pub fn ikine_path(
         singular: Vec::with_capacity(k),
         closed_form: cf.is_some(),
     };
+    let mut mask = [0.0; 6];
+    for i in rows.indices() {
+        mask[i] = 1.0;
+    }
     let mut opts = IkOptions {
         max_restarts: 0,
-        mask: options.mask,
+        mask,
         ..IkOptions::default()
     };
     for t in poses {
@@ -335,7 +306,7 @@ pub fn ikine_path(
                 // a wrist singularity): a jump there gets a numerical step from the previous q,
                 // kept if it reaches the pose with a smaller step
                 let step = best.as_ref().map_or(0.0, |(q, _)| max_step(q, &prev));
-                if step > options.jump_threshold {
+                if step > jump_threshold {
                     opts.mask = cf.task_mask();
                     match numeric(&opts)? {
                         Some(nq) if max_step(&nq.0, &prev) < step => Some(nq),
@@ -361,7 +332,7 @@ pub fn ikine_path(
             .iter()
             .fold((0.0, f64::INFINITY), |(h, l), &x| (x.max(h), x.min(l)));
         r.success.push(ok);
-        r.jump.push(step > options.jump_threshold);
+        r.jump.push(step > jump_threshold);
         r.step.push(step);
         r.within_limits
             .push(robot.within_limits(&q, crate::ik::LIMIT_TOLERANCE));
@@ -387,6 +358,7 @@ fn max_step(a: &[f64], b: &[f64]) -> f64 {
 mod tests {
     use super::*;
     use crate::chain::presets::preset;
+    use nalgebra::Rotation3;
 
     fn max_diff(a: &[f64], b: &[f64]) -> f64 {
         assert_eq!(a.len(), b.len());
@@ -723,7 +695,7 @@ mod tests {
         let a = robot.fkine(q_start).unwrap();
         let b = robot.fkine(q_end).unwrap();
         let path = ctraj(&a, &b, &Samples::Count(n)).unwrap();
-        let r = ikine_path(robot, &path, Some(q_start), &PathOptions::default()).unwrap();
+        let r = ikine_path(robot, &path, Some(q_start), DEFAULT_JUMP_THRESHOLD).unwrap();
         (path, r)
     }
 
@@ -810,7 +782,7 @@ mod tests {
         let path = ctraj(&a, &b, &Samples::Count(30)).unwrap();
         let sols = arm.ikine_all(&a, None).unwrap();
         let start = sols.iter().find(|s| s.within_limits).unwrap().q.clone();
-        let r = ikine_path(&arm, &path, Some(&start), &PathOptions::default()).unwrap();
+        let r = ikine_path(&arm, &path, Some(&start), DEFAULT_JUMP_THRESHOLD).unwrap();
         assert!(r.success.iter().all(|&s| s) && r.within_limits.iter().all(|&s| s));
         let big = r.step.iter().cloned().fold(0.0, f64::max);
         assert!(
@@ -832,10 +804,10 @@ mod tests {
         }
         // an unreachable pose: the sample fails and holds the previous q
         let far = Matrix4::new_translation(&Vector3::new(5.0, 0.0, 0.0));
-        let r = ikine_path(&robot, &[far], Some(&qa), &PathOptions::default()).unwrap();
+        let r = ikine_path(&robot, &[far], Some(&qa), DEFAULT_JUMP_THRESHOLD).unwrap();
         assert!(!r.success[0]);
         assert_eq!(r.q, qa.to_vec());
-        let e = ikine_path(&robot, &[far * 2.0], None, &PathOptions::default()).unwrap_err();
+        let e = ikine_path(&robot, &[far * 2.0], None, DEFAULT_JUMP_THRESHOLD).unwrap_err();
         assert_eq!(e.arg, "poses[0]");
     }
 }

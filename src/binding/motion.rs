@@ -8,7 +8,7 @@ use crate::error::{Error, Result};
 use crate::motion::{self, Samples, MAX_PATH_POSES, MAX_TRAJECTORY_SAMPLES};
 use js_sys::Float64Array;
 use nalgebra::Matrix4;
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 use tsify_next::Tsify;
 use wasm_bindgen::prelude::*;
 
@@ -112,47 +112,6 @@ pub fn ctraj(
     run().map_err(js_error)
 }
 
-/// The pose a fraction `s` of the way from `T0` to `T1` (spatialmath's `trinterp`): position
-/// `(1 - s) p0 + s p1`, rotation by shortest-arc slerp `R0 exp(s log(R0^T R1))`. `s` a number
-/// (16 numbers back) or an array-like of up to 100 000 (16 per value, back to back); values
-/// outside `[0, 1]` extrapolate. Into `out` if given.
-#[wasm_bindgen]
-pub fn trinterp(
-    #[wasm_bindgen(js_name = T0, unchecked_param_type = "Matrix4Like")] t0: JsValue,
-    #[wasm_bindgen(js_name = T1, unchecked_param_type = "Matrix4Like")] t1: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "number | ArrayLike<number>")] s: JsValue,
-    #[wasm_bindgen(unchecked_optional_param_type = "Float64Array")] out: Option<JsValue>,
-) -> std::result::Result<Float64Array, JsError> {
-    let run = || -> Result<Float64Array> {
-        let a = input::rigid("T0", &t0)?;
-        let b = input::rigid("T1", &t1)?;
-        let values = if s.as_f64().is_some() {
-            vec![input::number("s", &s)?]
-        } else {
-            let n = input::length("s", &s)?;
-            crate::limits::check_count("s", "values", n, MAX_TRAJECTORY_SAMPLES)?;
-            input::numbers_n("s", &s, n)?
-        };
-        let poses: Vec<Matrix4<f64>> = values.iter().map(|&x| motion::interp(&a, &b, x)).collect();
-        poses_out(&poses, &out.unwrap_or_default())
-    };
-    run().map_err(js_error)
-}
-
-/// Options of `robot.ikinePath`; all optional.
-#[derive(Deserialize, Tsify, Default)]
-#[serde(rename_all = "camelCase", deny_unknown_fields)]
-pub struct IkinePathOptions {
-    /// Six weights of `[x, y, z, rx, ry, rz]` (world axes) for the numerical solver; 0 drops a
-    /// component (`[1, 1, 1, 0, 0, 0]` position only). Default all ones.
-    #[tsify(type = "ArrayLike<number>", optional)]
-    mask: Option<[f64; 6]>,
-    /// A joint step between samples larger than this (radians, or length units for a slider)
-    /// is a branch jump; default 0.5.
-    #[tsify(optional)]
-    jump_threshold: Option<f64>,
-}
-
 /// The result of `robot.ikinePath`: one entry per pose (q: dof per pose, row-major).
 #[derive(Serialize, Tsify)]
 #[serde(rename_all = "camelCase")]
@@ -180,7 +139,8 @@ impl JsRobot {
     /// from `q0`, default the middle of the joint ranges): with a closed form the solution nearest
     /// the previous q (one within limits preferred; where that would jump, as at a singularity, a
     /// numerical step from the previous q if it moves less), else Levenberg-Marquardt seeded at the
-    /// previous q, without restarts. `options`: `mask`, `jumpThreshold` (default 0.5).
+    /// previous q, without restarts, on the robot's task components (the whole pose for six or more
+    /// joints, x, y, phi for a planar arm, else the position). `jumpThreshold` (default 0.5).
     ///
     /// Returns `{ q, success, reached, jump, step, withinLimits, manipulability, singular, solver
     /// }`: `q` (poses x dof, row-major; a failed pose keeps the previous q), and per pose:
@@ -188,15 +148,14 @@ impl JsRobot {
     /// threshold from the previous sample), `step` (the largest joint change), `withinLimits`,
     /// `manipulability` and `singular` (on the robot's task rows, as `singularity`). `solver` is
     /// `"closed form"` or `"lm"`. Throws only for bad arguments (naming `poses[i]`, `q0` or
-    /// `options.<field>`).
+    /// `jumpThreshold`).
     #[wasm_bindgen(js_name = ikinePath, unchecked_return_type = "IkPath")]
     pub fn ikine_path(
         &self,
         #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] poses: JsValue,
         #[wasm_bindgen(unchecked_optional_param_type = "ArrayLike<number>")] q0: Option<JsValue>,
-        #[wasm_bindgen(unchecked_optional_param_type = "IkinePathOptions")] options: Option<
-            JsValue,
-        >,
+        #[wasm_bindgen(js_name = jumpThreshold, unchecked_optional_param_type = "number")]
+        jump_threshold: Option<JsValue>,
     ) -> std::result::Result<JsValue, JsError> {
         let robot = self.core();
         let run = || -> Result<motion::PathReport> {
@@ -212,15 +171,14 @@ impl JsRobot {
             input::read_chunk("poses", &poses, 0, &mut flat)?;
             let list: Vec<Matrix4<f64>> = flat.chunks(16).map(Matrix4::from_column_slice).collect();
             let start = optional_joints("q0", &q0.unwrap_or_default(), robot.dof())?;
-            let o: IkinePathOptions = input::object("options", &options.unwrap_or_default())?;
-            let mut po = motion::PathOptions::default();
-            if let Some(m) = o.mask {
-                po.mask = m;
-            }
-            if let Some(j) = o.jump_threshold {
-                po.jump_threshold = j;
-            }
-            motion::ikine_path(robot, &list, start.as_deref(), &po)
+            let jump =
+                input::optional_number("jumpThreshold", &jump_threshold.unwrap_or_default())?;
+            motion::ikine_path(
+                robot,
+                &list,
+                start.as_deref(),
+                jump.unwrap_or(motion::DEFAULT_JUMP_THRESHOLD),
+            )
         };
         let r = run().map_err(js_error)?;
         to_js(&IkPath {
