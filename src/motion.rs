@@ -52,11 +52,9 @@ impl Samples {
     pub fn normalised(&self, arg: &str) -> Result<(Vec<f64>, f64)> {
         match self {
             Samples::Count(n) => {
-                if *n < 2 || *n > MAX_TRAJECTORY_SAMPLES {
-                    return Err(Error::new(
-                        arg,
-                        format!("must be a count from 2 to {MAX_TRAJECTORY_SAMPLES}, got {n}"),
-                    ));
+                crate::limits::check_count(arg, "samples", *n, MAX_TRAJECTORY_SAMPLES)?;
+                if *n < 2 {
+                    return Err(Error::new(arg, "needs at least 2 samples"));
                 }
                 let d = (*n - 1) as f64;
                 Ok(((0..*n).map(|i| i as f64 / d).collect(), 1.0))
@@ -106,14 +104,8 @@ pub fn jtraj(
 ) -> Result<JointTrajectory> {
     let n = q0.len();
     let same = |arg: &str, v: &[f64]| {
-        if v.len() != n {
-            return Err(Error::new(
-                arg,
-                format!("has {} numbers; q0 has {n}", v.len()),
-            ));
-        }
-        if v.iter().any(|x| !x.is_finite()) {
-            return Err(Error::new(arg, "must hold finite numbers"));
+        if v.len() != n || v.iter().any(|x| !x.is_finite()) {
+            return Err(Error::new(arg, "must hold as many finite numbers as q0"));
         }
         Ok(())
     };
@@ -126,12 +118,12 @@ pub fn jtraj(
     same("qd1", v1)?;
     let (tau, scale) = samples.normalised("t")?;
     let k = tau.len();
-    if k.saturating_mul(n) > MAX_TRAJECTORY_VALUES {
-        return Err(Error::new(
-            "t",
-            format!("{k} samples of {n} joints are more than {MAX_TRAJECTORY_VALUES} values"),
-        ));
-    }
+    crate::limits::check_count(
+        "t",
+        "values (samples x joints)",
+        k.saturating_mul(n),
+        MAX_TRAJECTORY_VALUES,
+    )?;
     let mut out = JointTrajectory {
         t: match samples {
             Samples::Times(t) => t.clone(),
@@ -251,16 +243,12 @@ pub fn ikine_path(
     let per_pose =
         (lm.iterations_per_attempt(None) as u64).saturating_mul(lm.iteration_units(robot.dof()));
     let most = (2 * crate::limits::MAX_IK_WORK / per_pose.max(1)) as usize;
-    if poses.len() > most {
-        return Err(Error::new(
-            "poses",
-            format!(
-                "has {} poses; at most {most} for an arm of {} joints (about a second of work)",
-                poses.len(),
-                robot.dof()
-            ),
-        ));
-    }
+    crate::limits::check_count(
+        "poses",
+        "poses (for an arm of this many joints)",
+        poses.len(),
+        most,
+    )?;
     for (i, t) in poses.iter().enumerate() {
         crate::transform::check_rigid("", t).map_err(|e| e.within(&format!("poses[{i}]")))?;
     }

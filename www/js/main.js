@@ -11,6 +11,7 @@ import { createDhTable, FORMULA } from './dh-table.js';
 import { createJoints } from './joints.js';
 import { createTransformsPanel, createPosePanel, createJacobianPanel } from './panels.js';
 import { createIkPanel, solveIk } from './ik.js';
+import { createMotionPanel } from './motion.js';
 import { encodeState, decodeState, embedOptions } from './url-state.js';
 import { clip, unreachedSentence, descriptionJson } from './format.js';
 import { createHistory, snapshotOf } from './history.js';
@@ -38,7 +39,7 @@ const app = {
 window.__armature = app; // for the browser tests and for curious students in the console
 app.renderNow = () => renderNow();
 
-let view, table, joints, transforms, pose, jacobian, ik, embedDialog;
+let view, table, joints, transforms, pose, jacobian, ik, embedDialog, motion;
 const undoHistory = createHistory();
 let restoring = false; // true while undo / redo puts a stored state back (that is not a new edit)
 let renderQueued = false;
@@ -103,6 +104,7 @@ app.applyDescription = function applyDescription(desc, opts = {}) {
   $('bar-robot-name').textContent = app.desc.name;
   renderNow();
   ik.render();
+  motion.render();
   scheduleUrl();
   commitEdit(opts.edit);
   return null;
@@ -225,6 +227,7 @@ function syncConventionControls() {
 }
 
 app.setQ = function setQ(q, opts = {}) {
+  motion.stop();
   app.q = Float64Array.from(q);
   // moved by hand (slider, field, named configuration): the last IK report and branches are stale
   if (!opts.keepTarget) { app.target = null; ik.clear(); }
@@ -232,6 +235,10 @@ app.setQ = function setQ(q, opts = {}) {
   scheduleUrl();
   commitEdit(opts.edit ?? { label: 'joint values' });
 };
+/** Draws q without recording an undo step (the Motion panel's frames; see motion.js). */
+app.showQ = function showQ(q) { app.q = Float64Array.from(q); app.requestRender(); scheduleUrl(); };
+/** Records the current state as one undo step named `label` (the end of a motion). */
+app.commit = (label) => commitEdit({ label });
 app.setCam = function setCam(cam) { app.cam = cam; app.requestRender(); scheduleUrl(); };
 app.select = function select(i) {
   if (app.selected === i) return;
@@ -325,6 +332,7 @@ function renderFrame() {
   transforms.update({ A: s.links, frames: s.frames, T: s.pose, base: app.base, tool: app.tool });
   pose.update(s, core, app.units);
   jacobian.update(s.jacobian, s.singularity);
+  motion.update();
   viewStatus(s.singularity);
   const [x, y, z] = s.position;
   $('canvas').setAttribute('aria-label', `${app.desc.name}, ${app.cam.mode === '3d' ? 'spatial view' : `planar ${app.cam.mode.toUpperCase()} view`}; tool at x ${x.toFixed(3)}, y ${y.toFixed(3)}, z ${z.toFixed(3)} m${app.target && !app.target.reachable ? '; IK target out of reach' : ''}`);
@@ -432,7 +440,7 @@ function wireControls() {
   }
   sel.addEventListener('change', () => { if (sel.value) { showMessage(''); conventionNote(''); loadPreset(sel.value); } });
   for (const r of document.querySelectorAll('input[name=units]')) {
-    r.addEventListener('change', () => { app.units = r.value; table.render(); joints.render(); ik.render(); app.requestRender(); scheduleUrl(); });
+    r.addEventListener('change', () => { app.units = r.value; table.render(); joints.render(); ik.render(); motion.render(); app.requestRender(); scheduleUrl(); });
   }
   for (const r of document.querySelectorAll('input[name=convention]')) {
     r.addEventListener('change', () => {
@@ -545,6 +553,8 @@ async function boot() {
   pose = createPosePanel($('pose'), app);
   jacobian = createJacobianPanel({ table: $('jacobian'), stats: $('jac-stats'), warning: $('singular-warning') });
   ik = createIkPanel({ form: $('ik-form'), status: $('ik-status'), branches: $('ik-branches') }, app);
+  motion = createMotionPanel({ root: $('motion') }, app);
+  app.motion = motion.state;
   embedDialog = createEmbedDialog(app);
   wireControls();
   view.resize();
