@@ -154,6 +154,56 @@ hostile('fkineBatch of new Array(5e8)', 'qs', () => puma.fkineBatch(hugeQs, new 
 const manyQs = new Float64Array(6 * 2e6);
 hostile('fkineBatch of 2 * 10^6 poses', 'qs', () => puma.fkineBatch(manyQs));
 
+// motion: jtraj, ctraj, robot.ikinePath (every argument through input.rs)
+{
+  const I = Float64Array.from([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
+  const hostileValues = [
+    ['BigInt64Array', () => new BigInt64Array(6)],
+    ['detached Float64Array', () => detachedF64(6)],
+    ['Proxy whose get throws', () => throwingProxy([0, 0, 0, 0, 0, 0])],
+    ['revoked Proxy', () => revoked([0, 0, 0, 0, 0, 0])],
+    ['getter that throws', () => withGetter(qn, 2, () => { throw new Error('boom from a getter'); })],
+    ['getter returning a Symbol', () => withGetter(qn, 1, () => Symbol('s'))],
+    ['BigInt inside', () => [0, 0, 1n, 0, 0, 0]],
+    ['DataView', () => new DataView(new ArrayBuffer(48))],
+  ];
+  for (const [what, make] of hostileValues) {
+    const v = make();
+    hostile(`${what} as jtraj q0`, 'q0', () => pkg.jtraj(v, qn, 5));
+    hostile(`${what} as jtraj q1`, 'q1', () => pkg.jtraj(qn, v, 5));
+    hostile(`${what} as jtraj t`, 't', () => pkg.jtraj(qn, qn, v));
+    hostile(`${what} as jtraj qd0`, 'qd0', () => pkg.jtraj(qn, qn, 5, v));
+    hostile(`${what} as ikinePath q0`, 'q0', () => puma.ikinePath(T0, v));
+    hostile(`${what} as ctraj t`, 't', () => pkg.ctraj(T0, T0, v));
+  }
+  for (const [what, t] of [['a BigInt', 5n], ['a Symbol', Symbol('t')], ['an object whose valueOf throws', valueOfThrows], ['NaN', NaN], ['-1', -1], ['2.5', 2.5], ['10^9', 1e9], ['new Array(5e8)', new Array(5e8)]]) {
+    hostile(`${what} as jtraj t`, 't', () => pkg.jtraj(qn, qn, t));
+    hostile(`${what} as ctraj t`, 't', () => pkg.ctraj(T0, T0, t));
+  }
+  hostile('BigInt64Array as ctraj T0', 'T0', () => pkg.ctraj(new BigInt64Array(16), I, 5));
+  hostile('Proxy that throws as ctraj T1', 'T1', () => pkg.ctraj(I, throwingProxy([]), 5));
+  hostile('detached Float64Array as ctraj T0', 'T0', () => pkg.ctraj(detachedF64(16), I, 5));
+  for (const [what, out] of hostileTargets(16 * 5)) hostile(`${what} as out (ctraj)`, 'out', () => pkg.ctraj(T0, I, 5, out));
+  for (const [what, poses] of [
+    ['BigInt64Array', new BigInt64Array(16)], ['Proxy that throws', throwingProxy([])], ['revoked Proxy', revoked([])],
+    ['detached Float64Array', detachedF64(32)], ['new Array(5e8)', new Array(5e8)], ['10 001 poses', new Float64Array(16 * 10001)],
+    ['a getter that throws', withGetter(Array.from(T0), 5, () => { throw new Error('boom'); })], ['a string', 'poses'], ['17 numbers', new Float64Array(17)],
+  ]) hostile(`${what} as ikinePath poses`, 'poses', () => puma.ikinePath(poses));
+  for (const [what, j] of [['a BigInt', 1n], ['a Symbol', Symbol('j')], ['an object whose valueOf throws', valueOfThrows], ['NaN', NaN], ['0', 0], ['a string', '1']]) {
+    hostile(`${what} as ikinePath jumpThreshold`, 'jumpThreshold', () => puma.ikinePath(T0, qn, j));
+  }
+  // a getter in t that calls back into the library while t is read: a correct answer
+  const times = withGetter([0, 0.5, 1], 1, () => (pkg.jtraj([0], [1], 3).q[1] === 0.5 ? 0.5 : 0.7));
+  answers('a getter in jtraj t that calls jtraj', () => pkg.jtraj([0], [2], times).q, (q) => q.length === 3 && q[1] === 1 && q[2] === 2);
+  const qGetter = withGetter(qn, 0, () => { puma.ikinePath(T0, qn); return 0; });
+  answers('a getter in ikinePath q0 that calls ikinePath', () => puma.ikinePath(T0, qGetter), (r) => r.success[0] && maxdiff(plainPose(r.q), T0) < 1e-9);
+  // and the motion functions still answer correctly (the rest-to-rest quintic at tau = 1/2 is halfway)
+  const j = pkg.jtraj([0, 1], [2, -1], 3);
+  assert.ok(maxdiff(j.q, [0, 1, 1, 0, 2, -1]) < 1e-15, 'jtraj answers after the hostile inputs');
+  const p = puma.ikinePath(pkg.ctraj(plainPose(qn), plainPose([0.1, 0.7, 3.0, 0.1, 0.6, 0.1]), 10), qn);
+  assert.ok(p.reached === 10, 'ikinePath answers after the hostile inputs');
+}
+
 // freed objects: a plain Error, forever, and free() twice is harmless
 {
   const r = Robot.preset('ur5');

@@ -173,7 +173,10 @@ export function createMotionPanel(els, app) {
     for (let i = 0; i < anim.k; i++) {
       const qi = anim.q.subarray(i * n, (i + 1) * n);
       if (!anim.success[i] && (i === 0 || anim.success[i - 1])) add(i, 'IK lost: the pose cannot be reached (within limits) from here; the arm holds');
-      if (anim.jump[i]) add(i, `branch jump: a joint moves ${fmt(anim.step?.[i] ?? 0, 2)} rad in one step (the IK solution changed branch)`);
+      if (anim.jump[i] && !anim.jump[i - 1]) {
+        let big = 0; for (let j = i; j < anim.k && anim.jump[j]; j++) big = Math.max(big, anim.step[j]);
+        add(i, `branch jump: a joint moves up to ${fmt(big, 2)} rad (or m) per step here (the IK solution changed branch)`);
+      }
       if (!anim.withinLimits[i] && (i === 0 || anim.withinLimits[i - 1])) add(i, `joint limit reached: ${limitBreaches(qi, app.desc.links, app.units).join('; ') || 'at a limit'}`);
       if (near(i) && (i === 0 || !near(i - 1))) {
         // the lowest point of this stretch
@@ -276,7 +279,7 @@ export function createMotionPanel(els, app) {
       sel.textContent = '';
       configs = app.robot.configurations();
       for (const name of Object.keys(configs)) { const o = document.createElement('option'); o.value = name; o.textContent = name; sel.appendChild(o); }
-      $('motion-go-config').disabled = !sel.options.length;
+      sel.closest('.row-actions').hidden = !sel.options.length;
       const u = app.units === 'deg' ? '°' : 'rad';
       fields.forEach((f) => { f.span.textContent = `${f.name} (${f.angle ? u : 'm'})`; });
       if (app.lastT) fillFromPose(app.lastT);
