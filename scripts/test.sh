@@ -47,6 +47,8 @@ node tests/node/api.test.cjs "$full"  # the full build keeps the core API
 node tests/node/ik.test.cjs "$full"
 node tests/node/urdf.test.cjs "$lean"
 node tests/node/urdf.test.cjs "$full"
+node tests/node/motion.test.cjs "$lean"
+node tests/node/motion.test.cjs "$full"
 
 step "node: hostile input, each sent 10 000 times, through both package entries"
 node tests/node/hostile.test.cjs "$lean"

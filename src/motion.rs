@@ -197,7 +197,9 @@ pub fn ctraj(t0: &Matrix4<f64>, t1: &Matrix4<f64>, samples: &Samples) -> Result<
 /// `q` (`poses * dof`, row-major per sample).
 #[derive(Debug, Clone, PartialEq)]
 pub struct PathReport {
-    /// The joint values of each sample; where IK failed, the previous sample's (the arm holds).
+    /// The joint values of each sample; where IK found no solution, the previous sample's (the
+    /// arm holds); a pose the closed form reaches only outside the limits takes that solution
+    /// (with `success` and `within_limits` false).
     pub q: Vec<f64>,
     /// The pose was reached (within 1e-9 for a closed form, the solver's 1e-10 numerically)
     /// and within the joint limits.
@@ -222,7 +224,8 @@ pub struct PathReport {
 /// previous q (preferring one within limits), else Levenberg-Marquardt seeded at the previous q
 /// without restarts (a restart would land on any branch), on the robot's task components (its
 /// [`Robot::task_rows`]: the whole pose for six or more joints, x, y, phi for a planar arm, else
-/// the position). A failed sample keeps the previous q. A step of more than `jump_threshold`
+/// the position). A pose with no solution keeps the previous q; one the closed form reaches only
+/// outside the limits takes that solution, with `success` false. A step of more than `jump_threshold`
 /// (radians, or length units for a slider; [`DEFAULT_JUMP_THRESHOLD`] is 0.5) in any joint
 /// between consecutive samples is a jump.
 pub fn ikine_path(

@@ -143,7 +143,8 @@ impl JsRobot {
     /// joints, x, y, phi for a planar arm, else the position). `jumpThreshold` (default 0.5).
     ///
     /// Returns `{ q, success, reached, jump, step, withinLimits, manipulability, singular, solver
-    /// }`: `q` (poses x dof, row-major; a failed pose keeps the previous q), and per pose:
+    /// }`: `q` (poses x dof, row-major; a pose with no solution keeps the previous q,
+    /// one a closed form reaches only outside the limits takes it), and per pose:
     /// `success` (reached within 1e-9 and within limits), `jump` (some joint moved more than the
     /// threshold from the previous sample), `step` (the largest joint change), `withinLimits`,
     /// `manipulability` and `singular` (on the robot's task rows, as `singularity`). `solver` is
