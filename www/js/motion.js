@@ -36,8 +36,8 @@ export function createMotionPanel(els, app) {
           <div class="row-actions"><button type="submit" id="motion-go-line">Move along the line</button><button type="button" id="motion-from-ik">Use the IK fields</button><button type="button" id="motion-from-tool">Use the current tool pose</button></div>
         </form>
         <div class="row-actions"><label>Duration (s) <input type="text" id="motion-duration" value="2" size="4" autocomplete="off"></label></div>
-        <div class="player row-actions"><button type="button" id="motion-play" disabled>▶ Play</button>
-          <input type="range" id="motion-time" min="0" max="${SLIDER_MAX}" step="1" value="0" disabled aria-label="Time along the motion">
+        <div class="player row-actions"><button type="button" id="motion-play" aria-disabled="true" title="Start a motion first">▶ Play</button>
+          <input type="range" id="motion-time" min="0" max="${SLIDER_MAX}" step="1" value="0" aria-disabled="true" aria-label="Time along the motion">
           <output id="motion-time-label" for="motion-time">no motion</output></div>
         <p class="muted small" id="motion-about"></p>
       </div>
@@ -158,7 +158,8 @@ export function createMotionPanel(els, app) {
     app.target = null; // the IK target follows the tool while the arm moves
     listWarnings(causes);
     $('motion-about').textContent = about;
-    $('motion-play').disabled = false; $('motion-time').disabled = false;
+    for (const id of ['motion-play', 'motion-time']) $(id).setAttribute('aria-disabled', 'false');
+    $('motion-play').title = '';
     show(0);
     setPlaying(true);
   }
@@ -229,7 +230,7 @@ export function createMotionPanel(els, app) {
   });
   $('motion-play').addEventListener('click', () => { if (anim) setPlaying(!playing); });
   $('motion-time').addEventListener('input', () => {
-    if (!anim) return;
+    if (!anim) { $('motion-time').value = '0'; return; }
     setPlaying(false);
     show((Number($('motion-time').value) / SLIDER_MAX) * anim.duration);
   });
@@ -272,7 +273,9 @@ export function createMotionPanel(els, app) {
     render() {
       setPlaying(false);
       anim = null;
-      $('motion-play').disabled = true; $('motion-time').disabled = true; $('motion-time').value = '0';
+      for (const id of ['motion-play', 'motion-time']) $(id).setAttribute('aria-disabled', 'true');
+      $('motion-play').title = 'Start a motion first';
+      $('motion-time').value = '0';
       $('motion-time-label').textContent = 'no motion';
       $('motion-warnings').textContent = ''; $('motion-now').textContent = ''; $('motion-about').textContent = '';
       const sel = $('motion-config');
