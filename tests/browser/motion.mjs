@@ -134,6 +134,7 @@ await check('a path that must change branch reports the jump', async () => {
   await page.fill('#motion-duration', '0.5');
   await page.click('#motion-go-line');
   await waitStopped();
+  await settle(page); // the frame that draws the final q
   const items = await page.$$eval('#motion-warnings li', (els) => els.map((e) => e.textContent));
   assert(items.some((t) => /branch jump/.test(t)), items.join(' | '));
   const T = await drawnT();
