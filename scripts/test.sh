@@ -49,6 +49,7 @@ node tests/node/urdf.test.cjs "$lean"
 node tests/node/urdf.test.cjs "$full"
 node tests/node/redundant.test.cjs "$lean"
 node tests/node/redundant.test.cjs "$full"
+node tests/node/motion.test.cjs "$full"  # trajectories are in the full build only (size budget)
 
 step "node: hostile input, each sent 10 000 times, through both package entries"
 node tests/node/hostile.test.cjs "$lean"

@@ -33,6 +33,8 @@ pub mod error;
 pub mod frames;
 pub mod ik;
 pub mod limits;
+#[cfg(feature = "extras")]
+pub mod motion;
 pub mod orientation;
 #[cfg(feature = "extras")]
 pub mod parallel;

@@ -18,6 +18,8 @@
 pub mod extras;
 pub mod ik;
 pub mod input;
+#[cfg(feature = "extras")]
+pub mod motion;
 pub mod orientation;
 pub mod robot;
 pub mod robot_state;
