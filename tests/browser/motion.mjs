@@ -23,7 +23,9 @@ const fk = (q) => { const o = new Float64Array(16); plain.fkine(q, o); return o;
 const configs = await page.evaluate(() => { const c = window.__armature.robot.configurations(); return Object.fromEntries(Object.entries(c).map(([k, v]) => [k, Array.from(v)])); });
 const appQ = () => page.evaluate(() => Array.from(window.__armature.q));
 const drawnT = () => page.evaluate(() => Array.from(window.__armature.lastT));
-const waitStopped = () => page.waitForFunction(() => !window.__armature.motion.playing, null, { timeout: 20000 });
+// a motion is computed after the full build has loaded (the first time): wait for that, then for the end
+const waitStarted = () => page.waitForFunction(() => !window.__armature.motion.busy && window.__armature.motion.anim, null, { timeout: 20000 });
+const waitStopped = async () => { await waitStarted(); await page.waitForFunction(() => !window.__armature.motion.playing, null, { timeout: 20000 }); };
 const scrub = async (v) => { await page.$eval('#motion-time', (el, v) => { el.value = String(v); el.dispatchEvent(new Event('input', { bubbles: true })); }, v); await settle(page); };
 /** Roll, pitch, yaw of R (column-major 4x4) in the page's default order zyx: R = Rz(yaw) Ry(pitch) Rx(roll). */
 const rpyOf = (T) => [Math.atan2(T[6], T[10]), -Math.asin(T[2]), Math.atan2(T[1], T[0])];
@@ -59,6 +61,7 @@ await check('scrubbing the time slider draws the quintic at that time', async ()
   await page.selectOption('#motion-config', 'qz');
   await page.fill('#motion-duration', '30');
   await page.click('#motion-go-config');
+  await waitStarted();
   await page.click('#motion-play'); // pause
   const out = [];
   for (const [v, tau] of [[500, 0.5], [250, 0.25], [875, 0.875]]) {

@@ -90,7 +90,11 @@ export function createMotionPanel(els, app) {
   // the motion: samples q (k x n, row-major), per-sample flags, duration (s), label; time t (s)
   let anim = null;
   let playing = false, raf = 0, lastStamp = 0;
-  const state = { get anim() { return anim; }, get playing() { return playing; } };
+  // busy: a motion is being computed (the first one waits for the full build to load)
+  let busy = 0;
+  const state = { get anim() { return anim; }, get playing() { return playing; }, get busy() { return busy > 0; } };
+  /** Runs `action` (async) with `busy` set while it runs. */
+  const computing = async (action) => { busy++; try { await action(); } finally { busy--; } };
 
   function fillFromPose(T) {
     const rpy = app.core.matrixToRpy(T.subarray ? rot(T) : T, app.rpyOrder);
@@ -209,7 +213,7 @@ export function createMotionPanel(els, app) {
   $('motion-go-config').addEventListener('click', () => {
     const name = $('motion-config').value;
     const q = configs[name];
-    if (q) jointMove(Float64Array.from(q), `to ${name}`);
+    if (q) computing(() => jointMove(Float64Array.from(q), `to ${name}`));
   });
   // the branches of the pose the arm stands at now (the list may be from an earlier pose)
   $('motion-go-branch').addEventListener('click', () => {
@@ -218,7 +222,7 @@ export function createMotionPanel(els, app) {
     const i = branches.findIndex((b) => b.branch === want);
     if (i < 0) return;
     $('motion-branch').value = String(i);
-    jointMove(branches[i].q, `to branch ${branches[i].branch}`);
+    computing(() => jointMove(branches[i].q, `to branch ${branches[i].branch}`));
   });
   $('motion-branch').addEventListener('focus', () => { const v = $('motion-branch').value; listBranches(); $('motion-branch').value = v; });
   $('motion-from-ik').addEventListener('click', () => {
@@ -236,7 +240,9 @@ export function createMotionPanel(els, app) {
     }
     const R = app.core.rpyToMatrix(v.slice(3), app.rpyOrder);
     const Tt = app.core.transformFromParts(R, v.slice(0, 3));
-    const core = await motionCore();
+    busy++;
+    let core;
+    try { core = await motionCore(); } finally { busy--; }
     const poses = core.ctraj(app.lastT, Tt, SAMPLES);
     // the same arm in the full build: its DH description (for a URDF robot the derived table, the
     // same tool pose for every q)
