@@ -91,6 +91,12 @@ pub struct SymbolicMatrix {
     mathml: String,
     /// Rows of LaTeX entries.
     entries: Vec<Vec<String>>,
+    /// Rows of the entries in the lecture's factored form (`c_{1} \left(...\right) - s_{1} ...`), LaTeX.
+    #[serde(rename = "factoredLatex")]
+    factored_latex: Vec<Vec<String>>,
+    /// The same as Presentation MathML (an `<mrow>` each).
+    #[serde(rename = "factoredMathml")]
+    factored_mathml: Vec<Vec<String>>,
 }
 
 /// A symbol of a symbolic result: a DH length's value, or a joint variable's constant offset.
@@ -120,6 +126,14 @@ fn matrix_out(name: &str, pre: usize, post: usize, m: &symbolic::SymbolicMatrix)
         entries: m
             .iter()
             .map(|r| r.iter().map(symbolic::latex).collect())
+            .collect(),
+        factored_latex: m
+            .iter()
+            .map(|r| r.iter().map(symbolic::render::factored_latex).collect())
+            .collect(),
+        factored_mathml: m
+            .iter()
+            .map(|r| r.iter().map(symbolic::render::factored_mathml).collect())
             .collect(),
     }
 }

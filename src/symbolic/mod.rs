@@ -19,6 +19,7 @@
 //! ```
 
 pub mod expr;
+pub mod factored;
 pub mod render;
 
 pub use expr::{Angle, Expr, Factor, Length, Term};

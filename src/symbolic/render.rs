@@ -150,6 +150,70 @@ pub fn mathml(e: &Expr) -> String {
     format!("<mrow>{body}</mrow>")
 }
 
+fn latex_factor(f: &Factor) -> String {
+    let (l, sub) = parts(f);
+    format!("{l}_{{{sub}}}")
+}
+
+fn plain_factor(f: &Factor) -> String {
+    let (l, sub) = parts(f);
+    format!("{l}{sub}")
+}
+
+fn mathml_factor(f: &Factor) -> String {
+    let (l, sub) = parts(f);
+    format!("<msub><mi>{l}</mi>{}</msub>", mathml_subscript(&sub))
+}
+
+/// The lecture's factored form ([`super::factored`]) in LaTeX: `c_{1} \left(c_{23} c_{4} - s_{23}\right) - s_{1} s_{4}`.
+pub fn factored_latex(e: &Expr) -> String {
+    super::factored::write(
+        &super::factored::factored(e),
+        &super::factored::Notation {
+            expanded: latex,
+            factor: latex_factor,
+            open: "\\left(",
+            close: "\\right)",
+            times: " ",
+            plus: " + ",
+            minus: " - ",
+        },
+    )
+}
+
+/// The factored form in plain text: `c1*(c23*c4 - s23) - s1*s4`.
+pub fn factored_plain(e: &Expr) -> String {
+    super::factored::write(
+        &super::factored::factored(e),
+        &super::factored::Notation {
+            expanded: plain,
+            factor: plain_factor,
+            open: "(",
+            close: ")",
+            times: "*",
+            plus: " + ",
+            minus: " - ",
+        },
+    )
+}
+
+/// The factored form in Presentation MathML (an `<mrow>`).
+pub fn factored_mathml(e: &Expr) -> String {
+    let body = super::factored::write(
+        &super::factored::factored(e),
+        &super::factored::Notation {
+            expanded: mathml,
+            factor: mathml_factor,
+            open: "<mo>(</mo>",
+            close: "<mo>)</mo>",
+            times: "<mo>&#x2062;</mo>",
+            plus: "<mo>+</mo>",
+            minus: "<mo>&#x2212;</mo>",
+        },
+    );
+    format!("<mrow>{body}</mrow>")
+}
+
 /// LaTeX of a 4x4 matrix `^{pre}T_{post} = [...]` (`name` e.g. `A` or `T`).
 pub fn latex_matrix(name: &str, pre: usize, post: usize, m: &[[Expr; 4]; 4]) -> String {
     let rows: Vec<String> = m

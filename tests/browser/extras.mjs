@@ -131,9 +131,12 @@ await check('symbolic Puma 560: MathML for A1..A6 and 0T6 with c23 / s23 terms, 
   assert(/standard DH/.test(info.caption), `caption states no convention: ${info.caption}`);
   const entries = await page.evaluate(() => Array.from(document.querySelectorAll('#sym-entries .entry math'), (m) => m.textContent.replace(/\u2062/g, '')));
   assert(entries.length === 12 && entries[11].startsWith('pz=') && entries[11].includes('d4c23'), `entry list: ${entries.length}, last ${entries[11]}`);
+  // the lecture's factored form beside the expanded one: r11 = c1(c23(...) - s23s5c6) - s1(...)
+  const factored = await page.evaluate(() => Array.from(document.querySelectorAll('#sym-entries .entry-factored math'), (m) => m.textContent.replace(/\u2062/g, '')));
+  assert(factored.length >= 6 && factored[0].startsWith('=c1(c23(') && factored[0].includes('−s1('), `factored entries: ${factored.length}, first ${factored[0]}`);
   const bbox = await page.evaluate(() => document.querySelector('#sym-total math').getBoundingClientRect().height);
   assert(bbox > 40, `0T6 typeset height ${bbox}px (MathML not laid out as a table?)`);
-  return `0T6 typeset ${Math.round(bbox)} px high`;
+  return `0T6 typeset ${Math.round(bbox)} px high; r11 factored ${factored[0]}`;
 });
 
 await check('symbolic: planar 3R gives c123; Copy LaTeX reports the copy', async () => {

@@ -48,7 +48,7 @@ export function createSymbolic(core, { presets, onArm }) {
     $('sym-caption').textContent = `${state.desc.name ?? 'arm'} (${n} joints) — ${FORMULAS[r.convention] ?? r.convention}; from ${state.source}.`;
     $('sym-errata').hidden = !/puma/i.test(state.desc.name ?? '');
     $('sym-total').replaceChildren(figure(r.total, `⁰T${subscript(n)} (tool position in the last column)`));
-    $('sym-entries').replaceChildren(...entries(r.total.mathml));
+    $('sym-entries').replaceChildren(...entries(r.total.mathml, r.total.factoredMathml));
     $('sym-links').replaceChildren(...r.links.map((m, i) => figure(m, `${superscript(i)}A${subscript(i + 1)}`)));
     const table = $('sym-symbols');
     table.replaceChildren(el('tr', {}, el('th', { scope: 'col', text: 'symbol' }), el('th', { scope: 'col', text: 'LaTeX' }), el('th', { scope: 'col', text: 'value' })));
@@ -66,7 +66,7 @@ export function createSymbolic(core, { presets, onArm }) {
    * equation made from the core's matrix cells: long entries read better (and scroll alone on a
    * phone) than inside the whole matrix.
    */
-  function entries(mathml) {
+  function entries(mathml, factored) {
     const holder = document.createElement('div');
     holder.innerHTML = mathml;
     const out = [];
@@ -77,6 +77,14 @@ export function createSymbolic(core, { presets, onArm }) {
         const div = el('div', { class: 'entry' });
         div.innerHTML = `<math><mrow>${lhs}<mo>=</mo>${td.innerHTML}</mrow></math>`;
         out.push(div);
+        // the lecture's factored form beside it, where it differs (c1(...) - s1(...))
+        const f = factored?.[i]?.[j];
+        if (f && f.replace(/<\/?mrow>/g, '') !== td.innerHTML.replace(/<\/?mrow>/g, '')) {
+          const fd = el('div', { class: 'entry-factored' });
+          fd.innerHTML = `<math><mrow><mo>=</mo>${f}</mrow></math>`;
+          fd.setAttribute('aria-label', 'factored as in the lecture');
+          out.push(fd);
+        }
       });
     });
     return out;
