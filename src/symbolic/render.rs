@@ -74,10 +74,7 @@ fn join(
 pub fn latex(e: &Expr) -> String {
     join(e, " + ", " - ", "-", "0", |k, factors| {
         let mut parts_out: Vec<String> = k.into_iter().collect();
-        parts_out.extend(factors.iter().map(|f| {
-            let (l, sub) = parts(f);
-            format!("{l}_{{{sub}}}")
-        }));
+        parts_out.extend(factors.iter().map(latex_factor));
         parts_out.join(" ")
     })
 }
@@ -86,10 +83,7 @@ pub fn latex(e: &Expr) -> String {
 pub fn plain(e: &Expr) -> String {
     join(e, " + ", " - ", "-", "0", |k, factors| {
         let mut parts_out: Vec<String> = k.into_iter().collect();
-        parts_out.extend(factors.iter().map(|f| {
-            let (l, sub) = parts(f);
-            format!("{l}{sub}")
-        }));
+        parts_out.extend(factors.iter().map(plain_factor));
         parts_out.join("*")
     })
 }
@@ -139,10 +133,7 @@ pub fn mathml(e: &Expr) -> String {
         "<mn>0</mn>",
         |k, factors| {
             let mut items: Vec<String> = k.into_iter().map(|k| format!("<mn>{k}</mn>")).collect();
-            items.extend(factors.iter().map(|f| {
-                let (l, sub) = parts(f);
-                format!("<msub><mi>{l}</mi>{}</msub>", mathml_subscript(&sub))
-            }));
+            items.extend(factors.iter().map(mathml_factor));
             // U+2062 INVISIBLE TIMES tells the typesetter (and screen readers) these are products.
             items.join("<mo>&#x2062;</mo>")
         },
