@@ -7,8 +7,9 @@
 //! success rate, iterations).
 
 use armature::chain::presets::preset;
-use armature::chain::Robot;
+use armature::chain::{Convention, Link, Robot};
 use armature::ik::{ClosedForm, IkOptions};
+use nalgebra::Matrix4;
 use std::f64::consts::PI;
 use std::hint::black_box;
 use std::time::Instant;
@@ -105,6 +106,25 @@ fn main() {
             count as f64 / targets.len() as f64
         );
     }
+    println!(
+        "general 6R (Raghavan & Roth elimination), all solutions (us per call, fastest batch)"
+    );
+    for (name, r) in general_arms(&mut rng) {
+        let targets: Vec<_> = (0..400).map(|_| r.fkine(&rng.q(&r)).unwrap()).collect();
+        let cf = ClosedForm::new(&r).unwrap();
+        let count: usize = targets
+            .iter()
+            .map(|t| cf.solve(&r, t, None, None).len())
+            .sum();
+        let pre = fastest_batch(&targets, |t| {
+            black_box(cf.solve(&r, black_box(t), None, None)).len()
+        });
+        println!(
+            "  {name:28} {}   mean solutions {:.2}",
+            both(pre),
+            count as f64 / targets.len() as f64
+        );
+    }
     println!("numerical, Levenberg-Marquardt, random reachable targets within limits (per target: fastest of 3 runs)");
     for name in ["puma560", "ur5", "panda", "irb140", "stanford"] {
         let r = preset(name).unwrap();
@@ -148,4 +168,79 @@ fn main() {
             restarts as f64 / count as f64
         );
     }
+}
+
+/// Arms for the general 6R solver: random ones (both conventions) and special geometry that no
+/// dedicated family covers (the same as tests/ik_general.rs).
+fn general_arms(rng: &mut Rng) -> Vec<(String, Robot)> {
+    let table = |convention, rows: &[[f64; 4]]| {
+        let links = rows
+            .iter()
+            .map(|&[a, alpha, d, theta]| Link::revolute(a, alpha, d, theta))
+            .collect();
+        Robot::new(
+            "arm",
+            convention,
+            links,
+            Matrix4::identity(),
+            Matrix4::identity(),
+        )
+        .unwrap()
+    };
+    let mut arms = Vec::new();
+    for (i, convention) in [
+        Convention::Standard,
+        Convention::Modified,
+        Convention::Standard,
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        let rows: Vec<[f64; 4]> = (0..6)
+            .map(|_| {
+                [
+                    0.05 + 0.45 * rng.f(),
+                    PI * (2.0 * rng.f() - 1.0),
+                    rng.f() - 0.5,
+                    PI * (2.0 * rng.f() - 1.0),
+                ]
+            })
+            .collect();
+        arms.push((
+            format!("random arm {} ({convention:?})", i + 1),
+            table(convention, &rows),
+        ));
+    }
+    let h = std::f64::consts::FRAC_PI_2;
+    let aa = PI / 6.0;
+    let k = aa.sin() / (2.0 * aa).sin();
+    arms.push((
+        "offset wrist (Puma-like)".into(),
+        table(
+            Convention::Standard,
+            &[
+                [0.0, h, 0.67, 0.0],
+                [0.43, 0.0, 0.0, 0.0],
+                [0.02, -h, 0.15, 0.0],
+                [0.0, h, 0.43, 0.0],
+                [0.05, -h, 0.0, 0.0],
+                [0.0, 0.0, 0.1, 0.0],
+            ],
+        ),
+    ));
+    arms.push((
+        "Jaco2 curved wrist".into(),
+        table(
+            Convention::Standard,
+            &[
+                [0.0, h, 0.2755, 0.0],
+                [0.41, PI, 0.0, 0.0],
+                [0.0, h, -0.0098, 0.0],
+                [0.0, 2.0 * aa, -(0.2073 + 0.0743 * k), 0.0],
+                [0.0, 2.0 * aa, -(0.1486 * k), 0.0],
+                [0.0, PI, -(0.0743 * k + 0.1687), 0.0],
+            ],
+        ),
+    ));
+    arms
 }

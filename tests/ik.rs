@@ -220,9 +220,26 @@ fn arms_without_a_closed_form_are_told_which_condition_failed() {
         Matrix4::identity(),
     )
     .unwrap();
+    // fits no family, so the general 6R elimination solves it (tests/ik_general.rs)
+    let sols = r.ikine_all(&r.fkine(&[0.0; 6]).unwrap(), None).unwrap();
+    assert!(sols.iter().any(|s| s.q.iter().all(|v| v.abs() < 1e-9)));
+    // with a slider in the middle it fits nothing: the error names each family's failed condition
+    let mut links: Vec<Link> = (0..6)
+        .map(|i| Link::revolute(0.1 + 0.05 * i as f64, 0.5 + 0.2 * i as f64, 0.1, 0.0))
+        .collect();
+    links[2] = Link::prismatic(0.2, 0.7, 0.0, 0.3);
+    let r = Robot::new(
+        "skew with a slider",
+        Convention::Standard,
+        links,
+        Matrix4::identity(),
+        Matrix4::identity(),
+    )
+    .unwrap();
     let e = r.ikine_all(&r.fkine(&[0.0; 6]).unwrap(), None).unwrap_err();
     assert!(
-        e.message.contains("axes 4 and 5 do not intersect") && e.message.contains("not parallel"),
+        e.message.contains("axes 4 and 5 do not intersect")
+            && e.message.contains("general 6R: joint 3 is prismatic"),
         "{e}"
     );
 }

@@ -20,6 +20,7 @@
 //! moved by whole turns only to bring it within limits or nearer the reference q; a prismatic
 //! joint keeps its true value.
 
+pub mod general_6r;
 pub mod geometry;
 pub mod numeric;
 pub mod parallel_axes;
@@ -299,6 +300,9 @@ pub enum ClosedForm {
     /// Six joints whose inverse chain (joints in reverse order, target `T^-1`) fits one of the
     /// above: e.g. the first three axes meet in a point (a spherical shoulder).
     Reversed(Box<ClosedForm>),
+    /// Six revolute joints with none of the geometry above: Raghavan & Roth's elimination
+    /// ([`general_6r`]), at most 16 solutions.
+    General(Box<general_6r::General6R>),
 }
 
 /// A raw closed-form candidate: joint values (any turn) and branch label.
@@ -357,13 +361,17 @@ impl ClosedForm {
             Ok(cf) => Ok(cf),
             Err(direct) => match ClosedForm::six_direct(&reduced::reversed(home)) {
                 Ok(cf) => Ok(ClosedForm::Reversed(Box::new(cf))),
-                Err(_) => Err(Error::new(
-                    "robot",
-                    format!(
-                        "{} (nor does its inverse chain, joints in reverse order)",
-                        direct.message
-                    ),
-                )),
+                Err(_) => general_6r::General6R::new(home)
+                    .map(|g| ClosedForm::General(Box::new(g)))
+                    .map_err(|general| {
+                        Error::new(
+                            "robot",
+                            format!(
+                                "{} (nor does its inverse chain, joints in reverse order); general 6R: {}; use ikine (numerical)",
+                                direct.message, general.message
+                            ),
+                        )
+                    }),
             },
         }
     }
@@ -402,7 +410,10 @@ impl ClosedForm {
         };
         Err(Error::new(
             "robot",
-            format!("no closed form for this 6-joint arm: spherical wrist: {}; three parallel axes: {}; use ikine (numerical)", wrist_err.message, par_err.message),
+            format!(
+                "no closed form for this 6-joint arm: spherical wrist: {}; three parallel axes: {}",
+                wrist_err.message, par_err.message
+            ),
         ))
     }
 
@@ -425,6 +436,7 @@ impl ClosedForm {
                 r.reverse();
                 return inner.branch(&r);
             }
+            ClosedForm::General(_) => return "general 6R".to_string(),
         };
         Candidate {
             q: [0.0; 6],
@@ -458,6 +470,7 @@ impl ClosedForm {
                     c.q.reverse();
                 }
             }
+            ClosedForm::General(g) => g.solve(target, out),
         }
     }
 
@@ -478,7 +491,11 @@ impl ClosedForm {
         self.candidates(target, &reference, &mut raw);
         let raw: Vec<(Vec<f64>, String)> =
             raw.iter().map(|c| (c.q[..n].to_vec(), c.label())).collect();
-        verified(robot, target, raw, current, weights, &self.task_mask())
+        let mut sols = verified(robot, target, raw, current, weights, &self.task_mask());
+        if matches!(self, ClosedForm::General(_)) {
+            number_general(&mut sols);
+        }
+        sols
     }
 }
 
@@ -545,6 +562,30 @@ pub(crate) fn verified(
         out = order.iter().filter_map(|&i| sorted[i].take()).collect();
     }
     out
+}
+
+/// General 6R solutions have no geometric branch names: they are numbered, `"general 6R, 3 of
+/// 8"`, in the order of q1 within (-pi, pi] (then q2, ...), which does not depend on the current q.
+fn number_general(sols: &mut [IkSolution]) {
+    let wrapped = |q: &[f64]| -> Vec<f64> {
+        q.iter()
+            .map(|v| v - TAU * ((v + std::f64::consts::PI) / TAU).floor())
+            .collect()
+    };
+    let keys: Vec<Vec<f64>> = sols.iter().map(|s| wrapped(&s.q)).collect();
+    let n = sols.len();
+    for (i, s) in sols.iter_mut().enumerate() {
+        let rank = keys
+            .iter()
+            .filter(|k| {
+                k.iter()
+                    .zip(&keys[i])
+                    .find(|(a, b)| a != b)
+                    .is_some_and(|(a, b)| a < b)
+            })
+            .count();
+        s.branch = format!("general 6R, {} of {n}", rank + 1);
+    }
 }
 
 /// A closed-form solution must reach the target this closely (length units / radians).
@@ -619,7 +660,11 @@ impl Robot {
                 (q, c.label())
             })
             .collect();
-        Ok(verified(self, target, raw, current, None, &[1.0; 6]))
+        let mut sols = verified(self, target, raw, current, None, &[1.0; 6]);
+        if matches!(cf, ClosedForm::General(_)) {
+            number_general(&mut sols);
+        }
+        Ok(sols)
     }
 
     /// The joint (0-based) that [`Robot::ikine_all_free`] holds: for a 7-joint arm, the last joint

@@ -839,7 +839,7 @@ pub(crate) fn polish(robot: &Robot, q: &mut [f64], target: &Matrix4<f64>, mask: 
         Deadline::start(None),
     );
     let mut trial = q.to_vec();
-    lm(&mut s, q, &mut trial, IterationCap::new(8, false));
+    lm(&mut s, q, &mut trial, IterationCap::new(24, false));
 }
 
 fn fmt_limit_violation(robot: &Robot, q: &[f64]) -> String {

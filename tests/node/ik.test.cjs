@@ -90,6 +90,34 @@ for (const [name, most] of Object.entries(closed)) {
   checks++;
 }
 
+// general 6R (Raghavan & Roth's elimination): random arms of both conventions fit no family, yet
+// every solution comes back (at most 16), each reproducing T, the generating q among them
+{
+  let found = 0, total = 0, most = 0;
+  for (let arm = 0; arm < 20; arm++) {
+    const links = [];
+    for (let i = 0; i < 6; i++) links.push({ joint: 'R', a: 0.05 + 0.45 * rand(), alpha: Math.PI * (2 * rand() - 1), d: rand() - 0.5, theta: Math.PI * (2 * rand() - 1) });
+    const r = new Robot({ name: `random ${arm}`, convention: arm % 2 ? 'modified' : 'standard', links });
+    for (let k = 0; k < 10; k++) {
+      const q = randomQ(r);
+      const T = r.fkine(q);
+      const sols = r.ikineAll(T, q);
+      assert.ok(sols.length <= 16, `${sols.length} solutions`);
+      most = Math.max(most, sols.length);
+      for (const s of sols) {
+        assert.ok(maxdiff(r.fkine(s.q), T) < 1e-9, 'a general 6R solution misses T');
+        assert.match(s.branch, /^general 6R, \d+ of \d+$/);
+      }
+      assert.strictEqual(new Set(sols.map((s) => s.branch)).size, sols.length, 'each solution has its own label');
+      total++;
+      if (sols.some((s) => sameQ(r, s.q, q, 1e-7))) found++;
+      checks++;
+    }
+  }
+  assert.ok(found >= 0.99 * total, `general 6R: generating q found on ${found} of ${total}`);
+  assert.ok(most >= 6, `most solutions seen ${most}`);
+}
+
 // no closed form: an Error that says which condition failed
 throwsNaming(() => Robot.preset('panda').ikineAll(Robot.preset('panda').fkine([0, -0.3, 0, -2.2, 0, 2, 0.7])), 'robot', 'panda has no closed form');
 

@@ -1,0 +1,263 @@
+//! Every solution of general 6R arms (Raghavan & Roth's elimination, `src/ik/general_6r.rs`):
+//! random arms in both DH conventions with no special geometry. Each solution is checked by
+//! forward kinematics of the returned q (an independent recomputation), the generating q must be
+//! among them, and on a subset the count is compared with a dense numerical multi-start.
+
+use armature::chain::{Convention, Link, Robot};
+use armature::ik::{ClosedForm, IkOptions};
+use nalgebra::Matrix4;
+use std::f64::consts::FRAC_PI_2;
+use std::f64::consts::{PI, TAU};
+
+mod common;
+use common::Rng;
+
+fn same_angles(a: &[f64], b: &[f64], tol: f64) -> bool {
+    a.iter().zip(b).all(|(x, y)| {
+        let d = x - y;
+        (d - TAU * (d / TAU).round()).abs() < tol
+    })
+}
+
+/// A random 6R arm: lengths and offsets in [-0.5, 0.5], twists anywhere (so no two axes are
+/// parallel or meet, but for chance).
+fn random_arm(rng: &mut Rng, convention: Convention) -> Robot {
+    let links = (0..6)
+        .map(|_| {
+            Link::revolute(
+                rng.range(0.05, 0.5),
+                rng.range(-PI, PI),
+                rng.range(-0.5, 0.5),
+                rng.range(-PI, PI),
+            )
+        })
+        .collect();
+    Robot::new(
+        "random 6R",
+        convention,
+        links,
+        Matrix4::identity(),
+        Matrix4::identity(),
+    )
+    .unwrap()
+}
+
+#[test]
+fn random_general_arms_get_every_solution_and_the_generating_one() {
+    let mut rng = Rng(6);
+    let (mut found, mut total, mut most) = (0, 0, 0);
+    let mut counts = [0usize; 17];
+    for arm in 0..120 {
+        let convention = if arm % 2 == 0 {
+            Convention::Standard
+        } else {
+            Convention::Modified
+        };
+        let robot = random_arm(&mut rng, convention);
+        assert!(matches!(
+            ClosedForm::new(&robot).unwrap(),
+            ClosedForm::General(_)
+        ));
+        for _ in 0..10 {
+            let q: Vec<f64> = (0..6).map(|_| rng.range(-PI, PI)).collect();
+            let t = robot.fkine(&q).unwrap();
+            let sols = robot.ikine_all(&t, Some(&q)).unwrap();
+            assert!(sols.len() <= 16, "{} solutions", sols.len());
+            most = most.max(sols.len());
+            counts[sols.len()] += 1;
+            for s in &sols {
+                let err = (robot.fkine(&s.q).unwrap() - t).abs().max();
+                assert!(err < 1e-9, "a solution misses the target by {err:e}");
+            }
+            total += 1;
+            if sols.iter().any(|s| same_angles(&s.q, &q, 1e-7)) {
+                found += 1;
+            } else {
+                eprintln!("arm {arm}: generating q missing among {}", sols.len());
+            }
+        }
+    }
+    eprintln!("found {found} of {total}; solutions per target {counts:?}; most {most}");
+    assert!(
+        found * 100 >= total * 99,
+        "generating q found on {found} of {total}"
+    );
+}
+
+fn standard_arm(name: &str, table: &[[f64; 4]]) -> Robot {
+    let links = table
+        .iter()
+        .map(|&[a, alpha, d, theta]| Link::revolute(a, alpha, d, theta))
+        .collect();
+    Robot::new(
+        name,
+        Convention::Standard,
+        links,
+        Matrix4::identity(),
+        Matrix4::identity(),
+    )
+    .unwrap()
+}
+
+/// The arms of special geometry that no dedicated family covers (rows `[a, alpha, d, theta]`,
+/// standard DH): they make the elimination on joint 3 degenerate (`det M` vanishing for every
+/// angle), so the solver rewrites the chain.
+fn special_arms() -> Vec<Robot> {
+    let h = FRAC_PI_2;
+    // Kinova Jaco2 6-DOF curved wrist, from Kinova's DH lengths (wrist axes at 60 degrees, offset)
+    let aa = PI / 6.0;
+    let k = aa.sin() / (2.0 * aa).sin();
+    let (d4b, d5b, d6b) = (
+        0.2073 + 0.0743 * k,
+        0.0743 * k + 0.0743 * k,
+        0.0743 * k + 0.1687,
+    );
+    vec![
+        // a Puma-like arm whose wrist axes do not meet (a5 = 0.05)
+        standard_arm(
+            "offset wrist",
+            &[
+                [0.0, h, 0.67, 0.0],
+                [0.43, 0.0, 0.0, 0.0],
+                [0.02, -h, 0.15, 0.0],
+                [0.0, h, 0.43, 0.0],
+                [0.05, -h, 0.0, 0.0],
+                [0.0, 0.0, 0.1, 0.0],
+            ],
+        ),
+        // axes 2, 3, 4 parallel (UR5 lengths), axes 5 and 6 skew: not UR-like
+        standard_arm(
+            "parallel 2-3-4, skew wrist",
+            &[
+                [0.0, h, 0.089, 0.0],
+                [-0.425, 0.0, 0.0, 0.0],
+                [-0.392, 0.0, 0.0, 0.0],
+                [0.0, h, 0.109, 0.0],
+                [0.05, -0.9, 0.095, 0.0],
+                [0.0, 0.0, 0.082, 0.0],
+            ],
+        ),
+        standard_arm(
+            "Jaco2 curved wrist",
+            &[
+                [0.0, h, 0.2755, 0.0],
+                [0.41, PI, 0.0, 0.0],
+                [0.0, h, -0.0098, 0.0],
+                [0.0, 2.0 * aa, -d4b, 0.0],
+                [0.0, 2.0 * aa, -d5b, 0.0],
+                [0.0, PI, -d6b, 0.0],
+            ],
+        ),
+    ]
+}
+
+#[test]
+fn arms_of_special_geometry_without_a_family_get_every_solution() {
+    let mut rng = Rng(3);
+    for robot in special_arms() {
+        assert!(
+            matches!(ClosedForm::new(&robot).unwrap(), ClosedForm::General(_)),
+            "{}",
+            robot.name
+        );
+        let (mut found, mut total) = (0, 0);
+        for _ in 0..300 {
+            let q: Vec<f64> = (0..6).map(|_| rng.range(-PI, PI)).collect();
+            let t = robot.fkine(&q).unwrap();
+            let sols = robot.ikine_all(&t, Some(&q)).unwrap();
+            assert!(sols.len() <= 16);
+            for s in &sols {
+                assert!((robot.fkine(&s.q).unwrap() - t).abs().max() < 1e-9);
+            }
+            total += 1;
+            if sols.iter().any(|s| same_angles(&s.q, &q, 1e-7)) {
+                found += 1;
+            }
+        }
+        assert!(
+            found * 100 >= total * 99,
+            "{}: generating q found on {found} of {total}",
+            robot.name
+        );
+    }
+}
+
+/// Distinct solutions found by the numerical solver from many random seeds.
+fn multi_start(robot: &Robot, t: &Matrix4<f64>, seeds: usize, rng: &mut Rng) -> Vec<Vec<f64>> {
+    let mut found: Vec<Vec<f64>> = Vec::new();
+    for _ in 0..seeds {
+        let options = IkOptions {
+            q0: Some((0..6).map(|_| rng.range(-PI, PI)).collect()),
+            max_restarts: 0,
+            tolerance: 1e-12,
+            ..IkOptions::default()
+        };
+        let report = robot.ikine(t, &options).unwrap();
+        if report.success && !found.iter().any(|f| same_angles(f, &report.q, 1e-6)) {
+            found.push(report.q);
+        }
+    }
+    found
+}
+
+#[test]
+fn a_dense_numerical_multi_start_finds_no_solution_the_elimination_misses() {
+    let mut rng = Rng(60);
+    let (mut numeric_total, mut closed_total) = (0, 0);
+    for arm in 0..8 {
+        let convention = if arm % 2 == 0 {
+            Convention::Standard
+        } else {
+            Convention::Modified
+        };
+        let robot = random_arm(&mut rng, convention);
+        for _ in 0..2 {
+            let q: Vec<f64> = (0..6).map(|_| rng.range(-PI, PI)).collect();
+            let t = robot.fkine(&q).unwrap();
+            let sols = robot.ikine_all(&t, None).unwrap();
+            let numeric = multi_start(&robot, &t, 300, &mut rng);
+            for n in &numeric {
+                assert!(
+                    sols.iter().any(|s| same_angles(&s.q, n, 1e-6)),
+                    "arm {arm}: the multi-start found {n:?}, not among the {} solutions",
+                    sols.len()
+                );
+            }
+            numeric_total += numeric.len();
+            closed_total += sols.len();
+        }
+    }
+    eprintln!("multi-start: {numeric_total} distinct solutions; elimination: {closed_total}");
+    // the multi-start, an independent search, finds nearly all of them too
+    assert!(
+        numeric_total * 10 >= closed_total * 9,
+        "multi-start {numeric_total}, elimination {closed_total}"
+    );
+}
+
+#[test]
+fn prismatic_joints_get_a_clear_error() {
+    let mut rng = Rng(8);
+    let mut links: Vec<Link> = (0..6)
+        .map(|_| {
+            Link::revolute(
+                rng.range(0.1, 0.4),
+                rng.range(-PI, PI),
+                rng.range(-0.3, 0.3),
+                0.0,
+            )
+        })
+        .collect();
+    links[2] = Link::prismatic(0.2, 0.7, 0.0, 0.3);
+    let robot = Robot::new(
+        "rrprrr",
+        Convention::Standard,
+        links,
+        Matrix4::identity(),
+        Matrix4::identity(),
+    )
+    .unwrap();
+    let t = robot.fkine(&[0.1, 0.2, 0.3, 0.4, 0.5, 0.6]).unwrap();
+    let e = robot.ikine_all(&t, None).unwrap_err();
+    assert!(e.message.contains("joint 3 is prismatic"), "{e}");
+}
