@@ -423,7 +423,14 @@ impl System {
             .collect();
         // a double root (two solutions meeting at a singular configuration) comes out as two
         // roots about sqrt(eps) apart on either side: one candidate at their middle
-        roots.sort_by(f64::total_cmp);
+        // (an insertion sort: at most 24 roots, and the standard library's sort costs ~28 KB of wasm)
+        for i in 1..roots.len() {
+            let mut k = i;
+            while k > 0 && roots[k - 1] > roots[k] {
+                roots.swap(k - 1, k);
+                k -= 1;
+            }
+        }
         let mut merged: Vec<f64> = Vec::with_capacity(roots.len());
         for r in roots {
             match merged.last_mut() {

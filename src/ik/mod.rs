@@ -20,6 +20,7 @@
 //! moved by whole turns only to bring it within limits or nearer the reference q; a prismatic
 //! joint keeps its true value.
 
+#[cfg(feature = "extras")]
 pub mod general_6r;
 pub mod geometry;
 pub mod numeric;
@@ -301,7 +302,9 @@ pub enum ClosedForm {
     /// above: e.g. the first three axes meet in a point (a spherical shoulder).
     Reversed(Box<ClosedForm>),
     /// Six revolute joints with none of the geometry above: Raghavan & Roth's elimination
-    /// ([`general_6r`]), at most 16 solutions.
+    /// ([`general_6r`]), at most 16 solutions. In the full build only (the lean package's size
+    /// budget).
+    #[cfg(feature = "extras")]
     General(Box<general_6r::General6R>),
 }
 
@@ -361,8 +364,7 @@ impl ClosedForm {
             Ok(cf) => Ok(cf),
             Err(direct) => match ClosedForm::six_direct(&reduced::reversed(home)) {
                 Ok(cf) => Ok(ClosedForm::Reversed(Box::new(cf))),
-                Err(_) => general_6r::General6R::new(home)
-                    .map(|g| ClosedForm::General(Box::new(g)))
+                Err(_) => general(home)
                     .map_err(|general| {
                         Error::new(
                             "robot",
@@ -417,6 +419,27 @@ impl ClosedForm {
         ))
     }
 
+    /// Candidates missing the target by more than this get Newton steps before they are checked:
+    /// the geometric families are accurate to ~1e-14 but near singular configurations; the
+    /// general elimination's roots to less, and it gets them always (a q accurate to 1e-10 needs
+    /// a pose accurate to 1e-13 near a fold).
+    pub(crate) fn polish_above(&self) -> f64 {
+        if self.is_general() {
+            1e-13
+        } else {
+            POLISH_ABOVE
+        }
+    }
+
+    /// True for the general 6R elimination (no geometric family).
+    pub fn is_general(&self) -> bool {
+        #[cfg(feature = "extras")]
+        if let ClosedForm::General(_) = self {
+            return true;
+        }
+        false
+    }
+
     /// The task the closed form solves, as a mask `[x, y, z, rx, ry, rz]` (all ones for 6 joints).
     pub fn task_mask(&self) -> [f64; 6] {
         match self {
@@ -436,6 +459,7 @@ impl ClosedForm {
                 r.reverse();
                 return inner.branch(&r);
             }
+            #[cfg(feature = "extras")]
             ClosedForm::General(_) => return "general 6R".to_string(),
         };
         Candidate {
@@ -470,6 +494,7 @@ impl ClosedForm {
                     c.q.reverse();
                 }
             }
+            #[cfg(feature = "extras")]
             ClosedForm::General(g) => g.solve(target, out),
         }
     }
@@ -491,8 +516,16 @@ impl ClosedForm {
         self.candidates(target, &reference, &mut raw);
         let raw: Vec<(Vec<f64>, String)> =
             raw.iter().map(|c| (c.q[..n].to_vec(), c.label())).collect();
-        let mut sols = verified(robot, target, raw, current, weights, &self.task_mask());
-        if matches!(self, ClosedForm::General(_)) {
+        let mut sols = verified(
+            robot,
+            target,
+            raw,
+            current,
+            weights,
+            &self.task_mask(),
+            self.polish_above(),
+        );
+        if self.is_general() {
             number_general(&mut sols);
         }
         sols
@@ -510,6 +543,7 @@ pub(crate) fn verified(
     current: Option<&[f64]>,
     weights: Option<&[f64]>,
     mask: &[f64; 6],
+    polish_above: f64,
 ) -> Vec<IkSolution> {
     let reference = current.map_or_else(|| default_reference(robot), |c| c.to_vec());
     let (rt, pt) = crate::transform::split(target);
@@ -522,7 +556,7 @@ pub(crate) fn verified(
         }
         robot.fkine_into(&q, &mut t);
         let mut res = masked_residual(&pose_error(&t, &rt, &pt), mask);
-        if res.position > POLISH_ABOVE || res.orientation > POLISH_ABOVE {
+        if res.position > polish_above || res.orientation > polish_above {
             // rounding near a singular configuration: a few Newton steps restore full accuracy
             numeric::polish(robot, &mut q, target, mask);
             res = residual_of(robot, &q, target, mask);
@@ -564,6 +598,21 @@ pub(crate) fn verified(
     out
 }
 
+/// The general 6R solver for a chain that fits no family.
+#[cfg(feature = "extras")]
+fn general(home: &geometry::Home) -> Result<ClosedForm> {
+    general_6r::General6R::new(home).map(|g| ClosedForm::General(Box::new(g)))
+}
+
+/// In the lean build, the general 6R solver is left out (its size budget).
+#[cfg(not(feature = "extras"))]
+fn general(_: &geometry::Home) -> Result<ClosedForm> {
+    Err(Error::new(
+        "robot",
+        "the general 6R solver is in the full build (armature-kinematics/extras)",
+    ))
+}
+
 /// General 6R solutions have no geometric branch names: they are numbered, `"general 6R, 3 of
 /// 8"`, in the order of q1 within (-pi, pi] (then q2, ...), which does not depend on the current q.
 fn number_general(sols: &mut [IkSolution]) {
@@ -592,7 +641,7 @@ fn number_general(sols: &mut [IkSolution]) {
 pub const CLOSED_FORM_TOLERANCE: f64 = 1e-9;
 /// Closed-form solutions are accurate to ~1e-14 away from singular configurations; closer to
 /// them rounding grows, and a solution worse than this gets a few Newton steps.
-const POLISH_ABOVE: f64 = 1e-10;
+pub(crate) const POLISH_ABOVE: f64 = 1e-10;
 
 impl Robot {
     /// Every closed-form inverse-kinematics solution of `target` (a rigid 4x4, the tool pose),
@@ -660,8 +709,16 @@ impl Robot {
                 (q, c.label())
             })
             .collect();
-        let mut sols = verified(self, target, raw, current, None, &[1.0; 6]);
-        if matches!(cf, ClosedForm::General(_)) {
+        let mut sols = verified(
+            self,
+            target,
+            raw,
+            current,
+            None,
+            &[1.0; 6],
+            cf.polish_above(),
+        );
+        if cf.is_general() {
             number_general(&mut sols);
         }
         Ok(sols)

@@ -198,7 +198,15 @@ impl crate::chain::Robot {
             .into_iter()
             .map(|q| (q.to_vec(), branch_label(&q)))
             .collect();
-        Ok(super::verified(self, target, raw, current, None, &[1.0; 6]))
+        Ok(super::verified(
+            self,
+            target,
+            raw,
+            current,
+            None,
+            &[1.0; 6],
+            super::POLISH_ABOVE,
+        ))
     }
 
     /// The arm angle of `q` for an S-R-S arm (radians), if the arm is one and the angle is defined.

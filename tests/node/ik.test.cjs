@@ -91,8 +91,17 @@ for (const [name, most] of Object.entries(closed)) {
 }
 
 // general 6R (Raghavan & Roth's elimination): random arms of both conventions fit no family, yet
-// every solution comes back (at most 16), each reproducing T, the generating q among them
-{
+// every solution comes back (at most 16), each reproducing T, the generating q among them. The
+// solver is in the full build (the lean one's size budget), which has trajectories too; the lean
+// build says where it is.
+const fullBuild = typeof pkg.jtraj === 'function';
+if (!fullBuild) {
+  const links = [0.3, -0.7, 1.1, 2.0, -2.4, 0.9].map((alpha, i) => ({ joint: 'R', a: 0.1 + 0.05 * i, alpha, d: 0.1, theta: 0 }));
+  const r = new Robot({ name: 'general', convention: 'standard', links });
+  throwsNaming(() => r.ikineAll(r.fkine([0.1, 0.2, 0.3, 0.4, 0.5, 0.6])), 'robot', 'general 6R in the lean build');
+  assert.match((() => { try { r.ikineAll(r.fkine([0, 0, 0, 0, 0, 0])); } catch (e) { return e.message; } return ''; })(), /general 6R solver is in the full build/);
+  r.free();
+} else {
   let found = 0, total = 0, most = 0;
   for (let arm = 0; arm < 20; arm++) {
     const links = [];

@@ -3,6 +3,7 @@
 
 import { DEG, fmt, fmtAngle, readCell, markInvalid, markNote, unreachedSentence } from './format.js';
 import { wrapToRange } from './joints.js';
+import { fullCore } from './full-core.js';
 
 /** The task components each IK mode solves for, as the core's mask [x, y, z, rx, ry, rz]. */
 export const IK_MASKS = {
@@ -181,6 +182,9 @@ export function createIkPanel(els, app) {
     return box;
   }
 
+  /** Bumped by every new listing, so a listing finished late (in the full build) shows only if still current. */
+  let branchesToken = 0;
+
   return {
     /** Labels and solver note for the current robot and units. */
     render() {
@@ -203,11 +207,13 @@ export function createIkPanel(els, app) {
         ? 'A planar arm: the target lies in its xy plane (z stays the tool\'s); φ is the tool\'s angle about z. Solver: the core\'s robot.ikine.'
         : `Orientation typed as roll-pitch-yaw, order ${app.rpyOrder} (see Tool pose). Solver: the core's robot.ikine.`;
       if (app.state) fillFromPose(app.state);
+      branchesToken++;
       els.branches.textContent = '';
       setStatus('', '');
     },
     /** Forgets the last report and branches (the arm was moved by hand: they no longer apply). */
     clear() {
+      branchesToken++;
       els.branches.textContent = '';
       setStatus('', '');
     },
@@ -228,10 +234,31 @@ export function createIkPanel(els, app) {
       if (typeof app.robot.ikineAll !== 'function') return;
       // a 7-joint arm: every solution with joint 7 at its current value, and the self-motion slider
       const redundant = app.robot.dof === 7;
+      const solveAll = (robot) => (redundant ? robot.ikineAll(T, { free: app.q[6], q0: app.q }) : robot.ikineAll(T, app.q));
+      const say = (text) => { const p = document.createElement('p'); p.className = 'muted'; p.textContent = text; els.branches.textContent = ''; els.branches.appendChild(p); };
+      const token = ++branchesToken;
       let list;
-      try { list = redundant ? app.robot.ikineAll(T, { free: app.q[6], q0: app.q }) : app.robot.ikineAll(T, app.q); } catch (e) {
-        const p = document.createElement('p'); p.className = 'muted'; p.textContent = `No closed form: ${e.message}`; els.branches.appendChild(p); return;
+      try { list = solveAll(app.robot); } catch (e) {
+        // a general 6R arm: its solver is in the full build, loaded on first need (as for motion)
+        if (!/full build/.test(e.message)) { say(`No closed form: ${e.message}`); return; }
+        say('A general 6R arm: loading the full build for its solutions…');
+        fullCore().then((core) => {
+          if (token !== branchesToken) return; // the arm or the target changed meanwhile
+          const robot = new core.Robot(app.desc);
+          let all;
+          try { all = solveAll(robot); } catch (e2) { say(`No closed form: ${e2.message}`); return; } finally { robot.free(); }
+          els.branches.textContent = '';
+          show(all, T);
+        }, () => { if (token === branchesToken) say(`No closed form here: ${e.message}`); });
+        return;
       }
+      show(list, T);
+    },
+  };
+
+  /** The closed-form solutions as buttons, each with its q as text. */
+  function show(list, T) {
+      const redundant = app.robot.dof === 7;
       if (redundant) els.branches.appendChild(selfMotion(T));
       const current = Array.from(app.q);
       const h = document.createElement('p');
@@ -267,6 +294,5 @@ export function createIkPanel(els, app) {
         box.appendChild(row);
       });
       els.branches.append(h, box);
-    },
-  };
+  }
 }

@@ -15,17 +15,10 @@
 
 import { DEG, fmt, fmtSci, readCell, markInvalid, subscript } from './format.js';
 import { limitBreaches } from './ik.js';
+import { fullCore, loadedFullCore } from './full-core.js';
 
-/**
- * The full build (www/pkg-extras), where trajectories live: the lean package that the page loads
- * has a size budget that jtraj, ctraj and ikinePath would break (7 KB gzipped), so the Motion panel
- * loads the full build the first time it is used, once.
- */
-let motionCoreLoading = null;
-export function motionCore() {
-  motionCoreLoading ??= import('../pkg-extras/index.js').then(async (m) => { await m.default(); return m; });
-  return motionCoreLoading;
-}
+/** The full build, where trajectories live (see full-core.js). */
+export const motionCore = fullCore;
 
 /** Samples of a motion (odd, so that the middle of the slider is a sample). */
 export const SAMPLES = 201;
@@ -269,7 +262,17 @@ export function createMotionPanel(els, app) {
     let note = '';
     try {
       branches = app.robot.ikineAll(app.lastT, app.q);
-    } catch (e) { note = 'No closed form for this arm, so no branches to move between.'; }
+    } catch (e) {
+      note = 'No closed form for this arm, so no branches to move between.';
+      // a general 6R arm: its solutions come from the full build (loaded once, then listed again)
+      if (/full build/.test(e.message)) {
+        const core = loadedFullCore();
+        if (!core) { note = 'A general 6R arm: loading the full build for its branches…'; fullCore().then(() => listBranches(), () => {}); } else {
+          const robot = new core.Robot(app.desc);
+          try { branches = robot.ikineAll(app.lastT, app.q); note = ''; } catch (e2) { note = `No closed form: ${e2.message}`; } finally { robot.free(); }
+        }
+      }
+    }
     branches.forEach((b, i) => { const o = document.createElement('option'); o.value = String(i); o.textContent = `${b.branch}${b.withinLimits ? '' : ' (outside limits)'}`; sel.appendChild(o); });
     $('motion-branch-row').hidden = !branches.length;
     $('motion-branch-note').textContent = note;
