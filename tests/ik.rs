@@ -220,9 +220,15 @@ fn arms_without_a_closed_form_are_told_which_condition_failed() {
         Matrix4::identity(),
     )
     .unwrap();
-    // fits no family, so the general 6R elimination solves it (tests/ik_general.rs)
-    let sols = r.ikine_all(&r.fkine(&[0.0; 6]).unwrap(), None).unwrap();
-    assert!(sols.iter().any(|s| s.q.iter().all(|v| v.abs() < 1e-9)));
+    // fits no family, so the general 6R elimination solves it (tests/ik_general.rs); the lean
+    // build leaves that out and says so
+    if cfg!(feature = "extras") {
+        let sols = r.ikine_all(&r.fkine(&[0.0; 6]).unwrap(), None).unwrap();
+        assert!(sols.iter().any(|s| s.q.iter().all(|v| v.abs() < 1e-9)));
+    } else {
+        let e = r.ikine_all(&r.fkine(&[0.0; 6]).unwrap(), None).unwrap_err();
+        assert!(e.message.contains("in the full build"), "{e}");
+    }
     // with a slider in the middle it fits nothing: the error names each family's failed condition
     let mut links: Vec<Link> = (0..6)
         .map(|i| Link::revolute(0.1 + 0.05 * i as f64, 0.5 + 0.2 * i as f64, 0.1, 0.0))

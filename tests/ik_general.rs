@@ -2,6 +2,8 @@
 //! random arms in both DH conventions with no special geometry. Each solution is checked by
 //! forward kinematics of the returned q (an independent recomputation), the generating q must be
 //! among them, and on a subset the count is compared with a dense numerical multi-start.
+//! The solver is in the full build ("extras"; the lean package's size budget).
+#![cfg(feature = "extras")]
 
 use armature::chain::{Convention, Link, Robot};
 use armature::ik::{ClosedForm, IkOptions};

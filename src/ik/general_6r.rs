@@ -37,7 +37,7 @@
 
 use super::geometry::{any_perpendicular, rot, Home, HomeAxis};
 use super::Candidate;
-use crate::error::{Error, Result};
+use crate::error::Result;
 use nalgebra::{Complex, Matrix3, Matrix4, Vector3};
 use std::f64::consts::TAU;
 
@@ -135,21 +135,7 @@ pub struct General6R {
 impl General6R {
     /// Any chain of six revolute joints; prismatic joints are refused.
     pub(crate) fn new(home: &Home) -> Result<General6R> {
-        if home.axes.len() != 6 {
-            return Err(Error::new(
-                "robot",
-                "the general 6R solver needs six joints",
-            ));
-        }
-        if let Some(i) = home.axes.iter().position(|a| a.prismatic) {
-            return Err(Error::new(
-                "robot",
-                format!(
-                    "joint {} is prismatic: the general solver covers six revolute joints",
-                    i + 1
-                ),
-            ));
-        }
+        super::six_revolute(home)?;
         let center = home.axes[2].point;
         let size = home
             .axes

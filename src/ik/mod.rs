@@ -604,9 +604,30 @@ fn general(home: &geometry::Home) -> Result<ClosedForm> {
     general_6r::General6R::new(home).map(|g| ClosedForm::General(Box::new(g)))
 }
 
+/// The general 6R solver's condition: six joints, all revolute.
+fn six_revolute(home: &geometry::Home) -> Result<()> {
+    if home.axes.len() != 6 {
+        return Err(Error::new(
+            "robot",
+            "the general 6R solver needs six joints",
+        ));
+    }
+    match home.axes.iter().position(|a| a.prismatic) {
+        Some(i) => Err(Error::new(
+            "robot",
+            format!(
+                "joint {} is prismatic: the general solver covers six revolute joints",
+                i + 1
+            ),
+        )),
+        None => Ok(()),
+    }
+}
+
 /// In the lean build, the general 6R solver is left out (its size budget).
 #[cfg(not(feature = "extras"))]
-fn general(_: &geometry::Home) -> Result<ClosedForm> {
+fn general(home: &geometry::Home) -> Result<ClosedForm> {
+    six_revolute(home)?;
     Err(Error::new(
         "robot",
         "the general 6R solver is in the full build (armature-kinematics/extras)",
