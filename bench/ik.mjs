@@ -58,6 +58,20 @@ for (const name of ['puma560', 'puma560_modified', 'ur5', 'irb140', 'stanford'])
   console.log(`  ${name.padEnd(16)} ikineAll ${both(us)}   ikineAllInto ${both(into)}   mean solutions ${(n / targets.length).toFixed(2)}`);
 }
 
+// general 6R (Raghavan & Roth's elimination): in the full build only
+if (typeof pkg.jtraj === 'function') {
+  console.log('general 6R, ikineAll (all solutions), us per call (fastest batch of 20)');
+  for (let arm = 0; arm < 3; arm++) {
+    const links = Array.from({ length: 6 }, () => ({ joint: 'R', a: 0.05 + 0.45 * rand(), alpha: Math.PI * (2 * rand() - 1), d: rand() - 0.5, theta: Math.PI * (2 * rand() - 1) }));
+    const r = new Robot({ name: `random ${arm + 1}`, convention: arm === 1 ? 'modified' : 'standard', links });
+    const targets = Array.from({ length: 200 }, () => r.fkine(randomQ(r)));
+    let n = 0;
+    for (const T of targets) n += r.ikineAll(T).length;
+    const us = fastestBatch((T) => r.ikineAll(T), targets, 20, 20);
+    console.log(`  random arm ${arm + 1} (${arm === 1 ? 'modified' : 'standard'}) ikineAll ${both(us)}   mean solutions ${(n / targets.length).toFixed(2)}`);
+  }
+}
+
 console.log('numerical, ikine (Levenberg-Marquardt), random reachable targets within limits (per target: fastest of 3 runs)');
 for (const name of ['puma560', 'ur5', 'panda', 'irb140', 'stanford']) {
   const r = Robot.preset(name);

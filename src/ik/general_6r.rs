@@ -355,17 +355,6 @@ impl System {
 
     /// The real roots of `det M(q3)`, or None if it vanishes for every q3.
     fn q3_roots(&self) -> Option<Vec<f64>> {
-        // det M(q3) = sum over |k| <= 12 of c_k e^(i k q3): its coefficients from 25 values
-        let values: [f64; DET_SAMPLES] =
-            std::array::from_fn(|n| determinant(self.m_at(TAU * n as f64 / DET_SAMPLES as f64)));
-        let mut coefficients = [Complex::new(0.0, 0.0); 13];
-        for (k, ck) in coefficients.iter_mut().enumerate() {
-            for (n, v) in values.iter().enumerate() {
-                let (s, c) = (TAU * (k * n) as f64 / DET_SAMPLES as f64).sin_cos();
-                *ck += Complex::new(c, -s) * (*v / DET_SAMPLES as f64);
-            }
-        }
-        let largest = coefficients.iter().fold(0.0_f64, |m, c| m.max(c.norm()));
         // Hadamard's bound on |det M(q3)| for every q3: a determinant far below it vanishes
         // identically but for rounding
         let bound: f64 = (0..12)
@@ -381,13 +370,39 @@ impl System {
                     .sum::<f64>()
             })
             .product();
+        let at = |n: usize| determinant(self.m_at(TAU * n as f64 / DET_SAMPLES as f64));
+        // three values spread round the circle first: all far below the bound, and the
+        // elimination degenerates (no need for the other 22)
+        let first = [at(0), at(8), at(16)];
+        if first.iter().all(|v| v.abs() <= DEGENERATE * bound) {
+            return None;
+        }
+        // det M(q3) = sum over |k| <= 12 of c_k e^(i k q3): its coefficients from 25 values
+        let values: [f64; DET_SAMPLES] = std::array::from_fn(|n| match n {
+            0 => first[0],
+            8 => first[1],
+            16 => first[2],
+            _ => at(n),
+        });
+        // e^(-i 2 pi j / 25), so that e^(-i k q3_n) = unit[k n mod 25]
+        let unit: [Complex<f64>; DET_SAMPLES] = std::array::from_fn(|j| {
+            let (s, c) = (TAU * j as f64 / DET_SAMPLES as f64).sin_cos();
+            Complex::new(c, -s)
+        });
+        let mut coefficients = [Complex::new(0.0, 0.0); 13];
+        for (k, ck) in coefficients.iter_mut().enumerate() {
+            for (n, v) in values.iter().enumerate() {
+                *ck += unit[(k * n) % DET_SAMPLES] * (*v / DET_SAMPLES as f64);
+            }
+        }
+        let largest = coefficients.iter().fold(0.0_f64, |m, c| m.max(modulus(*c)));
         if largest.is_nan() || largest <= DEGENERATE * bound || !largest.is_finite() {
             return None;
         }
         // the degree: terms this small are rounding of terms that vanish for a 6R arm
         let degree = (0..13)
             .rev()
-            .find(|&k| coefficients[k].norm() > 1e-10 * largest)
+            .find(|&k| modulus(coefficients[k]) > 1e-10 * largest)
             .unwrap_or(0);
         if degree == 0 {
             return Some(Vec::new());
@@ -404,7 +419,7 @@ impl System {
             .collect();
         let mut roots: Vec<f64> = aberth(&poly)
             .iter()
-            .filter(|z| (z.norm() - 1.0).abs() < 1e-3)
+            .filter(|z| (modulus(**z) - 1.0).abs() < 1e-3)
             .map(|z| z.im.atan2(z.re))
             .collect();
         // a double root (two solutions meeting at a singular configuration) comes out as two
@@ -680,28 +695,40 @@ impl Householder {
     }
 }
 
+/// `|z|` by a square root (`Complex::norm` calls `hypot`, several times slower; the moduli here
+/// are far from overflow).
+fn modulus(z: Complex<f64>) -> f64 {
+    z.norm_sqr().sqrt()
+}
+
 /// Every complex root of `sum_j a_j z^j` (`a` from the constant term up, the last nonzero), by
-/// the Aberth-Ehrlich iteration from points on the circle of the roots' geometric mean modulus.
+/// the Aberth-Ehrlich iteration (Gauss-Seidel), from points on the unit circle (where the roots
+/// of `det M`'s polynomial lie or pair up, `|a_0| = |a_n|`); a root stops moving once its step is
+/// below 1e-14 of its modulus, or once `p` there is down to its rounding error.
 fn aberth(a: &[Complex<f64>]) -> Vec<Complex<f64>> {
     let n = a.len() - 1;
-    let radius = (a[0].norm() / a[n].norm()).powf(1.0 / n as f64);
-    let radius = if radius.is_finite() && radius > 0.0 {
-        radius
-    } else {
-        1.0
-    };
     let mut z: Vec<Complex<f64>> = (0..n)
-        .map(|i| Complex::from_polar(radius, TAU * i as f64 / n as f64 + 0.4))
+        .map(|i| Complex::from_polar(1.0, TAU * i as f64 / n as f64 + 0.4))
         .collect();
+    let mut done = vec![false; n];
     for _ in 0..100 {
-        let mut moved = 0.0_f64;
+        let mut moving = false;
         for i in 0..n {
+            if done[i] {
+                continue;
+            }
+            // p(z), p'(z), and the size of the rounding in p(z) (sum of |a_j| |z|^j)
             let (mut p, mut dp) = (a[n], Complex::new(0.0, 0.0));
+            let r = modulus(z[i]);
+            let mut size = modulus(a[n]);
             for c in a[..n].iter().rev() {
                 dp = dp * z[i] + p;
                 p = p * z[i] + c;
+                size = size * r + modulus(*c);
             }
-            if p.norm() == 0.0 {
+            // at a root to rounding: no step can improve it
+            if modulus(p) <= 8.0 * f64::EPSILON * size {
+                done[i] = true;
                 continue;
             }
             let ratio = p / dp;
@@ -714,10 +741,16 @@ fn aberth(a: &[Complex<f64>]) -> Vec<Complex<f64>> {
             let step = ratio / (Complex::new(1.0, 0.0) - ratio * repulsion);
             if step.re.is_finite() && step.im.is_finite() {
                 z[i] -= step;
-                moved = moved.max(step.norm() / z[i].norm().max(1e-300));
+                if modulus(step) < 1e-14 * modulus(z[i]) {
+                    done[i] = true;
+                } else {
+                    moving = true;
+                }
+            } else {
+                done[i] = true;
             }
         }
-        if moved < 1e-14 {
+        if !moving {
             break;
         }
     }
