@@ -224,7 +224,9 @@ fn arms_without_a_closed_form_are_told_which_condition_failed() {
     // build leaves that out and says so
     if cfg!(feature = "extras") {
         let sols = r.ikine_all(&r.fkine(&[0.0; 6]).unwrap(), None).unwrap();
-        assert!(sols.iter().any(|s| s.q.iter().all(|v| v.abs() < 1e-9)));
+        // q = 0 is a singular configuration of this arm (two solutions meet there, a double
+        // root), where the pose fixes q only to about the square root of the rounding error
+        assert!(sols.iter().any(|s| s.q.iter().all(|v| v.abs() < 1e-7)));
     } else {
         let e = r.ikine_all(&r.fkine(&[0.0; 6]).unwrap(), None).unwrap_err();
         assert!(e.message.contains("in the full build"), "{e}");

@@ -263,3 +263,57 @@ fn prismatic_joints_get_a_clear_error() {
     let e = robot.ikine_all(&t, None).unwrap_err();
     assert!(e.message.contains("joint 3 is prismatic"), "{e}");
 }
+
+#[test]
+fn any_seven_joint_arm_with_q7_given_gets_every_solution() {
+    // a random 7R arm with joint 7 held is a general 6R arm: ikine_all_free solves it
+    let mut rng = Rng(77);
+    let (mut found, mut total) = (0, 0);
+    for arm in 0..20 {
+        let links = (0..7)
+            .map(|_| {
+                Link::revolute(
+                    rng.range(0.05, 0.5),
+                    rng.range(-PI, PI),
+                    rng.range(-0.5, 0.5),
+                    rng.range(-PI, PI),
+                )
+            })
+            .collect();
+        let convention = if arm % 2 == 0 {
+            Convention::Standard
+        } else {
+            Convention::Modified
+        };
+        let robot = Robot::new(
+            "random 7R",
+            convention,
+            links,
+            Matrix4::identity(),
+            Matrix4::identity(),
+        )
+        .unwrap();
+        assert_eq!(robot.free_joint().unwrap(), 6);
+        for _ in 0..10 {
+            let q: Vec<f64> = (0..7).map(|_| rng.range(-PI, PI)).collect();
+            let t = robot.fkine(&q).unwrap();
+            let sols = robot.ikine_all_free(&t, q[6], Some(&q)).unwrap();
+            assert!(sols.len() <= 16);
+            for s in &sols {
+                assert!((robot.fkine(&s.q).unwrap() - t).abs().max() < 1e-9);
+                assert!(
+                    same_angles(&s.q[6..], &q[6..], 1e-12),
+                    "q7 is the free value"
+                );
+            }
+            total += 1;
+            if sols.iter().any(|s| same_angles(&s.q, &q, 1e-7)) {
+                found += 1;
+            }
+        }
+    }
+    assert!(
+        found * 100 >= total * 99,
+        "generating q found on {found} of {total}"
+    );
+}

@@ -419,18 +419,6 @@ impl ClosedForm {
         ))
     }
 
-    /// Candidates missing the target by more than this get Newton steps before they are checked:
-    /// the geometric families are accurate to ~1e-14 but near singular configurations; the
-    /// general elimination's roots to less, and it gets them always (a q accurate to 1e-10 needs
-    /// a pose accurate to 1e-13 near a fold).
-    pub(crate) fn polish_above(&self) -> f64 {
-        if self.is_general() {
-            1e-13
-        } else {
-            POLISH_ABOVE
-        }
-    }
-
     /// True for the general 6R elimination (no geometric family).
     pub fn is_general(&self) -> bool {
         #[cfg(feature = "extras")]
@@ -523,13 +511,24 @@ impl ClosedForm {
             current,
             weights,
             &self.task_mask(),
-            self.polish_above(),
+            Polish {
+                above: POLISH_ABOVE,
+                held: None,
+            },
         );
         if self.is_general() {
             number_general(&mut sols);
         }
         sols
     }
+}
+
+/// When [`verified`] polishes a candidate: above which pose error, and which joint (if any) it
+/// holds at its value (the free joint of a 7-joint arm).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Polish {
+    pub above: f64,
+    pub held: Option<usize>,
 }
 
 /// The candidates `(q, branch)` that reach `target` by forward kinematics (within
@@ -543,7 +542,7 @@ pub(crate) fn verified(
     current: Option<&[f64]>,
     weights: Option<&[f64]>,
     mask: &[f64; 6],
-    polish_above: f64,
+    polish: Polish,
 ) -> Vec<IkSolution> {
     let reference = current.map_or_else(|| default_reference(robot), |c| c.to_vec());
     let (rt, pt) = crate::transform::split(target);
@@ -556,9 +555,9 @@ pub(crate) fn verified(
         }
         robot.fkine_into(&q, &mut t);
         let mut res = masked_residual(&pose_error(&t, &rt, &pt), mask);
-        if res.position > polish_above || res.orientation > polish_above {
+        if res.position > polish.above || res.orientation > polish.above {
             // rounding near a singular configuration: a few Newton steps restore full accuracy
-            numeric::polish(robot, &mut q, target, mask);
+            numeric::polish(robot, &mut q, target, mask, polish.held);
             res = residual_of(robot, &q, target, mask);
         }
         if !(res.position <= CLOSED_FORM_TOLERANCE && res.orientation <= CLOSED_FORM_TOLERANCE) {
@@ -730,6 +729,7 @@ impl Robot {
                 (q, c.label())
             })
             .collect();
+        // the polish holds the free joint at its value
         let mut sols = verified(
             self,
             target,
@@ -737,7 +737,10 @@ impl Robot {
             current,
             None,
             &[1.0; 6],
-            cf.polish_above(),
+            Polish {
+                above: POLISH_ABOVE,
+                held: Some(k),
+            },
         );
         if cf.is_general() {
             number_general(&mut sols);

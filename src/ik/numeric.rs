@@ -828,12 +828,24 @@ fn run(
 
 /// A few undamped Levenberg-Marquardt steps (no limits) to bring a nearly exact closed-form
 /// solution to full accuracy.
-pub(crate) fn polish(robot: &Robot, q: &mut [f64], target: &Matrix4<f64>, mask: &[f64; 6]) {
+/// `held`: a joint that keeps its value (its weight infinite, so its step is zero).
+pub(crate) fn polish(
+    robot: &Robot,
+    q: &mut [f64],
+    target: &Matrix4<f64>,
+    mask: &[f64; 6],
+    held: Option<usize>,
+) {
+    let weights: Option<Vec<f64>> = held.map(|k| {
+        (0..robot.dof())
+            .map(|i| if i == k { f64::INFINITY } else { 1.0 })
+            .collect()
+    });
     let mut s = Solver::new(
         robot,
         target,
         *mask,
-        None,
+        weights.as_deref(),
         1e-14,
         false,
         Deadline::start(None),

@@ -205,7 +205,10 @@ impl crate::chain::Robot {
             current,
             None,
             &[1.0; 6],
-            super::POLISH_ABOVE,
+            super::Polish {
+                above: super::POLISH_ABOVE,
+                held: None,
+            },
         ))
     }
 
