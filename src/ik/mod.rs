@@ -784,6 +784,11 @@ impl Robot {
 /// The closed-form branch label of `q` (e.g. `"right arm, elbow up, no flip"`), if the arm has a
 /// closed form: computed from q by the same geometric tests the closed-form solvers use.
 pub(crate) fn branch_of(robot: &Robot, q: &[f64]) -> Option<String> {
+    // no arm of more than six joints has a closed form without a free value (and recognising a
+    // 7-joint arm's free joint costs tens of microseconds, on every solve)
+    if robot.dof() > 6 {
+        return None;
+    }
     let cf = ClosedForm::new(robot).ok()?;
     (q.len() == robot.dof()).then(|| cf.branch(q))
 }
