@@ -11,7 +11,17 @@ const COALESCE_MS = 1500;
  * for a DH robot: undoing a cell edit of a URDF robot brings that record back with its table.
  */
 export function snapshotOf(app) {
-  return { desc: JSON.stringify(app.desc), q: Array.from(app.q), presetName: app.presetName ?? null, urdf: app.urdf ?? null };
+  return { desc: descText(app.desc), q: Array.from(app.q), presetName: app.presetName ?? null, urdf: app.urdf ?? null };
+}
+
+// A slider drag commits a state every frame, always of the same description: its JSON is made
+// once per description object (the page replaces app.desc on every edit, never changes it in place).
+const descTexts = new WeakMap();
+function descText(desc) {
+  if (desc === null || typeof desc !== 'object') return JSON.stringify(desc);
+  let text = descTexts.get(desc);
+  if (text === undefined) { text = JSON.stringify(desc); descTexts.set(desc, text); }
+  return text;
 }
 
 const sameState = (a, b) => a.desc === b.desc && a.presetName === b.presetName && (a.urdf ?? null) === (b.urdf ?? null) && a.q.length === b.q.length && a.q.every((x, i) => x === b.q[i]);

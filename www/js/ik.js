@@ -208,8 +208,9 @@ export function createIkPanel(els, app) {
     },
     /** Forgets the last report and branches (the arm was moved by hand: they no longer apply). */
     clear() {
-      els.branches.textContent = '';
-      setStatus('', '');
+      // called on every slider move: writes only when there is something to clear
+      if (els.branches.firstChild) els.branches.textContent = '';
+      if (els.status.textContent !== '' || els.status.className !== 'ik-status' || !why.hidden) setStatus('', '');
     },
     /** Shows a solver report: one sentence, the solver's detail on demand. */
     report(r) {

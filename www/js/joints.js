@@ -77,12 +77,18 @@ export function createJoints(els, app) {
       const ends = document.createElement('div');
       ends.className = 'range-ends';
       ends.innerHTML = `<span>${(+display(lo, link).toFixed(decimals(link))).toString()} ${unit(link)}</span><span>${(+display(hi, link).toFixed(decimals(link))).toString()} ${unit(link)}</span>`;
+      // row.rangeText, row.numText: what each control shows, as update() would write it (null:
+      // not known, the user typed), so that update() compares strings it keeps, not the DOM's
+      const row = { range, num, msg, link, rangeText: null, numText: null };
       range.addEventListener('input', () => {
         const q = Float64Array.from(app.q);
         q[i] = internal(Number(range.value), link);
+        // the slider stands at q[i] now (its own rounding of the same value)
+        row.rangeText = String(display(q[i], link));
         app.setQ(q, { edit: { label: `joint ${i + 1}`, group: `q${i}` } });
       });
       num.addEventListener('input', () => {
+        row.numText = null;
         const r = readCell(num.value, link.joint === 'R', app.units);
         if (r.error) { markInvalid(num, msg, r.error); return; }
         markNote(num, msg, r.note);
@@ -93,7 +99,7 @@ export function createJoints(els, app) {
       num.addEventListener('change', () => { if (!num.hasAttribute('aria-invalid')) update(); });
       div.append(label, range, numWrap, ends);
       els.joints.appendChild(div);
-      return { range, num, msg, link };
+      return row;
     });
     renderConfigs();
   }
@@ -118,25 +124,49 @@ export function createJoints(els, app) {
     }
   }
 
-  /** Brings the sliders and fields to app.q (leaving a field alone while the user types in it). */
+  let limitsText = '';
+
+  /**
+   * Brings the sliders and fields to app.q (leaving a field alone while the user types in it).
+   * Runs every frame: it writes a control only when its text changes, and compares against the
+   * text it wrote last (a range input's value getter rounds to its step, so comparing with the
+   * DOM rewrote every slider every frame).
+   */
   function update() {
     // the focused control of the tree the joints live in (the document, or a custom element's
     // shadow root, where document.activeElement is only the host)
     const active = els.joints.getRootNode().activeElement;
-    rows.forEach((r, i) => {
-      const v = display(app.q[i], r.link);
+    let outside = false;
+    for (let i = 0; i < rows.length; i++) {
+      const r = rows[i];
+      const x = app.q[i];
+      const v = display(x, r.link);
       const rv = String(v);
-      if (r.range.value !== rv && active !== r.range) r.range.value = rv;
+      if (r.rangeText !== rv && active !== r.range) { r.range.value = rv; r.rangeText = rv; }
       if (active !== r.num) {
         const text = (+v.toFixed(decimals(r.link))).toString();
-        if (r.num.value !== text) { r.num.value = text; markInvalid(r.num, r.msg, null); }
-        r.num.removeAttribute('aria-invalid');
+        if (r.numText !== text) {
+          if (r.num.value !== text) r.num.value = text;
+          r.numText = text;
+          // a message or note left by what the user typed goes with the text it was about
+          if (!r.msg.hidden || r.num.hasAttribute('aria-invalid')) markInvalid(r.num, r.msg, null);
+        }
       }
-    });
+      if (r.link.qlim && (x < r.link.qlim[0] - 1e-12 || x > r.link.qlim[1] + 1e-12)) outside = true;
+    }
+    const text = outside ? limitsSentence() : '';
+    if (text !== limitsText) {
+      limitsText = text;
+      els.limits.hidden = !outside;
+      els.limits.textContent = text;
+    }
+  }
+
+  /** The note under the sliders naming the joints outside their limits. */
+  function limitsSentence() {
     const outside = rows.map((r, i) => [r, i]).filter(([r, i]) => r.link.qlim && (app.q[i] < r.link.qlim[0] - 1e-12 || app.q[i] > r.link.qlim[1] + 1e-12));
-    els.limits.hidden = outside.length === 0;
     const show = (x, link) => `${(+display(x, link).toFixed(decimals(link))).toString()}${link.joint === 'P' ? ' m' : app.units === 'deg' ? '°' : ' rad'}`;
-    els.limits.textContent = outside.length ? `Outside the joint limits (the slider stops at the limit): ${outside.map(([r, i]) => `${names()?.[i] ? `${names()[i]} (q${subscript(i + 1)})` : `q${subscript(i + 1)}`} = ${show(app.q[i], r.link)}, limits [${show(r.link.qlim[0], r.link)}, ${show(r.link.qlim[1], r.link)}]`).join('; ')}.` : '';
+    return `Outside the joint limits (the slider stops at the limit): ${outside.map(([r, i]) => `${names()?.[i] ? `${names()[i]} (q${subscript(i + 1)})` : `q${subscript(i + 1)}`} = ${show(app.q[i], r.link)}, limits [${show(r.link.qlim[0], r.link)}, ${show(r.link.qlim[1], r.link)}]`).join('; ')}.`;
   }
 
   return { render, update };

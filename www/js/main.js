@@ -124,9 +124,12 @@ function commitEdit(edit = {}) {
   syncHistoryButtons();
 }
 
+const historyLabels = { undo: undefined, redo: undefined }; // what the buttons say now (a slider drag commits every frame)
 function syncHistoryButtons() {
   const next = undoHistory.next();
   for (const [id, label, verb] of [['undo', next.undo, 'Undo'], ['redo', next.redo, 'Redo']]) {
+    if (historyLabels[id] === label) continue;
+    historyLabels[id] = label;
     const b = $(id);
     // aria-disabled, not disabled: the button stays in the Tab order and says why it does nothing
     b.setAttribute('aria-disabled', String(label === null));
@@ -327,6 +330,7 @@ function renderNow() {
   }
 }
 
+let canvasLabel = '';
 function renderFrame() {
   const t0 = performance.now();
   const s = app.robot.state(app.q);
@@ -343,10 +347,11 @@ function renderFrame() {
   transforms.update({ A: s.links, frames: s.frames, T: s.pose, base: app.base, tool: app.tool });
   pose.update(s, core, app.units);
   jacobian.update(s.jacobian, s.singularity);
-  motion.update();
+  motion.update(s.jacobian);
   viewStatus(s.singularity);
   const [x, y, z] = s.position;
-  $('canvas').setAttribute('aria-label', `${app.desc.name}, ${app.cam.mode === '3d' ? 'spatial view' : `planar ${app.cam.mode.toUpperCase()} view`}; tool at x ${x.toFixed(3)}, y ${y.toFixed(3)}, z ${z.toFixed(3)} m${app.target && !app.target.reachable ? '; IK target out of reach' : ''}`);
+  const label = `${app.desc.name}, ${app.cam.mode === '3d' ? 'spatial view' : `planar ${app.cam.mode.toUpperCase()} view`}; tool at x ${x.toFixed(3)}, y ${y.toFixed(3)}, z ${z.toFixed(3)} m${app.target && !app.target.reachable ? '; IK target out of reach' : ''}`;
+  if (label !== canvasLabel) { canvasLabel = label; $('canvas').setAttribute('aria-label', label); }
   const t3 = performance.now();
   app.timings.push({ kinematics: t1 - t0, draw: t2 - t1, panels: t3 - t2, total: t3 - t0 });
   if (app.timings.length > 600) app.timings.splice(0, 300);
@@ -368,8 +373,10 @@ function viewStatus(sing) {
     el.hidden = !text;
     el.className = `view-status${failed ? ' fail' : ''}`;
   }
-  if ($('view-status-why').textContent !== why) $('view-status-why').textContent = why;
-  $('view-status-details').hidden = !why;
+  if ($('view-status-why').textContent !== why) {
+    $('view-status-why').textContent = why;
+    $('view-status-details').hidden = !why;
+  }
 }
 
 function scheduleUrl() {

@@ -257,7 +257,8 @@ export function createMotionPanel(els, app) {
     setPlaying(false);
     show((Number($('motion-time').value) / SLIDER_MAX) * anim.duration);
   });
-  for (const r of root.querySelectorAll('input[name=motion-frame]')) r.addEventListener('change', () => update());
+  const frameRadios = [...root.querySelectorAll('input[name=motion-frame]')];
+  for (const r of frameRadios) r.addEventListener('change', () => update());
 
   let branches = [];
   let configs = {};
@@ -275,15 +276,20 @@ export function createMotionPanel(els, app) {
     $('motion-branch-note').textContent = note;
   }
 
-  /** J q̇ for the typed joint speeds at the current q. */
-  function update() {
+  /**
+   * J q̇ for the typed joint speeds at the current q. `jacobian0`: the world-frame Jacobian at
+   * app.q when the caller has it (the frame's robot.state), so that a frame asks the core once;
+   * all speeds zero (as they start) need no Jacobian at all.
+   */
+  function update(jacobian0) {
     if (!app.robot || qdInputs.length !== app.robot.dof) return;
-    const tool = root.querySelector('input[name=motion-frame]:checked').value === 'tool';
-    const J = tool ? app.robot.jacobe(app.q) : app.robot.jacob0(app.q);
+    const tool = frameRadios.find((r) => r.checked)?.value === 'tool';
     const qd = qdInputs.map((i) => { const x = Number(i.value); return Number.isFinite(x) ? x : 0; });
+    const moving = qd.some((x) => x !== 0);
+    const J = !moving ? null : tool ? app.robot.jacobe(app.q) : (jacobian0 ?? app.robot.jacob0(app.q));
     for (let r = 0; r < 6; r++) {
       let s = 0;
-      for (let j = 0; j < qd.length; j++) s += J[6 * j + r] * qd[j];
+      if (J) for (let j = 0; j < qd.length; j++) s += J[6 * j + r] * qd[j];
       const cell = vel.rows[r].cells[1];
       const text = fmt(s, 4);
       if (cell.textContent !== text) { cell.textContent = text; cell.dataset.value = String(s); }
@@ -317,7 +323,7 @@ export function createMotionPanel(els, app) {
         span.textContent = `q̇${subscript(i + 1)} (${l.joint === 'P' ? 'm/s' : 'rad/s'})`;
         const input = document.createElement('input');
         input.type = 'text'; input.id = `motion-qd-${i}`; input.value = '0'; input.autocomplete = 'off';
-        input.addEventListener('input', update);
+        input.addEventListener('input', () => update());
         label.append(span, input);
         box.appendChild(label);
         return input;

@@ -7,9 +7,32 @@ import { fmt, fmtAngle, fmtSci, subscript } from './format.js';
 const SUP = '⁰¹²³⁴⁵⁶⁷⁸⁹';
 const superscript = (n) => String(n).split('').map((c) => SUP[+c]).join('');
 
-/** Writes `text` into `el` only if it differs (keeps per-frame DOM work small). */
+/**
+ * Writes `text` into `el` only if it differs (keeps per-frame DOM work small); into its one text
+ * node where it has one, which costs less than replacing the node (as textContent does).
+ */
 function setText(el, text) {
-  if (el.textContent !== text) el.textContent = text;
+  const node = el.firstChild;
+  if (node !== null && node === el.lastChild && node.nodeType === 3 && text !== '') {
+    if (node.data !== text) node.data = text;
+  } else if (el.textContent !== text) el.textContent = text;
+}
+
+/**
+ * Cells that show numbers with `decimals` fixed decimals, rewritten every frame: `set(k, x)` formats
+ * x only when it differs from the number cell k shows, and writes the text only when that differs
+ * (most cells of a matrix do not change when one joint moves, nor any while the view orbits).
+ */
+function numberCells(cells, decimals = 4) {
+  const shown = new Float64Array(cells.length).fill(NaN); // NaN never equals: the first set formats
+  // each cell's one text node, whose data is rewritten (cheaper than replacing it by textContent)
+  const nodes = cells.map((c) => { c.textContent = ''; return c.appendChild(document.createTextNode('')); });
+  return function set(k, x) {
+    if (x === shown[k]) return;
+    shown[k] = x;
+    const text = fmt(x, decimals);
+    if (nodes[k].data !== text) nodes[k].data = text;
+  };
 }
 
 /** A 4x4 (or r x c) matrix <table> whose cells can be rewritten; returns { table, cells }. */
@@ -35,9 +58,9 @@ function matrixTable(rows, cols, label, rowHeads) {
   return { table, cells };
 }
 
-/** Fills the cells of a 4x4 made by matrixTable from column-major `m` at `offset`. */
-function fill4(cells, m, offset = 0) {
-  for (let i = 0; i < 4; i++) for (let j = 0; j < 4; j++) setText(cells[4 * i + j], fmt(m[offset + 4 * j + i], 4));
+/** Fills the cells of a 4x4 made by matrixTable (their numberCells `set`) from column-major `m` at `offset`. */
+function fill4(set, m, offset = 0) {
+  for (let i = 0; i < 4; i++) for (let j = 0; j < 4; j++) set(4 * i + j, m[offset + 4 * j + i]);
 }
 
 function isIdentity(rows) {
@@ -68,18 +91,18 @@ export function createTransformsPanel(container, note) {
         const { table, cells } = matrixTable(4, 4, s.caption);
         fig.append(cap, table);
         container.appendChild(fig);
-        return { ...s, cells, cap };
+        return { ...s, set: numberCells(cells, 4), cap };
       });
     },
     /** `k` = { A (16n), frames (16(n+1)), T (16), base (16), tool (16) } column-major. */
     update(k) {
       const n = k.A.length / 16;
       for (const f of figures) {
-        if (f.key === 'base') fill4(f.cells, k.base);
-        else if (f.key === 'tool') fill4(f.cells, k.tool);
-        else if (f.key === 'T') fill4(f.cells, k.T);
-        else if (f.key === '0Tn') fill4(f.cells, k.frames, 16 * n);
-        else fill4(f.cells, k.A, 16 * (f.i - 1));
+        if (f.key === 'base') fill4(f.set, k.base);
+        else if (f.key === 'tool') fill4(f.set, k.tool);
+        else if (f.key === 'T') fill4(f.set, k.T);
+        else if (f.key === '0Tn') fill4(f.set, k.frames, 16 * n);
+        else fill4(f.set, k.A, 16 * (f.i - 1));
       }
     },
   };
@@ -110,22 +133,32 @@ export function createPosePanel(container, app) {
   const $ = (id) => container.querySelector(id);
   const order = $('#rpy-order');
   order.addEventListener('change', () => app.setRpyOrder(order.value));
+  const els = { formula: $('#rpy-formula'), p: $('#pose-p'), rpy: $('#pose-rpy'), zyz: $('#pose-zyz'), quat: $('#pose-quat'), aa: $('#pose-aa') };
+  // the rotation, order and units the orientation texts were made for: while the view orbits or
+  // only the position changes (a prismatic joint) the core's conversions are not asked again
+  const shownR = new Float64Array(9).fill(NaN);
+  let shownFor = '';
   return {
     /** `state`: the core's robot.state(q) (its tool `rotation` and `position`). */
     update(state, core, units) {
       if (order.value !== app.rpyOrder) order.value = app.rpyOrder;
-      setText($('#rpy-formula'), RPY_TEXT[app.rpyOrder]);
+      setText(els.formula, RPY_TEXT[app.rpyOrder]);
       const R = state.rotation, p = state.position;
+      setText(els.p, `[${fmt(p[0])}, ${fmt(p[1])}, ${fmt(p[2])}] m`);
+      const key = `${app.rpyOrder} ${units}`;
+      if (key === shownFor && R.every((x, i) => x === shownR[i])) return;
+      shownFor = ''; // (until the texts below are all written)
       const a = (x) => fmtAngle(x, units);
-      setText($('#pose-p'), `[${fmt(p[0])}, ${fmt(p[1])}, ${fmt(p[2])}] m`);
       const rpy = core.matrixToRpy(R, app.rpyOrder);
-      setText($('#pose-rpy'), ` [${a(rpy[0])}, ${a(rpy[1])}, ${a(rpy[2])}]`);
+      setText(els.rpy, ` [${a(rpy[0])}, ${a(rpy[1])}, ${a(rpy[2])}]`);
       const zyz = core.matrixToEuler('ZYZ', R);
-      setText($('#pose-zyz'), `[${a(zyz[0])}, ${a(zyz[1])}, ${a(zyz[2])}]`);
+      setText(els.zyz, `[${a(zyz[0])}, ${a(zyz[1])}, ${a(zyz[2])}]`);
       const qt = core.matrixToQuaternion(R);
-      setText($('#pose-quat'), `[${fmt(qt[0], 5)}, ${fmt(qt[1], 5)}, ${fmt(qt[2], 5)}, ${fmt(qt[3], 5)}]`);
+      setText(els.quat, `[${fmt(qt[0], 5)}, ${fmt(qt[1], 5)}, ${fmt(qt[2], 5)}, ${fmt(qt[3], 5)}]`);
       const aa = core.matrixToAxisAngle(R);
-      setText($('#pose-aa'), aa[3] < 1e-9 ? `no rotation (θ = 0)` : `[${fmt(aa[0])}, ${fmt(aa[1])}, ${fmt(aa[2])}], ${a(aa[3])}`);
+      setText(els.aa, aa[3] < 1e-9 ? `no rotation (θ = 0)` : `[${fmt(aa[0])}, ${fmt(aa[1])}, ${fmt(aa[2])}], ${a(aa[3])}`);
+      shownR.set(R);
+      shownFor = key;
     },
   };
 }
@@ -133,7 +166,7 @@ export function createPosePanel(container, app) {
 const ROWS = ['vx', 'vy', 'vz', 'ωx', 'ωy', 'ωz'];
 
 export function createJacobianPanel(els) {
-  let cells = [];
+  let set = () => {};
   let n = 0;
   return {
     rebuild(desc) {
@@ -148,7 +181,7 @@ export function createJacobianPanel(els) {
         head.appendChild(th);
       }
       const body = els.table.createTBody();
-      cells = [];
+      const cells = [];
       for (let i = 0; i < 6; i++) {
         const tr = body.insertRow();
         const th = document.createElement('th');
@@ -157,10 +190,11 @@ export function createJacobianPanel(els) {
         tr.appendChild(th);
         for (let j = 0; j < n; j++) cells.push(tr.insertCell());
       }
+      set = numberCells(cells, 4);
     },
     /** `J`: 6n column-major; `s`: the core's singularity report. */
     update(J, s) {
-      for (let i = 0; i < 6; i++) for (let j = 0; j < n; j++) setText(cells[n * i + j], fmt(J[6 * j + i], 4));
+      for (let i = 0; i < 6; i++) for (let j = 0; j < n; j++) set(n * i + j, J[6 * j + i]);
       // the core judges the task rows it names (all six for 6+ joints, x, y, phi for a planar arm)
       const k = s.rows.split(',').length;
       const rows = [

@@ -29,8 +29,15 @@ export function createView(canvas, gridCanvas, app) {
     app.requestRender();
   }
 
-  /** Redraws the grid layer if the camera, the size or the arm's scale changed. */
+  /**
+   * Redraws the grid layer if the camera, the size or the arm's scale changed. The same camera
+   * object (the page replaces app.cam whenever the view moves) at the same sizes is the common
+   * case, a joint moving: known without building the key.
+   */
+  let gridSeen = { cam: null, size: 0, w: 0, h: 0 };
   function gridFor(cam, size, draw) {
+    if (gridKey !== '' && cam === gridSeen.cam && size === gridSeen.size && cssW === gridSeen.w && cssH === gridSeen.h) return;
+    gridSeen = { cam, size, w: cssW, h: cssH };
     const key = JSON.stringify([cam, size, cssW, cssH]);
     if (key !== gridKey) { draw(gridCtx, cssW, cssH, cam, size); gridKey = key; }
   }
