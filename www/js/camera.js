@@ -45,9 +45,12 @@ export function projector(cam, width, height) {
   const orthoScale = f / cam.dist; // the same apparent size as perspective at the target
   const cx = width / 2, cy = height / 2;
   const near = cam.dist * 0.02;
+  const [r0, r1, r2] = b.right, [u0, u1, u2] = b.up, [f0, f1, f2] = b.forward;
+  const [e0, e1, e2] = eye;
+  // called hundreds of times a frame: the same sums as dot(sub(p, eye), axis), without the arrays
   function project(p) {
-    const d = sub(p, eye);
-    const xc = dot(d, b.right), yc = dot(d, b.up), zc = dot(d, b.forward);
+    const d0 = p[0] - e0, d1 = p[1] - e1, d2 = p[2] - e2;
+    const xc = d0 * r0 + d1 * r1 + d2 * r2, yc = d0 * u0 + d1 * u1 + d2 * u2, zc = d0 * f0 + d1 * f1 + d2 * f2;
     if (ortho) return [cx + orthoScale * xc, cy - orthoScale * yc, zc];
     const z = Math.max(zc, near);
     return [cx + f * xc / z, cy - f * yc / z, zc];

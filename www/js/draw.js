@@ -189,17 +189,27 @@ function ellipsoid(items, centre, e, k) {
 
 const rgbText = (c, s = 1, alpha = 1) => (typeof c === 'string' ? c : `rgba(${Math.round(c[0] * s)},${Math.round(c[1] * s)},${Math.round(c[2] * s)},${alpha})`);
 
-/** The ground grid: the z = 0 plane in the spatial view, the projection plane in planar views. */
-function grid(ctx, P, mode, size) {
+/**
+ * The ground grid: the z = 0 plane in the spatial view, the projection plane in planar views.
+ * A line whose two ends are both beyond the same edge of the picture (`width` x `height`) would
+ * paint nothing there and is not stroked: a planar view's grid reaches three arm sizes out, so
+ * most of its lines are off the canvas.
+ */
+function grid(ctx, P, mode, size, width, height) {
   const step = 10 ** Math.floor(Math.log10(size / 4));
   const lines = Math.ceil((size * (mode === '3d' ? 1.2 : 3)) / step);
   const ext = lines * step;
   const point = (u, v) => (mode === 'xz' ? [u, 0, v] : mode === 'yz' ? [0, u, v] : [u, v, 0]);
+  const m = 2; // px: more than the 1 px line's half width and its antialiasing
+  const off = (pa, pb) => (pa[0] < -m && pb[0] < -m) || (pa[0] > width + m && pb[0] > width + m) || (pa[1] < -m && pb[1] < -m) || (pa[1] > height + m && pb[1] > height + m);
   ctx.lineWidth = 1;
+  let stroke = null;
   for (let k = -lines; k <= lines; k++) {
-    ctx.strokeStyle = k === 0 ? 'rgba(80,80,90,0.45)' : 'rgba(120,120,130,0.18)';
+    const colour = k === 0 ? 'rgba(80,80,90,0.45)' : 'rgba(120,120,130,0.18)';
     for (const [a, b] of [[point(k * step, -ext), point(k * step, ext)], [point(-ext, k * step), point(ext, k * step)]]) {
       const pa = P.project(a), pb = P.project(b);
+      if (off(pa, pb)) continue;
+      if (colour !== stroke) { ctx.strokeStyle = colour; stroke = colour; }
       ctx.beginPath(); ctx.moveTo(pa[0], pa[1]); ctx.lineTo(pb[0], pb[1]); ctx.stroke();
     }
   }
@@ -215,7 +225,7 @@ export function drawGrid(ctx, width, height, cam, size) {
   const P = projector(cam, width, height);
   ctx.fillStyle = '#fbfbfd';
   ctx.fillRect(0, 0, width, height);
-  const step = grid(ctx, P, mode, size);
+  const step = grid(ctx, P, mode, size, width, height);
   ctx.font = '12px system-ui, sans-serif';
   ctx.textAlign = 'right';
   ctx.textBaseline = 'top';
@@ -225,9 +235,37 @@ export function drawGrid(ctx, width, height, cam, size) {
   return step;
 }
 
+/**
+ * The context's fill, stroke and font, set only when they change: the canvas parses every colour
+ * and font string it is given (a frame sets them hundreds of times, mostly to the same few).
+ */
+function styles(ctx) {
+  let fill = null, stroke = null, font = null;
+  return {
+    fill(s) { if (s !== fill) { ctx.fillStyle = s; fill = s; } },
+    stroke(s) { if (s !== stroke) { ctx.strokeStyle = s; stroke = s; } },
+    font(s) { if (s !== font) { ctx.font = s; font = s; } },
+  };
+}
+
+// Label widths by font and text (measureText shapes the text each time; the labels are few and
+// the same every frame).
+const textWidths = new Map();
+function textWidth(ctx, font, text) {
+  const key = `${font}\n${text}`;
+  let w = textWidths.get(key);
+  if (w === undefined) {
+    if (textWidths.size > 2000) textWidths.clear();
+    w = ctx.measureText(text).width;
+    textWidths.set(key, w);
+  }
+  return w;
+}
+
 /** Paints `items` with camera `cam` on a transparent context sized `width` x `height` CSS pixels. */
 export function drawScene(ctx, width, height, cam, items) {
   const P = projector(cam, width, height);
+  const style = styles(ctx);
   ctx.clearRect(0, 0, width, height);
   const light = [-0.4 * P.basis.forward[0] + 0.5 * P.basis.up[0] + 0.3 * P.basis.right[0], -0.4 * P.basis.forward[1] + 0.5 * P.basis.up[1] + 0.3 * P.basis.right[1], -0.4 * P.basis.forward[2] + 0.5 * P.basis.up[2] + 0.3 * P.basis.right[2]];
   const ll = Math.hypot(...light); light[0] /= ll; light[1] /= ll; light[2] /= ll;
@@ -259,49 +297,49 @@ export function drawScene(ctx, width, height, cam, items) {
     const it = d.it;
     if (it.kind === 'cylinder') {
       const path = (pts) => { ctx.beginPath(); pts.forEach((p, k) => (k ? ctx.lineTo(p[0], p[1]) : ctx.moveTo(p[0], p[1]))); ctx.closePath(); };
-      ctx.fillStyle = rgbText(it.rgb, 0.72);
+      style.fill(rgbText(it.rgb, 0.72));
       path(d.hull);
       ctx.fill();
-      ctx.strokeStyle = rgbText(it.rgb, 0.5);
+      style.stroke(rgbText(it.rgb, 0.5));
       ctx.lineWidth = 1;
       ctx.stroke();
       if (Math.abs(d.facing) > 0.05) {
         const n = d.facing >= 0 ? it.z : mul(it.z, -1);
-        ctx.fillStyle = rgbText(it.rgb, 0.7 + 0.35 * Math.max(0, dot(n, light)));
+        style.fill(rgbText(it.rgb, 0.7 + 0.35 * Math.max(0, dot(n, light))));
         path(d.cap);
         ctx.fill();
         ctx.stroke();
       }
     } else if (it.kind === 'face') {
       const shade = 0.55 + 0.45 * Math.max(0, dot(it.normal, light));
-      ctx.fillStyle = rgbText(it.rgb, shade);
+      style.fill(rgbText(it.rgb, shade));
       ctx.beginPath();
       d.pts.forEach((p, k) => (k ? ctx.lineTo(p[0], p[1]) : ctx.moveTo(p[0], p[1])));
       ctx.closePath();
       ctx.fill();
     } else if (it.kind === 'polyline') {
-      ctx.strokeStyle = rgbText(it.colour, 1, it.alpha ?? 1);
+      style.stroke(rgbText(it.colour, 1, it.alpha ?? 1));
       ctx.lineWidth = it.px;
       ctx.beginPath();
       d.pts.forEach((p, k) => (k ? ctx.lineTo(p[0], p[1]) : ctx.moveTo(p[0], p[1])));
       ctx.stroke();
     } else {
       const px = it.px ?? Math.max(1.5, it.width * P.pxPerMetre(d.depth));
-      ctx.strokeStyle = rgbText(it.colour, 1, it.alpha ?? 1);
+      style.stroke(rgbText(it.colour, 1, it.alpha ?? 1));
       ctx.lineWidth = px;
       ctx.beginPath(); ctx.moveTo(d.pts[0][0], d.pts[0][1]); ctx.lineTo(d.pts[1][0], d.pts[1][1]); ctx.stroke();
-      if (it.kind === 'arrow') arrowHead(ctx, d.pts[0], d.pts[1], it.colour, px);
+      if (it.kind === 'arrow') arrowHead(ctx, style, d.pts[0], d.pts[1], it.colour, px);
     }
   }
-  drawOverlay(ctx, P, overlay, width, height);
+  drawOverlay(ctx, style, P, overlay, width, height);
 }
 
-function arrowHead(ctx, a, b, colour, width) {
+function arrowHead(ctx, style, a, b, colour, width) {
   const dx = b[0] - a[0], dy = b[1] - a[1];
   const l = Math.hypot(dx, dy);
   if (l < 6) return;
   const ux = dx / l, uy = dy / l, s = 5 + width;
-  ctx.fillStyle = colour;
+  style.fill(colour);
   ctx.beginPath();
   ctx.moveTo(b[0] + ux * s * 0.6, b[1] + uy * s * 0.6);
   ctx.lineTo(b[0] - uy * s * 0.5, b[1] + ux * s * 0.5);
@@ -311,7 +349,7 @@ function arrowHead(ctx, a, b, colour, width) {
 }
 
 /** Labels, the highlight halo and the IK target, on top, placed so that labels do not overlap. */
-function drawOverlay(ctx, P, overlay, width, height) {
+function drawOverlay(ctx, style, P, overlay, width, height) {
   const placed = [];
   const overlaps = (r) => placed.some((q) => r.x < q.x + q.w && q.x < r.x + r.w && r.y < q.y + q.h && q.y < r.y + r.h);
   const place = (x, y, w, h) => {
@@ -330,7 +368,7 @@ function drawOverlay(ctx, P, overlay, width, height) {
       const cx = Math.min(width - m, Math.max(m, x)), cy = Math.min(height - m, Math.max(m, y));
       if (cx !== x || cy !== y) {
         const a = Math.atan2(y - cy, x - cx);
-        ctx.fillStyle = it.reachable ? '#0a7d32' : '#c81e1e';
+        style.fill(it.reachable ? '#0a7d32' : '#c81e1e');
         ctx.beginPath();
         ctx.moveTo(cx + 14 * Math.cos(a), cy + 14 * Math.sin(a));
         ctx.lineTo(cx + 6 * Math.cos(a + 2.2), cy + 6 * Math.sin(a + 2.2));
@@ -340,18 +378,18 @@ function drawOverlay(ctx, P, overlay, width, height) {
       }
       ctx.lineWidth = 2.5;
       if (it.reachable) {
-        ctx.strokeStyle = '#0a7d32';
+        style.stroke('#0a7d32');
         ctx.beginPath(); ctx.arc(x, y, 9, 0, 2 * Math.PI); ctx.stroke();
         ctx.beginPath(); ctx.moveTo(x - 13, y); ctx.lineTo(x + 13, y); ctx.moveTo(x, y - 13); ctx.lineTo(x, y + 13); ctx.stroke();
       } else {
-        ctx.strokeStyle = '#c81e1e';
-        ctx.fillStyle = 'rgba(200,30,30,0.25)';
+        style.stroke('#c81e1e');
+        style.fill('rgba(200,30,30,0.25)');
         ctx.beginPath(); ctx.arc(x, y, 10, 0, 2 * Math.PI); ctx.fill(); ctx.stroke();
         ctx.beginPath(); ctx.moveTo(x - 6, y - 6); ctx.lineTo(x + 6, y + 6); ctx.moveTo(x + 6, y - 6); ctx.lineTo(x - 6, y + 6); ctx.stroke();
       }
       placed.push({ x: x - 12, y: y - 12, w: 24, h: 24 });
     } else if (it.kind === 'halo') {
-      ctx.strokeStyle = 'rgba(240,170,0,0.95)';
+      style.stroke('rgba(240,170,0,0.95)');
       ctx.lineWidth = 3;
       ctx.setLineDash([5, 3]);
       ctx.beginPath(); ctx.arc(x, y, 14, 0, 2 * Math.PI); ctx.stroke();
@@ -365,13 +403,14 @@ function drawOverlay(ctx, P, overlay, width, height) {
     const [x, y] = P.project(it.p);
     if (x < -20 || y < -20 || x > width + 20 || y > height + 20) continue;
     const halo = it.kind === 'halo';
-    ctx.font = halo || it.strong ? 'bold 13px system-ui, sans-serif' : '12px system-ui, sans-serif';
-    const w = ctx.measureText(it.text).width + 6, h = 16;
+    const font = halo || it.strong ? 'bold 13px system-ui, sans-serif' : '12px system-ui, sans-serif';
+    style.font(font);
+    const w = textWidth(ctx, font, it.text) + 6, h = 16;
     const r = place(x, halo ? y - 26 : y, w, h);
     if (!r) continue;
-    ctx.fillStyle = halo ? 'rgba(255,236,170,0.95)' : 'rgba(251,251,253,0.8)';
+    style.fill(halo ? 'rgba(255,236,170,0.95)' : 'rgba(251,251,253,0.8)');
     ctx.fillRect(r.x, r.y, r.w, r.h);
-    ctx.fillStyle = halo ? '#5a3d00' : it.colour;
+    style.fill(halo ? '#5a3d00' : it.colour);
     ctx.fillText(it.text, r.x + r.w / 2, r.y + r.h / 2 + 0.5);
   }
 }
