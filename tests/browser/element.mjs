@@ -152,6 +152,21 @@ await check('course page: three elements drawn from one wasm fetch; ready time m
   return `ready ${(last - r.fileEnd).toFixed(0)} ms after armature-arm.js arrived; one wasm fetch`;
 });
 
+await check('armature-arm.js requests the element\'s whole module graph at once (its ELEMENT_MODULES list is complete)', async () => {
+  const page = await openPage('course.html');
+  const r = await page.evaluate(async () => {
+    const { ELEMENT_MODULES } = await import('./armature-arm.js');
+    const loaded = performance.getEntriesByType('resource').map((e) => new URL(e.name).pathname.slice(1))
+      .filter((p) => p.endsWith('.js') && p !== 'armature-arm.js' && !p.startsWith('pkg/snippets/'));
+    return { listed: ELEMENT_MODULES, loaded };
+  });
+  await page.close();
+  const missing = r.loaded.filter((m) => !r.listed.includes(m));
+  const unused = r.listed.filter((m) => !r.loaded.includes(m));
+  assert(missing.length === 0 && unused.length === 0, `not in ELEMENT_MODULES: ${missing.join(', ') || 'none'}; listed but not loaded: ${unused.join(', ') || 'none'}`);
+  return `${r.listed.length} modules (the wasm-bindgen snippet, under a hashed path, is found through pkg/armature.js)`;
+});
+
 await check('elements made after the first share the same wasm instance (still one fetch)', async () => {
   const wasm = [];
   const page = await openPage({ name: 'element-late', body: '<armature-arm id="a" robot="planar2"></armature-arm><div id="later"></div>' }, { wasmRequests: wasm });

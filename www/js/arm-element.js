@@ -225,6 +225,8 @@ export class ArmatureArm extends HTMLElement {
   #problems = new Map();
   #renderQueued = false;
   #settleReady;
+  /** The panels whose DOM is built for the arm on screen and the units (see #buildShownPanels). */
+  #built = new Set();
 
   constructor() {
     super();
@@ -335,12 +337,17 @@ export class ArmatureArm extends HTMLElement {
     if (!this.#arm) { this.#showProblems(); this.#settleReady(); return; }
     if (newArm || !app.robot) this.#buildRobot();
     if (newArm || changed.has('q')) this.#readQ(newArm);
+    // the shown panels' DOM first, then the view's size (one layout with them in it), then a drawing
+    if (newArm || changed.has('units')) {
+      this.#built.clear();
+      this.#els.title.textContent = app.desc.name;
+    }
+    this.#buildShownPanels();
     if (newArm || changed.has('panels') || changed.has('connected')) this.#view.resize();
     if (newArm || changed.has('view')) this.#readView();
-    if (newArm || changed.has('units')) this.#rebuildPanels();
     if (changed.size) { app.target = null; this.#ik.clear(); }
     this.#renderNow();
-    if (newArm || changed.has('units')) this.#ik.render();
+    if (this.#panels.has('ik') && !this.#built.has('ik')) { this.#ik.render(); this.#built.add('ik'); }
     this.#showProblems();
     this.#settleReady();
   }
@@ -596,21 +603,31 @@ export class ArmatureArm extends HTMLElement {
     this.dispatchEvent(new CustomEvent('change', { bubbles: true, detail: { q: Float64Array.from(this.#app.q) } }));
   }
 
-  /** The panels' DOM for a new arm or new units. */
-  #rebuildPanels() {
+  /**
+   * The DOM of the shown panels not yet built for this arm and these units (#built); a hidden
+   * panel is built when it is first shown (most elements show two or three of the seven).
+   */
+  #buildShownPanels() {
     const app = this.#app;
-    this.#joints.render();
-    const names = this.#arm.jointNames;
-    if (names) {
-      this.#els.sections.find((s) => s.dataset.panel === 'joints').querySelectorAll('.joint label').forEach((label, i) => {
-        label.textContent = names[i] ?? label.textContent;
-        label.title = `q${subscript(i + 1)}: ${names[i]}`;
-      });
-    }
-    this.#table.build(app.desc, app.units);
-    this.#transforms.rebuild(app.desc);
-    this.#jacobian.rebuild(app.desc);
-    this.#els.title.textContent = app.desc.name;
+    const build = (name, make) => {
+      if (!this.#panels.has(name) || this.#built.has(name)) return;
+      make();
+      this.#built.add(name);
+    };
+    build('joints', () => {
+      this.#joints.render();
+      const names = this.#arm.jointNames;
+      if (names) {
+        this.#els.sections.find((s) => s.dataset.panel === 'joints').querySelectorAll('.joint label').forEach((label, i) => {
+          label.textContent = names[i] ?? label.textContent;
+          label.title = `q${subscript(i + 1)}: ${names[i]}`;
+        });
+      }
+    });
+    build('table', () => this.#table.build(app.desc, app.units));
+    build('transforms', () => this.#transforms.rebuild(app.desc));
+    build('jacobian', () => this.#jacobian.rebuild(app.desc));
+    // (the ik panel is filled after the drawing, from its state: see #sync)
   }
 
   #requestRender() {
