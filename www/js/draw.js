@@ -58,9 +58,10 @@ export function buildScene(state, desc, q, opts) {
 
   const segment = (a, b, width, colour) => {
     // Long segments are split so that depth order stays right against nearby joints.
-    const pieces = Math.max(1, Math.ceil(len(sub(b, a)) / (0.25 * L)));
+    const ab = sub(b, a);
+    const pieces = Math.max(1, Math.ceil(len(ab) / (0.25 * L)));
     for (let k = 0; k < pieces; k++) {
-      items.push({ kind: 'line', a: add(a, mul(sub(b, a), k / pieces)), b: add(a, mul(sub(b, a), (k + 1) / pieces)), width, colour });
+      items.push({ kind: 'line', a: add(a, mul(ab, k / pieces)), b: add(a, mul(ab, (k + 1) / pieces)), width, colour });
     }
   };
 
@@ -136,8 +137,9 @@ function cylinder(items, c, x, y, z, radius, half, rgb, shift) {
     const t = (2 * Math.PI * k) / N;
     ring.push(add(mul(x, Math.cos(t)), mul(y, Math.sin(t))));
   }
-  const bottom = ring.map((r) => add(add(centre, mul(z, -half)), mul(r, radius)));
-  const top = ring.map((r) => add(add(centre, mul(z, half)), mul(r, radius)));
+  const low = add(centre, mul(z, -half)), high = add(centre, mul(z, half));
+  const bottom = ring.map((r) => add(low, mul(r, radius)));
+  const top = ring.map((r) => add(high, mul(r, radius)));
   // Drawn as its silhouette plus the cap that faces the viewer: two fills instead of a dozen faces
   // (the canvas rasterises in software in headless Chromium, and fills are what cost).
   items.push({ kind: 'cylinder', centre, z, bottom, top, rgb });
@@ -349,18 +351,25 @@ function arrowHead(ctx, style, a, b, colour, width) {
 }
 
 /** Labels, the highlight halo and the IK target, on top, placed so that labels do not overlap. */
+// Where a label may go, tried in order: (x, y) multiples of (0.7 label widths, one label height).
+const LABEL_OFFSETS = [0, 0, 0, -1, 0, 1, 1, 0, -1, 0, 1, -1, -1, 1, 0, -2, 0, 2];
+
 function drawOverlay(ctx, style, P, overlay, width, height) {
   const placed = [];
-  const overlaps = (r) => placed.some((q) => r.x < q.x + q.w && q.x < r.x + r.w && r.y < q.y + q.h && q.y < r.y + r.h);
+  const overlaps = (x, y, w, h) => {
+    for (const q of placed) if (x < q.x + q.w && q.x < x + w && y < q.y + q.h && q.y < y + h) return true;
+    return false;
+  };
   const place = (x, y, w, h) => {
-    const offsets = [[0, 0], [0, -h], [0, h], [w * 0.7, 0], [-w * 0.7, 0], [w * 0.7, -h], [-w * 0.7, h], [0, -2 * h], [0, 2 * h]];
-    for (const [ox, oy] of offsets) {
-      const r = { x: x + ox - w / 2, y: y + oy - h / 2, w, h };
-      if (!overlaps(r)) { placed.push(r); return r; }
+    const dx = w * 0.7;
+    for (let k = 0; k < LABEL_OFFSETS.length; k += 2) {
+      const rx = x + LABEL_OFFSETS[k] * dx - w / 2, ry = y + LABEL_OFFSETS[k + 1] * h - h / 2;
+      if (!overlaps(rx, ry, w, h)) { const r = { x: rx, y: ry, w, h }; placed.push(r); return r; }
     }
     return null; // no room: the label is left out rather than drawn over another
   };
   for (const it of overlay) {
+    if (it.kind === 'label') continue; // (placed below, after the target and the halo)
     let [x, y] = P.project(it.p);
     if (it.kind === 'target') {
       // A target outside the picture is drawn at the edge, with an arrow towards where it is.
