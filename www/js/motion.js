@@ -86,6 +86,7 @@ export function createMotionPanel(els, app) {
     const tr = vel.insertRow(); const th = document.createElement('th'); th.scope = 'row'; th.textContent = h; tr.append(th); tr.insertCell();
   });
   let qdInputs = [];
+  let qd = []; // the joint speeds typed (0 for text that is not a number), read when they are typed
 
   // the motion: samples q (k x n, row-major), per-sample flags, duration (s), label; time t (s)
   let anim = null;
@@ -284,7 +285,6 @@ export function createMotionPanel(els, app) {
   function update(jacobian0) {
     if (!app.robot || qdInputs.length !== app.robot.dof) return;
     const tool = frameRadios.find((r) => r.checked)?.value === 'tool';
-    const qd = qdInputs.map((i) => { const x = Number(i.value); return Number.isFinite(x) ? x : 0; });
     const moving = qd.some((x) => x !== 0);
     const J = !moving ? null : tool ? app.robot.jacobe(app.q) : (jacobian0 ?? app.robot.jacob0(app.q));
     for (let r = 0; r < 6; r++) {
@@ -323,11 +323,12 @@ export function createMotionPanel(els, app) {
         span.textContent = `q̇${subscript(i + 1)} (${l.joint === 'P' ? 'm/s' : 'rad/s'})`;
         const input = document.createElement('input');
         input.type = 'text'; input.id = `motion-qd-${i}`; input.value = '0'; input.autocomplete = 'off';
-        input.addEventListener('input', () => update());
+        input.addEventListener('input', () => { const x = Number(input.value); qd[i] = Number.isFinite(x) ? x : 0; update(); });
         label.append(span, input);
         box.appendChild(label);
         return input;
       });
+      qd = qdInputs.map(() => 0);
       listBranches();
       update();
     },
