@@ -26,7 +26,7 @@ wasmModule.catch(() => {}); // each element says so inside itself if it fails
 // together: imports found one level at a time cost a round trip per level. A module missing here
 // still loads through its importer, only later; tests/browser/element.mjs checks the list.
 export const ELEMENT_MODULES = [
-  'js/arm-element.js', 'js/camera.js', 'js/draw.js', 'js/view.js', 'js/joints.js', 'js/dh-readout.js', 'js/dh-table.js',
+  'js/arm-element.js', 'js/camera.js', 'js/draw.js', 'js/view.js', 'js/joints.js', 'js/dh-readout.js',
   'js/panels.js', 'js/ik.js', 'js/url-state.js', 'js/format.js', 'pkg/index.js', 'pkg/armature.js', 'pkg/freed.js',
 ];
 const element = import('./js/arm-element.js');

@@ -3,8 +3,7 @@
 // value now (the offset plus q_i), so a student sees which entry the joint moves. The page's
 // editable table is dh-table.js.
 
-import { DEG, fmt, subscript } from './format.js';
-import { FORMULA } from './dh-table.js';
+import { DEG, fmt, subscript, FORMULA } from './format.js';
 
 // [field, heading, angle?] in the order each convention writes its row
 const COLUMNS = {

@@ -22,10 +22,8 @@ const COLUMNS = {
   ],
 };
 
-export const FORMULA = {
-  standard: 'Standard DH: Aᵢ = Rz(θᵢ) · Tz(dᵢ) · Tx(aᵢ) · Rx(αᵢ)',
-  modified: 'Modified DH (Craig): Aᵢ = Rx(αᵢ₋₁) · Tx(aᵢ₋₁) · Rz(θᵢ) · Tz(dᵢ)',
-};
+// (in format.js, so that the element's read-only table, dh-readout.js, need not load this editor)
+export { FORMULA } from './format.js';
 
 const unitLabel = (units) => (units === 'deg' ? '°' : 'rad');
 const unitWord = (units) => (units === 'deg' ? 'degrees' : 'radians');

@@ -133,6 +133,12 @@ export function markInvalid(input, msg, message) {
   }
 }
 
+/** The link transform of each DH convention, as the DH tables print it above themselves. */
+export const FORMULA = {
+  standard: 'Standard DH: Aᵢ = Rz(θᵢ) · Tz(dᵢ) · Tx(aᵢ) · Rx(αᵢ)',
+  modified: 'Modified DH (Craig): Aᵢ = Rx(αᵢ₋₁) · Tx(aᵢ₋₁) · Rz(θᵢ) · Tz(dᵢ)',
+};
+
 /** One plain sentence for an IK solve that did not reach its target, by the core's status. */
 export function unreachedSentence(status) {
   if (status === 'unreachable') return 'Out of reach: the arm cannot get the tool to this target.';
