@@ -770,21 +770,35 @@ await check('frame time: a slider move on the 7-DOF Panda (measured, not asserte
   await page.selectOption('#preset', 'panda');
   await page.selectOption('#frames-shown', 'all');
   await settle(page);
-  await page.evaluate(() => { window.__armature.timings.length = 0; });
+  await page.evaluate(() => {
+    window.__armature.timings.length = 0;
+    // The slider's input handler (setQ: the undo step, the link, the IK panel's reset) runs once
+    // per move, outside the frame the page times itself: timed from a capturing listener on the
+    // window (first) to a bubbling one (last).
+    window.__inputMs = [];
+    let t0 = 0;
+    window.addEventListener('input', () => { t0 = performance.now(); }, true);
+    window.addEventListener('input', () => { window.__inputMs.push(performance.now() - t0); });
+  });
   await page.focus('#q-range-3');
   for (let k = 0; k < 80; k++) {
     await page.keyboard.press(k < 40 ? 'ArrowRight' : 'ArrowLeft');
     await settle(page);
   }
-  const t = await page.evaluate(() => window.__armature.timings.slice());
+  const { frames: t, input } = await page.evaluate(() => ({ frames: window.__armature.timings.slice(), input: window.__inputMs.slice() }));
   assert(t.length >= 60, `only ${t.length} frames rendered`);
+  // one input event, then one frame, per key press: their sum is the JavaScript a move costs
+  if (input.length === t.length) t.forEach((x, i) => { x.input = input[i]; x.move = input[i] + x.total; });
   const stat = (key) => {
     const v = t.map((x) => x[key]).sort((a, b) => a - b);
-    return { median: v[Math.floor(v.length / 2)], p95: v[Math.floor(v.length * 0.95)], max: v[v.length - 1] };
+    return { median: v[Math.floor(v.length / 2)], mean: v.reduce((a, b) => a + b, 0) / v.length, p95: v[Math.floor(v.length * 0.95)], max: v[v.length - 1] };
   };
-  const f = (s) => `median ${s.median.toFixed(2)} ms, 95th percentile ${s.p95.toFixed(2)} ms, max ${s.max.toFixed(2)} ms`;
-  measurements.push(`7-DOF Panda slider move, ${t.length} frames (kinematics + canvas drawing + all panels): ${f(stat('total'))}`);
-  measurements.push(`   of which kinematics (one core call, robot.state): ${f(stat('kinematics'))}; drawing: ${f(stat('draw'))}; panels: ${f(stat('panels'))}`);
+  // performance.now() is clamped to 0.1 ms here (with jitter): the means are unbiased, the medians are whole ticks
+  const f = (s) => `median ${s.median.toFixed(2)} ms (mean ${s.mean.toFixed(2)}), 95th percentile ${s.p95.toFixed(2)} ms, max ${s.max.toFixed(2)} ms`;
+  const move = t[0].move !== undefined;
+  if (move) measurements.push(`7-DOF Panda slider move, ${t.length} moves, all the page's JavaScript per move (input handler + frame): ${f(stat('move'))}`);
+  measurements.push(`${move ? '   the frame alone' : '7-DOF Panda slider move'}, ${t.length} frames (kinematics + canvas drawing + all panels): ${f(stat('total'))}`);
+  measurements.push(`   of which kinematics (one core call, robot.state): ${f(stat('kinematics'))}; drawing: ${f(stat('draw'))}; panels: ${f(stat('panels'))}${move ? `; the input handler before the frame: ${f(stat('input'))}` : ''}`);
   await shot(page, '10-panda-all-frames-view');
   // The same move with the canvas rasterised inside the measurement: a 1-pixel read-back forces
   // Chromium to finish drawing (software rasterisation here: --disable-gpu). On its own page,
@@ -808,9 +822,9 @@ await check('frame time: a slider move on the 7-DOF Panda (measured, not asserte
     return times.sort((a, b) => a - b);
   });
   await bench.close();
-  const fs_ = { median: full[100], p95: full[190], max: full[199] };
+  const fs_ = { median: full[100], mean: full.reduce((a, b) => a + b, 0) / full.length, p95: full[190], max: full[199] };
   measurements.push(`   the same with rasterisation forced inside the measurement (200 frames, software raster, 2x device pixels): ${f(fs_)}`);
-  return `${t.length} frames, JS work ${f(stat('total'))}; with rasterisation ${f(fs_)}`;
+  return `${t.length} frames, JS work ${f(stat(move ? 'move' : 'total'))}${move ? ' (input handler + frame)' : ''}; with rasterisation ${f(fs_)}`;
 });
 
 await page.close();
