@@ -82,6 +82,39 @@ pub struct RobotState<'a> {
     jacobian: Vector,
     singularity: SingularityReport<'a>,
     ellipsoid: VelocityEllipsoid,
+    /// The tool orientation in every form (20; see `orientation_of`).
+    #[tsify(type = "Float64Array")]
+    orientation: Vector,
+}
+
+/// The tool orientation in each form the page prints (radians), 20 numbers: `[0..3]` roll, pitch,
+/// yaw in order `"zyx"` (vehicle), `[3..6]` in `"xyz"` (arm), `[6..9]` in `"yxz"` (camera) (as
+/// `matrixToRpy`), `[9..12]` ZYZ Euler angles (`matrixToEuler("ZYZ")`), `[12..16]` the unit
+/// quaternion `[w, x, y, z]`, `w >= 0` (`matrixToQuaternion`), `[16..20]` axis and angle
+/// `[x, y, z, theta]` (`matrixToAxisAngle`): so a viewer needs no other call per frame.
+fn orientation_of(pose: &[f64]) -> [f64; 20] {
+    use crate::orientation as o;
+    let r = nalgebra::Rotation3::from_matrix_unchecked(nalgebra::Matrix3::new(
+        pose[0], pose[4], pose[8], pose[1], pose[5], pose[9], pose[2], pose[6], pose[10],
+    ));
+    let mut out = [0.0; 20];
+    for (k, order) in [o::RpyOrder::Zyx, o::RpyOrder::Xyz, o::RpyOrder::Yxz]
+        .into_iter()
+        .enumerate()
+    {
+        out[3 * k..3 * k + 3].copy_from_slice(&o::rotation_to_rpy(order, &r).angles);
+    }
+    let zyz = o::EulerSequence {
+        axes: [2, 1, 2],
+        intrinsic: true,
+    };
+    out[9..12].copy_from_slice(&o::rotation_to_euler(zyz, &r).angles);
+    out[12..16].copy_from_slice(&o::quaternion_to_array(
+        o::canonical(&o::rotation_to_quaternion(&r)).quaternion(),
+    ));
+    let (axis, angle) = o::rotation_to_axis_angle(&r);
+    out[16..20].copy_from_slice(&[axis.x, axis.y, axis.z, angle]);
+    out
 }
 
 #[wasm_bindgen(js_class = Robot)]
@@ -90,7 +123,11 @@ impl JsRobot {
     /// position (3), frames (16 (n + 1): base, base A1, ..., no tool), links (16 n: A1 ... An),
     /// jacobian (6 n, world frame), singularity (as robot.singularity), ellipsoid: { axes (9,
     /// unit semi-axes as columns), lengths (3, largest first) } }`, the translational velocity
-    /// ellipsoid of the tool point. All matrices column-major. The singularity report judges the
+    /// ellipsoid of the tool point, orientation (20) }`: the tool's orientation in every form,
+    /// radians: roll, pitch, yaw in orders "zyx" [0..3], "xyz" [3..6], "yxz" [6..9] (as
+    /// matrixToRpy), ZYZ Euler angles [9..12] (matrixToEuler("ZYZ")), the quaternion [w, x, y, z]
+    /// [12..16] (matrixToQuaternion), axis and angle [x, y, z, theta] [16..20]
+    /// (matrixToAxisAngle). All matrices column-major. The singularity report judges the
     /// robot's default rows (robot.singularity(q) without rows).
     #[wasm_bindgen(unchecked_return_type = "RobotState")]
     pub fn state(
@@ -112,6 +149,7 @@ impl JsRobot {
                 axes: Vector::new(s.ellipsoid.axes.as_slice()),
                 lengths: Vector::new(s.ellipsoid.lengths.as_slice()),
             },
+            orientation: Vector::new(&orientation_of(p)),
         })
     }
 

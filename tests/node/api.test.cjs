@@ -108,4 +108,37 @@ const wrist = puma.singularity([0.1, 0.5, -0.3, 0.4, 0, 0.2]);
 assert.ok(wrist.singular && wrist.causes.some((c) => /joints 4 and 6 .*collinear/.test(c)), JSON.stringify(wrist.causes));
 checks += 4;
 
+// robot.state(q): one call with what a viewer draws; its tool orientation in every form, each
+// turned back into a rotation here in plain JS (independently of the core) and compared with R
+{
+  const colMajor3 = (m) => [m[0][0], m[1][0], m[2][0], m[0][1], m[1][1], m[2][1], m[0][2], m[1][2], m[2][2]];
+  const mul3 = (a, b) => a.map((row) => [0, 1, 2].map((j) => row[0] * b[0][j] + row[1] * b[1][j] + row[2] * b[2][j]));
+  const rx = (t) => [[1, 0, 0], [0, Math.cos(t), -Math.sin(t)], [0, Math.sin(t), Math.cos(t)]];
+  const ry = (t) => [[Math.cos(t), 0, Math.sin(t)], [0, 1, 0], [-Math.sin(t), 0, Math.cos(t)]];
+  const rz = (t) => [[Math.cos(t), -Math.sin(t), 0], [Math.sin(t), Math.cos(t), 0], [0, 0, 1]];
+  for (const q of [[0.1, 0.2, 0.3, 0.4, 0.5, 0.6], [-1.2, 0.7, -0.4, 2.1, -0.9, 1.5], [0, 0, 0, 0, 0, 0]]) {
+    const st = puma.state(q);
+    assert.ok(maxdiff(st.pose, puma.fkine(q)) < 1e-15 && maxdiff(st.jacobian, puma.jacob0(q)) < 1e-15);
+    const R = st.rotation, o = st.orientation;
+    assert.ok(o instanceof Float64Array && o.length === 20);
+    const [r, p, y] = o.subarray(0, 3); // Rz(yaw) Ry(pitch) Rx(roll)
+    assert.ok(maxdiff(colMajor3(mul3(mul3(rz(y), ry(p)), rx(r))), R) < 1e-12, 'rpy zyx');
+    const [r2, p2, y2] = o.subarray(3, 6); // Rx(yaw) Ry(pitch) Rz(roll)
+    assert.ok(maxdiff(colMajor3(mul3(mul3(rx(y2), ry(p2)), rz(r2))), R) < 1e-12, 'rpy xyz');
+    const [r3, p3, y3] = o.subarray(6, 9); // Ry(yaw) Rx(pitch) Rz(roll)
+    assert.ok(maxdiff(colMajor3(mul3(mul3(ry(y3), rx(p3)), rz(r3))), R) < 1e-12, 'rpy yxz');
+    const [a, b, c] = o.subarray(9, 12); // intrinsic ZYZ: Rz(a) Ry(b) Rz(c)
+    assert.ok(maxdiff(colMajor3(mul3(mul3(rz(a), ry(b)), rz(c))), R) < 1e-12, 'zyz');
+    const [w, x, yq, z] = o.subarray(12, 16);
+    assert.ok(Math.abs(w * w + x * x + yq * yq + z * z - 1) < 1e-12 && w >= 0);
+    const Rq = [[1 - 2 * (yq * yq + z * z), 2 * (x * yq - w * z), 2 * (x * z + w * yq)], [2 * (x * yq + w * z), 1 - 2 * (x * x + z * z), 2 * (yq * z - w * x)], [2 * (x * z - w * yq), 2 * (yq * z + w * x), 1 - 2 * (x * x + yq * yq)]];
+    assert.ok(maxdiff(colMajor3(Rq), R) < 1e-12, 'quaternion');
+    const [kx, ky, kz, th] = o.subarray(16, 20); // Rodrigues
+    const K = [[0, -kz, ky], [kz, 0, -kx], [-ky, kx, 0]], K2 = mul3(K, K);
+    const Ra = [0, 1, 2].map((i) => [0, 1, 2].map((j) => (i === j ? 1 : 0) + Math.sin(th) * K[i][j] + (1 - Math.cos(th)) * K2[i][j]));
+    assert.ok(maxdiff(colMajor3(Ra), R) < 1e-12 && th >= 0 && th <= Math.PI, 'axis-angle');
+    checks += 8;
+  }
+}
+
 console.log(`api.test: ${checks} checks passed (${bad.length} bad inputs rejected by name, no traps)`);

@@ -149,19 +149,25 @@ export function createPosePanel(container, app) {
       if (key === shownFor && R.every((x, i) => x === shownR[i])) return;
       shownFor = ''; // (until the texts below are all written)
       const a = (x) => fmtAngle(x, units);
-      const rpy = core.matrixToRpy(R, app.rpyOrder);
+      // every form comes with the frame's one core call (robot.state(q).orientation, 20 numbers)
+      const o = state.orientation;
+      const at = RPY_OFFSET[app.rpyOrder];
+      const rpy = at === undefined ? core.matrixToRpy(R, app.rpyOrder) : o.subarray(at, at + 3);
       setText(els.rpy, ` [${a(rpy[0])}, ${a(rpy[1])}, ${a(rpy[2])}]`);
-      const zyz = core.matrixToEuler('ZYZ', R);
+      const zyz = o.subarray(9, 12);
       setText(els.zyz, `[${a(zyz[0])}, ${a(zyz[1])}, ${a(zyz[2])}]`);
-      const qt = core.matrixToQuaternion(R);
+      const qt = o.subarray(12, 16);
       setText(els.quat, `[${fmt(qt[0], 5)}, ${fmt(qt[1], 5)}, ${fmt(qt[2], 5)}, ${fmt(qt[3], 5)}]`);
-      const aa = core.matrixToAxisAngle(R);
+      const aa = o.subarray(16, 20);
       setText(els.aa, aa[3] < 1e-9 ? `no rotation (θ = 0)` : `[${fmt(aa[0])}, ${fmt(aa[1])}, ${fmt(aa[2])}], ${a(aa[3])}`);
       shownR.set(R);
       shownFor = key;
     },
   };
 }
+
+/** Where robot.state(q).orientation holds roll, pitch, yaw for each order name. */
+const RPY_OFFSET = { zyx: 0, vehicle: 0, xyz: 3, arm: 3, yxz: 6, camera: 6 };
 
 const ROWS = ['vx', 'vy', 'vz', 'ωx', 'ωy', 'ωz'];
 
