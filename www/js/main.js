@@ -196,14 +196,17 @@ function resetCamera(mode, { keepAngles = false } = {}) {
   $('view-mode').value = m;
 }
 
-/** True when every frame origin and the tool project inside the canvas. */
+/** True when every frame origin and the tool project inside the canvas, and the arm is not a speck (under 2% of the canvas: a camera fitted to a degenerate size). */
 function armInView() {
   const [w, h] = view.size();
   const { frames, position } = app.robot.state(app.q);
   const P = projector(app.cam, w, h);
   const pts = [position];
   for (let k = 0; k < frames.length / 16; k++) pts.push(frames.subarray(16 * k + 12, 16 * k + 15));
-  return pts.every((p) => { const [x, y] = P.project(p); return x >= 0 && x <= w && y >= 0 && y <= h; });
+  const xy = pts.map((p) => P.project(p));
+  const extent = Math.max(Math.max(...xy.map((p) => p[0])) - Math.min(...xy.map((p) => p[0])), Math.max(...xy.map((p) => p[1])) - Math.min(...xy.map((p) => p[1])));
+  const speck = pts.length > 1 && extent < 0.02 * Math.min(w, h) && app.size > 0;
+  return !speck && xy.every(([x, y]) => x >= 0 && x <= w && y >= 0 && y <= h);
 }
 /** After the canvas changed size (a window resize, a rotated phone): refit if the arm left the view. */
 app.onViewResize = function onViewResize() {

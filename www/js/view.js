@@ -16,7 +16,9 @@ export function createView(canvas, gridCanvas, app) {
   function resize() {
     const r = canvas.getBoundingClientRect();
     const dpr = window.devicePixelRatio || 1;
-    const changed = cssW > 1 && cssH > 1 && (Math.abs(cssW - r.width) > 1 || Math.abs(cssH - r.height) > 1);
+    // a change of size, or the first real size after a degenerate one (the canvas laid out at 0)
+    const degenerate = cssW <= 1 || cssH <= 1;
+    const changed = degenerate ? cssW > 0 && r.width > 1 && r.height > 1 : Math.abs(cssW - r.width) > 1 || Math.abs(cssH - r.height) > 1;
     cssW = Math.max(1, r.width);
     cssH = Math.max(1, r.height);
     const w = Math.round(cssW * dpr), h = Math.round(cssH * dpr);
@@ -45,7 +47,11 @@ export function createView(canvas, gridCanvas, app) {
 
   /** Distance at which a sphere of radius `r` fits the canvas (the vertical FOV and the aspect). */
   function fitDistance(r) {
-    const aspect = cssW && cssH ? Math.min(1, cssW / cssH) : 1;
+    // the canvas as laid out now (a fit asked mid-layout, before the resize observer ran, must not
+    // take a 1-pixel width for the aspect and put the camera hundreds of radii away)
+    const b = canvas.getBoundingClientRect();
+    const w = b.width > 1 ? b.width : cssW, h = b.height > 1 ? b.height : cssH;
+    const aspect = w > 1 && h > 1 ? Math.min(1, w / h) : 1;
     return (r / Math.tan(FOV / 2) / aspect) * 1.15;
   }
 
