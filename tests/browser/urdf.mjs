@@ -109,6 +109,17 @@ for (const robot of robots) {
     assert(printed.length >= 3 && want.every((x, i) => Math.abs(printed[i] - x) < 6e-5), `pose panel ${printed} vs ${want}`);
     await page.click('#view-reset'); // the camera fits the arm at this q
     await settle(page);
+    // framed: the frame origins, projected by the page's camera, span a good part of the view (a
+    // fit made mid-layout once left the arm a speck in the middle)
+    const framed = await page.evaluate(async () => {
+      const { projector } = await import('./js/camera.js');
+      const a = window.__armature, c = document.getElementById('canvas').getBoundingClientRect();
+      const P = projector(a.cam, c.width, c.height);
+      const f = a.robot.state(a.q).frames, xs = [], ys = [];
+      for (let k = 0; k < f.length / 16; k++) { const [x, y] = P.project(f.subarray(16 * k + 12, 16 * k + 15)); xs.push(x); ys.push(y); }
+      return Math.max(Math.max(...xs) - Math.min(...xs), Math.max(...ys) - Math.min(...ys)) / Math.min(c.width, c.height);
+    });
+    assert(framed > 0.25, `after Reset view the arm spans ${(100 * framed).toFixed(1)}% of the view`);
     await shot(page, `urdf-${robot.name.toLowerCase()}`, { clip: await clipOf(page, '#panel-view') });
     await shot(page, `urdf-${robot.name.toLowerCase()}-table`, { clip: await clipOf(page, '#panel-table') });
     await shot(page, `urdf-${robot.name.toLowerCase()}-joints`, { clip: await clipOf(page, '#panel-joints') });
