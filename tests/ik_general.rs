@@ -317,3 +317,38 @@ fn any_seven_joint_arm_with_q7_given_gets_every_solution() {
         "generating q found on {found} of {total}"
     );
 }
+
+#[test]
+fn joint_angles_at_plus_or_minus_pi_lose_nothing() {
+    // q3 = pi is where a tan(q3/2) elimination has its leading matrix; q4, q5 = +-pi are where the
+    // half-angle tangents of the null vector are infinite
+    let mut rng = Rng(31);
+    let (mut found, mut total) = (0, 0);
+    for arm in 0..30 {
+        let convention = if arm % 2 == 0 {
+            Convention::Standard
+        } else {
+            Convention::Modified
+        };
+        let robot = random_arm(&mut rng, convention);
+        for pattern in [[2usize, 3], [3, 4], [2, 4]] {
+            let mut q: Vec<f64> = (0..6).map(|_| rng.range(-PI, PI)).collect();
+            for &j in &pattern {
+                q[j] = if rng.f() < 0.5 { PI } else { -PI };
+            }
+            let t = robot.fkine(&q).unwrap();
+            let sols = robot.ikine_all(&t, Some(&q)).unwrap();
+            for s in &sols {
+                assert!((robot.fkine(&s.q).unwrap() - t).abs().max() < 1e-9);
+            }
+            total += 1;
+            if sols.iter().any(|s| same_angles(&s.q, &q, 1e-7)) {
+                found += 1;
+            }
+        }
+    }
+    assert!(
+        found * 100 >= total * 99,
+        "generating q found on {found} of {total}"
+    );
+}
