@@ -352,3 +352,36 @@ fn joint_angles_at_plus_or_minus_pi_lose_nothing() {
         "generating q found on {found} of {total}"
     );
 }
+
+#[test]
+fn an_arm_whose_elimination_always_degenerates_gets_numerical_solutions_said_to_be_so() {
+    // six parallel axes: a planar 6R arm, whose solutions for a planar pose are not isolated;
+    // every rewriting of the chain makes det M vanish
+    let links = (0..6)
+        .map(|i| Link::revolute(0.3 - 0.03 * i as f64, 0.0, 0.0, 0.0))
+        .collect();
+    let robot = Robot::new(
+        "planar 6R",
+        Convention::Standard,
+        links,
+        Matrix4::identity(),
+        Matrix4::identity(),
+    )
+    .unwrap();
+    assert!(matches!(
+        ClosedForm::new(&robot).unwrap(),
+        ClosedForm::General(_)
+    ));
+    let q = [0.3, -0.5, 0.8, 0.2, -0.4, 0.6];
+    let t = robot.fkine(&q).unwrap();
+    let sols = robot.ikine_all(&t, Some(&q)).unwrap();
+    assert!(!sols.is_empty(), "a reachable target gets solutions");
+    for s in &sols {
+        assert!((robot.fkine(&s.q).unwrap() - t).abs().max() < 1e-9);
+        assert!(s.branch.contains("numerical"), "{}", s.branch);
+    }
+    // out of reach (the links sum to 1.35): nothing, and no false solution
+    let mut far = t;
+    far[(0, 3)] = 3.0;
+    assert!(robot.ikine_all(&far, None).unwrap().is_empty());
+}

@@ -32,8 +32,9 @@
 //!
 //! Lengths are scaled to the arm's size about a point on axis 3 first, so the 14 quantities are of
 //! comparable size. A target for which the elimination degenerates (the fixed matrix `Q` loses
-//! rank, or `det M` vanishes for every `q3`) is solved as the inverse chain, which eliminates
-//! other joints; if that degenerates too, the solver reports it (see [`General6R::solve`]).
+//! rank, or `det M` vanishes for every `q3`) is solved on a rewritten chain whose variable is
+//! another joint (see [`General6R`]); if every rewriting degenerates, [`General6R::solve`] says so
+//! and the caller falls back to a numerical search, labelled as such.
 
 use super::geometry::{any_perpendicular, rot, Home, HomeAxis};
 use super::Candidate;
@@ -158,8 +159,10 @@ impl General6R {
     }
 
     /// The candidates for `target` (the tool pose), from the first rewriting of the chain whose
-    /// elimination is clean, with those of the ones tried before it.
-    pub(crate) fn solve(&self, target: &Matrix4<f64>, out: &mut Vec<Candidate>) {
+    /// elimination is clean, with those of the ones tried before it. False if the elimination
+    /// degenerated in every rewriting (`det M` vanishing for every angle: solutions that are not
+    /// isolated, as with six parallel axes), so that there are no candidates.
+    pub(crate) fn solve(&self, target: &Matrix4<f64>, out: &mut Vec<Candidate>) -> bool {
         // W = T M^-1, moved into the scaled frame: x' = s (x - c)
         let w = target * crate::transform::transform_inverse(&self.tool);
         let r = w.fixed_view::<3, 3>(0, 0).into_owned();
@@ -173,6 +176,7 @@ impl General6R {
             dir: -self.axes[5 - i].dir,
             ..self.axes[5 - i]
         });
+        let mut eliminated = false;
         for variant in 0..12 {
             // chain joint i is joint order[i] of the arm
             let (chain, loop_w, reversed) = if variant < 6 {
@@ -196,6 +200,7 @@ impl General6R {
             let Some(roots) = system.q3_roots() else {
                 continue;
             };
+            eliminated = true;
             let mut clean = true;
             for q3 in roots {
                 let Some(q) = system.recover(&axes, loop_w, q3) else {
@@ -214,9 +219,10 @@ impl General6R {
                 });
             }
             if clean {
-                return;
+                return true;
             }
         }
+        eliminated
     }
 }
 

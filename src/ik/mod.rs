@@ -458,13 +458,15 @@ impl ClosedForm {
     }
 
     /// Raw candidates (no limit handling, no verification). `reference` (one value per joint)
-    /// picks the members of a self-motion at an exact singularity (see [`geometry::sp4`]).
+    /// picks the members of a self-motion at an exact singularity (see [`geometry::sp4`]). False
+    /// if they may be incomplete: the general 6R elimination degenerated for this target in every
+    /// rewriting of the chain (see [`general_6r::General6R`]).
     pub(crate) fn candidates(
         &self,
         target: &Matrix4<f64>,
         reference: &[f64],
         out: &mut Vec<Candidate>,
-    ) {
+    ) -> bool {
         match self {
             ClosedForm::Planar(p) => p.solve(target, out),
             ClosedForm::SphericalWrist(s) => s.solve(target, reference, out),
@@ -473,7 +475,7 @@ impl ClosedForm {
                 let from = out.len();
                 let mut backwards = reference.to_vec();
                 backwards.reverse();
-                inner.candidates(
+                let complete = inner.candidates(
                     &crate::transform::transform_inverse(target),
                     &backwards,
                     out,
@@ -481,10 +483,12 @@ impl ClosedForm {
                 for c in &mut out[from..] {
                     c.q.reverse();
                 }
+                return complete;
             }
             #[cfg(feature = "extras")]
-            ClosedForm::General(g) => g.solve(target, out),
+            ClosedForm::General(g) => return g.solve(target, out),
         }
+        true
     }
 
     /// Every solution for `target`, verified by forward kinematics (each kept only if it reaches
@@ -501,9 +505,12 @@ impl ClosedForm {
         let n = robot.dof();
         let mut raw = Vec::with_capacity(8);
         let reference = current.map_or_else(|| default_reference(robot), |c| c.to_vec());
-        self.candidates(target, &reference, &mut raw);
-        let raw: Vec<(Vec<f64>, String)> =
+        let complete = self.candidates(target, &reference, &mut raw);
+        let mut raw: Vec<(Vec<f64>, String)> =
             raw.iter().map(|c| (c.q[..n].to_vec(), c.label())).collect();
+        if !complete {
+            raw.extend(numerical_candidates(robot, target, &reference));
+        }
         let mut sols = verified(
             robot,
             target,
@@ -633,6 +640,52 @@ fn general(home: &geometry::Home) -> Result<ClosedForm> {
     ))
 }
 
+/// Where the general 6R elimination degenerates (an arm whose every rewriting makes `det M`
+/// vanish, such as six parallel axes, whose solutions are not isolated): the distinct solutions
+/// the numerical solver reaches from the reference and from 31 seeds spread over the joint
+/// ranges, labelled as numerical (so possibly not all of them).
+fn numerical_candidates(
+    robot: &Robot,
+    target: &Matrix4<f64>,
+    reference: &[f64],
+) -> Vec<(Vec<f64>, String)> {
+    let mut found: Vec<(Vec<f64>, String)> = Vec::new();
+    let mut state = 0x9e37_79b9_7f4a_7c15_u64;
+    for seed in 0..32 {
+        let q0: Vec<f64> = if seed == 0 {
+            reference.to_vec()
+        } else {
+            (0..robot.dof())
+                .map(|_| {
+                    state ^= state << 13;
+                    state ^= state >> 7;
+                    state ^= state << 17;
+                    (state >> 11) as f64 / (1u64 << 53) as f64 * TAU - std::f64::consts::PI
+                })
+                .collect()
+        };
+        let options = IkOptions {
+            q0: Some(q0),
+            max_restarts: 0,
+            ..IkOptions::default()
+        };
+        let report = numeric::solve(robot, target, &options);
+        let distinct = !found.iter().any(|(q, _)| {
+            q.iter().zip(&report.q).all(|(a, b)| {
+                let d = a - b;
+                (d - TAU * (d / TAU).round()).abs() < 1e-6
+            })
+        });
+        if report.status == IkStatus::Reached && distinct {
+            found.push((
+                report.q,
+                "general 6R (numerical: the elimination degenerates for this arm)".to_string(),
+            ));
+        }
+    }
+    found
+}
+
 /// General 6R solutions have no geometric branch names: they are numbered, `"general 6R, 3 of
 /// 8"`, in the order of q1 within (-pi, pi] (then q2, ...), which does not depend on the current q.
 fn number_general(sols: &mut [IkSolution]) {
@@ -653,7 +706,14 @@ fn number_general(sols: &mut [IkSolution]) {
                     .is_some_and(|(a, b)| a < b)
             })
             .count();
-        s.branch = format!("general 6R, {} of {n}", rank + 1);
+        s.branch = if s.branch.contains("numerical") {
+            format!(
+                "general 6R, {} of {n} (numerical: the elimination degenerates for this arm)",
+                rank + 1
+            )
+        } else {
+            format!("general 6R, {} of {n}", rank + 1)
+        };
     }
 }
 
@@ -720,7 +780,15 @@ impl Robot {
         let mut raw = Vec::with_capacity(8);
         let mut reference = current.map_or_else(|| default_reference(self), |c| c.to_vec());
         reference.remove(k);
-        cf.candidates(target, &reference, &mut raw);
+        if !cf.candidates(target, &reference, &mut raw) {
+            return Err(Error::new(
+                "free",
+                format!(
+                    "with joint {} at {free}: the general 6R elimination degenerates for this target; use ikine (numerical)",
+                    k + 1
+                ),
+            ));
+        }
         let raw = raw
             .iter()
             .map(|c| {
