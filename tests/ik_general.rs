@@ -9,22 +9,26 @@ use armature::chain::{Convention, Link, Robot};
 use armature::ik::{ClosedForm, IkOptions};
 use nalgebra::Matrix4;
 use std::f64::consts::FRAC_PI_2;
-use std::f64::consts::{PI, TAU};
+use std::f64::consts::PI;
 
 mod common;
 use common::Rng;
 
-fn same_angles(a: &[f64], b: &[f64], tol: f64) -> bool {
-    a.iter().zip(b).all(|(x, y)| {
-        let d = x - y;
-        (d - TAU * (d / TAU).round()).abs() < tol
-    })
+use common::same_angles;
+
+/// Both conventions in every test: standard DH for even-numbered arms, modified for odd.
+fn convention(arm: usize) -> Convention {
+    if arm % 2 == 0 {
+        Convention::Standard
+    } else {
+        Convention::Modified
+    }
 }
 
-/// A random 6R arm: lengths and offsets in [-0.5, 0.5], twists anywhere (so no two axes are
-/// parallel or meet, but for chance).
-fn random_arm(rng: &mut Rng, convention: Convention) -> Robot {
-    let links = (0..6)
+/// A random chain of `joints` revolute joints: lengths in [0.05, 0.5], offsets in [-0.5, 0.5],
+/// twists anywhere (so no two axes are parallel or meet, but for chance).
+fn random_chain(rng: &mut Rng, joints: usize, convention: Convention) -> Robot {
+    let links = (0..joints)
         .map(|_| {
             Link::revolute(
                 rng.range(0.05, 0.5),
@@ -35,7 +39,7 @@ fn random_arm(rng: &mut Rng, convention: Convention) -> Robot {
         })
         .collect();
     Robot::new(
-        "random 6R",
+        "random chain",
         convention,
         links,
         Matrix4::identity(),
@@ -44,46 +48,56 @@ fn random_arm(rng: &mut Rng, convention: Convention) -> Robot {
     .unwrap()
 }
 
+/// A random 6R arm (see [`random_chain`]).
+fn random_arm(rng: &mut Rng, convention: Convention) -> Robot {
+    random_chain(rng, 6, convention)
+}
+
+/// Checks the solutions of `T = fkine(q)`: at most 16, each reproducing T to 1e-9 by forward
+/// kinematics of the returned q. True if the generating q is among them.
+fn check(robot: &Robot, q: &[f64], sols: &[armature::ik::IkSolution]) -> bool {
+    let t = robot.fkine(q).unwrap();
+    assert!(sols.len() <= 16, "{} solutions", sols.len());
+    for s in sols {
+        let err = (robot.fkine(&s.q).unwrap() - t).abs().max();
+        assert!(err < 1e-9, "a solution misses the target by {err:e}");
+    }
+    sols.iter().any(|s| same_angles(&s.q, q, 1e-7))
+}
+
+/// The generating q must be found on at least 99% of the targets.
+fn assert_rate(found: usize, total: usize) {
+    assert!(
+        found * 100 >= total * 99,
+        "generating q found on {found} of {total}"
+    );
+}
+
 #[test]
 fn random_general_arms_get_every_solution_and_the_generating_one() {
     let mut rng = Rng(6);
-    let (mut found, mut total, mut most) = (0, 0, 0);
+    let (mut found, mut total) = (0, 0);
     let mut counts = [0usize; 17];
     for arm in 0..120 {
-        let convention = if arm % 2 == 0 {
-            Convention::Standard
-        } else {
-            Convention::Modified
-        };
-        let robot = random_arm(&mut rng, convention);
+        let robot = random_arm(&mut rng, convention(arm));
         assert!(matches!(
             ClosedForm::new(&robot).unwrap(),
             ClosedForm::General(_)
         ));
         for _ in 0..10 {
             let q: Vec<f64> = (0..6).map(|_| rng.range(-PI, PI)).collect();
-            let t = robot.fkine(&q).unwrap();
-            let sols = robot.ikine_all(&t, Some(&q)).unwrap();
-            assert!(sols.len() <= 16, "{} solutions", sols.len());
-            most = most.max(sols.len());
+            let sols = robot
+                .ikine_all(&robot.fkine(&q).unwrap(), Some(&q))
+                .unwrap();
             counts[sols.len()] += 1;
-            for s in &sols {
-                let err = (robot.fkine(&s.q).unwrap() - t).abs().max();
-                assert!(err < 1e-9, "a solution misses the target by {err:e}");
-            }
             total += 1;
-            if sols.iter().any(|s| same_angles(&s.q, &q, 1e-7)) {
+            if check(&robot, &q, &sols) {
                 found += 1;
-            } else {
-                eprintln!("arm {arm}: generating q missing among {}", sols.len());
             }
         }
     }
-    eprintln!("found {found} of {total}; solutions per target {counts:?}; most {most}");
-    assert!(
-        found * 100 >= total * 99,
-        "generating q found on {found} of {total}"
-    );
+    eprintln!("found {found} of {total}; solutions per target {counts:?}");
+    assert_rate(found, total);
 }
 
 fn standard_arm(name: &str, table: &[[f64; 4]]) -> Robot {
@@ -162,25 +176,18 @@ fn arms_of_special_geometry_without_a_family_get_every_solution() {
             "{}",
             robot.name
         );
-        let (mut found, mut total) = (0, 0);
-        for _ in 0..300 {
+        let (mut found, total) = (0, 300);
+        for _ in 0..total {
             let q: Vec<f64> = (0..6).map(|_| rng.range(-PI, PI)).collect();
-            let t = robot.fkine(&q).unwrap();
-            let sols = robot.ikine_all(&t, Some(&q)).unwrap();
-            assert!(sols.len() <= 16);
-            for s in &sols {
-                assert!((robot.fkine(&s.q).unwrap() - t).abs().max() < 1e-9);
-            }
-            total += 1;
-            if sols.iter().any(|s| same_angles(&s.q, &q, 1e-7)) {
+            let sols = robot
+                .ikine_all(&robot.fkine(&q).unwrap(), Some(&q))
+                .unwrap();
+            if check(&robot, &q, &sols) {
                 found += 1;
             }
         }
-        assert!(
-            found * 100 >= total * 99,
-            "{}: generating q found on {found} of {total}",
-            robot.name
-        );
+        eprintln!("{}: generating q found on {found} of {total}", robot.name);
+        assert_rate(found, total);
     }
 }
 
@@ -207,12 +214,7 @@ fn a_dense_numerical_multi_start_finds_no_solution_the_elimination_misses() {
     let mut rng = Rng(60);
     let (mut numeric_total, mut closed_total) = (0, 0);
     for arm in 0..8 {
-        let convention = if arm % 2 == 0 {
-            Convention::Standard
-        } else {
-            Convention::Modified
-        };
-        let robot = random_arm(&mut rng, convention);
+        let robot = random_arm(&mut rng, convention(arm));
         for _ in 0..2 {
             let q: Vec<f64> = (0..6).map(|_| rng.range(-PI, PI)).collect();
             let t = robot.fkine(&q).unwrap();
@@ -270,52 +272,26 @@ fn any_seven_joint_arm_with_q7_given_gets_every_solution() {
     let mut rng = Rng(77);
     let (mut found, mut total) = (0, 0);
     for arm in 0..20 {
-        let links = (0..7)
-            .map(|_| {
-                Link::revolute(
-                    rng.range(0.05, 0.5),
-                    rng.range(-PI, PI),
-                    rng.range(-0.5, 0.5),
-                    rng.range(-PI, PI),
-                )
-            })
-            .collect();
-        let convention = if arm % 2 == 0 {
-            Convention::Standard
-        } else {
-            Convention::Modified
-        };
-        let robot = Robot::new(
-            "random 7R",
-            convention,
-            links,
-            Matrix4::identity(),
-            Matrix4::identity(),
-        )
-        .unwrap();
+        let robot = random_chain(&mut rng, 7, convention(arm));
         assert_eq!(robot.free_joint().unwrap(), 6);
         for _ in 0..10 {
             let q: Vec<f64> = (0..7).map(|_| rng.range(-PI, PI)).collect();
-            let t = robot.fkine(&q).unwrap();
-            let sols = robot.ikine_all_free(&t, q[6], Some(&q)).unwrap();
-            assert!(sols.len() <= 16);
+            let sols = robot
+                .ikine_all_free(&robot.fkine(&q).unwrap(), q[6], Some(&q))
+                .unwrap();
             for s in &sols {
-                assert!((robot.fkine(&s.q).unwrap() - t).abs().max() < 1e-9);
                 assert!(
                     same_angles(&s.q[6..], &q[6..], 1e-12),
                     "q7 is the free value"
                 );
             }
             total += 1;
-            if sols.iter().any(|s| same_angles(&s.q, &q, 1e-7)) {
+            if check(&robot, &q, &sols) {
                 found += 1;
             }
         }
     }
-    assert!(
-        found * 100 >= total * 99,
-        "generating q found on {found} of {total}"
-    );
+    assert_rate(found, total);
 }
 
 #[test]
@@ -325,32 +301,22 @@ fn joint_angles_at_plus_or_minus_pi_lose_nothing() {
     let mut rng = Rng(31);
     let (mut found, mut total) = (0, 0);
     for arm in 0..30 {
-        let convention = if arm % 2 == 0 {
-            Convention::Standard
-        } else {
-            Convention::Modified
-        };
-        let robot = random_arm(&mut rng, convention);
+        let robot = random_arm(&mut rng, convention(arm));
         for pattern in [[2usize, 3], [3, 4], [2, 4]] {
             let mut q: Vec<f64> = (0..6).map(|_| rng.range(-PI, PI)).collect();
             for &j in &pattern {
                 q[j] = if rng.f() < 0.5 { PI } else { -PI };
             }
-            let t = robot.fkine(&q).unwrap();
-            let sols = robot.ikine_all(&t, Some(&q)).unwrap();
-            for s in &sols {
-                assert!((robot.fkine(&s.q).unwrap() - t).abs().max() < 1e-9);
-            }
+            let sols = robot
+                .ikine_all(&robot.fkine(&q).unwrap(), Some(&q))
+                .unwrap();
             total += 1;
-            if sols.iter().any(|s| same_angles(&s.q, &q, 1e-7)) {
+            if check(&robot, &q, &sols) {
                 found += 1;
             }
         }
     }
-    assert!(
-        found * 100 >= total * 99,
-        "generating q found on {found} of {total}"
-    );
+    assert_rate(found, total);
 }
 
 #[test]

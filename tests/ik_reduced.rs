@@ -6,17 +6,10 @@
 use armature::chain::presets::preset;
 use armature::chain::{Convention, Link, Robot};
 use nalgebra::Matrix4;
-use std::f64::consts::{FRAC_PI_2, PI, TAU};
+use std::f64::consts::{FRAC_PI_2, PI};
 
 mod common;
-use common::Rng;
-
-fn same_angles(a: &[f64], b: &[f64], tol: f64) -> bool {
-    a.iter().zip(b).all(|(x, y)| {
-        let d = x - y;
-        (d - TAU * (d / TAU).round()).abs() < tol
-    })
-}
+use common::{same_angles, Rng};
 
 fn iiwa() -> Robot {
     preset("iiwa14").unwrap()

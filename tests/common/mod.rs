@@ -3,7 +3,7 @@
 
 use armature::chain::Robot;
 use nalgebra::Vector3;
-use std::f64::consts::PI;
+use std::f64::consts::{PI, TAU};
 
 /// Xorshift64: deterministic, so a failing case can be replayed from its seed.
 pub struct Rng(pub u64);
@@ -46,4 +46,12 @@ impl Rng {
             })
             .collect()
     }
+}
+
+/// The same joint angles, each difference taken modulo a whole turn.
+pub fn same_angles(a: &[f64], b: &[f64], tol: f64) -> bool {
+    a.iter().zip(b).all(|(x, y)| {
+        let d = x - y;
+        (d - TAU * (d / TAU).round()).abs() < tol
+    })
 }
