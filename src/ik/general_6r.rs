@@ -28,7 +28,7 @@
 //! `z = e^(i q3)`) by Aberth's iteration. For each real `q3`, the null vector of `M(q3)` gives
 //! `q4` and `q5`, the least-squares solution with `Q` gives `q1` and `q2`, and `W` gives `q6`.
 //! Every candidate is then polished by Newton steps and kept only if its forward kinematics
-//! reaches the target (see [`super::verified`]).
+//! reaches the target (see `verified` in the parent module).
 //!
 //! Lengths are scaled to the arm's size about a point on axis 3 first, so the 14 quantities are of
 //! comparable size. A target for which the elimination degenerates (the fixed matrix `Q` loses

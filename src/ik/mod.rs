@@ -6,7 +6,7 @@
 //!   planar arms with parallel axes ([`planar`]: 2R position, 3R pose `(x, y, phi)`, an optional
 //!   slider along the axes), 6-joint arms with a spherical wrist ([`spherical_wrist`]: Puma 560,
 //!   IRB 140, KR5, Stanford arm) and 6-joint arms with three consecutive parallel axes
-//!   ([`parallel_axes`]: the UR family), the same families on the inverse chain ([`reduced`]),
+//!   ([`parallel_axes`]: the UR family), the same families on the inverse chain (`reduced`),
 //!   and in the full build any other six revolute joints ([`general_6r`]: Raghavan & Roth's
 //!   elimination, at most 16 solutions). An arm that fits none gets an error saying which
 //!   condition failed.
