@@ -33,7 +33,7 @@
 //! Lengths are scaled to the arm's size about a point on axis 3 first, so the 14 quantities are of
 //! comparable size. A target for which the elimination degenerates (the fixed matrix `Q` loses
 //! rank, or `det M` vanishes for every `q3`) is solved on a rewritten chain whose variable is
-//! another joint (see [`General6R`]); if every rewriting degenerates, [`General6R::solve`] says so
+//! another joint (see [`General6R`]); if every rewriting degenerates, `General6R::solve` says so
 //! and the caller falls back to a numerical search, labelled as such.
 
 use super::geometry::{any_perpendicular, rot, Home, HomeAxis};
