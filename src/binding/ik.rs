@@ -239,7 +239,9 @@ impl JsRobot {
             (_, Some(psi)) => self
                 .core()
                 .ikine_all_arm_angle(&target, psi, current.as_deref()),
-            _ => self.core().ikine_all(&target, current.as_deref()),
+            _ => self
+                .closed_form()
+                .and_then(|cf| self.core().ikine_all_by(cf, &target, current.as_deref())),
         }
         .map_err(|e| {
             // the options' own fields are named as the caller wrote them

@@ -22,15 +22,29 @@ const BATCH_CHUNK: usize = 256;
 #[wasm_bindgen(js_name = Robot)]
 pub struct JsRobot {
     inner: CoreRobot,
+    /// The closed form recognised from the arm's axes, on the first `ikineAll` (the robot does not
+    /// change, and recognising it costs more than solving a Puma's eight branches).
+    closed_form: std::cell::OnceCell<crate::error::Result<crate::ik::ClosedForm>>,
 }
 
 impl JsRobot {
     pub(crate) fn from_core(inner: CoreRobot) -> JsRobot {
-        JsRobot { inner }
+        JsRobot {
+            inner,
+            closed_form: std::cell::OnceCell::new(),
+        }
     }
 
     pub(crate) fn core(&self) -> &CoreRobot {
         &self.inner
+    }
+
+    /// The arm's closed form (recognised once), or why it has none.
+    pub(crate) fn closed_form(&self) -> crate::error::Result<&crate::ik::ClosedForm> {
+        self.closed_form
+            .get_or_init(|| crate::ik::ClosedForm::new(&self.inner))
+            .as_ref()
+            .map_err(Clone::clone)
     }
 
     /// Reads `q` (one finite number per joint).

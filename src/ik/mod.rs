@@ -752,6 +752,21 @@ impl Robot {
         Ok(cf.solve(self, target, current, None))
     }
 
+    /// [`Robot::ikine_all`] with the arm's closed form already recognised (`ClosedForm::new` of
+    /// this robot), for callers that solve many targets.
+    pub fn ikine_all_by(
+        &self,
+        cf: &ClosedForm,
+        target: &Matrix4<f64>,
+        current: Option<&[f64]>,
+    ) -> Result<Vec<IkSolution>> {
+        crate::transform::check_rigid("T", target)?;
+        if let Some(c) = current {
+            self.check_q(c)?;
+        }
+        Ok(cf.solve(self, target, current, None))
+    }
+
     /// Every closed-form solution of a 7-joint arm with the value of one joint given (`free`,
     /// radians or length units): holding it leaves a 6-joint arm, solved by the closed forms
     /// (directly or as its inverse chain). The joint held is the last one whose holding leaves a
