@@ -533,39 +533,14 @@ fn coefficients<const N: usize, const S: usize>(samples: &[[f64; 14]; S]) -> [[f
     c
 }
 
-/// The determinant of a 12 x 12 row-major matrix (Gaussian elimination, partial pivoting).
-fn determinant(mut a: [f64; 144]) -> f64 {
-    let mut det = 1.0;
-    for k in 0..12 {
-        let p = (k..12)
-            .max_by(|&i, &j| a[12 * i + k].abs().total_cmp(&a[12 * j + k].abs()))
-            .unwrap_or(k);
-        if a[12 * p + k] == 0.0 {
-            return 0.0;
-        }
-        if p != k {
-            for c in 0..12 {
-                a.swap(12 * p + c, 12 * k + c);
-            }
-            det = -det;
-        }
-        let pivot = a[12 * k + k];
-        det *= pivot;
-        for i in k + 1..12 {
-            let f = a[12 * i + k] / pivot;
-            for c in k + 1..12 {
-                a[12 * i + c] -= f * a[12 * k + c];
-            }
-        }
-    }
-    det
-}
-
-/// A unit null vector of a (nearly) singular 12 x 12 row-major matrix, by inverse iteration.
-fn null_vector(mut a: [f64; 144]) -> Option<[f64; 12]> {
-    let size = a.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
-    let floor = size * 1e-15;
+/// The LU factorisation of a 12 x 12 row-major matrix in place (Gaussian elimination with
+/// partial pivoting): U on and above the diagonal, the multipliers of L below it. Pivots smaller
+/// than `floor` are raised to it (keeping their sign), so that a singular matrix can still be
+/// solved with; with `floor` 0 an exactly zero column is left as it is. Returns the row order
+/// and the sign of the permutation.
+fn lu(a: &mut [f64; 144], floor: f64) -> ([usize; 12], f64) {
     let mut perm: [usize; 12] = std::array::from_fn(|i| i);
+    let mut sign = 1.0;
     for k in 0..12 {
         let p = (k..12)
             .max_by(|&i, &j| a[12 * i + k].abs().total_cmp(&a[12 * j + k].abs()))
@@ -575,11 +550,15 @@ fn null_vector(mut a: [f64; 144]) -> Option<[f64; 12]> {
                 a.swap(12 * p + c, 12 * k + c);
             }
             perm.swap(p, k);
+            sign = -sign;
         }
         if a[12 * k + k].abs() < floor {
             a[12 * k + k] = if a[12 * k + k] < 0.0 { -floor } else { floor };
         }
         let pivot = a[12 * k + k];
+        if pivot == 0.0 {
+            continue;
+        }
         for i in k + 1..12 {
             let f = a[12 * i + k] / pivot;
             a[12 * i + k] = f;
@@ -588,6 +567,19 @@ fn null_vector(mut a: [f64; 144]) -> Option<[f64; 12]> {
             }
         }
     }
+    (perm, sign)
+}
+
+/// The determinant of a 12 x 12 row-major matrix (by [`lu`]).
+fn determinant(mut a: [f64; 144]) -> f64 {
+    let (_, sign) = lu(&mut a, 0.0);
+    (0..12).fold(sign, |det, k| det * a[12 * k + k])
+}
+
+/// A unit null vector of a (nearly) singular 12 x 12 row-major matrix, by inverse iteration.
+fn null_vector(mut a: [f64; 144]) -> Option<[f64; 12]> {
+    let size = a.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+    let (perm, _) = lu(&mut a, size * 1e-15);
     // two steps from an arbitrary start: the component along the null vector grows by 1/pivot
     let mut x: [f64; 12] = std::array::from_fn(|i| 1.0 + 0.1 * i as f64);
     for _ in 0..2 {
