@@ -279,9 +279,8 @@ pub(crate) fn sp4(h: &Vector3<f64>, k: &Vector3<f64>, p: &Vector3<f64>, d: f64, 
     cos_sin_eq(a, b, d - kp * h.dot(k), free)
 }
 
-/// `theta` wrapped to `(-pi, pi]` (for the tests' comparisons).
-#[cfg(test)]
-fn wrap(theta: f64) -> f64 {
+/// `theta` wrapped to `(-pi, pi]`.
+pub(crate) fn wrap(theta: f64) -> f64 {
     use std::f64::consts::{PI, TAU};
     let mut t = theta.rem_euclid(TAU);
     if t > PI {

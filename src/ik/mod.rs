@@ -511,7 +511,11 @@ impl ClosedForm {
         let mut raw: Vec<(Vec<f64>, String)> =
             raw.iter().map(|c| (c.q[..n].to_vec(), c.label())).collect();
         if !complete {
-            raw.extend(numerical_candidates(robot, target, &reference));
+            raw.extend(
+                numerical_candidates(robot, target, &reference)
+                    .into_iter()
+                    .map(|q| (q, String::new())),
+            );
         }
         let mut sols = verified(
             robot,
@@ -520,30 +524,20 @@ impl ClosedForm {
             current,
             weights,
             &self.task_mask(),
-            Polish {
-                above: POLISH_ABOVE,
-                held: None,
-            },
+            None,
         );
         if self.is_general() {
-            number_general(&mut sols);
+            number_general(&mut sols, !complete);
         }
         sols
     }
 }
 
-/// When [`verified`] polishes a candidate: above which pose error, and which joint (if any) it
-/// holds at its value (the free joint of a 7-joint arm).
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct Polish {
-    pub above: f64,
-    pub held: Option<usize>,
-}
-
 /// The candidates `(q, branch)` that reach `target` by forward kinematics (within
 /// [`CLOSED_FORM_TOLERANCE`] on the masked components, after a few Newton steps if rounding near a
 /// singular configuration needs them), revolute joints moved by whole turns into limits and near
-/// the reference, duplicates removed, sorted by weighted distance to `current` when given.
+/// the reference, duplicates removed, sorted by weighted distance to `current` when given. The
+/// Newton steps keep joint `held` (the free joint of a 7-joint arm) at its value.
 pub(crate) fn verified(
     robot: &Robot,
     target: &Matrix4<f64>,
@@ -551,7 +545,7 @@ pub(crate) fn verified(
     current: Option<&[f64]>,
     weights: Option<&[f64]>,
     mask: &[f64; 6],
-    polish: Polish,
+    held: Option<usize>,
 ) -> Vec<IkSolution> {
     let reference = current.map_or_else(|| default_reference(robot), |c| c.to_vec());
     let (rt, pt) = crate::transform::split(target);
@@ -564,9 +558,9 @@ pub(crate) fn verified(
         }
         robot.fkine_into(&q, &mut t);
         let mut res = masked_residual(&pose_error(&t, &rt, &pt), mask);
-        if res.position > polish.above || res.orientation > polish.above {
+        if res.position > POLISH_ABOVE || res.orientation > POLISH_ABOVE {
             // rounding near a singular configuration: a few Newton steps restore full accuracy
-            numeric::polish(robot, &mut q, target, mask, polish.held);
+            numeric::polish(robot, &mut q, target, mask, held);
             res = residual_of(robot, &q, target, mask);
         }
         if !(res.position <= CLOSED_FORM_TOLERANCE && res.orientation <= CLOSED_FORM_TOLERANCE) {
@@ -644,45 +638,29 @@ fn general(home: &geometry::Home) -> Result<ClosedForm> {
 
 /// Where the general 6R elimination degenerates (an arm whose every rewriting makes `det M`
 /// vanish, such as six parallel axes, whose solutions are not isolated): the distinct solutions
-/// the numerical solver reaches from the reference and from 31 seeds spread over the joint
-/// ranges, labelled as numerical (so possibly not all of them).
-fn numerical_candidates(
-    robot: &Robot,
-    target: &Matrix4<f64>,
-    reference: &[f64],
-) -> Vec<(Vec<f64>, String)> {
-    let mut found: Vec<(Vec<f64>, String)> = Vec::new();
-    let mut state = 0x9e37_79b9_7f4a_7c15_u64;
+/// the numerical solver reaches from the reference and from 31 random q within the limits (the
+/// solver's own restart seeding), so possibly not all of them.
+fn numerical_candidates(robot: &Robot, target: &Matrix4<f64>, reference: &[f64]) -> Vec<Vec<f64>> {
+    let mut found: Vec<Vec<f64>> = Vec::new();
+    let mut rng = numeric::SplitMix64(1);
+    let mut q0 = reference.to_vec();
     for seed in 0..32 {
-        let q0: Vec<f64> = if seed == 0 {
-            reference.to_vec()
-        } else {
-            (0..robot.dof())
-                .map(|_| {
-                    state ^= state << 13;
-                    state ^= state >> 7;
-                    state ^= state << 17;
-                    (state >> 11) as f64 / (1u64 << 53) as f64 * TAU - std::f64::consts::PI
-                })
-                .collect()
-        };
+        if seed > 0 {
+            numeric::random_q(robot, reference, &mut rng, &mut q0);
+        }
         let options = IkOptions {
-            q0: Some(q0),
+            q0: Some(q0.clone()),
             max_restarts: 0,
             ..IkOptions::default()
         };
         let report = numeric::solve(robot, target, &options);
-        let distinct = !found.iter().any(|(q, _)| {
-            q.iter().zip(&report.q).all(|(a, b)| {
-                let d = a - b;
-                (d - TAU * (d / TAU).round()).abs() < 1e-6
-            })
+        let distinct = !found.iter().any(|q| {
+            q.iter()
+                .zip(&report.q)
+                .all(|(a, b)| geometry::wrap(a - b).abs() < 1e-6)
         });
         if report.status == IkStatus::Reached && distinct {
-            found.push((
-                report.q,
-                "general 6R (numerical: the elimination degenerates for this arm)".to_string(),
-            ));
+            found.push(report.q);
         }
     }
     found
@@ -690,13 +668,12 @@ fn numerical_candidates(
 
 /// General 6R solutions have no geometric branch names: they are numbered, `"general 6R, 3 of
 /// 8"`, in the order of q1 within (-pi, pi] (then q2, ...), which does not depend on the current q.
-fn number_general(sols: &mut [IkSolution]) {
-    let wrapped = |q: &[f64]| -> Vec<f64> {
-        q.iter()
-            .map(|v| v - TAU * ((v + std::f64::consts::PI) / TAU).floor())
-            .collect()
-    };
-    let keys: Vec<Vec<f64>> = sols.iter().map(|s| wrapped(&s.q)).collect();
+/// `numerical`: they come from the numerical fallback, and the label says so.
+fn number_general(sols: &mut [IkSolution], numerical: bool) {
+    let keys: Vec<Vec<f64>> = sols
+        .iter()
+        .map(|s| s.q.iter().map(|&v| geometry::wrap(v)).collect())
+        .collect();
     let n = sols.len();
     for (i, s) in sols.iter_mut().enumerate() {
         let rank = keys
@@ -708,7 +685,7 @@ fn number_general(sols: &mut [IkSolution]) {
                     .is_some_and(|(a, b)| a < b)
             })
             .count();
-        s.branch = if s.branch.contains("numerical") {
+        s.branch = if numerical {
             format!(
                 "general 6R, {} of {n} (numerical: the elimination degenerates for this arm)",
                 rank + 1
@@ -723,9 +700,23 @@ fn number_general(sols: &mut [IkSolution]) {
 pub const CLOSED_FORM_TOLERANCE: f64 = 1e-9;
 /// Closed-form solutions are accurate to ~1e-14 away from singular configurations; closer to
 /// them rounding grows, and a solution worse than this gets a few Newton steps.
-pub(crate) const POLISH_ABOVE: f64 = 1e-10;
+const POLISH_ABOVE: f64 = 1e-10;
 
 impl Robot {
+    /// The arguments every inverse-kinematics call shares: `T` a rigid transform, `current` (if
+    /// given) one finite value per joint.
+    pub(crate) fn check_target_and_current(
+        &self,
+        target: &Matrix4<f64>,
+        current: Option<&[f64]>,
+    ) -> Result<()> {
+        crate::transform::check_rigid("T", target)?;
+        match current {
+            Some(c) => self.check_q(c),
+            None => Ok(()),
+        }
+    }
+
     /// Every closed-form inverse-kinematics solution of `target` (a rigid 4x4, the tool pose),
     /// each with its branch, sorted by distance to `current` if given. Empty if the target is out
     /// of reach. An arm with no closed form gets an error that says which condition failed.
@@ -744,10 +735,7 @@ impl Robot {
         target: &Matrix4<f64>,
         current: Option<&[f64]>,
     ) -> Result<Vec<IkSolution>> {
-        crate::transform::check_rigid("T", target)?;
-        if let Some(c) = current {
-            self.check_q(c)?;
-        }
+        self.check_target_and_current(target, current)?;
         let cf = ClosedForm::new(self)?;
         Ok(cf.solve(self, target, current, None))
     }
@@ -760,10 +748,7 @@ impl Robot {
         target: &Matrix4<f64>,
         current: Option<&[f64]>,
     ) -> Result<Vec<IkSolution>> {
-        crate::transform::check_rigid("T", target)?;
-        if let Some(c) = current {
-            self.check_q(c)?;
-        }
+        self.check_target_and_current(target, current)?;
         Ok(cf.solve(self, target, current, None))
     }
 
@@ -779,10 +764,7 @@ impl Robot {
         free: f64,
         current: Option<&[f64]>,
     ) -> Result<Vec<IkSolution>> {
-        crate::transform::check_rigid("T", target)?;
-        if let Some(c) = current {
-            self.check_q(c)?;
-        }
+        self.check_target_and_current(target, current)?;
         if !free.is_finite() {
             return Err(Error::new("free", "must be a finite number"));
         }
@@ -815,20 +797,9 @@ impl Robot {
             })
             .collect();
         // the polish holds the free joint at its value
-        let mut sols = verified(
-            self,
-            target,
-            raw,
-            current,
-            None,
-            &[1.0; 6],
-            Polish {
-                above: POLISH_ABOVE,
-                held: Some(k),
-            },
-        );
+        let mut sols = verified(self, target, raw, current, None, &[1.0; 6], Some(k));
         if cf.is_general() {
-            number_general(&mut sols);
+            number_general(&mut sols, false);
         }
         Ok(sols)
     }

@@ -784,10 +784,10 @@ fn ccd(s: &mut Solver, q: &mut [f64], max_iterations: usize) -> Attempt {
 }
 
 /// SplitMix64: a small, well-mixed, seedable generator (restarts are reproducible).
-struct SplitMix64(u64);
+pub(crate) struct SplitMix64(pub u64);
 
 impl SplitMix64 {
-    fn next_f64(&mut self) -> f64 {
+    pub(crate) fn next_f64(&mut self) -> f64 {
         self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
         let mut z = self.0;
         z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
@@ -799,7 +799,7 @@ impl SplitMix64 {
 
 /// A random q within limits (unlimited revolute joints in [-pi, pi), unlimited sliders within 1
 /// of the reference).
-fn random_q(robot: &Robot, reference: &[f64], rng: &mut SplitMix64, q: &mut [f64]) {
+pub(crate) fn random_q(robot: &Robot, reference: &[f64], rng: &mut SplitMix64, q: &mut [f64]) {
     for ((qi, l), r) in q.iter_mut().zip(&robot.links).zip(reference) {
         let u = rng.next_f64();
         *qi = match (l.qlim, l.joint) {

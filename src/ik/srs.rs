@@ -184,10 +184,7 @@ impl crate::chain::Robot {
         psi: f64,
         current: Option<&[f64]>,
     ) -> Result<Vec<crate::ik::IkSolution>> {
-        crate::transform::check_rigid("T", target)?;
-        if let Some(c) = current {
-            self.check_q(c)?;
-        }
+        self.check_target_and_current(target, current)?;
         if !psi.is_finite() {
             return Err(Error::new("armAngle", "must be a finite number"));
         }
@@ -199,16 +196,7 @@ impl crate::chain::Robot {
             .map(|q| (q.to_vec(), branch_label(&q)))
             .collect();
         Ok(super::verified(
-            self,
-            target,
-            raw,
-            current,
-            None,
-            &[1.0; 6],
-            super::Polish {
-                above: super::POLISH_ABOVE,
-                held: None,
-            },
+            self, target, raw, current, None, &[1.0; 6], None,
         ))
     }
 
