@@ -7,31 +7,16 @@
 //! success rate, iterations).
 
 use armature::chain::presets::preset;
-use armature::chain::{Convention, Link, Robot};
+use armature::chain::{Convention, Robot};
 use armature::ik::{ClosedForm, IkOptions};
 use nalgebra::Matrix4;
-use std::f64::consts::PI;
 use std::hint::black_box;
 use std::time::Instant;
 
-struct Rng(u64);
-impl Rng {
-    fn f(&mut self) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn q(&mut self, r: &Robot) -> Vec<f64> {
-        r.links
-            .iter()
-            .map(|l| {
-                let [lo, hi] = l.qlim.unwrap_or([-PI, PI]);
-                lo + self.f() * (hi - lo)
-            })
-            .collect()
-    }
-}
+// the integration tests' generator and arms (the same xorshift sequence the benchmark always used)
+#[path = "../tests/common/mod.rs"]
+mod common;
+use common::Rng;
 
 fn stats(mut us: Vec<f64>) -> (f64, f64, f64) {
     us.sort_by(f64::total_cmp);
@@ -67,6 +52,20 @@ fn fastest_batch<T>(items: &[T], mut f: impl FnMut(&T) -> usize) -> f64 {
     wall
 }
 
+/// The closed form recognised once, then timed on `targets` (microseconds per call, fastest
+/// batch), and its mean number of solutions.
+fn closed_form_timing(r: &Robot, targets: &[Matrix4<f64>]) -> (f64, f64) {
+    let cf = ClosedForm::new(r).unwrap();
+    let count: usize = targets
+        .iter()
+        .map(|t| cf.solve(r, t, None, None).len())
+        .sum();
+    let us = fastest_batch(targets, |t| {
+        black_box(cf.solve(r, black_box(t), None, None)).len()
+    });
+    (us, count as f64 / targets.len() as f64)
+}
+
 fn both(wall: f64) -> String {
     format!("{wall:6.2} us")
 }
@@ -88,14 +87,7 @@ fn main() {
     for name in ["puma560", "puma560_modified", "ur5", "irb140", "stanford"] {
         let r = preset(name).unwrap();
         let targets: Vec<_> = (0..2000).map(|_| r.fkine(&rng.q(&r)).unwrap()).collect();
-        let cf = ClosedForm::new(&r).unwrap();
-        let count: usize = targets
-            .iter()
-            .map(|t| cf.solve(&r, t, None, None).len())
-            .sum();
-        let pre = fastest_batch(&targets, |t| {
-            black_box(cf.solve(&r, black_box(t), None, None)).len()
-        });
+        let (pre, mean) = closed_form_timing(&r, &targets);
         let full = fastest_batch(&targets, |t| {
             black_box(r.ikine_all(black_box(t), None).unwrap()).len()
         });
@@ -103,7 +95,7 @@ fn main() {
             "  {name:18} ikine_all {}   solver recognised once {}   mean solutions {:.2}",
             both(full),
             both(pre),
-            count as f64 / targets.len() as f64
+            mean
         );
     }
     println!(
@@ -111,19 +103,8 @@ fn main() {
     );
     for (name, r) in general_arms(&mut rng) {
         let targets: Vec<_> = (0..400).map(|_| r.fkine(&rng.q(&r)).unwrap()).collect();
-        let cf = ClosedForm::new(&r).unwrap();
-        let count: usize = targets
-            .iter()
-            .map(|t| cf.solve(&r, t, None, None).len())
-            .sum();
-        let pre = fastest_batch(&targets, |t| {
-            black_box(cf.solve(&r, black_box(t), None, None)).len()
-        });
-        println!(
-            "  {name:28} {}   mean solutions {:.2}",
-            both(pre),
-            count as f64 / targets.len() as f64
-        );
+        let (pre, mean) = closed_form_timing(&r, &targets);
+        println!("  {name:28} {}   mean solutions {mean:.2}", both(pre));
     }
     println!("numerical, Levenberg-Marquardt, random reachable targets within limits (per target: fastest of 3 runs)");
     for name in ["puma560", "ur5", "panda", "irb140", "stanford"] {
@@ -170,77 +151,27 @@ fn main() {
     }
 }
 
-/// Arms for the general 6R solver: random ones (both conventions) and special geometry that no
-/// dedicated family covers (the same as tests/ik_general.rs).
+/// Arms for the general 6R solver: random ones (both conventions) and the special geometry of
+/// tests/ik_general.rs.
 fn general_arms(rng: &mut Rng) -> Vec<(String, Robot)> {
-    let table = |convention, rows: &[[f64; 4]]| {
-        let links = rows
-            .iter()
-            .map(|&[a, alpha, d, theta]| Link::revolute(a, alpha, d, theta))
-            .collect();
-        Robot::new(
-            "arm",
-            convention,
-            links,
-            Matrix4::identity(),
-            Matrix4::identity(),
-        )
-        .unwrap()
-    };
-    let mut arms = Vec::new();
-    for (i, convention) in [
+    let mut arms: Vec<(String, Robot)> = [
         Convention::Standard,
         Convention::Modified,
         Convention::Standard,
     ]
     .into_iter()
     .enumerate()
-    {
-        let rows: Vec<[f64; 4]> = (0..6)
-            .map(|_| {
-                [
-                    0.05 + 0.45 * rng.f(),
-                    PI * (2.0 * rng.f() - 1.0),
-                    rng.f() - 0.5,
-                    PI * (2.0 * rng.f() - 1.0),
-                ]
-            })
-            .collect();
-        arms.push((
+    .map(|(i, convention)| {
+        (
             format!("random arm {} ({convention:?})", i + 1),
-            table(convention, &rows),
-        ));
-    }
-    let h = std::f64::consts::FRAC_PI_2;
-    let aa = PI / 6.0;
-    let k = aa.sin() / (2.0 * aa).sin();
-    arms.push((
-        "offset wrist (Puma-like)".into(),
-        table(
-            Convention::Standard,
-            &[
-                [0.0, h, 0.67, 0.0],
-                [0.43, 0.0, 0.0, 0.0],
-                [0.02, -h, 0.15, 0.0],
-                [0.0, h, 0.43, 0.0],
-                [0.05, -h, 0.0, 0.0],
-                [0.0, 0.0, 0.1, 0.0],
-            ],
-        ),
-    ));
-    arms.push((
-        "Jaco2 curved wrist".into(),
-        table(
-            Convention::Standard,
-            &[
-                [0.0, h, 0.2755, 0.0],
-                [0.41, PI, 0.0, 0.0],
-                [0.0, h, -0.0098, 0.0],
-                [0.0, 2.0 * aa, -(0.2073 + 0.0743 * k), 0.0],
-                [0.0, 2.0 * aa, -(0.1486 * k), 0.0],
-                [0.0, PI, -(0.0743 * k + 0.1687), 0.0],
-            ],
-        ),
-    ));
+            common::random_chain(rng, 6, convention),
+        )
+    })
+    .collect();
+    arms.extend(
+        common::special_arms()
+            .into_iter()
+            .map(|r| (r.name.clone(), r)),
+    );
     arms
 }

@@ -8,13 +8,10 @@
 use armature::chain::{Convention, Link, Robot};
 use armature::ik::{ClosedForm, IkOptions};
 use nalgebra::Matrix4;
-use std::f64::consts::FRAC_PI_2;
 use std::f64::consts::PI;
 
 mod common;
-use common::Rng;
-
-use common::same_angles;
+use common::{random_chain, same_angles, special_arms, Rng};
 
 /// Both conventions in every test: standard DH for even-numbered arms, modified for odd.
 fn convention(arm: usize) -> Convention {
@@ -23,29 +20,6 @@ fn convention(arm: usize) -> Convention {
     } else {
         Convention::Modified
     }
-}
-
-/// A random chain of `joints` revolute joints: lengths in [0.05, 0.5], offsets in [-0.5, 0.5],
-/// twists anywhere (so no two axes are parallel or meet, but for chance).
-fn random_chain(rng: &mut Rng, joints: usize, convention: Convention) -> Robot {
-    let links = (0..joints)
-        .map(|_| {
-            Link::revolute(
-                rng.range(0.05, 0.5),
-                rng.range(-PI, PI),
-                rng.range(-0.5, 0.5),
-                rng.range(-PI, PI),
-            )
-        })
-        .collect();
-    Robot::new(
-        "random chain",
-        convention,
-        links,
-        Matrix4::identity(),
-        Matrix4::identity(),
-    )
-    .unwrap()
 }
 
 /// A random 6R arm (see [`random_chain`]).
@@ -98,73 +72,6 @@ fn random_general_arms_get_every_solution_and_the_generating_one() {
     }
     eprintln!("found {found} of {total}; solutions per target {counts:?}");
     assert_rate(found, total);
-}
-
-fn standard_arm(name: &str, table: &[[f64; 4]]) -> Robot {
-    let links = table
-        .iter()
-        .map(|&[a, alpha, d, theta]| Link::revolute(a, alpha, d, theta))
-        .collect();
-    Robot::new(
-        name,
-        Convention::Standard,
-        links,
-        Matrix4::identity(),
-        Matrix4::identity(),
-    )
-    .unwrap()
-}
-
-/// The arms of special geometry that no dedicated family covers (rows `[a, alpha, d, theta]`,
-/// standard DH): they make the elimination on joint 3 degenerate (`det M` vanishing for every
-/// angle), so the solver rewrites the chain.
-fn special_arms() -> Vec<Robot> {
-    let h = FRAC_PI_2;
-    // Kinova Jaco2 6-DOF curved wrist, from Kinova's DH lengths (wrist axes at 60 degrees, offset)
-    let aa = PI / 6.0;
-    let k = aa.sin() / (2.0 * aa).sin();
-    let (d4b, d5b, d6b) = (
-        0.2073 + 0.0743 * k,
-        0.0743 * k + 0.0743 * k,
-        0.0743 * k + 0.1687,
-    );
-    vec![
-        // a Puma-like arm whose wrist axes do not meet (a5 = 0.05)
-        standard_arm(
-            "offset wrist",
-            &[
-                [0.0, h, 0.67, 0.0],
-                [0.43, 0.0, 0.0, 0.0],
-                [0.02, -h, 0.15, 0.0],
-                [0.0, h, 0.43, 0.0],
-                [0.05, -h, 0.0, 0.0],
-                [0.0, 0.0, 0.1, 0.0],
-            ],
-        ),
-        // axes 2, 3, 4 parallel (UR5 lengths), axes 5 and 6 skew: not UR-like
-        standard_arm(
-            "parallel 2-3-4, skew wrist",
-            &[
-                [0.0, h, 0.089, 0.0],
-                [-0.425, 0.0, 0.0, 0.0],
-                [-0.392, 0.0, 0.0, 0.0],
-                [0.0, h, 0.109, 0.0],
-                [0.05, -0.9, 0.095, 0.0],
-                [0.0, 0.0, 0.082, 0.0],
-            ],
-        ),
-        standard_arm(
-            "Jaco2 curved wrist",
-            &[
-                [0.0, h, 0.2755, 0.0],
-                [0.41, PI, 0.0, 0.0],
-                [0.0, h, -0.0098, 0.0],
-                [0.0, 2.0 * aa, -d4b, 0.0],
-                [0.0, 2.0 * aa, -d5b, 0.0],
-                [0.0, PI, -d6b, 0.0],
-            ],
-        ),
-    ]
 }
 
 #[test]

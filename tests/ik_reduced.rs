@@ -5,6 +5,7 @@
 
 use armature::chain::presets::preset;
 use armature::chain::{Convention, Link, Robot};
+use armature::ik::IkSolution;
 use nalgebra::Matrix4;
 use std::f64::consts::{FRAC_PI_2, PI};
 
@@ -67,23 +68,35 @@ fn an_srs_arm_with_q7_given_gets_every_solution_and_the_generating_one() {
 fn sweeping_the_free_value_traces_a_continuous_self_motion() {
     for robot in [preset("panda").unwrap(), iiwa()] {
         let q0 = vec![0.3, -0.4, 0.2, -1.6, 0.5, 1.4, 0.2];
-        let t = robot.fkine(&q0).unwrap();
-        let mut previous = q0.clone();
-        let steps = 200;
-        for i in 1..=steps {
-            let free = q0[6] + 0.4 * i as f64 / steps as f64;
-            let sols = robot.ikine_all_free(&t, free, Some(&previous)).unwrap();
-            // nearest first: the branch that continues the previous configuration
-            let s = &sols[0];
-            assert!((robot.fkine(&s.q).unwrap() - t).abs().max() < 1e-9);
-            let jump =
-                s.q.iter()
-                    .zip(&previous)
-                    .map(|(a, b)| (a - b).abs())
-                    .fold(0.0, f64::max);
-            assert!(jump < 0.05, "{}: step {i} jumps by {jump}", robot.name);
-            previous = s.q.clone();
-        }
+        sweep(&robot, &q0, |t, i, previous| {
+            let free = q0[6] + 0.4 * i as f64 / 200.0;
+            robot.ikine_all_free(t, free, Some(previous)).unwrap()
+        });
+    }
+}
+
+/// Sweeps the self-motion of the pose of `q0` in 200 steps, `solve(T, step, previous q)` giving
+/// the solutions at each: the nearest (first) reaches T to 1e-9 and no joint jumps by 0.05 rad
+/// or more from the previous step.
+fn sweep(
+    robot: &Robot,
+    q0: &[f64],
+    mut solve: impl FnMut(&Matrix4<f64>, usize, &[f64]) -> Vec<IkSolution>,
+) {
+    let t = robot.fkine(q0).unwrap();
+    let mut previous = q0.to_vec();
+    for i in 1..=200 {
+        let sols = solve(&t, i, &previous);
+        // nearest first: the branch that continues the previous configuration
+        let s = &sols[0];
+        assert!((robot.fkine(&s.q).unwrap() - t).abs().max() < 1e-9);
+        let jump =
+            s.q.iter()
+                .zip(&previous)
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0, f64::max);
+        assert!(jump < 0.05, "{}: step {i} jumps by {jump}", robot.name);
+        previous = s.q.clone();
     }
 }
 
@@ -204,26 +217,15 @@ fn an_srs_arm_by_arm_angle_gets_every_solution_and_the_generating_one() {
 fn sweeping_the_arm_angle_swings_the_elbow_with_the_tool_kept() {
     let robot = iiwa();
     let q0 = vec![0.3, 0.6, 0.2, -1.2, 0.4, 0.9, 0.2];
-    let t = robot.fkine(&q0).unwrap();
     let psi0 = robot.arm_angle(&q0).unwrap().unwrap();
-    let mut previous = q0.clone();
-    for i in 1..=200 {
+    sweep(&robot, &q0, |t, i, previous| {
         let psi = psi0 + 1.0 * i as f64 / 200.0;
-        let sols = robot.ikine_all_arm_angle(&t, psi, Some(&previous)).unwrap();
-        let s = &sols[0];
-        assert!((robot.fkine(&s.q).unwrap() - t).abs().max() < 1e-9);
-        let jump =
-            s.q.iter()
-                .zip(&previous)
-                .map(|(a, b)| (a - b).abs())
-                .fold(0.0, f64::max);
-        assert!(jump < 0.05, "step {i} jumps by {jump}");
-        previous = s.q.clone();
-    }
+        robot.ikine_all_arm_angle(t, psi, Some(previous)).unwrap()
+    });
     // the Panda is not an S-R-S arm: said so
     let e = preset("panda")
         .unwrap()
-        .ikine_all_arm_angle(&t, 0.1, None)
+        .ikine_all_arm_angle(&robot.fkine(&q0).unwrap(), 0.1, None)
         .unwrap_err();
     assert!(e.message.contains("not an S-R-S arm"), "{e}");
 }
