@@ -16,3 +16,12 @@ export function fullCore() {
 export function loadedFullCore() {
   return loaded;
 }
+
+/**
+ * `f(robot)` with the arm of `desc` built in the full build `core`, freed afterwards (also when `f`
+ * throws). For a URDF robot `desc` is its derived DH table: the same tool pose for every q.
+ */
+export function withFullRobot(core, desc, f) {
+  const robot = new core.Robot(desc);
+  try { return f(robot); } finally { robot.free(); }
+}

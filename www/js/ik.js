@@ -3,7 +3,7 @@
 
 import { DEG, fmt, fmtAngle, readCell, markInvalid, markNote, unreachedSentence } from './format.js';
 import { wrapToRange } from './joints.js';
-import { fullCore } from './full-core.js';
+import { fullCore, withFullRobot } from './full-core.js';
 
 /** The task components each IK mode solves for, as the core's mask [x, y, z, rx, ry, rz]. */
 export const IK_MASKS = {
@@ -246,9 +246,8 @@ export function createIkPanel(els, app) {
         say('A general 6R arm: loading the full build for its solutions…');
         fullCore().then((core) => {
           if (token !== branchesToken) return; // the arm or the target changed meanwhile
-          const robot = new core.Robot(app.desc);
           let all;
-          try { all = solveAll(robot); } catch (e2) { say(`No closed form: ${e2.message}`); return; } finally { robot.free(); }
+          try { all = withFullRobot(core, app.desc, solveAll); } catch (e2) { say(`No closed form: ${e2.message}`); return; }
           els.branches.textContent = '';
           show(all, T);
         }, () => { if (token === branchesToken) say(`No closed form here: ${e.message}`); });

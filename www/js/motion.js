@@ -15,10 +15,7 @@
 
 import { DEG, fmt, fmtSci, readCell, markInvalid, subscript } from './format.js';
 import { limitBreaches } from './ik.js';
-import { fullCore, loadedFullCore } from './full-core.js';
-
-/** The full build, where trajectories live (see full-core.js). */
-export const motionCore = fullCore;
+import { fullCore, loadedFullCore, withFullRobot } from './full-core.js';
 
 /** Samples of a motion (odd, so that the middle of the slider is a sample). */
 export const SAMPLES = 201;
@@ -199,7 +196,7 @@ export function createMotionPanel(els, app) {
   }
 
   async function jointMove(target, label) {
-    const core = await motionCore();
+    const core = await fullCore();
     const r = core.jtraj(app.q, target, SAMPLES);
     start(r.q, null, label, `Joint-space quintic (jtraj, rest to rest) over ${duration()} s, ${SAMPLES} samples; each joint moves monotonically from its start to its target.`);
   }
@@ -236,13 +233,11 @@ export function createMotionPanel(els, app) {
     const Tt = app.core.transformFromParts(R, v.slice(0, 3));
     busy++;
     let core;
-    try { core = await motionCore(); } finally { busy--; }
+    try { core = await fullCore(); } finally { busy--; }
     const poses = core.ctraj(app.lastT, Tt, SAMPLES);
     // the same arm in the full build: its DH description (for a URDF robot the derived table, the
     // same tool pose for every q)
-    const robot = new core.Robot(app.desc);
-    let r;
-    try { r = robot.ikinePath(poses, app.q); } finally { robot.free(); }
+    const r = withFullRobot(core, app.desc, (robot) => robot.ikinePath(poses, app.q));
     start(r.q, r, 'along a line', `Straight line (ctraj: trapezoidal speed, slerp for the rotation), ${SAMPLES} poses, then ikinePath (${r.solver}) from the current q: ${r.reached} of ${SAMPLES} poses reached.`);
   });
   $('motion-play').addEventListener('click', () => { if (anim) setPlaying(!playing); });
@@ -270,8 +265,7 @@ export function createMotionPanel(els, app) {
       if (/full build/.test(e.message)) {
         const core = loadedFullCore();
         if (!core) { note = 'A general 6R arm: loading the full build for its branches…'; fullCore().then(() => listBranches(), () => {}); } else {
-          const robot = new core.Robot(app.desc);
-          try { branches = robot.ikineAll(app.lastT, app.q); note = ''; } catch (e2) { note = `No closed form: ${e2.message}`; } finally { robot.free(); }
+          try { branches = withFullRobot(core, app.desc, (robot) => robot.ikineAll(app.lastT, app.q)); note = ''; } catch (e2) { note = `No closed form: ${e2.message}`; }
         }
       }
     }
