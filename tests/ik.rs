@@ -3,7 +3,7 @@
 
 use armature::chain::presets::{preset, preset_names};
 use armature::chain::{Convention, Joint, Link, Robot};
-use armature::ik::{IkMethod, IkOptions};
+use armature::ik::{ClosedForm, IkMethod, IkOptions};
 use nalgebra::Matrix4;
 use std::f64::consts::{PI, TAU};
 
@@ -148,7 +148,7 @@ fn the_branch_of_a_configuration_is_the_label_of_its_closed_form_solution() {
     // the numerical solver labels its q by geometry; the closed form labels by construction
     let mut rng = Rng(0x0dd_ba11);
     for r in closed_form_robots() {
-        let cf = armature::ik::ClosedForm::new(&r).unwrap();
+        let cf = ClosedForm::new(&r).unwrap();
         for _ in 0..200 {
             let q = rng.q(&r);
             let t = r.fkine(&q).unwrap();
@@ -724,6 +724,13 @@ fn seeded_restarts_are_reproducible_and_the_branch_is_reported() {
     let branch = a.branch.clone().expect("puma has a closed form");
     let sols = r.ikine_all(&t, Some(&a.q)).unwrap();
     assert!(same_q(&r, &sols[0].q, &a.q, 1e-7) && sols[0].branch == branch);
+    // with the closed form recognised beforehand (as the JS Robot keeps it), the same report;
+    // without one, no branch
+    let cf = ClosedForm::new(&r).unwrap();
+    assert_eq!(r.ikine_by(Some(&cf), &t, &o).unwrap(), a);
+    let unlabelled = r.ikine_by(None, &t, &o).unwrap();
+    assert_eq!(unlabelled.branch, None);
+    assert_eq!(unlabelled.q, a.q);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -177,7 +177,10 @@ impl JsRobot {
         let o = input::object::<IkineOptions>("options", &options)
             .and_then(IkineOptions::into_core)
             .map_err(js_error)?;
-        let r = self.core().ikine(&target, &o).map_err(js_error)?;
+        let r = self
+            .core()
+            .ikine_by(self.closed_form().ok(), &target, &o)
+            .map_err(js_error)?;
         to_js(&IkReport {
             q: Vector::new(&r.q),
             success: r.success,

@@ -35,7 +35,7 @@ pub mod srs;
 use crate::chain::{Joint, Robot};
 use crate::error::{Error, Result};
 use nalgebra::{Matrix3, Matrix4, Vector3};
-use std::f64::consts::TAU;
+use std::f64::consts::{PI, TAU};
 
 pub use numeric::{IkMethod, IkOptions};
 
@@ -143,6 +143,12 @@ pub(crate) fn rotation_vector(r: &Matrix3<f64>) -> Vector3<f64> {
     ) * 0.5;
     let c = ((r.trace() - 1.0) * 0.5).clamp(-1.0, 1.0);
     let s = v.norm();
+    if c > 0.0 && s < 1e-4 {
+        // a small angle (every solver iteration near convergence, every closed-form check):
+        // asin(s) = s (1 + s^2/6 + 3 s^4/40 + ...), the dropped terms below 1e-17 relative,
+        // without an atan2
+        return v * (1.0 + s * s * (1.0 / 6.0));
+    }
     if c > -0.99 {
         let angle = s.atan2(c);
         // angle / sin(angle) -> 1 as the angle goes to 0
@@ -199,7 +205,12 @@ pub(crate) fn settle_turns(robot: &Robot, q: &mut [f64], reference: &[f64]) -> b
             ok &= l.within_limits(*qi, LIMIT_TOLERANCE);
             continue;
         }
-        let near = ((r - *qi) / TAU).round();
+        let gap = r - *qi;
+        if gap.abs() < PI && l.within_limits(*qi, LIMIT_TOLERANCE) {
+            // already the nearest turn, within limits (the usual case: no rounding needed)
+            continue;
+        }
+        let near = (gap / TAU).round();
         match l.qlim {
             None => *qi += near * TAU,
             Some([lo, hi]) => {
@@ -318,17 +329,16 @@ pub(crate) struct Candidate {
     pub branch: [&'static str; 3],
 }
 
-impl Candidate {
-    fn label(&self) -> String {
-        let mut out = String::with_capacity(32);
-        for part in self.branch.iter().filter(|s| !s.is_empty()) {
-            if !out.is_empty() {
-                out.push_str(", ");
-            }
-            out.push_str(part);
+/// A branch label from its parts, the empty ones left out: `"right arm, elbow up, no flip"`.
+pub(crate) fn label(parts: &[&str; 3]) -> String {
+    let mut out = String::with_capacity(32);
+    for part in parts.iter().filter(|s| !s.is_empty()) {
+        if !out.is_empty() {
+            out.push_str(", ");
         }
-        out
+        out.push_str(part);
     }
+    out
 }
 
 impl ClosedForm {
@@ -452,11 +462,7 @@ impl ClosedForm {
             #[cfg(feature = "extras")]
             ClosedForm::General(_) => return "general 6R".to_string(),
         };
-        Candidate {
-            q: [0.0; 6],
-            branch: parts,
-        }
-        .label()
+        label(&parts)
     }
 
     /// Raw candidates (no limit handling, no verification). `reference` (one value per joint)
@@ -508,19 +514,20 @@ impl ClosedForm {
         let mut raw = Vec::with_capacity(8);
         let reference = current.map_or_else(|| default_reference(robot), |c| c.to_vec());
         let complete = self.candidates(target, &reference, &mut raw);
-        let mut raw: Vec<(Vec<f64>, String)> =
-            raw.iter().map(|c| (c.q[..n].to_vec(), c.label())).collect();
+        let mut raw: Vec<(Vec<f64>, [&str; 3])> =
+            raw.iter().map(|c| (c.q[..n].to_vec(), c.branch)).collect();
         if !complete {
             raw.extend(
                 numerical_candidates(robot, target, &reference)
                     .into_iter()
-                    .map(|q| (q, String::new())),
+                    .map(|q| (q, ["", "", ""])),
             );
         }
         let mut sols = verified(
             robot,
             target,
             raw,
+            &reference,
             current,
             weights,
             &self.task_mask(),
@@ -533,26 +540,27 @@ impl ClosedForm {
     }
 }
 
-/// The candidates `(q, branch)` that reach `target` by forward kinematics (within
+/// The candidates `(q, branch parts)` that reach `target` by forward kinematics (within
 /// [`CLOSED_FORM_TOLERANCE`] on the masked components, after a few Newton steps if rounding near a
 /// singular configuration needs them), revolute joints moved by whole turns into limits and near
-/// the reference, duplicates removed, sorted by weighted distance to `current` when given. The
-/// Newton steps keep joint `held` (the free joint of a 7-joint arm) at its value.
+/// `reference` (the current q, or [`default_reference`]), duplicates removed, sorted by weighted
+/// distance to `current` when given. The Newton steps keep joint `held` (the free joint of a
+/// 7-joint arm) at its value.
+#[allow(clippy::too_many_arguments)]
 pub(crate) fn verified(
     robot: &Robot,
     target: &Matrix4<f64>,
-    raw: Vec<(Vec<f64>, String)>,
+    raw: Vec<(Vec<f64>, [&'static str; 3])>,
+    reference: &[f64],
     current: Option<&[f64]>,
     weights: Option<&[f64]>,
     mask: &[f64; 6],
     held: Option<usize>,
 ) -> Vec<IkSolution> {
-    let reference = current.map_or_else(|| default_reference(robot), |c| c.to_vec());
     let (rt, pt) = crate::transform::split(target);
     let mut t = [0.0; 16];
     let mut out: Vec<IkSolution> = Vec::with_capacity(raw.len());
-    for (q, label) in raw {
-        let mut q = q;
+    for (mut q, parts) in raw {
         if q.iter().any(|v| !v.is_finite()) {
             continue;
         }
@@ -566,36 +574,34 @@ pub(crate) fn verified(
         if !(res.position <= CLOSED_FORM_TOLERANCE && res.orientation <= CLOSED_FORM_TOLERANCE) {
             continue;
         }
-        let within = settle_turns(robot, &mut q, &reference);
+        let within = settle_turns(robot, &mut q, reference);
         let dup = out
             .iter()
             .any(|s| s.q.iter().zip(&q).all(|(a, b)| (a - b).abs() < 1e-9));
         if !dup {
             out.push(IkSolution {
                 q,
-                branch: label,
+                branch: label(&parts),
                 within_limits: within,
                 residual: res,
             });
         }
     }
     if let Some(cur) = current {
-        // at most 8 solutions: an insertion sort, stable (the standard library's stable sort
-        // costs ~28 KB of wasm)
-        let key: Vec<f64> = out
+        // a few solutions: an insertion sort, stable (the standard library's stable sort costs
+        // ~28 KB of wasm)
+        let mut key: Vec<f64> = out
             .iter()
             .map(|s| joint_distance(&s.q, cur, weights))
             .collect();
-        let mut order: Vec<usize> = (0..out.len()).collect();
-        for i in 1..order.len() {
+        for i in 1..out.len() {
             let mut k = i;
-            while k > 0 && key[order[k - 1]] > key[order[k]] {
-                order.swap(k - 1, k);
+            while k > 0 && key[k - 1] > key[k] {
+                key.swap(k - 1, k);
+                out.swap(k - 1, k);
                 k -= 1;
             }
         }
-        let mut sorted: Vec<Option<IkSolution>> = out.into_iter().map(Some).collect();
-        out = order.iter().filter_map(|&i| sorted[i].take()).collect();
     }
     out
 }
@@ -653,7 +659,7 @@ fn numerical_candidates(robot: &Robot, target: &Matrix4<f64>, reference: &[f64])
             max_restarts: 0,
             ..IkOptions::default()
         };
-        let report = numeric::solve(robot, target, &options);
+        let report = numeric::solve(robot, target, &options, &|_| None);
         let distinct = !found.iter().any(|q| {
             q.iter()
                 .zip(&report.q)
@@ -777,9 +783,10 @@ impl Robot {
             )
         })?;
         let mut raw = Vec::with_capacity(8);
-        let mut reference = current.map_or_else(|| default_reference(self), |c| c.to_vec());
-        reference.remove(k);
-        if !cf.candidates(target, &reference, &mut raw) {
+        let reference = current.map_or_else(|| default_reference(self), |c| c.to_vec());
+        let mut reference6 = reference.clone();
+        reference6.remove(k);
+        if !cf.candidates(target, &reference6, &mut raw) {
             return Err(Error::new(
                 "free",
                 format!(
@@ -793,11 +800,20 @@ impl Robot {
             .map(|c| {
                 let mut q = c.q.to_vec();
                 q.insert(k, free);
-                (q, c.label())
+                (q, c.branch)
             })
             .collect();
         // the polish holds the free joint at its value
-        let mut sols = verified(self, target, raw, current, None, &[1.0; 6], Some(k));
+        let mut sols = verified(
+            self,
+            target,
+            raw,
+            &reference,
+            current,
+            None,
+            &[1.0; 6],
+            Some(k),
+        );
         if cf.is_general() {
             number_general(&mut sols, false);
         }
@@ -833,7 +849,24 @@ impl Robot {
     pub fn ikine(&self, target: &Matrix4<f64>, options: &IkOptions) -> Result<IkReport> {
         crate::transform::check_rigid("T", target)?;
         options.validate(self)?;
-        Ok(numeric::solve(self, target, options))
+        Ok(numeric::solve(self, target, options, &|q| {
+            branch_of(self, q)
+        }))
+    }
+
+    /// [`Robot::ikine`] with the arm's closed form already recognised (`ClosedForm::new` of this
+    /// robot, `None` if it has none), which labels the solution's branch: for callers that solve
+    /// many targets (recognising the arm takes longer than many solves).
+    pub fn ikine_by(
+        &self,
+        cf: Option<&ClosedForm>,
+        target: &Matrix4<f64>,
+        options: &IkOptions,
+    ) -> Result<IkReport> {
+        crate::transform::check_rigid("T", target)?;
+        options.validate(self)?;
+        let branch = |q: &[f64]| cf.map(|cf| cf.branch(q));
+        Ok(numeric::solve(self, target, options, &branch))
     }
 }
 
@@ -847,4 +880,112 @@ pub(crate) fn branch_of(robot: &Robot, q: &[f64]) -> Option<String> {
     }
     let cf = ClosedForm::new(robot).ok()?;
     (q.len() == robot.dof()).then(|| cf.branch(q))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::chain::{Convention, Link};
+
+    /// R = exp([axis]x angle) by Rodrigues' formula, independently of the code under test.
+    fn rodrigues(axis: Vector3<f64>, angle: f64) -> Matrix3<f64> {
+        let k = Matrix3::new(
+            0.0, -axis.z, axis.y, axis.z, 0.0, -axis.x, -axis.y, axis.x, 0.0,
+        );
+        Matrix3::identity() + k * angle.sin() + k * k * (1.0 - angle.cos())
+    }
+
+    #[test]
+    fn rotation_vector_is_axis_times_angle_from_tiny_angles_to_pi() {
+        let axis = Vector3::new(0.3, -0.5, 0.8).normalize();
+        for angle in [
+            0.0,
+            1e-15,
+            1e-12,
+            1e-9,
+            1e-6,
+            3e-5,
+            9.9e-5,
+            1e-4,
+            1.1e-4,
+            1e-3,
+            0.1,
+            1.0,
+            2.0,
+            3.1,
+            PI - 1e-3,
+        ] {
+            let w = rotation_vector(&rodrigues(axis, angle));
+            let want = axis * angle;
+            // relative to the angle: the small-angle series and atan2 agree to rounding
+            assert!(
+                (w - want).norm() <= 1e-15 * angle.max(1e-300) + 1e-17 + 2e-16 * angle,
+                "angle {angle}: {w:?} vs {want:?}"
+            );
+        }
+    }
+
+    #[test]
+    fn settle_turns_picks_the_nearest_turn_within_limits() {
+        // brute force over whole turns, against the fast path and the rounding path
+        let limits = [None, Some([-2.0, 2.0]), Some([-7.0, 7.0]), Some([0.5, 1.0])];
+        let links: Vec<Link> = limits
+            .iter()
+            .map(|l| {
+                let mut link = Link::revolute(0.3, 0.0, 0.0, 0.0);
+                link.qlim = *l;
+                link
+            })
+            .collect();
+        let robot = Robot::new(
+            "turns",
+            Convention::Standard,
+            links,
+            Matrix4::identity(),
+            Matrix4::identity(),
+        )
+        .unwrap();
+        let mut x = 0.123_f64;
+        let mut next = || {
+            x = (x * 997.0 + 0.377).fract();
+            x
+        };
+        for _ in 0..2000 {
+            let q: Vec<f64> = (0..4).map(|_| (next() - 0.5) * 20.0).collect();
+            let reference: Vec<f64> = (0..4).map(|_| (next() - 0.5) * 8.0).collect();
+            let mut got = q.clone();
+            let ok = settle_turns(&robot, &mut got, &reference);
+            let mut all_within = true;
+            for i in 0..4 {
+                let inside =
+                    |v: f64| limits[i].map_or(true, |[lo, hi]| v >= lo - 1e-12 && v <= hi + 1e-12);
+                let turns: Vec<f64> = (-6..=6).map(|k| q[i] + k as f64 * TAU).collect();
+                let pool: Vec<f64> = if turns.iter().any(|&v| inside(v)) {
+                    turns.iter().copied().filter(|&v| inside(v)).collect()
+                } else {
+                    all_within = false;
+                    turns
+                };
+                let best = pool
+                    .iter()
+                    .copied()
+                    .min_by(|a, b| {
+                        (a - reference[i])
+                            .abs()
+                            .total_cmp(&(b - reference[i]).abs())
+                    })
+                    .unwrap();
+                assert!(
+                    (got[i] - best).abs() < 1e-9
+                        || ((got[i] - reference[i]).abs() - (best - reference[i]).abs()).abs()
+                            < 1e-9,
+                    "joint {i}: q {} reference {} got {} want {best}",
+                    q[i],
+                    reference[i],
+                    got[i]
+                );
+            }
+            assert_eq!(ok, all_within);
+        }
+    }
 }

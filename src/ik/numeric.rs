@@ -27,7 +27,7 @@
 //! not depend on time.
 
 use super::{
-    branch_of, default_reference, pose_error, reach, residual_of, settle_turns, IkReport, IkStatus,
+    default_reference, pose_error, reach, residual_of, settle_turns, IkReport, IkStatus, Residual,
     LIMIT_TOLERANCE,
 };
 use crate::chain::robot::affine_from;
@@ -871,8 +871,14 @@ fn fmt_limit_violation(robot: &Robot, q: &[f64]) -> String {
     bad.join("; ")
 }
 
-/// The solver behind [`Robot::ikine`] (options already validated).
-pub(crate) fn solve(robot: &Robot, target: &Matrix4<f64>, opt: &IkOptions) -> IkReport {
+/// The solver behind [`Robot::ikine`] (options already validated); `branch` labels a solution
+/// (the closed-form branch of q, if the arm has a closed form).
+pub(crate) fn solve(
+    robot: &Robot,
+    target: &Matrix4<f64>,
+    opt: &IkOptions,
+    branch: &dyn Fn(&[f64]) -> Option<String>,
+) -> IkReport {
     let budget = opt
         .time_budget_ms
         .zip(opt.clock)
@@ -881,29 +887,34 @@ pub(crate) fn solve(robot: &Robot, target: &Matrix4<f64>, opt: &IkOptions) -> Ik
     let n = robot.dof();
     let binary_mask = opt.mask.map(|m| if m != 0.0 { 1.0 } else { 0.0 });
     let reference = opt.q0.clone().unwrap_or_else(|| default_reference(robot));
-    let report =
-        |q: Vec<f64>, status: IkStatus, iterations: usize, restarts: usize, reason: String| {
-            let success = status == IkStatus::Reached;
-            let residual = residual_of(robot, &q, target, &binary_mask);
-            let branch = if success { branch_of(robot, &q) } else { None };
-            IkReport {
-                q,
-                success,
-                status,
-                iterations,
-                restarts,
-                residual,
-                reason,
-                method: opt.method,
-                branch,
-            }
-        };
+    // `residual`: of q, over the masked components
+    let report = |q: Vec<f64>,
+                  residual: Residual,
+                  status: IkStatus,
+                  iterations: usize,
+                  restarts: usize,
+                  reason: String| {
+        let success = status == IkStatus::Reached;
+        let branch = if success { branch(&q) } else { None };
+        IkReport {
+            q,
+            success,
+            status,
+            iterations,
+            restarts,
+            residual,
+            reason,
+            method: opt.method,
+            branch,
+        }
+    };
     let target_position = Vector3::new(target[(0, 3)], target[(1, 3)], target[(2, 3)]);
     if opt.mask[..3].iter().all(|m| *m != 0.0) {
         let (dist, most) = reach(robot, &target_position);
         if dist > most * (1.0 + 1e-9) + opt.tolerance {
             return report(
                 reference.clone(),
+                residual_of(robot, &reference, target, &binary_mask),
                 IkStatus::Unreachable,
                 0,
                 0,
@@ -959,7 +970,7 @@ pub(crate) fn solve(robot: &Robot, target: &Matrix4<f64>, opt: &IkOptions) -> Ik
                 if damped > 0 {
                     reason.push_str(&format!("; {damped} near-singular steps were damped"));
                 }
-                return report(q, IkStatus::Reached, iterations, attempts - 1, reason);
+                return report(q, res, IkStatus::Reached, iterations, attempts - 1, reason);
             }
             if out_of_limits.is_none() {
                 out_of_limits = Some(q.clone());
@@ -987,7 +998,8 @@ pub(crate) fn solve(robot: &Robot, target: &Matrix4<f64>, opt: &IkOptions) -> Ik
         } else {
             IkStatus::OutsideLimits
         };
-        return report(q, status, iterations, restarts, format!("the pose is reachable only beyond joint limits in {attempts} attempts{stopped}: {why}; no solution within limits was found"));
+        let res = residual_of(robot, &q, target, &binary_mask);
+        return report(q, res, status, iterations, restarts, format!("the pose is reachable only beyond joint limits in {attempts} attempts{stopped}: {why}; no solution within limits was found"));
     }
     let task = opt.mask.iter().filter(|m| **m != 0.0).count();
     let res = residual_of(robot, &best.1, target, &binary_mask);
@@ -1015,7 +1027,7 @@ pub(crate) fn solve(robot: &Robot, target: &Matrix4<f64>, opt: &IkOptions) -> Ik
     } else {
         IkStatus::AttemptsExhausted
     };
-    report(best.1, status, iterations, restarts, reason)
+    report(best.1, res, status, iterations, restarts, reason)
 }
 
 #[cfg(all(test, not(target_arch = "wasm32")))]

@@ -141,15 +141,18 @@ impl Srs {
 }
 
 /// The branch of an S-R-S solution: the signs of the shoulder (q2), elbow (q4) and wrist (q6)
-/// bends.
-fn branch_label(q: &[f64; 7]) -> String {
-    let sign = |x: f64| if x.sin() >= 0.0 { "+" } else { "-" };
-    format!(
-        "shoulder {}, elbow {}, wrist {}",
-        sign(q[1]),
-        sign(q[3]),
-        sign(q[5])
-    )
+/// bends, as label parts (`"shoulder +, elbow -, wrist +"`).
+fn branch_label(q: &[f64; 7]) -> [&'static str; 3] {
+    let plus = |x: f64| x.sin() >= 0.0;
+    [
+        if plus(q[1]) {
+            "shoulder +"
+        } else {
+            "shoulder -"
+        },
+        if plus(q[3]) { "elbow +" } else { "elbow -" },
+        if plus(q[5]) { "wrist +" } else { "wrist -" },
+    ]
 }
 
 /// The (up to two) solutions of `R(k1, a) R(k2, b) R(k3, c) = r` for three unit axes through one
@@ -196,7 +199,7 @@ impl crate::chain::Robot {
             .map(|q| (q.to_vec(), branch_label(&q)))
             .collect();
         Ok(super::verified(
-            self, target, raw, current, None, &[1.0; 6], None,
+            self, target, raw, &reference, current, None, &[1.0; 6], None,
         ))
     }
 
