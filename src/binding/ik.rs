@@ -290,8 +290,9 @@ impl JsRobot {
         };
         let robot = self.core();
         let n = robot.dof();
-        let sols = robot
-            .ikine_all(&target, current.as_deref())
+        let sols = self
+            .closed_form()
+            .and_then(|cf| robot.ikine_all_by(cf, &target, current.as_deref()))
             .map_err(js_error)?;
         let flat: Vec<f64> = sols.iter().flat_map(|s| s.q.iter().copied()).collect();
         match room {
