@@ -847,11 +847,7 @@ impl Robot {
     /// Numerical inverse kinematics of `target` (a rigid 4x4, the tool pose); see [`IkOptions`].
     /// Never fails on an unreachable target: that is `success: false` with a reason.
     pub fn ikine(&self, target: &Matrix4<f64>, options: &IkOptions) -> Result<IkReport> {
-        crate::transform::check_rigid("T", target)?;
-        options.validate(self)?;
-        Ok(numeric::solve(self, target, options, &|q| {
-            branch_of(self, q)
-        }))
+        self.ikine_labelled(target, options, &|q| branch_of(self, q))
     }
 
     /// [`Robot::ikine`] with the arm's closed form already recognised (`ClosedForm::new` of this
@@ -863,10 +859,20 @@ impl Robot {
         target: &Matrix4<f64>,
         options: &IkOptions,
     ) -> Result<IkReport> {
+        self.ikine_labelled(target, options, &|q| cf.map(|cf| cf.branch(q)))
+    }
+
+    /// The numerical solve of [`Robot::ikine`] and [`Robot::ikine_by`], its arguments checked;
+    /// `branch` labels a successful q.
+    fn ikine_labelled(
+        &self,
+        target: &Matrix4<f64>,
+        options: &IkOptions,
+        branch: &dyn Fn(&[f64]) -> Option<String>,
+    ) -> Result<IkReport> {
         crate::transform::check_rigid("T", target)?;
         options.validate(self)?;
-        let branch = |q: &[f64]| cf.map(|cf| cf.branch(q));
-        Ok(numeric::solve(self, target, options, &branch))
+        Ok(numeric::solve(self, target, options, branch))
     }
 }
 
