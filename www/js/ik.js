@@ -259,41 +259,41 @@ export function createIkPanel(els, app) {
 
   /** The closed-form solutions as buttons, each with its q as text. */
   function show(list, T) {
-      const redundant = app.robot.dof === 7;
-      if (redundant) els.branches.appendChild(selfMotion(T));
-      const current = Array.from(app.q);
-      const h = document.createElement('p');
-      h.textContent = list.length ? `Closed-form solutions (${list.length}); choose one:` : 'The closed form finds no solution for this pose.';
-      const box = document.createElement('div');
-      box.className = 'branches';
-      box.setAttribute('role', 'group');
-      box.setAttribute('aria-label', 'Closed-form solutions');
-      list.forEach((s, k) => {
-        // shown, and applied, as the sliders can show them (see wrapToRange)
-        const q = wrapToRange(s.q, app.desc.links);
-        const row = document.createElement('div');
-        row.className = 'branch';
-        const b = document.createElement('button');
-        b.type = 'button';
-        const outside = s.withinLimits === false;
-        b.textContent = outside ? `${s.branch} (outside limits)` : s.branch;
-        // the joint values as text beside the button, in the page's units (not only in a tooltip)
-        const qText = document.createElement('span');
-        qText.className = 'branch-q muted';
-        qText.id = `branch-q-${k}`;
-        qText.textContent = `q = [${qList(q)}]`;
-        if (app.urdf) qText.title = qList(q, true);
-        b.setAttribute('aria-describedby', qText.id);
-        b.setAttribute('aria-pressed', String(current !== null && q.every((x, i) => Math.abs(x - current[i]) < 1e-6)));
-        b.addEventListener('click', () => {
-          app.setQ(q, { keepTarget: true, edit: { label: `IK branch ${s.branch}` } });
-          for (const o of box.querySelectorAll('button')) o.setAttribute('aria-pressed', String(o === b));
-          const breaches = outside ? limitBreaches(q, app.desc.links, app.units, app.urdf?.jointNames) : [];
-          setStatus(outside ? 'warn' : 'ok', `Switched to branch ${s.branch}${outside ? ` (outside the joint limits: ${breaches.join('; ')})` : ''}: the same tool pose, q = [${qList(q, true)}].`);
-        });
-        row.append(b, qText);
-        box.appendChild(row);
+    const redundant = app.robot.dof === 7;
+    if (redundant) els.branches.appendChild(selfMotion(T));
+    const current = Array.from(app.q);
+    const h = document.createElement('p');
+    h.textContent = list.length ? `Closed-form solutions (${list.length}); choose one:` : 'The closed form finds no solution for this pose.';
+    const box = document.createElement('div');
+    box.className = 'branches';
+    box.setAttribute('role', 'group');
+    box.setAttribute('aria-label', 'Closed-form solutions');
+    list.forEach((s, k) => {
+      // shown, and applied, as the sliders can show them (see wrapToRange)
+      const q = wrapToRange(s.q, app.desc.links);
+      const row = document.createElement('div');
+      row.className = 'branch';
+      const b = document.createElement('button');
+      b.type = 'button';
+      const outside = s.withinLimits === false;
+      b.textContent = outside ? `${s.branch} (outside limits)` : s.branch;
+      // the joint values as text beside the button, in the page's units (not only in a tooltip)
+      const qText = document.createElement('span');
+      qText.className = 'branch-q muted';
+      qText.id = `branch-q-${k}`;
+      qText.textContent = `q = [${qList(q)}]`;
+      if (app.urdf) qText.title = qList(q, true);
+      b.setAttribute('aria-describedby', qText.id);
+      b.setAttribute('aria-pressed', String(current !== null && q.every((x, i) => Math.abs(x - current[i]) < 1e-6)));
+      b.addEventListener('click', () => {
+        app.setQ(q, { keepTarget: true, edit: { label: `IK branch ${s.branch}` } });
+        for (const o of box.querySelectorAll('button')) o.setAttribute('aria-pressed', String(o === b));
+        const breaches = outside ? limitBreaches(q, app.desc.links, app.units, app.urdf?.jointNames) : [];
+        setStatus(outside ? 'warn' : 'ok', `Switched to branch ${s.branch}${outside ? ` (outside the joint limits: ${breaches.join('; ')})` : ''}: the same tool pose, q = [${qList(q, true)}].`);
       });
-      els.branches.append(h, box);
+      row.append(b, qText);
+      box.appendChild(row);
+    });
+    els.branches.append(h, box);
   }
 }
