@@ -127,8 +127,21 @@ pub struct IkReport {
 /// iteration, and the package may be built for size.)
 #[inline(always)]
 pub(crate) fn pose_error(t: &[f64; 16], rt: &Matrix3<f64>, pt: &Vector3<f64>) -> [f64; 6] {
-    let r = Matrix3::new(t[0], t[4], t[8], t[1], t[5], t[9], t[2], t[6], t[10]);
-    let re = rt * r.transpose();
+    // R_e = R_t R^T by plain sums: R_e(i, j) = sum_k R_t(i, k) R(j, k), with R(j, k) = t[4k + j]
+    // and R_t(i, k) = a[3k + i] (nalgebra's 3x3 product and transpose are calls in a size build)
+    let a = rt.as_slice();
+    let e = |i: usize, j: usize| a[i] * t[j] + a[3 + i] * t[4 + j] + a[6 + i] * t[8 + j];
+    let re = Matrix3::new(
+        e(0, 0),
+        e(0, 1),
+        e(0, 2),
+        e(1, 0),
+        e(1, 1),
+        e(1, 2),
+        e(2, 0),
+        e(2, 1),
+        e(2, 2),
+    );
     let w = rotation_vector(&re);
     [pt.x - t[12], pt.y - t[13], pt.z - t[14], w.x, w.y, w.z]
 }

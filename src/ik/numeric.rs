@@ -430,10 +430,11 @@ impl<'a> Solver<'a> {
         part(0..3) <= self.tolerance && part(3..6) <= self.tolerance
     }
 
-    /// `J W^-1 J^T` (6x6); rows dropped by the mask get a unit diagonal so that the system stays
-    /// regular without affecting the step (their error and Jacobian rows are zero).
+    /// `J W^-1 J^T` (6x6, column-major, both triangles); rows dropped by the mask get a unit
+    /// diagonal so that the system stays regular without affecting the step (their error and
+    /// Jacobian rows are zero).
     #[inline(always)]
-    fn jwjt(&self) -> Matrix6<f64> {
+    fn jwjt(&self) -> [f64; 36] {
         // the upper triangle by plain loops, then mirrored: the package may be built for size
         // (opt-level "s"), where the generic outer product is not unrolled
         let mut u = [0.0; 36];
@@ -453,12 +454,12 @@ impl<'a> Solver<'a> {
                 u[7 * k] = 1.0;
             }
         }
-        Matrix6::from_column_slice(&u)
+        u
     }
 
     /// `step = W^-1 J^T y`.
     #[inline(always)]
-    fn set_step(&mut self, y: &Vector6<f64>) {
+    fn set_step(&mut self, y: &[f64; 6]) {
         for ((d, c), iw) in self
             .step
             .iter_mut()
@@ -554,6 +555,51 @@ impl IterationCap {
     }
 }
 
+/// Solves `(A + lambda I) y = e` for a symmetric 6x6 `A` (column-major, both triangles given) by
+/// the Cholesky factorisation `A + lambda I = L L^T`, then `L z = e` and `L^T y = z`; `None`
+/// unless `A + lambda I` is positive definite (a pivot not above 0, or NaN). `L` overwrites the
+/// lower triangle of `a` as it is computed (each entry is read once, just before). Plain loops
+/// over arrays: the lean package is built for size, where nalgebra's generic Cholesky is not
+/// inlined (its identity, views and axpy calls were about a fifth of a solve's instructions).
+#[inline(always)]
+fn damped_solve(mut a: [f64; 36], lambda: f64, e: &[f64; 6]) -> Option<[f64; 6]> {
+    // after column j: a[6 c + r] = L(r, c) for c <= j, r >= c
+    for j in 0..6 {
+        let mut d = a[7 * j] + lambda;
+        for k in 0..j {
+            d -= a[6 * k + j] * a[6 * k + j];
+        }
+        // written so that NaN is refused too
+        if !(d > 0.0) {
+            return None;
+        }
+        let pivot = d.sqrt();
+        a[7 * j] = pivot;
+        for i in j + 1..6 {
+            let mut x = a[6 * j + i];
+            for k in 0..j {
+                x -= a[6 * k + i] * a[6 * k + j];
+            }
+            a[6 * j + i] = x / pivot;
+        }
+    }
+    let l = &a;
+    let mut y = *e;
+    for i in 0..6 {
+        for k in 0..i {
+            y[i] -= l[6 * k + i] * y[k];
+        }
+        y[i] /= l[7 * i];
+    }
+    for i in (0..6).rev() {
+        for k in i + 1..6 {
+            y[i] -= l[6 * i + k] * y[k];
+        }
+        y[i] /= l[7 * i];
+    }
+    Some(y)
+}
+
 fn lm(s: &mut Solver, q: &mut [f64], trial: &mut [f64], mut cap: IterationCap) -> Attempt {
     let mut cost = s.evaluate(q);
     // starting damping (J J^T is O(1) for metre-sized arms): cautious first steps from a far seed
@@ -570,12 +616,10 @@ fn lm(s: &mut Solver, q: &mut [f64], trial: &mut [f64], mut cap: IterationCap) -
         }
         a.iterations += 1;
         s.deadline.charge(IkMethod::Lm.step_units(s.n));
-        let m = s.jwjt() + Matrix6::identity() * lambda;
-        let Some(cholesky) = m.cholesky() else {
+        let Some(y) = damped_solve(s.jwjt(), lambda, &s.now.error) else {
             lambda *= 10.0;
             continue;
         };
-        let y = cholesky.solve(&Vector6::from(s.now.error));
         s.set_step(&y);
         s.trial_point(q, 1.0, trial);
         s.save();
@@ -611,7 +655,7 @@ fn nr(s: &mut Solver, q: &mut [f64], trial: &mut [f64], mut cap: IterationCap) -
         }
         a.iterations += 1;
         s.deadline.charge(IkMethod::Nr.step_units(s.n));
-        let eig = s.jwjt().symmetric_eigen();
+        let eig = Matrix6::from_column_slice(&s.jwjt()).symmetric_eigen();
         let top = eig.eigenvalues.iter().fold(0.0_f64, |m, v| m.max(*v));
         let e = Vector6::from(s.now.error);
         let mut y = Vector6::zeros();
@@ -626,7 +670,7 @@ fn nr(s: &mut Solver, q: &mut [f64], trial: &mut [f64], mut cap: IterationCap) -
                 dropped = true;
             }
         }
-        s.set_step(&y);
+        s.set_step(&y.into());
         let longest = s.step.iter().fold(0.0_f64, |m, d| m.max(d.abs()));
         let length = if longest > 1.0 { 1.0 / longest } else { 1.0 };
         if dropped || longest > 1.0 {
@@ -680,12 +724,12 @@ fn jt(s: &mut Solver, q: &mut [f64], trial: &mut [f64], max_iterations: usize) -
         a.iterations += 1;
         s.deadline.charge(IkMethod::Jt.step_units(s.n));
         let e = Vector6::from(s.now.error);
-        let jje = s.jwjt() * e;
+        let jje = Matrix6::from_column_slice(&s.jwjt()) * e;
         let den = jje.norm_squared();
         if den < 1e-300 {
             break;
         }
-        s.set_step(&e);
+        s.set_step(&e.into());
         match backtrack(s, q, trial, cost, e.dot(&jje) / den, 6) {
             Some(c) => cost = c,
             None => break,
@@ -1342,5 +1386,35 @@ mod tests {
         nan.observe(10, f64::NAN);
         assert!(!nan.allows(10));
         assert!(!IterationCap::new(10, false).allows(10));
+    }
+
+    #[test]
+    fn the_damped_solve_satisfies_its_system_and_refuses_what_is_not_positive_definite() {
+        let mut rng = SplitMix64(5);
+        for case in 0..200 {
+            // A = B B^T: symmetric positive semi-definite; rank 6, or rank 3 from 3 columns
+            let cols = if case % 2 == 0 { 6 } else { 3 };
+            let b = Matrix6::from_fn(|_, c| if c < cols { rng.next_f64() - 0.5 } else { 0.0 });
+            let a = b * b.transpose();
+            let lambda = [1e-9, 1e-3, 0.1, 10.0][case % 4];
+            let e = [0.3, -1.2, 0.7, 2.0, -0.4, 0.05];
+            let y = damped_solve(a.as_slice().try_into().unwrap(), lambda, &e).unwrap();
+            // the residual of (A + lambda I) y = e, by nalgebra's product
+            let m = a + Matrix6::identity() * lambda;
+            let r = m * Vector6::from(y) - Vector6::from(e);
+            let scale = m.norm() * Vector6::from(y).norm();
+            assert!(
+                r.norm() <= 1e-12 * scale,
+                "case {case}: residual {}",
+                r.norm()
+            );
+        }
+        let mut indefinite = [0.0; 36];
+        for i in 0..6 {
+            indefinite[7 * i] = if i == 4 { -1.0 } else { 1.0 };
+        }
+        assert!(damped_solve(indefinite, 0.5, &[1.0; 6]).is_none());
+        assert!(damped_solve(indefinite, 1.5, &[1.0; 6]).is_some());
+        assert!(damped_solve([f64::NAN; 36], 1.0, &[1.0; 6]).is_none());
     }
 }
