@@ -3,7 +3,7 @@
 
 use armature::chain::presets::{preset, preset_names};
 use armature::chain::{Convention, Joint, Link, Robot};
-use armature::ik::{ClosedForm, IkMethod, IkOptions};
+use armature::ik::{ClosedForm, IkMethod, IkOptions, IkPrepared, Reach};
 use nalgebra::Matrix4;
 use std::f64::consts::{PI, TAU};
 
@@ -727,8 +727,22 @@ fn seeded_restarts_are_reproducible_and_the_branch_is_reported() {
     // with the closed form recognised beforehand (as the JS Robot keeps it), the same report;
     // without one, no branch
     let cf = ClosedForm::new(&r).unwrap();
-    assert_eq!(r.ikine_by(Some(&cf), &t, &o).unwrap(), a);
-    let unlabelled = r.ikine_by(None, &t, &o).unwrap();
+    let reach = Reach::of(&r);
+    let prepared = IkPrepared {
+        closed_form: Some(&cf),
+        reach: &reach,
+    };
+    assert_eq!(r.ikine_by(&prepared, &t, &o).unwrap(), a);
+    let unlabelled = r
+        .ikine_by(
+            &IkPrepared {
+                closed_form: None,
+                ..prepared
+            },
+            &t,
+            &o,
+        )
+        .unwrap();
     assert_eq!(unlabelled.branch, None);
     assert_eq!(unlabelled.q, a.q);
 }

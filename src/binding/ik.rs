@@ -2,11 +2,11 @@
 //! Only conversion lives here; the solvers are in [`crate::ik`].
 
 use super::input::{self, is_absent, rigid, Scratch};
-use super::robot::{JsRobot, Vector};
-use super::{js_error, to_js};
+use super::js_error;
+use super::robot::JsRobot;
 use crate::error::{Error, Result};
-use crate::ik::{IkMethod, IkOptions};
-use serde::{Deserialize, Serialize};
+use crate::ik::{IkMethod, IkOptions, IkStatus};
+use serde::Deserialize;
 use tsify_next::Tsify;
 use wasm_bindgen::prelude::*;
 
@@ -77,8 +77,13 @@ impl IkineOptions {
     }
 }
 
+// The result types below declare the generated TypeScript types (armature.d.ts); their values
+// are built in JS by boundary.js (`ikReport`, `ikSolutions`), which is cheaper than serde, from
+// the core's reports. tests/node/ik.test.cjs checks that the objects have exactly these fields.
+
 /// A pose error: position in length units, orientation in radians.
-#[derive(Serialize, Tsify)]
+#[derive(Tsify)]
+#[allow(dead_code)]
 pub struct Residual {
     position: f64,
     orientation: f64,
@@ -86,24 +91,25 @@ pub struct Residual {
 
 /// The result of `robot.ikine`: `success` only if `fkine(q)` reaches `T` within tolerance (on the
 /// masked components) and q is within the joint limits; else `reason` says why.
-#[derive(Serialize, Tsify)]
-pub struct IkReport<'a> {
+#[derive(Tsify)]
+#[allow(dead_code)]
+pub struct IkReport {
     #[tsify(type = "Float64Array")]
-    q: Vector,
+    q: Vec<f64>,
     success: bool,
     /// Why the solver stopped, for code to branch on (`reason` says it in words).
     #[tsify(
         type = r#""reached" | "unreachable" | "outsideLimits" | "timeBudgetExhausted" | "attemptsExhausted""#
     )]
-    status: &'a str,
+    status: String,
     iterations: usize,
     restarts: usize,
     residual: Residual,
-    reason: &'a str,
+    reason: String,
     #[tsify(type = r#""lm" | "nr" | "jt" | "ccd""#)]
-    method: &'a str,
+    method: String,
     #[tsify(type = "string | null")]
-    branch: Option<&'a str>,
+    branch: Option<String>,
 }
 
 /// Options of `robot.ikineAll` (instead of the current q as its second argument).
@@ -122,13 +128,97 @@ pub struct IkineAllOptions {
 }
 
 /// One closed-form solution of `robot.ikineAll`.
-#[derive(Serialize, Tsify)]
+#[derive(Tsify)]
 #[serde(rename_all = "camelCase")]
-pub struct IkSolution<'a> {
+#[allow(dead_code)]
+pub struct IkSolution {
     #[tsify(type = "Float64Array")]
-    q: Vector,
-    branch: &'a str,
+    q: Vec<f64>,
+    branch: String,
     within_limits: bool,
+}
+
+#[wasm_bindgen(module = "/src/binding/js/boundary.js")]
+extern "C" {
+    #[wasm_bindgen(js_name = setIkNames)]
+    fn set_ik_names(statuses: Vec<String>, methods: Vec<String>);
+    #[wasm_bindgen(js_name = ikReport)]
+    #[allow(clippy::too_many_arguments)]
+    fn ik_report(
+        q: *const f64,
+        n: usize,
+        success: bool,
+        status: usize,
+        iterations: usize,
+        restarts: usize,
+        position: f64,
+        orientation: f64,
+        reason: &str,
+        method: usize,
+        branch: Option<&str>,
+    ) -> JsValue;
+    #[wasm_bindgen(js_name = ikSolutions)]
+    fn ik_solutions(
+        q: *const f64,
+        count: usize,
+        dof: usize,
+        branches: &str,
+        within: &[u8],
+    ) -> JsValue;
+}
+
+/// Hands boundary.js the names of the statuses and methods once, so that reports pass indices.
+fn ik_names_ready() {
+    use std::sync::atomic::{AtomicBool, Ordering};
+    static READY: AtomicBool = AtomicBool::new(false);
+    if !READY.load(Ordering::Relaxed) {
+        input::memory_ready();
+        set_ik_names(
+            IkStatus::ALL
+                .iter()
+                .map(|s| s.as_str().to_string())
+                .collect(),
+            IkMethod::ALL
+                .iter()
+                .map(|m| m.as_str().to_string())
+                .collect(),
+        );
+        READY.store(true, Ordering::Relaxed);
+    }
+}
+
+/// The ikine report as a JS object `IkReport` (built by boundary.js).
+fn report_to_js(r: &crate::ik::IkReport) -> JsValue {
+    ik_names_ready();
+    let index = |found: Option<usize>| found.unwrap_or(usize::MAX);
+    ik_report(
+        r.q.as_ptr(),
+        r.q.len(),
+        r.success,
+        index(IkStatus::ALL.iter().position(|s| *s == r.status)),
+        r.iterations,
+        r.restarts,
+        r.residual.position,
+        r.residual.orientation,
+        &r.reason,
+        index(IkMethod::ALL.iter().position(|m| *m == r.method)),
+        r.branch.as_deref(),
+    )
+}
+
+/// The closed-form solutions as JS objects `IkSolution[]` (built by boundary.js).
+fn solutions_to_js(sols: &[crate::ik::IkSolution], dof: usize) -> JsValue {
+    ik_names_ready();
+    let flat: Vec<f64> = sols.iter().flat_map(|s| s.q.iter().copied()).collect();
+    let branches: Vec<&str> = sols.iter().map(|s| s.branch.as_str()).collect();
+    let within: Vec<u8> = sols.iter().map(|s| u8::from(s.within_limits)).collect();
+    ik_solutions(
+        flat.as_ptr(),
+        sols.len(),
+        dof,
+        &branches.join("\n"),
+        &within,
+    )
 }
 
 /// The optional current joint values `q` (one per joint).
@@ -179,22 +269,9 @@ impl JsRobot {
             .map_err(js_error)?;
         let r = self
             .core()
-            .ikine_by(self.closed_form().ok(), &target, &o)
+            .ikine_by(&self.ik_prepared(), &target, &o)
             .map_err(js_error)?;
-        to_js(&IkReport {
-            q: Vector::new(&r.q),
-            success: r.success,
-            status: r.status.as_str(),
-            iterations: r.iterations,
-            restarts: r.restarts,
-            residual: Residual {
-                position: r.residual.position,
-                orientation: r.residual.orientation,
-            },
-            reason: &r.reason,
-            method: r.method.as_str(),
-            branch: r.branch.as_deref(),
-        })
+        Ok(report_to_js(&r))
     }
 
     /// Every closed-form solution of the tool pose `T` (16 numbers column-major, or nested rows) as
@@ -254,15 +331,7 @@ impl JsRobot {
                 js_error(e)
             }
         })?;
-        let out: Vec<IkSolution> = sols
-            .iter()
-            .map(|s| IkSolution {
-                q: Vector::new(&s.q),
-                branch: &s.branch,
-                within_limits: s.within_limits,
-            })
-            .collect();
-        to_js(&out)
+        Ok(solutions_to_js(&sols, self.core().dof()))
     }
 
     /// The allocation-light path of `ikineAll` for many poses: every closed-form solution's q back

@@ -75,7 +75,7 @@ pub const MAX_OBJECT_DEPTH: usize = 32;
 
 /// Hands the boundary the wasm memory once (the Memory object stays the same when memory grows;
 /// only its buffer changes, which the boundary checks).
-fn memory_ready() {
+pub(crate) fn memory_ready() {
     use std::sync::atomic::{AtomicBool, Ordering};
     static READY: AtomicBool = AtomicBool::new(false);
     if !READY.load(Ordering::Relaxed) {

@@ -25,6 +25,8 @@ pub struct JsRobot {
     /// The closed form recognised from the arm's axes, on the first `ikineAll` (the robot does not
     /// change, and recognising it costs more than solving a Puma's eight branches).
     closed_form: std::cell::OnceCell<crate::error::Result<crate::ik::ClosedForm>>,
+    /// The arm's reach, on the first `ikine` (for the same reason).
+    reach: std::cell::OnceCell<crate::ik::Reach>,
 }
 
 impl JsRobot {
@@ -32,6 +34,7 @@ impl JsRobot {
         JsRobot {
             inner,
             closed_form: std::cell::OnceCell::new(),
+            reach: std::cell::OnceCell::new(),
         }
     }
 
@@ -45,6 +48,14 @@ impl JsRobot {
             .get_or_init(|| crate::ik::ClosedForm::new(&self.inner))
             .as_ref()
             .map_err(Clone::clone)
+    }
+
+    /// What every `ikine` on this robot shares: its closed form (if any) and its reach.
+    pub(crate) fn ik_prepared(&self) -> crate::ik::IkPrepared<'_> {
+        crate::ik::IkPrepared {
+            closed_form: self.closed_form().ok(),
+            reach: self.reach.get_or_init(|| crate::ik::Reach::of(&self.inner)),
+        }
     }
 
     /// Reads `q` (one finite number per joint).

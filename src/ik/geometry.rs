@@ -78,16 +78,24 @@ pub(crate) fn rot(k: &Vector3<f64>, theta: f64) -> Matrix3<f64> {
     *nalgebra::Rotation3::from_axis_angle(&Unit::new_unchecked(*k), theta).matrix()
 }
 
-/// `R(k, theta) v` from `c = cos(theta)`, `s = sin(theta)`, without building the matrix.
+/// `R(k, theta) v = v c + (k x v) s + k (k . v)(1 - c)` from `c = cos(theta)`, `s = sin(theta)`,
+/// without building the matrix. Written out by components, as is [`perp`]: the closed forms call
+/// both dozens of times per solve, and a size build does not inline nalgebra's vector operators.
 #[inline]
 pub(crate) fn rotv(k: &Vector3<f64>, c: f64, s: f64, v: &Vector3<f64>) -> Vector3<f64> {
-    v * c + k.cross(v) * s + k * (k.dot(v) * (1.0 - c))
+    let along = (k.x * v.x + k.y * v.y + k.z * v.z) * (1.0 - c);
+    Vector3::new(
+        v.x * c + (k.y * v.z - k.z * v.y) * s + k.x * along,
+        v.y * c + (k.z * v.x - k.x * v.z) * s + k.y * along,
+        v.z * c + (k.x * v.y - k.y * v.x) * s + k.z * along,
+    )
 }
 
-/// The component of `v` perpendicular to unit `k`.
+/// The component of `v` perpendicular to unit `k`: `v - k (k . v)`.
 #[inline]
 pub(crate) fn perp(v: &Vector3<f64>, k: &Vector3<f64>) -> Vector3<f64> {
-    v - k * k.dot(v)
+    let along = k.x * v.x + k.y * v.y + k.z * v.z;
+    Vector3::new(v.x - k.x * along, v.y - k.y * along, v.z - k.z * along)
 }
 
 /// A unit vector perpendicular to unit `k`.
@@ -295,6 +303,20 @@ mod tests {
 
     fn v(x: f64, y: f64, z: f64) -> Vector3<f64> {
         Vector3::new(x, y, z)
+    }
+
+    #[test]
+    fn rotv_and_perp_agree_with_the_rotation_matrix_and_the_projection() {
+        let k = v(0.6, -0.3, 0.9).normalize();
+        for (i, theta) in [0.0_f64, 1e-9, 0.4, -2.2, 3.1].into_iter().enumerate() {
+            let p = v(1.0 - i as f64, 0.4, -0.7 * i as f64);
+            let (s, c) = theta.sin_cos();
+            // nalgebra's axis-angle rotation matrix, and the projection written with its operators
+            assert!((rotv(&k, c, s, &p) - rot(&k, theta) * p).norm() < 1e-15 * (1.0 + p.norm()));
+            let want = p - k * k.dot(&p);
+            assert!((perp(&p, &k) - want).norm() < 1e-15 * (1.0 + p.norm()));
+            assert!(perp(&p, &k).dot(&k).abs() < 1e-15 * (1.0 + p.norm()));
+        }
     }
 
     #[test]

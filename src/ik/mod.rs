@@ -57,6 +57,15 @@ pub enum IkStatus {
 }
 
 impl IkStatus {
+    /// Every status, in declaration order (the binding hands their names to JS once).
+    pub const ALL: [IkStatus; 5] = [
+        IkStatus::Reached,
+        IkStatus::Unreachable,
+        IkStatus::OutsideLimits,
+        IkStatus::TimeBudgetExhausted,
+        IkStatus::AttemptsExhausted,
+    ];
+
     /// `"reached"`, `"unreachable"`, `"outsideLimits"`, `"timeBudgetExhausted"` or
     /// `"attemptsExhausted"`.
     pub fn as_str(self) -> &'static str {
@@ -273,46 +282,81 @@ pub(crate) fn joint_distance(a: &[f64], b: &[f64], weights: Option<&[f64]>) -> f
         .sum()
 }
 
-/// How far the target's position lies from the shoulder and how far the links can reach from it
-/// (an upper bound: the sum of the distances between consecutive axes, plus slider travel).
-pub(crate) fn reach(robot: &Robot, target: &Vector3<f64>) -> (f64, f64) {
-    let home = geometry::Home::of(robot);
-    let axes = &home.axes;
-    let tool = Vector3::new(home.tool[(0, 3)], home.tool[(1, 3)], home.tool[(2, 3)]);
-    let Some(first) = axes.first() else {
-        return (0.0, 0.0);
-    };
-    // the shoulder: the point of joint 1's axis nearest joint 2's axis (or the tool point)
-    let next = axes.get(1).map_or(tool, |a| a.point);
-    let shoulder = match axes.get(1).and_then(|a| geometry::intersection(first, a)) {
-        Some(_) => {
-            let w = first.point - axes[1].point;
-            let k = first.dir.dot(&axes[1].dir);
-            let s = (k * axes[1].dir.dot(&w) - first.dir.dot(&w)) / (1.0 - k * k);
-            first.point + first.dir * s
+/// An arm's reach, computed once from its joint axes at home: the shoulder (the point of joint 1's
+/// axis nearest joint 2's axis, or the tool point) and an upper bound on how far the tool point can
+/// be from it. A numerical solve refuses a target beyond it before any iteration.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Reach {
+    /// `None` for an arm without joints (every target then counts as at distance 0).
+    shoulder: Option<Vector3<f64>>,
+    /// Joint 1's axis if joint 1 is a slider: it moves the shoulder along it, so only the distance
+    /// across it counts.
+    slide: Option<Vector3<f64>>,
+    /// The bound (length units): the distances between consecutive axes, plus slider travel.
+    most: f64,
+}
+
+impl Reach {
+    /// The reach of `robot` (base and tool included).
+    pub fn of(robot: &Robot) -> Reach {
+        let home = geometry::Home::of(robot);
+        let axes = &home.axes;
+        let tool = Vector3::new(home.tool[(0, 3)], home.tool[(1, 3)], home.tool[(2, 3)]);
+        let Some(first) = axes.first() else {
+            return Reach {
+                shoulder: None,
+                slide: None,
+                most: 0.0,
+            };
+        };
+        // the shoulder: the point of joint 1's axis nearest joint 2's axis (or the tool point)
+        let next = axes.get(1).map_or(tool, |a| a.point);
+        let shoulder = match axes.get(1).and_then(|a| geometry::intersection(first, a)) {
+            Some(_) => {
+                let w = first.point - axes[1].point;
+                let k = first.dir.dot(&axes[1].dir);
+                let s = (k * axes[1].dir.dot(&w) - first.dir.dot(&w)) / (1.0 - k * k);
+                first.point + first.dir * s
+            }
+            None => first.point + first.dir * first.dir.dot(&(next - first.point)),
+        };
+        let mut most = 0.0;
+        let mut prev = shoulder;
+        for a in axes.iter().skip(1) {
+            most += (a.point - prev).norm();
+            prev = a.point;
         }
-        None => first.point + first.dir * first.dir.dot(&(next - first.point)),
-    };
-    let mut total = 0.0;
-    let mut prev = shoulder;
-    for a in axes.iter().skip(1) {
-        total += (a.point - prev).norm();
-        prev = a.point;
-    }
-    total += (tool - prev).norm();
-    for (a, l) in axes.iter().zip(&robot.links) {
-        if a.prismatic {
-            total += l
-                .qlim
-                .map_or(f64::INFINITY, |[lo, hi]| lo.abs().max(hi.abs()));
+        most += (tool - prev).norm();
+        for (a, l) in axes.iter().zip(&robot.links) {
+            if a.prismatic {
+                most += l
+                    .qlim
+                    .map_or(f64::INFINITY, |[lo, hi]| lo.abs().max(hi.abs()));
+            }
+        }
+        Reach {
+            shoulder: Some(shoulder),
+            slide: first.prismatic.then_some(first.dir),
+            most,
         }
     }
-    if first.prismatic {
-        // a slider at the base moves the shoulder itself: distance along its axis is free
+
+    /// How far `target` lies from the shoulder (length units; across joint 1's axis if it slides).
+    pub fn distance(&self, target: &Vector3<f64>) -> f64 {
+        let Some(shoulder) = self.shoulder else {
+            return 0.0;
+        };
         let d = target - shoulder;
-        return (geometry::perp(&d, &first.dir).norm(), total);
+        match self.slide {
+            Some(dir) => geometry::perp(&d, &dir).norm(),
+            None => d.norm(),
+        }
     }
-    ((target - shoulder).norm(), total)
+
+    /// The most the tool point can be from the shoulder (length units; an upper bound).
+    pub fn most(&self) -> f64 {
+        self.most
+    }
 }
 
 /// A closed-form solver recognised from a robot's joint axes.
@@ -661,6 +705,7 @@ fn general(home: &geometry::Home) -> Result<ClosedForm> {
 /// solver's own restart seeding), so possibly not all of them.
 fn numerical_candidates(robot: &Robot, target: &Matrix4<f64>, reference: &[f64]) -> Vec<Vec<f64>> {
     let mut found: Vec<Vec<f64>> = Vec::new();
+    let reach = Reach::of(robot);
     let mut rng = numeric::SplitMix64(1);
     let mut q0 = reference.to_vec();
     for seed in 0..32 {
@@ -672,7 +717,7 @@ fn numerical_candidates(robot: &Robot, target: &Matrix4<f64>, reference: &[f64])
             max_restarts: 0,
             ..IkOptions::default()
         };
-        let report = numeric::solve(robot, target, &options, &|_| None);
+        let report = numeric::solve(robot, target, &options, &reach, &|_| None);
         let distinct = !found.iter().any(|q| {
             q.iter()
                 .zip(&report.q)
@@ -860,19 +905,23 @@ impl Robot {
     /// Numerical inverse kinematics of `target` (a rigid 4x4, the tool pose); see [`IkOptions`].
     /// Never fails on an unreachable target: that is `success: false` with a reason.
     pub fn ikine(&self, target: &Matrix4<f64>, options: &IkOptions) -> Result<IkReport> {
-        self.ikine_labelled(target, options, &|q| branch_of(self, q))
+        let reach = Reach::of(self);
+        self.ikine_labelled(target, options, &reach, &|q| branch_of(self, q))
     }
 
-    /// [`Robot::ikine`] with the arm's closed form already recognised (`ClosedForm::new` of this
-    /// robot, `None` if it has none), which labels the solution's branch: for callers that solve
-    /// many targets (recognising the arm takes longer than many solves).
+    /// [`Robot::ikine`] with what every solve on this robot shares computed beforehand (see
+    /// [`IkPrepared`]): for callers that solve many targets (recognising the arm takes longer
+    /// than many solves). The same report as `ikine`.
     pub fn ikine_by(
         &self,
-        cf: Option<&ClosedForm>,
+        prepared: &IkPrepared,
         target: &Matrix4<f64>,
         options: &IkOptions,
     ) -> Result<IkReport> {
-        self.ikine_labelled(target, options, &|q| cf.map(|cf| cf.branch(q)))
+        let cf = prepared.closed_form;
+        self.ikine_labelled(target, options, prepared.reach, &|q| {
+            cf.map(|cf| cf.branch(q))
+        })
     }
 
     /// The numerical solve of [`Robot::ikine`] and [`Robot::ikine_by`], its arguments checked;
@@ -881,12 +930,24 @@ impl Robot {
         &self,
         target: &Matrix4<f64>,
         options: &IkOptions,
+        reach: &Reach,
         branch: &dyn Fn(&[f64]) -> Option<String>,
     ) -> Result<IkReport> {
         crate::transform::check_rigid("T", target)?;
         options.validate(self)?;
-        Ok(numeric::solve(self, target, options, branch))
+        Ok(numeric::solve(self, target, options, reach, branch))
     }
+}
+
+/// What the numerical solves of one robot share, for [`Robot::ikine_by`] (the JS Robot keeps
+/// them): both must be of the same robot.
+#[derive(Debug, Clone, Copy)]
+pub struct IkPrepared<'a> {
+    /// The arm's closed form (`ClosedForm::new`), which labels a solution's branch; `None` if
+    /// the arm has none (no label).
+    pub closed_form: Option<&'a ClosedForm>,
+    /// The arm's reach (`Reach::of`).
+    pub reach: &'a Reach,
 }
 
 /// The closed-form branch label of `q` (e.g. `"right arm, elbow up, no flip"`), if the arm has a

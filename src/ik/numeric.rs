@@ -27,7 +27,7 @@
 //! not depend on time.
 
 use super::{
-    default_reference, pose_error, reach, residual_of, settle_turns, IkReport, IkStatus, Residual,
+    default_reference, pose_error, residual_of, settle_turns, IkReport, IkStatus, Reach, Residual,
     LIMIT_TOLERANCE,
 };
 use crate::chain::robot::affine_from;
@@ -52,6 +52,9 @@ pub enum IkMethod {
 }
 
 impl IkMethod {
+    /// Every method, in declaration order (the binding hands their names to JS once).
+    pub const ALL: [IkMethod; 4] = [IkMethod::Lm, IkMethod::Nr, IkMethod::Jt, IkMethod::Ccd];
+
     /// `"lm"`, `"nr"`, `"jt"` or `"ccd"`.
     pub fn parse(s: &str) -> Result<IkMethod> {
         match s {
@@ -569,8 +572,8 @@ fn damped_solve(mut a: [f64; 36], lambda: f64, e: &[f64; 6]) -> Option<[f64; 6]>
         for k in 0..j {
             d -= a[6 * k + j] * a[6 * k + j];
         }
-        // written so that NaN is refused too
-        if !(d > 0.0) {
+        // NaN is refused too
+        if d.is_nan() || d <= 0.0 {
             return None;
         }
         let pivot = d.sqrt();
@@ -921,6 +924,7 @@ pub(crate) fn solve(
     robot: &Robot,
     target: &Matrix4<f64>,
     opt: &IkOptions,
+    reach: &Reach,
     branch: &dyn Fn(&[f64]) -> Option<String>,
 ) -> IkReport {
     let budget = opt
@@ -954,7 +958,7 @@ pub(crate) fn solve(
     };
     let target_position = Vector3::new(target[(0, 3)], target[(1, 3)], target[(2, 3)]);
     if opt.mask[..3].iter().all(|m| *m != 0.0) {
-        let (dist, most) = reach(robot, &target_position);
+        let (dist, most) = (reach.distance(&target_position), reach.most());
         if dist > most * (1.0 + 1e-9) + opt.tolerance {
             return report(
                 reference.clone(),

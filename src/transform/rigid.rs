@@ -46,10 +46,9 @@ pub fn check_rigid(arg: &str, m: &Matrix4<f64>) -> Result<Matrix4<f64>> {
             ),
         ));
     }
-    let bottom = m.fixed_view::<1, 4>(3, 0);
-    let dev = (bottom - nalgebra::RowVector4::new(0.0, 0.0, 0.0, 1.0))
-        .abs()
-        .max();
+    let dev = [m[(3, 0)], m[(3, 1)], m[(3, 2)], m[(3, 3)] - 1.0]
+        .iter()
+        .fold(0.0_f64, |d, x| d.max(x.abs()));
     if dev > ROTATION_TOLERANCE {
         return Err(Error::new(
             arg,
@@ -62,7 +61,17 @@ pub fn check_rigid(arg: &str, m: &Matrix4<f64>) -> Result<Matrix4<f64>> {
             ),
         ));
     }
-    let r: Matrix3<f64> = m.fixed_view::<3, 3>(0, 0).into_owned();
+    let r = Matrix3::new(
+        m[(0, 0)],
+        m[(0, 1)],
+        m[(0, 2)],
+        m[(1, 0)],
+        m[(1, 1)],
+        m[(1, 2)],
+        m[(2, 0)],
+        m[(2, 1)],
+        m[(2, 2)],
+    );
     check_rotation(arg, &r)
         .map_err(|e| Error::new(arg, format!("rotation block: {}", e.message)))?;
     Ok(*m)

@@ -240,6 +240,57 @@ for (const name of ['puma560', 'ur5', 'panda', 'irb140', 'stanford']) {
   checks++;
 }
 
+// the result objects (built in JS by boundary.js, not by serde) have exactly the fields the
+// generated types declare, with each status and method named as in the types
+{
+  const fs = require('fs');
+  const modulePath = require.resolve(process.argv[2] ? path.resolve(process.argv[2]) : path.join(__dirname, '../../target/pkg-node/armature.js'));
+  const dir = path.dirname(modulePath);
+  const dts = fs.readFileSync(fs.existsSync(path.join(dir, 'armature.d.cts')) ? path.join(dir, 'armature.d.cts') : path.join(dir, 'armature.d.ts'), 'utf8');
+  // field name -> declared type, of `export interface name { ... }` (comment lines skipped)
+  const declared = (name) => {
+    const body = dts.match(new RegExp(`export interface ${name} \\{\\n([\\s\\S]*?)\\n\\}`))[1];
+    return Object.fromEntries(body.split('\n').map((l) => l.match(/^\s+(\w+): (.*);$/)).filter(Boolean).map((m) => [m[1], m[2]]));
+  };
+  const report = declared('IkReport'), solution = declared('IkSolution'), residual = declared('Residual');
+  const union = (type) => type.split(' | ').map((t) => JSON.parse(t));
+  const r = Robot.preset('puma560');
+  const far = Array.from(r.fkine([0, 0, 0, 0, 0, 0]));
+  far[12] = 3.2;
+  const inside = Array.from(far);
+  inside[12] = 0.95; inside[14] = 0.67;
+  const reports = [
+    [r.ikine(r.fkine([0.1, 0.2, 0.3, 0.4, 0.5, 0.6])), 'reached', 'lm'],
+    [r.ikine(far, { method: 'nr' }), 'unreachable', 'nr'],
+    [r.ikine(inside, { method: 'jt', maxIterations: 50, maxRestarts: 1 }), 'attemptsExhausted', 'jt'],
+    [r.ikine(inside, { method: 'ccd', maxIterations: 1e12, maxRestarts: 1e12, timeBudgetMs: 2 }), 'timeBudgetExhausted', 'ccd'],
+  ];
+  for (const [rep, status, method] of reports) {
+    assert.deepStrictEqual(Object.keys(rep), Object.keys(report));
+    assert.deepStrictEqual(Object.keys(rep.residual), Object.keys(residual));
+    assert.ok(rep.q instanceof Float64Array && rep.q.length === 6);
+    assert.strictEqual(rep.status, status, rep.reason);
+    assert.ok(union(report.status).includes(rep.status));
+    assert.strictEqual(rep.method, method);
+    assert.ok(union(report.method).includes(rep.method));
+    assert.strictEqual(typeof rep.reason, 'string');
+    assert.strictEqual(rep.branch === null, status !== 'reached');
+    for (const k of ['success', 'iterations', 'restarts']) assert.strictEqual(typeof rep[k], report[k]);
+    for (const k of ['position', 'orientation']) assert.strictEqual(typeof rep.residual[k], residual[k]);
+  }
+  const sols = r.ikineAll(r.fkine([0.1, 0.2, 0.3, 0.4, 0.5, 0.6]));
+  assert.strictEqual(sols.length, 8);
+  for (const s of sols) {
+    assert.deepStrictEqual(Object.keys(s), Object.keys(solution));
+    assert.ok(s.q instanceof Float64Array && s.q.length === 6 && s.q.buffer !== sols[0].q.buffer || s === sols[0]);
+    assert.strictEqual(typeof s.branch, solution.branch);
+    assert.strictEqual(typeof s.withinLimits, solution.withinLimits);
+  }
+  assert.strictEqual(new Set(sols.map((s) => s.branch)).size, 8, 'eight distinct branch labels');
+  assert.deepStrictEqual(r.ikineAll(far), []);
+  checks++;
+}
+
 // sizes beyond the limits are refused by name: 10^6 links by the boundary before the description
 // is copied into wasm, 1001 by the core
 {

@@ -376,3 +376,46 @@ function copyValue(v, path, depth, maxItems, budget, maxDepth, open) {
   open.pop();
   return out;
 }
+
+// Result objects of inverse kinematics, built here rather than by serde-wasm-bindgen, which sets
+// each field through Reflect.set with a key string made per call (about 1.5 us per ikine report,
+// and most of ikineAll's time from JS). Their shapes are IkReport and IkSolution in the generated
+// armature.d.ts (src/binding/ik.rs declares them); tests/node/ik.test.cjs checks the two agree.
+// Status and method names arrive once, from the Rust enums, and are then passed as indices.
+let ikStatuses = [];
+let ikMethods = [];
+
+/** The names of IkStatus's and IkMethod's variants, in declaration order (once per module). */
+export function setIkNames(statuses, methods) {
+  ikStatuses = statuses;
+  ikMethods = methods;
+}
+
+/** An ikine report: q is a fresh Float64Array of the `n` numbers at `ptr`. */
+export function ikReport(ptr, n, success, status, iterations, restarts, position, orientation, reason, method, branch) {
+  return {
+    q: copyOut(ptr, n),
+    success,
+    status: ikStatuses[status],
+    iterations,
+    restarts,
+    residual: { position, orientation },
+    reason,
+    method: ikMethods[method],
+    branch: branch ?? null,
+  };
+}
+
+/**
+ * ikineAll's solutions: `count` of `dof` numbers back to back at `ptr`, each a fresh
+ * Float64Array; `branches` their labels joined by newlines; `within[i]` 1 if solution i is within
+ * the joint limits.
+ */
+export function ikSolutions(ptr, count, dof, branches, within) {
+  const labels = count === 0 ? [] : branches.split('\n');
+  const out = new Array(count);
+  for (let i = 0; i < count; i++) {
+    out[i] = { q: copyOut(ptr + 8 * dof * i, dof), branch: labels[i], withinLimits: within[i] === 1 };
+  }
+  return out;
+}
