@@ -83,9 +83,12 @@ impl IkMethod {
     /// linearly and need many more.
     pub fn default_iterations(self) -> usize {
         match self {
-            // measured on random reachable targets of the 6- and 7-joint presets: an attempt that
-            // has not converged in 20 steps rarely does, and a fresh seed is then cheaper
-            IkMethod::Lm => 20,
+            // measured on random reachable targets of the 6- and 7-joint presets and of random
+            // 6-8 joint chains: an attempt that has not converged (nor kept its error falling
+            // tenfold per 5 steps, see IterationCap) in 14 steps rarely does, and a fresh seed is
+            // then cheaper. Against 20: the same medians, p99 0.75-0.9x, 0.91x steps in all;
+            // 10 lengthened the median on 6-joint chains (most attempts then restarted)
+            IkMethod::Lm => 14,
             IkMethod::Nr => 30,
             IkMethod::Jt => 2000,
             IkMethod::Ccd => 1000,
@@ -147,7 +150,7 @@ pub struct IkOptions {
     pub q0: Option<Vec<f64>>,
     /// Success threshold on the position and orientation error; default 1e-10.
     pub tolerance: f64,
-    /// Iterations per attempt (a hard cap). Default per method: 20 for lm and 30 for nr, extended
+    /// Iterations per attempt (a hard cap). Default per method: 14 for lm and 30 for nr, extended
     /// up to fourfold while the error still falls tenfold every 5 iterations; 2000 for jt; 1000
     /// ccd sweeps.
     pub max_iterations: Option<usize>,
