@@ -55,7 +55,11 @@ fn fastest_batch<T>(items: &[T], mut f: impl FnMut(&T) -> usize) -> f64 {
 /// The closed form recognised once, then timed on `targets` (microseconds per call, fastest
 /// batch), and its mean number of solutions.
 fn closed_form_timing(r: &Robot, targets: &[Matrix4<f64>]) -> (f64, f64) {
-    let cf = ClosedForm::new(r).unwrap();
+    timing_of(&ClosedForm::new(r).unwrap(), r, targets)
+}
+
+/// [`closed_form_timing`] of a given solver.
+fn timing_of(cf: &ClosedForm, r: &Robot, targets: &[Matrix4<f64>]) -> (f64, f64) {
     let count: usize = targets
         .iter()
         .map(|t| cf.solve(r, t, None, None).len())
@@ -103,8 +107,40 @@ fn main() {
     );
     for (name, r) in general_arms(&mut rng) {
         let targets: Vec<_> = (0..400).map(|_| r.fkine(&rng.q(&r)).unwrap()).collect();
-        let (pre, mean) = closed_form_timing(&r, &targets);
-        println!("  {name:28} {}   mean solutions {mean:.2}", both(pre));
+        let cf = ClosedForm::new(&r).unwrap();
+        let (pre, mean) = timing_of(&cf, &r, &targets);
+        if cf.is_general() {
+            println!("  {name:28} {}   mean solutions {mean:.2}", both(pre));
+        } else {
+            // a family of its own: its closed form, and the general elimination beside it
+            let general = ClosedForm::general_6r(&r).unwrap();
+            let (g, g_mean) = timing_of(&general, &r, &targets);
+            println!(
+                "  {name:28} {} (its own closed form, mean solutions {mean:.2})   general elimination {} (mean solutions {g_mean:.2})",
+                both(pre),
+                both(g)
+            );
+        }
+    }
+    println!("axes 2-4 parallel, skew wrist: random arms, own closed form vs general elimination");
+    for arm in 0..4 {
+        let r = common::parallel_skew_arm(
+            &mut rng,
+            if arm % 2 == 0 {
+                Convention::Standard
+            } else {
+                Convention::Modified
+            },
+        );
+        let targets: Vec<_> = (0..400).map(|_| r.fkine(&rng.q(&r)).unwrap()).collect();
+        let (own, mean) = timing_of(&ClosedForm::new(&r).unwrap(), &r, &targets);
+        let (g, g_mean) = timing_of(&ClosedForm::general_6r(&r).unwrap(), &r, &targets);
+        println!(
+            "  random arm {} {}   mean solutions {mean:.2}   general elimination {}   mean solutions {g_mean:.2}",
+            arm + 1,
+            both(own),
+            both(g)
+        );
     }
     println!("numerical, Levenberg-Marquardt, random reachable targets within limits (per target: fastest of 3 runs)");
     for name in ["puma560", "ur5", "panda", "irb140", "stanford"] {

@@ -11,7 +11,7 @@ use nalgebra::Matrix4;
 use std::f64::consts::PI;
 
 mod common;
-use common::{random_chain, same_angles, special_arms, Rng};
+use common::{parallel_skew_arm, random_chain, same_angles, special_arms, Rng};
 
 /// Both conventions in every test: standard DH for even-numbered arms, modified for odd.
 fn convention(arm: usize) -> Convention {
@@ -78,11 +78,13 @@ fn random_general_arms_get_every_solution_and_the_generating_one() {
 fn arms_of_special_geometry_without_a_family_get_every_solution() {
     let mut rng = Rng(3);
     for robot in special_arms() {
-        assert!(
-            matches!(ClosedForm::new(&robot).unwrap(), ClosedForm::General(_)),
-            "{}",
-            robot.name
-        );
+        // the one with axes 2-4 parallel has a closed form of its own (the others: general 6R)
+        let cf = ClosedForm::new(&robot).unwrap();
+        if robot.name.starts_with("parallel 2-3-4") {
+            assert!(matches!(cf, ClosedForm::ParallelSkewWrist(_)));
+        } else {
+            assert!(matches!(cf, ClosedForm::General(_)), "{}", robot.name);
+        }
         let (mut found, total) = (0, 300);
         for _ in 0..total {
             let q: Vec<f64> = (0..6).map(|_| rng.range(-PI, PI)).collect();
@@ -143,6 +145,135 @@ fn a_dense_numerical_multi_start_finds_no_solution_the_elimination_misses() {
     assert!(
         numeric_total * 10 >= closed_total * 9,
         "multi-start {numeric_total}, elimination {closed_total}"
+    );
+}
+
+#[test]
+fn arms_with_axes_2_to_4_parallel_and_a_skew_wrist_get_every_solution_from_their_own_closed_form() {
+    let mut rng = Rng(234);
+    let (mut found, mut total) = (0, 0);
+    let mut counts = [0usize; 17];
+    for arm in 0..100 {
+        let robot = parallel_skew_arm(&mut rng, convention(arm));
+        assert!(
+            matches!(
+                ClosedForm::new(&robot).unwrap(),
+                ClosedForm::ParallelSkewWrist(_)
+            ),
+            "arm {arm}"
+        );
+        for _ in 0..10 {
+            let q: Vec<f64> = (0..6).map(|_| rng.range(-PI, PI)).collect();
+            let sols = robot
+                .ikine_all(&robot.fkine(&q).unwrap(), Some(&q))
+                .unwrap();
+            counts[sols.len()] += 1;
+            total += 1;
+            if check(&robot, &q, &sols) {
+                found += 1;
+            }
+            for s in &sols {
+                assert!(
+                    s.branch.starts_with("axes 2-4 parallel, ")
+                        && s.branch.ends_with(&format!(" of {}", sols.len())),
+                    "{}",
+                    s.branch
+                );
+            }
+        }
+    }
+    eprintln!("found {found} of {total}; solutions per target {counts:?}");
+    assert_rate(found, total);
+}
+
+#[test]
+fn the_parallel_axes_closed_form_loses_nothing_at_special_joint_values() {
+    // joints 5 and 6 at 0, +-pi and within 1e-9 to 1e-6 of them; joint 1 at +-pi; the elbow
+    // stretched (q3 = 0) and folded (q3 = pi)
+    let mut rng = Rng(2340);
+    let special = [0.0, 1e-9, -1e-8, 1e-7, -1e-6, PI, -PI + 1e-9];
+    let (mut found, mut total) = (0, 0);
+    for arm in 0..40 {
+        let robot = parallel_skew_arm(&mut rng, convention(arm));
+        for k in 0..special.len() * 4 {
+            let mut q: Vec<f64> = (0..6).map(|_| rng.range(-PI, PI)).collect();
+            let v = special[k % special.len()];
+            match k / special.len() {
+                0 => q[4] = v,
+                1 => q[5] = v,
+                2 => q[0] = PI - v.abs(),
+                _ => q[2] = if v.abs() < 1.0 { v } else { PI },
+            }
+            let sols = robot
+                .ikine_all(&robot.fkine(&q).unwrap(), Some(&q))
+                .unwrap();
+            total += 1;
+            if check(&robot, &q, &sols) {
+                found += 1;
+            }
+        }
+    }
+    eprintln!("found {found} of {total}");
+    assert_rate(found, total);
+}
+
+#[test]
+fn the_parallel_axes_closed_form_finds_every_solution_of_the_general_elimination() {
+    let mut rng = Rng(2341);
+    let (mut targets, mut solutions, mut eliminated, mut fewer) = (0, 0, 0, 0);
+    for arm in 0..40 {
+        let robot = parallel_skew_arm(&mut rng, convention(arm));
+        let own = ClosedForm::new(&robot).unwrap();
+        let general = ClosedForm::general_6r(&robot).unwrap();
+        for _ in 0..5 {
+            let q: Vec<f64> = (0..6).map(|_| rng.range(-PI, PI)).collect();
+            let t = robot.fkine(&q).unwrap();
+            let a = own.solve(&robot, &t, None, None);
+            let b = general.solve(&robot, &t, None, None);
+            // every solution of the elimination is one of the closed form's
+            for g in &b {
+                assert!(a.iter().any(|s| same_angles(&g.q, &s.q, 1e-7)), "arm {arm}");
+            }
+            targets += 1;
+            solutions += a.len();
+            eliminated += b.len();
+            fewer += usize::from(b.len() < a.len());
+        }
+    }
+    // the elimination degenerates on these arms (det M vanishes in joint 3) and its rewritten
+    // chains lose solutions on some targets; the closed form's extra ones are verified by forward
+    // kinematics, and the multi-start test below finds no solution outside them
+    eprintln!(
+        "{targets} targets: closed form {solutions} solutions, general elimination {eliminated} ({fewer} targets with fewer)"
+    );
+}
+
+#[test]
+fn a_dense_numerical_multi_start_finds_no_solution_the_parallel_axes_closed_form_misses() {
+    let mut rng = Rng(432);
+    let (mut numeric_total, mut closed_total) = (0, 0);
+    for arm in 0..8 {
+        let robot = parallel_skew_arm(&mut rng, convention(arm));
+        for _ in 0..2 {
+            let q: Vec<f64> = (0..6).map(|_| rng.range(-PI, PI)).collect();
+            let t = robot.fkine(&q).unwrap();
+            let sols = robot.ikine_all(&t, None).unwrap();
+            let numeric = multi_start(&robot, &t, 300, &mut rng);
+            for n in &numeric {
+                assert!(
+                    sols.iter().any(|s| same_angles(&s.q, n, 1e-6)),
+                    "arm {arm}: the multi-start found {n:?}, not among the {} solutions",
+                    sols.len()
+                );
+            }
+            numeric_total += numeric.len();
+            closed_total += sols.len();
+        }
+    }
+    eprintln!("multi-start: {numeric_total} distinct solutions; closed form: {closed_total}");
+    assert!(
+        numeric_total * 10 >= closed_total * 9,
+        "multi-start {numeric_total}, closed form {closed_total}"
     );
 }
 

@@ -383,69 +383,14 @@ impl System {
         if first.iter().all(|v| v.abs() <= DEGENERATE * bound) {
             return None;
         }
-        // det M(q3) = sum over |k| <= 12 of c_k e^(i k q3): its coefficients from 25 values
+        // det M(q3) = sum over |k| <= 12 of c_k e^(i k q3): its roots from 25 values
         let values: [f64; DET_SAMPLES] = std::array::from_fn(|n| match n {
             0 => first[0],
             8 => first[1],
             16 => first[2],
             _ => at(n),
         });
-        // e^(-i 2 pi j / 25), so that e^(-i k q3_n) = unit[k n mod 25]
-        let unit: [Complex<f64>; DET_SAMPLES] = std::array::from_fn(|j| {
-            let (s, c) = (TAU * j as f64 / DET_SAMPLES as f64).sin_cos();
-            Complex::new(c, -s)
-        });
-        let mut coefficients = [Complex::new(0.0, 0.0); 13];
-        for (k, ck) in coefficients.iter_mut().enumerate() {
-            for (n, v) in values.iter().enumerate() {
-                *ck += unit[(k * n) % DET_SAMPLES] * (*v / DET_SAMPLES as f64);
-            }
-        }
-        let largest = coefficients.iter().fold(0.0_f64, |m, c| m.max(modulus(*c)));
-        if largest.is_nan() || largest <= DEGENERATE * bound || !largest.is_finite() {
-            return None;
-        }
-        // the degree: terms this small are rounding of terms that vanish for a 6R arm
-        let degree = (0..13)
-            .rev()
-            .find(|&k| modulus(coefficients[k]) > 1e-10 * largest)
-            .unwrap_or(0);
-        if degree == 0 {
-            return Some(Vec::new());
-        }
-        // z^K det = sum_j a_j z^j, a_j = c_(j-K), c_(-k) = conj(c_k)
-        let poly: Vec<Complex<f64>> = (0..=2 * degree)
-            .map(|j| {
-                if j < degree {
-                    coefficients[degree - j].conj()
-                } else {
-                    coefficients[j - degree]
-                }
-            })
-            .collect();
-        let mut roots: Vec<f64> = aberth(&poly)
-            .iter()
-            .filter(|z| (modulus(**z) - 1.0).abs() < 1e-3)
-            .map(|z| z.im.atan2(z.re))
-            .collect();
-        // a double root (two solutions meeting at a singular configuration) comes out as two
-        // roots about sqrt(eps) apart on either side: one candidate at their middle
-        // (an insertion sort: at most 24 roots, and the standard library's sort costs ~28 KB of wasm)
-        for i in 1..roots.len() {
-            let mut k = i;
-            while k > 0 && roots[k - 1] > roots[k] {
-                roots.swap(k - 1, k);
-                k -= 1;
-            }
-        }
-        let mut merged: Vec<f64> = Vec::with_capacity(roots.len());
-        for r in roots {
-            match merged.last_mut() {
-                Some(last) if r - *last < DOUBLE_ROOT => *last = 0.5 * (*last + r),
-                _ => merged.push(r),
-            }
-        }
-        Some(merged)
+        trig_roots(&values, DEGENERATE * bound)
     }
 
     /// The joint values for a root `q3`, before polishing.
@@ -691,6 +636,77 @@ impl Householder {
         }
         y
     }
+}
+
+/// The real roots (radians, in (-pi, pi], ascending) of the real trigonometric polynomial
+/// `f(q) = sum over |k| <= K of c_k e^(i k q)` whose values at the N equally spaced angles
+/// `2 pi n / N` are `values` (so `K <= (N - 1) / 2`): its coefficients by a discrete Fourier
+/// transform, the roots of `z^K f` on the unit circle (`z = e^(i q)`) by Aberth's iteration. A
+/// double root (two solutions meeting at a singular configuration) comes out as two roots about
+/// sqrt(eps) apart: they are merged into one at their middle. `None` if no coefficient exceeds
+/// `floor` (f vanishes identically but for rounding) or one is not finite.
+pub(crate) fn trig_roots(values: &[f64], floor: f64) -> Option<Vec<f64>> {
+    let n = values.len();
+    // e^(-i 2 pi j / N), so that e^(-i k q_m) = unit[k m mod N]
+    let unit: Vec<Complex<f64>> = (0..n)
+        .map(|j| {
+            let (s, c) = (TAU * j as f64 / n as f64).sin_cos();
+            Complex::new(c, -s)
+        })
+        .collect();
+    let top = (n - 1) / 2;
+    let coefficients: Vec<Complex<f64>> = (0..=top)
+        .map(|k| {
+            values
+                .iter()
+                .enumerate()
+                .map(|(m, v)| unit[(k * m) % n] * (*v / n as f64))
+                .sum()
+        })
+        .collect();
+    let largest = coefficients.iter().fold(0.0_f64, |m, c| m.max(modulus(*c)));
+    if largest.is_nan() || largest <= floor || !largest.is_finite() {
+        return None;
+    }
+    // the degree: terms this small are rounding of terms that vanish
+    let degree = (0..=top)
+        .rev()
+        .find(|&k| modulus(coefficients[k]) > 1e-10 * largest)
+        .unwrap_or(0);
+    if degree == 0 {
+        return Some(Vec::new());
+    }
+    // z^K f = sum_j a_j z^j, a_j = c_(j-K), c_(-k) = conj(c_k)
+    let poly: Vec<Complex<f64>> = (0..=2 * degree)
+        .map(|j| {
+            if j < degree {
+                coefficients[degree - j].conj()
+            } else {
+                coefficients[j - degree]
+            }
+        })
+        .collect();
+    let mut roots: Vec<f64> = aberth(&poly)
+        .iter()
+        .filter(|z| (modulus(**z) - 1.0).abs() < 1e-3)
+        .map(|z| z.im.atan2(z.re))
+        .collect();
+    // an insertion sort: at most 24 roots, and the standard library's sort costs ~28 KB of wasm
+    for i in 1..roots.len() {
+        let mut k = i;
+        while k > 0 && roots[k - 1] > roots[k] {
+            roots.swap(k - 1, k);
+            k -= 1;
+        }
+    }
+    let mut merged: Vec<f64> = Vec::with_capacity(roots.len());
+    for r in roots {
+        match merged.last_mut() {
+            Some(last) if r - *last < DOUBLE_ROOT => *last = 0.5 * (*last + r),
+            _ => merged.push(r),
+        }
+    }
+    Some(merged)
 }
 
 /// `|z|` by a square root (`Complex::norm` calls `hypot`, several times slower; the moduli here

@@ -27,6 +27,8 @@ pub mod general_6r;
 pub mod geometry;
 pub mod numeric;
 pub mod parallel_axes;
+#[cfg(feature = "extras")]
+pub mod parallel_skew;
 pub mod planar;
 pub(crate) mod reduced;
 pub mod spherical_wrist;
@@ -376,6 +378,11 @@ pub enum ClosedForm {
     /// budget).
     #[cfg(feature = "extras")]
     General(Box<general_6r::General6R>),
+    /// Six revolute joints with axes 2, 3, 4 parallel and a wrist that is not UR-like
+    /// ([`parallel_skew`]): every solution from a polynomial of degree 4 in joint 1, at most 16.
+    /// In the full build only, beside the general solver.
+    #[cfg(feature = "extras")]
+    ParallelSkewWrist(Box<parallel_skew::ParallelSkewWrist>),
 }
 
 /// A raw closed-form candidate: joint values (any turn) and branch label.
@@ -399,6 +406,15 @@ pub(crate) fn label(parts: &[&str; 3]) -> String {
 }
 
 impl ClosedForm {
+    /// The general 6R elimination ([`general_6r`]) for any arm of six revolute joints, whatever
+    /// its geometry: what [`ClosedForm::new`] falls back to when no family fits, and a second,
+    /// independent solver to compare a family's closed form with. Full build only.
+    #[cfg(feature = "extras")]
+    pub fn general_6r(robot: &Robot) -> Result<ClosedForm> {
+        general_6r::General6R::new(&geometry::Home::of(robot))
+            .map(|g| ClosedForm::General(Box::new(g)))
+    }
+
     /// Recognises the arm; the error says which condition failed for each family.
     pub fn new(robot: &Robot) -> Result<ClosedForm> {
         let home = geometry::Home::of(robot);
@@ -497,6 +513,18 @@ impl ClosedForm {
         false
     }
 
+    /// The name its solutions are numbered under (`"general 6R, 3 of 12"`), for the solvers
+    /// whose branches have no geometric names.
+    fn numbered(&self) -> Option<&'static str> {
+        match self {
+            #[cfg(feature = "extras")]
+            ClosedForm::General(_) => Some("general 6R"),
+            #[cfg(feature = "extras")]
+            ClosedForm::ParallelSkewWrist(_) => Some("axes 2-4 parallel"),
+            _ => None,
+        }
+    }
+
     /// The task the closed form solves, as a mask `[x, y, z, rx, ry, rz]` (all ones for 6 joints).
     pub fn task_mask(&self) -> [f64; 6] {
         match self {
@@ -518,6 +546,8 @@ impl ClosedForm {
             }
             #[cfg(feature = "extras")]
             ClosedForm::General(_) => return "general 6R".to_string(),
+            #[cfg(feature = "extras")]
+            ClosedForm::ParallelSkewWrist(p) => p.labels(q),
         };
         label(&parts)
     }
@@ -552,6 +582,8 @@ impl ClosedForm {
             }
             #[cfg(feature = "extras")]
             ClosedForm::General(g) => return g.solve(target, out),
+            #[cfg(feature = "extras")]
+            ClosedForm::ParallelSkewWrist(p) => return p.solve(target, out),
         }
         true
     }
@@ -590,8 +622,8 @@ impl ClosedForm {
             &self.task_mask(),
             None,
         );
-        if self.is_general() {
-            number_general(&mut sols, !complete);
+        if let Some(name) = self.numbered() {
+            number_solutions(&mut sols, name, !complete);
         }
         sols
     }
@@ -666,6 +698,9 @@ pub(crate) fn verified(
 /// The general 6R solver for a chain that fits no family.
 #[cfg(feature = "extras")]
 fn general(home: &geometry::Home) -> Result<ClosedForm> {
+    if let Ok(p) = parallel_skew::ParallelSkewWrist::new(home) {
+        return Ok(ClosedForm::ParallelSkewWrist(Box::new(p)));
+    }
     general_6r::General6R::new(home).map(|g| ClosedForm::General(Box::new(g)))
 }
 
@@ -730,10 +765,11 @@ fn numerical_candidates(robot: &Robot, target: &Matrix4<f64>, reference: &[f64])
     found
 }
 
-/// General 6R solutions have no geometric branch names: they are numbered, `"general 6R, 3 of
-/// 8"`, in the order of q1 within (-pi, pi] (then q2, ...), which does not depend on the current q.
+/// The solutions of the general 6R solver and of [`parallel_skew`] have no geometric branch
+/// names: they are numbered under `name`, `"general 6R, 3 of 8"`, in the order of q1 within
+/// (-pi, pi] (then q2, ...), which does not depend on the current q.
 /// `numerical`: they come from the numerical fallback, and the label says so.
-fn number_general(sols: &mut [IkSolution], numerical: bool) {
+fn number_solutions(sols: &mut [IkSolution], name: &str, numerical: bool) {
     let keys: Vec<Vec<f64>> = sols
         .iter()
         .map(|s| s.q.iter().map(|&v| geometry::wrap(v)).collect())
@@ -751,11 +787,11 @@ fn number_general(sols: &mut [IkSolution], numerical: bool) {
             .count();
         s.branch = if numerical {
             format!(
-                "general 6R, {} of {n} (numerical: the elimination degenerates for this arm)",
+                "{name}, {} of {n} (numerical: the elimination degenerates for this arm)",
                 rank + 1
             )
         } else {
-            format!("general 6R, {} of {n}", rank + 1)
+            format!("{name}, {} of {n}", rank + 1)
         };
     }
 }
@@ -872,8 +908,8 @@ impl Robot {
             &[1.0; 6],
             Some(k),
         );
-        if cf.is_general() {
-            number_general(&mut sols, false);
+        if let Some(name) = cf.numbered() {
+            number_solutions(&mut sols, name, false);
         }
         Ok(sols)
     }

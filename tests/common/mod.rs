@@ -80,6 +80,37 @@ pub fn random_chain(rng: &mut Rng, joints: usize, convention: Convention) -> Rob
     .unwrap()
 }
 
+/// A random 6R arm with axes 2, 3 and 4 parallel and a wrist that is not UR-like (axes 5 and 6
+/// a random distance apart at a random angle): standard DH twists alpha_2 = alpha_3 = 0 (axes 2-4
+/// are z_1, z_2, z_3), modified DH alpha_3 = alpha_4 = 0 (axes 2-4 are z_2, z_3, z_4).
+pub fn parallel_skew_arm(rng: &mut Rng, convention: Convention) -> Robot {
+    let mut links: Vec<Link> = (0..6)
+        .map(|_| {
+            Link::revolute(
+                rng.range(0.05, 0.5),
+                rng.range(-PI, PI),
+                rng.range(-0.5, 0.5),
+                rng.range(-PI, PI),
+            )
+        })
+        .collect();
+    let parallel = match convention {
+        Convention::Standard => [1, 2],
+        Convention::Modified => [2, 3],
+    };
+    for i in parallel {
+        links[i].alpha = if rng.range(0.0, 1.0) < 0.5 { 0.0 } else { PI };
+    }
+    Robot::new(
+        "parallel axes, skew wrist",
+        convention,
+        links,
+        Matrix4::identity(),
+        Matrix4::identity(),
+    )
+    .unwrap()
+}
+
 pub fn standard_arm(name: &str, table: &[[f64; 4]]) -> Robot {
     let links = table
         .iter()
