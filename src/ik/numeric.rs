@@ -608,8 +608,13 @@ fn damped_solve(mut a: [f64; 36], lambda: f64, e: &[f64; 6]) -> Option<[f64; 6]>
 
 fn lm(s: &mut Solver, q: &mut [f64], trial: &mut [f64], mut cap: IterationCap) -> Attempt {
     let mut cost = s.evaluate(q);
-    // starting damping (J J^T is O(1) for metre-sized arms): cautious first steps from a far seed
-    let mut lambda = 1e-1;
+    // the damping: at most 0.1 (J J^T is O(1) for metre-sized arms: cautious first steps from a
+    // far seed) and at most the cost |e|^2 / 2, so that near the target the steps are
+    // Gauss-Newton's and converge quadratically (a seed 1e-3 rad from the solution: 3-4
+    // iterations instead of 9; a seed near a singular configuration no longer creeps along its
+    // valley until the cap); divided by 10 after a step that lowers the cost, times 10 after one
+    // that does not
+    let mut lambda = cost.clamp(1e-12, 1e-1);
     let mut a = Attempt::default();
     loop {
         cap.observe(a.iterations, cost);
@@ -633,7 +638,7 @@ fn lm(s: &mut Solver, q: &mut [f64], trial: &mut [f64], mut cap: IterationCap) -
         if new_cost < cost {
             q.copy_from_slice(trial);
             cost = new_cost;
-            lambda = (lambda * 0.1).max(1e-12);
+            lambda = (lambda * 0.1).min(new_cost).max(1e-12);
         } else {
             s.restore(cost);
             lambda *= 10.0;
@@ -1393,6 +1398,37 @@ mod tests {
         nan.observe(10, f64::NAN);
         assert!(!nan.allows(10));
         assert!(!IterationCap::new(10, false).allows(10));
+    }
+
+    #[test]
+    fn levenberg_marquardt_converges_quadratically_from_a_seed_near_the_solution() {
+        // the damping follows the cost down, so near the target the steps are Gauss-Newton's:
+        // the error is squared each step (with a fixed schedule from 0.1 it took about 9 steps)
+        let mut rng = SplitMix64(11);
+        for name in ["puma560", "irb140", "ur5", "panda"] {
+            let r = preset(name).unwrap();
+            for _ in 0..50 {
+                let mut q = vec![0.0; r.dof()];
+                random_q(&r, &vec![0.0; r.dof()], &mut rng, &mut q);
+                let t = r.fkine(&q).unwrap();
+                let seed: Vec<f64> = q
+                    .iter()
+                    .map(|v| v + 1e-3 * (rng.next_f64() - 0.5))
+                    .collect();
+                let o = IkOptions {
+                    q0: Some(seed),
+                    max_restarts: 0,
+                    ..IkOptions::default()
+                };
+                let rep = r.ikine(&t, &o).unwrap();
+                // within limits the solution may be the seed's neighbour beyond a limit: skip those
+                if rep.status == IkStatus::OutsideLimits {
+                    continue;
+                }
+                assert!(rep.success, "{name}: {}", rep.reason);
+                assert!(rep.iterations <= 5, "{name}: {} iterations", rep.iterations);
+            }
+        }
     }
 
     #[test]
