@@ -243,7 +243,7 @@ export function createIkPanel(els, app) {
       try { list = solveAll(app.robot); } catch (e) {
         // a general 6R arm: its solver is in the full build, loaded on first need (as for motion)
         if (!/full build/.test(e.message)) { say(`No closed form: ${e.message}`); return; }
-        say('A general 6R arm: loading the full build for its solutions…');
+        say('This arm is solved by the full build (general 6R, or axes 2-4 parallel with a skew wrist): loading it…');
         fullCore().then((core) => {
           if (token !== branchesToken) return; // the arm or the target changed meanwhile
           let all;

@@ -264,7 +264,7 @@ export function createMotionPanel(els, app) {
       // a general 6R arm: its solutions come from the full build (loaded once, then listed again)
       if (/full build/.test(e.message)) {
         const core = loadedFullCore();
-        if (!core) { note = 'A general 6R arm: loading the full build for its branches…'; fullCore().then(() => listBranches(), () => {}); } else {
+        if (!core) { note = 'This arm is solved by the full build (general 6R, or axes 2-4 parallel with a skew wrist): loading it…'; fullCore().then(() => listBranches(), () => {}); } else {
           try { branches = withFullRobot(core, app.desc, (robot) => robot.ikineAll(app.lastT, app.q)); note = ''; } catch (e2) { note = `No closed form: ${e2.message}`; }
         }
       }
