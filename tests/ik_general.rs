@@ -118,12 +118,13 @@ fn multi_start(robot: &Robot, t: &Matrix4<f64>, seeds: usize, rng: &mut Rng) -> 
     found
 }
 
-#[test]
-fn a_dense_numerical_multi_start_finds_no_solution_the_elimination_misses() {
-    let mut rng = Rng(60);
+/// On 16 targets of 8 arms from `arm` (both conventions), a dense numerical multi-start (300 LM
+/// seeds per target) finds no solution outside `ikine_all`'s, and finds at least 90% of them.
+fn multi_start_finds_nothing_more(arm_of: fn(&mut Rng, Convention) -> Robot, seed: u64) {
+    let mut rng = Rng(seed);
     let (mut numeric_total, mut closed_total) = (0, 0);
     for arm in 0..8 {
-        let robot = random_arm(&mut rng, convention(arm));
+        let robot = arm_of(&mut rng, convention(arm));
         for _ in 0..2 {
             let q: Vec<f64> = (0..6).map(|_| rng.range(-PI, PI)).collect();
             let t = robot.fkine(&q).unwrap();
@@ -140,12 +141,17 @@ fn a_dense_numerical_multi_start_finds_no_solution_the_elimination_misses() {
             closed_total += sols.len();
         }
     }
-    eprintln!("multi-start: {numeric_total} distinct solutions; elimination: {closed_total}");
+    eprintln!("multi-start: {numeric_total} distinct solutions; closed form: {closed_total}");
     // the multi-start, an independent search, finds nearly all of them too
     assert!(
         numeric_total * 10 >= closed_total * 9,
-        "multi-start {numeric_total}, elimination {closed_total}"
+        "multi-start {numeric_total}, closed form {closed_total}"
     );
+}
+
+#[test]
+fn a_dense_numerical_multi_start_finds_no_solution_the_elimination_misses() {
+    multi_start_finds_nothing_more(random_arm, 60);
 }
 
 #[test]
@@ -250,31 +256,7 @@ fn the_parallel_axes_closed_form_finds_every_solution_of_the_general_elimination
 
 #[test]
 fn a_dense_numerical_multi_start_finds_no_solution_the_parallel_axes_closed_form_misses() {
-    let mut rng = Rng(432);
-    let (mut numeric_total, mut closed_total) = (0, 0);
-    for arm in 0..8 {
-        let robot = parallel_skew_arm(&mut rng, convention(arm));
-        for _ in 0..2 {
-            let q: Vec<f64> = (0..6).map(|_| rng.range(-PI, PI)).collect();
-            let t = robot.fkine(&q).unwrap();
-            let sols = robot.ikine_all(&t, None).unwrap();
-            let numeric = multi_start(&robot, &t, 300, &mut rng);
-            for n in &numeric {
-                assert!(
-                    sols.iter().any(|s| same_angles(&s.q, n, 1e-6)),
-                    "arm {arm}: the multi-start found {n:?}, not among the {} solutions",
-                    sols.len()
-                );
-            }
-            numeric_total += numeric.len();
-            closed_total += sols.len();
-        }
-    }
-    eprintln!("multi-start: {numeric_total} distinct solutions; closed form: {closed_total}");
-    assert!(
-        numeric_total * 10 >= closed_total * 9,
-        "multi-start {numeric_total}, closed form {closed_total}"
-    );
+    multi_start_finds_nothing_more(parallel_skew_arm, 432);
 }
 
 #[test]

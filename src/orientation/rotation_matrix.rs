@@ -32,10 +32,10 @@ pub fn rot_axis(axis: usize, theta: f64) -> Rotation3<f64> {
     }
 }
 
-/// How far `m` is from SO(3): the largest of `|R R^T - I|` (entrywise) and `|det R - 1|`.
-pub fn rotation_error(m: &Matrix3<f64>) -> f64 {
-    // max |R R^T - I| by plain sums (R R^T)(i, j) = row i . row j, with R(i, k) = a[3k + i]:
-    // every transform argument passes here, and a size build does not inline nalgebra's product
+/// The largest entry of `|R R^T - I|`, by plain sums: `(R R^T)(i, j)` is row i . row j, with
+/// `R(i, k) = a[3k + i]` (every transform argument is checked here, and a size build does not
+/// inline nalgebra's product).
+fn orthonormality_error(m: &Matrix3<f64>) -> f64 {
     let a = m.as_slice();
     let mut ortho = 0.0_f64;
     for i in 0..3 {
@@ -45,7 +45,12 @@ pub fn rotation_error(m: &Matrix3<f64>) -> f64 {
             ortho = ortho.max((dot - identity).abs());
         }
     }
-    ortho.max((m.determinant() - 1.0).abs())
+    ortho
+}
+
+/// How far `m` is from SO(3): the largest of `|R R^T - I|` (entrywise) and `|det R - 1|`.
+pub fn rotation_error(m: &Matrix3<f64>) -> f64 {
+    orthonormality_error(m).max((m.determinant() - 1.0).abs())
 }
 
 /// Accepts `m` as a rotation if it is orthonormal with det +1 within [`ROTATION_TOLERANCE`];
@@ -63,17 +68,7 @@ pub fn check_rotation(arg: &str, m: &Matrix3<f64>) -> Result<Rotation3<f64>> {
             format!("element {i} is {} (every number must be finite)", m[i]),
         ));
     }
-    // max |R R^T - I| by plain sums (R R^T)(i, j) = row i . row j, with R(i, k) = a[3k + i]:
-    // every transform argument passes here, and a size build does not inline nalgebra's product
-    let a = m.as_slice();
-    let mut ortho = 0.0_f64;
-    for i in 0..3 {
-        for j in 0..3 {
-            let dot = a[i] * a[j] + a[3 + i] * a[3 + j] + a[6 + i] * a[6 + j];
-            let identity = if i == j { 1.0 } else { 0.0 };
-            ortho = ortho.max((dot - identity).abs());
-        }
-    }
+    let ortho = orthonormality_error(m);
     if ortho > ROTATION_TOLERANCE {
         return Err(Error::new(
             arg,

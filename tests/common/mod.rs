@@ -84,16 +84,7 @@ pub fn random_chain(rng: &mut Rng, joints: usize, convention: Convention) -> Rob
 /// a random distance apart at a random angle): standard DH twists alpha_2 = alpha_3 = 0 (axes 2-4
 /// are z_1, z_2, z_3), modified DH alpha_3 = alpha_4 = 0 (axes 2-4 are z_2, z_3, z_4).
 pub fn parallel_skew_arm(rng: &mut Rng, convention: Convention) -> Robot {
-    let mut links: Vec<Link> = (0..6)
-        .map(|_| {
-            Link::revolute(
-                rng.range(0.05, 0.5),
-                rng.range(-PI, PI),
-                rng.range(-0.5, 0.5),
-                rng.range(-PI, PI),
-            )
-        })
-        .collect();
+    let mut links = random_chain(rng, 6, convention).links;
     let parallel = match convention {
         Convention::Standard => [1, 2],
         Convention::Modified => [2, 3],
