@@ -39,6 +39,14 @@ fn check(robot: &Robot, q: &[f64], sols: &[armature::ik::IkSolution]) -> bool {
     sols.iter().any(|s| same_angles(&s.q, q, 1e-7))
 }
 
+/// Every solution of `fkine(q)` by `ikine_all` (from q), checked by [`check`], and whether the
+/// generating q is among them.
+fn solve_at(robot: &Robot, q: &[f64]) -> (Vec<armature::ik::IkSolution>, bool) {
+    let sols = robot.ikine_all(&robot.fkine(q).unwrap(), Some(q)).unwrap();
+    let generating = check(robot, q, &sols);
+    (sols, generating)
+}
+
 /// The generating q must be found on at least 99% of the targets.
 fn assert_rate(found: usize, total: usize) {
     assert!(
@@ -60,14 +68,10 @@ fn random_general_arms_get_every_solution_and_the_generating_one() {
         ));
         for _ in 0..10 {
             let q: Vec<f64> = (0..6).map(|_| rng.range(-PI, PI)).collect();
-            let sols = robot
-                .ikine_all(&robot.fkine(&q).unwrap(), Some(&q))
-                .unwrap();
+            let (sols, generating) = solve_at(&robot, &q);
             counts[sols.len()] += 1;
             total += 1;
-            if check(&robot, &q, &sols) {
-                found += 1;
-            }
+            found += usize::from(generating);
         }
     }
     eprintln!("found {found} of {total}; solutions per target {counts:?}");
@@ -88,12 +92,7 @@ fn arms_of_special_geometry_without_a_family_get_every_solution() {
         let (mut found, total) = (0, 300);
         for _ in 0..total {
             let q: Vec<f64> = (0..6).map(|_| rng.range(-PI, PI)).collect();
-            let sols = robot
-                .ikine_all(&robot.fkine(&q).unwrap(), Some(&q))
-                .unwrap();
-            if check(&robot, &q, &sols) {
-                found += 1;
-            }
+            found += usize::from(solve_at(&robot, &q).1);
         }
         eprintln!("{}: generating q found on {found} of {total}", robot.name);
         assert_rate(found, total);
@@ -170,14 +169,10 @@ fn arms_with_axes_2_to_4_parallel_and_a_skew_wrist_get_every_solution_from_their
         );
         for _ in 0..10 {
             let q: Vec<f64> = (0..6).map(|_| rng.range(-PI, PI)).collect();
-            let sols = robot
-                .ikine_all(&robot.fkine(&q).unwrap(), Some(&q))
-                .unwrap();
+            let (sols, generating) = solve_at(&robot, &q);
             counts[sols.len()] += 1;
             total += 1;
-            if check(&robot, &q, &sols) {
-                found += 1;
-            }
+            found += usize::from(generating);
             for s in &sols {
                 assert!(
                     s.branch.starts_with("axes 2-4 parallel, ")
@@ -210,13 +205,8 @@ fn the_parallel_axes_closed_form_loses_nothing_at_special_joint_values() {
                 2 => q[0] = PI - v.abs(),
                 _ => q[2] = if v.abs() < 1.0 { v } else { PI },
             }
-            let sols = robot
-                .ikine_all(&robot.fkine(&q).unwrap(), Some(&q))
-                .unwrap();
             total += 1;
-            if check(&robot, &q, &sols) {
-                found += 1;
-            }
+            found += usize::from(solve_at(&robot, &q).1);
         }
     }
     eprintln!("found {found} of {total}");
@@ -327,13 +317,8 @@ fn joint_angles_at_plus_or_minus_pi_lose_nothing() {
             for &j in &pattern {
                 q[j] = if rng.f() < 0.5 { PI } else { -PI };
             }
-            let sols = robot
-                .ikine_all(&robot.fkine(&q).unwrap(), Some(&q))
-                .unwrap();
             total += 1;
-            if check(&robot, &q, &sols) {
-                found += 1;
-            }
+            found += usize::from(solve_at(&robot, &q).1);
         }
     }
     assert_rate(found, total);
