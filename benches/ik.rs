@@ -70,6 +70,17 @@ fn timing_of(cf: &ClosedForm, r: &Robot, targets: &[Matrix4<f64>]) -> (f64, f64)
     (us, count as f64 / targets.len() as f64)
 }
 
+/// [`timing_of`] the general 6R elimination (full build only; the bench then prints no comparison).
+#[cfg(feature = "extras")]
+fn general_timing(r: &Robot, targets: &[Matrix4<f64>]) -> Option<(f64, f64)> {
+    Some(timing_of(&ClosedForm::general_6r(r).ok()?, r, targets))
+}
+
+#[cfg(not(feature = "extras"))]
+fn general_timing(_: &Robot, _: &[Matrix4<f64>]) -> Option<(f64, f64)> {
+    None
+}
+
 fn both(wall: f64) -> String {
     format!("{wall:6.2} us")
 }
@@ -111,10 +122,8 @@ fn main() {
         let (pre, mean) = timing_of(&cf, &r, &targets);
         if cf.is_general() {
             println!("  {name:28} {}   mean solutions {mean:.2}", both(pre));
-        } else {
+        } else if let Some((g, g_mean)) = general_timing(&r, &targets) {
             // a family of its own: its closed form, and the general elimination beside it
-            let general = ClosedForm::general_6r(&r).unwrap();
-            let (g, g_mean) = timing_of(&general, &r, &targets);
             println!(
                 "  {name:28} {} (its own closed form, mean solutions {mean:.2})   general elimination {} (mean solutions {g_mean:.2})",
                 both(pre),
@@ -134,7 +143,9 @@ fn main() {
         );
         let targets: Vec<_> = (0..400).map(|_| r.fkine(&rng.q(&r)).unwrap()).collect();
         let (own, mean) = timing_of(&ClosedForm::new(&r).unwrap(), &r, &targets);
-        let (g, g_mean) = timing_of(&ClosedForm::general_6r(&r).unwrap(), &r, &targets);
+        let Some((g, g_mean)) = general_timing(&r, &targets) else {
+            continue;
+        };
         println!(
             "  random arm {} {}   mean solutions {mean:.2}   general elimination {}   mean solutions {g_mean:.2}",
             arm + 1,
