@@ -167,6 +167,14 @@ fn arms_with_axes_2_to_4_parallel_and_a_skew_wrist_get_every_solution_from_their
             ),
             "arm {arm}"
         );
+        // a numerical solution is labelled by the family (its closed-form ones are numbered)
+        let mut other = Rng(arm as u64 + 1);
+        let q: Vec<f64> = (0..6).map(|_| other.range(-PI, PI)).collect();
+        let report = robot
+            .ikine(&robot.fkine(&q).unwrap(), &IkOptions::default())
+            .unwrap();
+        assert!(report.success, "arm {arm}: {}", report.reason);
+        assert_eq!(report.branch.as_deref(), Some("axes 2-4 parallel"));
         for _ in 0..10 {
             let q: Vec<f64> = (0..6).map(|_| rng.range(-PI, PI)).collect();
             let (sols, generating) = solve_at(&robot, &q);

@@ -547,7 +547,7 @@ impl ClosedForm {
             #[cfg(feature = "extras")]
             ClosedForm::General(_) => return "general 6R".to_string(),
             #[cfg(feature = "extras")]
-            ClosedForm::ParallelSkewWrist(p) => p.labels(q),
+            ClosedForm::ParallelSkewWrist(_) => return "axes 2-4 parallel".to_string(),
         };
         label(&parts)
     }

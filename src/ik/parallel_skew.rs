@@ -18,7 +18,7 @@
 //! `A_i c_6 + B_i s_6 = C_i`, with `A_i, B_i, C_i` of degree 1 in `q_1`. Solving the two for
 //! `(c_6, s_6)` by Cramer's rule and asking `c_6^2 + s_6^2 = 1` leaves
 //! `(C_1 B_2 - C_2 B_1)^2 + (A_1 C_2 - A_2 C_1)^2 = (A_1 B_2 - A_2 B_1)^2`, a trigonometric
-//! polynomial of degree 4 in `q_1`: at most 8 roots, found from 9 values (see
+//! polynomial of degree 4 in `q_1`: at most 8 roots, found from 11 values (9 determine it; see
 //! [`super::general_6r::trig_roots`]). Then for each root: `q_6` from Cramer's rule, `q_5` by
 //! subproblem 1 (`R_5 R_6 R_W^T a = h`), the sum `phi` by subproblem 1, and joints 2 and 3 as the
 //! planar 2R arm that carries axis 4's point where `E_1^-1 W E_6^-1 E_5^-1` puts it (subproblem
@@ -26,15 +26,16 @@
 //! caller (`verified`). Where the polynomial vanishes identically for a target (a self-motion of
 //! joints 1 and 6), the general 6R solver answers instead.
 //!
-//! Branch labels: `elbow up` / `elbow down` as for the UR family; the solutions are then numbered
-//! like the general solver's (`"axes 2-4 parallel, 3 of 12"`).
+//! Branch labels: with up to 8 roots in joint 1 and no geometric name for them, the solutions are
+//! numbered like the general solver's (`"axes 2-4 parallel, 3 of 12"`); a numerical `ikine`
+//! solution on such an arm is labelled `"axes 2-4 parallel"`, as one on a general arm is
+//! `"general 6R"`.
 
 use super::general_6r::{trig_roots, General6R};
 use super::geometry::{
-    any_perpendicular, cos_sin_eq, line_distance, move_point, parallel, perp, rotv, sp1_cs,
-    sp3_planar, Home, HomeAxis, GEOMETRY_TOLERANCE,
+    any_perpendicular, cos_sin_eq, line_distance, parallel, perp, rotv, sp1_cs, sp3_planar, Home,
+    HomeAxis, GEOMETRY_TOLERANCE,
 };
-use super::spherical_wrist::elbow_label;
 use super::Candidate;
 use crate::error::{Error, Result};
 use nalgebra::{Matrix3, Matrix4, Vector3};
@@ -82,19 +83,6 @@ impl ParallelSkewWrist {
             home_inv: crate::transform::transform_inverse(&home.tool),
             general,
         })
-    }
-
-    /// The branch labels of a joint configuration: the elbow, by the same test as the UR family.
-    pub(crate) fn labels(&self, q: &[f64]) -> [&'static str; 3] {
-        let ax = &self.ax;
-        // axis 4's point and the elbow (axis 3's point), joint 1 undone
-        let wrist = move_point(&ax[1], q[1], &move_point(&ax[2], q[2], &ax[3].point));
-        let elbow = move_point(&ax[1], q[1], &ax[2].point);
-        [
-            "axes 2-4 parallel",
-            elbow_label(&ax[0].dir, &ax[1].dir, &ax[1].point, &elbow, &wrist),
-            "",
-        ]
     }
 
     /// Candidates for `target`; false if they may be incomplete (see [`General6R::solve`], which
@@ -197,15 +185,11 @@ impl ParallelSkewWrist {
                 let delta = perp(&(target4 - p2), &h).norm();
                 for (q3, c3, s3r) in sp3_planar(&h3, &(p4 - p3), &(p2 - p3), delta).iter_cs() {
                     let y = p3 + rotv(&h3, c3, s3r, &(p4 - p3));
-                    let (q2, c2, s2) = sp1_cs(&h, &(y - p2), &(target4 - p2));
-                    let elbow = p2 + rotv(&h, c2, s2, &(p3 - p2));
+                    let (q2, _, _) = sp1_cs(&h, &(y - p2), &(target4 - p2));
+                    // labelled by number once verified (see the module's documentation)
                     out.push(Candidate {
                         q: [q1, q2, q3, s4 * (phi - q2 - s3 * q3), q5, q6],
-                        branch: [
-                            "axes 2-4 parallel",
-                            elbow_label(&h1, &h, &p2, &elbow, &target4),
-                            "",
-                        ],
+                        branch: ["axes 2-4 parallel", "", ""],
                     });
                 }
             }
