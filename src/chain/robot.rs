@@ -211,27 +211,83 @@ impl Robot {
             return g.chain_joints_into(q, count, m, &mut at_joint, &mut after_link);
         }
         for (i, l) in self.fast.iter().enumerate().take(count) {
-            let (ct, st, d) = if l.prismatic {
-                (l.ct, l.st, l.d + q[i])
-            } else {
-                let (s, c) = crate::chain::sincos::sin_cos(l.theta + q[i]);
-                (c, s, l.d)
-            };
-            match self.convention {
-                Convention::Standard => {
-                    at_joint(i, m);
-                    rz_tz(m, ct, st, d);
-                    tx_rx(m, l.a, l.ca, l.sa);
-                }
-                Convention::Modified => {
-                    tx_rx(m, l.a, l.ca, l.sa);
-                    at_joint(i, m);
-                    rz_tz(m, ct, st, d);
-                }
-            }
+            self.link_into(l, q[i], m, |m| at_joint(i, m));
             after_link(i, m);
         }
     }
+
+    /// `m <- m A(q_i)` for one DH link; `at_joint(m)` sees the frame in which the joint acts.
+    #[inline(always)]
+    fn link_into(
+        &self,
+        l: &FastLink,
+        qi: f64,
+        m: &mut [f64; 12],
+        at_joint: impl FnOnce(&[f64; 12]),
+    ) {
+        let (ct, st, d) = if l.prismatic {
+            (l.ct, l.st, l.d + qi)
+        } else {
+            let (s, c) = crate::chain::sincos::sin_cos(l.theta + qi);
+            (c, s, l.d)
+        };
+        match self.convention {
+            Convention::Standard => {
+                at_joint(m);
+                rz_tz(m, ct, st, d);
+                tx_rx(m, l.a, l.ca, l.sa);
+            }
+            Convention::Modified => {
+                tx_rx(m, l.a, l.ca, l.sa);
+                at_joint(m);
+                rz_tz(m, ct, st, d);
+            }
+        }
+    }
+
+    /// [`Robot::fkine_into`] that keeps the frames of the previous call in `cache` and multiplies
+    /// only the links from the first joint whose value differs (bit for bit) from the previous
+    /// q. For checking many solutions of one target: the closed forms' candidates share their arm
+    /// joints (the two wrists of an arm branch share joints 1-3, the two elbows of a shoulder
+    /// solution joint 1), so checking a spherical-wrist arm's 8 candidates multiplies 34 links
+    /// instead of 48. The result is the same as `fkine_into`'s, bit for bit.
+    pub(crate) fn fkine_cached(&self, q: &[f64], cache: &mut FkineCache, out: &mut [f64; 16]) {
+        let n = self.fast.len();
+        if self.general.is_some() || n > FkineCache::JOINTS {
+            return self.fkine_into(q, out);
+        }
+        let same = q
+            .iter()
+            .zip(&cache.q[..cache.n])
+            .take_while(|(a, b)| a.to_bits() == b.to_bits())
+            .count();
+        let mut m = match same {
+            0 => affine_from(&self.base),
+            k => cache.frames[k - 1],
+        };
+        for (i, (l, &qi)) in self.fast.iter().zip(q).enumerate().skip(same) {
+            self.link_into(l, qi, &mut m, |_| {});
+            cache.frames[i] = m;
+            cache.q[i] = qi;
+        }
+        cache.n = n;
+        let m = affine_mul(&m, &affine_from(&self.tool));
+        write_homogeneous(&m, out);
+    }
+}
+
+/// The frames `base A_1 ... A_i` of the last [`Robot::fkine_cached`] call and its q, for chains of
+/// up to [`FkineCache::JOINTS`] joints (longer ones are not cached).
+#[derive(Debug, Default)]
+pub(crate) struct FkineCache {
+    n: usize,
+    q: [f64; FkineCache::JOINTS],
+    frames: [[f64; 12]; FkineCache::JOINTS],
+}
+
+impl FkineCache {
+    /// The longest chain cached: the closed forms solve 6 and 7 joints.
+    const JOINTS: usize = 8;
 }
 
 fn fast_links(links: &[Link]) -> Vec<FastLink> {
@@ -357,6 +413,45 @@ mod tests {
             let frames = r.fkine_all(&q).unwrap();
             assert_eq!(frames.len(), 4);
             assert!((frames[3] * tool - want).abs().max() < 1e-14);
+        }
+    }
+
+    #[test]
+    fn cached_forward_kinematics_equals_the_uncached_bit_for_bit() {
+        // a sequence of q that share prefixes of every length (as closed-form candidates do),
+        // on chains of 6 and 9 joints (the longer one is not cached), in both conventions
+        let mut x = 0.37_f64;
+        let mut next = || {
+            x = (x * 997.0 + 0.123).fract();
+            x * 6.0 - 3.0
+        };
+        for conv in [Convention::Standard, Convention::Modified] {
+            for n in [6, 9] {
+                let links: Vec<Link> = (0..n)
+                    .map(|i| match i % 3 {
+                        1 => Link::prismatic(0.1 * i as f64, 0.7, 0.3, 0.2),
+                        _ => Link::revolute(0.2, 0.1 * i as f64, 0.3, -1.1 + i as f64),
+                    })
+                    .collect();
+                let base = trans(0.1, -0.2, 0.3) * rot_x4(0.4);
+                let tool = trans(0.0, 0.05, 0.1) * rot_x4(-1.0);
+                let r = Robot::new("t", conv, links, base, tool).unwrap();
+                let mut cache = FkineCache::default();
+                let mut q: Vec<f64> = (0..n).map(|_| next()).collect();
+                for step in 0..200 {
+                    // change joints from a random index on (none on every 7th step)
+                    if step % 7 != 0 {
+                        let from = ((next() + 3.0) / 6.0 * n as f64) as usize % n;
+                        for v in &mut q[from..] {
+                            *v = next();
+                        }
+                    }
+                    let (mut got, mut want) = ([0.0; 16], [0.0; 16]);
+                    r.fkine_cached(&q, &mut cache, &mut got);
+                    r.fkine_into(&q, &mut want);
+                    assert_eq!(got.map(f64::to_bits), want.map(f64::to_bits), "step {step}");
+                }
+            }
         }
     }
 

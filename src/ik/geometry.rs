@@ -10,6 +10,7 @@
 //! Whether two consecutive axes intersect or are parallel does not depend on q (joint i moves
 //! axis i + 1 rigidly about or along axis i), so recognising a structure at `q = 0` holds for all q.
 
+use super::atan2::atan2;
 use crate::chain::{Joint, Robot};
 use nalgebra::{Matrix3, Matrix4, Unit, Vector3};
 
@@ -144,7 +145,7 @@ pub(crate) fn intersection(a: &HomeAxis, b: &HomeAxis) -> Option<Vector3<f64>> {
 #[inline]
 pub(crate) fn sp1(k: &Vector3<f64>, p: &Vector3<f64>, q: &Vector3<f64>) -> f64 {
     let (pp, qp) = (perp(p, k), perp(q, k));
-    k.dot(&pp.cross(&qp)).atan2(pp.dot(&qp))
+    atan2(k.dot(&pp.cross(&qp)), pp.dot(&qp))
 }
 
 /// [`sp1`] with the cosine and sine of the angle as well (from the same vectors, so no
@@ -157,7 +158,7 @@ pub(crate) fn sp1_cs(k: &Vector3<f64>, p: &Vector3<f64>, q: &Vector3<f64>) -> An
     if r < 1e-300 {
         (0.0, 1.0, 0.0)
     } else {
-        (y.atan2(x), x / r, y / r)
+        (atan2(y, x), x / r, y / r)
     }
 }
 
@@ -246,7 +247,7 @@ pub(crate) fn cos_sin_eq(a: f64, b: f64, c: f64, free: f64) -> Two {
         cs: [(kappa, so), (kappa, -so)],
         n: if off < 1e-12 { 1 } else { 2 },
     };
-    roots.shifted(b.atan2(a), a / r, b / r)
+    roots.shifted(atan2(b, a), a / r, b / r)
 }
 
 /// Subproblem 3 in the plane perpendicular to unit `k`: angles with

@@ -23,6 +23,7 @@
 //! joint keeps its true value.
 
 #[cfg(feature = "extras")]
+pub(crate) mod atan2;
 pub mod general_6r;
 pub mod geometry;
 pub mod numeric;
@@ -601,17 +602,19 @@ impl ClosedForm {
     ) -> Vec<IkSolution> {
         let n = robot.dof();
         let mut raw = Vec::with_capacity(8);
-        let reference = current.map_or_else(|| default_reference(robot), |c| c.to_vec());
+        let reference = match current {
+            Some(c) => std::borrow::Cow::Borrowed(c),
+            None => std::borrow::Cow::Owned(default_reference(robot)),
+        };
         let complete = self.candidates(target, &reference, &mut raw);
-        let mut raw: Vec<(Vec<f64>, [&str; 3])> =
-            raw.iter().map(|c| (c.q[..n].to_vec(), c.branch)).collect();
-        if !complete {
-            raw.extend(
-                numerical_candidates(robot, target, &reference)
-                    .into_iter()
-                    .map(|q| (q, ["", "", ""])),
-            );
-        }
+        let numerical = match complete {
+            true => Vec::new(),
+            false => numerical_candidates(robot, target, &reference),
+        };
+        let raw = raw
+            .iter()
+            .map(|c| (c.q[..n].to_vec(), c.branch))
+            .chain(numerical.into_iter().map(|q| (q, ["", "", ""])));
         let mut sols = verified(
             robot,
             target,
@@ -639,7 +642,7 @@ impl ClosedForm {
 pub(crate) fn verified(
     robot: &Robot,
     target: &Matrix4<f64>,
-    raw: Vec<(Vec<f64>, [&'static str; 3])>,
+    raw: impl IntoIterator<Item = (Vec<f64>, [&'static str; 3])>,
     reference: &[f64],
     current: Option<&[f64]>,
     weights: Option<&[f64]>,
@@ -648,12 +651,13 @@ pub(crate) fn verified(
 ) -> Vec<IkSolution> {
     let (rt, pt) = crate::transform::split(target);
     let mut t = [0.0; 16];
-    let mut out: Vec<IkSolution> = Vec::with_capacity(raw.len());
+    let mut frames = crate::chain::FkineCache::default();
+    let mut out: Vec<IkSolution> = Vec::with_capacity(8);
     for (mut q, parts) in raw {
         if q.iter().any(|v| !v.is_finite()) {
             continue;
         }
-        robot.fkine_into(&q, &mut t);
+        robot.fkine_cached(&q, &mut frames, &mut t);
         let mut res = masked_residual(&pose_error(&t, &rt, &pt), mask);
         if res.position > POLISH_ABOVE || res.orientation > POLISH_ABOVE {
             // rounding near a singular configuration: a few Newton steps restore full accuracy
@@ -889,14 +893,13 @@ impl Robot {
                 ),
             ));
         }
-        let raw = raw
-            .iter()
-            .map(|c| {
-                let mut q = c.q.to_vec();
-                q.insert(k, free);
-                (q, c.branch)
-            })
-            .collect();
+        let raw = raw.iter().map(|c| {
+            let mut q = Vec::with_capacity(7);
+            q.extend_from_slice(&c.q[..k]);
+            q.push(free);
+            q.extend_from_slice(&c.q[k..]);
+            (q, c.branch)
+        });
         // the polish holds the free joint at its value
         let mut sols = verified(
             self,

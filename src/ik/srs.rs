@@ -196,8 +196,7 @@ impl crate::chain::Robot {
         let raw = srs
             .solve(target, psi, &reference)
             .into_iter()
-            .map(|q| (q.to_vec(), branch_label(&q)))
-            .collect();
+            .map(|q| (q.to_vec(), branch_label(&q)));
         Ok(super::verified(
             self, target, raw, &reference, current, None, &[1.0; 6], None,
         ))
