@@ -264,9 +264,16 @@ impl JsRobot {
     ) -> std::result::Result<JsValue, JsError> {
         let options = options.unwrap_or_default();
         let target = rigid("T", &t).map_err(js_error)?;
-        let o = input::object::<IkineOptions>("options", &options)
-            .and_then(IkineOptions::into_core)
-            .map_err(js_error)?;
+        // `{ q0 }` alone (the page's drags, a tracking loop) skips the general object reader
+        let o = match input::only_q0(&options, self.core().dof()) {
+            Some(q0) => Ok(IkineOptions {
+                q0: Some(q0),
+                ..IkineOptions::default()
+            }),
+            None => input::object::<IkineOptions>("options", &options),
+        }
+        .and_then(IkineOptions::into_core)
+        .map_err(js_error)?;
         let r = self
             .core()
             .ikine_by(&self.ik_prepared(), &target, &o)

@@ -55,6 +55,8 @@ extern "C" {
     fn prefix_of(out: &JsValue, len: usize) -> std::result::Result<JsValue, JsValue>;
     #[wasm_bindgen(catch, js_name = itemsOf)]
     fn items_of(src: &JsValue, max_items: usize) -> std::result::Result<JsValue, JsValue>;
+    #[wasm_bindgen(catch, js_name = q0Only)]
+    fn q0_only(options: &JsValue, ptr: *mut f64, n: usize) -> std::result::Result<u32, JsValue>;
     #[wasm_bindgen(catch, js_name = plainCopy)]
     fn plain_copy(
         v: &JsValue,
@@ -110,6 +112,21 @@ fn status(arg: &str, r: std::result::Result<f64, JsValue>) -> Result<usize> {
 pub fn read_into(arg: &str, v: &JsValue, dst: &mut [f64]) -> Result<()> {
     memory_ready();
     status(arg, Ok(read_exactly(v, dst.as_mut_ptr(), dst.len()))).map(|_| ())
+}
+
+/// `Some(q0)` if `options` is `{ q0 }` alone with `n` finite numbers (the common `ikine` call,
+/// read without the general object reader); `None` for anything else, which the caller then reads
+/// with [`object`] (so errors are named there).
+pub fn only_q0(options: &JsValue, n: usize) -> Option<Vec<f64>> {
+    if is_absent(options) {
+        return None;
+    }
+    memory_ready();
+    let mut q0 = vec![0.0; n];
+    match q0_only(options, q0.as_mut_ptr(), n) {
+        Ok(1) => Some(q0),
+        _ => None,
+    }
 }
 
 /// The length of an array-like of numbers (at most [`MAX_ARRAY_NUMBERS`]).

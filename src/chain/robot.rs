@@ -250,10 +250,12 @@ impl Robot {
     /// q. For checking many solutions of one target: the closed forms' candidates share their arm
     /// joints (the two wrists of an arm branch share joints 1-3, the two elbows of a shoulder
     /// solution joint 1), so checking a spherical-wrist arm's 8 candidates multiplies 34 links
-    /// instead of 48. The result is the same as `fkine_into`'s, bit for bit.
+    /// instead of 48. The result is the same as `fkine_into`'s, bit for bit. The lean package
+    /// (without "extras") and chains of more than [`FkineCache::JOINTS`] joints call `fkine_into`.
     pub(crate) fn fkine_cached(&self, q: &[f64], cache: &mut FkineCache, out: &mut [f64; 16]) {
         let n = self.fast.len();
-        if self.general.is_some() || n > FkineCache::JOINTS {
+        // the lean package (no "extras") keeps one copy of the link loop: its size budget
+        if cfg!(not(feature = "extras")) || self.general.is_some() || n > FkineCache::JOINTS {
             return self.fkine_into(q, out);
         }
         let same = q

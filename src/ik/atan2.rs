@@ -6,7 +6,9 @@
 //! the larger of |y| and |x|, in [0, 1], is reduced to |t| < 7/16 by `atan(1/2)` or `atan(1)`
 //! (each held as a high and a low part), then fdlibm's degree-22 odd minimax polynomial. The
 //! octant is restored with `pi/2` and `pi` in two parts each. Agrees with `f64::atan2` to two
-//! units in the last place (tested); zeros, infinities and NaN go to `f64::atan2`.
+//! units in the last place (tested); zeros, infinities and NaN go to `f64::atan2`. The lean
+//! package (without "extras") uses `f64::atan2` throughout: in wasm that is Rust's libm, the same
+//! method, and a second copy would not fit its size budget.
 
 // fdlibm's constants as it publishes them (more digits than an f64 holds; the compiler rounds them
 // to the same f64s), so that the kernel can be read against fdlibm's s_atan.c line by line
@@ -62,6 +64,10 @@ fn atan_unit(t: f64) -> f64 {
 /// `atan2(y, x)`: the angle of `(x, y)` in `[-pi, pi]`, as `f64::atan2`.
 #[inline]
 pub(crate) fn atan2(y: f64, x: f64) -> f64 {
+    if cfg!(not(feature = "extras")) {
+        // the lean package keeps only libm's copy (the same fdlibm method in wasm): its size budget
+        return y.atan2(x);
+    }
     let (ax, ay) = (x.abs(), y.abs());
     // zeros, infinities and NaN (which fails both comparisons) keep the standard library's rules
     if !(ax > 0.0 && ay > 0.0 && ax < f64::INFINITY && ay < f64::INFINITY) {
@@ -85,7 +91,8 @@ pub(crate) fn atan2(y: f64, x: f64) -> f64 {
     }
 }
 
-#[cfg(test)]
+// the kernel exists only in the full build
+#[cfg(all(test, feature = "extras"))]
 mod tests {
     use super::*;
 

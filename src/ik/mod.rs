@@ -22,8 +22,8 @@
 //! moved by whole turns only to bring it within limits or nearer the reference q; a prismatic
 //! joint keeps its true value.
 
-#[cfg(feature = "extras")]
 pub(crate) mod atan2;
+#[cfg(feature = "extras")]
 pub mod general_6r;
 pub mod geometry;
 pub mod numeric;
@@ -611,14 +611,14 @@ impl ClosedForm {
             true => Vec::new(),
             false => numerical_candidates(robot, target, &reference),
         };
-        let raw = raw
+        let mut raw = raw
             .iter()
             .map(|c| (c.q[..n].to_vec(), c.branch))
             .chain(numerical.into_iter().map(|q| (q, ["", "", ""])));
         let mut sols = verified(
             robot,
             target,
-            raw,
+            &mut raw,
             &reference,
             current,
             weights,
@@ -642,7 +642,7 @@ impl ClosedForm {
 pub(crate) fn verified(
     robot: &Robot,
     target: &Matrix4<f64>,
-    raw: impl IntoIterator<Item = (Vec<f64>, [&'static str; 3])>,
+    raw: &mut dyn Iterator<Item = (Vec<f64>, [&'static str; 3])>,
     reference: &[f64],
     current: Option<&[f64]>,
     weights: Option<&[f64]>,
@@ -893,7 +893,7 @@ impl Robot {
                 ),
             ));
         }
-        let raw = raw.iter().map(|c| {
+        let mut raw = raw.iter().map(|c| {
             let mut q = Vec::with_capacity(7);
             q.extend_from_slice(&c.q[..k]);
             q.push(free);
@@ -904,7 +904,7 @@ impl Robot {
         let mut sols = verified(
             self,
             target,
-            raw,
+            &mut raw,
             &reference,
             current,
             None,

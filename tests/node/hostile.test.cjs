@@ -146,6 +146,28 @@ hostile('cyclic options', 'options', () => { const o = { method: 'lm' }; o.self 
 hostile('BigInt in options', 'options', () => puma.ikine(T0, { seed: 3n }));
 hostile('BigInt64Array in options', 'options', () => puma.ikine(T0, { q0: new BigInt64Array(6) }));
 hostile('unknown option', 'options.foo', () => puma.ikine(T0, { foo: 1 }));
+// { q0 } alone takes a fast reader (boundary.js q0Only); whatever it does not take, the general
+// reader reads and names, so each of these is refused as with any other key beside q0
+{
+  const q0Cases = [
+    ['a q0 getter that throws', () => ({ get q0() { throw new Error('boom'); } })],
+    ['a Proxy that throws as q0', () => ({ q0: throwingProxy(new Float64Array(6)) })],
+    ['a q0 with a throwing element getter', () => ({ q0: withGetter(qn, 2, () => { throw new Error('boom'); }) })],
+    ['a detached Float64Array as q0', () => ({ q0: detachedF64(6) })],
+    ['a q0 holding NaN', () => ({ q0: [0, 0, NaN, 0, 0, 0] })],
+    ['a q0 holding a string', () => ({ q0: [0, 0, '1', 0, 0, 0] })],
+    ['a short q0', () => ({ q0: new Float64Array(5) })],
+    ['a Proxy of { q0 } whose reads throw', () => new Proxy({ q0: qn }, { get() { throw new Error('boom'); } })],
+  ];
+  for (const [what, make] of q0Cases) {
+    const o = make();
+    hostile(`options with ${what}`, 'options', () => puma.ikine(T0, o));
+  }
+  // the fast reader and the general one agree: { q0 } against { q0, seed: 1 } (1 is the default
+  // seed, and the second key sends it to the general reader), on Arrays and Float64Arrays
+  answers('{ q0 } as { q0, seed: 1 }', () => [puma.ikine(T0, { q0: qn }), puma.ikine(T0, { q0: Float64Array.from(qn), seed: 1 })],
+    ([a, b]) => a.success && a.iterations === b.iterations && a.q.every((x, i) => Object.is(x, b.q[i])));
+}
 hostile('NaN tolerance', 'options.tolerance', () => puma.ikine(T0, { tolerance: NaN }));
 
 // descriptions

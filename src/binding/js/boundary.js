@@ -308,6 +308,30 @@ export function prefixOf(out, len) {
 }
 
 /**
+ * The options of the common `ikine(T, { q0 })` (the page's drags, a tracking loop): if `options`
+ * is an object whose only own enumerable key is `q0`, holding exactly `n` finite numbers, copies
+ * them to wasm memory at `ptr` and answers 1. Anything else answers 0 and leaves no problem: the
+ * general reader (plainCopy, then serde) then reads the object and names whatever is wrong, so
+ * both paths accept and refuse the same objects. About 0.1 us instead of several.
+ */
+export function q0Only(options, ptr, n) {
+  try {
+    if (options === null || typeof options !== 'object' || Array.isArray(options) || ArrayBuffer.isView(options)) return 0;
+    const keys = Object.keys(options);
+    if (keys.length !== 1 || keys[0] !== 'q0') return 0;
+    const q0 = options.q0;
+    if (measure(q0, n) < 0 || copyIn(q0, 0, n, ptr) < 0) {
+      problem = '';
+      return 0;
+    }
+    return 1;
+  } catch (e) {
+    problem = '';
+    return 0;
+  }
+}
+
+/**
  * A plain copy of a plain object (a description, options, parameters): own enumerable data only,
  * typed arrays as Arrays, functions left out, NaN and infinities as the strings "NaN",
  * "Infinity", "-Infinity" (JSON has no word for them). The copy is ours, so the
