@@ -264,10 +264,13 @@ impl JsRobot {
     ) -> std::result::Result<JsValue, JsError> {
         let options = options.unwrap_or_default();
         let target = rigid("T", &t).map_err(js_error)?;
-        // `{ q0 }` alone (the page's drags, a tracking loop) skips the general object reader
-        let o = match input::only_q0(&options, self.core().dof()) {
-            Some(q0) => Ok(IkineOptions {
-                q0: Some(q0),
+        // the page's and a tracking loop's options skip the general object reader
+        let o = match input::quick_ik(&options, self.core().dof()) {
+            Some(quick) => Ok(IkineOptions {
+                q0: quick.q0,
+                mask: quick.mask,
+                max_restarts: quick.max_restarts,
+                time_budget_ms: quick.time_budget_ms,
                 ..IkineOptions::default()
             }),
             None => input::object::<IkineOptions>("options", &options),

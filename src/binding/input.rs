@@ -55,8 +55,12 @@ extern "C" {
     fn prefix_of(out: &JsValue, len: usize) -> std::result::Result<JsValue, JsValue>;
     #[wasm_bindgen(catch, js_name = itemsOf)]
     fn items_of(src: &JsValue, max_items: usize) -> std::result::Result<JsValue, JsValue>;
-    #[wasm_bindgen(catch, js_name = q0Only)]
-    fn q0_only(options: &JsValue, ptr: *mut f64, n: usize) -> std::result::Result<u32, JsValue>;
+    #[wasm_bindgen(catch, js_name = quickIkOptions)]
+    fn quick_ik_options(
+        options: &JsValue,
+        ptr: *mut f64,
+        n: usize,
+    ) -> std::result::Result<u32, JsValue>;
     #[wasm_bindgen(catch, js_name = plainCopy)]
     fn plain_copy(
         v: &JsValue,
@@ -114,19 +118,39 @@ pub fn read_into(arg: &str, v: &JsValue, dst: &mut [f64]) -> Result<()> {
     status(arg, Ok(read_exactly(v, dst.as_mut_ptr(), dst.len()))).map(|_| ())
 }
 
-/// `Some(q0)` if `options` is `{ q0 }` alone with `n` finite numbers (the common `ikine` call,
-/// read without the general object reader); `None` for anything else, which the caller then reads
-/// with [`object`] (so errors are named there).
-pub fn only_q0(options: &JsValue, n: usize) -> Option<Vec<f64>> {
+/// The options of the common numerical solves, `{ q0?, mask?, maxRestarts?, timeBudgetMs? }`
+/// with `q0` of `n` numbers, read by the boundary without the general object reader.
+#[derive(Debug, Default)]
+pub struct QuickIkOptions {
+    pub q0: Option<Vec<f64>>,
+    pub mask: Option<[f64; 6]>,
+    pub max_restarts: Option<u64>,
+    pub time_budget_ms: Option<f64>,
+}
+
+/// [`QuickIkOptions`] if `options` has only those fields, each well formed; `None` for anything
+/// else (including no options), which the caller then reads with [`object`] (so errors are named
+/// there).
+pub fn quick_ik(options: &JsValue, n: usize) -> Option<QuickIkOptions> {
     if is_absent(options) {
         return None;
     }
     memory_ready();
-    let mut q0 = vec![0.0; n];
-    match q0_only(options, q0.as_mut_ptr(), n) {
-        Ok(1) => Some(q0),
-        _ => None,
+    let mut buf = Scratch::zeros(n + 8);
+    let bits = quick_ik_options(options, buf.as_mut_ptr(), n).ok()?;
+    if bits & 1 == 0 {
+        return None;
     }
+    let has = |bit: u32| bits & bit != 0;
+    let mut mask = [0.0; 6];
+    mask.copy_from_slice(&buf[n..n + 6]);
+    Some(QuickIkOptions {
+        q0: has(2).then(|| buf[..n].to_vec()),
+        mask: has(4).then_some(mask),
+        // a safe integer (below 2^53), so exact
+        max_restarts: has(8).then_some(buf[n + 6] as u64),
+        time_budget_ms: has(16).then_some(buf[n + 7]),
+    })
 }
 
 /// The length of an array-like of numbers (at most [`MAX_ARRAY_NUMBERS`]).

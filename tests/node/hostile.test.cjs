@@ -146,8 +146,9 @@ hostile('cyclic options', 'options', () => { const o = { method: 'lm' }; o.self 
 hostile('BigInt in options', 'options', () => puma.ikine(T0, { seed: 3n }));
 hostile('BigInt64Array in options', 'options', () => puma.ikine(T0, { q0: new BigInt64Array(6) }));
 hostile('unknown option', 'options.foo', () => puma.ikine(T0, { foo: 1 }));
-// { q0 } alone takes a fast reader (boundary.js q0Only); whatever it does not take, the general
-// reader reads and names, so each of these is refused as with any other key beside q0
+// { q0, mask, maxRestarts, timeBudgetMs } (the page's drags) take a quick reader (boundary.js
+// quickIkOptions); whatever it does not take, the general reader reads and names, so each of these
+// is refused as it is with any other key beside them
 {
   const q0Cases = [
     ['a q0 getter that throws', () => ({ get q0() { throw new Error('boom'); } })],
@@ -158,15 +159,31 @@ hostile('unknown option', 'options.foo', () => puma.ikine(T0, { foo: 1 }));
     ['a q0 holding a string', () => ({ q0: [0, 0, '1', 0, 0, 0] })],
     ['a short q0', () => ({ q0: new Float64Array(5) })],
     ['a Proxy of { q0 } whose reads throw', () => new Proxy({ q0: qn }, { get() { throw new Error('boom'); } })],
+    ['a short mask', () => ({ q0: qn, mask: [1, 1, 1] })],
+    ['a mask holding NaN', () => ({ q0: qn, mask: [1, 1, 1, NaN, 0, 0] })],
+    ['a mask getter that throws', () => ({ q0: qn, get mask() { throw new Error('boom'); } })],
+    ['a fractional maxRestarts', () => ({ q0: qn, maxRestarts: 2.5 })],
+    ['a negative maxRestarts', () => ({ q0: qn, maxRestarts: -1 })],
+    ['a string maxRestarts', () => ({ q0: qn, maxRestarts: '3' })],
+    ['a NaN timeBudgetMs', () => ({ q0: qn, timeBudgetMs: NaN })],
+    ['a BigInt timeBudgetMs', () => ({ q0: qn, timeBudgetMs: 12n })],
   ];
   for (const [what, make] of q0Cases) {
     const o = make();
     hostile(`options with ${what}`, 'options', () => puma.ikine(T0, o));
   }
-  // the fast reader and the general one agree: { q0 } against { q0, seed: 1 } (1 is the default
-  // seed, and the second key sends it to the general reader), on Arrays and Float64Arrays
-  answers('{ q0 } as { q0, seed: 1 }', () => [puma.ikine(T0, { q0: qn }), puma.ikine(T0, { q0: Float64Array.from(qn), seed: 1 })],
-    ([a, b]) => a.success && a.iterations === b.iterations && a.q.every((x, i) => Object.is(x, b.q[i])));
+  // the quick reader and the general one agree: each shape against itself plus seed: 1 (the
+  // default seed; the extra key sends it to the general reader), on Arrays and Float64Arrays
+  const same = (a, b) => a.status === b.status && a.iterations === b.iterations && a.restarts === b.restarts && a.q.every((x, i) => Object.is(x, b.q[i]));
+  const far = plainPose([1, -0.5, 2, 0.3, 1, 0.2]);
+  for (const [what, o] of [
+    ['{ q0 }', { q0: qn }],
+    ['{ q0, mask } (position only)', { q0: qn, mask: [1, 1, 1, 0, 0, 0] }],
+    ['the page\'s drag options', { q0: Float64Array.from(qn), mask: new Float64Array([1, 1, 1, 1, 1, 1]), maxRestarts: 3, timeBudgetMs: 12 }],
+    ['{ maxRestarts: 0 } with q0 undefined', { q0: undefined, maxRestarts: 0 }],
+  ]) {
+    answers(`${what} as with seed: 1`, () => [puma.ikine(far, o), puma.ikine(far, { ...o, seed: 1 })], ([a, b]) => same(a, b));
+  }
 }
 hostile('NaN tolerance', 'options.tolerance', () => puma.ikine(T0, { tolerance: NaN }));
 

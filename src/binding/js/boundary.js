@@ -307,28 +307,51 @@ export function prefixOf(out, len) {
   }
 }
 
+// The fields of ikine's options that the quick reader takes, as bits of its answer, and where it
+// writes them: q0 (n numbers at ptr), mask (6 numbers after it), maxRestarts, timeBudgetMs.
+const QUICK_Q0 = 2, QUICK_MASK = 4, QUICK_RESTARTS = 8, QUICK_BUDGET = 16;
+
 /**
- * The options of the common `ikine(T, { q0 })` (the page's drags, a tracking loop): if `options`
- * is an object whose only own enumerable key is `q0`, holding exactly `n` finite numbers, copies
- * them to wasm memory at `ptr` and answers 1. Anything else answers 0 and leaves no problem: the
- * general reader (plainCopy, then serde) then reads the object and names whatever is wrong, so
- * both paths accept and refuse the same objects. About 0.1 us instead of several.
+ * The options of the common numerical solves, read without the general reader: the page's drags
+ * pass `{ q0, mask, maxRestarts, timeBudgetMs }`, a tracking loop `{ q0 }`. If `options` is an
+ * object whose own enumerable keys are among those four, with `q0` exactly `n` finite numbers,
+ * `mask` 6, `maxRestarts` a non-negative safe integer and `timeBudgetMs` a finite number, writes
+ * them to wasm memory at `ptr` (q0, then mask, then the two numbers) and answers 1 plus the bits
+ * of the fields present. Anything else answers 0 and leaves no problem: the general reader
+ * (plainCopy, then serde) then reads the object and names whatever is wrong, so both paths accept
+ * and refuse the same objects. An undefined field counts as absent, as in plainCopy.
  */
-export function q0Only(options, ptr, n) {
+export function quickIkOptions(options, ptr, n) {
   try {
     if (options === null || typeof options !== 'object' || Array.isArray(options) || ArrayBuffer.isView(options)) return 0;
-    const keys = Object.keys(options);
-    if (keys.length !== 1 || keys[0] !== 'q0') return 0;
-    const q0 = options.q0;
-    if (measure(q0, n) < 0 || copyIn(q0, 0, n, ptr) < 0) {
-      problem = '';
-      return 0;
+    let bits = 1;
+    const at = ptr / 8;
+    for (const key of Object.keys(options)) {
+      const v = options[key];
+      if (v === undefined) continue;
+      if (key === 'q0' || key === 'mask') {
+        const len = key === 'q0' ? n : 6, from = key === 'q0' ? ptr : ptr + 8 * n;
+        if (measure(v, len) < 0 || copyIn(v, 0, len, from) < 0) return quickRefused();
+        bits |= key === 'q0' ? QUICK_Q0 : QUICK_MASK;
+      } else if (key === 'maxRestarts' && Number.isSafeInteger(v) && v >= 0) {
+        view()[at + n + 6] = v;
+        bits |= QUICK_RESTARTS;
+      } else if (key === 'timeBudgetMs' && Number.isFinite(v)) {
+        view()[at + n + 7] = v;
+        bits |= QUICK_BUDGET;
+      } else {
+        return 0;
+      }
     }
-    return 1;
+    return bits;
   } catch (e) {
-    problem = '';
-    return 0;
+    return quickRefused();
   }
+}
+
+function quickRefused() {
+  problem = '';
+  return 0;
 }
 
 /**
