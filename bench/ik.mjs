@@ -98,3 +98,29 @@ for (const name of ['puma560', 'ur5', 'panda', 'irb140', 'stanford']) {
   const s = stats(times);
   console.log(`  ${name.padEnd(10)} median ${f(s.median)} us  mean ${f(s.mean)} us (cpu ${f(cpuMean)} us)  p99 ${f(s.p99)} us  success ${(100 * ok / count).toFixed(2)}%  mean iterations ${(iters / count).toFixed(1)}  mean restarts ${(restarts / count).toFixed(2)}`);
 }
+
+// The page's drag: a target 0.01 rad per joint off the current q, solved from it with the page's
+// options (src: www/js/ik.js solveIk, interactive), the case a course page's slider or drag meets
+// every frame. A target off a q near a joint limit may be reachable only beyond it: such a drag
+// fails (honestly), so success is a little under 100%.
+console.log('numerical, the page\'s drag: ikine(T, { q0, mask, maxRestarts: 3, timeBudgetMs: 12 }), target 0.01 rad off q0 (per target: fastest of 3 runs)');
+for (const name of ['puma560', 'ur5', 'panda', 'irb140']) {
+  const r = Robot.preset(name);
+  const cases = Array.from({ length: 1000 }, () => { const q = randomQ(r); return [r.fkine(q.map((v) => v + 0.01 * (rand() - 0.5))), q]; });
+  const mask = [1, 1, 1, 1, 1, 1];
+  const times = [];
+  let ok = 0, iters = 0;
+  for (const [T, q] of cases) {
+    let best = Infinity, rep = null;
+    for (let k = 0; k < 3; k++) {
+      const t0 = process.hrtime.bigint();
+      rep = r.ikine(T, { q0: q, mask, maxRestarts: 3, timeBudgetMs: 12 });
+      best = Math.min(best, Number(process.hrtime.bigint() - t0) / 1e3);
+    }
+    times.push(best);
+    if (rep.success && maxdiff(r.fkine(rep.q), T) < 1e-9) ok++;
+    iters += rep.iterations;
+  }
+  const s = stats(times);
+  console.log(`  ${name.padEnd(10)} median ${f(s.median)} us  p99 ${f(s.p99)} us  success ${(100 * ok / cases.length).toFixed(2)}%  mean iterations ${(iters / cases.length).toFixed(1)}`);
+}
