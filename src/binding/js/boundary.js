@@ -461,8 +461,11 @@ export function ikReport(ptr, n, success, status, iterations, restarts, position
 export function ikSolutions(ptr, count, dof, branches, within) {
   const labels = count === 0 ? [] : branches.split('\n');
   const out = new Array(count);
+  // one look at the memory's buffer for all of them (each copyOut would look again)
+  const h = view(), at = ptr / 8;
   for (let i = 0; i < count; i++) {
-    out[i] = { q: copyOut(ptr + 8 * dof * i, dof), branch: labels[i], withinLimits: within[i] === 1 };
+    const from = at + dof * i;
+    out[i] = { q: f64Slice.call(h, from, from + dof), branch: labels[i], withinLimits: within[i] === 1 };
   }
   return out;
 }
