@@ -357,6 +357,59 @@ fn levenberg_marquardt_solves_at_least_995_per_mille_of_random_reachable_targets
 }
 
 #[test]
+fn the_final_run_from_the_best_attempt_reaches_targets_that_every_attempt_stopped_short_of() {
+    // random targets within limits (from examples of 20 000): every one of the 101 attempts
+    // stopped at its cap still converging (closest 1.8e-8 m on the IRB 140, near joint 3's
+    // limit), so the solve used to give up; the final run continues the best of them
+    let cases = [
+        (
+            "irb140",
+            vec![
+                3.0714599260369573,
+                -1.0599080598323836,
+                -2.78590918386101,
+                -0.3239692101874785,
+                -1.925732780223092,
+                2.413022032744424,
+            ],
+        ),
+        (
+            "panda",
+            vec![
+                0.6094949598249984,
+                -0.8880236769763019,
+                0.09301882334441025,
+                -0.46716544880456823,
+                -0.056897463818941674,
+                2.7316193241483284,
+                -1.4464668002508516,
+            ],
+        ),
+    ];
+    for (name, q) in cases {
+        let r = preset(name).unwrap();
+        let t = r.fkine(&q).unwrap();
+        let rep = r.ikine(&t, &IkOptions::default()).unwrap();
+        // success after all 100 restarts: the final run found it (checked independently)
+        assert!(rep.success, "{name}: {}", rep.reason);
+        assert_eq!(rep.restarts, 100, "{name}");
+        assert!(pose_diff(&r.fkine(&rep.q).unwrap(), &t) < 1e-9, "{name}");
+        assert!(r.within_limits(&rep.q, 1e-12), "{name}");
+        // a cap given is a hard one: no final run, as before
+        let capped = r
+            .ikine(
+                &t,
+                &IkOptions {
+                    max_iterations: Some(14),
+                    ..IkOptions::default()
+                },
+            )
+            .unwrap();
+        assert!(capped.iterations <= 101 * 14, "{name}: {}", capped.iterations);
+    }
+}
+
+#[test]
 fn newton_raphson_solves_random_targets_and_never_claims_false_success() {
     for name in ["puma560", "ur5", "panda"] {
         let r = preset(name).unwrap();

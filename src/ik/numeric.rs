@@ -138,7 +138,11 @@ impl serde::Serialize for IkMethod {
 /// Options of [`Robot::ikine`]. Units: `tolerance` in length units for position and radians for
 /// orientation (both must be met), `time_budget_ms` in milliseconds.
 ///
-/// Without a time budget the planned work, `(max_restarts + 1) x` iterations per attempt `x`
+/// After the last attempt, if none reached the target and `max_iterations` is the default, the
+/// lowest-cost one is continued for up to four attempts' iterations (its cap had cut it short
+/// while it still converged slowly, near a joint limit or a singular configuration). Without a
+/// time budget the planned work, `(max_restarts + 1)` attempts (`+ 4` for that final run) `x`
+/// iterations per attempt `x`
 /// [`IkMethod::iteration_units`], may be at most [`MAX_IK_WORK`] (about half a second natively);
 /// with one the call stops within about a millisecond of the budget, whatever the iteration counts.
 #[derive(Debug, Clone, PartialEq)]
@@ -254,7 +258,13 @@ impl IkOptions {
     /// Without a time budget, refuses a call whose planned work exceeds [`MAX_IK_WORK`].
     fn check_planned_work(&self, joints: usize) -> Result<()> {
         let per_attempt = self.method.iterations_per_attempt(self.max_iterations);
-        let attempts = (self.max_restarts as u64).saturating_add(1);
+        // the attempts, and with the default caps the final run from the best of them
+        let final_run = if self.max_iterations.is_none() {
+            FINAL_RUN
+        } else {
+            0
+        };
+        let attempts = (self.max_restarts as u64).saturating_add(1 + final_run as u64);
         let work = attempts
             .saturating_mul(per_attempt as u64)
             .saturating_mul(self.method.iteration_units(joints));
@@ -926,6 +936,21 @@ fn fmt_limit_violation(robot: &Robot, q: &[f64]) -> String {
     bad.join("; ")
 }
 
+/// The final run from the best unconverged attempt, as a multiple of the longest attempt.
+const FINAL_RUN: usize = 4;
+
+/// The `reason` of a successful solve.
+fn reached_reason(res: &Residual, damped: usize) -> String {
+    let mut reason = format!(
+        "reached the target: position error {:.1e}, orientation error {:.1e} rad",
+        res.position, res.orientation
+    );
+    if damped > 0 {
+        reason.push_str(&format!("; {damped} near-singular steps were damped"));
+    }
+    reason
+}
+
 /// The solver behind [`Robot::ikine`] (options already validated); `branch` labels a solution
 /// (the closed-form branch of q, if the arm has a closed form).
 pub(crate) fn solve(
@@ -1019,13 +1044,7 @@ pub(crate) fn solve(
             let within = settle_turns(robot, &mut q, &reference);
             let res = residual_of(robot, &q, target, &binary_mask);
             if within && res.position <= opt.tolerance && res.orientation <= opt.tolerance {
-                let mut reason = format!(
-                    "reached the target: position error {:.1e}, orientation error {:.1e} rad",
-                    res.position, res.orientation
-                );
-                if damped > 0 {
-                    reason.push_str(&format!("; {damped} near-singular steps were damped"));
-                }
+                let reason = reached_reason(&res, damped);
                 return report(q, res, IkStatus::Reached, iterations, attempts - 1, reason);
             }
             if out_of_limits.is_none() {
@@ -1037,6 +1056,37 @@ pub(crate) fn solve(
         s.deadline.check_now();
         if s.deadline.expired() {
             break;
+        }
+    }
+    // The attempts stop at their cap; the best unconverged one (the lowest cost) is often still
+    // converging, only slowly (near a joint limit or a singular configuration: the IRB 140's and
+    // the Panda's last 0.1% of random targets). With the default caps (a cap given is a hard
+    // one) one final run continues from it, FINAL_RUN times the longest attempt, before the solve
+    // gives up.
+    if best.0.is_finite() && opt.max_iterations.is_none() && !s.deadline.expired() {
+        q.copy_from_slice(&best.1);
+        let cap = FINAL_RUN * opt.method.iterations_per_attempt(opt.max_iterations);
+        let a = run(opt.method, &mut s, &mut q, &mut trial, cap, false);
+        iterations += a.iterations;
+        damped += a.damped;
+        if a.converged {
+            let within = settle_turns(robot, &mut q, &reference);
+            let res = residual_of(robot, &q, target, &binary_mask);
+            if within && res.position <= opt.tolerance && res.orientation <= opt.tolerance {
+                return report(
+                    q,
+                    res,
+                    IkStatus::Reached,
+                    iterations,
+                    attempts - 1,
+                    reached_reason(&res, damped),
+                );
+            }
+            if out_of_limits.is_none() {
+                out_of_limits = Some(q.clone());
+            }
+        } else if s.cost < best.0 {
+            best = (s.cost, q.clone());
         }
     }
     let restarts = attempts - 1;
