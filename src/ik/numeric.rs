@@ -1022,22 +1022,31 @@ pub(crate) fn solve(
     let mut out_of_limits: Option<Vec<f64>> = None;
     let mut best: (f64, Vec<f64>) = (f64::INFINITY, reference.clone());
     let (mut iterations, mut damped, mut attempts) = (0, 0, 0);
-    for attempt in 0..=opt.max_restarts {
-        if attempt == 0 {
-            q.copy_from_slice(&reference);
-            keep_within_limits(robot, &mut q);
+    // The attempts stop at their cap; the best unconverged one (the lowest cost) is often still
+    // converging, only slowly (near a joint limit or a singular configuration: the IRB 140's and
+    // the Panda's last 0.1% of random targets). With the default caps (a cap given is a hard
+    // one), after the last attempt a final run continues from it, FINAL_RUN times the longest
+    // attempt, before the solve gives up.
+    let final_run = opt.max_restarts.saturating_add(1);
+    for attempt in 0..=final_run {
+        let (cap, extend) = if attempt == final_run {
+            if !(best.0.is_finite() && opt.max_iterations.is_none()) {
+                break;
+            }
+            q.copy_from_slice(&best.1);
+            let longest = opt.method.iterations_per_attempt(opt.max_iterations);
+            (FINAL_RUN * longest, false)
         } else {
-            random_q(robot, &reference, &mut rng, &mut q);
-        }
-        attempts += 1;
-        let a = run(
-            opt.method,
-            &mut s,
-            &mut q,
-            &mut trial,
-            max_iterations,
-            opt.max_iterations.is_none(),
-        );
+            if attempt == 0 {
+                q.copy_from_slice(&reference);
+                keep_within_limits(robot, &mut q);
+            } else {
+                random_q(robot, &reference, &mut rng, &mut q);
+            }
+            attempts += 1;
+            (max_iterations, opt.max_iterations.is_none())
+        };
+        let a = run(opt.method, &mut s, &mut q, &mut trial, cap, extend);
         iterations += a.iterations;
         damped += a.damped;
         if a.converged {
@@ -1056,37 +1065,6 @@ pub(crate) fn solve(
         s.deadline.check_now();
         if s.deadline.expired() {
             break;
-        }
-    }
-    // The attempts stop at their cap; the best unconverged one (the lowest cost) is often still
-    // converging, only slowly (near a joint limit or a singular configuration: the IRB 140's and
-    // the Panda's last 0.1% of random targets). With the default caps (a cap given is a hard
-    // one) one final run continues from it, FINAL_RUN times the longest attempt, before the solve
-    // gives up.
-    if best.0.is_finite() && opt.max_iterations.is_none() && !s.deadline.expired() {
-        q.copy_from_slice(&best.1);
-        let cap = FINAL_RUN * opt.method.iterations_per_attempt(opt.max_iterations);
-        let a = run(opt.method, &mut s, &mut q, &mut trial, cap, false);
-        iterations += a.iterations;
-        damped += a.damped;
-        if a.converged {
-            let within = settle_turns(robot, &mut q, &reference);
-            let res = residual_of(robot, &q, target, &binary_mask);
-            if within && res.position <= opt.tolerance && res.orientation <= opt.tolerance {
-                return report(
-                    q,
-                    res,
-                    IkStatus::Reached,
-                    iterations,
-                    attempts - 1,
-                    reached_reason(&res, damped),
-                );
-            }
-            if out_of_limits.is_none() {
-                out_of_limits = Some(q.clone());
-            }
-        } else if s.cost < best.0 {
-            best = (s.cost, q.clone());
         }
     }
     let restarts = attempts - 1;
