@@ -405,7 +405,11 @@ fn the_final_run_from_the_best_attempt_reaches_targets_that_every_attempt_stoppe
                 },
             )
             .unwrap();
-        assert!(capped.iterations <= 101 * 14, "{name}: {}", capped.iterations);
+        assert!(
+            capped.iterations <= 101 * 14,
+            "{name}: {}",
+            capped.iterations
+        );
     }
 }
 
