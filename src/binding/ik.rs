@@ -265,15 +265,23 @@ impl JsRobot {
         let options = options.unwrap_or_default();
         let target = rigid("T", &t).map_err(js_error)?;
         // the page's and a tracking loop's options skip the general object reader
-        let o = match input::quick_ik(&options, self.core().dof()) {
-            Some(quick) => Ok(IkineOptions {
-                q0: quick.q0,
-                mask: quick.mask,
-                max_restarts: quick.max_restarts,
-                time_budget_ms: quick.time_budget_ms,
-                ..IkineOptions::default()
-            }),
-            None => input::object::<IkineOptions>("options", &options),
+        let n = self.core().dof();
+        let mut buf = Scratch::zeros(n + 8);
+        let o = match input::quick_ik(&options, n, &mut buf) {
+            0 => input::object::<IkineOptions>("options", &options),
+            bits => {
+                let has = |bit: u32| bits & bit != 0;
+                let mut mask = [0.0; 6];
+                mask.copy_from_slice(&buf[n..n + 6]);
+                Ok(IkineOptions {
+                    q0: has(2).then(|| buf[..n].to_vec()),
+                    mask: has(4).then_some(mask),
+                    // a safe integer (below 2^53), so exact
+                    max_restarts: has(8).then_some(buf[n + 6] as u64),
+                    time_budget_ms: has(16).then_some(buf[n + 7]),
+                    ..IkineOptions::default()
+                })
+            }
         }
         .and_then(IkineOptions::into_core)
         .map_err(js_error)?;

@@ -2,8 +2,9 @@
 //! code that touches caller-supplied JS values. Its functions never throw (each body catches
 //! everything and answers with a status, leaving the words of a failure for [`problem`]), so
 //! nothing a caller's value does can unwind through wasm frames. The imports are declared `catch`
-//! as well, for anything that escapes, except the two on every call's hot path (`readExactly`,
-//! `writeResult`): catch's wrapper costs about 60 ns per call there (measured on fkine).
+//! as well, for anything that escapes, except the three on every call's hot path (`readExactly`,
+//! `writeResult`, and `quickIkOptions` for ikine's options): catch's wrapper costs about 60 ns per
+//! call there (measured on fkine).
 //!
 //! Conventions: matrices column-major (3x3 -> 9 numbers, 4x4 -> 16), or n nested rows of n;
 //! every number finite; results are `Float64Array`s.
@@ -55,12 +56,8 @@ extern "C" {
     fn prefix_of(out: &JsValue, len: usize) -> std::result::Result<JsValue, JsValue>;
     #[wasm_bindgen(catch, js_name = itemsOf)]
     fn items_of(src: &JsValue, max_items: usize) -> std::result::Result<JsValue, JsValue>;
-    #[wasm_bindgen(catch, js_name = quickIkOptions)]
-    fn quick_ik_options(
-        options: &JsValue,
-        ptr: *mut f64,
-        n: usize,
-    ) -> std::result::Result<u32, JsValue>;
+    #[wasm_bindgen(js_name = quickIkOptions)]
+    fn quick_ik_options(options: &JsValue, ptr: *mut f64, n: usize) -> u32;
     #[wasm_bindgen(catch, js_name = plainCopy)]
     fn plain_copy(
         v: &JsValue,
@@ -118,39 +115,16 @@ pub fn read_into(arg: &str, v: &JsValue, dst: &mut [f64]) -> Result<()> {
     status(arg, Ok(read_exactly(v, dst.as_mut_ptr(), dst.len()))).map(|_| ())
 }
 
-/// The options of the common numerical solves, `{ q0?, mask?, maxRestarts?, timeBudgetMs? }`
-/// with `q0` of `n` numbers, read by the boundary without the general object reader.
-#[derive(Debug, Default)]
-pub struct QuickIkOptions {
-    pub q0: Option<Vec<f64>>,
-    pub mask: Option<[f64; 6]>,
-    pub max_restarts: Option<u64>,
-    pub time_budget_ms: Option<f64>,
-}
-
-/// [`QuickIkOptions`] if `options` has only those fields, each well formed; `None` for anything
-/// else (including no options), which the caller then reads with [`object`] (so errors are named
-/// there).
-pub fn quick_ik(options: &JsValue, n: usize) -> Option<QuickIkOptions> {
+/// Asks the boundary's quick reader of `ikine`'s common options (`quickIkOptions` in
+/// boundary.js): into `buf` (`n + 8` numbers) it writes q0 (n numbers), mask (6), maxRestarts and
+/// timeBudgetMs, and answers 1 plus bits 2, 4, 8, 16 for the fields present, or 0 when the object
+/// is anything else (then read it with [`object`], which names the problem).
+pub fn quick_ik(options: &JsValue, n: usize, buf: &mut [f64]) -> u32 {
     if is_absent(options) {
-        return None;
+        return 0;
     }
     memory_ready();
-    let mut buf = Scratch::zeros(n + 8);
-    let bits = quick_ik_options(options, buf.as_mut_ptr(), n).ok()?;
-    if bits & 1 == 0 {
-        return None;
-    }
-    let has = |bit: u32| bits & bit != 0;
-    let mut mask = [0.0; 6];
-    mask.copy_from_slice(&buf[n..n + 6]);
-    Some(QuickIkOptions {
-        q0: has(2).then(|| buf[..n].to_vec()),
-        mask: has(4).then_some(mask),
-        // a safe integer (below 2^53), so exact
-        max_restarts: has(8).then_some(buf[n + 6] as u64),
-        time_budget_ms: has(16).then_some(buf[n + 7]),
-    })
+    quick_ik_options(options, buf.as_mut_ptr(), n)
 }
 
 /// The length of an array-like of numbers (at most [`MAX_ARRAY_NUMBERS`]).

@@ -602,23 +602,21 @@ impl ClosedForm {
     ) -> Vec<IkSolution> {
         let n = robot.dof();
         let mut raw = Vec::with_capacity(8);
-        let reference = match current {
-            Some(c) => std::borrow::Cow::Borrowed(c),
-            None => std::borrow::Cow::Owned(default_reference(robot)),
-        };
+        let reference = current.map_or_else(|| default_reference(robot), |c| c.to_vec());
         let complete = self.candidates(target, &reference, &mut raw);
-        let numerical = match complete {
-            true => Vec::new(),
-            false => numerical_candidates(robot, target, &reference),
-        };
-        let mut raw = raw
-            .iter()
-            .map(|c| (c.q[..n].to_vec(), c.branch))
-            .chain(numerical.into_iter().map(|q| (q, ["", "", ""])));
+        let mut raw: Vec<(Vec<f64>, [&str; 3])> =
+            raw.iter().map(|c| (c.q[..n].to_vec(), c.branch)).collect();
+        if !complete {
+            raw.extend(
+                numerical_candidates(robot, target, &reference)
+                    .into_iter()
+                    .map(|q| (q, ["", "", ""])),
+            );
+        }
         let mut sols = verified(
             robot,
             target,
-            &mut raw,
+            raw,
             &reference,
             current,
             weights,
@@ -642,7 +640,7 @@ impl ClosedForm {
 pub(crate) fn verified(
     robot: &Robot,
     target: &Matrix4<f64>,
-    raw: &mut dyn Iterator<Item = (Vec<f64>, [&'static str; 3])>,
+    raw: Vec<(Vec<f64>, [&'static str; 3])>,
     reference: &[f64],
     current: Option<&[f64]>,
     weights: Option<&[f64]>,
@@ -652,7 +650,7 @@ pub(crate) fn verified(
     let (rt, pt) = crate::transform::split(target);
     let mut t = [0.0; 16];
     let mut frames = crate::chain::FkineCache::default();
-    let mut out: Vec<IkSolution> = Vec::with_capacity(8);
+    let mut out: Vec<IkSolution> = Vec::with_capacity(raw.len());
     for (mut q, parts) in raw {
         if q.iter().any(|v| !v.is_finite()) {
             continue;
@@ -893,18 +891,19 @@ impl Robot {
                 ),
             ));
         }
-        let mut raw = raw.iter().map(|c| {
-            let mut q = Vec::with_capacity(7);
-            q.extend_from_slice(&c.q[..k]);
-            q.push(free);
-            q.extend_from_slice(&c.q[k..]);
-            (q, c.branch)
-        });
+        let raw = raw
+            .iter()
+            .map(|c| {
+                let mut q = c.q.to_vec();
+                q.insert(k, free);
+                (q, c.branch)
+            })
+            .collect();
         // the polish holds the free joint at its value
         let mut sols = verified(
             self,
             target,
-            &mut raw,
+            raw,
             &reference,
             current,
             None,

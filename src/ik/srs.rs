@@ -193,12 +193,13 @@ impl crate::chain::Robot {
         }
         let srs = Srs::new(&Home::of(self)).map_err(|e| Error::new("armAngle", e.message))?;
         let reference = current.map_or_else(|| super::default_reference(self), |c| c.to_vec());
-        let mut raw = srs
+        let raw = srs
             .solve(target, psi, &reference)
             .into_iter()
-            .map(|q| (q.to_vec(), branch_label(&q)));
+            .map(|q| (q.to_vec(), branch_label(&q)))
+            .collect();
         Ok(super::verified(
-            self, target, &mut raw, &reference, current, None, &[1.0; 6], None,
+            self, target, raw, &reference, current, None, &[1.0; 6], None,
         ))
     }
 
