@@ -55,27 +55,49 @@ fn assert_rate(found: usize, total: usize) {
     );
 }
 
-#[test]
-fn random_general_arms_get_every_solution_and_the_generating_one() {
-    let mut rng = Rng(6);
+/// `arms` random arms from `make` (both conventions, drawn from `Rng(seed)`), each first given
+/// to `arm_check` with its index, then 10 random targets each solved by [`solve_at`], whose
+/// solutions go to `solutions_check`; the generating q must be found on 99% of the targets.
+fn random_arms_get_every_solution(
+    seed: u64,
+    arms: usize,
+    make: fn(&mut Rng, Convention) -> Robot,
+    arm_check: impl Fn(usize, &Robot),
+    solutions_check: impl Fn(&[armature::ik::IkSolution]),
+) {
+    let mut rng = Rng(seed);
     let (mut found, mut total) = (0, 0);
     let mut counts = [0usize; 17];
-    for arm in 0..120 {
-        let robot = random_arm(&mut rng, convention(arm));
-        assert!(matches!(
-            ClosedForm::new(&robot).unwrap(),
-            ClosedForm::General(_)
-        ));
+    for arm in 0..arms {
+        let robot = make(&mut rng, convention(arm));
+        arm_check(arm, &robot);
         for _ in 0..10 {
             let q: Vec<f64> = (0..6).map(|_| rng.range(-PI, PI)).collect();
             let (sols, generating) = solve_at(&robot, &q);
             counts[sols.len()] += 1;
             total += 1;
             found += usize::from(generating);
+            solutions_check(&sols);
         }
     }
     eprintln!("found {found} of {total}; solutions per target {counts:?}");
     assert_rate(found, total);
+}
+
+#[test]
+fn random_general_arms_get_every_solution_and_the_generating_one() {
+    random_arms_get_every_solution(
+        6,
+        120,
+        random_arm,
+        |_, robot| {
+            assert!(matches!(
+                ClosedForm::new(robot).unwrap(),
+                ClosedForm::General(_)
+            ))
+        },
+        |_| {},
+    );
 }
 
 #[test]
@@ -155,33 +177,29 @@ fn a_dense_numerical_multi_start_finds_no_solution_the_elimination_misses() {
 
 #[test]
 fn arms_with_axes_2_to_4_parallel_and_a_skew_wrist_get_every_solution_from_their_own_closed_form() {
-    let mut rng = Rng(234);
-    let (mut found, mut total) = (0, 0);
-    let mut counts = [0usize; 17];
-    for arm in 0..100 {
-        let robot = parallel_skew_arm(&mut rng, convention(arm));
-        assert!(
-            matches!(
-                ClosedForm::new(&robot).unwrap(),
-                ClosedForm::ParallelSkewWrist(_)
-            ),
-            "arm {arm}"
-        );
-        // a numerical solution is labelled by the family (its closed-form ones are numbered)
-        let mut other = Rng(arm as u64 + 1);
-        let q: Vec<f64> = (0..6).map(|_| other.range(-PI, PI)).collect();
-        let report = robot
-            .ikine(&robot.fkine(&q).unwrap(), &IkOptions::default())
-            .unwrap();
-        assert!(report.success, "arm {arm}: {}", report.reason);
-        assert_eq!(report.branch.as_deref(), Some("axes 2-4 parallel"));
-        for _ in 0..10 {
-            let q: Vec<f64> = (0..6).map(|_| rng.range(-PI, PI)).collect();
-            let (sols, generating) = solve_at(&robot, &q);
-            counts[sols.len()] += 1;
-            total += 1;
-            found += usize::from(generating);
-            for s in &sols {
+    random_arms_get_every_solution(
+        234,
+        100,
+        parallel_skew_arm,
+        |arm, robot| {
+            assert!(
+                matches!(
+                    ClosedForm::new(robot).unwrap(),
+                    ClosedForm::ParallelSkewWrist(_)
+                ),
+                "arm {arm}"
+            );
+            // a numerical solution is labelled by the family (its closed-form ones are numbered)
+            let mut other = Rng(arm as u64 + 1);
+            let q: Vec<f64> = (0..6).map(|_| other.range(-PI, PI)).collect();
+            let report = robot
+                .ikine(&robot.fkine(&q).unwrap(), &IkOptions::default())
+                .unwrap();
+            assert!(report.success, "arm {arm}: {}", report.reason);
+            assert_eq!(report.branch.as_deref(), Some("axes 2-4 parallel"));
+        },
+        |sols| {
+            for s in sols {
                 assert!(
                     s.branch.starts_with("axes 2-4 parallel, ")
                         && s.branch.ends_with(&format!(" of {}", sols.len())),
@@ -189,10 +207,8 @@ fn arms_with_axes_2_to_4_parallel_and_a_skew_wrist_get_every_solution_from_their
                     s.branch
                 );
             }
-        }
-    }
-    eprintln!("found {found} of {total}; solutions per target {counts:?}");
-    assert_rate(found, total);
+        },
+    );
 }
 
 #[test]
