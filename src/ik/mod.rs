@@ -545,10 +545,11 @@ impl ClosedForm {
                 r.reverse();
                 return inner.branch(&r);
             }
+            // the solvers whose solutions are numbered: the name they are numbered under
             #[cfg(feature = "extras")]
-            ClosedForm::General(_) => return "general 6R".to_string(),
-            #[cfg(feature = "extras")]
-            ClosedForm::ParallelSkewWrist(_) => return "axes 2-4 parallel".to_string(),
+            ClosedForm::General(_) | ClosedForm::ParallelSkewWrist(_) => {
+                return self.numbered().unwrap_or_default().to_string()
+            }
         };
         label(&parts)
     }

@@ -259,12 +259,12 @@ impl IkOptions {
     fn check_planned_work(&self, joints: usize) -> Result<()> {
         let per_attempt = self.method.iterations_per_attempt(self.max_iterations);
         // the attempts, and with the default caps the final run from the best of them
-        let final_run = if self.max_iterations.is_none() {
+        let final_attempts = if self.max_iterations.is_none() {
             FINAL_RUN
         } else {
             0
         };
-        let attempts = (self.max_restarts as u64).saturating_add(1 + final_run as u64);
+        let attempts = (self.max_restarts as u64).saturating_add(1 + final_attempts as u64);
         let work = attempts
             .saturating_mul(per_attempt as u64)
             .saturating_mul(self.method.iteration_units(joints));
@@ -1027,9 +1027,9 @@ pub(crate) fn solve(
     // the Panda's last 0.1% of random targets). With the default caps (a cap given is a hard
     // one), after the last attempt a final run continues from it, FINAL_RUN times the longest
     // attempt, before the solve gives up.
-    let final_run = opt.max_restarts.saturating_add(1);
-    for attempt in 0..=final_run {
-        let (cap, extend) = if attempt == final_run {
+    let final_pass = opt.max_restarts.saturating_add(1);
+    for attempt in 0..=final_pass {
+        let (cap, extend) = if attempt == final_pass {
             if !(best.0.is_finite() && opt.max_iterations.is_none()) {
                 break;
             }
