@@ -287,7 +287,7 @@ impl JsRobot {
         .map_err(js_error)?;
         let r = self
             .core()
-            .ikine_by(&self.ik_prepared(), &target, &o)
+            .ikine_rigid_by(&self.ik_prepared(), &target, &o)
             .map_err(js_error)?;
         Ok(report_to_js(&r))
     }

@@ -944,6 +944,7 @@ impl Robot {
     /// Numerical inverse kinematics of `target` (a rigid 4x4, the tool pose); see [`IkOptions`].
     /// Never fails on an unreachable target: that is `success: false` with a reason.
     pub fn ikine(&self, target: &Matrix4<f64>, options: &IkOptions) -> Result<IkReport> {
+        crate::transform::check_rigid("T", target)?;
         let reach = Reach::of(self);
         self.ikine_labelled(target, options, &reach, &|q| branch_of(self, q))
     }
@@ -957,14 +958,27 @@ impl Robot {
         target: &Matrix4<f64>,
         options: &IkOptions,
     ) -> Result<IkReport> {
+        crate::transform::check_rigid("T", target)?;
+        self.ikine_rigid_by(prepared, target, options)
+    }
+
+    /// [`Robot::ikine_by`] for a `target` the caller has already checked with
+    /// [`crate::transform::check_rigid`] (the binding reads T that way): the check is not
+    /// repeated (it was a tenth of a solve that starts at its solution, in the lean package).
+    pub(crate) fn ikine_rigid_by(
+        &self,
+        prepared: &IkPrepared,
+        target: &Matrix4<f64>,
+        options: &IkOptions,
+    ) -> Result<IkReport> {
         let cf = prepared.closed_form;
         self.ikine_labelled(target, options, prepared.reach, &|q| {
             cf.map(|cf| cf.branch(q))
         })
     }
 
-    /// The numerical solve of [`Robot::ikine`] and [`Robot::ikine_by`], its arguments checked;
-    /// `branch` labels a successful q.
+    /// The numerical solve of [`Robot::ikine`] and [`Robot::ikine_by`], `target` already checked
+    /// and `options` checked here; `branch` labels a successful q.
     fn ikine_labelled(
         &self,
         target: &Matrix4<f64>,
@@ -972,7 +986,6 @@ impl Robot {
         reach: &Reach,
         branch: &dyn Fn(&[f64]) -> Option<String>,
     ) -> Result<IkReport> {
-        crate::transform::check_rigid("T", target)?;
         options.validate(self)?;
         Ok(numeric::solve(self, target, options, reach, branch))
     }
