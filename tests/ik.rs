@@ -358,31 +358,31 @@ fn levenberg_marquardt_solves_at_least_995_per_mille_of_random_reachable_targets
 
 #[test]
 fn the_final_run_from_the_best_attempt_reaches_targets_that_every_attempt_stopped_short_of() {
-    // random targets within limits (from examples of 20 000): every one of the 101 attempts
-    // stopped at its cap still converging (closest 1.8e-8 m on the IRB 140, near joint 3's
-    // limit), so the solve used to give up; the final run continues the best of them
+    // random targets within limits (found among 20 000 per arm, with the damping factors of
+    // numeric.rs): every one of the 101 attempts stopped at its cap still short of the target, so
+    // the solve used to give up; the final run continues the best of them
     let cases = [
         (
             "irb140",
             vec![
-                3.0714599260369573,
-                -1.0599080598323836,
-                -2.78590918386101,
-                -0.3239692101874785,
-                -1.925732780223092,
-                2.413022032744424,
+                -0.8669225612853109,
+                0.6420339833226822,
+                0.5839817841854069,
+                -1.340486294570803,
+                0.4681067660590834,
+                -2.833302229361494,
             ],
         ),
         (
             "panda",
             vec![
-                0.6094949598249984,
-                -0.8880236769763019,
-                0.09301882334441025,
-                -0.46716544880456823,
-                -0.056897463818941674,
-                2.7316193241483284,
-                -1.4464668002508516,
+                0.2882836376413853,
+                -0.9476261230407841,
+                -0.014671236697164414,
+                -0.48436615867567845,
+                -0.21117696137837472,
+                2.532424551875471,
+                0.48137516112930134,
             ],
         ),
     ];

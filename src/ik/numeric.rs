@@ -355,7 +355,8 @@ struct Solver<'a> {
     cost: f64,
     /// The joint step `dq`.
     step: Vec<f64>,
-    /// Joint axes (origin, direction) at q, 6n: the scratch of a CCD sweep.
+    /// Joint axes (origin, direction) at q, 6n: the scratch of a CCD sweep (allocated by the
+    /// first, empty for the other methods).
     axes: Vec<f64>,
     deadline: Deadline,
 }
@@ -391,7 +392,7 @@ impl<'a> Solver<'a> {
             saved: Evaluation::new(n),
             cost: 0.0,
             step: vec![0.0; n],
-            axes: vec![0.0; 6 * n],
+            axes: Vec::new(),
             deadline,
         }
     }
@@ -616,14 +617,22 @@ fn damped_solve(mut a: [f64; 36], lambda: f64, e: &[f64; 6]) -> Option<[f64; 6]>
     Some(y)
 }
 
+/// The Levenberg-Marquardt damping's factors after an accepted and after a rejected step. Chosen by
+/// a sweep over 5000 random reachable targets each of six arms and 1500 random chains of 6-8
+/// joints (natively, all within limits): against the textbook 0.1 and 10, the median falls from
+/// 10-17 iterations to 9-14 and the total by a tenth, at the same success (0.4 and 3 against 0.3
+/// and 3, 0.5 and 2, or Nielsen's gain-ratio rule: the fewest iterations in total).
+const LAMBDA_DOWN: f64 = 0.4;
+const LAMBDA_UP: f64 = 3.0;
+
 fn lm(s: &mut Solver, q: &mut [f64], trial: &mut [f64], mut cap: IterationCap) -> Attempt {
     let mut cost = s.evaluate(q);
     // the damping: at most 0.1 (J J^T is O(1) for metre-sized arms: cautious first steps from a
     // far seed) and at most the cost |e|^2 / 2, so that near the target the steps are
     // Gauss-Newton's and converge quadratically (a seed 1e-3 rad from the solution: 3-4
     // iterations instead of 9; a seed near a singular configuration no longer creeps along its
-    // valley until the cap); divided by 10 after a step that lowers the cost, times 10 after one
-    // that does not
+    // valley until the cap); times LAMBDA_DOWN after a step that lowers the cost, LAMBDA_UP after
+    // one that does not
     let mut lambda = cost.clamp(1e-12, 1e-1);
     let mut a = Attempt::default();
     loop {
@@ -648,10 +657,10 @@ fn lm(s: &mut Solver, q: &mut [f64], trial: &mut [f64], mut cap: IterationCap) -
         if new_cost < cost {
             q.copy_from_slice(trial);
             cost = new_cost;
-            lambda = (lambda * 0.1).min(new_cost).max(1e-12);
+            lambda = (lambda * LAMBDA_DOWN).min(new_cost).max(1e-12);
         } else {
             s.restore(cost);
-            lambda *= 10.0;
+            lambda *= LAMBDA_UP;
             if lambda > 1e8 {
                 // a local minimum (or a limit in the way): a fresh seed is the better bet
                 break;
@@ -793,6 +802,7 @@ fn ccd(s: &mut Solver, q: &mut [f64], max_iterations: usize) -> Attempt {
         s.deadline.charge(IkMethod::Ccd.step_units(n));
         // joint axes at q: origin and direction of each
         let mut m = affine_from(&s.robot.base);
+        s.axes.resize(6 * n, 0.0);
         let axes = &mut s.axes;
         s.robot.chain_joints_into(
             q,
@@ -967,7 +977,14 @@ pub(crate) fn solve(
     let deadline = Deadline::start(budget);
     let n = robot.dof();
     let binary_mask = opt.mask.map(|m| if m != 0.0 { 1.0 } else { 0.0 });
-    let reference = opt.q0.clone().unwrap_or_else(|| default_reference(robot));
+    let default;
+    let reference: &[f64] = match &opt.q0 {
+        Some(q0) => q0,
+        None => {
+            default = default_reference(robot);
+            &default
+        }
+    };
     // `residual`: of q, over the masked components
     let report = |q: Vec<f64>,
                   residual: Residual,
@@ -994,8 +1011,8 @@ pub(crate) fn solve(
         let (dist, most) = (reach.distance(&target_position), reach.most());
         if dist > most * (1.0 + 1e-9) + opt.tolerance {
             return report(
-                reference.clone(),
-                residual_of(robot, &reference, target, &binary_mask),
+                reference.to_vec(),
+                residual_of(robot, reference, target, &binary_mask),
                 IkStatus::Unreachable,
                 0,
                 0,
@@ -1020,7 +1037,8 @@ pub(crate) fn solve(
     let mut trial = vec![0.0; n];
     // the best attempt that reached the pose but not within limits, and the lowest-cost one
     let mut out_of_limits: Option<Vec<f64>> = None;
-    let mut best: (f64, Vec<f64>) = (f64::INFINITY, reference.clone());
+    // (filled by the first attempt that does not converge: none, in most solves)
+    let mut best: (f64, Vec<f64>) = (f64::INFINITY, Vec::new());
     let (mut iterations, mut damped, mut attempts) = (0, 0, 0);
     // The attempts stop at their cap; the best unconverged one (the lowest cost) is often still
     // converging, only slowly (near a joint limit or a singular configuration: the IRB 140's and
@@ -1038,10 +1056,10 @@ pub(crate) fn solve(
             (FINAL_RUN * longest, false)
         } else {
             if attempt == 0 {
-                q.copy_from_slice(&reference);
+                q.copy_from_slice(reference);
                 keep_within_limits(robot, &mut q);
             } else {
-                random_q(robot, &reference, &mut rng, &mut q);
+                random_q(robot, reference, &mut rng, &mut q);
             }
             attempts += 1;
             (max_iterations, opt.max_iterations.is_none())
@@ -1050,7 +1068,7 @@ pub(crate) fn solve(
         iterations += a.iterations;
         damped += a.damped;
         if a.converged {
-            let within = settle_turns(robot, &mut q, &reference);
+            let within = settle_turns(robot, &mut q, reference);
             let res = residual_of(robot, &q, target, &binary_mask);
             if within && res.position <= opt.tolerance && res.orientation <= opt.tolerance {
                 let reason = reached_reason(&res, damped);
@@ -1060,7 +1078,9 @@ pub(crate) fn solve(
                 out_of_limits = Some(q.clone());
             }
         } else if s.cost < best.0 {
-            best = (s.cost, q.clone());
+            best.0 = s.cost;
+            best.1.clear();
+            best.1.extend_from_slice(&q);
         }
         s.deadline.check_now();
         if s.deadline.expired() {
@@ -1086,7 +1106,13 @@ pub(crate) fn solve(
         return report(q, res, status, iterations, restarts, format!("the pose is reachable only beyond joint limits in {attempts} attempts{stopped}: {why}; no solution within limits was found"));
     }
     let task = opt.mask.iter().filter(|m| **m != 0.0).count();
-    let res = residual_of(robot, &best.1, target, &binary_mask);
+    // no attempt had a finite cost (or none ran): the reference q
+    let best_q = if best.1.is_empty() {
+        reference.to_vec()
+    } else {
+        best.1
+    };
+    let res = residual_of(robot, &best_q, target, &binary_mask);
     let mut reason = if timed_out {
         format!(
             "did not reach the target within tolerance {:.0e}: stopped by the time budget of {} ms after {attempts} attempts, {iterations} iterations (closest: position error {:.2e}, orientation error {:.2e} rad); a larger timeBudgetMs may reach it",
@@ -1111,7 +1137,7 @@ pub(crate) fn solve(
     } else {
         IkStatus::AttemptsExhausted
     };
-    report(best.1, res, status, iterations, restarts, reason)
+    report(best_q, res, status, iterations, restarts, reason)
 }
 
 #[cfg(all(test, not(target_arch = "wasm32")))]
