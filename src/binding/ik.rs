@@ -337,9 +337,10 @@ impl JsRobot {
             (_, Some(psi)) => self
                 .core()
                 .ikine_all_arm_angle(&target, psi, current.as_deref()),
+            // T and q were checked as they were read (check_rigid, q's length): not again
             _ => self
                 .closed_form()
-                .and_then(|cf| self.core().ikine_all_by(cf, &target, current.as_deref())),
+                .map(|cf| cf.solve(self.core(), &target, current.as_deref(), None)),
         }
         .map_err(|e| {
             // the options' own fields are named as the caller wrote them
@@ -377,9 +378,10 @@ impl JsRobot {
         };
         let robot = self.core();
         let n = robot.dof();
+        // T and q were checked as they were read (check_rigid, q's length): not again
         let sols = self
             .closed_form()
-            .and_then(|cf| robot.ikine_all_by(cf, &target, current.as_deref()))
+            .map(|cf| cf.solve(robot, &target, current.as_deref(), None))
             .map_err(js_error)?;
         let flat: Vec<f64> = sols.iter().flat_map(|s| s.q.iter().copied()).collect();
         match room {

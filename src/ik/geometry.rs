@@ -218,7 +218,9 @@ impl Two {
 /// roots nearby when `C = 0` (they are `atan2(B, A) +- pi/2`), so a caller passing its reference
 /// angle gets the member of the self-motion nearest it.
 pub(crate) fn cos_sin_eq(a: f64, b: f64, c: f64, free: f64) -> Two {
-    let r = a.hypot(b);
+    // not hypot: in wasm that is libm's, built on a software fma (a tenth of a closed-form solve
+    // from JS); A and B are products of lengths, far from overflow
+    let r = (a * a + b * b).sqrt();
     // below 1e-12 the angle atan2(B, A) is rounding noise (and any angle misses the equation by
     // at most about r): a self-motion
     if r < 1e-12 {
