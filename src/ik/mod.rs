@@ -142,18 +142,12 @@ pub(crate) fn pose_error(t: &[f64; 16], rt: &Matrix3<f64>, pt: &Vector3<f64>) ->
     // R_e = R_t R^T by plain sums: R_e(i, j) = sum_k R_t(i, k) R(j, k), with R(j, k) = t[4k + j]
     // and R_t(i, k) = a[3k + i] (nalgebra's 3x3 product and transpose are calls in a size build)
     let a = rt.as_slice();
-    let e = |i: usize, j: usize| a[i] * t[j] + a[3 + i] * t[4 + j] + a[6 + i] * t[8 + j];
-    let re = Matrix3::new(
-        e(0, 0),
-        e(0, 1),
-        e(0, 2),
-        e(1, 0),
-        e(1, 1),
-        e(1, 2),
-        e(2, 0),
-        e(2, 1),
-        e(2, 2),
-    );
+    let mut re = Matrix3::zeros();
+    for j in 0..3 {
+        for i in 0..3 {
+            re[(i, j)] = a[i] * t[j] + a[3 + i] * t[4 + j] + a[6 + i] * t[8 + j];
+        }
+    }
     let w = rotation_vector(&re);
     [pt.x - t[12], pt.y - t[13], pt.z - t[14], w.x, w.y, w.z]
 }
@@ -179,8 +173,16 @@ pub(crate) fn rotation_vector(r: &Matrix3<f64>) -> Vector3<f64> {
         // angle / sin(angle) -> 1 as the angle goes to 0
         return if s < 1e-12 { v } else { v * (angle / s) };
     }
-    // near pi the antisymmetric part vanishes: read the axis from the symmetric part,
-    // (R + R^T)/2 - cos I = (1 - cos) a a^T, its largest column
+    rotation_vector_near_pi(r, &v, c, s)
+}
+
+/// [`rotation_vector`] for an angle near pi (cos below -0.99), where the antisymmetric part `v`
+/// (`sin` times the axis, `s = |v|`) vanishes. Not inlined: it is rare, and `rotation_vector`
+/// is inlined into every solver iteration.
+#[inline(never)]
+fn rotation_vector_near_pi(r: &Matrix3<f64>, v: &Vector3<f64>, c: f64, s: f64) -> Vector3<f64> {
+    // read the axis from the symmetric part, (R + R^T)/2 - cos I = (1 - cos) a a^T, its largest
+    // column
     let angle = s.atan2(c);
     let b = (r + r.transpose()) * 0.5 - Matrix3::identity() * c;
     let i = (0..3)
@@ -192,7 +194,7 @@ pub(crate) fn rotation_vector(r: &Matrix3<f64>) -> Vector3<f64> {
         return Vector3::zeros();
     }
     let mut a = col / n;
-    if a.dot(&v) < 0.0 {
+    if a.dot(v) < 0.0 {
         a = -a;
     }
     a * angle

@@ -397,8 +397,10 @@ impl<'a> Solver<'a> {
         }
     }
 
-    /// Pose, Jacobian and error at q; returns the cost `|e|^2 / 2`.
-    #[inline(always)]
+    /// Pose, Jacobian and error at q; returns the cost `|e|^2 / 2`. One copy for every method:
+    /// the call is nothing beside the forward kinematics it makes, and inlined into each of its
+    /// seven call sites it was 1.3 KB of the lean package (with `lm` optimised for speed).
+    #[inline(never)]
     fn evaluate(&mut self, q: &[f64]) -> f64 {
         self.deadline.charge(EVALUATION_UNITS_PER_JOINT * self.n);
         let now = &mut self.now;
@@ -410,9 +412,11 @@ impl<'a> Solver<'a> {
             now.error[i] = now.raw_error[i] * self.mask[i];
             cost += now.error[i] * now.error[i];
         }
-        for c in now.jacobian.chunks_exact_mut(6) {
-            for (x, m) in c.iter_mut().zip(&self.mask) {
-                *x *= m;
+        if self.mask != [1.0; 6] {
+            for c in now.jacobian.chunks_exact_mut(6) {
+                for (x, m) in c.iter_mut().zip(&self.mask) {
+                    *x *= m;
+                }
             }
         }
         // a non-finite pose (absurd joint values) must not steer the solver: treat as infinitely bad
@@ -625,6 +629,7 @@ fn damped_solve(mut a: [f64; 36], lambda: f64, e: &[f64; 6]) -> Option<[f64; 6]>
 const LAMBDA_DOWN: f64 = 0.4;
 const LAMBDA_UP: f64 = 3.0;
 
+#[cfg_attr(armature_lean, optimize(speed))]
 fn lm(s: &mut Solver, q: &mut [f64], trial: &mut [f64], mut cap: IterationCap) -> Attempt {
     let mut cost = s.evaluate(q);
     // the damping: at most 0.1 (J J^T is O(1) for metre-sized arms: cautious first steps from a
