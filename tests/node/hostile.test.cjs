@@ -179,7 +179,9 @@ hostile('unknown option', 'options.foo', () => puma.ikine(T0, { foo: 1 }));
   for (const [what, o] of [
     ['{ q0 }', { q0: qn }],
     ['{ q0, mask } (position only)', { q0: qn, mask: [1, 1, 1, 0, 0, 0] }],
-    ['the page\'s drag options', { q0: Float64Array.from(qn), mask: new Float64Array([1, 1, 1, 1, 1, 1]), maxRestarts: 3, timeBudgetMs: 12 }],
+    // the page's keys (its 12 ms budget would make the pair's answers depend on the machine's
+    // load: this unreachable target takes 0.6-0.9 ms, and a descheduled process can take longer)
+    ['the page\'s drag options', { q0: Float64Array.from(qn), mask: new Float64Array([1, 1, 1, 1, 1, 1]), maxRestarts: 3, timeBudgetMs: 10000 }],
     ['{ maxRestarts: 0 } with q0 undefined', { q0: undefined, maxRestarts: 0 }],
   ]) {
     answers(`${what} as with seed: 1`, () => [puma.ikine(far, o), puma.ikine(far, { ...o, seed: 1 })], ([a, b]) => same(a, b));
