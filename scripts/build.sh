@@ -12,11 +12,13 @@
 #         (no file names and lines in the wasm), and -Zfmt-debug=none (Debug formatting compiles
 #         to nothing: the library's messages never use it, and serde's type errors, which quote a
 #         string with Debug, are reworded by binding/input.rs from the value itself). That takes
-#         27 KB off the gzipped wasm. LLVM's inliner at threshold 10 (-inline-threshold given on the
+#         27 KB off the gzipped wasm. LLVM's inliner at threshold 20 (-inline-threshold given on the
 #         command line replaces opt-level z's threshold of 5 for minsize functions): nalgebra's
-#         one-line vector operations (v * s, a + b, dot) are then inlined instead of called, which
-#         made the wasm 190 B smaller and ikineAll 0.92-0.94x, ikine 0.85x (mean) in node;
-#         threshold 25 was faster still but 1.6 KB larger. Built in
+#         one-line vector operations (v * s, a + b, dot) are then inlined instead of called (at 10:
+#         190 B smaller than at 5, ikineAll 0.92-0.94x, ikine 0.85x in node; at 20, against 10:
+#         1.3 KB larger, ikine 0.94-0.98x, ikineAll 0.95x; at 25 another 0.9 KB for 0.96-1.00x).
+#         --cfg armature_lean optimises the two hottest kernels, the Levenberg-Marquardt loop and
+#         the forward kinematics with the Jacobian, for speed (src/lib.rs). Built in
 #         target/lean, so that it never invalidates the stable builds in target/.
 #   full  (pkg-extras, pkg-node-extras): everything, with the "extras" feature (Delta, five-bar,
 #         frame trees, tendons, symbolic FK, workspaces), at opt-level 3 and wasm-opt -O3: about
@@ -50,7 +52,7 @@ build() { # target out-dir "wasm-opt flags" [cargo args...]
 # the lean build's cargo settings (see the top of this file)
 lean() {
   RUSTUP_TOOLCHAIN=nightly CARGO_TARGET_DIR="$root/target/lean" \
-    RUSTFLAGS="-Zunstable-options -Cpanic=immediate-abort -Zlocation-detail=none -Zfmt-debug=none -Cllvm-args=-inline-threshold=10" \
+    RUSTFLAGS="-Zunstable-options -Cpanic=immediate-abort -Zlocation-detail=none -Zfmt-debug=none -Cllvm-args=-inline-threshold=20 --cfg armature_lean" \
     build "$@" -- --no-default-features -Z build-std=std,panic_abort -Z build-std-features=optimize_for_size
 }
 

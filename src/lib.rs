@@ -25,6 +25,9 @@
 //! and the iterative solvers and samplers take time budgets measured by a clock the caller hands
 //! in ([`clock`]): the core uses neither `js_sys` nor `wasm_bindgen`, only [`binding`] does.
 
+// The lean package is built on nightly for size (scripts/build.sh) with `--cfg armature_lean`: its
+// two hottest kernels are then optimised for speed (`optimize(speed)`), the rest for size.
+#![cfg_attr(armature_lean, feature(optimize_attribute))]
 pub mod binding;
 pub mod chain;
 pub mod clock;

@@ -44,6 +44,7 @@ impl Robot {
 
     /// Writes the tool pose (column-major 4x4) and the world-frame Jacobian (6n, column-major) for
     /// an unchecked `q` of length `dof()`: the allocation-free kernel of `jacob0` and of IK.
+    #[cfg_attr(armature_lean, optimize(speed))]
     pub fn fkine_jacob0_into(&self, q: &[f64], t_out: &mut [f64; 16], j_out: &mut [f64]) {
         let n = self.dof();
         let mut m = affine_from(&self.base);
