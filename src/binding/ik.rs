@@ -206,19 +206,19 @@ fn report_to_js(r: &crate::ik::IkReport) -> JsValue {
     )
 }
 
-/// The closed-form solutions as JS objects `IkSolution[]` (built by boundary.js).
-fn solutions_to_js(sols: &[crate::ik::IkSolution], dof: usize) -> JsValue {
+/// The closed-form solutions as JS objects `IkSolution[]` (built by boundary.js): their q straight
+/// from the set, their labels written into one string (no allocation per solution).
+fn solutions_to_js(set: &crate::ik::Verified) -> JsValue {
     ik_names_ready();
-    let flat: Vec<f64> = sols.iter().flat_map(|s| s.q.iter().copied()).collect();
-    let branches: Vec<&str> = sols.iter().map(|s| s.branch.as_str()).collect();
-    let within: Vec<u8> = sols.iter().map(|s| u8::from(s.within_limits)).collect();
-    ik_solutions(
-        flat.as_ptr(),
-        sols.len(),
-        dof,
-        &branches.join("\n"),
-        &within,
-    )
+    let mut labels = String::with_capacity(32 * set.count());
+    for i in 0..set.count() {
+        if i > 0 {
+            labels.push('\n');
+        }
+        set.push_label(i, &mut labels);
+    }
+    let within: Vec<u8> = set.within.iter().map(|&w| u8::from(w)).collect();
+    ik_solutions(set.q.as_ptr(), set.count(), set.n, &labels, &within)
 }
 
 /// The optional current joint values `q` (one per joint).
@@ -332,15 +332,17 @@ impl JsRobot {
             }
             _ => (current_q(self, &q)?.map(|s| s.to_vec()), (None, None)),
         };
-        let sols = match free {
-            (Some(v), _) => self.core().ikine_all_free(&target, v, current.as_deref()),
+        // T and q were checked as they were read (check_rigid, q's length): not again
+        let set = match free {
+            (Some(v), _) => self
+                .core()
+                .ikine_all_free_set(&target, v, current.as_deref()),
             (_, Some(psi)) => self
                 .core()
-                .ikine_all_arm_angle(&target, psi, current.as_deref()),
-            // T and q were checked as they were read (check_rigid, q's length): not again
+                .ikine_all_arm_angle_set(&target, psi, current.as_deref()),
             _ => self
                 .closed_form()
-                .map(|cf| cf.solve(self.core(), &target, current.as_deref(), None)),
+                .map(|cf| cf.solve_set(self.core(), &target, current.as_deref(), None)),
         }
         .map_err(|e| {
             // the options' own fields are named as the caller wrote them
@@ -350,7 +352,7 @@ impl JsRobot {
                 js_error(e)
             }
         })?;
-        Ok(solutions_to_js(&sols, self.core().dof()))
+        Ok(solutions_to_js(&set))
     }
 
     /// The allocation-light path of `ikineAll` for many poses: every closed-form solution's q back
@@ -378,24 +380,25 @@ impl JsRobot {
         };
         let robot = self.core();
         let n = robot.dof();
-        // T and q were checked as they were read (check_rigid, q's length): not again
-        let sols = self
+        // T and q were checked as they were read (check_rigid, q's length): not again; the
+        // solutions in ikineAll's order (the numbered families' labels, not written, aside)
+        let set = self
             .closed_form()
-            .map(|cf| cf.solve(robot, &target, current.as_deref(), None))
+            .map(|cf| cf.solve_set(robot, &target, current.as_deref(), None))
             .map_err(js_error)?;
-        let flat: Vec<f64> = sols.iter().flat_map(|s| s.q.iter().copied()).collect();
+        let flat = &set.q;
         match room {
-            None => Ok(input::float64_array(&flat)),
+            None => Ok(input::float64_array(flat)),
             Some(have) if have < flat.len() => Err(js_error(Error::new(
                 "out",
                 format!(
                     "has {have} numbers; {} solutions of {n} joints need {}",
-                    sols.len(),
+                    set.count(),
                     flat.len()
                 ),
             ))),
             Some(_) => {
-                input::write_at(&out, 0, &flat).map_err(js_error)?;
+                input::write_at(&out, 0, flat).map_err(js_error)?;
                 input::prefix(&out, flat.len()).map_err(js_error)
             }
         }

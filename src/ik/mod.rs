@@ -399,13 +399,18 @@ pub(crate) struct Candidate {
 /// A branch label from its parts, the empty ones left out: `"right arm, elbow up, no flip"`.
 pub(crate) fn label(parts: &[&str; 3]) -> String {
     let mut out = String::with_capacity(32);
-    for part in parts.iter().filter(|s| !s.is_empty()) {
-        if !out.is_empty() {
+    push_label(parts, &mut out);
+    out
+}
+
+/// Appends the label of `parts` (see [`label`]) to `out`.
+pub(crate) fn push_label(parts: &[&str; 3], out: &mut String) {
+    for (k, part) in parts.iter().filter(|s| !s.is_empty()).enumerate() {
+        if k > 0 {
             out.push_str(", ");
         }
         out.push_str(part);
     }
-    out
 }
 
 impl ClosedForm {
@@ -518,7 +523,7 @@ impl ClosedForm {
 
     /// The name its solutions are numbered under (`"general 6R, 3 of 12"`), for the solvers
     /// whose branches have no geometric names.
-    fn numbered(&self) -> Option<&'static str> {
+    pub(crate) fn numbered(&self) -> Option<&'static str> {
         match self {
             #[cfg(feature = "extras")]
             ClosedForm::General(_) => Some("general 6R"),
@@ -603,61 +608,178 @@ impl ClosedForm {
         current: Option<&[f64]>,
         weights: Option<&[f64]>,
     ) -> Vec<IkSolution> {
+        self.solve_set(robot, target, current, weights)
+            .into_solutions()
+    }
+
+    /// [`ClosedForm::solve`]'s solutions back to back (see [`Verified`]).
+    pub(crate) fn solve_set(
+        &self,
+        robot: &Robot,
+        target: &Matrix4<f64>,
+        current: Option<&[f64]>,
+        weights: Option<&[f64]>,
+    ) -> Verified {
         let n = robot.dof();
         let mut raw = Vec::with_capacity(8);
         let reference = current.map_or_else(|| default_reference(robot), |c| c.to_vec());
         let complete = self.candidates(target, &reference, &mut raw);
-        let mut raw: Vec<(Vec<f64>, [&str; 3])> =
-            raw.iter().map(|c| (c.q[..n].to_vec(), c.branch)).collect();
-        if !complete {
-            raw.extend(
-                numerical_candidates(robot, target, &reference)
-                    .into_iter()
-                    .map(|q| (q, ["", "", ""])),
-            );
+        let mut q: Vec<f64> = Vec::with_capacity(raw.len() * n);
+        let mut parts: Vec<[&'static str; 3]> = Vec::with_capacity(raw.len());
+        for c in &raw {
+            q.extend_from_slice(&c.q[..n]);
+            parts.push(c.branch);
         }
-        let mut sols = verified(
+        if !complete {
+            for c in numerical_candidates(robot, target, &reference) {
+                q.extend_from_slice(&c);
+                parts.push(["", "", ""]);
+            }
+        }
+        let mut set = verified(
             robot,
             target,
-            raw,
+            &q,
+            &parts,
             &reference,
             current,
             weights,
             &self.task_mask(),
             None,
         );
-        if let Some(name) = self.numbered() {
-            number_solutions(&mut sols, name, !complete);
-        }
-        sols
+        set.numbered = self.numbered().map(|name| (name, !complete));
+        set
     }
 }
 
-/// The candidates `(q, branch parts)` that reach `target` by forward kinematics (within
-/// [`CLOSED_FORM_TOLERANCE`] on the masked components, after a few Newton steps if rounding near a
-/// singular configuration needs them), revolute joints moved by whole turns into limits and near
-/// `reference` (the current q, or [`default_reference`]), duplicates removed, sorted by weighted
-/// distance to `current` when given. The Newton steps keep joint `held` (the free joint of a
-/// 7-joint arm) at its value.
+/// Verified closed-form solutions back to back, as [`verified`] leaves them: joint values (`n`
+/// per solution), the parts of each branch label, limit flags and residuals, in their final
+/// order. The JS binding reads them as they are (no allocation per solution);
+/// [`Verified::into_solutions`] makes the Rust API's owned [`IkSolution`]s.
+#[derive(Debug)]
+pub(crate) struct Verified {
+    /// Joints per solution.
+    pub n: usize,
+    pub q: Vec<f64>,
+    pub parts: Vec<[&'static str; 3]>,
+    pub within: Vec<bool>,
+    pub residual: Vec<Residual>,
+    /// For the solvers whose branches have no geometric names (the general 6R elimination,
+    /// [`parallel_skew`]): the name the solutions are numbered under, and whether they came from
+    /// the numerical fallback (see [`Verified::push_label`]).
+    pub numbered: Option<(&'static str, bool)>,
+}
+
+impl Verified {
+    /// The number of solutions.
+    pub fn count(&self) -> usize {
+        self.parts.len()
+    }
+
+    /// Exchanges solutions `i` and `j`.
+    fn swap(&mut self, i: usize, j: usize) {
+        for k in 0..self.n {
+            self.q.swap(i * self.n + k, j * self.n + k);
+        }
+        self.parts.swap(i, j);
+        self.within.swap(i, j);
+        self.residual.swap(i, j);
+    }
+
+    /// Appends solution `i`'s branch label to `out`: from its parts (see [`label`]), or, for
+    /// the numbered families, `"general 6R, 3 of 8"` in the order of q1 within (-pi, pi] (then
+    /// q2, ...), which does not depend on the current q; from the numerical fallback, the label
+    /// says so.
+    pub fn push_label(&self, i: usize, out: &mut String) {
+        // the numbered families are in the full build only (the lean one has none to number)
+        #[cfg(feature = "extras")]
+        if let Some((name, numerical)) = self.numbered {
+            return self.push_number(i, name, numerical, out);
+        }
+        push_label(&self.parts[i], out)
+    }
+
+    /// [`Verified::push_label`] for the numbered families.
+    #[cfg(feature = "extras")]
+    fn push_number(&self, i: usize, name: &str, numerical: bool, out: &mut String) {
+        let n = self.n.max(1);
+        let key = |k: usize| {
+            self.q[k * n..(k + 1) * n]
+                .iter()
+                .map(|&v| geometry::wrap(v))
+        };
+        let rank = (0..self.count())
+            .filter(|&k| {
+                key(k)
+                    .zip(key(i))
+                    .find(|(a, b)| a != b)
+                    .is_some_and(|(a, b)| a < b)
+            })
+            .count();
+        let count = self.count();
+        out.push_str(&if numerical {
+            format!(
+                "{name}, {} of {count} (numerical: the elimination degenerates for this arm)",
+                rank + 1
+            )
+        } else {
+            format!("{name}, {} of {count}", rank + 1)
+        });
+    }
+
+    /// The owned solutions of the Rust API.
+    pub fn into_solutions(self) -> Vec<IkSolution> {
+        (0..self.count())
+            .map(|i| {
+                let mut branch = String::with_capacity(32);
+                self.push_label(i, &mut branch);
+                IkSolution {
+                    q: self.q[i * self.n..(i + 1) * self.n].to_vec(),
+                    branch,
+                    within_limits: self.within[i],
+                    residual: self.residual[i],
+                }
+            })
+            .collect()
+    }
+}
+
+/// The candidates (`candidates`: `n` joint values each, `parts` their branch labels' parts) that
+/// reach `target` by forward kinematics (within [`CLOSED_FORM_TOLERANCE`] on the masked
+/// components, after a few Newton steps if rounding near a singular configuration needs them),
+/// revolute joints moved by whole turns into limits and near `reference` (the current q, or
+/// [`default_reference`]), duplicates removed, sorted by weighted distance to `current` when
+/// given. The Newton steps keep joint `held` (the free joint of a 7-joint arm) at its value.
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn verified(
     robot: &Robot,
     target: &Matrix4<f64>,
-    raw: Vec<(Vec<f64>, [&'static str; 3])>,
+    candidates: &[f64],
+    parts: &[[&'static str; 3]],
     reference: &[f64],
     current: Option<&[f64]>,
     weights: Option<&[f64]>,
     mask: &[f64; 6],
     held: Option<usize>,
-) -> Vec<IkSolution> {
+) -> Verified {
+    let n = robot.dof();
     let (rt, pt) = crate::transform::split(target);
     let mut t = [0.0; 16];
     let mut frames = crate::chain::FkineCache::default();
-    let mut out: Vec<IkSolution> = Vec::with_capacity(raw.len());
-    for (mut q, parts) in raw {
-        if q.iter().any(|v| !v.is_finite()) {
+    let mut out = Verified {
+        n,
+        q: Vec::with_capacity(candidates.len()),
+        parts: Vec::with_capacity(parts.len()),
+        within: Vec::with_capacity(parts.len()),
+        residual: Vec::with_capacity(parts.len()),
+        numbered: None,
+    };
+    let mut q = vec![0.0; n];
+    for (c, p) in candidates.chunks_exact(n.max(1)).zip(parts) {
+        if c.iter().any(|v| !v.is_finite()) {
             continue;
         }
+        q.copy_from_slice(c);
         robot.fkine_cached(&q, &mut frames, &mut t);
         let mut res = masked_residual(&pose_error(&t, &rt, &pt), mask);
         if res.position > POLISH_ABOVE || res.orientation > POLISH_ABOVE {
@@ -670,25 +792,25 @@ pub(crate) fn verified(
         }
         let within = settle_turns(robot, &mut q, reference);
         let dup = out
-            .iter()
-            .any(|s| s.q.iter().zip(&q).all(|(a, b)| (a - b).abs() < 1e-9));
+            .q
+            .chunks_exact(n.max(1))
+            .any(|s| s.iter().zip(&q).all(|(a, b)| (a - b).abs() < 1e-9));
         if !dup {
-            out.push(IkSolution {
-                q,
-                branch: label(&parts),
-                within_limits: within,
-                residual: res,
-            });
+            out.q.extend_from_slice(&q);
+            out.parts.push(*p);
+            out.within.push(within);
+            out.residual.push(res);
         }
     }
     if let Some(cur) = current {
         // a few solutions: an insertion sort, stable (the standard library's stable sort costs
         // ~28 KB of wasm)
         let mut key: Vec<f64> = out
-            .iter()
-            .map(|s| joint_distance(&s.q, cur, weights))
+            .q
+            .chunks_exact(n.max(1))
+            .map(|s| joint_distance(s, cur, weights))
             .collect();
-        for i in 1..out.len() {
+        for i in 1..key.len() {
             let mut k = i;
             while k > 0 && key[k - 1] > key[k] {
                 key.swap(k - 1, k);
@@ -770,37 +892,6 @@ fn numerical_candidates(robot: &Robot, target: &Matrix4<f64>, reference: &[f64])
     found
 }
 
-/// The solutions of the general 6R solver and of [`parallel_skew`] have no geometric branch
-/// names: they are numbered under `name`, `"general 6R, 3 of 8"`, in the order of q1 within
-/// (-pi, pi] (then q2, ...), which does not depend on the current q.
-/// `numerical`: they come from the numerical fallback, and the label says so.
-fn number_solutions(sols: &mut [IkSolution], name: &str, numerical: bool) {
-    let keys: Vec<Vec<f64>> = sols
-        .iter()
-        .map(|s| s.q.iter().map(|&v| geometry::wrap(v)).collect())
-        .collect();
-    let n = sols.len();
-    for (i, s) in sols.iter_mut().enumerate() {
-        let rank = keys
-            .iter()
-            .filter(|k| {
-                k.iter()
-                    .zip(&keys[i])
-                    .find(|(a, b)| a != b)
-                    .is_some_and(|(a, b)| a < b)
-            })
-            .count();
-        s.branch = if numerical {
-            format!(
-                "{name}, {} of {n} (numerical: the elimination degenerates for this arm)",
-                rank + 1
-            )
-        } else {
-            format!("{name}, {} of {n}", rank + 1)
-        };
-    }
-}
-
 /// A closed-form solution must reach the target this closely (length units / radians).
 pub const CLOSED_FORM_TOLERANCE: f64 = 1e-9;
 /// Closed-form solutions are accurate to ~1e-14 away from singular configurations; closer to
@@ -870,6 +961,18 @@ impl Robot {
         current: Option<&[f64]>,
     ) -> Result<Vec<IkSolution>> {
         self.check_target_and_current(target, current)?;
+        self.ikine_all_free_set(target, free, current)
+            .map(Verified::into_solutions)
+    }
+
+    /// [`Robot::ikine_all_free`]'s solutions back to back (see [`Verified`]), `target` and
+    /// `current` already checked.
+    pub(crate) fn ikine_all_free_set(
+        &self,
+        target: &Matrix4<f64>,
+        free: f64,
+        current: Option<&[f64]>,
+    ) -> Result<Verified> {
         if !free.is_finite() {
             return Err(Error::new("free", "must be a finite number"));
         }
@@ -894,29 +997,27 @@ impl Robot {
                 ),
             ));
         }
-        let raw = raw
-            .iter()
-            .map(|c| {
-                let mut q = c.q.to_vec();
-                q.insert(k, free);
-                (q, c.branch)
-            })
-            .collect();
+        let mut q = Vec::with_capacity(raw.len() * 7);
+        for c in &raw {
+            q.extend_from_slice(&c.q[..k]);
+            q.push(free);
+            q.extend_from_slice(&c.q[k..]);
+        }
+        let parts: Vec<[&'static str; 3]> = raw.iter().map(|c| c.branch).collect();
         // the polish holds the free joint at its value
-        let mut sols = verified(
+        let mut set = verified(
             self,
             target,
-            raw,
+            &q,
+            &parts,
             &reference,
             current,
             None,
             &[1.0; 6],
             Some(k),
         );
-        if let Some(name) = cf.numbered() {
-            number_solutions(&mut sols, name, false);
-        }
-        Ok(sols)
+        set.numbered = cf.numbered().map(|name| (name, false));
+        Ok(set)
     }
 
     /// The joint (0-based) that [`Robot::ikine_all_free`] holds: for a 7-joint arm, the last joint

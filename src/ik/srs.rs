@@ -188,18 +188,28 @@ impl crate::chain::Robot {
         current: Option<&[f64]>,
     ) -> Result<Vec<crate::ik::IkSolution>> {
         self.check_target_and_current(target, current)?;
+        self.ikine_all_arm_angle_set(target, psi, current)
+            .map(crate::ik::Verified::into_solutions)
+    }
+
+    /// [`Robot::ikine_all_arm_angle`]'s solutions back to back (see [`crate::ik::Verified`]),
+    /// `target` and `current` already checked.
+    pub(crate) fn ikine_all_arm_angle_set(
+        &self,
+        target: &Matrix4<f64>,
+        psi: f64,
+        current: Option<&[f64]>,
+    ) -> Result<crate::ik::Verified> {
         if !psi.is_finite() {
             return Err(Error::new("armAngle", "must be a finite number"));
         }
         let srs = Srs::new(&Home::of(self)).map_err(|e| Error::new("armAngle", e.message))?;
         let reference = current.map_or_else(|| super::default_reference(self), |c| c.to_vec());
-        let raw = srs
-            .solve(target, psi, &reference)
-            .into_iter()
-            .map(|q| (q.to_vec(), branch_label(&q)))
-            .collect();
+        let raw = srs.solve(target, psi, &reference);
+        let q: Vec<f64> = raw.iter().flatten().copied().collect();
+        let parts: Vec<[&'static str; 3]> = raw.iter().map(branch_label).collect();
         Ok(super::verified(
-            self, target, raw, &reference, current, None, &[1.0; 6], None,
+            self, target, &q, &parts, &reference, current, None, &[1.0; 6], None,
         ))
     }
 
