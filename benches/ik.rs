@@ -106,10 +106,15 @@ fn main() {
         let full = fastest_batch(&targets, |t| {
             black_box(r.ikine_all(black_box(t), None).unwrap()).len()
         });
+        let cf = ClosedForm::new(&r).unwrap();
+        let set = fastest_batch(&targets, |t| {
+            black_box(cf.solve_set(&r, black_box(t), None, None)).count()
+        });
         println!(
-            "  {name:18} ikine_all {}   solver recognised once {}   mean solutions {:.2}",
+            "  {name:18} ikine_all {}   solver recognised once {}   as a SolutionSet {}   mean solutions {:.2}",
             both(full),
             both(pre),
+            both(set),
             mean
         );
     }

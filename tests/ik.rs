@@ -86,6 +86,39 @@ fn closed_form_robots() -> Vec<Robot> {
 }
 
 #[test]
+fn a_solution_set_holds_what_solve_gives_in_the_same_order() {
+    // the allocation-light form (ClosedForm::solve_set, what ikineAll reads from JS) against the
+    // owned solutions, with and without the current q (sorted by distance to it), and each of
+    // its q checked by forward kinematics
+    let mut rng = Rng(0x0005_e70f_5017);
+    let mut robots = closed_form_robots();
+    robots.truncate(5);
+    for r in robots {
+        let cf = ClosedForm::new(&r).unwrap();
+        for k in 0..50 {
+            let t = r.fkine(&rng.q(&r)).unwrap();
+            let current = rng.q(&r);
+            let current = (k % 2 == 0).then_some(current.as_slice());
+            let sols = cf.solve(&r, &t, current, None);
+            let set = cf.solve_set(&r, &t, current, None);
+            assert_eq!(set.count(), sols.len(), "{}", r.name);
+            assert_eq!(set.all_q().len(), sols.len() * r.dof());
+            for (i, s) in sols.iter().enumerate() {
+                assert_eq!(set.q(i), &s.q[..], "{}", r.name);
+                assert_eq!(set.branch(i), s.branch);
+                assert_eq!(set.within_limits(i), s.within_limits);
+                assert_eq!(set.residual(i), s.residual);
+                assert!(
+                    pose_diff(&r.fkine(set.q(i)).unwrap(), &t) < 1e-9,
+                    "{}",
+                    r.name
+                );
+            }
+        }
+    }
+}
+
+#[test]
 fn closed_form_every_solution_reaches_the_target_and_the_generating_q_is_among_them() {
     let mut rng = Rng(0x1234_5678_9abc_def1);
     for r in closed_form_robots() {

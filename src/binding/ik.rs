@@ -208,7 +208,7 @@ fn report_to_js(r: &crate::ik::IkReport) -> JsValue {
 
 /// The closed-form solutions as JS objects `IkSolution[]` (built by boundary.js): their q straight
 /// from the set, their labels written into one string (no allocation per solution).
-fn solutions_to_js(set: &crate::ik::Verified) -> JsValue {
+fn solutions_to_js(set: &crate::ik::SolutionSet, dof: usize) -> JsValue {
     ik_names_ready();
     let mut labels = String::with_capacity(32 * set.count());
     for i in 0..set.count() {
@@ -217,8 +217,8 @@ fn solutions_to_js(set: &crate::ik::Verified) -> JsValue {
         }
         set.push_label(i, &mut labels);
     }
-    let within: Vec<u8> = set.within.iter().map(|&w| u8::from(w)).collect();
-    ik_solutions(set.q.as_ptr(), set.count(), set.n, &labels, &within)
+    let within: Vec<u8> = set.info.iter().map(|s| u8::from(s.within_limits)).collect();
+    ik_solutions(set.all_q().as_ptr(), set.count(), dof, &labels, &within)
 }
 
 /// The optional current joint values `q` (one per joint).
@@ -352,7 +352,7 @@ impl JsRobot {
                 js_error(e)
             }
         })?;
-        Ok(solutions_to_js(&set))
+        Ok(solutions_to_js(&set, self.core().dof()))
     }
 
     /// The allocation-light path of `ikineAll` for many poses: every closed-form solution's q back
@@ -386,7 +386,7 @@ impl JsRobot {
             .closed_form()
             .map(|cf| cf.solve_set(robot, &target, current.as_deref(), None))
             .map_err(js_error)?;
-        let flat = &set.q;
+        let flat = set.all_q();
         match room {
             None => Ok(input::float64_array(flat)),
             Some(have) if have < flat.len() => Err(js_error(Error::new(

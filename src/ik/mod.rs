@@ -612,14 +612,15 @@ impl ClosedForm {
             .into_solutions()
     }
 
-    /// [`ClosedForm::solve`]'s solutions back to back (see [`Verified`]).
-    pub(crate) fn solve_set(
+    /// [`ClosedForm::solve`]'s solutions back to back (see [`SolutionSet`]): the same, without
+    /// an allocation per solution.
+    pub fn solve_set(
         &self,
         robot: &Robot,
         target: &Matrix4<f64>,
         current: Option<&[f64]>,
         weights: Option<&[f64]>,
-    ) -> Verified {
+    ) -> SolutionSet {
         let n = robot.dof();
         let mut raw = Vec::with_capacity(8);
         let reference = current.map_or_else(|| default_reference(robot), |c| c.to_vec());
@@ -652,28 +653,64 @@ impl ClosedForm {
     }
 }
 
-/// Verified closed-form solutions back to back, as [`verified`] leaves them: joint values (`n`
-/// per solution), the parts of each branch label, limit flags and residuals, in their final
-/// order. The JS binding reads them as they are (no allocation per solution);
-/// [`Verified::into_solutions`] makes the Rust API's owned [`IkSolution`]s.
+/// Closed-form solutions, verified, back to back ([`ClosedForm::solve_set`]): what
+/// [`ClosedForm::solve`] gives, in the same order, without an allocation per solution (their
+/// joint values in one vector, their labels made when asked for). For callers that solve many
+/// targets, like `ikineAllInto` from JS; [`SolutionSet::into_solutions`] makes the owned
+/// [`IkSolution`]s.
 #[derive(Debug)]
-pub(crate) struct Verified {
+pub struct SolutionSet {
     /// Joints per solution.
-    pub n: usize,
-    pub q: Vec<f64>,
-    pub parts: Vec<[&'static str; 3]>,
-    pub within: Vec<bool>,
-    pub residual: Vec<Residual>,
+    pub(crate) n: usize,
+    /// Joint values, `n` per solution.
+    pub(crate) q: Vec<f64>,
+    /// Per solution: its label's parts, limit flag and residual.
+    pub(crate) info: Vec<SolutionInfo>,
     /// For the solvers whose branches have no geometric names (the general 6R elimination,
     /// [`parallel_skew`]): the name the solutions are numbered under, and whether they came from
-    /// the numerical fallback (see [`Verified::push_label`]).
-    pub numbered: Option<(&'static str, bool)>,
+    /// the numerical fallback (see [`SolutionSet::push_label`]).
+    pub(crate) numbered: Option<(&'static str, bool)>,
 }
 
-impl Verified {
+/// One solution's label parts, limit flag and residual, in a [`SolutionSet`] set.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct SolutionInfo {
+    pub parts: [&'static str; 3],
+    pub within_limits: bool,
+    pub residual: Residual,
+}
+
+impl SolutionSet {
     /// The number of solutions.
     pub fn count(&self) -> usize {
-        self.parts.len()
+        self.info.len()
+    }
+
+    /// Solution `i`'s joint values (radians / length units), as [`IkSolution::q`].
+    pub fn q(&self, i: usize) -> &[f64] {
+        &self.q[i * self.n..(i + 1) * self.n]
+    }
+
+    /// Every solution's joint values back to back, [`SolutionSet::q`] of each in turn.
+    pub fn all_q(&self) -> &[f64] {
+        &self.q
+    }
+
+    /// Solution `i`'s branch label, as [`IkSolution::branch`].
+    pub fn branch(&self, i: usize) -> String {
+        let mut out = String::with_capacity(32);
+        self.push_label(i, &mut out);
+        out
+    }
+
+    /// Whether solution `i` is within every joint limit, as [`IkSolution::within_limits`].
+    pub fn within_limits(&self, i: usize) -> bool {
+        self.info[i].within_limits
+    }
+
+    /// Solution `i`'s residual, as [`IkSolution::residual`].
+    pub fn residual(&self, i: usize) -> Residual {
+        self.info[i].residual
     }
 
     /// Exchanges solutions `i` and `j`.
@@ -681,25 +718,23 @@ impl Verified {
         for k in 0..self.n {
             self.q.swap(i * self.n + k, j * self.n + k);
         }
-        self.parts.swap(i, j);
-        self.within.swap(i, j);
-        self.residual.swap(i, j);
+        self.info.swap(i, j);
     }
 
     /// Appends solution `i`'s branch label to `out`: from its parts (see [`label`]), or, for
     /// the numbered families, `"general 6R, 3 of 8"` in the order of q1 within (-pi, pi] (then
     /// q2, ...), which does not depend on the current q; from the numerical fallback, the label
     /// says so.
-    pub fn push_label(&self, i: usize, out: &mut String) {
+    pub(crate) fn push_label(&self, i: usize, out: &mut String) {
         // the numbered families are in the full build only (the lean one has none to number)
         #[cfg(feature = "extras")]
         if let Some((name, numerical)) = self.numbered {
             return self.push_number(i, name, numerical, out);
         }
-        push_label(&self.parts[i], out)
+        push_label(&self.info[i].parts, out)
     }
 
-    /// [`Verified::push_label`] for the numbered families.
+    /// [`SolutionSet::push_label`] for the numbered families.
     #[cfg(feature = "extras")]
     fn push_number(&self, i: usize, name: &str, numerical: bool, out: &mut String) {
         let n = self.n.max(1);
@@ -730,15 +765,11 @@ impl Verified {
     /// The owned solutions of the Rust API.
     pub fn into_solutions(self) -> Vec<IkSolution> {
         (0..self.count())
-            .map(|i| {
-                let mut branch = String::with_capacity(32);
-                self.push_label(i, &mut branch);
-                IkSolution {
-                    q: self.q[i * self.n..(i + 1) * self.n].to_vec(),
-                    branch,
-                    within_limits: self.within[i],
-                    residual: self.residual[i],
-                }
+            .map(|i| IkSolution {
+                q: self.q(i).to_vec(),
+                branch: self.branch(i),
+                within_limits: self.within_limits(i),
+                residual: self.residual(i),
             })
             .collect()
     }
@@ -761,45 +792,52 @@ pub(crate) fn verified(
     weights: Option<&[f64]>,
     mask: &[f64; 6],
     held: Option<usize>,
-) -> Verified {
+) -> SolutionSet {
     let n = robot.dof();
     let (rt, pt) = crate::transform::split(target);
     let mut t = [0.0; 16];
     let mut frames = crate::chain::FkineCache::default();
-    let mut out = Verified {
+    let mut out = SolutionSet {
         n,
         q: Vec::with_capacity(candidates.len()),
-        parts: Vec::with_capacity(parts.len()),
-        within: Vec::with_capacity(parts.len()),
-        residual: Vec::with_capacity(parts.len()),
+        info: Vec::with_capacity(parts.len()),
         numbered: None,
     };
-    let mut q = vec![0.0; n];
+    // the candidate being checked: on the stack for the closed forms' chains (at most 7 joints)
+    let (mut stack, mut heap) = ([0.0; 8], Vec::new());
+    let q: &mut [f64] = if n <= 8 {
+        &mut stack[..n]
+    } else {
+        heap.resize(n, 0.0);
+        &mut heap
+    };
     for (c, p) in candidates.chunks_exact(n.max(1)).zip(parts) {
         if c.iter().any(|v| !v.is_finite()) {
             continue;
         }
         q.copy_from_slice(c);
-        robot.fkine_cached(&q, &mut frames, &mut t);
+        robot.fkine_cached(q, &mut frames, &mut t);
         let mut res = masked_residual(&pose_error(&t, &rt, &pt), mask);
         if res.position > POLISH_ABOVE || res.orientation > POLISH_ABOVE {
             // rounding near a singular configuration: a few Newton steps restore full accuracy
-            numeric::polish(robot, &mut q, target, mask, held);
-            res = residual_of(robot, &q, target, mask);
+            numeric::polish(robot, q, target, mask, held);
+            res = residual_of(robot, q, target, mask);
         }
         if !(res.position <= CLOSED_FORM_TOLERANCE && res.orientation <= CLOSED_FORM_TOLERANCE) {
             continue;
         }
-        let within = settle_turns(robot, &mut q, reference);
+        let within = settle_turns(robot, q, reference);
         let dup = out
             .q
             .chunks_exact(n.max(1))
-            .any(|s| s.iter().zip(&q).all(|(a, b)| (a - b).abs() < 1e-9));
+            .any(|s| s.iter().zip(q.iter()).all(|(a, b)| (a - b).abs() < 1e-9));
         if !dup {
-            out.q.extend_from_slice(&q);
-            out.parts.push(*p);
-            out.within.push(within);
-            out.residual.push(res);
+            out.q.extend_from_slice(q);
+            out.info.push(SolutionInfo {
+                parts: *p,
+                within_limits: within,
+                residual: res,
+            });
         }
     }
     if let Some(cur) = current {
@@ -962,17 +1000,17 @@ impl Robot {
     ) -> Result<Vec<IkSolution>> {
         self.check_target_and_current(target, current)?;
         self.ikine_all_free_set(target, free, current)
-            .map(Verified::into_solutions)
+            .map(SolutionSet::into_solutions)
     }
 
-    /// [`Robot::ikine_all_free`]'s solutions back to back (see [`Verified`]), `target` and
+    /// [`Robot::ikine_all_free`]'s solutions back to back (see [`SolutionSet`]), `target` and
     /// `current` already checked.
     pub(crate) fn ikine_all_free_set(
         &self,
         target: &Matrix4<f64>,
         free: f64,
         current: Option<&[f64]>,
-    ) -> Result<Verified> {
+    ) -> Result<SolutionSet> {
         if !free.is_finite() {
             return Err(Error::new("free", "must be a finite number"));
         }

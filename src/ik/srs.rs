@@ -189,17 +189,17 @@ impl crate::chain::Robot {
     ) -> Result<Vec<crate::ik::IkSolution>> {
         self.check_target_and_current(target, current)?;
         self.ikine_all_arm_angle_set(target, psi, current)
-            .map(crate::ik::Verified::into_solutions)
+            .map(crate::ik::SolutionSet::into_solutions)
     }
 
-    /// [`Robot::ikine_all_arm_angle`]'s solutions back to back (see [`crate::ik::Verified`]),
+    /// [`Robot::ikine_all_arm_angle`]'s solutions back to back (see [`crate::ik::SolutionSet`]),
     /// `target` and `current` already checked.
     pub(crate) fn ikine_all_arm_angle_set(
         &self,
         target: &Matrix4<f64>,
         psi: f64,
         current: Option<&[f64]>,
-    ) -> Result<crate::ik::Verified> {
+    ) -> Result<crate::ik::SolutionSet> {
         if !psi.is_finite() {
             return Err(Error::new("armAngle", "must be a finite number"));
         }
