@@ -624,8 +624,8 @@ fn damped_solve(mut a: [f64; 36], lambda: f64, e: &[f64; 6]) -> Option<[f64; 6]>
 /// The Levenberg-Marquardt damping's factors after an accepted and after a rejected step. Chosen by
 /// a sweep over 5000 random reachable targets each of six arms and 1500 random chains of 6-8
 /// joints (natively, all within limits): against the textbook 0.1 and 10, the median falls from
-/// 10-17 iterations to 9-14 and the total by a tenth, at the same success (0.4 and 3 against 0.3
-/// and 3, 0.5 and 2, or Nielsen's gain-ratio rule: the fewest iterations in total).
+/// 10-17 iterations to 9-14 and the total by a tenth, at the same success (0.3 and 3, 0.5 and 2,
+/// or Nielsen's gain-ratio rule took more iterations in total).
 const LAMBDA_DOWN: f64 = 0.4;
 const LAMBDA_UP: f64 = 3.0;
 
