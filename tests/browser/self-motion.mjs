@@ -31,6 +31,11 @@ for (const robot of ['panda', 'iiwa14']) {
     assert(Math.abs(moved.q[6] - before.q[6]) > 0.05, `q7 ${before.q[6]} -> ${moved.q[6]}`);
     assert(maxdiff(moved.q.slice(0, 6), before.q.slice(0, 6)) > 1e-3, 'the other joints follow');
     assert(/solution/.test(moved.note), moved.note);
+    // the list follows the slider: the solutions with q7 at its new value, as many as the note says
+    const list = await page.evaluate(() => ({ heading: document.querySelector('#ik-branches .branches').previousElementSibling.textContent, count: document.querySelectorAll('#ik-branches .branch').length }));
+    const value = moved.note.split(':')[0].split('= ')[1];
+    assert(list.heading.includes(`= ${value} (`), `the list's heading "${list.heading}" is not for ${value}`);
+    assert(moved.note.includes(`: ${list.count} solution`), `${list.count} listed, note "${moved.note}"`);
     await shot(page, `self-motion-${robot}`);
     // Sweep for a second: the tool still stays, q keeps changing
     await page.click('.self-motion button');
@@ -40,7 +45,7 @@ for (const robot of ['panda', 'iiwa14']) {
     assert(maxdiff(swept.T, before.T) < 1e-9, `the tool moved during the sweep by ${maxdiff(swept.T, before.T)}`);
     assert(maxdiff(swept.q, moved.q) > 1e-3, 'the sweep moves the arm');
     await page.close();
-    return `${listed} solutions; q7 ${before.q[6].toFixed(3)} -> ${moved.q[6].toFixed(3)} by keyboard, ${swept.q[6].toFixed(3)} after 1 s of Sweep; tool kept to 1e-9`;
+    return `${listed} solutions, then ${list.count} at the moved q7 ("${list.heading}"); q7 ${before.q[6].toFixed(3)} -> ${moved.q[6].toFixed(3)} by keyboard, ${swept.q[6].toFixed(3)} after 1 s of Sweep; tool kept to 1e-9`;
   });
 }
 

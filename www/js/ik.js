@@ -29,12 +29,17 @@ export function solveIk(app, Tt, mode, interactive = false) {
  * [−160°, 160°]"); with `names` (a URDF's joint names) "joint 3 (elbow) at ...".
  */
 export function limitBreaches(q, links, units, names = null) {
-  const show = (x, link) => (link.joint === 'P' ? `${fmt(x, 3)} m` : fmtAngle(x, units, units === 'deg' ? 1 : 3));
+  const show = (x, link) => jointValue(x, link, units);
   return Array.from(q).flatMap((x, i) => {
     const link = links[i];
     if (!link?.qlim || (x >= link.qlim[0] - 1e-9 && x <= link.qlim[1] + 1e-9)) return [];
     return [`joint ${i + 1}${names?.[i] ? ` (${names[i]})` : ''} at ${show(x, link)}, limits [${show(link.qlim[0], link)}, ${show(link.qlim[1], link)}]`];
   });
+}
+
+/** A joint value as text: a prismatic joint's in metres, a revolute joint's in the page's `units`. */
+function jointValue(x, link, units) {
+  return link?.joint === 'P' ? `${fmt(x, 3)} m` : fmtAngle(x, units, units === 'deg' ? 1 : 3);
 }
 
 export function createIkPanel(els, app) {
@@ -118,7 +123,7 @@ export function createIkPanel(els, app) {
   /** Joint values as text: revolute in the page's angle unit, prismatic in metres; `named` puts a URDF's joint names before them. */
   function qList(q, named = false) {
     const names = named ? app.urdf?.jointNames : null;
-    return Array.from(q, (x, i) => `${names?.[i] ? `${names[i]} ` : ''}${app.desc.links[i]?.joint === 'P' ? `${fmt(x, 3)} m` : fmtAngle(x, app.units, app.units === 'deg' ? 1 : 3)}`).join(', ');
+    return Array.from(q, (x, i) => `${names?.[i] ? `${names[i]} ` : ''}${jointValue(x, app.desc.links[i], app.units)}`).join(', ');
   }
 
   function setStatus(kind, text, detail = '') {
@@ -131,9 +136,10 @@ export function createIkPanel(els, app) {
   /**
    * The self-motion of a 7-joint arm at the tool pose T: a slider for joint 7 (the free joint of
    * robot.ikineAll(T, { free })); moving it, or Sweep, puts the arm on the solution with that q7
-   * nearest the current q, so the tool stays where it is while the elbow swings.
+   * nearest the current q, so the tool stays where it is while the elbow swings; `listed(sols, v)`
+   * then lists the solutions with joint 7 at v.
    */
-  function selfMotion(T) {
+  function selfMotion(T, listed) {
     const box = document.createElement('div');
     box.className = 'self-motion';
     const link = app.desc.links[6] ?? {};
@@ -150,7 +156,7 @@ export function createIkPanel(els, app) {
     const note = document.createElement('p');
     note.className = 'muted self-motion-note';
     note.setAttribute('role', 'status');
-    const show = (v) => (link.joint === 'P' ? `${fmt(v, 3)} m` : fmtAngle(v, app.units, app.units === 'deg' ? 1 : 3));
+    const show = (v) => jointValue(v, link, app.units);
     /** Moves the arm to the nearest solution with joint 7 at v; false if there is none. */
     const follow = (v, editLabel) => {
       let sols;
@@ -158,6 +164,7 @@ export function createIkPanel(els, app) {
       if (!sols.length) { note.textContent = `No solution with ${name} = ${show(v)}: the pose is out of reach with that value.`; return false; }
       app.setQ(wrapToRange(sols[0].q, app.desc.links), { keepTarget: true, edit: { label: editLabel } });
       note.textContent = `${name} = ${show(v)}: ${sols.length} solution${sols.length === 1 ? '' : 's'}, the nearest shown.`;
+      listed(sols, v);
       return true;
     };
     slider.addEventListener('input', () => follow(Number(slider.value), `self-motion ${name}`));
@@ -257,13 +264,28 @@ export function createIkPanel(els, app) {
     },
   };
 
-  /** The closed-form solutions as buttons, each with its q as text. */
+  /**
+   * The closed-form solutions as buttons, each with its q as text; for a 7-joint arm below its
+   * self-motion slider, listing those with joint 7 at the slider's value as it moves.
+   */
   function show(list, T) {
-    const redundant = app.robot.dof === 7;
-    if (redundant) els.branches.appendChild(selfMotion(T));
+    const solutions = document.createElement('div');
+    if (app.robot.dof === 7) {
+      els.branches.appendChild(selfMotion(T, (sols, v) => fillSolutions(solutions, sols, v)));
+      fillSolutions(solutions, list, app.q[6]);
+    } else {
+      fillSolutions(solutions, list);
+    }
+    els.branches.append(solutions);
+  }
+
+  /** Fills `container` with the solutions in `list` (a 7-joint arm's with joint 7 at `free`). */
+  function fillSolutions(container, list, free) {
+    container.textContent = '';
     const current = Array.from(app.q);
     const h = document.createElement('p');
-    h.textContent = list.length ? `Closed-form solutions (${list.length}); choose one:` : 'The closed form finds no solution for this pose.';
+    const at = free === undefined ? '' : ` with ${app.urdf?.jointNames?.[6] ?? 'q₇'} = ${jointValue(free, app.desc.links[6], app.units)}`;
+    h.textContent = list.length ? `Closed-form solutions${at} (${list.length}); choose one:` : `The closed form finds no solution for this pose${at}.`;
     const box = document.createElement('div');
     box.className = 'branches';
     box.setAttribute('role', 'group');
@@ -294,6 +316,6 @@ export function createIkPanel(els, app) {
       row.append(b, qText);
       box.appendChild(row);
     });
-    els.branches.append(h, box);
+    container.append(h, box);
   }
 }
