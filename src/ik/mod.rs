@@ -657,7 +657,8 @@ impl ClosedForm {
 /// [`ClosedForm::solve`] gives, in the same order, without an allocation per solution (their
 /// joint values in one vector, their labels made when asked for). For callers that solve many
 /// targets, like `ikineAllInto` from JS; [`SolutionSet::into_solutions`] makes the owned
-/// [`IkSolution`]s.
+/// [`IkSolution`]s. The accessors take a solution's index, below [`SolutionSet::count`] (they
+/// panic otherwise, as slice indexing does).
 #[derive(Debug)]
 pub struct SolutionSet {
     /// Joints per solution.
@@ -672,7 +673,7 @@ pub struct SolutionSet {
     pub(crate) numbered: Option<(&'static str, bool)>,
 }
 
-/// One solution's label parts, limit flag and residual, in a [`SolutionSet`] set.
+/// One solution's label parts, limit flag and residual, in a [`SolutionSet`].
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct SolutionInfo {
     pub parts: [&'static str; 3],
