@@ -594,6 +594,8 @@ await check('an instructor at 360 px: makes a 360 x 620 embed with the dialog an
   await page.$eval('#embed-preview-box', (e) => e.scrollIntoView());
   await shot(page, '31b-instructor-dialog-360-preview');
   await page.click('#embed-copy');
+  // the message comes when the clipboard's promise settles (a CI run once read it before that)
+  await page.waitForFunction(() => document.getElementById('embed-copy-msg').textContent.length > 5, null, { timeout: 5000 }).catch(() => {});
   const copied = await page.$eval('#embed-copy-msg', (e) => e.textContent);
   await page.close();
   assert(dialog.left >= 0 && dialog.right <= 360 && dialog.boxRight <= dialog.right && dialog.doc <= 360, JSON.stringify(dialog));
