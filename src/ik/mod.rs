@@ -625,23 +625,36 @@ impl ClosedForm {
         let mut raw = Vec::with_capacity(8);
         let reference = current.map_or_else(|| default_reference(robot), |c| c.to_vec());
         let complete = self.candidates(target, &reference, &mut raw);
-        let mut q: Vec<f64> = Vec::with_capacity(raw.len() * n);
-        let mut parts: Vec<[&'static str; 3]> = Vec::with_capacity(raw.len());
-        for c in &raw {
-            q.extend_from_slice(&c.q[..n]);
-            parts.push(c.branch);
+        let extra = if complete {
+            Vec::new()
+        } else {
+            numerical_candidates(robot, target, &reference)
+        };
+        // the candidates back to back (at most 6 joints each): on the stack for up to 16 of them,
+        // as the closed forms give (the numerical fallback's may be more)
+        let total = raw.len() + extra.len();
+        let (mut q_stack, mut parts_stack) = ([0.0; 16 * 6], [["", "", ""]; 16]);
+        let (mut q_heap, mut parts_heap) = (Vec::new(), Vec::new());
+        let (q, parts): (&mut [f64], &mut [[&'static str; 3]]) = if total <= 16 {
+            (&mut q_stack[..total * n], &mut parts_stack[..total])
+        } else {
+            q_heap.resize(total * n, 0.0);
+            parts_heap.resize(total, ["", "", ""]);
+            (&mut q_heap, &mut parts_heap)
+        };
+        for (k, c) in raw.iter().enumerate() {
+            q[k * n..(k + 1) * n].copy_from_slice(&c.q[..n]);
+            parts[k] = c.branch;
         }
-        if !complete {
-            for c in numerical_candidates(robot, target, &reference) {
-                q.extend_from_slice(&c);
-                parts.push(["", "", ""]);
-            }
+        for (k, c) in extra.iter().enumerate() {
+            let k = raw.len() + k;
+            q[k * n..(k + 1) * n].copy_from_slice(c);
         }
         let mut set = verified(
             robot,
             target,
-            &q,
-            &parts,
+            q,
+            parts,
             &reference,
             current,
             weights,
