@@ -155,8 +155,8 @@ pub struct IkOptions {
     /// Success threshold on the position and orientation error; default 1e-10.
     pub tolerance: f64,
     /// Iterations per attempt (a hard cap). Default per method: 14 for lm and 30 for nr, extended
-    /// up to fourfold while the error still falls tenfold every 5 iterations; 2000 for jt; 1000
-    /// ccd sweeps.
+    /// up to fourfold while the error still falls tenfold every 5 iterations (and for lm cut to 6
+    /// when the attempt has stalled, see [`STALL_AT`]); 2000 for jt; 1000 ccd sweeps.
     pub max_iterations: Option<usize>,
     /// Attempts after the first, each from a random q within limits; default 100.
     pub max_restarts: usize,
@@ -541,6 +541,10 @@ struct IterationCap {
     cap: usize,
     /// The cost at the last check of the fall.
     mark: f64,
+    /// Whether a stalled attempt ends early (see [`IterationCap::stalled`]).
+    stall: bool,
+    /// The cost after [`STALL_FROM`] iterations.
+    early: f64,
 }
 
 impl IterationCap {
@@ -549,12 +553,31 @@ impl IterationCap {
             base,
             cap: if extend { base.saturating_mul(4) } else { base },
             mark: f64::INFINITY,
+            stall: false,
+            early: f64::INFINITY,
         }
+    }
+
+    /// With the stall check (see [`STALL_AT`]): the attempt also ends after [`STALL_AT`]
+    /// iterations if its cost is still above [`STALL_COST`] and above [`STALL_FALL`] times its
+    /// cost after [`STALL_FROM`] iterations.
+    fn stalled(mut self) -> IterationCap {
+        self.stall = self.base > STALL_AT;
+        self
     }
 
     /// Records the cost after `iterations`; past `base`, every 5 iterations, ends the extension
     /// unless the cost fell a hundredfold (the error tenfold) since the last check.
     fn observe(&mut self, iterations: usize, cost: f64) {
+        if self.stall {
+            if iterations == STALL_FROM {
+                self.early = cost;
+            } else if iterations == STALL_AT && cost > STALL_COST && cost > STALL_FALL * self.early
+            {
+                self.cap = iterations;
+                return;
+            }
+        }
         let check = 5.min(self.base);
         if iterations + check == self.base {
             self.mark = cost;
@@ -575,6 +598,18 @@ impl IterationCap {
         iterations < self.cap
     }
 }
+
+/// The stall check of a Levenberg-Marquardt attempt with the default caps: after [`STALL_AT`]
+/// iterations, an attempt whose cost `|e|^2 / 2` is still above [`STALL_COST`] (an error above
+/// about 0.045 m or rad) and not below [`STALL_FALL`] times its cost after [`STALL_FROM`] iterations
+/// has stalled (in a local minimum, or against a joint limit), and a fresh seed is the better bet.
+/// Chosen by a sweep natively over 3000 random reachable targets of each of six arms and 1500
+/// random 6-8 joint chains, checked on two other sets of targets: 0.89x the iterations in all,
+/// p99 0.74-0.77x on the Panda and 0.63-0.74x on the IRB 140, the same medians and success.
+const STALL_FROM: usize = 3;
+const STALL_AT: usize = 6;
+const STALL_FALL: f64 = 0.3;
+const STALL_COST: f64 = 1e-3;
 
 /// Solves `(A + lambda I) y = e` for a symmetric 6x6 `A` (column-major, both triangles given) by
 /// the Cholesky factorisation `A + lambda I = L L^T`, then `L z = e` and `L^T y = z`; `None`
@@ -899,7 +934,12 @@ fn run(
     extend: bool,
 ) -> Attempt {
     match method {
-        IkMethod::Lm => lm(s, q, trial, IterationCap::new(max_iterations, extend)),
+        IkMethod::Lm => {
+            let cap = IterationCap::new(max_iterations, extend);
+            // with the default caps only: a cap given is kept as it is
+            let cap = if extend { cap.stalled() } else { cap };
+            lm(s, q, trial, cap)
+        }
         IkMethod::Nr => nr(s, q, trial, IterationCap::new(max_iterations, extend)),
         IkMethod::Jt => jt(s, q, trial, max_iterations),
         IkMethod::Ccd => ccd(s, q, max_iterations),
