@@ -266,7 +266,7 @@ impl JsRobot {
         let target = rigid("T", &t).map_err(js_error)?;
         // the page's and a tracking loop's options skip the general object reader
         let n = self.core().dof();
-        let mut buf = Scratch::zeros(n + 8);
+        let mut buf: Scratch = Scratch::zeros(n + 8);
         let o = match input::quick_ik(&options, n, &mut buf) {
             0 => input::object::<IkineOptions>("options", &options),
             bits => {

@@ -567,41 +567,4 @@ pub fn float64_array(values: &[f64]) -> js_sys::Float64Array {
         .unchecked_into()
 }
 
-/// A small buffer of numbers (joint values, a Jacobian of up to 10 joints): on the stack up to 64 numbers, else on the heap.
-pub struct Scratch {
-    small: [f64; 64],
-    large: Vec<f64>,
-    len: usize,
-}
-
-impl Scratch {
-    /// `len` zeros.
-    pub fn zeros(len: usize) -> Scratch {
-        Scratch {
-            small: [0.0; 64],
-            large: if len > 64 { vec![0.0; len] } else { Vec::new() },
-            len,
-        }
-    }
-}
-
-impl std::ops::Deref for Scratch {
-    type Target = [f64];
-    fn deref(&self) -> &[f64] {
-        if self.len > 64 {
-            &self.large
-        } else {
-            &self.small[..self.len]
-        }
-    }
-}
-
-impl std::ops::DerefMut for Scratch {
-    fn deref_mut(&mut self) -> &mut [f64] {
-        if self.len > 64 {
-            &mut self.large
-        } else {
-            &mut self.small[..self.len]
-        }
-    }
-}
+pub use crate::scratch::Scratch;

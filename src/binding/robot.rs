@@ -60,7 +60,7 @@ impl JsRobot {
 
     /// Reads `q` (one finite number per joint).
     pub(crate) fn read_q(&self, q: &JsValue) -> Result<Scratch, JsError> {
-        let mut s = Scratch::zeros(self.inner.dof());
+        let mut s: Scratch = Scratch::zeros(self.inner.dof());
         input::read_into("q", q, &mut s).map_err(js_error)?;
         Ok(s)
     }
@@ -284,7 +284,7 @@ impl JsRobot {
         let out = out.unwrap_or_default();
         let q = self.read_q(&q)?;
         let mut pose = [0.0; 16];
-        let mut j = Scratch::zeros(6 * self.inner.dof());
+        let mut j: Scratch = Scratch::zeros(6 * self.inner.dof());
         self.inner.fkine_jacob0_into(&q, &mut pose, &mut j);
         result(&j, &out).map_err(js_error)
     }

@@ -37,6 +37,7 @@ pub mod srs;
 
 use crate::chain::{Joint, Robot};
 use crate::error::{Error, Result};
+use crate::scratch::Scratch;
 use nalgebra::{Matrix3, Matrix4, Vector3};
 use std::f64::consts::{PI, TAU};
 
@@ -632,29 +633,22 @@ impl ClosedForm {
         };
         // the candidates back to back (at most 6 joints each): on the stack for up to 16 of them,
         // as the closed forms give (the numerical fallback's may be more)
-        let total = raw.len() + extra.len();
-        let (mut q_stack, mut parts_stack) = ([0.0; 16 * 6], [["", "", ""]; 16]);
-        let (mut q_heap, mut parts_heap) = (Vec::new(), Vec::new());
-        let (q, parts): (&mut [f64], &mut [[&'static str; 3]]) = if total <= 16 {
-            (&mut q_stack[..total * n], &mut parts_stack[..total])
-        } else {
-            q_heap.resize(total * n, 0.0);
-            parts_heap.resize(total, ["", "", ""]);
-            (&mut q_heap, &mut parts_heap)
-        };
+        let mut scratch = Scratch::<{ 16 * 6 }>::zeros((raw.len() + extra.len()) * n);
+        let q: &mut [f64] = &mut scratch;
         for (k, c) in raw.iter().enumerate() {
             q[k * n..(k + 1) * n].copy_from_slice(&c.q[..n]);
-            parts[k] = c.branch;
         }
         for (k, c) in extra.iter().enumerate() {
             let k = raw.len() + k;
             q[k * n..(k + 1) * n].copy_from_slice(c);
         }
+        // the numerical fallback's candidates have no branch names
+        let parts = |k: usize| raw.get(k).map_or(["", "", ""], |c| c.branch);
         let mut set = verified(
             robot,
             target,
             q,
-            parts,
+            &parts,
             &reference,
             current,
             weights,
@@ -789,18 +783,18 @@ impl SolutionSet {
     }
 }
 
-/// The candidates (`candidates`: `n` joint values each, `parts` their branch labels' parts) that
-/// reach `target` by forward kinematics (within [`CLOSED_FORM_TOLERANCE`] on the masked
-/// components, after a few Newton steps if rounding near a singular configuration needs them),
-/// revolute joints moved by whole turns into limits and near `reference` (the current q, or
-/// [`default_reference`]), duplicates removed, sorted by weighted distance to `current` when
+/// The candidates (`candidates`: `n` joint values each; `parts(k)`: the branch label's parts of
+/// the k-th) that reach `target` by forward kinematics (within [`CLOSED_FORM_TOLERANCE`] on the
+/// masked components, after a few Newton steps if rounding near a singular configuration needs
+/// them), revolute joints moved by whole turns into limits and near `reference` (the current q,
+/// or [`default_reference`]), duplicates removed, sorted by weighted distance to `current` when
 /// given. The Newton steps keep joint `held` (the free joint of a 7-joint arm) at its value.
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn verified(
     robot: &Robot,
     target: &Matrix4<f64>,
     candidates: &[f64],
-    parts: &[[&'static str; 3]],
+    parts: &dyn Fn(usize) -> [&'static str; 3],
     reference: &[f64],
     current: Option<&[f64]>,
     weights: Option<&[f64]>,
@@ -814,18 +808,13 @@ pub(crate) fn verified(
     let mut out = SolutionSet {
         n,
         q: Vec::with_capacity(candidates.len()),
-        info: Vec::with_capacity(parts.len()),
+        info: Vec::with_capacity(candidates.len() / n.max(1)),
         numbered: None,
     };
     // the candidate being checked: on the stack for the closed forms' chains (at most 7 joints)
-    let (mut stack, mut heap) = ([0.0; 8], Vec::new());
-    let q: &mut [f64] = if n <= 8 {
-        &mut stack[..n]
-    } else {
-        heap.resize(n, 0.0);
-        &mut heap
-    };
-    for (c, p) in candidates.chunks_exact(n.max(1)).zip(parts) {
+    let mut scratch = Scratch::<8>::zeros(n);
+    let q: &mut [f64] = &mut scratch;
+    for (k, c) in candidates.chunks_exact(n.max(1)).enumerate() {
         if c.iter().any(|v| !v.is_finite()) {
             continue;
         }
@@ -848,7 +837,7 @@ pub(crate) fn verified(
         if !dup {
             out.q.extend_from_slice(q);
             out.info.push(SolutionInfo {
-                parts: *p,
+                parts: parts(k),
                 within_limits: within,
                 residual: res,
             });
@@ -1055,13 +1044,12 @@ impl Robot {
             q.push(free);
             q.extend_from_slice(&c.q[k..]);
         }
-        let parts: Vec<[&'static str; 3]> = raw.iter().map(|c| c.branch).collect();
         // the polish holds the free joint at its value
         let mut set = verified(
             self,
             target,
             &q,
-            &parts,
+            &|k| raw[k].branch,
             &reference,
             current,
             None,

@@ -207,9 +207,16 @@ impl crate::chain::Robot {
         let reference = current.map_or_else(|| super::default_reference(self), |c| c.to_vec());
         let raw = srs.solve(target, psi, &reference);
         let q: Vec<f64> = raw.iter().flatten().copied().collect();
-        let parts: Vec<[&'static str; 3]> = raw.iter().map(branch_label).collect();
         Ok(super::verified(
-            self, target, &q, &parts, &reference, current, None, &[1.0; 6], None,
+            self,
+            target,
+            &q,
+            &|k| branch_label(&raw[k]),
+            &reference,
+            current,
+            None,
+            &[1.0; 6],
+            None,
         ))
     }
 
