@@ -1500,6 +1500,31 @@ mod tests {
     }
 
     #[test]
+    fn a_stalled_attempt_ends_at_the_stall_check_and_a_falling_or_nearly_done_one_does_not() {
+        // the cost at iteration 3, then at iteration 6
+        let run = |at_3: f64, at_6: f64| {
+            let mut cap = IterationCap::new(14, true).stalled();
+            for i in 0..=STALL_AT {
+                let cost = if i < STALL_AT { at_3 } else { at_6 };
+                cap.observe(i, cost);
+            }
+            cap.allows(STALL_AT)
+        };
+        // a plateau well away from the target: a fresh seed is the better bet
+        assert!(!run(0.2, 0.19));
+        // falling more than threefold in three iterations: still converging
+        assert!(run(0.2, 0.05));
+        // near the target (an error below about 0.045) it is never cut, however slowly it falls
+        assert!(run(5e-4, 5e-4));
+        // the check is only for the default caps (the caller's cap is a hard one, kept as it is)
+        let mut hard = IterationCap::new(14, false);
+        for i in 0..=STALL_AT {
+            hard.observe(i, 0.2);
+        }
+        assert!(hard.allows(STALL_AT));
+    }
+
+    #[test]
     fn levenberg_marquardt_converges_quadratically_from_a_seed_near_the_solution() {
         // the damping follows the cost down, so near the target the steps are Gauss-Newton's:
         // the error is squared each step (with a fixed schedule from 0.1 it took about 9 steps)
