@@ -19,3 +19,13 @@ fi
 
 say "native: Armature, rs-opw-kinematics and ik-geo (about 3 minutes to build the first time)"
 (cd "$root/bench/peers" && cargo run --release --locked --quiet)
+
+say "node: Armature's lean and full packages and closed-chain-ik (about a minute)"
+if [ ! -f "$root/target/pkg-node/armature.js" ] || [ ! -f "$root/target/pkg-node-extras/armature.js" ]; then
+  . "$root/scripts/setup.sh"
+  "$root/scripts/build.sh" nodejs
+fi
+if [ ! -d "$root/bench/peers-js/node_modules/closed-chain-ik" ]; then
+  (cd "$root/bench/peers-js" && npm ci --no-audit --no-fund)
+fi
+(cd "$root/bench/peers-js" && node closed-chain-ik.mjs)
