@@ -153,7 +153,7 @@ extern "C" {
         restarts: usize,
         position: f64,
         orientation: f64,
-        reason: &str,
+        reason: Option<&str>,
         method: usize,
         branch: Option<&str>,
     ) -> JsValue;
@@ -200,7 +200,8 @@ fn report_to_js(r: &crate::ik::IkReport) -> JsValue {
         r.restarts,
         r.residual.position,
         r.residual.orientation,
-        &r.reason,
+        // a success's usual words are written by boundary.js (see numeric::solve)
+        (!(r.success && r.reason.is_empty())).then_some(r.reason.as_str()),
         index(IkMethod::ALL.iter().position(|m| *m == r.method)),
         r.branch.as_deref(),
     )
@@ -287,7 +288,7 @@ impl JsRobot {
         .map_err(js_error)?;
         let r = self
             .core()
-            .ikine_rigid_by(&self.ik_prepared(), &target, &o)
+            .ikine_rigid_by(&self.ik_prepared(), &target, &o, false)
             .map_err(js_error)?;
         Ok(report_to_js(&r))
     }

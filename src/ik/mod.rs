@@ -920,7 +920,7 @@ fn numerical_candidates(robot: &Robot, target: &Matrix4<f64>, reference: &[f64])
             max_restarts: 0,
             ..IkOptions::default()
         };
-        let report = numeric::solve(robot, target, &options, &reach, &|_| None);
+        let report = numeric::solve(robot, target, &options, &reach, &|_| None, false);
         let distinct = !found.iter().any(|q| {
             q.iter()
                 .zip(&report.q)
@@ -1089,7 +1089,7 @@ impl Robot {
     pub fn ikine(&self, target: &Matrix4<f64>, options: &IkOptions) -> Result<IkReport> {
         crate::transform::check_rigid("T", target)?;
         let reach = Reach::of(self);
-        self.ikine_labelled(target, options, &reach, &|q| branch_of(self, q))
+        self.ikine_labelled(target, options, &reach, &|q| branch_of(self, q), true)
     }
 
     /// [`Robot::ikine`] with what every solve on this robot shares computed beforehand (see
@@ -1102,22 +1102,28 @@ impl Robot {
         options: &IkOptions,
     ) -> Result<IkReport> {
         crate::transform::check_rigid("T", target)?;
-        self.ikine_rigid_by(prepared, target, options)
+        self.ikine_rigid_by(prepared, target, options, true)
     }
 
     /// [`Robot::ikine_by`] for a `target` the caller has already checked with
     /// [`crate::transform::check_rigid`] (the binding reads T that way): the check is not
     /// repeated (it was a tenth of a solve that starts at its solution, in the lean package).
+    /// `reached_words`: see [`numeric::solve`] (the binding passes false and writes them in JS).
     pub(crate) fn ikine_rigid_by(
         &self,
         prepared: &IkPrepared,
         target: &Matrix4<f64>,
         options: &IkOptions,
+        reached_words: bool,
     ) -> Result<IkReport> {
         let cf = prepared.closed_form;
-        self.ikine_labelled(target, options, prepared.reach, &|q| {
-            cf.map(|cf| cf.branch(q))
-        })
+        self.ikine_labelled(
+            target,
+            options,
+            prepared.reach,
+            &|q| cf.map(|cf| cf.branch(q)),
+            reached_words,
+        )
     }
 
     /// The numerical solve of [`Robot::ikine`] and [`Robot::ikine_by`], `target` already checked
@@ -1128,9 +1134,17 @@ impl Robot {
         options: &IkOptions,
         reach: &Reach,
         branch: &dyn Fn(&[f64]) -> Option<String>,
+        reached_words: bool,
     ) -> Result<IkReport> {
         options.validate(self)?;
-        Ok(numeric::solve(self, target, options, reach, branch))
+        Ok(numeric::solve(
+            self,
+            target,
+            options,
+            reach,
+            branch,
+            reached_words,
+        ))
     }
 }
 

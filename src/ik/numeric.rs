@@ -1007,13 +1007,17 @@ fn reached_reason(res: &Residual, damped: usize) -> String {
 }
 
 /// The solver behind [`Robot::ikine`] (options already validated); `branch` labels a solution
-/// (the closed-form branch of q, if the arm has a closed form).
+/// (the closed-form branch of q, if the arm has a closed form). With `reached_words` false, a
+/// success without damped steps leaves `reason` empty: the binding writes those words in JS from
+/// the residual (`reachedReason` in binding/js/boundary.js), since formatting the two numbers in
+/// wasm and decoding the string took about 4% of a solve.
 pub(crate) fn solve(
     robot: &Robot,
     target: &Matrix4<f64>,
     opt: &IkOptions,
     reach: &Reach,
     branch: &dyn Fn(&[f64]) -> Option<String>,
+    reached_words: bool,
 ) -> IkReport {
     let budget = opt
         .time_budget_ms
@@ -1116,7 +1120,11 @@ pub(crate) fn solve(
             let within = settle_turns(robot, &mut q, reference);
             let res = residual_of(robot, &q, target, &binary_mask);
             if within && res.position <= opt.tolerance && res.orientation <= opt.tolerance {
-                let reason = reached_reason(&res, damped);
+                let reason = if reached_words || damped > 0 {
+                    reached_reason(&res, damped)
+                } else {
+                    String::new()
+                };
                 return report(q, res, IkStatus::Reached, iterations, attempts - 1, reason);
             }
             if out_of_limits.is_none() {

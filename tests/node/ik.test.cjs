@@ -166,6 +166,31 @@ for (const name of ['puma560', 'ur5', 'panda', 'irb140', 'stanford']) {
   }
 }
 
+// a success's reason: the words the core writes natively (reached_reason in src/ik/numeric.rs,
+// Rust's {:.1e} of each residual), which boundary.js writes from the residual; a success with
+// damped steps (Newton-Raphson from a singular seed) gets its whole reason from the core
+{
+  // {:.1e} by digits rather than by toExponential: the first digit by the decimal exponent, then
+  // one decimal rounded (the residuals are never exact decimal ties)
+  const rust1e = (x) => {
+    if (x === 0) return '0.0e0';
+    let e = Math.floor(Math.log10(x));
+    let m = Math.round((x / 10 ** e) * 10);
+    if (m >= 100) { m /= 10; e += 1; }
+    return `${Math.floor(m / 10)}.${m % 10}e${e}`;
+  };
+  const r = Robot.preset('puma560');
+  for (let k = 0; k < 200; k++) {
+    const rep = r.ikine(r.fkine(randomQ(r)));
+    assert.ok(rep.success, rep.reason);
+    const { position, orientation } = rep.residual;
+    assert.strictEqual(rep.reason, `reached the target: position error ${rust1e(position)}, orientation error ${rust1e(orientation)} rad`);
+  }
+  const damped = r.ikine(r.fkine([0.3, -0.5, 0.8, 0.2, 0.6, -0.4]), { method: 'nr', q0: [0, 0, 0, 0, 0, 0] });
+  assert.ok(damped.success && /^reached the target: position error \d\.\de-\d+, orientation error \d\.\de-\d+ rad; \d+ near-singular steps were damped$/.test(damped.reason), damped.reason);
+  checks += 201;
+}
+
 // unreachable: success false with distances in the reason
 {
   const r = Robot.preset('puma560');

@@ -438,7 +438,28 @@ export function setIkNames(statuses, methods) {
   ikMethods = methods;
 }
 
-/** An ikine report: q is a fresh Float64Array of the `n` numbers at `ptr`. */
+/**
+ * A number as Rust's `{:.1e}` writes it: one decimal, the exponent without a plus sign
+ * ("1.2e-11", "3.0e0"). toExponential rounds the exact binary value as Rust does, except that an
+ * exact tie goes up here and to even there (no residual below 1 is an exact decimal tie).
+ */
+function sci1(x) {
+  return x.toExponential(1).replace('e+', 'e');
+}
+
+/**
+ * The reason of a successful solve, in the words of reached_reason (src/ik/numeric.rs), written
+ * here from the residual: formatting the two numbers in wasm and decoding the string was about 4%
+ * of a solve. (A success with damped steps comes with its reason from the core.)
+ */
+function reachedReason(position, orientation) {
+  return `reached the target: position error ${sci1(position)}, orientation error ${sci1(orientation)} rad`;
+}
+
+/**
+ * An ikine report: q is a fresh Float64Array of the `n` numbers at `ptr`; `reason` undefined for a
+ * success whose words are written here.
+ */
 export function ikReport(ptr, n, success, status, iterations, restarts, position, orientation, reason, method, branch) {
   return {
     q: copyOut(ptr, n),
@@ -447,7 +468,7 @@ export function ikReport(ptr, n, success, status, iterations, restarts, position
     iterations,
     restarts,
     residual: { position, orientation },
-    reason,
+    reason: reason ?? reachedReason(position, orientation),
     method: ikMethods[method],
     branch: branch ?? null,
   };
