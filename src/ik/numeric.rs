@@ -156,7 +156,8 @@ pub struct IkOptions {
     pub tolerance: f64,
     /// Iterations per attempt (a hard cap). Default per method: 14 for lm and 30 for nr, extended
     /// up to fourfold while the error still falls tenfold every 5 iterations (and for lm cut to 6
-    /// when the attempt has stalled, see [`STALL_AT`]); 2000 for jt; 1000 ccd sweeps.
+    /// when the attempt has stalled: its error still above about 0.045, its cost not even a third
+    /// of what it was three iterations earlier); 2000 for jt; 1000 ccd sweeps.
     pub max_iterations: Option<usize>,
     /// Attempts after the first, each from a random q within limits; default 100.
     pub max_restarts: usize,
