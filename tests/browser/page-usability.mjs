@@ -163,6 +163,9 @@ await check('IK angles within slider range: planar 2R to (0.5, 1.2), "elbow up":
   await settle(page);
   const status = await page.$eval('#ik-status', (e) => e.textContent);
   assert(/^Reached/.test(status), `Enter did not solve: ${status}`);
+  // the count in words a student reads: "1 iteration", "4 iterations"
+  const count = /: (\d+) (iterations?),/.exec(status);
+  assert(count && (count[1] === '1') === (count[2] === 'iteration'), `iteration count in words: ${status}`);
   const raw = await page.evaluate(() => {
     const app = window.__armature;
     return app.robot.ikineAll(app.lastT, app.q).map((s) => ({ branch: s.branch, q: Array.from(s.q) }));

@@ -230,7 +230,7 @@ export function createIkPanel(els, app) {
     report(r) {
       const res = r.residual || {};
       if (r.success) {
-        setStatus('ok', `Reached (${r.method}${r.branch ? `, branch: ${r.branch}` : ''}): ${r.iterations} iterations, residual ${fmt((res.position ?? 0) * 1000, 4)} mm, ${fmt((res.orientation ?? 0) / DEG, 4)}°.`);
+        setStatus('ok', `Reached (${r.method}${r.branch ? `, branch: ${r.branch}` : ''}): ${r.iterations} ${r.iterations === 1 ? 'iteration' : 'iterations'}, residual ${fmt((res.position ?? 0) * 1000, 4)} mm, ${fmt((res.orientation ?? 0) / DEG, 4)}°.`);
         return;
       }
       // joints beyond their limits said in the page's units (the core's reason gives radians)
