@@ -115,7 +115,7 @@ fn opw_arm(name: &'static str, model: Parameters) -> Arm {
         sign_corrections: [1; 6],
         ..model
     };
-    let (x, y, z) = ([1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]);
+    let (y, z) = ([0.0, 1.0, 0.0], [0.0, 0.0, 1.0]);
     let poe = Poe {
         h: [z, y, y, z, y, z],
         p: [
@@ -128,7 +128,6 @@ fn opw_arm(name: &'static str, model: Parameters) -> Arm {
             [0.0, 0.0, p.c4],
         ],
     };
-    let _ = x;
     // standard DH rows [a, alpha, d, theta offset] of the same arm: the frames' z axes along the
     // joint axes, theta offsets making q = 0 the upright pose
     let dh = [
