@@ -52,7 +52,9 @@ pub enum IkStatus {
     /// The target lies farther from the shoulder than the links reach (decided before any
     /// iteration).
     Unreachable,
-    /// Some attempt reached the pose only with joints beyond their limits, and none within.
+    /// Some attempt reached the pose only with joints beyond their limits, and none within; or
+    /// every attempt missed and each of the arm's closed-form solutions has a joint beyond its
+    /// limits (for a 7-joint arm, at the free joint's values tried).
     OutsideLimits,
     /// The time budget ran out first (the search was cut short, so a larger budget may succeed).
     TimeBudgetExhausted,

@@ -961,15 +961,17 @@ struct Rescue<'a> {
 /// When every attempt (and the final run) missed a target: the arm's closed-form solutions,
 /// nearest the reference first, and the first of them within the joint limits that reaches the
 /// tolerance (after steps of the method from it when the closed form's check, to
-/// `CLOSED_FORM_TOLERANCE`, was not enough), with what [`Rescued`] holds. For a 6-joint or planar
-/// arm with a geometric closed form (not general 6R), for a task that it solves (its mask); for a
-/// 7-joint arm with a free joint (see [`Robot::free_joint`]) whose held chain has one, every
-/// component, with that joint at and near the best attempt's value, at the reference's and at
-/// [`RESCUE_SWEEP`] values across its range. The rare reachable targets that random seeds miss
-/// (the Panda's and the IRB 140's last few in 10,000) are solved so; a target out of reach costs
-/// one closed-form solve more (a 7-joint arm's: up to 28; on four sets of 20,000 Panda targets,
-/// 19 of the 21 rescued were found within 0.26 rad of the best attempt's value, one at q0's and
-/// one by the sweep).
+/// `CLOSED_FORM_TOLERANCE`, was not enough), with what [`Rescued`] holds; or, when the closed
+/// form has solutions and every one has a joint beyond its limits, the nearest of them
+/// ([`Rescued::BeyondLimits`]: the target is reachable, but not within the limits). For a
+/// 6-joint or planar arm with a geometric closed form (not general 6R), for a task that it solves
+/// (its mask); for a 7-joint arm with a free joint (see [`Robot::free_joint`]) whose held chain
+/// has one, every component, with that joint at and near the best attempt's value, at the
+/// reference's and at [`RESCUE_SWEEP`] values across its range. The rare reachable targets that
+/// random seeds miss (the Panda's and the IRB 140's last few in 10,000) are solved so; a target
+/// out of reach costs one closed-form solve more (a 7-joint arm's: up to 28; on four sets of
+/// 20,000 Panda targets, 19 of the 21 rescued were found within 0.26 rad of the best attempt's
+/// value, one at q0's and one by the sweep).
 fn rescue(
     robot: &Robot,
     target: &Matrix4<f64>,
@@ -979,11 +981,19 @@ fn rescue(
     trial: &mut [f64],
 ) -> Option<Rescued> {
     let mut spent = 0;
-    let mut first_within = |set: &SolutionSet, s: &mut Solver| {
+    // the nearest solution beyond the limits (with the free joint's value), while no solution
+    // within them has been seen
+    let mut beyond: Option<(Vec<f64>, Option<(usize, f64)>)> = None;
+    let mut any_within = false;
+    let mut first_within = |set: &SolutionSet, s: &mut Solver, held: Option<(usize, f64)>| {
         for i in 0..set.count() {
             if !set.within_limits(i) {
+                if beyond.is_none() {
+                    beyond = Some((set.q(i).to_vec(), held));
+                }
                 continue;
             }
+            any_within = true;
             let mut q = set.q(i).to_vec();
             let mut res = residual_of(robot, &q, target, from.mask);
             if res.position > opt.tolerance || res.orientation > opt.tolerance {
@@ -1001,6 +1011,12 @@ fn rescue(
         }
         None
     };
+    let reached = |(q, residual): (Vec<f64>, Residual), spent: usize, held| Rescued::Reached {
+        q,
+        residual,
+        iterations: spent,
+        held,
+    };
     if let Some(cf) = from.closed_form {
         // not general 6R: on a target out of reach its elimination may try all 12 rewritings of
         // the chain (~0.6 ms), or fall back to numerical solves where it degenerates
@@ -1008,71 +1024,77 @@ fn rescue(
             return None;
         }
         let set = cf.solve_set(robot, target, Some(from.reference), opt.weights.as_deref());
-        let (q, residual) = first_within(&set, s)?;
-        return Some(Rescued {
-            q,
-            residual,
-            iterations: spent,
-            held: None,
-        });
-    }
-    if robot.dof() != 7 || from.mask.contains(&0.0) {
-        return None;
-    }
-    let k = robot.free_joint().ok()?;
-    let home = super::geometry::Home::of(robot);
-    // likewise not where holding the joint leaves a general 6R arm (any 7-joint chain in the
-    // full build), which would be 28 such eliminations
-    let held = ClosedForm::six(&super::reduced::with_joint_held(&home, k, 0.3)).ok()?;
-    if held.is_general() {
-        return None;
-    }
-    // the best attempt's value, then values ever further either side of it (its error is lowest
-    // near where the target is reached: the Panda's hardest targets are reached only within a
-    // hundredth of a radian of joint 7), q0's, and the sweep across the joint's range
-    let mut values = Vec::with_capacity(2 * RESCUE_STEPS + 2 + RESCUE_SWEEP);
-    if let Some(&b) = from.best.get(k) {
-        values.push(b);
-        let mut d = RESCUE_STEP;
-        for _ in 0..RESCUE_STEPS {
-            values.extend([b - d, b + d]);
-            d *= 2.0;
+        if let Some(found) = first_within(&set, s, None) {
+            return Some(reached(found, spent, None));
         }
-    }
-    values.push(from.reference[k]);
-    let [lo, hi] = robot.links[k].qlim.unwrap_or([-PI, PI]);
-    let (lo, step) = (
-        lo.max(-PI),
-        (hi.min(PI) - lo.max(-PI)) / RESCUE_SWEEP as f64,
-    );
-    values.extend((0..RESCUE_SWEEP).map(|j| lo + (j as f64 + 0.5) * step));
-    for free in values {
-        s.deadline.check_now();
-        if s.deadline.expired() {
+    } else {
+        if robot.dof() != 7 || from.mask.contains(&0.0) {
             return None;
         }
-        let Ok(set) = robot.ikine_all_held_set(k, &home, target, free, Some(from.reference)) else {
-            continue;
-        };
-        if let Some((q, residual)) = first_within(&set, s) {
-            return Some(Rescued {
-                q,
-                residual,
-                iterations: spent,
-                held: Some((k, free)),
-            });
+        let k = robot.free_joint().ok()?;
+        let home = super::geometry::Home::of(robot);
+        // likewise not where holding the joint leaves a general 6R arm (any 7-joint chain in
+        // the full build), which would be 28 such eliminations
+        let held = ClosedForm::six(&super::reduced::with_joint_held(&home, k, 0.3)).ok()?;
+        if held.is_general() {
+            return None;
+        }
+        // the best attempt's value, then values ever further either side of it (its error is
+        // lowest near where the target is reached: the Panda's hardest targets are reached only
+        // within a hundredth of a radian of joint 7), q0's, and the sweep across the joint's
+        // range
+        let mut values = Vec::with_capacity(2 * RESCUE_STEPS + 2 + RESCUE_SWEEP);
+        if let Some(&b) = from.best.get(k) {
+            values.push(b);
+            let mut d = RESCUE_STEP;
+            for _ in 0..RESCUE_STEPS {
+                values.extend([b - d, b + d]);
+                d *= 2.0;
+            }
+        }
+        values.push(from.reference[k]);
+        let [lo, hi] = robot.links[k].qlim.unwrap_or([-PI, PI]);
+        let (lo, step) = (
+            lo.max(-PI),
+            (hi.min(PI) - lo.max(-PI)) / RESCUE_SWEEP as f64,
+        );
+        values.extend((0..RESCUE_SWEEP).map(|j| lo + (j as f64 + 0.5) * step));
+        for free in values {
+            s.deadline.check_now();
+            if s.deadline.expired() {
+                return None;
+            }
+            let Ok(set) = robot.ikine_all_held_set(k, &home, target, free, Some(from.reference))
+            else {
+                continue;
+            };
+            if let Some(found) = first_within(&set, s, Some((k, free))) {
+                return Some(reached(found, spent, Some((k, free))));
+            }
         }
     }
-    None
+    match beyond {
+        Some((q, held)) if !any_within => Some(Rescued::BeyondLimits { q, held }),
+        _ => None,
+    }
 }
 
-/// A solution found by [`rescue`]: q, its residual, the iterations spent polishing, and for a
-/// 7-joint arm the joint held and its value.
-struct Rescued {
-    q: Vec<f64>,
-    residual: Residual,
-    iterations: usize,
-    held: Option<(usize, f64)>,
+/// What [`rescue`] found.
+enum Rescued {
+    /// A solution within the limits: q, its residual, the iterations spent polishing, and for a
+    /// 7-joint arm the joint held and its value.
+    Reached {
+        q: Vec<f64>,
+        residual: Residual,
+        iterations: usize,
+        held: Option<(usize, f64)>,
+    },
+    /// Solutions that reach the target, each with some joint beyond its limits, and none within
+    /// them (for a 7-joint arm, at the free joint's values tried): the nearest the reference.
+    BeyondLimits {
+        q: Vec<f64>,
+        held: Option<(usize, f64)>,
+    },
 }
 
 fn run(
@@ -1139,6 +1161,14 @@ fn fmt_limit_violation(robot: &Robot, q: &[f64]) -> String {
         })
         .collect();
     bad.join("; ")
+}
+
+/// `" with joint 7 at 2.5265"` for a 7-joint arm's free joint held at a value, else nothing.
+fn held_words(held: Option<(usize, f64)>) -> String {
+    match held {
+        Some((k, v)) => format!(" with joint {} at {v:.4}", k + 1),
+        None => String::new(),
+    }
 }
 
 /// The final run from the best unconverged attempt, as a multiple of the longest attempt.
@@ -1309,18 +1339,43 @@ pub(crate) fn solve(
             best: &best.1,
             mask: &binary_mask,
         };
-        if let Some(r) = rescue(robot, target, opt, &from, &mut s, &mut trial) {
-            let held = match r.held {
-                Some((k, v)) => format!(" with joint {} at {v:.4}", k + 1),
-                None => String::new(),
-            };
-            let reason = format!(
-                "{}; {attempts} numerical attempts missed it, so this is one of the arm's closed-form solutions{held}, of those the nearest {} within the joint limits",
-                reached_reason(&r.residual, damped),
-                from.near
-            );
-            let spent = iterations + r.iterations;
-            return report(r.q, r.residual, IkStatus::Reached, spent, restarts, reason);
+        match rescue(robot, target, opt, &from, &mut s, &mut trial) {
+            Some(Rescued::Reached {
+                q,
+                residual,
+                iterations: polished,
+                held,
+            }) => {
+                let reason = format!(
+                    "{}; {attempts} numerical attempts missed it, so this is one of the arm's closed-form solutions{}, of those the nearest {} within the joint limits",
+                    reached_reason(&residual, damped),
+                    held_words(held),
+                    from.near
+                );
+                let spent = iterations + polished;
+                return report(q, residual, IkStatus::Reached, spent, restarts, reason);
+            }
+            Some(Rescued::BeyondLimits { q, held }) if out_of_limits.is_none() => {
+                let why = fmt_limit_violation(robot, &q);
+                let all = match held {
+                    Some((k, _)) => format!(
+                        "every one of the arm's closed-form solutions with joint {} at the values tried",
+                        k + 1
+                    ),
+                    None => "every one of the arm's closed-form solutions".to_string(),
+                };
+                let res = residual_of(robot, &q, target, &binary_mask);
+                let reason = format!("the pose is reachable only beyond joint limits: {attempts} numerical attempts missed it, and {all} puts a joint beyond its limits; the one nearest {}{} has {why}", from.near, held_words(held));
+                return report(
+                    q,
+                    res,
+                    IkStatus::OutsideLimits,
+                    iterations,
+                    restarts,
+                    reason,
+                );
+            }
+            _ => {}
         }
     }
     let timed_out = s.deadline.expired();
@@ -1463,6 +1518,60 @@ mod tests {
         let rep = r.ikine(&t, &IkOptions::default()).unwrap();
         assert!(!rep.success);
         assert_eq!(rep.status, IkStatus::AttemptsExhausted, "{}", rep.reason);
+    }
+
+    #[test]
+    fn a_target_reachable_only_beyond_the_limits_says_so_and_names_the_joints() {
+        // found by a walk through the page: a Puma pose behind and below the shoulder; every one
+        // of its closed-form solutions has a joint beyond its limits, and the numerical attempts,
+        // which stay within them, all miss it
+        let puma = preset("puma560").unwrap();
+        let deg = std::f64::consts::PI / 180.0;
+        let q: Vec<f64> = [16.1, 188.2, -23.8, 16.6, 105.0, 4.4]
+            .iter()
+            .map(|v| v * deg)
+            .collect();
+        let t = puma.fkine(&q).unwrap();
+        let beyond = |q: &[f64]| -> Vec<usize> {
+            (0..6)
+                .filter(|&i| {
+                    let [lo, hi] = puma.links[i].qlim.unwrap();
+                    q[i] < lo - 1e-12 || q[i] > hi + 1e-12
+                })
+                .collect()
+        };
+        // no solution within the limits exists: each of the eight, turned by whole turns any way,
+        // stays beyond them (checked here against the limits, not by the solver's flag)
+        let all = puma.ikine_all(&t, None).unwrap();
+        assert_eq!(all.len(), 8);
+        for s in &all {
+            let within_some_turn = (0..6).all(|i| {
+                let [lo, hi] = puma.links[i].qlim.unwrap();
+                (-3..=3).any(|k| (lo..=hi).contains(&(s.q[i] + k as f64 * std::f64::consts::TAU)))
+            });
+            assert!(!within_some_turn, "{:?} fits the limits", s.q);
+        }
+        let rep = puma.ikine(&t, &IkOptions::default()).unwrap();
+        assert!(!rep.success);
+        assert_eq!(rep.status, IkStatus::OutsideLimits, "{}", rep.reason);
+        // the q reported reaches the pose (by forward kinematics) with the joints it names beyond
+        // their limits
+        let err = (puma.fkine(&rep.q).unwrap() - t).abs().max();
+        assert!(err < 1e-9, "misses by {err:e}");
+        let named = beyond(&rep.q);
+        assert!(!named.is_empty());
+        for i in named {
+            assert!(
+                rep.reason.contains(&format!("joint {} at", i + 1)),
+                "{}",
+                rep.reason
+            );
+        }
+        assert!(
+            rep.reason.contains("reachable only beyond joint limits"),
+            "{}",
+            rep.reason
+        );
     }
 
     /// The largest robot accepted: a 1000-joint snake, every iteration ~35-110 us.
