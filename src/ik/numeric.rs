@@ -983,13 +983,14 @@ fn rescue(
     let mut spent = 0;
     // the nearest solution beyond the limits (with the free joint's value), while no solution
     // within them has been seen
-    let mut beyond: Option<(Vec<f64>, Option<(usize, f64)>)> = None;
+    let mut beyond: Option<Rescued> = None;
     let mut any_within = false;
     let mut first_within = |set: &SolutionSet, s: &mut Solver, held: Option<(usize, f64)>| {
         for i in 0..set.count() {
             if !set.within_limits(i) {
                 if beyond.is_none() {
-                    beyond = Some((set.q(i).to_vec(), held));
+                    let q = set.q(i).to_vec();
+                    beyond = Some(Rescued::BeyondLimits { q, held });
                 }
                 continue;
             }
@@ -1073,9 +1074,10 @@ fn rescue(
             }
         }
     }
-    match beyond {
-        Some((q, held)) if !any_within => Some(Rescued::BeyondLimits { q, held }),
-        _ => None,
+    if any_within {
+        None
+    } else {
+        beyond
     }
 }
 
