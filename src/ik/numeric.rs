@@ -981,16 +981,16 @@ fn rescue(
     trial: &mut [f64],
 ) -> Option<Rescued> {
     let mut spent = 0;
-    // the nearest solution beyond the limits (with the free joint's value), while no solution
-    // within them has been seen
+    // the first solution beyond the limits (the nearest the reference in its set), and whether any
+    // within them was seen
     let mut beyond: Option<Rescued> = None;
     let mut any_within = false;
-    let mut first_within = |set: &SolutionSet, s: &mut Solver, held: Option<(usize, f64)>| {
+    let mut first_within = |set: &SolutionSet, s: &mut Solver| {
         for i in 0..set.count() {
             if !set.within_limits(i) {
                 if beyond.is_none() {
                     let q = set.q(i).to_vec();
-                    beyond = Some(Rescued::BeyondLimits { q, held });
+                    beyond = Some(Rescued::BeyondLimits { q });
                 }
                 continue;
             }
@@ -1025,7 +1025,7 @@ fn rescue(
             return None;
         }
         let set = cf.solve_set(robot, target, Some(from.reference), opt.weights.as_deref());
-        if let Some(found) = first_within(&set, s, None) {
+        if let Some(found) = first_within(&set, s) {
             return Some(reached(found, spent, None));
         }
     } else {
@@ -1069,7 +1069,7 @@ fn rescue(
             else {
                 continue;
             };
-            if let Some(found) = first_within(&set, s, Some((k, free))) {
+            if let Some(found) = first_within(&set, s) {
                 return Some(reached(found, spent, Some((k, free))));
             }
         }
@@ -1093,10 +1093,7 @@ enum Rescued {
     },
     /// Solutions that reach the target, each with some joint beyond its limits, and none within
     /// them (for a 7-joint arm, at the free joint's values tried): the nearest the reference.
-    BeyondLimits {
-        q: Vec<f64>,
-        held: Option<(usize, f64)>,
-    },
+    BeyondLimits { q: Vec<f64> },
 }
 
 fn run(
@@ -1329,6 +1326,7 @@ pub(crate) fn solve(
         }
     }
     let restarts = attempts - 1;
+    let mut by_closed_form = false;
     if opt.max_iterations.is_none() && !s.deadline.expired() {
         let from = Rescue {
             closed_form,
@@ -1357,25 +1355,11 @@ pub(crate) fn solve(
                 let spent = iterations + polished;
                 return report(q, residual, IkStatus::Reached, spent, restarts, reason);
             }
-            Some(Rescued::BeyondLimits { q, held }) if out_of_limits.is_none() => {
-                let why = fmt_limit_violation(robot, &q);
-                let all = match held {
-                    Some((k, _)) => format!(
-                        "every one of the arm's closed-form solutions with joint {} at the values tried",
-                        k + 1
-                    ),
-                    None => "every one of the arm's closed-form solutions".to_string(),
-                };
-                let res = residual_of(robot, &q, target, &binary_mask);
-                let reason = format!("the pose is reachable only beyond joint limits: {attempts} numerical attempts missed it, and {all} puts a joint beyond its limits; the one nearest {}{} has {why}", from.near, held_words(held));
-                return report(
-                    q,
-                    res,
-                    IkStatus::OutsideLimits,
-                    iterations,
-                    restarts,
-                    reason,
-                );
+            // the pose is reachable, but each closed-form solution is beyond the limits: said
+            // as for an attempt that reached it so (below)
+            Some(Rescued::BeyondLimits { q }) if out_of_limits.is_none() => {
+                out_of_limits = Some(q);
+                by_closed_form = true;
             }
             _ => {}
         }
@@ -1395,7 +1379,12 @@ pub(crate) fn solve(
             IkStatus::OutsideLimits
         };
         let res = residual_of(robot, &q, target, &binary_mask);
-        return report(q, res, status, iterations, restarts, format!("the pose is reachable only beyond joint limits in {attempts} attempts{stopped}: {why}; no solution within limits was found"));
+        let found = if by_closed_form {
+            "none of the arm's closed-form solutions is within them (this is the one nearest q0, or without q0 the middle of the joint ranges)"
+        } else {
+            "no solution within limits was found"
+        };
+        return report(q, res, status, iterations, restarts, format!("the pose is reachable only beyond joint limits in {attempts} attempts{stopped}: {why}; {found}"));
     }
     let task = opt.mask.iter().filter(|m| **m != 0.0).count();
     // no attempt had a finite cost (or none ran): the reference q
