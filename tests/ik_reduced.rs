@@ -38,6 +38,12 @@ fn check_free(robot: &Robot, targets: usize, seed: u64) -> (usize, usize) {
                 "q7 is the free value"
             );
         }
+        // each solution has its own label (the elbow's bend tells apart the two roots of joint
+        // 4, which "above the shoulder-wrist line" did not on these chains)
+        let mut labels: Vec<&str> = sols.iter().map(|s| s.branch.as_str()).collect();
+        labels.sort();
+        labels.dedup();
+        assert_eq!(labels.len(), sols.len(), "repeated labels at q {q:?}");
         total += 1;
         if sols.iter().any(|s| same_angles(&s.q, &q, 1e-7)) {
             found += 1;
@@ -197,6 +203,12 @@ fn an_srs_arm_by_arm_angle_gets_every_solution_and_the_generating_one() {
             assert!(same_angles(&[a], &[psi], 1e-9), "arm angle {a} for {psi}");
         }
         counts += sols.len();
+        // each solution has its own label (the elbow's bend tells apart the two roots of joint
+        // 4, which "above the shoulder-wrist line" did not on these chains)
+        let mut labels: Vec<&str> = sols.iter().map(|s| s.branch.as_str()).collect();
+        labels.sort();
+        labels.dedup();
+        assert_eq!(labels.len(), sols.len(), "repeated labels at q {q:?}");
         total += 1;
         if sols.iter().any(|s| same_angles(&s.q, &q, 1e-7)) {
             found += 1;

@@ -23,8 +23,10 @@
 //! - `right arm` when the wrist centre lies ahead of joint 1's axis (on the side it is at q = 0,
 //!   measured along the normal of axes 1 and 2 turned by q1), `left arm` when behind it;
 //! - `elbow up` when the elbow (axis 3) lies above the line from the shoulder (axis 2) to the
-//!   wrist centre, "above" meaning along joint 1's axis; for a prismatic third joint the two roots
-//!   are `slide out` (the longer) and `slide in`;
+//!   wrist centre, "above" meaning along joint 1's axis (axes 2 and 3 parallel); where axes 1
+//!   and 2 meet instead, when the elbow bends positively about axis 3 (`(elbow - shoulder) x
+//!   (wrist - elbow)` along it: see `bend_label`); for a prismatic third joint the two roots are
+//!   `slide out` (the longer) and `slide in`;
 //! - `no flip` when `(z4 x z5) . z6 >= 0` for the world directions of axes 4, 5, 6 (the sign of
 //!   sin(q5) on a wrist that is singular at q5 = 0), `flip` otherwise.
 
@@ -266,9 +268,11 @@ impl SphericalWrist {
                         let elbow_tag = if ax[2].prismatic {
                             labels[i]
                         } else {
+                            // with joint 1 undone: the wrist centre, the elbow (axis 3's point)
+                            // and axis 3, turned by joint 2
                             let pp = r12 + rotv(&w1, c1, -s1, &(pc - r12));
                             let elbow = r12 + rotv(&w2, c2, s2, &(r3 - r12));
-                            elbow_label(&up, &Vector3::zeros(), &r12, &elbow, &pp)
+                            bend_label(&rotv(&w2, c2, s2, &w3), &r12, &elbow, &pp)
                         };
                         arms[count] = ArmSolution {
                             q: [q1, q2, q3],
@@ -339,13 +343,15 @@ impl SphericalWrist {
                     "slide in"
                 }
             }
-            Arm::Intersect12(r12) => elbow_label(
-                &ax[0].dir,
-                &Vector3::zeros(),
-                &r12,
-                &move_point(&ax[1], q[1], &ax[2].point),
-                &pp,
-            ),
+            Arm::Intersect12(r12) => {
+                let (s2, c2) = q[1].sin_cos();
+                bend_label(
+                    &rotv(&ax[1].dir, c2, s2, &ax[2].dir),
+                    &r12,
+                    &move_point(&ax[1], q[1], &ax[2].point),
+                    &pp,
+                )
+            }
         };
         let (s5, c5) = q[4].sin_cos();
         let flip = self.flip.0 + self.flip.1 * c5 + self.flip.2 * s5 < 0.0;
@@ -385,6 +391,26 @@ pub(crate) fn side_label(
         "right arm"
     } else {
         "left arm"
+    }
+}
+
+/// For arms whose axes 1 and 2 meet and whose third joint is revolute: `elbow up` when the elbow
+/// bends positively about axis 3 (`axis`, its direction where the elbow is), that is when
+/// `(elbow - shoulder) x (wrist - elbow)` points along it, else `elbow down`. The two roots of
+/// joint 3 always bend opposite ways (they mirror the wrist across the plane of axis 3 and the
+/// shoulder), where "above the line from shoulder to wrist" along joint 1's axis need not tell
+/// them apart: on the Panda's and the iiwa's chains with joint 7 held (this family reversed) it
+/// did not, on a quarter and on all of the targets.
+fn bend_label(
+    axis: &Vector3<f64>,
+    shoulder: &Vector3<f64>,
+    elbow: &Vector3<f64>,
+    wrist: &Vector3<f64>,
+) -> &'static str {
+    if axis.dot(&(elbow - shoulder).cross(&(wrist - elbow))) >= 0.0 {
+        "elbow up"
+    } else {
+        "elbow down"
     }
 }
 
