@@ -1379,8 +1379,9 @@ pub(crate) fn solve(
             IkStatus::OutsideLimits
         };
         let res = residual_of(robot, &q, target, &binary_mask);
+        // (the closed form's answer: the one nearest q0, or the middle of the joint ranges)
         let found = if by_closed_form {
-            "none of the arm's closed-form solutions is within them (this is the one nearest q0, or without q0 the middle of the joint ranges)"
+            "none of the arm's closed-form solutions is within them"
         } else {
             "no solution within limits was found"
         };

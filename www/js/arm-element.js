@@ -103,7 +103,7 @@ TEMPLATE.innerHTML = `
   .message { margin: 0; padding: 6px 10px; background: var(--warnbg); color: var(--warn); border: 1px solid #e6c36a; border-radius: 5px; overflow-wrap: anywhere; }
   .message p { margin: 0; }
   .message p::before { content: "⚠ "; }
-  .title { margin: 0 0 4px; font-weight: 600; }
+  .title { margin: 0 0 4px; font-weight: 600; overflow-wrap: anywhere; }
   .canvas-wrap { position: relative; width: 100%; aspect-ratio: 4 / 3; max-height: 75vh; min-height: 200px; border: 1px solid var(--line); border-radius: 6px; overflow: hidden; background: #fbfbfd; }
   .canvas-wrap canvas { display: block; position: absolute; inset: 0; width: 100%; height: 100%; }
   canvas.arm { touch-action: none; cursor: grab; }
@@ -340,7 +340,7 @@ export class ArmatureArm extends HTMLElement {
     // the shown panels' DOM first, then the view's size (one layout with them in it), then a drawing
     if (newArm || changed.has('units')) {
       this.#built.clear();
-      this.#els.title.textContent = app.desc.name;
+      this.#els.title.textContent = clip(app.desc.name, 60);
     }
     this.#buildShownPanels();
     if (newArm || changed.has('panels') || changed.has('connected')) this.#view.resize();
@@ -450,7 +450,7 @@ export class ArmatureArm extends HTMLElement {
     if (text !== null && text.trim() !== '') {
       try {
         const v = numberList(text, 'q');
-        if (v.length !== n) throw new Error(`q: ${v.length} value${v.length === 1 ? '' : 's'} for a ${n}-joint arm (${app.desc.name})`);
+        if (v.length !== n) throw new Error(`q: ${v.length} value${v.length === 1 ? '' : 's'} for a ${n}-joint arm (${clip(app.desc.name, 60)})`);
         q = Float64Array.from(v);
         this.#problems.delete('q');
       } catch (e) {
@@ -536,7 +536,7 @@ export class ArmatureArm extends HTMLElement {
     }
     if (this.#problems.size) {
       const p = document.createElement('p');
-      p.textContent = this.#app.robot ? `Showing the last good arm (${this.#app.desc.name}).` : 'No arm to show yet.';
+      p.textContent = this.#app.robot ? `Showing the last good arm (${clip(this.#app.desc.name, 60)}).` : 'No arm to show yet.';
       box.appendChild(p);
     }
     box.hidden = this.#problems.size === 0;
@@ -576,7 +576,7 @@ export class ArmatureArm extends HTMLElement {
         app.target.p = p;
         element.#solve(core.transformFromParts(app.target.R, p), false, true);
       },
-      endTargetDrag() { if (app.target?.reachable) element.#ik.branches(app.lastT); },
+      endTargetDrag() { if (app.target?.reachable) element.#ik.branches(app.lastT, app.ikMode() === 'position'); },
       solveTarget(R, p) {
         app.target = { p: Array.from(p), R: Float64Array.from(R), reachable: true };
         element.#solve(core.transformFromParts(R, p), true);
@@ -596,7 +596,9 @@ export class ArmatureArm extends HTMLElement {
       this.#fireChange();
     }
     app.requestRender();
-    if (listBranches) this.#ik.branches(T);
+    // a position-only solve chose the orientation: the closed form lists the pose it reached
+    if (listBranches && app.ikMode() !== 'position') this.#ik.branches(T);
+    else if (listBranches && r.success) this.#ik.branches(app.robot.fkine(app.q), true);
   }
 
   #fireChange() {
@@ -664,7 +666,7 @@ export class ArmatureArm extends HTMLElement {
       drawScene(this.#view.ctx, w, h, app.cam, items);
       this.#viewStatus(s.singularity);
       const [x, y, z] = s.position;
-      this.#els.canvas.setAttribute('aria-label', `${app.desc.name}, ${app.cam.mode === '3d' ? 'spatial view' : `planar ${app.cam.mode.toUpperCase()} view`}; tool at x ${x.toFixed(3)}, y ${y.toFixed(3)}, z ${z.toFixed(3)}${app.target && !app.target.reachable ? '; IK target out of reach' : ''}`);
+      this.#els.canvas.setAttribute('aria-label', `${clip(app.desc.name, 60)}, ${app.cam.mode === '3d' ? 'spatial view' : `planar ${app.cam.mode.toUpperCase()} view`}; tool at x ${x.toFixed(3)}, y ${y.toFixed(3)}, z ${z.toFixed(3)}${app.target && !app.target.reachable ? '; IK target out of reach' : ''}`);
     }
     if (shown.has('joints')) this.#joints.update();
     if (shown.has('table')) this.#table.update(app.q);

@@ -90,17 +90,32 @@ export function parseNumber(text) {
   }
 }
 
+/** The largest angle a cell takes, in radians: ten turns (beyond, it is surely a typo). */
+export const MAX_CELL_ANGLE = 20 * Math.PI;
+/** The largest length a cell takes: 10 km in metres, 10 m in millimetres. */
+export const MAX_CELL_LENGTH = 1e4;
+
 /**
  * Reads a cell holding an angle (`angle` true) or a length, to radians / metres. `pi` always means
  * radians: an angle cell whose text contains pi is read in radians whatever the display unit, and
  * comes back with a `note` giving its value in that unit ("= 90°"); any other angle is read in
- * `units` ('deg' or 'rad'). Returns { value, note? } or { error } (never throws).
+ * `units` ('deg' or 'rad'). An angle beyond ten turns or a length beyond 10 000 is refused: a
+ * finite but absurd number, such as "1e4" or "1e40" on the way to typing "1e400", would otherwise
+ * move the arm there as it is typed. Returns { value, note? } or { error } (never throws).
  */
 export function readCell(text, angle, units) {
   const r = parseNumber(text);
-  if (r.error || !angle) return r;
-  if (!/pi|π/i.test(String(text))) return { value: units === 'deg' ? r.value * DEG : r.value };
-  return { value: r.value, note: units === 'deg' ? `= ${cellText(r.value / DEG)}°` : `= ${cellText(r.value)} rad` };
+  if (r.error) return r;
+  if (!angle) {
+    return Math.abs(r.value) > MAX_CELL_LENGTH ? { error: 'too large: at most 10 000 (the robot\'s length unit, metres or millimetres)' } : r;
+  }
+  const pi = /pi|π/i.test(String(text));
+  const value = pi || units !== 'deg' ? r.value : r.value * DEG;
+  if (Math.abs(value) > MAX_CELL_ANGLE) {
+    return { error: units === 'deg' ? 'too large: at most ±3600° (ten turns)' : `too large: at most ±${cellText(MAX_CELL_ANGLE)} rad (ten turns)` };
+  }
+  if (!pi) return { value };
+  return { value, note: units === 'deg' ? `= ${cellText(value / DEG)}°` : `= ${cellText(value)} rad` };
 }
 
 /** Shows `note` (a reading of the cell, not an error) in `msg` beside `input`, or clears it. */

@@ -12,6 +12,9 @@ export const IK_MASKS = {
   planar: [1, 1, 0, 0, 0, 1], // x, y and the angle about z: a planar arm's whole task
 };
 
+/** The numerical methods' names (the core's `method`), as the status line says them. */
+const METHOD_NAMES = { lm: 'Levenberg-Marquardt', nr: 'Newton-Raphson', jt: 'Jacobian transpose', ccd: 'cyclic coordinate descent' };
+
 /** One IK solve with the core's numerical solver, starting from the current q. */
 export function solveIk(app, Tt, mode, interactive = false) {
   const options = { q0: Array.from(app.q), mask: IK_MASKS[mode] };
@@ -191,6 +194,8 @@ export function createIkPanel(els, app) {
 
   /** Bumped by every new listing, so a listing finished late (in the full build) shows only if still current. */
   let branchesToken = 0;
+  // the closed-form list's words on what pose it solves (see branches)
+  let listing = '';
 
   return {
     /** Labels and solver note for the current robot and units. */
@@ -230,17 +235,24 @@ export function createIkPanel(els, app) {
     report(r) {
       const res = r.residual || {};
       if (r.success) {
-        setStatus('ok', `Reached (${r.method}${r.branch ? `, branch: ${r.branch}` : ''}): ${r.iterations} ${r.iterations === 1 ? 'iteration' : 'iterations'}, residual ${fmt((res.position ?? 0) * 1000, 4)} mm, ${fmt((res.orientation ?? 0) / DEG, 4)}°.`);
+        const method = METHOD_NAMES[r.method] ?? r.method;
+        setStatus('ok', `Reached (${method}${r.branch ? `, branch: ${r.branch}` : ''}): ${r.iterations} ${r.iterations === 1 ? 'iteration' : 'iterations'}, residual ${fmt((res.position ?? 0) * 1000, 4)} mm, ${fmt((res.orientation ?? 0) / DEG, 4)}°.`);
         return;
       }
       // joints beyond their limits said in the page's units (the core's reason gives radians)
       const breaches = r.status === 'outsideLimits' ? limitBreaches(r.q, app.desc.links, app.units, app.urdf?.jointNames) : [];
       setStatus('fail', `${unreachedSentence(r.status)}${breaches.length ? ` Nearest solution: ${breaches.join('; ')}.` : ''}`, r.reason ?? '');
     },
-    /** Lists closed-form solutions (or says why there are none); for a 7-joint arm, those with its joint 7 as it is, and a slider for joint 7 that moves the arm through its self-motion. */
-    branches(T) {
+    /**
+     * Lists closed-form solutions (or says why there are none); for a 7-joint arm, those with its
+     * joint 7 as it is, and a slider for joint 7 that moves the arm through its self-motion.
+     * `reached`: T is the pose a position-only solve reached (its orientation the solver's), not
+     * the one typed, so that the list holds the arm's own configuration.
+     */
+    branches(T, reached = false) {
       els.branches.textContent = '';
       if (typeof app.robot.ikineAll !== 'function') return;
+      listing = reached ? ' for the pose reached (position as typed, orientation as the solver left it)' : '';
       // a 7-joint arm: every solution with joint 7 at its current value, and the self-motion slider
       const redundant = app.robot.dof === 7;
       const solveAll = (robot) => (redundant ? robot.ikineAll(T, { free: app.q[6], q0: app.q }) : robot.ikineAll(T, app.q));
@@ -285,7 +297,7 @@ export function createIkPanel(els, app) {
     const current = Array.from(app.q);
     const h = document.createElement('p');
     const at = free === undefined ? '' : ` with ${app.urdf?.jointNames?.[6] ?? 'q₇'} = ${jointValue(free, app.desc.links[6], app.units)}`;
-    h.textContent = list.length ? `Closed-form solutions${at} (${list.length}); choose one:` : `The closed form finds no solution for this pose${at}.`;
+    h.textContent = list.length ? `Closed-form solutions${listing}${at} (${list.length}); choose one:` : `The closed form finds no solution for this pose${at}.`;
     const box = document.createElement('div');
     box.className = 'branches';
     box.setAttribute('role', 'group');

@@ -29,6 +29,20 @@ const PRESET_LABELS = {
 };
 const $ = (id) => document.getElementById(id);
 
+// the presets' own names (their descriptions'), read once when first needed
+let presetNames = null;
+/**
+ * The arm's name as the page shows it: at most 60 characters (a link may carry any name), and
+ * "(edited)" after a preset's name once the table no longer is that preset (as the chooser says).
+ */
+function shownName() {
+  if (!presetNames) {
+    presetNames = new Set(core.Robot.presets().map((key) => { const r = core.Robot.preset(key); const name = r.description().name; r.free(); return name; }));
+  }
+  const edited = !app.presetName && !app.urdf && presetNames.has(app.desc.name);
+  return `${clip(app.desc.name, 60)}${edited ? ' (edited)' : ''}`;
+}
+
 const app = {
   core, robot: null, desc: null, presetName: null, q: new Float64Array(0),
   // urdf: for a robot read from a URDF, the page's record of it (urdf.js readUrdf: the derived
@@ -106,9 +120,9 @@ app.applyDescription = function applyDescription(desc, opts = {}) {
   app.target = null;
   if (opts.resetView || !app.cam) resetCamera(opts.mode);
   else if (opts.fitView) resetCamera(app.cam.mode, { keepAngles: true });
-  $('robot-name').textContent = `— ${app.desc.name}${app.urdf ? ' · URDF skeleton (meshes are not drawn)' : ''}`;
+  $('robot-name').textContent = `— ${shownName()}${app.urdf ? ' · URDF skeleton (meshes are not drawn)' : ''}`;
   syncUrdfNote();
-  $('bar-robot-name').textContent = app.desc.name;
+  $('bar-robot-name').textContent = shownName();
   renderNow();
   ik.render();
   motion.render();
@@ -295,7 +309,7 @@ app.nudgeTarget = (dp) => {
   app.target.p = p;
   solveAndShow(core.transformFromParts(app.target.R, p), false, true, { label: 'IK target moved by keys', group: 'ik-keys' });
 };
-app.endTargetDrag = () => { if (app.target?.reachable) ik.branches(app.lastT); };
+app.endTargetDrag = () => { if (app.target?.reachable) ik.branches(app.lastT, app.ikMode() === 'position'); };
 /** Solves for the tool pose with rotation `R` (9, column-major) at position `p` (3). */
 app.solveTarget = (R, p) => {
   app.target = { p: Array.from(p), R: Float64Array.from(R), reachable: true };
@@ -313,7 +327,9 @@ function solveAndShow(Tt, listBranches, interactive, edit) {
   app.requestRender();
   scheduleUrl();
   if (r.success) commitEdit(edit);
-  if (listBranches) ik.branches(Tt);
+  // a position-only solve chose the orientation: the closed form lists the pose it reached
+  if (listBranches && app.ikMode() !== 'position') ik.branches(Tt);
+  else if (listBranches && r.success) ik.branches(app.robot.fkine(app.q), true);
 }
 
 app.requestRender = function requestRender() {
@@ -353,7 +369,7 @@ function renderFrame() {
   motion.update(s.jacobian);
   viewStatus(s.singularity);
   const [x, y, z] = s.position;
-  const label = `${app.desc.name}, ${app.cam.mode === '3d' ? 'spatial view' : `planar ${app.cam.mode.toUpperCase()} view`}; tool at x ${x.toFixed(3)}, y ${y.toFixed(3)}, z ${z.toFixed(3)} m${app.target && !app.target.reachable ? '; IK target out of reach' : ''}`;
+  const label = `${shownName()}, ${app.cam.mode === '3d' ? 'spatial view' : `planar ${app.cam.mode.toUpperCase()} view`}; tool at x ${x.toFixed(3)}, y ${y.toFixed(3)}, z ${z.toFixed(3)} m${app.target && !app.target.reachable ? '; IK target out of reach' : ''}`;
   if (label !== canvasLabel) { canvasLabel = label; $('canvas').setAttribute('aria-label', label); }
   const t3 = performance.now();
   app.timings.push({ kinematics: t1 - t0, draw: t2 - t1, panels: t3 - t2, total: t3 - t0 });
@@ -524,7 +540,7 @@ function wireControls() {
     const blob = new Blob([descriptionJson(app.desc)], { type: 'application/json' });
     const a = document.createElement('a');
     a.href = URL.createObjectURL(blob);
-    a.download = `${app.desc.name.replace(/[^a-z0-9]+/gi, '_')}.json`;
+    a.download = `${clip(app.desc.name, 60).replace(/[^a-z0-9]+/gi, '_')}.json`;
     a.click();
     URL.revokeObjectURL(a.href);
   });
