@@ -543,6 +543,97 @@ await check('undo / redo every kind of edit: DH cell, joint value, convention, r
   return `6 edits undone in turn (${names.join('; ')}); field undo left "${field}" in the field and the arm alone; redo by Ctrl+Shift+Z, Ctrl+Y, button; Undo says "${title}"`;
 });
 
+// --- found by a walk through the page as a student and an instructor (stop 16) ---------------------
+await check('a link with a 200 000-character robot name: the name is shown cut to 60 characters and the page stays its width', async () => {
+  const desc = { name: 'n'.repeat(200000), convention: 'standard', links: [{ joint: 'R', a: 1 }, { joint: 'R', a: 1 }] };
+  const page = await openPage(`#desc=${encodeURIComponent(JSON.stringify(desc))}&view=xy`);
+  const s = await page.evaluate(() => ({ heading: document.getElementById('robot-name').textContent, doc: document.documentElement.scrollWidth, win: innerWidth, dof: window.__armature.robot.dof }));
+  await shot(page, '40-long-robot-name', { clip: { x: 0, y: 0, width: 1280, height: 300 } });
+  await page.close();
+  assert(s.dof === 2, `the arm did not load: ${s.dof} joints`);
+  assert(s.heading.length <= 70 && s.heading.endsWith('…'), `heading ${s.heading.length} characters: ${s.heading.slice(0, 80)}`);
+  assert(s.doc <= s.win, `page ${s.doc} px wide in a ${s.win} px window`);
+  // a locked embed's top bar shows it cut too, inside the frame
+  const host = await openHost(`<iframe id="embed" src="${base}?embed&lock#desc=${encodeURIComponent(JSON.stringify(desc))}" width="720" height="620"></iframe>`);
+  const frame = await (await host.$('iframe')).contentFrame();
+  await frame.waitForSelector('body[data-ready=true]');
+  const bar = await frame.evaluate(() => { const e = document.getElementById('bar-robot-name'); const r = e.getBoundingClientRect(); return { right: r.right, w: innerWidth, doc: document.documentElement.scrollWidth, text: e.textContent.length }; });
+  await shot(host, '40b-long-robot-name-embed');
+  await host.close();
+  assert(bar.right <= bar.w && bar.doc <= bar.w && bar.text <= 70, JSON.stringify(bar));
+  return `heading "${s.heading.slice(0, 24)}…" (${s.heading.length} characters); embed bar ${bar.text} characters, inside ${bar.w} px`;
+});
+
+await check('typing 1e400 key by key into a degrees cell: 1e4 and 1e40 (on the way) are refused as too large, so the arm moves only to 1°, the first key', async () => {
+  const page = await openPage('#robot=puma560');
+  const cell = '#joints .num input';
+  const seen = [];
+  await page.click(cell, { clickCount: 3 });
+  for (const key of '1e400') {
+    await page.keyboard.type(key);
+    await settle(page);
+    seen.push(await page.evaluate(() => ({ q1: window.__armature.q[0], msg: document.getElementById('q-msg-0').hidden ? '' : document.getElementById('q-msg-0').textContent })));
+  }
+  await shot(page, '41-typed-1e400', { clip: await clipOf(page, '#panel-joints') });
+  const url = await page.evaluate(() => location.hash);
+  await page.close();
+  const most = Math.max(...seen.map((x) => Math.abs(x.q1)));
+  assert(Math.abs(seen[4].q1 - DEG) < 1e-12 && most <= DEG + 1e-12, `q1 went to ${most / DEG}° (${seen.map((x) => x.q1 / DEG).join(', ')})`);
+  assert(/too large/.test(seen[2].msg) && /too large/.test(seen[3].msg) && /finite/.test(seen[4].msg), JSON.stringify(seen.map((x) => x.msg)));
+  assert(!/e\+/.test(url), `the link holds ${url}`);
+  return seen.map((x, k) => `"${'1e400'.slice(0, k + 1)}": ${x.msg || `q1 = ${(x.q1 / DEG).toFixed(1)}°`}`).join('; ');
+});
+
+await check('IK "position only": the closed-form list is that of the pose reached, and holds the arm\'s own branch', async () => {
+  const page = await openPage('#robot=puma560');
+  await page.check('input[name=ik-mode][value=position]');
+  await page.fill('#ik-x', '0.7');
+  await page.fill('#ik-y', '0');
+  await page.fill('#ik-z', '1.0');
+  await page.press('#ik-z', 'Enter');
+  await settle(page);
+  const s = await page.evaluate(() => ({
+    status: document.getElementById('ik-status').textContent,
+    head: document.querySelector('#ik-branches p')?.textContent ?? '',
+    pressed: [...document.querySelectorAll('#ik-branches button')].filter((b) => b.getAttribute('aria-pressed') === 'true').map((b) => b.textContent),
+    p: Array.from(window.__armature.state.position),
+  }));
+  await page.$eval('#panel-ik', (e) => e.scrollIntoView());
+  await shot(page, '42-ik-position-only');
+  await page.close();
+  assert(/^Reached/.test(s.status) && Math.hypot(s.p[0] - 0.7, s.p[1], s.p[2] - 1.0) < 1e-6, `${s.status} at ${s.p}`);
+  const branch = /branch: ([^)]+)\)/.exec(s.status)?.[1];
+  assert(branch && s.pressed.length === 1 && s.pressed[0].startsWith(branch), `status branch "${branch}", pressed ${JSON.stringify(s.pressed)}`);
+  assert(/pose reached/.test(s.head), s.head);
+  return `${s.status.slice(0, 80)}; list: "${s.head}"`;
+});
+
+await check('IK of a Puma pose reachable only beyond its limits says so and names the joint', async () => {
+  const page = await openPage('#robot=puma560');
+  // a pose of q = (16.1, 188.2, -23.8, 16.6, 105.0, 4.4)°: each of its eight solutions has a joint beyond its limits
+  const T = await page.evaluate(() => Array.from(window.__armature.robot.fkine([16.1, 188.2, -23.8, 16.6, 105.0, 4.4].map((v) => v * Math.PI / 180))));
+  await page.evaluate((t) => { const R = [t[0], t[1], t[2], t[4], t[5], t[6], t[8], t[9], t[10]]; window.__armature.solveTarget(R, [t[12], t[13], t[14]]); }, T);
+  await settle(page);
+  const status = await page.$eval('#ik-status', (e) => e.textContent);
+  await page.$eval('#panel-ik', (e) => e.scrollIntoView());
+  await shot(page, '43-ik-beyond-limits');
+  await page.close();
+  assert(/Out of reach within the joint limits/.test(status), status);
+  assert(/joint 5 at/.test(status), status);
+  return status;
+});
+
+await check('an edited preset is named so: the view heading says "(edited)" once a cell changes', async () => {
+  const page = await openPage('#robot=planar2&view=xy');
+  const before = await page.$eval('#robot-name', (e) => e.textContent);
+  await page.fill('#dh-body input[data-row="0"][data-field="a"]', '0.8');
+  await settle(page);
+  const after = await page.$eval('#robot-name', (e) => e.textContent);
+  await page.close();
+  assert(!/edited/.test(before) && /Planar 2R \(edited\)/.test(after), `${before} -> ${after}`);
+  return `"${before}" -> "${after}"`;
+});
+
 // --- as a person would -----------------------------------------------------------------------------
 await check('a student: picks the Puma, types pi/2 in a degrees cell, solves IK, undoes the solve', async () => {
   const page = await openPage('#robot=planar2&view=xy');
