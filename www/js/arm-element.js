@@ -118,7 +118,8 @@ TEMPLATE.innerHTML = `
   .joint { display: grid; grid-template-columns: minmax(3.2em, auto) minmax(0, 1fr) 5.5em; gap: 2px 8px; align-items: center; margin: 2px 0; }
   .joint label { font-weight: 600; white-space: nowrap; overflow: hidden; text-overflow: ellipsis; max-width: 9em; }
   .joint input[type=range] { width: 100%; min-width: 0; margin: 0; }
-  .joint .num { display: block; min-width: 0; }
+  .joint .num { display: contents; }
+  .joint .num .cell-msg:not([hidden]) { grid-column: 2 / 4; order: 1; text-align: right; }
   .joint .num input { width: 100%; text-align: right; font-variant-numeric: tabular-nums; }
   .joint .range-ends { grid-column: 2; display: flex; justify-content: space-between; font-size: 11px; color: var(--muted); margin-top: -4px; }
   .cell-msg { display: block; color: var(--err); font-size: 11px; }

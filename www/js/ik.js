@@ -164,13 +164,16 @@ export function createIkPanel(els, app) {
     const follow = (v, editLabel) => {
       let sols;
       try { sols = app.robot.ikineAll(T, { free: v, q0: app.q }); } catch (e) { note.textContent = e.message; return false; }
-      if (!sols.length) { note.textContent = `No solution with ${name} = ${show(v)}: the pose is out of reach with that value.`; return false; }
+      if (!sols.length) { note.textContent = `No solution with ${name} = ${show(v)}: the pose is out of reach with that value, so the arm stays at ${name} = ${show(app.q[6])}.`; return false; }
       app.setQ(wrapToRange(sols[0].q, app.desc.links), { keepTarget: true, edit: { label: editLabel } });
       note.textContent = `${name} = ${show(v)}: ${sols.length} solution${sols.length === 1 ? '' : 's'}, the nearest shown.`;
       listed(sols, v);
       return true;
     };
-    slider.addEventListener('input', () => follow(Number(slider.value), `self-motion ${name}`));
+    let followed = true;
+    slider.addEventListener('input', () => { followed = follow(Number(slider.value), `self-motion ${name}`); });
+    // let go where no solution is: the slider goes back to where the arm is (the note says why)
+    slider.addEventListener('change', () => { if (!followed) { slider.value = String(app.q[6]); followed = true; } });
     let playing = 0;
     sweep.addEventListener('click', () => {
       if (playing) { cancelAnimationFrame(playing); playing = 0; sweep.textContent = 'Sweep'; return; }
