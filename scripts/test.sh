@@ -26,10 +26,12 @@ cargo bench --no-run --quiet  # the benchmarks compile (they are run by hand: se
 step "wasm: wasm-pack test --node"
 log=$(mktemp)
 wasm-pack test --node --release 2>&1 | tee "$log"
-ran=$(grep -Eo 'test result: ok\. [0-9]+ passed' "$log" | awk '{s += $4} END {print s + 0}')
+# the #[wasm_bindgen_test] tests' results, before the doc tests (which wasm-pack also runs, natively:
+# counting them too would hide skipped wasm tests)
+ran=$(awk '/Doc-tests/ {exit} /test result: ok\. [0-9]+ passed/ {s += $4} END {print s + 0}' "$log")
 declared=$(grep -rhoE '^\s*#\[wasm_bindgen_test\]' tests src | wc -l)
 echo "wasm tests that ran: $ran of $declared declared"
-if [ "$ran" -lt "$declared" ] || [ "$ran" -eq 0 ]; then echo "wasm-pack test skipped tests (a run_in_browser configuration?)" >&2; exit 1; fi
+if [ "$ran" -ne "$declared" ] || [ "$ran" -eq 0 ]; then echo "wasm-pack test ran $ran of the $declared wasm tests (a run_in_browser configuration?)" >&2; exit 1; fi
 
 step "build: the pages' packages, the node builds and the npm package (scripts/build.sh package)"
 scripts/build.sh package
