@@ -69,9 +69,11 @@ nodejs() {
 
 # target/package/ (what `npm pack` ships; package.json "files" lists these four folders):
 #   web/  web-extras/    from www/pkg, www/pkg-extras: index.js (+ .d.ts), freed.js, the web glue
-#                        armature.js (+ .d.ts), its snippets/ and armature_bg.wasm
-#   node/ node-extras/   from target/pkg-node(-extras): index.cjs, index.mjs, freed.cjs, the nodejs
-#                        glue as armature.cjs (+ armature.d.cts), its snippets/ and armature_bg.wasm
+#                        armature.js (+ .d.ts), its snippets/ and armature_bg.wasm (+ wasm.d.ts, the
+#                        types of the ./wasm subpath)
+#   node/ node-extras/   from target/pkg-node(-extras): index.cjs, index.mjs (+ index.d.mts),
+#                        freed.cjs, the nodejs glue as armature.cjs (+ armature.d.cts), its snippets/
+#                        and armature_bg.wasm
 # The package is "type": "module", so the CommonJS files end in .cjs. The nodejs glue require()s
 # its ES-module snippets, which needs node's require(esm): hence engines ^20.19 || >=22.12.
 package() {
@@ -81,10 +83,10 @@ package() {
     local web=www/pkg$build node=target/pkg-node$build
     mkdir -p "$pkg/web$build" "$pkg/node$build"
     cp -r "$web/index.js" "$web/index.d.ts" "$web/freed.js" "$web/armature.js" "$web/armature.d.ts" \
-      "$web/armature_bg.wasm" "$web/snippets" "$pkg/web$build/"
+      "$web/armature_bg.wasm" "$web/snippets" "$js/wasm.d.ts" "$pkg/web$build/"
     sed 's|/\* @ts-self-types="./armature.d.ts" \*/|/* @ts-self-types="./armature.d.cts" */|' "$node/armature.js" > "$pkg/node$build/armature.cjs"
     cp "$node/armature.d.ts" "$pkg/node$build/armature.d.cts"
-    cp -r "$node/armature_bg.wasm" "$node/snippets" "$js/index.cjs" "$js/index.mjs" "$pkg/node$build/"
+    cp -r "$node/armature_bg.wasm" "$node/snippets" "$js/index.cjs" "$js/index.mjs" "$js/index.d.mts" "$pkg/node$build/"
     esbuild "$js/freed.js" --format=cjs --log-level=warning --outfile="$pkg/node$build/freed.cjs" \
       --banner:js="// Made by scripts/build.sh from src/binding/js/freed.js (esbuild --format=cjs): edit that file."
   done

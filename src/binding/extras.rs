@@ -261,6 +261,20 @@ fn resolution(v: &JsValue) -> Result<usize> {
 
 #[wasm_bindgen(js_class = Robot)]
 impl JsRobot {
+    /// An S-R-S arm's arm angle at `q` (radians, in (-pi, pi]): the angle of the elbow about the
+    /// shoulder-wrist line, 0 when it lies on the side joint 1's axis points to (the `armAngle`
+    /// of `ikineAll`); `undefined` where it has none (the elbow on the shoulder-wrist line, or that
+    /// line along joint 1's axis). Throws for an arm that is not S-R-S, or a bad q. In the full
+    /// build only (the lean one's size budget has no room for it).
+    #[wasm_bindgen(js_name = armAngle)]
+    pub fn arm_angle(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] q: JsValue,
+    ) -> std::result::Result<Option<f64>, JsError> {
+        let q = self.read_q(&q)?;
+        self.core().arm_angle(&q).map_err(js_error)
+    }
+
     /// The closed-form forward kinematics of this robot; see the function `symbolicFkine`.
     #[wasm_bindgen(js_name = symbolicFkine, unchecked_return_type = "SymbolicFk")]
     pub fn symbolic_fkine_method(&self) -> std::result::Result<JsValue, JsError> {

@@ -82,10 +82,20 @@ for (const name of ['panda', 'iiwa14']) {
       checks++;
     }
     if (sols.some((s) => s.q.every((v, i) => angleDiff(v, q[i]) < 1e-7))) found++;
+    // the full build's robot.armAngle(q) reads the same angle (the lean build has no room for it)
+    if (typeof r.armAngle === 'function') {
+      assert.ok(angleDiff(r.armAngle(q), psi) < 1e-9, `armAngle(q) ${r.armAngle(q)} against ${psi}`);
+      checks++;
+    }
   }
   assert.ok(found >= 0.99 * count, `iiwa by arm angle: the generating q is among the solutions on ${found} of ${count}`);
   assert.throws(() => Robot.preset('panda').ikineAll(Robot.preset('panda').fkine([0, 0, 0, -1, 0, 1, 0]), { armAngle: 0 }), (e) => e.message.startsWith('options.armAngle') && e.message.includes('not an S-R-S arm'));
   assert.throws(() => r.ikineAll(r.fkine([0, 0.5, 0, -1, 0, 1, 0]), { armAngle: 0, free: 0 }), (e) => e.message.startsWith('options') && e.message.includes('not both'));
+  if (typeof r.armAngle === 'function') {
+    assert.throws(() => Robot.preset('puma560').armAngle([0, 0, 0, 0, 0, 0]), (e) => /^robot: .*7-joint/.test(e.message));
+    assert.strictEqual(r.armAngle([0, 0, 0, 0, 0, 0, 0]), undefined, 'stretched straight up: no arm angle');
+    assert.throws(() => r.armAngle([0, 0, 0]), (e) => e.message.startsWith('q'));
+  }
   r.free();
 }
 

@@ -71,7 +71,7 @@ await check('npm pack: the tarball holds every file the exports name, and only t
   const targets = [];
   const walk = (v) => { if (typeof v === 'string') targets.push(v.replace(/^\.\//, '')); else Object.values(v).forEach(walk); };
   walk(manifest.exports);
-  targets.push(manifest.main.replace(/^\.\//, ''));
+  targets.push(manifest.main.replace(/^\.\//, ''), manifest.types.replace(/^\.\//, ''));
   const missing = targets.filter((t) => !files.includes(t));
   assert(missing.length === 0, `not in the tarball: ${missing.join(', ')}`);
   const folders = manifest.files.map((f) => f.replace(/\/?$/, '/'));
@@ -119,7 +119,12 @@ function checkNodeResult(out, entry) {
 await check(`node ESM: import { Robot } from '${name}' and '${name}/extras'`, () => {
   fs.writeFileSync(path.join(project, 'esm.mjs'),
     `import * as lean from '${name}';\nimport * as extras from '${name}/extras';\n${nodeScript('esm')}`);
-  return checkNodeResult(JSON.parse(run(process.execPath, ['esm.mjs'], project)), 'index.mjs');
+  const said = checkNodeResult(JSON.parse(run(process.execPath, ['esm.mjs'], project)), 'index.mjs');
+  // code written for the browser entry runs under node too: a default init that does nothing
+  fs.writeFileSync(path.join(project, 'browser-style.mjs'),
+    `import init, { Robot } from '${name}';\nimport initExtras from '${name}/extras';\nawait init(); await initExtras({ module_or_path: 'ignored' });\nconsole.log(JSON.stringify(Array.from(Robot.preset('puma560').fkine([0, 0, 0, 0, 0, 0]))));`);
+  assertPose(JSON.parse(run(process.execPath, ['browser-style.mjs'], project)), `${name} after await init()`);
+  return `${said}; import init ... await init() runs too`;
 });
 
 await check(`node CommonJS: require('${name}') and require('${name}/extras')`, () => {
