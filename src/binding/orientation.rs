@@ -58,9 +58,12 @@ pub fn matrix_to_euler(
     Ok(float64_array(&o::rotation_to_euler(s, &r).angles))
 }
 
-/// Like `matrixToEuler` but returns `{ angles: [a, b, c], gimbalLock: boolean }`: at gimbal lock
+/// Like `matrixToEuler` but returns `{ angles: Float64Array [a, b, c], gimbalLock: boolean }`: at gimbal lock
 /// only the sum (or difference) of the first and third angle is determined.
-#[wasm_bindgen(js_name = matrixToEulerInfo)]
+#[wasm_bindgen(
+    js_name = matrixToEulerInfo,
+    unchecked_return_type = "{ angles: Float64Array; gimbalLock: boolean }"
+)]
 pub fn matrix_to_euler_info(
     #[wasm_bindgen(unchecked_param_type = "string")] seq: JsValue,
     #[wasm_bindgen(unchecked_param_type = "Matrix3Like")] r: JsValue,
@@ -71,11 +74,11 @@ pub fn matrix_to_euler_info(
     #[derive(serde::Serialize)]
     #[serde(rename_all = "camelCase")]
     struct Info {
-        angles: [f64; 3],
+        angles: super::robot::Vector,
         gimbal_lock: bool,
     }
     to_js(&Info {
-        angles: e.angles,
+        angles: super::robot::Vector::new(&e.angles),
         gimbal_lock: e.gimbal_lock,
     })
 }

@@ -362,6 +362,7 @@ impl JsRobot {
     }
 
     /// The named configurations as `{ qz: Float64Array, qr: Float64Array, ... }`.
+    #[wasm_bindgen(unchecked_return_type = "Record<string, Float64Array>")]
     pub fn configurations(&self) -> Result<JsValue, JsError> {
         struct Named<'a>(&'a [(String, Vec<f64>)]);
         impl serde::Serialize for Named<'_> {

@@ -150,8 +150,11 @@ pub fn transform_vector(
 }
 
 /// The screw (Chasles) of a rigid displacement: `{ axis, point, angle, translation, pitch }`
+/// (`axis` and `point` Float64Arrays of 3)
 /// (pitch is `Infinity` for a pure translation, serialised as `null`).
-#[wasm_bindgen]
+#[wasm_bindgen(
+    unchecked_return_type = "{ axis: Float64Array; point: Float64Array; angle: number; translation: number; pitch: number | null }"
+)]
 pub fn screw(
     #[wasm_bindgen(unchecked_param_type = "Matrix4Like")] m: JsValue,
 ) -> Result<JsValue, JsError> {
@@ -159,15 +162,15 @@ pub fn screw(
     let s = t::screw_from_transform(&m).map_err(js_error)?;
     #[derive(serde::Serialize)]
     struct Out {
-        axis: [f64; 3],
-        point: [f64; 3],
+        axis: super::robot::Vector,
+        point: super::robot::Vector,
         angle: f64,
         translation: f64,
         pitch: Option<f64>,
     }
     to_js(&Out {
-        axis: s.axis.into(),
-        point: s.point.into(),
+        axis: super::robot::Vector::new(s.axis.as_slice()),
+        point: super::robot::Vector::new(s.point.as_slice()),
         angle: s.angle,
         translation: s.translation,
         pitch: s.pitch.is_finite().then_some(s.pitch),
@@ -177,7 +180,10 @@ pub fn screw(
 /// Classifies a homogeneous 3x3 (plane) or 4x4 (space) matrix (column-major or nested rows) into
 /// the projective / affine / similarity / Euclidean group:
 /// `{ group, dimension, dof, scale, reflection, invariants }`.
-#[wasm_bindgen(js_name = classifyTransform)]
+#[wasm_bindgen(
+    js_name = classifyTransform,
+    unchecked_return_type = "{ group: \"projective\" | \"affine\" | \"similarity\" | \"euclidean\"; dimension: number; dof: number; scale: number | null; reflection: boolean; invariants: string[] }"
+)]
 pub fn classify_transform(
     #[wasm_bindgen(unchecked_param_type = "MatrixLike")] h: JsValue,
     #[wasm_bindgen(unchecked_optional_param_type = "number")] tolerance: Option<JsValue>,

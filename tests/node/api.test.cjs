@@ -96,6 +96,21 @@ for (const name of pkg.Robot.presets()) {
 const I4 = new Float64Array([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0.1, 0.2, 0.3, 1]);
 const typed = new pkg.Robot({ convention: 'standard', links: [{ joint: 'R', a: 1, qlim: new Float64Array([-1, 1]) }], base: I4, tool: I4 });
 assert.ok(maxdiff(typed.fkine([0]).subarray(12, 15), [1.2, 0.4, 0.6]) < 1e-15); checks++;
+
+// numeric vectors inside result objects are Float64Arrays too (README), values checked by hand:
+// rotX(0.3) is ZYX (yaw, pitch, roll) = (0, 0, 0.3); a screw of 1 rad about x through (0, 1, 0)
+// with 0.5 along it: trotX(1) moved by (0, 1, 0) there and back, then shifted 0.5 along x
+{
+  const info = pkg.matrixToEulerInfo('ZYX', pkg.rotX(0.3));
+  assert.ok(info.angles instanceof Float64Array && maxdiff(info.angles, [0, 0, 0.3]) < 1e-15 && info.gimbalLock === false, JSON.stringify(info)); checks++;
+  const c = Math.cos(1), s = Math.sin(1);
+  // T = Trans(0.5, 0, 0) Trans(0, 1, 0) RotX(1) Trans(0, -1, 0): p = (0.5, 1 - c, -s)
+  const T = [1, 0, 0, 0, 0, c, s, 0, 0, -s, c, 0, 0.5, 1 - c, -s, 1];
+  const sc = pkg.screw(T);
+  assert.ok(sc.axis instanceof Float64Array && sc.point instanceof Float64Array, 'screw axis and point are Float64Arrays'); checks++;
+  assert.ok(maxdiff(sc.axis, [1, 0, 0]) < 1e-12 && Math.abs(sc.point[1] - 1) < 1e-12 && Math.abs(sc.point[2]) < 1e-12, JSON.stringify({ axis: Array.from(sc.axis), point: Array.from(sc.point) })); checks++;
+  assert.ok(Math.abs(sc.angle - 1) < 1e-12 && Math.abs(sc.translation - 0.5) < 1e-12 && Math.abs(sc.pitch - 0.5) < 1e-12, JSON.stringify(sc)); checks++;
+}
 throwsNaming(() => new pkg.Robot({ convention: 'standard', links: [{}], base: new Float64Array([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, NaN, 0, 0, 1]) }), 'base', 'NaN inside a typed base');
 
 // Puma 560 golden values (roboticstoolbox-python): fkine(qn) position and manipulability
