@@ -242,6 +242,10 @@ fn describe(v: &JsValue) -> &'static str {
         "null"
     } else if v.as_f64().is_some() {
         "a number"
+    } else if v.is_string() {
+        "a string"
+    } else if js_sys::Array::is_array(v) {
+        "an array"
     } else if v.as_bool().is_some() {
         "a boolean"
     } else if v.is_symbol() {
@@ -450,7 +454,13 @@ pub fn list_from_copy<T: for<'de> serde::Deserialize<'de> + Default>(
 /// quotes a string with `Debug`, which the lean build compiles without.)
 fn field_words(words: &str, value: Option<JsValue>) -> String {
     let words = words.strip_prefix("Error: ").unwrap_or(words);
-    let Some(rest) = words.strip_prefix("invalid type: ") else {
+    // serde-wasm-bindgen reading a sequence from a string or a number fails in JS's Reflect.get:
+    // the field wanted an array
+    let rest = if words.ends_with("Reflect.get called on non-object") {
+        ", expected an array"
+    } else if let Some(rest) = words.strip_prefix("invalid type: ") {
+        rest
+    } else {
         return words.to_string();
     };
     let expected = match rest.find(", expected ") {

@@ -354,4 +354,25 @@ for (const name of ['puma560', 'ur5', 'panda', 'irb140', 'stanford']) {
   checks++;
 }
 
+// options of the wrong kind are said in words, as fkine's q is (a string read as an array once
+// leaked JS's "TypeError: Reflect.get called on non-object"); the robot answers afterwards
+{
+  const r = Robot.preset('puma560');
+  const T = r.fkine([0, 0, 0, 0, 0, 0]);
+  const says = (fn, want) => {
+    let e = null;
+    for (let k = 0; k < 2000; k++) { try { fn(); } catch (x) { e = x; } }
+    assert.ok(e instanceof Error && e.message === want, `want "${want}", got "${e && e.message}"`);
+    checks++;
+  };
+  says(() => r.ikine(T, { mask: 'x' }), 'options.mask: is the string "x", expected an array');
+  says(() => r.ikine(T, { weights: 'abc' }), 'options.weights: is the string "abc", expected an array');
+  says(() => r.ikine(T, { q0: 7 }), 'options.q0: is a number, expected an array');
+  says(() => r.ikineAll(T, { q0: 'abc' }), 'options.q0: is the string "abc", expected an array');
+  says(() => r.ikine(T, 'lm'), 'options: must be an object, got a string');
+  says(() => r.ikine(T, []), 'options: must be an object, got an array');
+  assert.ok(r.ikine(T).success && maxdiff(r.fkine(r.ikine(T).q), T) < 1e-9); checks++;
+  r.free();
+}
+
 console.log(`ik.test: ${checks} checks passed`);

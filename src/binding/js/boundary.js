@@ -404,7 +404,8 @@ function copyValue(v, path, depth, maxItems, budget, maxDepth, open) {
     const n = typedLength.call(v);
     if (n > maxItems) throw new CopyProblem(`has an array of ${n} numbers${at(path)}; at most ${maxItems}`);
     budget.values -= n;
-    return Array.from(v);
+    // non-finite elements as words too (a typed array holds numbers only)
+    return Array.from(v, (x) => (Number.isFinite(x) ? x : String(x)));
   }
   open.push(v);
   let out;
