@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs what building and testing need, skipping whatever is already there:
 # the wasm32 target, a nightly toolchain with rust-src (the lean build rebuilds std for size), wasm-pack, wasm-bindgen-cli at the version pinned in Cargo.toml, and npm's
-# binaryen (wasm-opt), playwright-core and esbuild. With --browser also Debian's chromium.
+# binaryen (wasm-opt), playwright-core, esbuild and typescript. With --browser also Debian's chromium.
 # Source it (". scripts/setup.sh") so that node_modules/.bin lands on PATH.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -41,8 +41,8 @@ if [ "$have" != "$want" ]; then
   cargo install wasm-bindgen-cli --version "$want" --locked || cargo install wasm-bindgen-cli --version "$want"
 fi
 
-if [ ! -x "$root/node_modules/.bin/wasm-opt" ] || [ ! -d "$root/node_modules/playwright-core" ] || [ ! -x "$root/node_modules/.bin/esbuild" ]; then
-  say "installing npm dev tools (binaryen's wasm-opt, playwright-core, esbuild)"
+if [ ! -x "$root/node_modules/.bin/wasm-opt" ] || [ ! -d "$root/node_modules/playwright-core" ] || [ ! -x "$root/node_modules/.bin/esbuild" ] || [ ! -x "$root/node_modules/.bin/tsc" ]; then
+  say "installing npm dev tools (binaryen's wasm-opt, playwright-core, esbuild, typescript)"
   (cd "$root" && npm ci --no-audit --no-fund)
 fi
 

@@ -133,6 +133,61 @@ await check(`node CommonJS: require('${name}') and require('${name}/extras')`, (
   return checkNodeResult(JSON.parse(run(process.execPath, ['cjs.cjs'], project)), 'index.cjs');
 });
 
+// Code a user writes against the generated types, type-checked by tsc --strict as their editor
+// would: right calls pass, wrong ones (each marked @ts-expect-error) must fail, in node (ESM and
+// CommonJS, nodenext) and for a bundler (with the ./wasm subpath's types).
+await check('TypeScript (tsc --strict, nodenext and bundler resolution) accepts the README\'s calls and refuses wrong ones', () => {
+  const dir = path.join(project, 'ts');
+  fs.mkdirSync(dir);
+  const uses = (lib) => `
+const puma = ${lib}.Robot.preset('puma560');
+const T: Float64Array = puma.fkine([0, 0, 0, 0, 0, 0]);
+const J: Float64Array = puma.jacob0([0, 0, 0, 0, 0, 0], new Float64Array(36));
+const report = puma.ikine(T, { q0: [0, 0.1, 0, 0, 0.2, 0], mask: [1, 1, 1, 0, 0, 0], maxRestarts: 3 });
+const ok: boolean = report.success;
+const status: 'reached' | 'unreachable' | 'outsideLimits' | 'timeBudgetExhausted' | 'attemptsExhausted' = report.status;
+const branches: string[] = puma.ikineAll(T, { q0: [0, 0, 0, 0, 0, 0] }).map((s) => s.branch);
+const qn: Float64Array | undefined = puma.configurations().qn;
+const angles: Float64Array = ${lib}.matrixToEulerInfo('ZYX', ${lib}.rotX(0.3)).angles;
+// @ts-expect-error: q is numbers, not a string
+puma.fkine('abc');
+// @ts-expect-error: an unknown method
+puma.ikine(T, { method: 'newton' });
+// @ts-expect-error: an unknown option
+puma.ikine(T, { maxRestart: 3 });
+// @ts-expect-error: dof is read-only
+puma.dof = 3;
+export const seen = [J, ok, status, branches, qn, angles];
+`;
+  fs.writeFileSync(path.join(dir, 'esm.mts'), `import init, { Robot, matrixToEulerInfo, rotX } from '${name}';
+import * as extras from '${name}/extras';
+await init();
+const lean = { Robot, matrixToEulerInfo, rotX };
+${uses('lean')}
+const psi: number | undefined = extras.Robot.preset('iiwa14').armAngle([0.1, 0.5, 0, -1, 0, 1, 0]);
+export const more = [psi];
+`);
+  fs.writeFileSync(path.join(dir, 'cjs.cts'), `import lib = require('${name}');
+${uses('lib')}
+`);
+  fs.writeFileSync(path.join(dir, 'bundler.ts'), `import init, * as lib from '${name}';
+import wasmUrl from '${name}/wasm';
+import extrasWasmUrl from '${name}/extras/wasm';
+const url: string = wasmUrl + extrasWasmUrl;
+await init({ module_or_path: new URL(wasmUrl, import.meta.url) });
+${uses('lib')}
+export const u = url;
+`);
+  const options = { strict: true, noEmit: true, target: 'es2022', lib: ['esnext', 'dom'], types: [] };
+  fs.writeFileSync(path.join(dir, 'tsconfig.node.json'), JSON.stringify({ compilerOptions: { ...options, module: 'nodenext', moduleResolution: 'nodenext' }, files: ['esm.mts', 'cjs.cts'] }));
+  fs.writeFileSync(path.join(dir, 'tsconfig.bundler.json'), JSON.stringify({ compilerOptions: { ...options, module: 'esnext', moduleResolution: 'bundler' }, files: ['bundler.ts'] }));
+  const tsc = path.join(root, 'node_modules/typescript/bin/tsc');
+  for (const config of ['tsconfig.node.json', 'tsconfig.bundler.json']) {
+    try { run(process.execPath, [tsc, '-p', config], dir); } catch (e) { throw new Error(`tsc -p ${config}:\n${e.stdout}${e.stderr}`); }
+  }
+  return `${run(process.execPath, [tsc, '--version'], dir).trim()}: esm.mts, cjs.cts (nodenext), bundler.ts (bundler), 4 wrong calls refused in each`;
+});
+
 // A page as a user would write it, bundled by esbuild, with each wasm file's URL from the package.
 const pageDir = path.join(project, 'page');
 const distDir = path.join(pageDir, 'dist');
@@ -144,8 +199,8 @@ import wasmUrl from '${name}/wasm';
 import initExtras, * as extras from '${name}/extras';
 import extrasWasmUrl from '${name}/extras/wasm';
 
-await init({ module_or_path: wasmUrl });
-await initExtras({ module_or_path: extrasWasmUrl });
+await init({ module_or_path: new URL(wasmUrl, import.meta.url) });
+await initExtras({ module_or_path: new URL(extrasWasmUrl, import.meta.url) });
 for (const [id, lib] of [['lean', { Robot }], ['extras', extras]]) {
   const puma = lib.Robot.preset('puma560');
   const T = puma.fkine(puma.configurations().qz);
@@ -163,9 +218,10 @@ document.body.dataset.ready = 'true';
   });
   assert(result.errors.length === 0 && result.warnings.length === 0,
     `esbuild: ${[...result.errors, ...result.warnings].map((m) => m.text).join('; ')}`);
-  fs.writeFileSync(path.join(distDir, 'index.html'), `<!doctype html>
+  // the page beside dist/, not in it (the README's layout: the wasm URL resolved against the script)
+  fs.writeFileSync(path.join(pageDir, 'index.html'), `<!doctype html>
 <html lang="en"><head><meta charset="utf-8"><title>${name} from a bundle</title><link rel="icon" href="data:,">
-<script type="module" src="main.js"></script></head>
+<script type="module" src="dist/main.js"></script></head>
 <body><h1>Puma 560, fkine(qz), column-major</h1>
 <p>lean: <output id="lean"></output></p><p>freed: <output id="lean-freed"></output></p>
 <p>extras: <output id="extras"></output></p><p>freed: <output id="extras-freed"></output></p></body></html>
@@ -176,7 +232,7 @@ document.body.dataset.ready = 'true';
 });
 
 await check('the bundled page in headless Chromium shows the Puma\'s fkine(qz) and a freed Robot throws, no console errors', async () => {
-  const server = await serve(distDir, 0); // port 0: the system picks a free one
+  const server = await serve(pageDir, 0); // port 0: the system picks a free one
   const browser = await chromium.launch({
     executablePath: '/usr/bin/chromium',
     args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'],
