@@ -97,6 +97,14 @@ const I4 = new Float64Array([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0.1, 0.2, 0.3, 
 const typed = new pkg.Robot({ convention: 'standard', links: [{ joint: 'R', a: 1, qlim: new Float64Array([-1, 1]) }], base: I4, tool: I4 });
 assert.ok(maxdiff(typed.fkine([0]).subarray(12, 15), [1.2, 0.4, 0.6]) < 1e-15); checks++;
 
+// a matrix of the wrong shape is said in rows when it came as rows
+for (const [m, want] of [
+  [[[1, 0, 0], [0, 1, 0], [0, 0, 1]], 'T: a 4x4 matrix is 16 numbers column-major or 4 nested rows; got 3 rows'],
+  [[[1, 0, 0], [0, 1, 0], [0, 0, 1], [0, 0, 0]], 'T: row 0 of a 4x4 matrix must have 4 numbers, got 3'],
+]) {
+  assert.throws(() => pkg.transformInverse(m), (e) => e instanceof Error && e.message === want, want); checks++;
+}
+
 // numeric vectors inside result objects are Float64Arrays too (README), values checked by hand:
 // rotX(0.3) is ZYX (yaw, pitch, roll) = (0, 0, 0.3); a screw of 1 rad about x through (0, 1, 0)
 // with 0.5 along it: trotX(1) moved by (0, 1, 0) there and back, then shifted 0.5 along x

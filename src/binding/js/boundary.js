@@ -170,6 +170,10 @@ function copyIn(src, from, len, ptr) {
 export function readMatrix(src, n, ptr) {
   try {
     if (!Array.isArray(src) || src.length !== n || !src.every((r) => r !== null && typeof r === 'object')) {
+      // nested rows, but not n of them (a 3x3 given for a 4x4): say rows, not numbers
+      if (Array.isArray(src) && src.length > 0 && src.every((r) => Array.isArray(r) || ArrayBuffer.isView(r))) {
+        return fail(`a ${n}x${n} matrix is ${n * n} numbers column-major or ${n} nested rows; got ${src.length} rows`);
+      }
       const len = measure(src, -1);
       if (len < 0) return fail(`${takeProblem()} (a ${n}x${n} matrix is ${n * n} numbers column-major or ${n} nested rows)`);
       if (len !== n * n) return fail(`a ${n}x${n} matrix is ${n * n} numbers column-major or ${n} nested rows; got ${len} numbers`);
@@ -180,7 +184,7 @@ export function readMatrix(src, n, ptr) {
       const row = src[i];
       const len = measure(row, -1);
       if (len < 0) return fail(`row ${i}: ${takeProblem()}`);
-      if (len !== n) return fail(`row ${i} of a ${n}x${n} matrix has ${n} numbers, got ${len}`);
+      if (len !== n) return fail(`row ${i} of a ${n}x${n} matrix must have ${n} numbers, got ${len}`);
       for (let j = 0; j < n; j++) {
         const x = row[j];
         if (typeof x !== 'number' || !Number.isFinite(x)) return fail(`row ${i}: ${notFinite(j, x)}`);
