@@ -76,6 +76,22 @@ nodejs() {
 #                        and armature_bg.wasm
 # The package is "type": "module", so the CommonJS files end in .cjs. The nodejs glue require()s
 # its ES-module snippets, which needs node's require(esm): hence engines ^20.19 || >=22.12.
+# The package's README: the repository README's opening, its conventions and its library
+# sections (JS, URDF, inverse kinematics up to its speed tables), then where the rest is. The
+# repository README stays the one source; this is a cut of it.
+package_readme() {
+  awk '
+    /^## Two commands/ { skip = 1 }
+    /^## Conventions/ { skip = 0 }
+    /^### Inverse kinematics speed/ { exit }
+    !skip { print }
+  ' README.md
+  printf '%s\n' '' '## More' '' \
+    'The repository'"'"'s README has the rest: the page and how to embed it in a course page,' \
+    '`<armature-arm>`, motion, the extras of the full build (symbolic kinematics, parallel' \
+    'manipulators, tendons, workspaces), speed and size against the peers, and the lecture'"'"'s slips.'
+}
+
 package() {
   local pkg=target/package
   rm -rf "$pkg"; mkdir -p "$pkg"
@@ -100,7 +116,8 @@ package() {
       for (const [k, v] of Object.entries(p)) if (v === "(from Cargo.toml)" || v === "") throw new Error(`package.json: no ${k} in Cargo.toml`);
       fs.writeFileSync(process.argv[2], JSON.stringify(p, null, 2) + "\n");
     ' "$js/package.template.json" "$pkg/package.json"
-  cp README.md "$pkg/"
+  package_readme > "$pkg/README.md"
+  cp LICENSE "$pkg/"
   echo "npm package $(node -p 'const p = require("./target/package/package.json"); p.name + "@" + p.version') in $pkg/"
 }
 

@@ -75,7 +75,8 @@ await check('npm pack: the tarball holds every file the exports name, and only t
   const missing = targets.filter((t) => !files.includes(t));
   assert(missing.length === 0, `not in the tarball: ${missing.join(', ')}`);
   const folders = manifest.files.map((f) => f.replace(/\/?$/, '/'));
-  const stray = files.filter((f) => !['package.json', 'README.md'].includes(f) && !folders.some((d) => f.startsWith(d)));
+  const stray = files.filter((f) => !['package.json', 'README.md', 'LICENSE'].includes(f) && !folders.some((d) => f.startsWith(d)));
+  assert(files.includes('LICENSE') && files.includes('README.md'), 'no LICENSE or README.md in the tarball');
   assert(stray.length === 0, `outside "files": ${stray.join(', ')}`);
   const wasm = files.filter((f) => f.endsWith('.wasm'));
   assert(wasm.length === 4, `want the four builds' wasm files, got ${wasm.join(', ')}`);
