@@ -464,8 +464,11 @@ fn field_words(words: &str, value: Option<JsValue>) -> String {
         return words.to_string();
     };
     let expected = match rest.find(", expected ") {
-        Some(i) if &rest[i + 2..] == "expected f64" => "expected a number",
-        Some(i) => &rest[i + 2..],
+        Some(i) => match &rest[i + 2..] {
+            "expected f64" => "expected a number",
+            "expected u64" => "expected a whole number from 0 up",
+            other => other,
+        },
         None => "",
     };
     let said = |v: &JsValue| match v.as_string() {

@@ -371,6 +371,8 @@ for (const name of ['puma560', 'ur5', 'panda', 'irb140', 'stanford']) {
   says(() => r.ikineAll(T, { q0: 'abc' }), 'options.q0: is the string "abc", expected an array');
   says(() => r.ikine(T, 'lm'), 'options: must be an object, got a string');
   says(() => r.ikine(T, []), 'options: must be an object, got an array');
+  says(() => r.ikine(T, { maxIterations: 1.5 }), 'options.maxIterations: is a number, expected a whole number from 0 up');
+  says(() => r.ikine(T, { seed: -1 }), 'options.seed: is a number, expected a whole number from 0 up');
   assert.ok(r.ikine(T).success && maxdiff(r.fkine(r.ikine(T).q), T) < 1e-9); checks++;
   r.free();
 }
