@@ -26,7 +26,7 @@ import { createDhReadout } from './dh-readout.js';
 import { createTransformsPanel, createPosePanel, createJacobianPanel } from './panels.js';
 import { createIkPanel, solveIk } from './ik.js';
 import { PANELS } from './url-state.js';
-import { clip, subscript } from './format.js';
+import { clip, robotName, subscript } from './format.js';
 
 const SOURCES = ['robot', 'desc', 'urdf'];
 const VIEWS = ['3d', 'xy', 'xz', 'yz'];
@@ -341,7 +341,7 @@ export class ArmatureArm extends HTMLElement {
     // the shown panels' DOM first, then the view's size (one layout with them in it), then a drawing
     if (newArm || changed.has('units')) {
       this.#built.clear();
-      this.#els.title.textContent = clip(app.desc.name, 60);
+      this.#els.title.textContent = robotName(app.desc.name);
     }
     this.#buildShownPanels();
     if (newArm || changed.has('panels') || changed.has('connected')) this.#view.resize();
@@ -451,7 +451,7 @@ export class ArmatureArm extends HTMLElement {
     if (text !== null && text.trim() !== '') {
       try {
         const v = numberList(text, 'q');
-        if (v.length !== n) throw new Error(`q: ${v.length} value${v.length === 1 ? '' : 's'} for a ${n}-joint arm (${clip(app.desc.name, 60)})`);
+        if (v.length !== n) throw new Error(`q: ${v.length} value${v.length === 1 ? '' : 's'} for a ${n}-joint arm (${robotName(app.desc.name)})`);
         q = Float64Array.from(v);
         this.#problems.delete('q');
       } catch (e) {
@@ -537,7 +537,7 @@ export class ArmatureArm extends HTMLElement {
     }
     if (this.#problems.size) {
       const p = document.createElement('p');
-      p.textContent = this.#app.robot ? `Showing the last good arm (${clip(this.#app.desc.name, 60)}).` : 'No arm to show yet.';
+      p.textContent = this.#app.robot ? `Showing the last good arm (${robotName(this.#app.desc.name)}).` : 'No arm to show yet.';
       box.appendChild(p);
     }
     box.hidden = this.#problems.size === 0;
@@ -577,7 +577,7 @@ export class ArmatureArm extends HTMLElement {
         app.target.p = p;
         element.#solve(core.transformFromParts(app.target.R, p), false, true);
       },
-      endTargetDrag() { if (app.target?.reachable) element.#ik.branches(app.lastT, app.ikMode() === 'position'); },
+      endTargetDrag() { if (app.target?.reachable) element.#ik.branches(app.lastT); },
       solveTarget(R, p) {
         app.target = { p: Array.from(p), R: Float64Array.from(R), reachable: true };
         element.#solve(core.transformFromParts(R, p), true);
@@ -597,9 +597,7 @@ export class ArmatureArm extends HTMLElement {
       this.#fireChange();
     }
     app.requestRender();
-    // a position-only solve chose the orientation: the closed form lists the pose it reached
-    if (listBranches && app.ikMode() !== 'position') this.#ik.branches(T);
-    else if (listBranches && r.success) this.#ik.branches(app.robot.fkine(app.q), true);
+    if (listBranches) this.#ik.branches(T, r.success);
   }
 
   #fireChange() {
@@ -667,7 +665,7 @@ export class ArmatureArm extends HTMLElement {
       drawScene(this.#view.ctx, w, h, app.cam, items);
       this.#viewStatus(s.singularity);
       const [x, y, z] = s.position;
-      this.#els.canvas.setAttribute('aria-label', `${clip(app.desc.name, 60)}, ${app.cam.mode === '3d' ? 'spatial view' : `planar ${app.cam.mode.toUpperCase()} view`}; tool at x ${x.toFixed(3)}, y ${y.toFixed(3)}, z ${z.toFixed(3)}${app.target && !app.target.reachable ? '; IK target out of reach' : ''}`);
+      this.#els.canvas.setAttribute('aria-label', `${robotName(app.desc.name)}, ${app.cam.mode === '3d' ? 'spatial view' : `planar ${app.cam.mode.toUpperCase()} view`}; tool at x ${x.toFixed(3)}, y ${y.toFixed(3)}, z ${z.toFixed(3)}${app.target && !app.target.reachable ? '; IK target out of reach' : ''}`);
     }
     if (shown.has('joints')) this.#joints.update();
     if (shown.has('table')) this.#table.update(app.q);

@@ -3,7 +3,7 @@
 // value now (the offset plus q_i), so a student sees which entry the joint moves. The page's
 // editable table is dh-table.js.
 
-import { DEG, clip, fmt, subscript, FORMULA } from './format.js';
+import { DEG, fmt, robotName, subscript, FORMULA } from './format.js';
 
 // [field, heading, angle?] in the order each convention writes its row
 const COLUMNS = {
@@ -35,7 +35,7 @@ export function createDhReadout(els) {
       els.formula.textContent = FORMULA[desc.convention];
       els.table.textContent = '';
       const caption = els.table.createCaption();
-      caption.textContent = `DH parameters of ${clip(desc.name, 60)}, one row per link`;
+      caption.textContent = `DH parameters of ${robotName(desc.name)}, one row per link`;
       caption.className = 'visually-hidden';
       const head = els.table.createTHead().insertRow();
       for (const text of ['i', 'joint', ...cols.map(([, h, angle]) => `${h} (${angle ? u : 'm'})`)]) {

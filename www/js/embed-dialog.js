@@ -3,7 +3,7 @@
 // scaled down when the dialog is narrower) and the snippet to copy into a course page.
 
 import { PANELS, EMBED_SIZES, embedUrl, embedSnippet, encodeState } from './url-state.js';
-import { clip, markInvalid } from './format.js';
+import { markInvalid, robotName } from './format.js';
 
 const PANEL_LABELS = { view: 'view (the drawing)', joints: 'joints (sliders)', table: 'DH table', pose: 'tool pose', jacobian: 'Jacobian', ik: 'inverse kinematics', transforms: 'transforms' };
 const MIN_SIZE = 200, MAX_SIZE = 2000;
@@ -68,7 +68,7 @@ export function createEmbedDialog(app) {
     let panels = chosenPanels();
     if (!panels.length) panels = ['view'];
     const src = embedUrl(`${location.origin}${location.pathname}`, encodeState(app), { panels, lock: lock.checked });
-    snippet.value = embedSnippet(src, size.width, size.height, `Armature: ${clip(app.desc.name, 60).replace(/[<>&"]/g, '')}`);
+    snippet.value = embedSnippet(src, size.width, size.height, `Armature: ${robotName(app.desc.name).replace(/[<>&"]/g, '')}`);
     copyMsg.textContent = '';
     clearTimeout(previewTimer);
     previewTimer = setTimeout(() => showPreview(src, size), 250);

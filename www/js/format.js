@@ -28,6 +28,11 @@ export function fmtSci(x, digits = 3) {
   return x.toExponential(digits - 1).replace('-', '−');
 }
 
+/** A robot's name as the page and the element show it: at most 60 characters (a link may carry any). */
+export function robotName(name) {
+  return clip(name, 60);
+}
+
 /** At most `max` characters of `text` (a value echoed back in a message), "…" marking a cut. */
 export function clip(text, max = 200) {
   const t = String(text);
@@ -107,12 +112,13 @@ export function readCell(text, angle, units) {
   const r = parseNumber(text);
   if (r.error) return r;
   if (!angle) {
-    return Math.abs(r.value) > MAX_CELL_LENGTH ? { error: 'too large: at most 10 000 (the robot\'s length unit, metres or millimetres)' } : r;
+    return Math.abs(r.value) > MAX_CELL_LENGTH ? { error: `too large: at most ${MAX_CELL_LENGTH} (the robot's length unit, metres or millimetres)` } : r;
   }
   const pi = /pi|π/i.test(String(text));
   const value = pi || units !== 'deg' ? r.value : r.value * DEG;
   if (Math.abs(value) > MAX_CELL_ANGLE) {
-    return { error: units === 'deg' ? 'too large: at most ±3600° (ten turns)' : `too large: at most ±${cellText(MAX_CELL_ANGLE)} rad (ten turns)` };
+    const most = units === 'deg' ? `${cellText(MAX_CELL_ANGLE / DEG)}°` : `${cellText(MAX_CELL_ANGLE)} rad`;
+    return { error: `too large: at most ±${most} (ten turns)` };
   }
   if (!pi) return { value };
   return { value, note: units === 'deg' ? `= ${cellText(value / DEG)}°` : `= ${cellText(value)} rad` };

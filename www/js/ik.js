@@ -197,8 +197,6 @@ export function createIkPanel(els, app) {
 
   /** Bumped by every new listing, so a listing finished late (in the full build) shows only if still current. */
   let branchesToken = 0;
-  // the closed-form list's words on what pose it solves (see branches)
-  let listing = '';
 
   return {
     /** Labels and solver note for the current robot and units. */
@@ -249,13 +247,17 @@ export function createIkPanel(els, app) {
     /**
      * Lists closed-form solutions (or says why there are none); for a 7-joint arm, those with its
      * joint 7 as it is, and a slider for joint 7 that moves the arm through its self-motion.
-     * `reached`: T is the pose a position-only solve reached (its orientation the solver's), not
-     * the one typed, so that the list holds the arm's own configuration.
+     * In "position only" mode the solve chose the orientation, so the list is that of the pose
+     * the arm now has (holding its own configuration), and nothing when the solve did not reach
+     * its target (`solved` false).
      */
-    branches(T, reached = false) {
+    branches(T, solved = true) {
       els.branches.textContent = '';
       if (typeof app.robot.ikineAll !== 'function') return;
-      listing = reached ? ' for the pose reached (position as typed, orientation as the solver left it)' : '';
+      const positionOnly = app.ikMode() === 'position';
+      if (positionOnly && !solved) return;
+      if (positionOnly) T = app.robot.fkine(app.q);
+      const words = positionOnly ? ' for the pose reached (position as typed, orientation as the solver left it)' : '';
       // a 7-joint arm: every solution with joint 7 at its current value, and the self-motion slider
       const redundant = app.robot.dof === 7;
       const solveAll = (robot) => (redundant ? robot.ikineAll(T, { free: app.q[6], q0: app.q }) : robot.ikineAll(T, app.q));
@@ -271,36 +273,37 @@ export function createIkPanel(els, app) {
           let all;
           try { all = withFullRobot(core, app.desc, solveAll); } catch (e2) { say(`No closed form: ${e2.message}`); return; }
           els.branches.textContent = '';
-          show(all, T);
+          show(all, T, words);
         }, () => { if (token === branchesToken) say(`No closed form here: ${e.message}`); });
         return;
       }
-      show(list, T);
+      show(list, T, words);
     },
   };
 
   /**
    * The closed-form solutions as buttons, each with its q as text; for a 7-joint arm below its
-   * self-motion slider, listing those with joint 7 at the slider's value as it moves.
+   * self-motion slider, listing those with joint 7 at the slider's value as it moves. `words`
+   * say which pose they solve, after "Closed-form solutions" (see branches).
    */
-  function show(list, T) {
+  function show(list, T, words) {
     const solutions = document.createElement('div');
     if (app.robot.dof === 7) {
-      els.branches.appendChild(selfMotion(T, (sols, v) => fillSolutions(solutions, sols, v)));
-      fillSolutions(solutions, list, app.q[6]);
+      els.branches.appendChild(selfMotion(T, (sols, v) => fillSolutions(solutions, sols, words, v)));
+      fillSolutions(solutions, list, words, app.q[6]);
     } else {
-      fillSolutions(solutions, list);
+      fillSolutions(solutions, list, words);
     }
     els.branches.append(solutions);
   }
 
   /** Fills `container` with the solutions in `list` (a 7-joint arm's with joint 7 at `free`). */
-  function fillSolutions(container, list, free) {
+  function fillSolutions(container, list, words, free) {
     container.textContent = '';
     const current = Array.from(app.q);
     const h = document.createElement('p');
     const at = free === undefined ? '' : ` with ${app.urdf?.jointNames?.[6] ?? 'q₇'} = ${jointValue(free, app.desc.links[6], app.units)}`;
-    h.textContent = list.length ? `Closed-form solutions${listing}${at} (${list.length}); choose one:` : `The closed form finds no solution for this pose${at}.`;
+    h.textContent = list.length ? `Closed-form solutions${words}${at} (${list.length}); choose one:` : `The closed form finds no solution for this pose${at}.`;
     const box = document.createElement('div');
     box.className = 'branches';
     box.setAttribute('role', 'group');

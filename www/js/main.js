@@ -13,7 +13,7 @@ import { createTransformsPanel, createPosePanel, createJacobianPanel } from './p
 import { createIkPanel, solveIk } from './ik.js';
 import { createMotionPanel } from './motion.js';
 import { encodeState, decodeState, embedOptions } from './url-state.js';
-import { clip, unreachedSentence, descriptionJson } from './format.js';
+import { clip, robotName, unreachedSentence, descriptionJson } from './format.js';
 import { createHistory, snapshotOf } from './history.js';
 import { createEmbedDialog } from './embed-dialog.js';
 import { wrapToRange } from './joints.js';
@@ -32,15 +32,15 @@ const $ = (id) => document.getElementById(id);
 // the presets' own names (their descriptions'), read once when first needed
 let presetNames = null;
 /**
- * The arm's name as the page shows it: at most 60 characters (a link may carry any name), and
- * "(edited)" after a preset's name once the table no longer is that preset (as the chooser says).
+ * The arm's name as the page shows it (format.js robotName), and "(edited)" after a preset's name
+ * once the table no longer is that preset (as the chooser says).
  */
 function shownName() {
   if (!presetNames) {
     presetNames = new Set(core.Robot.presets().map((key) => { const r = core.Robot.preset(key); const name = r.description().name; r.free(); return name; }));
   }
   const edited = !app.presetName && !app.urdf && presetNames.has(app.desc.name);
-  return `${clip(app.desc.name, 60)}${edited ? ' (edited)' : ''}`;
+  return `${robotName(app.desc.name)}${edited ? ' (edited)' : ''}`;
 }
 
 const app = {
@@ -309,7 +309,7 @@ app.nudgeTarget = (dp) => {
   app.target.p = p;
   solveAndShow(core.transformFromParts(app.target.R, p), false, true, { label: 'IK target moved by keys', group: 'ik-keys' });
 };
-app.endTargetDrag = () => { if (app.target?.reachable) ik.branches(app.lastT, app.ikMode() === 'position'); };
+app.endTargetDrag = () => { if (app.target?.reachable) ik.branches(app.lastT); };
 /** Solves for the tool pose with rotation `R` (9, column-major) at position `p` (3). */
 app.solveTarget = (R, p) => {
   app.target = { p: Array.from(p), R: Float64Array.from(R), reachable: true };
@@ -327,9 +327,7 @@ function solveAndShow(Tt, listBranches, interactive, edit) {
   app.requestRender();
   scheduleUrl();
   if (r.success) commitEdit(edit);
-  // a position-only solve chose the orientation: the closed form lists the pose it reached
-  if (listBranches && app.ikMode() !== 'position') ik.branches(Tt);
-  else if (listBranches && r.success) ik.branches(app.robot.fkine(app.q), true);
+  if (listBranches) ik.branches(Tt, r.success);
 }
 
 app.requestRender = function requestRender() {
@@ -540,7 +538,7 @@ function wireControls() {
     const blob = new Blob([descriptionJson(app.desc)], { type: 'application/json' });
     const a = document.createElement('a');
     a.href = URL.createObjectURL(blob);
-    a.download = `${clip(app.desc.name, 60).replace(/[^a-z0-9]+/gi, '_')}.json`;
+    a.download = `${robotName(app.desc.name).replace(/[^a-z0-9]+/gi, '_')}.json`;
     a.click();
     URL.revokeObjectURL(a.href);
   });
