@@ -23,9 +23,9 @@
 #   full  (pkg-extras, pkg-node-extras): everything, with the "extras" feature (Delta, five-bar,
 #         frame trees, tendons, symbolic FK, workspaces), at opt-level 3 and wasm-opt -O3: about
 #         twice as fast in IK, and about 230 KB gzipped. www/extras.html loads it.
-# The entries that users load are hand-written, in src/binding/js/: index.js (browsers and bundlers),
-# index.cjs and index.mjs (node); each applies the freed-object guard of freed.js to the generated
-# classes. The pages import www/pkg/index.js and www/pkg-extras/index.js.
+# The entries that users load are hand-written, in src/binding/js/: index.js (browsers and bundlers;
+# scripts/web-entry.mjs appends a load check for each export of the glue), index.cjs and index.mjs
+# (node); each applies the freed-object guard of freed.js to the generated classes. The pages import www/pkg/index.js and www/pkg-extras/index.js.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 export PATH="$HOME/.cargo/bin:$root/node_modules/.bin:$PATH"
@@ -59,7 +59,8 @@ lean() {
 web() {
   lean web www/pkg "$lean_opt"
   CARGO_PROFILE_RELEASE_OPT_LEVEL=3 CARGO_TARGET_DIR="$root/target/full" build web www/pkg-extras -O3
-  for out in www/pkg www/pkg-extras; do cp "$js/index.js" "$js/index.d.ts" "$js/freed.js" "$out/"; done
+  # index.js: its hand-written head with a load check appended for each export of the glue
+  for out in www/pkg www/pkg-extras; do cp "$js/index.d.ts" "$js/freed.js" "$out/"; node scripts/web-entry.mjs "$out"; done
 }
 
 nodejs() {

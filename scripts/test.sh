@@ -55,6 +55,10 @@ node tests/node/redundant.test.cjs "$lean"
 node tests/node/redundant.test.cjs "$full"
 node tests/node/motion.test.cjs "$full"  # trajectories are in the full build only (size budget)
 
+step "node: the web entry before and after the wasm is loaded (every export's load check)"
+node tests/node/web-entry.test.mjs target/package/web
+node tests/node/web-entry.test.mjs target/package/web-extras --async
+
 step "node: hostile input, each sent 10 000 times, through both package entries"
 node tests/node/hostile.test.cjs "$lean"
 node tests/node/hostile.test.cjs "$full"
