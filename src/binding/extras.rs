@@ -294,7 +294,8 @@ impl JsRobot {
         &self,
         #[wasm_bindgen(unchecked_param_type = "number")] count: JsValue,
         #[wasm_bindgen(unchecked_param_type = "number")] seed: JsValue,
-        #[wasm_bindgen(unchecked_optional_param_type = "number")] time_budget_ms: Option<JsValue>,
+        #[wasm_bindgen(unchecked_optional_param_type = "number", js_name = "timeBudgetMs")]
+        time_budget_ms: Option<JsValue>,
     ) -> std::result::Result<JsValue, JsError> {
         let k = samples(&count).map_err(js_error)?;
         let seed = self::seed(&seed).map_err(js_error)?;
@@ -333,7 +334,8 @@ impl JsRobot {
         #[wasm_bindgen(unchecked_param_type = "number")] count: JsValue,
         #[wasm_bindgen(unchecked_param_type = "number")] seed: JsValue,
         #[wasm_bindgen(unchecked_param_type = "number")] resolution: JsValue,
-        #[wasm_bindgen(unchecked_optional_param_type = "number")] time_budget_ms: Option<JsValue>,
+        #[wasm_bindgen(unchecked_optional_param_type = "number", js_name = "timeBudgetMs")]
+        time_budget_ms: Option<JsValue>,
     ) -> std::result::Result<JsValue, JsError> {
         let k = samples(&count).map_err(js_error)?;
         let seed = self::seed(&seed).map_err(js_error)?;
@@ -862,7 +864,8 @@ impl JsDelta {
         &self,
         #[wasm_bindgen(unchecked_param_type = "number")] count: JsValue,
         #[wasm_bindgen(unchecked_param_type = "number")] seed: JsValue,
-        #[wasm_bindgen(unchecked_optional_param_type = "number")] time_budget_ms: Option<JsValue>,
+        #[wasm_bindgen(unchecked_optional_param_type = "number", js_name = "timeBudgetMs")]
+        time_budget_ms: Option<JsValue>,
     ) -> std::result::Result<JsValue, JsError> {
         let k = samples(&count).map_err(js_error)?;
         let seed = self::seed(&seed).map_err(js_error)?;
@@ -1086,7 +1089,8 @@ impl JsFiveBar {
     pub fn workspace(
         &self,
         #[wasm_bindgen(unchecked_param_type = "number")] resolution: JsValue,
-        #[wasm_bindgen(unchecked_optional_param_type = "number")] time_budget_ms: Option<JsValue>,
+        #[wasm_bindgen(unchecked_optional_param_type = "number", js_name = "timeBudgetMs")]
+        time_budget_ms: Option<JsValue>,
     ) -> std::result::Result<JsValue, JsError> {
         let r = self::resolution(&resolution).map_err(js_error)?;
         let g = match time_budget(&time_budget_ms).map_err(js_error)? {

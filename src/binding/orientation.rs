@@ -173,8 +173,8 @@ pub fn normalize_rotation(
 /// frame) in a common reference; entry (i, j) = b_j . a_i. Both sets must be right-handed orthonormal.
 #[wasm_bindgen(js_name = directionCosineMatrix)]
 pub fn direction_cosine_matrix(
-    #[wasm_bindgen(unchecked_param_type = "Matrix3Like")] a_axes: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "Matrix3Like")] b_axes: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Matrix3Like", js_name = "aAxes")] a_axes: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Matrix3Like", js_name = "bAxes")] b_axes: JsValue,
 ) -> Result<Float64Array, JsError> {
     let read = |arg: &str, v: &JsValue| -> Result<[nalgebra::Vector3<f64>; 3], JsError> {
         let m = matrix3(arg, v).map_err(js_error)?;

@@ -473,7 +473,8 @@ pub(crate) const MAX_MECHANISM_PARTS: usize = 1_000_000;
 pub fn gruebler_kutzbach(
     #[wasm_bindgen(unchecked_param_type = r#""spatial" | "planar""#)] space: JsValue,
     #[wasm_bindgen(unchecked_param_type = "number")] links: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>")] joint_freedoms: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "ArrayLike<number>", js_name = "jointFreedoms")]
+    joint_freedoms: JsValue,
 ) -> Result<f64, JsError> {
     let sp = mechanism_space("space", &space)?;
     let n = count("links", &links, MAX_MECHANISM_PARTS).map_err(js_error)?;
@@ -497,8 +498,9 @@ pub fn gruebler_kutzbach(
 /// (ERRATA 7; equal to `grueblerKutzbach("spatial", N + 1, M ones)`).
 #[wasm_bindgen(js_name = lectureDof)]
 pub fn lecture_dof(
-    #[wasm_bindgen(unchecked_param_type = "number")] moving_links: JsValue,
-    #[wasm_bindgen(unchecked_param_type = "number")] one_dof_joints: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "number", js_name = "movingLinks")] moving_links: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "number", js_name = "oneDofJoints")]
+    one_dof_joints: JsValue,
 ) -> Result<f64, JsError> {
     let n = count("movingLinks", &moving_links, MAX_MECHANISM_PARTS).map_err(js_error)?;
     let m = count("oneDofJoints", &one_dof_joints, MAX_MECHANISM_PARTS).map_err(js_error)?;
