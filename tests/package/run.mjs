@@ -200,6 +200,9 @@ import wasmUrl from '${name}/wasm';
 import initExtras, * as extras from '${name}/extras';
 import extrasWasmUrl from '${name}/extras/wasm';
 
+// a course author's first slip: using the library before loading it
+try { Robot.preset('puma560'); document.getElementById('before').textContent = 'no error'; }
+catch (e) { document.getElementById('before').textContent = e.constructor.name + ': ' + e.message; }
 await init({ module_or_path: new URL(wasmUrl, import.meta.url) });
 await initExtras({ module_or_path: new URL(extrasWasmUrl, import.meta.url) });
 for (const [id, lib] of [['lean', { Robot }], ['extras', extras]]) {
@@ -224,6 +227,7 @@ document.body.dataset.ready = 'true';
 <html lang="en"><head><meta charset="utf-8"><title>${name} from a bundle</title><link rel="icon" href="data:,">
 <script type="module" src="dist/main.js"></script></head>
 <body><h1>Puma 560, fkine(qz), column-major</h1>
+<p>before init: <output id="before"></output></p>
 <p>lean: <output id="lean"></output></p><p>freed: <output id="lean-freed"></output></p>
 <p>extras: <output id="extras"></output></p><p>freed: <output id="extras-freed"></output></p></body></html>
 `);
@@ -232,7 +236,7 @@ document.body.dataset.ready = 'true';
   return out.join(', ');
 });
 
-await check('the bundled page in headless Chromium shows the Puma\'s fkine(qz) and a freed Robot throws, no console errors', async () => {
+await check('the bundled page in headless Chromium: a call before init says to await init(), then the Puma\'s fkine(qz) is shown and a freed Robot throws, no console errors', async () => {
   const server = await serve(pageDir, 0); // port 0: the system picks a free one
   const browser = await chromium.launch({
     executablePath: '/usr/bin/chromium',
@@ -247,13 +251,15 @@ await check('the bundled page in headless Chromium shows the Puma\'s fkine(qz) a
     await page.waitForSelector('body[data-ready=true]', { timeout: 20000 }).catch(() => {
       throw new Error(`the page did not finish: ${problems.join('; ') || 'no console output'}`);
     });
-    const shown = await page.evaluate(() => Object.fromEntries(['lean', 'lean-freed', 'extras', 'extras-freed']
+    const shown = await page.evaluate(() => Object.fromEntries(['before', 'lean', 'lean-freed', 'extras', 'extras-freed']
       .map((id) => [id, document.getElementById(id).textContent])));
     const errs = ['lean', 'extras'].map((id) => assertPose(shown[id].split(' ').map(Number), `page ${id}`));
     assertFreed(shown['lean-freed'], 'page lean');
     assertFreed(shown['extras-freed'], 'page extras');
+    assert(shown.before.startsWith('Error: armature: Robot.preset was called before the wasm was loaded; `await init()`'),
+      `Robot.preset before init said ${JSON.stringify(shown.before)}`);
     assert(problems.length === 0, problems.join('; '));
-    return `shown fkine within ${Math.max(...errs).toExponential(1)}; "${shown['lean-freed'].slice(0, 32)}..."`;
+    return `before init "${shown.before.slice(0, 60)}..."; shown fkine within ${Math.max(...errs).toExponential(1)}; "${shown['lean-freed'].slice(0, 32)}..."`;
   } finally {
     await browser.close();
     server.close();

@@ -233,7 +233,10 @@ export function drawGrid(ctx, width, height, cam, size) {
   ctx.textBaseline = 'top';
   ctx.fillStyle = '#5b616e';
   const plane = mode === 'xy' || mode === '3d' ? 'xy' : mode;
-  ctx.fillText(`grid: ${+step.toPrecision(3)} m squares (${plane} plane${mode === '3d' ? ', z = 0' : ''})`, width - 8, 8);
+  // a narrow view (a phone, a course page's column) gets the short form: the long one spans half
+  // of a 360 px canvas, where the arm's top frames overlap it
+  const scale = `${+step.toPrecision(3)} m`;
+  ctx.fillText(width < 480 ? `grid ${scale}` : `grid: ${scale} squares (${plane} plane${mode === '3d' ? ', z = 0' : ''})`, width - 8, 8);
   return step;
 }
 
