@@ -589,21 +589,24 @@ await check('fits a 360 px column with every panel (nothing wider than the colum
   return `canvas ${r[0].canvas} px wide; the page ${doc} px`;
 });
 
-await check('wide, the panels go beside the view; in a flex row of the page each element keeps a width', async () => {
+await check('wide, the panels go beside the view; in a flex row of the page each element keeps a width, beside text too', async () => {
   const page = await openPage({
     name: 'element-wide', css: 'body { margin: 0; width: 1000px; } .row { display: flex; gap: 8px; width: 800px; }',
-    body: '<armature-arm id="a" robot="planar2" panels="view,joints"></armature-arm><div class="row"><armature-arm id="b" robot="planar2" panels="view"></armature-arm><armature-arm id="c" robot="planar2" panels="view,joints"></armature-arm></div>',
+    body: '<armature-arm id="a" robot="planar2" panels="view,joints"></armature-arm><div class="row"><armature-arm id="b" robot="planar2" panels="view"></armature-arm><armature-arm id="c" robot="planar2" panels="view,joints"></armature-arm></div>'
+      // beside a paragraph in a narrow flex row (a phone-width article)
+      + `<div class="row" style="width: 340px"><p>${'A paragraph of the course text beside the arm. '.repeat(12)}</p><armature-arm id="d" robot="planar2" panels="view,joints"></armature-arm></div>`,
   }, { viewport: { width: 1000, height: 900 } });
   const r = await page.evaluate(() => {
     const box = (id, s) => document.getElementById(id).shadowRoot.querySelector(s).getBoundingClientRect();
-    return { view: box('a', 'section.view'), joints: box('a', 'section[data-panel=joints]'), b: document.getElementById('b').getBoundingClientRect().width, c: document.getElementById('c').getBoundingClientRect().width, canvasC: box('c', 'canvas.arm').width };
+    return { view: box('a', 'section.view'), joints: box('a', 'section[data-panel=joints]'), b: document.getElementById('b').getBoundingClientRect().width, c: document.getElementById('c').getBoundingClientRect().width, canvasC: box('c', 'canvas.arm').width, d: document.getElementById('d').getBoundingClientRect().width };
   });
   const px = await armPixels(page, 'b');
   await shot(page, 'element-06-wide-and-flex-row', { fullPage: true });
   await page.close();
   assert(r.joints.left >= r.view.right && Math.abs(r.joints.top - r.view.top) < 30, `joints at ${r.joints.left},${r.joints.top}; view ends at ${r.view.right}`);
   assert(r.b > 250 && r.c > 250 && r.canvasC > 250 && px.n > 200, JSON.stringify(r));
-  return `beside: joints from x ${Math.round(r.joints.left)} px; flex row: ${Math.round(r.b)} and ${Math.round(r.c)} px wide`;
+  assert(r.d >= 240, `beside a paragraph in a 340 px flex row the element is ${r.d} px wide`);
+  return `beside: joints from x ${Math.round(r.joints.left)} px; flex row: ${Math.round(r.b)} and ${Math.round(r.c)} px wide; beside a paragraph in 340 px: ${Math.round(r.d)} px`;
 });
 
 const hostileCss = `

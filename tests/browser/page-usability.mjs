@@ -709,4 +709,41 @@ await check('an instructor at 360 px: makes a 360 x 620 embed with the dialog an
   return `dialog ${Math.round(dialog.right - dialog.left)} px wide, ${dialog.note}; course page: embed ${L.clientWidth} x ${L.clientHeight}, no scrolling, no chooser; "${copied}"`;
 });
 
+await check('keyboard and screen reader: Tab in the embed dialog never enters the preview and Escape closes it; field errors are alerts; a bad IK field clears the last status', async () => {
+  const page = await openPage('#robot=puma560', { width: 1280, height: 900 });
+  await page.focus('#embed-code');
+  await page.keyboard.press('Enter');
+  await page.waitForFunction(() => document.getElementById('embed-dialog').open);
+  await page.waitForFunction(() => document.getElementById('embed-preview').src !== '');
+  // 60 presses: more than the dialog's own stops, so that focus goes round it
+  const stops = [];
+  for (let k = 0; k < 60; k++) {
+    await page.keyboard.press('Tab');
+    stops.push(await page.evaluate(() => ({ id: document.activeElement?.id || document.activeElement?.tagName, inPreview: document.activeElement?.id === 'embed-preview' })));
+  }
+  await page.keyboard.press('Escape');
+  const open = await page.evaluate(() => document.getElementById('embed-dialog').open);
+  assert(!stops.some((s) => s.inPreview), `focus entered the preview: ${stops.map((s) => s.id).join(' ')}`);
+  assert(!open, 'Escape left the embed dialog open');
+  // a joint field's error is an alert; a note (pi/2 read in degrees) a polite status
+  await page.fill('#joints .joint:nth-child(1) input[type=text]', 'abc');
+  const jointMsg = await page.$eval('#q-msg-0', (m) => ({ role: m.getAttribute('role'), text: m.textContent, hidden: m.hidden }));
+  await page.fill('#joints .joint:nth-child(1) input[type=text]', 'pi/2');
+  const noteMsg = await page.$eval('#q-msg-0', (m) => ({ role: m.getAttribute('role'), text: m.textContent, hidden: m.hidden }));
+  assert(jointMsg.role === 'alert' && !jointMsg.hidden && /abc/.test(jointMsg.text), JSON.stringify(jointMsg));
+  assert(noteMsg.role === 'status' && !noteMsg.hidden && /90/.test(noteMsg.text), JSON.stringify(noteMsg));
+  // an unreachable target, then a bad field: the old status goes
+  await page.fill('#ik-x', '50');
+  await page.click('#ik-solve');
+  await page.waitForFunction(() => document.getElementById('ik-status').textContent.length > 0);
+  const before = await page.$eval('#ik-status', (e) => e.textContent);
+  await page.fill('#ik-y', 'zz');
+  await page.click('#ik-solve');
+  const after = await page.evaluate(() => ({ status: document.getElementById('ik-status').textContent, msg: document.getElementById('ik-y-msg').textContent, role: document.getElementById('ik-y-msg').getAttribute('role') }));
+  await page.close();
+  assert(/reach/i.test(before), `the unreachable solve said ${JSON.stringify(before)}`);
+  assert(after.status === '' && /zz/.test(after.msg) && after.role === 'alert', JSON.stringify(after));
+  return `${stops.length} Tabs in the dialog, none in the preview; Escape closed it; "${jointMsg.text}" (alert), "${noteMsg.text}" (status); "${before.slice(0, 30)}..." cleared by "${after.msg}"`;
+});
+
 await finish();

@@ -74,7 +74,9 @@ class AttributeProblem extends Error {}
 const TEMPLATE = document.createElement('template');
 TEMPLATE.innerHTML = `
 <style>
-  :host { display: block; }
+  /* at least 240 px (or its container's width): a flex item beside text shrinks to its content's
+     minimum otherwise, which is about nothing (the canvas follows the element) */
+  :host { display: block; min-width: min(240px, 100%); }
   :host([hidden]) { display: none; }
   .root {
     all: initial; display: grid; grid-template-columns: minmax(0, 1fr); gap: 8px;

@@ -128,7 +128,8 @@ export function readCell(text, angle, units) {
 export function markNote(input, msg, note) {
   markInvalid(input, msg, null);
   msg.classList.toggle('note', Boolean(note));
-  if (note) { msg.textContent = note; msg.hidden = false; }
+  // a note ("= 90°") is read out politely, after what the reader is saying
+  if (note) { msg.setAttribute('role', 'status'); if (msg.textContent !== note) msg.textContent = note; msg.hidden = false; }
 }
 
 /** Element (row i, column j) of a column-major 4x4 at `offset` in `m`. */
@@ -145,7 +146,10 @@ export function markInvalid(input, msg, message) {
   msg.classList.remove('note');
   if (message) {
     input.setAttribute('aria-invalid', 'true');
-    msg.textContent = message;
+    // read out as it appears (aria-describedby alone is read only when the field gains focus)
+    msg.setAttribute('role', 'alert');
+    // the same words again (a table redrawn around a pending cell) are not a new alert
+    if (msg.textContent !== message) msg.textContent = message;
     msg.hidden = false;
   } else {
     input.removeAttribute('aria-invalid');

@@ -101,7 +101,8 @@ export function createIkPanel(els, app) {
     const v = {};
     for (const f of shownFields()) {
       const r = readCell(f.input.value, f.angle, app.units);
-      if (r.error) { markInvalid(f.input, f.msg, r.error); f.input.focus(); return; }
+      // the last solve's status would read as this target's result: cleared
+      if (r.error) { markInvalid(f.input, f.msg, r.error); setStatus('', ''); f.input.focus(); return; }
       markNote(f.input, f.msg, r.note);
       v[f.name] = r.value;
     }
