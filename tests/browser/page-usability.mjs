@@ -746,4 +746,24 @@ await check('keyboard and screen reader: Tab in the embed dialog never enters th
   return `${stops.length} Tabs in the dialog, none in the preview; Escape closed it; "${jointMsg.text}" (alert), "${noteMsg.text}" (status); "${before.slice(0, 30)}..." cleared by "${after.msg}"`;
 });
 
+await check('a reader with a larger default font (24 px, as the browser setting gives): the page\'s text follows it and nothing spills sideways', async () => {
+  const page = await openPage('#robot=puma560', { width: 1280, height: 900 });
+  const at = async () => page.evaluate(() => ({
+    body: parseFloat(getComputedStyle(document.body).fontSize),
+    h2: parseFloat(getComputedStyle(document.querySelector('h2')).fontSize),
+    cell: parseFloat(getComputedStyle(document.querySelector('#dh-body input[type=text]')).fontSize),
+    wide: document.documentElement.scrollWidth,
+  }));
+  const normal = await at();
+  await page.addStyleTag({ content: 'html { font-size: 24px; }' });
+  await settle(page);
+  const large = await at();
+  await shot(page, '32-font-24px');
+  await page.close();
+  assert(normal.body === 14 && normal.h2 === 15, `at the default 16 px: ${JSON.stringify(normal)}`);
+  assert(large.body === 21 && large.h2 === 22.5 && large.cell > normal.cell && large.h2 > large.body, JSON.stringify(large));
+  assert(large.wide <= 1280, `the page is ${large.wide} px wide at 24 px`);
+  return `body ${normal.body} -> ${large.body} px, panel titles ${normal.h2} -> ${large.h2} px, DH cells ${normal.cell} -> ${large.cell} px; ${large.wide} px wide`;
+});
+
 await finish();
