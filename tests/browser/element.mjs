@@ -609,6 +609,24 @@ await check('wide, the panels go beside the view; in a flex row of the page each
   return `beside: joints from x ${Math.round(r.joints.left)} px; flex row: ${Math.round(r.b)} and ${Math.round(r.c)} px wide; beside a paragraph in 340 px: ${Math.round(r.d)} px`;
 });
 
+await check('a narrow element on a singular arm (the UR5 at its qz) names the singularity without covering the arm', async () => {
+  const page = await openPage({
+    name: 'element-narrow-singular', css: 'body { margin: 0; } .col { width: 300px; }',
+    body: '<div class="col"><armature-arm id="n" robot="ur5" panels="view"></armature-arm></div><armature-arm id="w" robot="ur5" panels="view"></armature-arm>',
+  }, { viewport: { width: 800, height: 900 } });
+  await settle(page);
+  const r = await page.evaluate(() => Object.fromEntries(['n', 'w'].map((id) => {
+    const root = document.getElementById(id).shadowRoot;
+    const st = root.querySelector('.view-status'), cv = root.querySelector('canvas.arm');
+    return [id, { text: st.textContent, hidden: st.hidden, h: st.getBoundingClientRect().height, canvasH: cv.getBoundingClientRect().height }];
+  })));
+  await shot(page, 'element-07-narrow-singular');
+  await page.close();
+  assert(!r.n.hidden && /^⚠ Singular: [^:]+$/.test(r.n.text) && r.n.h < 0.25 * r.n.canvasH, `narrow: ${JSON.stringify(r.n)}`);
+  assert(!r.w.hidden && r.w.text.startsWith(r.n.text + ': '), `wide: ${JSON.stringify(r.w)}`);
+  return `300 px: "${r.n.text}" (${Math.round(r.n.h)} of ${Math.round(r.n.canvasH)} px); 800 px: "${r.w.text.slice(0, 50)}..."`;
+});
+
 const hostileCss = `
   * { font-size: 40px !important; line-height: 3 !important; letter-spacing: 4px !important; color: #f0f !important; }
   canvas { display: none !important; }

@@ -685,7 +685,13 @@ export class ArmatureArm extends HTMLElement {
     const failed = app.target && !app.target.reachable;
     let text = '';
     if (failed) text = `✖ IK target not reached: ${app.target.reason}`;
-    else if (sing.singular) text = `⚠ Singular: ${sing.causes[0] ?? `rank ${sing.rank}`}`;
+    else if (sing.singular) {
+      // each cause reads "name: why" ("elbow singularity: the axis of joint 4 lies ..."): a narrow
+      // view keeps the name, as the whole sentence would cover most of its arm (the Jacobian
+      // panel has the rest)
+      const cause = sing.causes[0] ?? `rank ${sing.rank}`;
+      text = `⚠ Singular: ${this.#els.canvas.clientWidth < 420 ? cause.split(': ')[0] : cause}`;
+    }
     const el = this.#els.status;
     if (el.textContent !== text) { el.textContent = text; el.hidden = !text; el.className = `view-status${failed ? ' fail' : ''}`; }
   }
