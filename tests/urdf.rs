@@ -340,6 +340,11 @@ fn bad_urdfs_are_refused_by_name() {
         (joint("").replace("revolute", "hinge"), "urdf", "unknown joint type \"hinge\""),
         ("<sdf/>".into(), "urdf", "not <robot>"),
         ("<robot><link name=\"a\"/><link name=\"a\"/></robot>".into(), "urdf", "defined twice"),
+        // the same joint name twice; a link with two parents; a cycle below a root; a joint to itself
+        (joint("").replace("</robot>", "<link name=\"c\"/><joint name=\"j\" type=\"fixed\"><parent link=\"a\"/><child link=\"c\"/></joint></robot>"), "urdf", "joint \"j\" is defined twice"),
+        (joint("").replace("</robot>", "<link name=\"c\"/><joint name=\"k\" type=\"fixed\"><parent link=\"c\"/><child link=\"b\"/></joint></robot>"), "urdf", "link \"b\" is the child of joint \"j\" and of joint \"k\""),
+        (joint("").replace("</robot>", "<link name=\"c\"/><link name=\"d\"/><joint name=\"k\" type=\"fixed\"><parent link=\"c\"/><child link=\"d\"/></joint><joint name=\"m\" type=\"fixed\"><parent link=\"d\"/><child link=\"c\"/></joint></robot>"), "urdf", "the joints form a cycle through link \"c\""),
+        ("<robot><link name=\"a\"/><joint name=\"j\" type=\"fixed\"><parent link=\"a\"/><child link=\"a\"/></joint></robot>".into(), "urdf", "joins link \"a\" to itself"),
         (joint("").replace("revolute", "fixed"), "urdf", "no movable joint"),
     ];
     for (text, arg, want) in &cases {
@@ -358,4 +363,38 @@ fn bad_urdfs_are_refused_by_name() {
     assert!(e.message.contains("at most"), "{e}");
     // and a good one still reads after all that
     assert_eq!(robot_from_urdf(&ok, None, None).unwrap().dof(), 1);
+}
+
+/// A file of 20,000 links: a revolute joint, then a chain of 20,000 fixed joints 1 mm apart along
+/// x, and 20,000 more links hung off the base (a gripper's worth of branches, many times over).
+/// It reads, and the tip's pose is the independent sum of the offsets. (Searching the joints by
+/// name at every step of every walk up the tree made this take minutes; the hash table and the
+/// walks that stop where earlier ones did make it a fraction of a second.)
+#[test]
+fn a_file_of_tens_of_thousands_of_links_reads_and_its_deep_chain_is_right() {
+    let n = 20_000;
+    let mut t = String::from("<robot name=\"deep\"><link name=\"base\"/><link name=\"l0\"/><joint name=\"q\" type=\"revolute\"><parent link=\"base\"/><child link=\"l0\"/><axis xyz=\"0 0 1\"/><limit lower=\"-3\" upper=\"3\"/></joint>\n");
+    for i in 1..=n {
+        t += &format!("<link name=\"l{i}\"/><joint name=\"f{i}\" type=\"fixed\"><parent link=\"l{}\"/><child link=\"l{i}\"/><origin xyz=\"0.001 0 0\"/></joint>\n", i - 1);
+        t += &format!("<link name=\"side{i}\"/><joint name=\"s{i}\" type=\"fixed\"><parent link=\"base\"/><child link=\"side{i}\"/></joint>\n");
+    }
+    t += "</robot>";
+    let tip = format!("l{n}");
+    let robot = robot_from_urdf(&t, None, Some(&tip)).unwrap();
+    assert_eq!(robot.dof(), 1);
+    let q = 0.7_f64;
+    let pose = robot.fkine(&[q]).unwrap();
+    // the chain turns about z by q at l0, then runs n mm along the turned x
+    let reach = n as f64 * 0.001;
+    assert!(
+        (pose[(0, 3)] - reach * q.cos()).abs() < 1e-9
+            && (pose[(1, 3)] - reach * q.sin()).abs() < 1e-9,
+        "{pose}"
+    );
+    // without a tip the 20,001 leaves are counted and the first few listed
+    let e = robot_from_urdf(&t, None, None).unwrap_err();
+    assert!(
+        e.message.contains("has 20001 leaves") && e.message.contains("and 19993 more"),
+        "{e}"
+    );
 }

@@ -31,8 +31,9 @@ const LISTED_NAMES: usize = 8;
 struct UrdfJoint<'a> {
     element: &'a Element,
     name: &'a str,
-    parent: &'a str,
-    child: &'a str,
+    /// The parent and child links, as indices into the file's links (in document order).
+    parent: usize,
+    child: usize,
 }
 
 /// Reads `text` and returns the chain from link `base` to link `tip` as a robot. Errors name the
@@ -64,47 +65,65 @@ pub fn robot_from_urdf(text: &str, base: Option<&str>, tip: Option<&str>) -> Res
         .children_named("link")
         .map(|l| required(l, "name"))
         .collect::<Result<_>>()?;
-    for (i, name) in links.iter().enumerate() {
-        if links[..i].contains(name) {
+    let link_index = match Names::new(&links) {
+        Ok(index) => index,
+        Err(twice) => {
             return Err(at(
-                root.children_named("link").nth(i).unwrap_or(&root),
-                format!("link \"{name}\" is defined twice"),
-            ));
+                root.children_named("link").nth(twice).unwrap_or(&root),
+                format!("link \"{}\" is defined twice", links[twice]),
+            ))
         }
-    }
+    };
     if links.is_empty() {
         return Err(Error::new("urdf", "<robot> has no <link> elements"));
     }
     let joints: Vec<UrdfJoint> = root
         .children_named("joint")
-        .map(|j| read_joint(j, &links))
+        .map(|j| read_joint(j, &link_index))
         .collect::<Result<_>>()?;
-    let parent_of = |link: &str| joints.iter().find(|j| j.child == link);
+    // The tree by link index: each link's parent joint, and whether it has a child. Names are
+    // found through a hash table and every walk up the tree stops where an earlier one did, so
+    // that the work grows with the file, not faster: a crafted file may hold 60,000 links within
+    // the length cap, and searching the lists at every step took 2.8 s for 1,000 links in one
+    // chain (growing as the cube).
+    let mut joint_names = Vec::with_capacity(joints.len());
+    for j in &joints {
+        joint_names.push(j.name);
+    }
+    if let Err(twice) = Names::new(&joint_names) {
+        let j = &joints[twice];
+        return Err(at(
+            j.element,
+            format!("joint \"{}\" is defined twice", j.name),
+        ));
+    }
+    // each link's parent joint, as its index + 1 (0: none, a root), and whether it has a child
+    let mut parent_joint = vec![0_usize; links.len()];
+    let mut has_child = vec![false; links.len()];
     for (i, j) in joints.iter().enumerate() {
-        if let Some(other) = joints[..i].iter().find(|o| o.child == j.child) {
+        if let Some(k) = parent_joint[j.child].checked_sub(1) {
             return Err(at(
                 j.element,
                 format!(
                     "link \"{}\" is the child of joint \"{}\" and of joint \"{}\": in a tree each link has one parent",
-                    j.child, other.name, j.name
+                    links[j.child], joints[k].name, j.name
                 ),
             ));
         }
-        if joints[..i].iter().any(|o| o.name == j.name) {
-            return Err(at(
-                j.element,
-                format!("joint \"{}\" is defined twice", j.name),
-            ));
+        parent_joint[j.child] = i + 1;
+        has_child[j.parent] = true;
+    }
+    let mut roots = Vec::new();
+    let mut root_link = 0;
+    for (l, &p) in parent_joint.iter().enumerate() {
+        if p == 0 {
+            root_link = l;
+            roots.push(links[l]);
         }
     }
-    let roots: Vec<&str> = links
-        .iter()
-        .copied()
-        .filter(|l| parent_of(l).is_none())
-        .collect();
-    let root_link = match roots.as_slice() {
-        [one] => *one,
-        [] => return Err(Error::new(
+    match roots.len() {
+        1 => {}
+        0 => return Err(Error::new(
             "urdf",
             "the joints form a cycle: every link is some joint's child, so there is no root link",
         )),
@@ -112,80 +131,68 @@ pub fn robot_from_urdf(text: &str, base: Option<&str>, tip: Option<&str>) -> Res
             return Err(Error::new(
                 "urdf",
                 format!(
-                    "{} root links ({}): a URDF tree has one; join them with a fixed joint",
-                    several.len(),
-                    list(several)
+                    "{several} root links ({}): a URDF tree has one; join them with a fixed joint",
+                    list(&roots)
                 ),
-            ))
+            ));
         }
-    };
+    }
     // every link must hang from the root: one that does not sits on a cycle
-    for l in &links {
-        let mut at_link = *l;
-        let mut steps = 0;
-        while let Some(j) = parent_of(at_link) {
-            at_link = j.parent;
-            steps += 1;
-            if steps > joints.len() {
-                return Err(Error::new(
-                    "urdf",
-                    format!("the joints form a cycle through link \"{l}\""),
-                ));
-            }
-        }
+    if let Some(l) = hanging_below(&parent_joint, &joints, root_link)
+        .iter()
+        .position(|&b| b != BELOW)
+    {
+        return Err(Error::new(
+            "urdf",
+            format!("the joints form a cycle through link \"{}\"", links[l]),
+        ));
     }
     let base = match base {
         None => root_link,
-        Some(b) => link_named("options.base", b, &links)?,
+        Some(b) => link_named("options.base", b, &links, &link_index)?,
     };
-    let below = |link: &str| {
-        // true if `link` is `base` or hangs below it
-        let mut at_link = link;
-        loop {
-            if at_link == base {
-                return true;
-            }
-            match parent_of(at_link) {
-                Some(j) => at_link = j.parent,
-                None => return false,
-            }
-        }
-    };
+    let below = hanging_below(&parent_joint, &joints, base);
     let tip = match tip {
         Some(t) => {
-            let t = link_named("options.tip", t, &links)?;
-            if !below(t) {
+            let t = link_named("options.tip", t, &links, &link_index)?;
+            if below[t] != BELOW {
                 return Err(Error::new(
                     "options.tip",
-                    format!("link \"{t}\" is not below the base link \"{base}\": the chain runs from base down to tip"),
+                    format!("link \"{}\" is not below the base link \"{}\": the chain runs from base down to tip", links[t], links[base]),
                 ));
             }
             t
         }
         None => {
-            let leaves: Vec<&str> = links
-                .iter()
-                .copied()
-                .filter(|l| *l != base && below(l) && !joints.iter().any(|j| j.parent == *l))
-                .collect();
-            match leaves.as_slice() {
-                [one] => *one,
-                [] => {
+            let mut leaves = Vec::new();
+            let mut leaf = 0;
+            for l in 0..links.len() {
+                if l != base && !has_child[l] && below[l] == BELOW {
+                    leaf = l;
+                    leaves.push(links[l]);
+                }
+            }
+            match leaves.len() {
+                1 => leaf,
+                0 => {
                     return Err(Error::new(
                         "urdf",
-                        format!("no link hangs below the base link \"{base}\": no chain to read"),
+                        format!(
+                            "no link hangs below the base link \"{}\": no chain to read",
+                            links[base]
+                        ),
                     ))
                 }
                 several => {
                     return Err(Error::new(
                         "options.tip",
                         format!(
-                            "missing: the tree below \"{base}\" has {} leaves ({}); say which one ends the chain, e.g. {{ tip: \"{}\" }}",
-                            several.len(),
-                            list(several),
-                            several[0]
+                            "missing: the tree below \"{}\" has {several} leaves ({}); say which one ends the chain, e.g. {{ tip: \"{}\" }}",
+                            links[base],
+                            list(&leaves),
+                            leaves[0]
                         ),
-                    ))
+                    ));
                 }
             }
         }
@@ -194,11 +201,14 @@ pub fn robot_from_urdf(text: &str, base: Option<&str>, tip: Option<&str>) -> Res
     let mut path = Vec::new();
     let mut at_link = tip;
     while at_link != base {
-        let Some(j) = parent_of(at_link) else { break };
-        path.push(j);
-        at_link = j.parent;
+        let Some(k) = parent_joint[at_link].checked_sub(1) else {
+            break;
+        };
+        path.push(&joints[k]);
+        at_link = joints[k].parent;
     }
     path.reverse();
+    let (base, tip) = (links[base], links[tip]);
     let chain: Vec<ChainJoint> = path.iter().map(|j| chain_joint(j)).collect::<Result<_>>()?;
     if !chain.iter().any(|j| j.kind != ChainJointKind::Fixed) {
         return Err(Error::new(
@@ -234,19 +244,24 @@ fn required<'a>(e: &'a Element, attribute: &str) -> Result<&'a str> {
 
 /// The first few of `names`, quoted, with a count of the rest.
 fn list(names: &[&str]) -> String {
-    let mut s: Vec<String> = names
-        .iter()
-        .take(LISTED_NAMES)
-        .map(|n| format!("\"{n}\""))
-        .collect();
-    if names.len() > LISTED_NAMES {
-        s.push(format!("and {} more", names.len() - LISTED_NAMES));
+    let mut s = String::new();
+    for name in names.iter().take(LISTED_NAMES) {
+        if !s.is_empty() {
+            s.push_str(", ");
+        }
+        s.push('"');
+        s.push_str(name);
+        s.push('"');
     }
-    s.join(", ")
+    if names.len() > LISTED_NAMES {
+        s += &format!(", and {} more", names.len() - LISTED_NAMES);
+    }
+    s
 }
 
-fn link_named<'a>(arg: &str, name: &str, links: &[&'a str]) -> Result<&'a str> {
-    links.iter().copied().find(|l| *l == name).ok_or_else(|| {
+/// The index of the link called `name` among `links`, or an error naming `arg`.
+fn link_named(arg: &str, name: &str, links: &[&str], index: &Names) -> Result<usize> {
+    index.get(name).ok_or_else(|| {
         let shown: String = name.chars().take(80).collect();
         Error::new(
             arg,
@@ -258,7 +273,91 @@ fn link_named<'a>(arg: &str, name: &str, links: &[&'a str]) -> Result<&'a str> {
     })
 }
 
-fn read_joint<'a>(j: &'a Element, links: &[&str]) -> Result<UrdfJoint<'a>> {
+/// Names (of links, or of joints) to their index in the file's list: an open-addressing hash
+/// table on FNV-1a, at most half full. Lookups take constant time however many names a file has.
+struct Names<'a> {
+    names: &'a [&'a str],
+    /// Index + 1 of the name in each slot; 0 for an empty slot. The length is a power of two.
+    slots: Vec<usize>,
+}
+
+impl<'a> Names<'a> {
+    /// The table of `names`, or the index of the first name (in the list's order) that repeats an
+    /// earlier one.
+    fn new(names: &'a [&'a str]) -> std::result::Result<Names<'a>, usize> {
+        let mut index = Names {
+            names,
+            slots: vec![0; (2 * names.len()).next_power_of_two().max(2)],
+        };
+        for (i, name) in names.iter().enumerate() {
+            let k = index.slot(name);
+            if index.slots[k] != 0 {
+                return Err(i);
+            }
+            index.slots[k] = i + 1;
+        }
+        Ok(index)
+    }
+
+    /// The index of `name`, if it is in the list.
+    fn get(&self, name: &str) -> Option<usize> {
+        self.slots[self.slot(name)].checked_sub(1)
+    }
+
+    /// The slot that holds `name`, or the empty one where it would go.
+    fn slot(&self, name: &str) -> usize {
+        let mask = self.slots.len() - 1;
+        let mut hash: u32 = 0x811c_9dc5;
+        for b in name.bytes() {
+            hash = (hash ^ u32::from(b)).wrapping_mul(0x0100_0193);
+        }
+        let mut k = hash as usize & mask;
+        while self.slots[k] != 0 && self.names[self.slots[k] - 1] != name {
+            k = (k + 1) & mask;
+        }
+        k
+    }
+}
+
+/// What [`hanging_below`] says of a link that is `top` or hangs below it.
+const BELOW: u8 = 3;
+
+/// For each link, [`BELOW`] if it is `top` or hangs below it (`parent_joint`: each link's parent
+/// joint among `joints`, as its index + 1, or 0),
+/// in time that grows with the number of links: a walk up from a link stops at the first link
+/// already answered, then walks again to answer every link it passed. A walk that comes back to itself (a
+/// cycle) or ends at another root answers no.
+fn hanging_below(parent_joint: &[usize], joints: &[UrdfJoint], top: usize) -> Vec<u8> {
+    const UNKNOWN: u8 = 0;
+    const WALKING: u8 = 1;
+    const NO: u8 = 2;
+    const YES: u8 = BELOW;
+    let mut state = vec![UNKNOWN; parent_joint.len()];
+    state[top] = YES;
+    for l in 0..parent_joint.len() {
+        let mut at_link = l;
+        while state[at_link] == UNKNOWN {
+            state[at_link] = WALKING;
+            match parent_joint[at_link].checked_sub(1) {
+                Some(k) => at_link = joints[k].parent,
+                None => break,
+            }
+        }
+        let answer = if state[at_link] == YES { YES } else { NO };
+        // the same walk again, answering the links it marked
+        let mut at_link = l;
+        while state[at_link] == WALKING {
+            state[at_link] = answer;
+            match parent_joint[at_link].checked_sub(1) {
+                Some(k) => at_link = joints[k].parent,
+                None => break,
+            }
+        }
+    }
+    state
+}
+
+fn read_joint<'a>(j: &'a Element, links: &Names) -> Result<UrdfJoint<'a>> {
     let name = required(j, "name")?;
     let kind = required(j, "type")?;
     if !matches!(
@@ -270,23 +369,25 @@ fn read_joint<'a>(j: &'a Element, links: &[&str]) -> Result<UrdfJoint<'a>> {
             format!("unknown joint type \"{kind}\" (URDF has revolute, continuous, prismatic, fixed, floating and planar)"),
         ));
     }
-    let link_of = |tag: &str| -> Result<&'a str> {
+    let link_of = |tag: &str| -> Result<usize> {
         let e = j
             .child(tag)
             .ok_or_else(|| at(j, format!("has no <{tag} link=\"...\"/>")))?;
         let l = required(e, "link")?;
-        if !links.contains(&l) {
-            return Err(at(
+        links.get(l).ok_or_else(|| {
+            at(
                 j,
                 format!("its {tag} link \"{l}\" is not a <link> of this URDF"),
-            ));
-        }
-        Ok(l)
+            )
+        })
     };
     let parent = link_of("parent")?;
     let child = link_of("child")?;
     if parent == child {
-        return Err(at(j, format!("joins link \"{parent}\" to itself")));
+        return Err(at(
+            j,
+            format!("joins link \"{}\" to itself", links.names[parent]),
+        ));
     }
     Ok(UrdfJoint {
         element: j,
@@ -511,7 +612,23 @@ fn chain_joint(j: &UrdfJoint) -> Result<ChainJoint> {
 
 #[cfg(test)]
 mod tests {
-    use super::finite;
+    use super::{finite, Names};
+
+    #[test]
+    fn names_find_every_name_and_the_first_repeat() {
+        let owned: Vec<String> = (0..10_000).map(|i| format!("link_{i}")).collect();
+        let names: Vec<&str> = owned.iter().map(String::as_str).collect();
+        let index = Names::new(&names).unwrap();
+        for (i, name) in names.iter().enumerate() {
+            assert_eq!(index.get(name), Some(i));
+        }
+        assert_eq!(index.get("link_10000"), None);
+        assert_eq!(index.get(""), None);
+        let mut repeated = names.clone();
+        repeated.extend(["x", "link_7", "link_3"]);
+        assert_eq!(Names::new(&repeated).err(), Some(10_001));
+        assert!(Names::new(&[]).is_ok());
+    }
 
     #[test]
     fn decimal_numbers_read_as_the_standard_parser_reads_them() {

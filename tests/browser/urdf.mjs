@@ -317,6 +317,27 @@ await check('bad URDFs are said inline beside their control and the arm stays: t
   return out.join(' | ');
 });
 
+await check('a tree whose longest chain runs through a mimic finger (as the PR2\'s does) loads along the longest chain the library can read', async () => {
+  // base -> shoulder -> elbow -> palm; the palm carries a tool frame (fixed) and a finger whose
+  // second joint mimics the first: 4 movable joints to the fingertip, 2 to the tool frame; and a
+  // wheel at the base, so that the tree branches before any movable joint
+  const rev = (name, parent, child, xyz = '0 0 0.3') => `<joint name="${name}" type="revolute"><parent link="${parent}"/><child link="${child}"/><origin xyz="${xyz}"/><axis xyz="0 1 0"/><limit lower="-2" upper="2"/></joint>`;
+  const text = `<robot name="mimic_finger">${['base', 'wheel', 'upper', 'fore', 'tool', 'finger', 'tip'].map((l) => `<link name="${l}"/>`).join('')}
+    <joint name="wheel_joint" type="continuous"><parent link="base"/><child link="wheel"/><axis xyz="0 1 0"/></joint>
+    ${rev('shoulder', 'base', 'upper')}${rev('elbow', 'upper', 'fore')}
+    <joint name="tool_joint" type="fixed"><parent link="fore"/><child link="tool"/><origin xyz="0 0 0.1"/></joint>
+    ${rev('finger_joint', 'fore', 'finger', '0 0.02 0.1')}
+    <joint name="tip_joint" type="revolute"><parent link="finger"/><child link="tip"/><origin xyz="0 0 0.05"/><axis xyz="0 1 0"/><limit lower="-2" upper="2"/><mimic joint="finger_joint"/></joint></robot>`;
+  const page = await openPage();
+  await dropFile(page, text, 'mimic_finger.urdf');
+  await urdfShown(page, 'mimic_finger.urdf');
+  const s = await shown(page);
+  const msg = await page.evaluate(() => document.querySelector('.drop-msg, .urdf-msg')?.textContent ?? '');
+  await page.close();
+  assert(s.urdf.tip === 'tool' && s.dof === 2 && s.urdf.jointNames.join() === 'shoulder,elbow', `${JSON.stringify(s.urdf)}; ${msg}`);
+  return `tip ${s.urdf.tip}, joints ${s.urdf.jointNames.join(', ')} (the fingertip's chain, 4 movable joints, goes through a mimic joint)`;
+});
+
 await check('a #urdf= link that cannot be fetched at start shows the default arm and says why', async () => {
   const page = await openPage('#urdf=robots/nothing-here.urdf', undefined, EXPECTED_404);
   const msg = await page.$eval('#message-text', (e) => e.textContent);

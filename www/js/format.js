@@ -39,6 +39,11 @@ export function clip(text, max = 200) {
   return t.length > max ? `${t.slice(0, max)}…` : t;
 }
 
+/** `text` ended as a sentence: a full stop added unless it already ends in one, or in ? ! or …. */
+export function sentence(text) {
+  return /[.?!…]$/.test(text) ? text : `${text}.`;
+}
+
 /** A number as the text of an editable cell: short, exact enough to read back (6 decimals). */
 export function cellText(x) {
   if (!Number.isFinite(x)) return String(x);

@@ -13,7 +13,7 @@ import { createTransformsPanel, createPosePanel, createJacobianPanel } from './p
 import { createIkPanel, solveIk } from './ik.js';
 import { createMotionPanel } from './motion.js';
 import { encodeState, decodeState, embedOptions } from './url-state.js';
-import { clip, robotName, unreachedSentence, descriptionJson } from './format.js';
+import { clip, sentence, robotName, unreachedSentence, descriptionJson } from './format.js';
 import { createHistory, snapshotOf } from './history.js';
 import { createEmbedDialog } from './embed-dialog.js';
 import { wrapToRange } from './joints.js';
@@ -505,19 +505,19 @@ function wireControls() {
       // the same numbers make a different arm, which can stand outside the old view: refit
       const err = app.applyDescription(desc, { fitView: true, edit: { label: `convention ${r.value}` } });
       if (err) syncConventionControls();
-      conventionNote(err ? `${err}. The arm is unchanged.` : `The same numbers read as ${r.value} DH: a different arm (the tool moved). To keep the arm and re-express it, use "Convert" instead.`, Boolean(err));
+      conventionNote(err ? `${sentence(err)} The arm is unchanged.` : `The same numbers read as ${r.value} DH: a different arm (the tool moved). To keep the arm and re-express it, use "Convert" instead.`, Boolean(err));
     });
   }
   $('convert').addEventListener('click', () => {
     const other = app.desc.convention === 'standard' ? 'modified' : 'standard';
     if (app.urdf) { showDerived(other); return; }
     let converted;
-    try { converted = app.robot.converted(other); } catch (e) { conventionNote(`${e.message}. The arm is unchanged.`, true); return; }
+    try { converted = app.robot.converted(other); } catch (e) { conventionNote(`${sentence(e.message)} The arm is unchanged.`, true); return; }
     const desc = converted.description();
     converted.free();
     table.reset();
     const err = app.applyDescription(desc, { edit: { label: `convert to ${other} DH` } });
-    conventionNote(err ? `${err}. The arm is unchanged.` : `Converted to ${other} DH: the same arm, the same tool pose; the joint frames in between moved, and leftover factors went into the ${other === 'modified' ? 'tool' : 'base'} transform.`, Boolean(err));
+    conventionNote(err ? `${sentence(err)} The arm is unchanged.` : `Converted to ${other} DH: the same arm, the same tool pose; the joint frames in between moved, and leftover factors went into the ${other === 'modified' ? 'tool' : 'base'} transform.`, Boolean(err));
   });
   $('view-mode').addEventListener('change', () => { resetCamera($('view-mode').value); app.requestRender(); scheduleUrl(); });
   $('view-reset').addEventListener('click', () => { resetCamera(app.cam.mode); app.requestRender(); scheduleUrl(); });
@@ -549,7 +549,7 @@ function wireControls() {
     table.reset();
     const err = app.applyDescription(desc, { resetView: true, edit: { label: 'JSON import' } });
     box.hidden = !err;
-    box.textContent = err ? `${clip(err, 300)}. The arm is unchanged.` : '';
+    box.textContent = err ? `${sentence(clip(err, 300))} The arm is unchanged.` : '';
     if (err) $('json-text').setAttribute('aria-invalid', 'true'); else $('json-text').removeAttribute('aria-invalid');
   });
   $('message-close').addEventListener('click', () => showMessage(''));
@@ -629,7 +629,7 @@ function applyUrdf(meta, say, { convention, q, edit } = {}) {
   const err = app.applyDescription(desc, { q: q ?? startingQ(desc), urdf: meta, resetView: true, edit: edit ?? { label: `URDF ${meta.fileName}` } });
   if (err) {
     Object.assign(app, previous);
-    say(`Could not show ${meta.fileName}: ${clip(err, 300)}. The arm on screen is unchanged.`);
+    say(`Could not show ${meta.fileName}: ${sentence(clip(err, 300))} The arm on screen is unchanged.`);
     return false;
   }
   clearUrdfMessages();
@@ -644,7 +644,7 @@ function loadUrdfText(text, fileName, say) {
   try {
     meta = readUrdf(core, text, { source: { fileName } });
   } catch (e) {
-    say(`Could not load ${clip(fileName, 80)}: ${clip(e.message, 300)}. The arm on screen is unchanged.`);
+    say(`Could not load ${clip(fileName, 80)}: ${sentence(clip(e.message, 300))} The arm on screen is unchanged.`);
     return false;
   }
   return applyUrdf(meta, say);
@@ -666,7 +666,7 @@ function showDerived(convention) {
   table.reset();
   const err = app.applyDescription(app.urdf.derived[convention], { urdf: app.urdf, q: app.q, edit: { label: `derived table in ${convention} DH` } });
   if (err) syncConventionControls();
-  conventionNote(err ? `${err}. The arm is unchanged.` : `The URDF chain's table derived in ${convention} DH: the same arm and the same tool pose for every q (the joint frames in between differ).`, Boolean(err));
+  conventionNote(err ? `${sentence(err)} The arm is unchanged.` : `The URDF chain's table derived in ${convention} DH: the same arm and the same tool pose for every q (the joint frames in between differ).`, Boolean(err));
 }
 
 /** The "derived from URDF" note above the DH table (with the tip chooser), the table's mark and the Copy link note. */
@@ -734,7 +734,7 @@ function chooseTip(tip) {
     meta = readUrdf(core, u.text, { source: u.source, base: u.base ?? undefined, tip });
   } catch (e) {
     $('urdf-tip').value = u.tip ?? '';
-    say(`${clip(e.message, 300)}. The arm is unchanged.`);
+    say(`${sentence(clip(e.message, 300))} The arm is unchanged.`);
     return;
   }
   const q = meta.jointNames.length === u.jointNames.length ? app.q : undefined;

@@ -8,7 +8,7 @@
 export const MAX_URDF_FILE_BYTES = 32 * 1024 * 1024;
 
 /**
- * What the page's controls need from the XML: { name, root, leaves: [{ name, movable }], links }
+ * What the page's controls need from the XML: { name, root, leaves: [{ name, movable, refused }], links }
  * (`links`: every link below the root, depth first, as { name, movable }; `movable`: the movable
  * joints on the way from the root to that link), or null when the XML does not parse. Only for the UI: the library
  * reads the file for real, with line numbers in its errors.
@@ -27,20 +27,24 @@ export function urdfOutline(text, base) {
     if (!parent || !child) continue;
     childLinks.add(child);
     if (!children.has(parent)) children.set(parent, []);
-    children.get(parent).push({ child, movable: j.getAttribute('type') !== 'fixed' });
+    const type = j.getAttribute('type');
+    // the library refuses a chain through a mimic, floating or planar joint (a gripper's second
+    // finger, a mobile base's planar joint): such a leaf is no default tip
+    const refused = type === 'floating' || type === 'planar' || j.querySelector(':scope > mimic') !== null;
+    children.get(parent).push({ child, movable: type !== 'fixed', refused });
   }
   const root = base ?? linkNames.find((l) => !childLinks.has(l));
   const leaves = [], links = [];
   const seen = new Set([root]);
   // depth first, children in the file's order (the order the library lists leaves in)
-  const stack = [{ link: root, movable: 0 }];
+  const stack = [{ link: root, movable: 0, refused: false }];
   while (stack.length) {
-    const { link, movable } = stack.pop();
+    const { link, movable, refused } = stack.pop();
     if (link !== root) links.push({ name: link, movable });
     const kids = (children.get(link) ?? []).filter((k) => !seen.has(k.child));
-    if (!kids.length && link !== root) leaves.push({ name: link, movable });
+    if (!kids.length && link !== root) leaves.push({ name: link, movable, refused });
     for (const k of kids) seen.add(k.child);
-    for (let i = kids.length - 1; i >= 0; i--) stack.push({ link: kids[i].child, movable: movable + (kids[i].movable ? 1 : 0) });
+    for (let i = kids.length - 1; i >= 0; i--) stack.push({ link: kids[i].child, movable: movable + (kids[i].movable ? 1 : 0), refused: refused || kids[i].refused });
   }
   // where the tree first branches, walking down from the root through only children: a hand
   // that carries fingers, the link before a gripper
@@ -58,12 +62,17 @@ export function urdfOutline(text, base) {
  * The tip the page picks when the tree has several leaves: the link where the tree first branches
  * (the Panda's hand, which carries its fingers; the PincherX's ee_arm_link, before its gripper), so
  * the arm ends where its end effector is mounted; when it branches at the base (or before any
- * movable joint), the longest chain (most movable joints), the first such leaf.
+ * movable joint), the longest chain (most movable joints) that the library can read (none through a
+ * mimic, floating or planar joint), the first such leaf.
  */
 export function defaultTip(outline) {
   if (outline.branch && outline.branch.name !== outline.root && outline.branch.movable > 0) return outline.branch.name;
-  let best = outline.leaves[0];
-  for (const l of outline.leaves) if (l.movable > best.movable) best = l;
+  // a chain the library would refuse (through a mimic, floating or planar joint) only when every
+  // chain is one (then its error says why)
+  const readable = outline.leaves.filter((l) => !l.refused);
+  const leaves = readable.length ? readable : outline.leaves;
+  let best = leaves[0];
+  for (const l of leaves) if (l.movable > best.movable) best = l;
   return best.name;
 }
 
