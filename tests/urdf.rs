@@ -324,7 +324,9 @@ fn bad_urdfs_are_refused_by_name() {
     };
     let cases: Vec<(String, &str, &str)> = vec![
         ("".into(), "urdf", "empty"),
-        ("hello".into(), "urdf", "text outside the root element"),
+        ("hello".into(), "urdf", "text outside the root element: 'h'"),
+        // a NUL after </robot> (as pybullet's humanoid.urdf has), which no editor shows
+        (format!("{}\u{0}", joint("")), "urdf", "text outside the root element: an invisible character (code 0)"),
         (joint("")[..60].to_string(), "urdf", "cut off"),
         ("<robot><link name=\"a\"/><joint name=\"j\" type=\"fixed\"><parent link=\"a\"/><child link=\"zz\"/></joint></robot>".into(), "urdf", "child link \"zz\" is not a <link>"),
         ("<robot><link name=\"a\"/><link name=\"b\"/><joint name=\"j1\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/></joint><joint name=\"j2\" type=\"fixed\"><parent link=\"b\"/><child link=\"a\"/></joint></robot>".into(), "urdf", "cycle"),
@@ -347,6 +349,12 @@ fn bad_urdfs_are_refused_by_name() {
         ("<robot><link name=\"a\"/><joint name=\"j\" type=\"fixed\"><parent link=\"a\"/><child link=\"a\"/></joint></robot>".into(), "urdf", "joins link \"a\" to itself"),
         (joint("").replace("revolute", "fixed"), "urdf", "no movable joint"),
     ];
+    // a second root at the very end is not "cut off"
+    let e = robot_from_urdf(&format!("{}<robot/>", joint("")), None, None).unwrap_err();
+    assert!(
+        e.message.contains("a second root element") && !e.message.contains("cut off"),
+        "{e}"
+    );
     for (text, arg, want) in &cases {
         let e = robot_from_urdf(text, None, None).unwrap_err();
         assert_eq!(&e.arg, arg, "{text}");

@@ -75,13 +75,10 @@ fn is_name_char(b: u8) -> bool {
 }
 
 impl<'a> Reader<'a> {
+    /// An error at the reader's line. (The messages of a file that ends too soon say so
+    /// themselves: "is cut off", "is not closed before the end of the file".)
     fn error(&self, what: impl std::fmt::Display) -> Error {
-        let end = if self.at >= self.text.len() {
-            " (the file ends there: is it cut off?)"
-        } else {
-            ""
-        };
-        Error::new(self.arg, format!("line {}: {what}{end}", self.line))
+        Error::new(self.arg, format!("line {}: {what}", self.line))
     }
 
     fn starts_with(&self, s: &str) -> bool {
@@ -130,8 +127,18 @@ impl<'a> Reader<'a> {
     fn found(&self) -> String {
         match self.src[self.at..].chars().next() {
             None => "end of file".to_string(),
+            // a NUL after </robot>, say, which an editor does not show
+            Some(c) if c < ' ' => format!("an invisible character (code {})", c as u32),
             Some(c) => format!("'{c}'"),
         }
+    }
+
+    /// "text outside the root element", at that text's first character (its line, and what it is).
+    fn stray_text(&mut self) -> Error {
+        while self.at < self.text.len() && self.text[self.at].is_ascii_whitespace() {
+            self.advance(1);
+        }
+        self.error(format!("text outside the root element: {}", self.found()))
     }
 
     /// Skips a comment, processing instruction, CDATA section or DOCTYPE at the cursor, if there
@@ -179,7 +186,7 @@ impl<'a> Reader<'a> {
                             .iter()
                             .all(u8::is_ascii_whitespace)
                     {
-                        return Err(self.error("text outside the root element"));
+                        return Err(self.stray_text());
                     }
                     self.advance(i)
                 }
@@ -191,7 +198,7 @@ impl<'a> Reader<'a> {
                         )));
                     }
                     if !self.text[self.at..].iter().all(u8::is_ascii_whitespace) {
-                        return Err(self.error("text outside the root element"));
+                        return Err(self.stray_text());
                     }
                     break;
                 }
