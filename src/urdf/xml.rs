@@ -49,8 +49,8 @@ impl Element {
 }
 
 /// Reads `text` as an XML document and returns its root element. Errors name the line and what
-/// is wrong (`line 12: expected '>' to close <joint>, found end of file`), under the argument
-/// `arg`.
+/// is wrong (`line 12: expected '>' to close </joint>, found the end of the file: is it cut off?`),
+/// under the argument `arg`.
 pub fn parse(arg: &str, text: &str) -> Result<Element> {
     Reader {
         arg,
@@ -76,7 +76,7 @@ fn is_name_char(b: u8) -> bool {
 
 impl<'a> Reader<'a> {
     /// An error at the reader's line. (The messages of a file that ends too soon say so
-    /// themselves: "is cut off", "is not closed before the end of the file".)
+    /// themselves: "is cut off", "found the end of the file: is it cut off?".)
     fn error(&self, what: impl std::fmt::Display) -> Error {
         Error::new(self.arg, format!("line {}: {what}", self.line))
     }
@@ -126,7 +126,7 @@ impl<'a> Reader<'a> {
     /// What is at the cursor, for messages.
     fn found(&self) -> String {
         match self.src[self.at..].chars().next() {
-            None => "end of file".to_string(),
+            None => "the end of the file: is it cut off?".to_string(),
             // a NUL after </robot>, say, which an editor does not show
             Some(c) if c < ' ' => format!("an invisible character (code {})", c as u32),
             Some(c) => format!("'{c}'"),
@@ -286,14 +286,13 @@ impl<'a> Reader<'a> {
                 self.advance(1);
                 return Ok(false);
             }
-            if self.at >= self.text.len() {
+            // nothing left, or one character that is not '>' (a '/' without its '>', say); later
+            // ends say so through `found`
+            if self.at + 1 >= self.text.len() {
                 return Err(self.error(format!("<{}> is cut off: the file ends inside it", e.name)));
             }
             let name = self.name()?;
             self.skip_space();
-            if self.at + 1 >= self.text.len() {
-                return Err(self.error(format!("<{}> is cut off: the file ends inside it", e.name)));
-            }
             if self.text.get(self.at) != Some(&b'=') {
                 return Err(self.error(format!(
                     "<{}>: attribute {name} needs '=' and a quoted value, found {}",
@@ -425,6 +424,25 @@ mod tests {
             assert_eq!(e.arg, "urdf");
             assert!(e.message.contains(want), "{text:?}: {}", e.message);
         }
+    }
+
+    #[test]
+    fn a_file_cut_anywhere_says_so() {
+        // every cut of a small document inside its root element: the message says the file
+        // ends too soon (it did not at a cut inside a closing tag: "found end of file")
+        let doc =
+            "<robot name=\"r\"><link name=\"a\"/><joint name=\"j\" type=\"fixed\"></joint></robot>";
+        for cut in 1..doc.len() {
+            let e = parse("urdf", &doc[..cut]).unwrap_err();
+            assert_eq!(e.arg, "urdf");
+            assert!(
+                e.message.contains("cut off") || e.message.contains("before the end of the file"),
+                "cut at {cut} ({:?}): {}",
+                &doc[..cut],
+                e.message
+            );
+        }
+        assert_eq!(parse("urdf", doc).unwrap().name, "robot");
     }
 
     #[test]

@@ -59,6 +59,12 @@ const built = new entry.Robot(puma.description());
 assert.ok(built instanceof entry.Robot && built.dof === 6, 'new Robot(description) after init');
 assert.ok(Math.abs(entry.rotX(Math.PI / 2)[4]) < 1e-15 && entry.rotX(Math.PI / 2)[5] === 1 && entry.eulerSequences().length === 24, 'functions after init');
 assert.ok(entry.Robot.presets().includes('puma560'), 'a static after init');
+// a static's second argument reaches the glue: the tip chosen, not the default leaf
+const urdf = '<robot name="r"><link name="a"/><link name="b"/><link name="c"/>'
+  + '<joint name="j1" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/><limit lower="-1" upper="1"/></joint>'
+  + '<joint name="j2" type="revolute"><parent link="b"/><child link="c"/><origin xyz="1 0 0"/><axis xyz="0 0 1"/><limit lower="-1" upper="1"/></joint></robot>';
+assert.equal(entry.Robot.fromUrdf(urdf).dof, 2, 'fromUrdf to the leaf');
+assert.equal(entry.Robot.fromUrdf(urdf, { tip: 'b' }).dof, 1, 'fromUrdf(text, { tip }) passes its options on');
 puma.free();
 assert.throws(() => puma.fkine([0, 0, 0, 0, 0, 0]), /this Robot was freed/);
 console.log(`web entry ${path.relative(process.cwd(), dir)}: ${calls.length} functions, constructors and statics throw the load Error before init (5000 times each); after ${process.argv.includes('--async') ? 'init' : 'initSync'} they work (fkine(qz) within ${err.toExponential(1)})`);

@@ -48,9 +48,10 @@ function guardClass(cls, name) {
     const d = Object.getOwnPropertyDescriptor(cls, key);
     if (key.startsWith('__') || typeof d.value !== 'function' || !d.writable) continue;
     const f = d.value;
-    d.value = function (a, b, c) {
+    // every argument passed on (statics are not on a hot path: preset, fromUrdf, ...)
+    d.value = function (...args) {
       if (!loaded) notLoaded(`${name}.${key}`);
-      return f.call(this, a, b, c);
+      return f.apply(this, args);
     };
     Object.defineProperty(cls, key, d);
   }
