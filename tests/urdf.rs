@@ -342,6 +342,12 @@ fn bad_urdfs_are_refused_by_name() {
         (joint("").replace("revolute", "hinge"), "urdf", "unknown joint type \"hinge\""),
         ("<sdf/>".into(), "urdf", "not <robot>"),
         ("<robot><link name=\"a\"/><link name=\"a\"/></robot>".into(), "urdf", "defined twice"),
+        // an empty name (no joint could name the link) and an empty type
+        ("<robot><link name=\"\"/></robot>".into(), "urdf", "<link name=\"\">: needs a name=\"...\" attribute"),
+        (joint("").replace("revolute", ""), "urdf", "needs a type=\"...\" attribute"),
+        // one element with 200,000 attributes: refused at the 65th (each is compared with the
+        // earlier ones, which took 70 s natively at this size)
+        (joint(&format!("<axis {}/>", (0..200_000).map(|i| format!("a{i}=\"\" ")).collect::<String>())), "urdf", "more than 64 attributes"),
         // the same joint name twice; a link with two parents; a cycle below a root; a joint to itself
         (joint("").replace("</robot>", "<link name=\"c\"/><joint name=\"j\" type=\"fixed\"><parent link=\"a\"/><child link=\"c\"/></joint></robot>"), "urdf", "joint \"j\" is defined twice"),
         (joint("").replace("</robot>", "<link name=\"c\"/><joint name=\"k\" type=\"fixed\"><parent link=\"c\"/><child link=\"b\"/></joint></robot>"), "urdf", "link \"b\" is the child of joint \"j\" and of joint \"k\""),

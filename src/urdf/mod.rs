@@ -237,9 +237,11 @@ fn at(e: &Element, what: impl std::fmt::Display) -> Error {
     )
 }
 
+/// A non-empty attribute (an empty link name would be a link that no joint can name).
 fn required<'a>(e: &'a Element, attribute: &str) -> Result<&'a str> {
     e.attribute(attribute)
-        .ok_or_else(|| at(e, format!("has no {attribute} attribute")))
+        .filter(|v| !v.is_empty())
+        .ok_or_else(|| at(e, format!("needs a {attribute}=\"...\" attribute")))
 }
 
 /// The first few of `names`, quoted, with a count of the rest.

@@ -18,6 +18,10 @@ use crate::error::{Error, Result};
 /// Deepest element nesting accepted (URDF files nest 4 or 5 levels).
 pub const MAX_XML_DEPTH: usize = 64;
 
+/// Most attributes accepted on one element (URDF's have at most 5): each new one is compared with
+/// every earlier one, so the cap keeps a hostile element from taking quadratic time.
+pub const MAX_XML_ATTRIBUTES: usize = 64;
+
 /// An element: its name, attributes in document order, child elements, and the line it starts on.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Element {
@@ -135,9 +139,7 @@ impl<'a> Reader<'a> {
 
     /// "text outside the root element", at that text's first character (its line, and what it is).
     fn stray_text(&mut self) -> Error {
-        while self.at < self.text.len() && self.text[self.at].is_ascii_whitespace() {
-            self.advance(1);
-        }
+        self.skip_space();
         self.error(format!("text outside the root element: {}", self.found()))
     }
 
@@ -293,20 +295,18 @@ impl<'a> Reader<'a> {
             }
             let name = self.name()?;
             self.skip_space();
-            if self.text.get(self.at) != Some(&b'=') {
-                return Err(self.error(format!(
-                    "<{}>: attribute {name} needs '=' and a quoted value, found {}",
-                    e.name,
-                    self.found()
-                )));
+            // name = "value" (or 'value'): one message for a missing '=' and a missing quote,
+            // naming what is there instead
+            let equals = self.text.get(self.at) == Some(&b'=');
+            if equals {
+                self.advance(1);
+                self.skip_space();
             }
-            self.advance(1);
-            self.skip_space();
             let quote = match self.text.get(self.at) {
-                Some(&q) if q == b'"' || q == b'\'' => q,
+                Some(&q) if equals && (q == b'"' || q == b'\'') => q,
                 _ => {
                     return Err(self.error(format!(
-                        "<{}>: the value of {name} must be in quotes, found {}",
+                        "<{}>: attribute {name} needs '=' and a quoted value, found {}",
                         e.name,
                         self.found()
                     )))
@@ -325,6 +325,10 @@ impl<'a> Reader<'a> {
             }
             let value = self.unescape(raw)?;
             self.advance(len + 1);
+            if e.attributes.len() >= MAX_XML_ATTRIBUTES {
+                // (a plain message: each formatted one costs the lean wasm about 50 bytes)
+                return Err(self.error("an element has more than 64 attributes"));
+            }
             if e.attribute(&name).is_some() {
                 return Err(self.error(format!("<{}>: attribute {name} is given twice", e.name)));
             }
@@ -409,7 +413,14 @@ mod tests {
             ("<robot><link name=\"a\"></robot>", "closes <link>"),
             ("<robot></robot><robot/>", "a second root element"),
             ("<robot name=\"a\" name=\"b\"/>", "given twice"),
-            ("<robot name=a/>", "must be in quotes"),
+            (
+                "<robot name=a/>",
+                "attribute name needs '=' and a quoted value, found 'a'",
+            ),
+            (
+                "<robot name\"a\"/>",
+                "attribute name needs '=' and a quoted value, found '\"'",
+            ),
             ("<robot name=\"a/>", "no closing quote"),
             (
                 "<robot\n\n name=\"&bogus;\"/>",
@@ -424,6 +435,23 @@ mod tests {
             assert_eq!(e.arg, "urdf");
             assert!(e.message.contains(want), "{text:?}: {}", e.message);
         }
+    }
+
+    #[test]
+    fn sixty_four_attributes_are_read_and_a_sixty_fifth_is_refused() {
+        let element = |n: usize| {
+            let attributes: String = (0..n).map(|i| format!(" a{i}=\"{i}\"")).collect();
+            format!("<robot{attributes}/>")
+        };
+        let e = parse("urdf", &element(MAX_XML_ATTRIBUTES)).unwrap();
+        assert_eq!(e.attributes.len(), 64);
+        assert_eq!(e.attribute("a63"), Some("63"));
+        let e = parse("urdf", &element(MAX_XML_ATTRIBUTES + 1)).unwrap_err();
+        assert!(
+            e.message.contains("more than 64 attributes"),
+            "{}",
+            e.message
+        );
     }
 
     #[test]

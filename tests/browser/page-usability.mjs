@@ -144,6 +144,15 @@ await check('Embed dialog: panels, size presets, custom size (bad size flagged b
   const bad = await page.$eval('#embed-width', (e) => ({ invalid: e.getAttribute('aria-invalid'), msg: document.getElementById('embed-size-msg').textContent, visible: !document.getElementById('embed-size-msg').hidden }));
   assert(bad.invalid === 'true' && bad.visible && /200 to 2000/.test(bad.msg), JSON.stringify(bad));
   assert(parse(await snippet()).w === 360, 'a bad size changed the snippet');
+  // the alert is written once: ticking a panel meanwhile does not announce it again
+  await page.evaluate(() => {
+    window.sizeMsgWrites = 0;
+    new MutationObserver((m) => { window.sizeMsgWrites += m.length; }).observe(document.getElementById('embed-size-msg'), { childList: true, characterData: true, subtree: true });
+  });
+  await page.uncheck('input[name=embed-panel][value=ik]');
+  await page.check('input[name=embed-panel][value=ik]');
+  const rewrites = await page.evaluate(() => window.sizeMsgWrites);
+  assert(rewrites === 0, `the size alert was rewritten ${rewrites} times by two checkbox changes`);
   await page.fill('#embed-width', '500');
   await page.fill('#embed-height', '400');
   const custom = parse(await snippet());
@@ -732,6 +741,14 @@ await check('keyboard and screen reader: Tab in the embed dialog never enters th
   const noteMsg = await page.$eval('#q-msg-0', (m) => ({ role: m.getAttribute('role'), text: m.textContent, hidden: m.hidden }));
   assert(jointMsg.role === 'alert' && !jointMsg.hidden && /abc/.test(jointMsg.text), JSON.stringify(jointMsg));
   assert(noteMsg.role === 'status' && !noteMsg.hidden && /90/.test(noteMsg.text), JSON.stringify(noteMsg));
+  // the same note again (a space typed after pi/2) is not written, so not read out, again
+  await page.evaluate(() => {
+    window.noteWrites = 0;
+    new MutationObserver((m) => { window.noteWrites += m.length; }).observe(document.getElementById('q-msg-0'), { childList: true, characterData: true, subtree: true });
+  });
+  await page.type('#joints .joint:nth-child(1) input[type=text]', ' ');
+  const noteAgain = await page.evaluate(() => ({ writes: window.noteWrites, text: document.getElementById('q-msg-0').textContent }));
+  assert(noteAgain.writes === 0 && noteAgain.text === noteMsg.text, `the note was rewritten: ${JSON.stringify(noteAgain)}`);
   // an unreachable target, then a bad field: the old status goes
   await page.fill('#ik-x', '50');
   await page.click('#ik-solve');

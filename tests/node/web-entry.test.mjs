@@ -52,6 +52,8 @@ const pumaCase = robots.find((r) => r.robot.name === 'Puma 560').cases.find((c) 
 const expected = [0, 1, 2, 3].flatMap((j) => pumaCase.T.map((row) => row[j]));
 const puma = entry.Robot.preset('puma560');
 assert.ok(puma instanceof entry.Robot && puma instanceof glue.Robot, 'a preset is an instance of the exported Robot');
+assert.ok(puma.constructor === entry.Robot && entry.Robot.prototype.constructor === entry.Robot, 'its constructor is the exported Robot');
+assert.ok(entry.Robot.preset.name === 'preset' && entry.Robot.preset.length === 1, `a guarded static keeps its name and length (${entry.Robot.preset.name}, ${entry.Robot.preset.length})`);
 const T = puma.fkine(puma.configurations().qz);
 const err = Math.max(...Array.from(T, (x, i) => Math.abs(x - expected[i])));
 assert.ok(err < 1e-9, `fkine(qz) differs from roboticstoolbox-python by ${err}`);

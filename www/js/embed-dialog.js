@@ -58,12 +58,15 @@ export function createEmbedDialog(app) {
     const size = chosenSize();
     const custom = dialog.querySelector('input[name=embed-size]:checked').value === 'custom';
     width.disabled = height.disabled = !custom;
-    markInvalid(width, sizeMsg, null);
-    height.removeAttribute('aria-invalid');
     if (size.error) {
-      markInvalid(size.field === 'width' ? width : height, sizeMsg, size.error);
+      // the message written only when it changes: a checkbox ticked meanwhile is no new alert
+      const bad = size.field === 'width' ? width : height;
+      (bad === width ? height : width).removeAttribute('aria-invalid');
+      markInvalid(bad, sizeMsg, size.error);
       return; // the last good snippet and preview stay
     }
+    markInvalid(width, sizeMsg, null);
+    height.removeAttribute('aria-invalid');
     if (!custom) { width.value = String(size.width); height.value = String(size.height); }
     let panels = chosenPanels();
     if (!panels.length) panels = ['view'];

@@ -131,10 +131,14 @@ export function readCell(text, angle, units) {
 
 /** Shows `note` (a reading of the cell, not an error) in `msg` beside `input`, or clears it. */
 export function markNote(input, msg, note) {
-  markInvalid(input, msg, null);
-  msg.classList.toggle('note', Boolean(note));
-  // a note ("= 90°") is read out politely, after what the reader is saying
-  if (note) { msg.setAttribute('role', 'status'); if (msg.textContent !== note) msg.textContent = note; msg.hidden = false; }
+  if (!note) return markInvalid(input, msg, null);
+  input.removeAttribute('aria-invalid');
+  msg.classList.add('note');
+  // a note ("= 90°") is read out politely, after what the reader is saying; the same words
+  // again (each keystroke in a pi cell, every base and tool field redrawn) are not read again
+  msg.setAttribute('role', 'status');
+  if (msg.textContent !== note) msg.textContent = note;
+  msg.hidden = false;
 }
 
 /** Element (row i, column j) of a column-major 4x4 at `offset` in `m`. */

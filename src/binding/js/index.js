@@ -53,14 +53,20 @@ function guardClass(cls, name) {
       if (!loaded) notLoaded(`${name}.${key}`);
       return f.apply(this, args);
     };
+    // the glue's name and parameter count (Robot.preset.name is 'preset', .length 1)
+    Object.defineProperty(d.value, 'name', { value: f.name });
+    Object.defineProperty(d.value, 'length', { value: f.length });
     Object.defineProperty(cls, key, d);
   }
-  return new Proxy(cls, {
+  const guarded = new Proxy(cls, {
     construct(target, args, newTarget) {
       if (!loaded) notLoaded(`new ${name}`);
       return Reflect.construct(target, args, newTarget);
     },
   });
+  // an object's constructor is the exported class: Robot.preset(...).constructor === Robot
+  Object.defineProperty(cls.prototype, 'constructor', { value: guarded, writable: true, configurable: true });
+  return guarded;
 }
 
 export * from './armature.js';
