@@ -18,8 +18,9 @@ use crate::error::{Error, Result};
 /// Deepest element nesting accepted (URDF files nest 4 or 5 levels).
 pub const MAX_XML_DEPTH: usize = 64;
 
-/// Most attributes accepted on one element (URDF's have at most 5): each new one is compared with
-/// every earlier one, so the cap keeps a hostile element from taking quadratic time.
+/// Most attributes accepted on one element (URDF's have at most 6, on `<inertia>`): each new one
+/// is compared with every earlier one, so the cap keeps a hostile element from taking quadratic
+/// time.
 pub const MAX_XML_ATTRIBUTES: usize = 64;
 
 /// An element: its name, attributes in document order, child elements, and the line it starts on.
