@@ -327,6 +327,8 @@ fn bad_urdfs_are_refused_by_name() {
         ("hello".into(), "urdf", "text outside the root element: 'h'"),
         // a NUL after </robot> (as pybullet's humanoid.urdf has), which no editor shows
         (format!("{}\u{0}", joint("")), "urdf", "text outside the root element: an invisible character (code 0)"),
+        // a second file's byte order mark, pasted after the first
+        (format!("{}\u{feff}{}", joint(""), joint("")), "urdf", "text outside the root element: an invisible character (code 65279)"),
         (joint("")[..60].to_string(), "urdf", "cut off"),
         ("<robot><link name=\"a\"/><joint name=\"j\" type=\"fixed\"><parent link=\"a\"/><child link=\"zz\"/></joint></robot>".into(), "urdf", "child link \"zz\" is not a <link>"),
         ("<robot><link name=\"a\"/><link name=\"b\"/><joint name=\"j1\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/></joint><joint name=\"j2\" type=\"fixed\"><parent link=\"b\"/><child link=\"a\"/></joint></robot>".into(), "urdf", "cycle"),

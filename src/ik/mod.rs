@@ -240,7 +240,7 @@ pub(crate) fn settle_turns(robot: &Robot, q: &mut [f64], reference: &[f64]) -> b
             // already the nearest turn, within limits (the usual case: no rounding needed)
             continue;
         }
-        let near = (gap / TAU).round();
+        let near = (gap / TAU).round_ties_even();
         match l.qlim {
             None => *qi += near * TAU,
             Some([lo, hi]) => {

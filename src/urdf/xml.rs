@@ -75,6 +75,12 @@ struct Reader<'a> {
     line: usize,
 }
 
+/// Characters an editor shows as nothing or as a blank: the controls, the no-break space, the
+/// zero-width space and the byte order mark (a second file's, say, pasted after the first).
+fn invisible(c: char) -> bool {
+    c < ' ' || matches!(c, '\u{a0}' | '\u{200b}' | '\u{feff}')
+}
+
 fn is_name_char(b: u8) -> bool {
     b.is_ascii_alphanumeric() || matches!(b, b'_' | b':' | b'-' | b'.') || b >= 0x80
 }
@@ -133,7 +139,7 @@ impl<'a> Reader<'a> {
         match self.src[self.at..].chars().next() {
             None => "the end of the file: is it cut off?".to_string(),
             // a NUL after </robot>, say, which an editor does not show
-            Some(c) if c < ' ' => format!("an invisible character (code {})", c as u32),
+            Some(c) if invisible(c) => format!("an invisible character (code {})", c as u32),
             Some(c) => format!("'{c}'"),
         }
     }
