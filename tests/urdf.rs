@@ -299,6 +299,88 @@ fn random_urdf_chains_match_an_independent_product_and_their_derived_dh_tables()
 }
 
 #[test]
+fn nearly_parallel_axes_far_apart_get_a_dh_table_that_reproduces_them() {
+    // as on the minitaur's legs (pybullet_data) and Dexmate Vega's head and grippers: consecutive
+    // axes a little off parallel or antiparallel (the minitaur's by 4.6e-5 rad, 0.12 m apart), so
+    // the common normal meets them far away (2.5 km along the minitaur's). Its feet from
+    // 1 - (u . v)^2, which keeps few correct digits there, put the derived table 2e-8 to 4e-7 off
+    // the chain, and the import refused all 198 such chains of 13 real files
+    let mut rng = Rng(0x5eed_a7a7);
+    for (k, angle) in [4.6e-5_f64, -4.6e-5, 1e-6, -1e-6, 1e-7]
+        .into_iter()
+        .enumerate()
+    {
+        let flip = if k % 2 == 0 { 1.0 } else { -1.0 };
+        let joints = [
+            Gen {
+                kind: "revolute",
+                xyz: [0.0, 0.0, 0.9],
+                rpy: [0.0, 0.0, 0.0],
+                axis: [0.0, 1.0, 0.0],
+            },
+            Gen {
+                kind: "revolute",
+                xyz: [0.0, 0.0, 0.0],
+                rpy: [0.0, 0.0, 0.0],
+                axis: [1.0, 0.0, 0.0],
+            },
+            // the knee: 0.41 m below, its axis `angle` off the hip's x (antiparallel for odd k)
+            Gen {
+                kind: "revolute",
+                xyz: [-4.7e-5, 0.0, -0.41],
+                rpy: [0.0, 0.0, 0.0],
+                axis: [flip, 0.0, angle],
+            },
+            Gen {
+                kind: "revolute",
+                xyz: [0.0, 0.0, -0.41],
+                rpy: [0.0, 0.0, 0.0],
+                axis: [1.0, 0.0, 0.0],
+            },
+            Gen {
+                kind: "fixed",
+                xyz: [0.05, 0.0, -0.08],
+                rpy: [0.0, 0.0, 0.0],
+                axis: [1.0, 0.0, 0.0],
+            },
+        ];
+        let robot = robot_from_urdf(&urdf_text(&joints), None, None)
+            .unwrap_or_else(|e| panic!("angle {angle:e}: {e}"));
+        for _ in 0..20 {
+            let q = rng.q(&robot);
+            let got = robot.fkine(&q).unwrap();
+            let want = independent_fkine(&joints, &q);
+            assert!((got - want).abs().max() < 1e-12, "angle {angle:e}");
+        }
+        // the derived tables: their frames sit where the common normal meets the axes, up to
+        // 0.41 m / angle away (4,000 km at 1e-7 rad), so a pose carries a rounding error of about
+        // 1e-16 times that distance: 1e-8 is above that for every angle here
+        // (the import derives the standard table; the modified one may be refused where its
+        // check at four q finds it beyond 1e-9 times the arm's size, as at 3e-8 rad here)
+        for convention in [Convention::Standard, Convention::Modified] {
+            let dh = match robot.dh_description(convention) {
+                Ok(dh) => dh,
+                Err(e) if convention == Convention::Modified => {
+                    assert!(e.message.contains("does not reproduce"), "{e}");
+                    continue;
+                }
+                Err(e) => panic!("angle {angle:e}: {e}"),
+            };
+            let mut worst = 0.0_f64;
+            for _ in 0..200 {
+                let q = rng.q(&robot);
+                worst = worst.max(
+                    (dh.fkine(&q).unwrap() - independent_fkine(&joints, &q))
+                        .abs()
+                        .max(),
+                );
+            }
+            assert!(worst < 1e-8, "angle {angle:e} {convention:?}: {worst:e}");
+        }
+    }
+}
+
+#[test]
 fn the_jacobian_of_a_urdf_chain_is_the_derivative_of_its_fkine() {
     let d = data();
     let robot = load(&d["robots"][0]);

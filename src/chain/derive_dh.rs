@@ -94,12 +94,13 @@ fn common_normals(
         let ((p, u), (q, v)) = (w[0], w[1]);
         let c = u.cross(&v);
         let normal = if c.norm() > PARALLEL {
-            // skew or intersecting: the feet of the shortest segment between the lines
+            // skew or intersecting: the feet of the shortest segment between the lines, from the
+            // cross product c (|c|^2, not 1 - (u . v)^2: axes 3e-8 rad from parallel left that
+            // difference with no correct digits, and the feet 3 cm off on ARMAR-4's legs)
             let r = q - p;
-            let (uv, ur, vr) = (u.dot(&v), u.dot(&r), v.dot(&r));
-            let den = 1.0 - uv * uv;
-            let s = (ur - uv * vr) / den;
-            let t = (uv * ur - vr) / den;
+            let den = c.norm_squared();
+            let s = r.cross(&v).dot(&c) / den;
+            let t = r.cross(&u).dot(&c) / den;
             let (on_this, on_next) = (p + u * s, q + v * t);
             let mut x = c.normalize();
             if (on_next - on_this).dot(&x) < -tiny {
