@@ -338,6 +338,29 @@ await check('a tree whose longest chain runs through a mimic finger (as the PR2\
   return `tip ${s.urdf.tip}, joints ${s.urdf.jointNames.join(', ')} (the fingertip's chain, 4 movable joints, goes through a mimic joint)`;
 });
 
+await check('a quadruped as pybullet ships it (<?xml version="0.0"?>, knee axes 4.6e-5 rad from antiparallel) loads with a leg as the chain and the others offered', async () => {
+  // the browser's XML parser refuses version "0.0" (the page's outline of the tree came back
+  // empty, so only the library's "options.tip: missing" was shown); the legs' derived DH tables
+  // were refused until the common normal was taken from the cross product
+  // a front leg of pybullet_data's quadruped/minitaur.urdf, its numbers as there (rpy 1.57075
+  // for pi/2 leaves the knee's axis 4.6e-5 rad from antiparallel to the motor's), and its mirror
+  const leg = (side, y, yaw) => `<link name="chassis_${side}"/><link name="motor_${side}"/><link name="upper_${side}"/><link name="lower_${side}"/>
+    <joint name="chassis_${side}_joint" type="fixed"><parent link="body"/><child link="chassis_${side}"/><origin rpy="0.0872665 0 0" xyz="0.0 ${y} 0.0"/></joint>
+    <joint name="motor_${side}_joint" type="continuous"><axis xyz="0 0 1"/><parent link="chassis_${side}"/><child link="motor_${side}"/><origin rpy="1.57075 0 ${yaw}" xyz="0.21 0.025 0"/></joint>
+    <joint name="upper_${side}_joint" type="fixed"><parent link="motor_${side}"/><child link="upper_${side}"/><origin rpy="-1.57075 0 0" xyz="0.0 0.06 -0.015"/></joint>
+    <joint name="knee_${side}" type="revolute"><axis xyz="0 1 0"/><parent link="upper_${side}"/><child link="lower_${side}"/><origin rpy="0 0 0" xyz="0.0 0.01 .055"/><limit lower="-2" upper="2" effort="100" velocity="100"/></joint>`;
+  const text = `<?xml version="0.0" ?>\n<robot name="quadruped"><link name="body"/>${leg('left', 0.1, 3.141592)}${leg('right', -0.1, 0)}</robot>`;
+  const page = await openPage();
+  await dropFile(page, text, 'quadruped.urdf');
+  await urdfShown(page, 'quadruped.urdf');
+  const s = await shown(page);
+  const pose = await page.evaluate(() => Array.from(window.__armature.robot.fkine([0.3, -0.4])));
+  await page.close();
+  assert(s.urdf.tip === 'lower_left' && s.dof === 2 && s.urdf.jointNames.join() === 'motor_left_joint,knee_left', JSON.stringify(s.urdf));
+  assert(pose.every(Number.isFinite), `pose ${pose}`);
+  return `tip ${s.urdf.tip} of 2 leaves, joints ${s.urdf.jointNames.join(', ')}`;
+});
+
 await check('a #urdf= link that cannot be fetched at start shows the default arm and says why', async () => {
   const page = await openPage('#urdf=robots/nothing-here.urdf', undefined, EXPECTED_404);
   const msg = await page.$eval('#message-text', (e) => e.textContent);

@@ -14,7 +14,10 @@ export const MAX_URDF_FILE_BYTES = 32 * 1024 * 1024;
  * reads the file for real, with line numbers in its errors.
  */
 export function urdfOutline(text, base) {
-  const doc = new DOMParser().parseFromString(text, 'application/xml');
+  // without its XML declaration: the browser's parser refuses one it does not know (pybullet's
+  // quadrupeds say version="0.0"), which the library reads past; the outline needs none of it
+  const body = String(text).replace(/^\uFEFF?\s*<\?xml[^>]*\?>/, '');
+  const doc = new DOMParser().parseFromString(body, 'application/xml');
   if (doc.getElementsByTagName('parsererror').length) return null;
   const robot = doc.documentElement;
   const elements = (tag) => [...robot.children].filter((e) => e.tagName === tag);
