@@ -361,6 +361,22 @@ await check('a quadruped as pybullet ships it (<?xml version="0.0"?>, knee axes 
   return `tip ${s.urdf.tip} of 2 leaves, joints ${s.urdf.jointNames.join(', ')}`;
 });
 
+await check('a URDF with Drake\'s undeclared prefixes (drake:acceleration, <drake:member>), as airo-models\' UR3e has, loads with a default tip', async () => {
+  // the browser's parser refuses an undeclared prefix; the library reads it as a plain name
+  const text = `<?xml version="1.0" ?><robot name="drake_arm"><link name="base_link"/><link name="base"/><link name="upper"/><link name="tool0"/>
+    <joint name="base_fixed" type="fixed"><parent link="base_link"/><child link="base"/></joint>
+    <joint name="shoulder" type="revolute"><parent link="base_link"/><child link="upper"/><origin xyz="0 0 0.15"/><axis xyz="0 0 1"/><limit drake:acceleration="2.5" lower="-3" upper="3" effort="1" velocity="1"/></joint>
+    <joint name="elbow" type="revolute"><parent link="upper"/><child link="tool0"/><origin xyz="0.3 0 0"/><axis xyz="0 1 0"/><limit drake:acceleration="2.5" lower="-3" upper="3" effort="1" velocity="1"/></joint>
+    <drake:collision_filter_group name="g"><drake:member link="upper"/><drake:member link="tool0"/></drake:collision_filter_group></robot>`;
+  const page = await openPage();
+  await dropFile(page, text, 'drake_arm.urdf');
+  await urdfShown(page, 'drake_arm.urdf');
+  const s = await shown(page);
+  await page.close();
+  assert(s.urdf.tip === 'tool0' && s.dof === 2 && s.urdf.jointNames.join() === 'shoulder,elbow', JSON.stringify(s.urdf));
+  return `tip ${s.urdf.tip}, joints ${s.urdf.jointNames.join(', ')}`;
+});
+
 await check('a #urdf= link that cannot be fetched at start shows the default arm and says why', async () => {
   const page = await openPage('#urdf=robots/nothing-here.urdf', undefined, EXPECTED_404);
   const msg = await page.$eval('#message-text', (e) => e.textContent);

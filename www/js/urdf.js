@@ -7,6 +7,20 @@
 /** The most bytes the page reads from a file (the library itself takes at most 8 388 608 characters). */
 export const MAX_URDF_FILE_BYTES = 32 * 1024 * 1024;
 
+/** The browser's XML document of `text`, or null when it does not parse. */
+function parseXml(text) {
+  const doc = new DOMParser().parseFromString(text, 'application/xml');
+  return doc.getElementsByTagName('parsererror').length ? null : doc;
+}
+
+/** `text` with an xmlns declaration on its <robot> for each element or attribute prefix it uses undeclared. */
+function declarePrefixes(text) {
+  const declared = new Set([...text.matchAll(/xmlns:([\w.-]+)\s*=/g)].map((m) => m[1]));
+  const used = [...text.matchAll(/<\/?([A-Za-z_][\w.-]*):[\w.-]/g), ...text.matchAll(/\s([A-Za-z_][\w.-]*):[\w.-]+\s*=/g)].map((m) => m[1]);
+  const missing = [...new Set(used)].filter((p) => p !== 'xml' && p !== 'xmlns' && !declared.has(p));
+  return text.replace(/<robot\b/, (tag) => `${tag}${missing.map((p) => ` xmlns:${p}="urn:undeclared:${p}"`).join('')}`);
+}
+
 /**
  * What the page's controls need from the XML: { name, root, leaves: [{ name, movable, refused }], links }
  * (`links`: every link below the root, depth first, as { name, movable }; `movable`: the movable
@@ -17,8 +31,11 @@ export function urdfOutline(text, base) {
   // without its XML declaration: the browser's parser refuses one it does not know (pybullet's
   // quadrupeds say version="0.0"), which the library reads past; the outline needs none of it
   const body = String(text).replace(/^\uFEFF?\s*<\?xml[^>]*\?>/, '');
-  const doc = new DOMParser().parseFromString(body, 'application/xml');
-  if (doc.getElementsByTagName('parsererror').length) return null;
+  let doc = parseXml(body);
+  // prefixes used without a declaration (Drake's `drake:acceleration`, `<drake:member>`), which
+  // the browser's parser refuses and the library reads as plain names: declared on <robot>
+  if (!doc) doc = parseXml(declarePrefixes(body));
+  if (!doc) return null;
   const robot = doc.documentElement;
   const elements = (tag) => [...robot.children].filter((e) => e.tagName === tag);
   const linkNames = elements('link').map((l) => l.getAttribute('name'));
