@@ -333,7 +333,9 @@ impl<'a> Reader<'a> {
             let value = self.unescape(raw)?;
             self.advance(len + 1);
             if e.attributes.len() >= MAX_XML_ATTRIBUTES {
-                // (a plain message: each formatted one costs the lean wasm about 50 bytes)
+                // a plain message (formatted, it cost the lean wasm 14 B more); its number is the
+                // constant's, which the assertion below keeps so
+                const _: () = assert!(MAX_XML_ATTRIBUTES == 64);
                 return Err(self.error("an element has more than 64 attributes"));
             }
             if e.attribute(&name).is_some() {
