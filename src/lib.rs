@@ -41,6 +41,7 @@ pub mod motion;
 pub mod orientation;
 #[cfg(feature = "extras")]
 pub mod parallel;
+mod rounding;
 pub mod scratch;
 #[cfg(feature = "extras")]
 pub mod symbolic;

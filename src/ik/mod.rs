@@ -37,6 +37,7 @@ pub mod srs;
 
 use crate::chain::{Joint, Robot};
 use crate::error::{Error, Result};
+use crate::rounding;
 use crate::scratch::Scratch;
 use nalgebra::{Matrix3, Matrix4, Vector3};
 use std::f64::consts::{PI, TAU};
@@ -240,12 +241,12 @@ pub(crate) fn settle_turns(robot: &Robot, q: &mut [f64], reference: &[f64]) -> b
             // already the nearest turn, within limits (the usual case: no rounding needed)
             continue;
         }
-        let near = (gap / TAU).round_ties_even();
+        let near = rounding::nearest(gap / TAU);
         match l.qlim {
             None => *qi += near * TAU,
             Some([lo, hi]) => {
-                let kmin = ((lo - LIMIT_TOLERANCE - *qi) / TAU).ceil();
-                let kmax = ((hi + LIMIT_TOLERANCE - *qi) / TAU).floor();
+                let kmin = rounding::ceil((lo - LIMIT_TOLERANCE - *qi) / TAU);
+                let kmax = rounding::floor((hi + LIMIT_TOLERANCE - *qi) / TAU);
                 if kmin <= kmax {
                     *qi += near.clamp(kmin, kmax) * TAU;
                 } else {

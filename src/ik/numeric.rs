@@ -35,6 +35,7 @@ use crate::chain::{Joint, Link, Robot};
 use crate::clock::{Clock, Deadline, TimeBudget};
 use crate::error::{check_len, Error, Result};
 use crate::limits::MAX_IK_WORK;
+use crate::rounding;
 use nalgebra::{Matrix3, Matrix4, Matrix6, Vector3, Vector6};
 use std::f64::consts::{PI, TAU};
 
@@ -534,8 +535,8 @@ fn limit_joint(l: &Link, qi: &mut f64) {
         return;
     }
     if l.joint == Joint::Revolute {
-        let kmin = ((lo - *qi) / TAU).ceil();
-        let kmax = ((hi - *qi) / TAU).floor();
+        let kmin = rounding::ceil((lo - *qi) / TAU);
+        let kmax = rounding::floor((hi - *qi) / TAU);
         if kmin <= kmax {
             *qi += (if kmin > 0.0 { kmin } else { kmax }) * TAU;
             return;
