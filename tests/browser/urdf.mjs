@@ -338,6 +338,40 @@ await check('a tree whose longest chain runs through a mimic finger (as the PR2\
   return `tip ${s.urdf.tip}, joints ${s.urdf.jointNames.join(', ')} (the fingertip's chain, 4 movable joints, goes through a mimic joint)`;
 });
 
+await check('a mobile manipulator whose arm ends in a hand (as the TIAGo\'s and Baxter\'s do) loads to the hand, not a fingertip; a torso\'s arms keep their hands', async () => {
+  // base -> wheel, and base -> lift -> shoulder -> elbow -> wrist -> hand; the elbow also carries
+  // a fixed camera frame (a fixed branch is no hand); the hand carries two fingers, one of two
+  // joints: the longest chain (7 movable joints) ends at that fingertip, the hand is 5 deep
+  const joint = (name, type, parent, child, axis = '0 1 0') => `<joint name="${name}" type="${type}"><parent link="${parent}"/><child link="${child}"/><origin xyz="0 0 0.2"/><axis xyz="${axis}"/>${type === 'fixed' || type === 'continuous' ? '' : '<limit lower="-1" upper="1"/>'}</joint>`;
+  const links = (names) => names.map((l) => `<link name="${l}"/>`).join('');
+  const mobile = `<robot name="mobile_hand">${links(['base', 'wheel', 'lift', 'upper', 'fore', 'camera', 'wrist', 'hand', 'finger_a', 'tip_a', 'finger_b'])}
+    ${joint('wheel_joint', 'continuous', 'base', 'wheel')}${joint('lift_joint', 'prismatic', 'base', 'lift', '0 0 1')}
+    ${joint('shoulder', 'revolute', 'lift', 'upper')}${joint('elbow', 'revolute', 'upper', 'fore')}
+    ${joint('camera_joint', 'fixed', 'fore', 'camera')}${joint('wrist_joint', 'revolute', 'fore', 'wrist', '1 0 0')}
+    ${joint('hand_joint', 'revolute', 'wrist', 'hand', '0 0 1')}
+    ${joint('finger_a_joint', 'revolute', 'hand', 'finger_a')}${joint('tip_a_joint', 'revolute', 'finger_a', 'tip_a')}
+    ${joint('finger_b_joint', 'prismatic', 'hand', 'finger_b', '1 0 0')}</robot>`;
+  // a torso that carries two arms of three joints, no fingers: the fork above either hand is the
+  // chest, with more joints below it than above, so the longest chain is kept to its hand
+  const arm = (side) => `${joint(`${side}_1`, 'revolute', 'chest', `${side}_upper`)}${joint(`${side}_2`, 'revolute', `${side}_upper`, `${side}_fore`)}${joint(`${side}_3`, 'revolute', `${side}_fore`, `${side}_hand`, '1 0 0')}`;
+  const torso = `<robot name="two_arms">${links(['base', 'wheel', 'chest', 'left_upper', 'left_fore', 'left_hand', 'right_upper', 'right_fore', 'right_hand'])}
+    ${joint('wheel_joint', 'continuous', 'base', 'wheel')}${joint('waist', 'revolute', 'base', 'chest', '0 0 1')}${arm('left')}${arm('right')}</robot>`;
+  const out = [];
+  for (const [text, file, tip, joints] of [
+    [mobile, 'mobile_hand.urdf', 'hand', 'lift_joint,shoulder,elbow,wrist_joint,hand_joint'],
+    [torso, 'two_arms.urdf', 'left_hand', 'waist,left_1,left_2,left_3'],
+  ]) {
+    const page = await openPage();
+    await dropFile(page, text, file);
+    await urdfShown(page, file);
+    const s = await shown(page);
+    await page.close();
+    assert(s.urdf.tip === tip && s.urdf.jointNames.join() === joints, `${file}: ${JSON.stringify(s.urdf)}`);
+    out.push(`${file}: tip ${s.urdf.tip} (${s.dof} joints)`);
+  }
+  return out.join('; ');
+});
+
 await check('a quadruped as pybullet ships it (<?xml version="0.0"?>, knee axes 4.6e-5 rad from antiparallel) loads with a leg as the chain and the others offered', async () => {
   // the browser's XML parser refuses version "0.0" (the page's outline of the tree came back
   // empty, so only the library's "options.tip: missing" was shown); the legs' derived DH tables

@@ -56,6 +56,8 @@ export function urdfOutline(text, base) {
   const root = base ?? linkNames.find((l) => !childLinks.has(l));
   const leaves = [], links = [];
   const seen = new Set([root]);
+  // per link below the root: its parent, and whether its joint moves
+  const parent = new Map(), moves = new Map();
   // depth first, children in the file's order (the order the library lists leaves in)
   const stack = [{ link: root, movable: 0, refused: false }];
   while (stack.length) {
@@ -63,8 +65,26 @@ export function urdfOutline(text, base) {
     if (link !== root) links.push({ name: link, movable });
     const kids = (children.get(link) ?? []).filter((k) => !seen.has(k.child));
     if (!kids.length && link !== root) leaves.push({ name: link, movable, refused });
-    for (const k of kids) seen.add(k.child);
+    for (const k of kids) { seen.add(k.child); parent.set(k.child, link); moves.set(k.child, k.movable); }
     for (let i = kids.length - 1; i >= 0; i--) stack.push({ link: kids[i].child, movable: movable + (kids[i].movable ? 1 : 0), refused: refused || kids[i].refused });
+  }
+  // a hand: a link from which two or more branches move (fingers), not just fixed frames hang
+  // (sensors, markers, skin); children come after their parents in `links`, so backwards each
+  // link is done before its parent
+  const moving = new Set(), movingBranches = new Map();
+  for (let i = links.length - 1; i >= 0; i--) {
+    const { name } = links[i];
+    if (!moves.get(name) && !moving.has(name)) continue;
+    const up = parent.get(name);
+    moving.add(up);
+    movingBranches.set(up, (movingBranches.get(up) ?? 0) + 1);
+  }
+  // for each leaf: the nearest such link above it, below the root
+  const movableOf = new Map(links.map((l) => [l.name, l.movable]));
+  for (const leaf of leaves) {
+    let up = parent.get(leaf.name);
+    while (up !== undefined && up !== root && (movingBranches.get(up) ?? 0) < 2) up = parent.get(up);
+    if (up !== undefined && up !== root) leaf.hand = { name: up, movable: movableOf.get(up) };
   }
   // where the tree first branches, walking down from the root through only children: a hand
   // that carries fingers, the link before a gripper
@@ -83,7 +103,10 @@ export function urdfOutline(text, base) {
  * (the Panda's hand, which carries its fingers; the PincherX's ee_arm_link, before its gripper), so
  * the arm ends where its end effector is mounted; when it branches at the base (or before any
  * movable joint), the longest chain (most movable joints) that the library can read (none through a
- * mimic, floating or planar joint), the first such leaf.
+ * mimic, floating or planar joint), the first such leaf. When that leaf is a fingertip (a mobile
+ * manipulator's arm ending in a hand, as the TIAGo's, or a torso's arm in a gripper, as Baxter's),
+ * the chain ends at the hand instead: the nearest link above the leaf from which two or more
+ * branches move, when fewer movable joints lie between them (the finger) than above it (the arm).
  */
 export function defaultTip(outline) {
   if (outline.branch && outline.branch.name !== outline.root && outline.branch.movable > 0) return outline.branch.name;
@@ -93,7 +116,8 @@ export function defaultTip(outline) {
   const leaves = readable.length ? readable : outline.leaves;
   let best = leaves[0];
   for (const l of leaves) if (l.movable > best.movable) best = l;
-  return best.name;
+  const finger = best.hand ? best.movable - best.hand.movable : 0;
+  return finger >= 1 && finger < best.hand.movable ? best.hand.name : best.name;
 }
 
 /**
