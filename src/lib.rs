@@ -43,6 +43,7 @@ pub mod orientation;
 pub mod parallel;
 mod rounding;
 pub mod scratch;
+mod svd;
 #[cfg(feature = "extras")]
 pub mod symbolic;
 #[cfg(feature = "extras")]

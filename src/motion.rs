@@ -318,7 +318,7 @@ pub fn ikine_path(
         // smallest below RANK_TOLERANCE times the largest is a lost direction
         let jr = rows.select(&robot.jacob0(&q)?);
         let full = jr.nrows() <= jr.ncols();
-        let sv = jr.svd(false, false).singular_values;
+        let sv = crate::svd::singular_values(&jr);
         let (hi, lo) = sv
             .iter()
             .fold((0.0, f64::INFINITY), |(h, l), &x| (x.max(h), x.min(l)));

@@ -257,7 +257,7 @@ pub fn manipulability_rows(j: &DMatrix<f64>, rows: TaskRows) -> f64 {
         return 0.0; // J_r J_r^T is singular by construction
     }
     // k <= n: the product of the k singular values is sqrt(det(J_r J_r^T))
-    jr.svd(false, true).singular_values.iter().product()
+    crate::svd::singular_values(&jr).iter().product()
 }
 
 /// `sqrt(det(J J^T))` for a 6 x n Jacobian (0 when n < 6).
@@ -321,17 +321,10 @@ fn diagnose(
     let jr = rows.select(j);
     let (k, n) = jr.shape();
     let full = n.min(k);
-    let svd = jr.clone().svd(false, true);
-    let mut idx: Vec<usize> = (0..svd.singular_values.len()).collect();
-    // at most 6 values: an insertion sort (the standard library's stable sort costs ~30 KB of wasm)
-    for i in 1..idx.len() {
-        let mut k = i;
-        while k > 0 && svd.singular_values[idx[k - 1]] < svd.singular_values[idx[k]] {
-            idx.swap(k - 1, k);
-            k -= 1;
-        }
-    }
-    let sv: Vec<f64> = idx.iter().map(|&i| svd.singular_values[i]).collect();
+    // one value per joint, largest first, and V complete (see crate::svd); a wide Jacobian's
+    // values past min(k, n) are zero by construction and are not reported
+    let svd = crate::svd::svd(&jr);
+    let sv: Vec<f64> = svd.singular_values[..full].to_vec();
     let smax = sv.first().copied().unwrap_or(0.0);
     let rank = sv
         .iter()
@@ -346,22 +339,20 @@ fn diagnose(
     let singular = rank < full;
     let mut null_motions = Vec::new();
     let mut causes = Vec::new();
-    if let Some(v_t) = &svd.v_t {
-        // rows of V^T for the directions lost among the first min(6, n)
-        for &row in idx.iter().take(full).skip(rank) {
-            let v: Vec<f64> = v_t.row(row).iter().copied().collect();
-            let joints: Vec<String> = v
-                .iter()
-                .enumerate()
-                .filter(|(_, c)| c.abs() > 0.05)
-                .map(|(i, _)| (i + 1).to_string())
-                .collect();
-            causes.push(format!(
-                "joints {} can move together without moving the tool (a lost direction)",
-                joints.join(", ")
-            ));
-            null_motions.push(v);
-        }
+    // the right singular vectors of the directions lost among the first min(k, n)
+    for c in rank..full {
+        let v: Vec<f64> = svd.v.column(c).iter().copied().collect();
+        let joints: Vec<String> = v
+            .iter()
+            .enumerate()
+            .filter(|(_, c)| c.abs() > 0.05)
+            .map(|(i, _)| (i + 1).to_string())
+            .collect();
+        causes.push(format!(
+            "joints {} can move together without moving the tool (a lost direction)",
+            joints.join(", ")
+        ));
+        null_motions.push(v);
     }
     if singular {
         causes.splice(0..0, geometric_causes(robot, axes, tool));
@@ -493,6 +484,65 @@ mod tests {
         }
         q[k] = 0.5 * (lo + hi);
         q
+    }
+
+    /// The report's singular values and null motions against nalgebra's SVD of the same rows (an
+    /// independent method: bidiagonalisation and implicit-shift QR), on every preset at random
+    /// joint values and with joint 5 (or 3) at 0, where wrists and elbows lose a direction.
+    #[test]
+    fn singular_values_and_null_motions_agree_with_an_independent_svd() {
+        let mut seed = 0x2545_f491_u64;
+        let mut uniform = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut lost = 0;
+        for name in crate::chain::presets::preset_names() {
+            let r = preset(name).unwrap();
+            let n = r.dof();
+            for trial in 0..40 {
+                let mut q: Vec<f64> = (0..n).map(|_| 6.0 * uniform() - 3.0).collect();
+                if trial % 2 == 1 && n >= 5 {
+                    q[4] = 0.0;
+                }
+                if trial % 4 == 3 && n >= 3 {
+                    q[2] = 0.0;
+                }
+                let rep = r.singularity(&q).unwrap();
+                let jr = rep.rows.select(&r.jacob0(&q).unwrap());
+                let mut want: Vec<f64> = jr
+                    .clone()
+                    .svd(false, false)
+                    .singular_values
+                    .iter()
+                    .copied()
+                    .collect();
+                want.sort_by(|a, b| b.total_cmp(a));
+                assert_eq!(rep.singular_values.len(), want.len(), "{name}");
+                let smax = want[0];
+                for (got, w) in rep.singular_values.iter().zip(&want) {
+                    assert!((got - w).abs() < 1e-12 * smax, "{name} {q:?}: {got} vs {w}");
+                }
+                // each null motion: a unit vector the rows do not move
+                for v in &rep.null_motions {
+                    let v = nalgebra::DVector::from_column_slice(v);
+                    assert!((v.norm() - 1.0).abs() < 1e-12, "{name}");
+                    assert!(
+                        (&jr * &v).norm() < 1e-7 * smax,
+                        "{name} {q:?}: moved {}",
+                        (&jr * &v).norm()
+                    );
+                    lost += 1;
+                }
+                assert_eq!(rep.null_motions.len(), rep.full - rep.rank, "{name}");
+            }
+        }
+        assert!(
+            lost > 20,
+            "only {lost} lost directions met: the test did not reach singular poses"
+        );
     }
 
     #[test]

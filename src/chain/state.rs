@@ -67,40 +67,19 @@ impl Robot {
 }
 
 /// The translational velocity ellipsoid of a 6 x n Jacobian (rows 0..3 are the linear velocity):
-/// the SVD `J_v = U S V^T` gives the semi-axes (columns of U) and their lengths (S).
+/// the SVD `J_v = U S V^T` gives the semi-axes (columns of U) and their lengths (S). U is taken as
+/// the right singular vectors of `J_v^T` (see [`crate::svd`]), complete whatever the rank: a lost
+/// direction, or one an arm of fewer than three joints never had, is an axis of length 0.
 pub fn velocity_ellipsoid(j: &DMatrix<f64>) -> VelocityEllipsoid {
-    let jv = j.rows(0, 3).into_owned();
-    let svd = jv.svd(true, false);
-    let u = svd.u.unwrap_or_else(|| DMatrix::identity(3, 3));
-    // largest first (a three-element insertion sort)
-    let k = svd.singular_values.len().min(3);
-    let mut order: Vec<usize> = (0..k).collect();
-    for a in 1..k {
-        let mut b = a;
-        while b > 0 && svd.singular_values[order[b - 1]] < svd.singular_values[order[b]] {
-            order.swap(b - 1, b);
-            b -= 1;
-        }
-    }
+    let svd = crate::svd::svd(&j.rows(0, 3).transpose());
     let mut axes = Matrix3::zeros();
     let mut lengths = Vector3::zeros();
-    for (c, &i) in order.iter().enumerate() {
-        axes.set_column(c, &Vector3::new(u[(0, i)], u[(1, i)], u[(2, i)]));
-        lengths[c] = svd.singular_values[i];
-    }
-    // fewer than three joints: complete the frame (the missing directions have length 0)
-    if k < 2 {
-        let a = if k == 1 {
-            axes.column(0).into_owned()
-        } else {
-            Vector3::x()
-        };
-        axes.set_column(0, &a);
-        axes.set_column(1, &crate::ik::geometry::any_perpendicular(&a));
-    }
-    if k < 3 {
-        let c = axes.column(0).cross(&axes.column(1));
-        axes.set_column(2, &c);
+    for c in 0..3 {
+        axes.set_column(
+            c,
+            &Vector3::new(svd.v[(0, c)], svd.v[(1, c)], svd.v[(2, c)]),
+        );
+        lengths[c] = svd.singular_values[c];
     }
     // a right-handed frame (each axis is fixed only up to sign)
     if axes.determinant() < 0.0 {

@@ -92,24 +92,21 @@ pub fn nearest_rotation(m: &Matrix3<f64>) -> Result<Rotation3<f64>> {
     if m.iter().any(|v| !v.is_finite()) {
         return Err(Error::new("R", "contains a non-finite number"));
     }
-    // the dynamic SVD shares its code with the Jacobian's (one instantiation keeps wasm small)
-    let svd = nalgebra::DMatrix::from_column_slice(3, 3, m.as_slice()).svd(true, true);
-    let (u, v_t) = match (svd.u, svd.v_t) {
-        (Some(u), Some(v_t)) => (
-            Matrix3::from_column_slice(u.as_slice()),
-            Matrix3::from_column_slice(v_t.as_slice()),
-        ),
-        _ => return Err(Error::new("R", "SVD failed to converge")),
-    };
-    let sv = svd.singular_values;
-    if sv.iter().filter(|x| **x > 1e-12 * sv.max()).count() < 2 {
+    // the Jacobians' SVD (crate::svd): values largest first, V complete
+    let svd = crate::svd::svd(&nalgebra::DMatrix::from_column_slice(3, 3, m.as_slice()));
+    let sv = &svd.singular_values;
+    if sv[1] <= 1e-12 * sv[0] {
         return Err(Error::new("R", "rank below 2: no unique nearest rotation"));
     }
-    // nalgebra returns singular values unsorted; a reflection is fixed on the smallest one.
-    let mut fix = Matrix3::identity();
-    let smallest = sv.imin();
-    fix[(smallest, smallest)] = (u * v_t).determinant().signum();
-    Ok(Rotation3::from_matrix_unchecked(u * fix * v_t))
+    let v = Matrix3::from_column_slice(svd.v.as_slice());
+    // U's third column from the other two (right-handed, so det U = 1): it is A v_3 / s_3 only
+    // up to sign, and undefined when s_3 = 0; the reflection, if any, is then fixed on the
+    // smallest value: diag(1, 1, det V)
+    let u1 = Vector3::new(svd.u[(0, 0)], svd.u[(1, 0)], svd.u[(2, 0)]);
+    let u2 = Vector3::new(svd.u[(0, 1)], svd.u[(1, 1)], svd.u[(2, 1)]);
+    let u = Matrix3::from_columns(&[u1, u2, u1.cross(&u2)]);
+    let fix = Matrix3::from_diagonal(&Vector3::new(1.0, 1.0, v.determinant().signum()));
+    Ok(Rotation3::from_matrix_unchecked(u * fix * v.transpose()))
 }
 
 /// The Robotics Toolbox's `trnorm`: keep the approach axis `a` (third column) exactly in
@@ -217,6 +214,61 @@ mod tests {
             1e-14
         ));
         assert!(nearest_rotation(&Matrix3::zeros()).is_err());
+    }
+
+    #[test]
+    fn nearest_rotation_is_the_polar_factor_and_fixes_reflections_on_the_smallest_value() {
+        // against the polar factor M (M^T M)^(-1/2) from the symmetric eigendecomposition (an
+        // independent method), on random matrices with a positive determinant
+        let mut seed = 0x9e37_79b9_u64;
+        let mut uniform = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            2.0 * ((seed >> 11) as f64 / (1u64 << 53) as f64) - 1.0
+        };
+        let mut checked = 0;
+        while checked < 500 {
+            let m = Matrix3::from_fn(|_, _| uniform());
+            if m.determinant() < 0.05 {
+                continue;
+            }
+            let e = (m.transpose() * m).symmetric_eigen();
+            let inv_sqrt = e.eigenvectors
+                * Matrix3::from_diagonal(&e.eigenvalues.map(|x| 1.0 / x.sqrt()))
+                * e.eigenvectors.transpose();
+            let want = m * inv_sqrt;
+            let got = nearest_rotation(&m).unwrap();
+            assert!(close(got.matrix(), &want, 1e-9), "{m}");
+            assert!(rotation_error(got.matrix()) < 1e-14);
+            checked += 1;
+        }
+        // a reflection: the nearest rotation flips the direction of the smallest value
+        let m = Matrix3::from_diagonal(&Vector3::new(2.0, 1.0, -0.5));
+        assert!(close(
+            nearest_rotation(&m).unwrap().matrix(),
+            &Matrix3::identity(),
+            1e-15
+        ));
+        let m = Matrix3::from_diagonal(&Vector3::new(-0.5, 2.0, 1.0));
+        assert!(close(
+            nearest_rotation(&m).unwrap().matrix(),
+            &Matrix3::identity(),
+            1e-15
+        ));
+        // rank 2: the third direction completes the frame; rank 1 is refused
+        let r = rot_z(0.4) * rot_x(1.1);
+        let flat = r.matrix() * Matrix3::from_diagonal(&Vector3::new(1.0, 3.0, 0.0));
+        assert!(close(
+            nearest_rotation(&flat).unwrap().matrix(),
+            r.matrix(),
+            1e-14
+        ));
+        let line = r.matrix() * Matrix3::from_diagonal(&Vector3::new(1.0, 0.0, 0.0));
+        assert!(nearest_rotation(&line)
+            .unwrap_err()
+            .message
+            .contains("rank below 2"));
     }
 
     #[test]

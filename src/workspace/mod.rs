@@ -130,16 +130,11 @@ pub fn sampling_limits(robot: &Robot) -> Result<Vec<[f64; 2]>> {
         .collect()
 }
 
-/// Singular values of the translational (first three) rows of the Jacobian at `q`, unordered.
+/// Singular values of the translational (first three) rows of the Jacobian at `q`, largest first.
 fn translational_singular_values(robot: &Robot, q: &[f64]) -> Result<Vec<f64>> {
     let j = robot.jacob0(q)?;
     let jv: DMatrix<f64> = j.rows(0, 3).into_owned();
-    Ok(jv
-        .svd(false, false)
-        .singular_values
-        .iter()
-        .copied()
-        .collect())
+    Ok(crate::svd::singular_values(&jv))
 }
 
 /// The product of the `k` largest of `sv` (picked by selection: there are at most three).
