@@ -75,10 +75,12 @@ struct Reader<'a> {
     line: usize,
 }
 
-/// Characters an editor shows as nothing or as a blank: the controls, the no-break space, the
-/// zero-width space and the byte order mark (a second file's, say, pasted after the first).
+/// Characters an editor shows as nothing or as a blank: the controls, Unicode's spaces other
+/// than ' ', the soft hyphen, the zero-width and direction marks, the line and paragraph
+/// separators, the word joiner and invisible operators, and the byte order mark (a second file's,
+/// say, pasted after the first).
 fn invisible(c: char) -> bool {
-    c < ' ' || matches!(c, '\u{a0}' | '\u{200b}' | '\u{feff}')
+    matches!(c, '\0'..='\u{1f}' | '\u{7f}'..='\u{a0}' | '\u{ad}' | '\u{1680}' | '\u{2000}'..='\u{200f}' | '\u{2028}'..='\u{202f}' | '\u{205f}'..='\u{2064}' | '\u{3000}' | '\u{feff}')
 }
 
 fn is_name_char(b: u8) -> bool {
@@ -113,8 +115,15 @@ impl<'a> Reader<'a> {
                 self.advance(i + end.len());
                 Ok(())
             }
-            None => Err(self.error(format!("{what} is not closed with '{end}'"))),
+            None => Err(self.unclosed(what, end)),
         }
+    }
+
+    /// `what` (a comment, a DOCTYPE, ...) is still open at the end of the file.
+    fn unclosed(&self, what: &str, end: &str) -> Error {
+        self.error(format!(
+            "{what} is not closed with '{end}' before the end of the file: is it cut off?"
+        ))
     }
 
     fn skip_space(&mut self) {
@@ -138,6 +147,8 @@ impl<'a> Reader<'a> {
     fn found(&self) -> String {
         match self.src[self.at..].chars().next() {
             None => "the end of the file: is it cut off?".to_string(),
+            Some('\t') => "a tab".to_string(),
+            Some('\n' | '\r') => "a line break".to_string(),
             // a NUL after </robot>, say, which an editor does not show
             Some(c) if invisible(c) => format!("an invisible character (code {})", c as u32),
             Some(c) => format!("'{c}'"),
@@ -153,6 +164,15 @@ impl<'a> Reader<'a> {
     /// Skips a comment, processing instruction, CDATA section or DOCTYPE at the cursor, if there
     /// is one; true if it did.
     fn skip_markup(&mut self) -> Result<bool> {
+        // the file ends within the opening of a comment, CDATA section or DOCTYPE ("<!-", "<![CD")
+        let rest = &self.text[self.at..];
+        if rest.starts_with(b"<!")
+            && ["<!--", "<![CDATA[", "<!DOCTYPE"]
+                .iter()
+                .any(|m| m.len() > rest.len() && m.as_bytes().starts_with(rest))
+        {
+            return Err(self.unclosed("a '<!' construct", ">"));
+        }
         if self.starts_with("<!--") {
             self.skip_past("-->", "a comment")?;
         } else if self.starts_with("<?") {
@@ -164,7 +184,7 @@ impl<'a> Reader<'a> {
             let mut depth = 0usize;
             loop {
                 match self.text.get(self.at) {
-                    None => return Err(self.error("a DOCTYPE is not closed with '>'")),
+                    None => return Err(self.unclosed("a DOCTYPE", ">")),
                     Some(b'[') => depth += 1,
                     Some(b']') => depth = depth.saturating_sub(1),
                     Some(b'>') if depth == 0 => break,
@@ -464,16 +484,40 @@ mod tests {
     }
 
     #[test]
+    fn blanks_and_invisible_characters_are_named() {
+        for (text, want) in [
+            ("<robot></\trobot>", "expected a name, found a tab"),
+            ("<robot></\r\nrobot>", "expected a name, found a line break"),
+            ("<robot/>\u{200e}", "an invisible character (code 8206)"),
+            ("<robot/>\u{ad}", "an invisible character (code 173)"),
+            ("<robot/>\u{3000}", "an invisible character (code 12288)"),
+            ("<robot/>\u{2029}", "an invisible character (code 8233)"),
+            ("<robot/>\u{85}", "an invisible character (code 133)"),
+            ("<robot/>x", "text outside the root element: 'x'"),
+            ("<robot/>\u{e9}", "text outside the root element: '\u{e9}'"),
+        ] {
+            let e = parse("urdf", text).unwrap_err();
+            assert!(e.message.contains(want), "{text:?}: {}", e.message);
+        }
+    }
+
+    #[test]
     fn a_file_cut_anywhere_says_so() {
         // every cut of a small document inside its root element: the message says the file
         // ends too soon (it did not at a cut inside a closing tag: "found end of file")
-        let doc =
-            "<robot name=\"r\"><link name=\"a\"/><joint name=\"j\" type=\"fixed\"></joint></robot>";
+        // (and every cut inside the declaration, DOCTYPE, comment, CDATA section and processing
+        // instruction around and within it)
+        let doc = "<?xml version=\"1.0\"?><!DOCTYPE robot [<!ENTITY e \"x\">]><robot name=\"r\"><!-- a --><link name=\"a\"/><![CDATA[c]]><?pi x?><joint name=\"j\" type=\"fixed\"></joint></robot>";
         for cut in 1..doc.len() {
             let e = parse("urdf", &doc[..cut]).unwrap_err();
             assert_eq!(e.arg, "urdf");
+            // (a prolog that is complete but ends before the root: no element at all)
+            let before_root =
+                !doc[..cut].contains("<robot") && e.message.contains("no XML element");
             assert!(
-                e.message.contains("cut off") || e.message.contains("before the end of the file"),
+                e.message.contains("cut off")
+                    || e.message.contains("before the end of the file")
+                    || before_root,
                 "cut at {cut} ({:?}): {}",
                 &doc[..cut],
                 e.message
