@@ -48,6 +48,8 @@ mod svd;
 pub mod symbolic;
 #[cfg(feature = "extras")]
 pub mod tendon;
+#[cfg(test)]
+mod test_rng;
 pub mod transform;
 pub mod urdf;
 pub mod value;

@@ -158,24 +158,25 @@ fn rotate(x: &mut [f64], rows: usize, p: usize, q: usize, c: f64, s: f64) {
     }
 }
 
+/// nalgebra's singular values of `a` (bidiagonalisation and implicit-shift QR: the method this
+/// file replaces, as an independent reference for the tests), largest first.
+#[cfg(test)]
+pub(crate) fn reference_singular_values(a: &DMatrix<f64>) -> Vec<f64> {
+    let mut s: Vec<f64> = a
+        .clone()
+        .svd(false, false)
+        .singular_values
+        .iter()
+        .copied()
+        .collect();
+    s.sort_by(|x, y| y.total_cmp(x));
+    s
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    /// xorshift64*: reproducible pseudo-random numbers in (-1, 1).
-    struct Rng(u64);
-    impl Rng {
-        fn next(&mut self) -> f64 {
-            self.0 ^= self.0 >> 12;
-            self.0 ^= self.0 << 25;
-            self.0 ^= self.0 >> 27;
-            let bits = self.0.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11;
-            2.0 * (bits as f64 / (1u64 << 53) as f64) - 1.0
-        }
-        fn matrix(&mut self, m: usize, n: usize) -> DMatrix<f64> {
-            DMatrix::from_fn(m, n, |_, _| self.next())
-        }
-    }
+    use crate::test_rng::Rng;
 
     /// An m x n matrix with singular values `s`: `U diag(s) V^T` for random orthogonal U (m x m)
     /// and V (n x n), the Q factors of random matrices.
@@ -231,14 +232,7 @@ mod tests {
                 let d = svd(&a);
                 assert!(defect(&a, &d) < 1e-13, "{m} x {n}: {}", defect(&a, &d));
                 // the same values as nalgebra's SVD (an independent method)
-                let mut want: Vec<f64> = a
-                    .clone()
-                    .svd(false, false)
-                    .singular_values
-                    .iter()
-                    .copied()
-                    .collect();
-                want.sort_by(|x, y| y.total_cmp(x));
+                let want = reference_singular_values(&a);
                 for (i, w) in want.iter().enumerate() {
                     assert!(
                         (d.singular_values[i] - w).abs() < 1e-13 * want[0],

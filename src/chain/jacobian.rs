@@ -491,19 +491,13 @@ mod tests {
     /// joint values and with joint 5 (or 3) at 0, where wrists and elbows lose a direction.
     #[test]
     fn singular_values_and_null_motions_agree_with_an_independent_svd() {
-        let mut seed = 0x2545_f491_u64;
-        let mut uniform = || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut rng = crate::test_rng::Rng(0x2545_f491);
         let mut lost = 0;
         for name in crate::chain::presets::preset_names() {
             let r = preset(name).unwrap();
             let n = r.dof();
             for trial in 0..40 {
-                let mut q: Vec<f64> = (0..n).map(|_| 6.0 * uniform() - 3.0).collect();
+                let mut q: Vec<f64> = (0..n).map(|_| 3.0 * rng.signed()).collect();
                 if trial % 2 == 1 && n >= 5 {
                     q[4] = 0.0;
                 }
@@ -512,14 +506,7 @@ mod tests {
                 }
                 let rep = r.singularity(&q).unwrap();
                 let jr = rep.rows.select(&r.jacob0(&q).unwrap());
-                let mut want: Vec<f64> = jr
-                    .clone()
-                    .svd(false, false)
-                    .singular_values
-                    .iter()
-                    .copied()
-                    .collect();
-                want.sort_by(|a, b| b.total_cmp(a));
+                let want = crate::svd::reference_singular_values(&jr);
                 assert_eq!(rep.singular_values.len(), want.len(), "{name}");
                 let smax = want[0];
                 for (got, w) in rep.singular_values.iter().zip(&want) {

@@ -220,16 +220,10 @@ mod tests {
     fn nearest_rotation_is_the_polar_factor_and_fixes_reflections_on_the_smallest_value() {
         // against the polar factor M (M^T M)^(-1/2) from the symmetric eigendecomposition (an
         // independent method), on random matrices with a positive determinant
-        let mut seed = 0x9e37_79b9_u64;
-        let mut uniform = || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            2.0 * ((seed >> 11) as f64 / (1u64 << 53) as f64) - 1.0
-        };
+        let mut rng = crate::test_rng::Rng(0x9e37_79b9);
         let mut checked = 0;
         while checked < 500 {
-            let m = Matrix3::from_fn(|_, _| uniform());
+            let m = Matrix3::from_fn(|_, _| rng.signed());
             if m.determinant() < 0.05 {
                 continue;
             }
