@@ -68,8 +68,9 @@ impl Robot {
 
 /// The translational velocity ellipsoid of a 6 x n Jacobian (rows 0..3 are the linear velocity):
 /// the SVD `J_v = U S V^T` gives the semi-axes (columns of U) and their lengths (S). U is taken as
-/// the right singular vectors of `J_v^T` (see [`crate::svd`]), complete whatever the rank: a lost
-/// direction, or one an arm of fewer than three joints never had, is an axis of length 0.
+/// the right singular vectors of `J_v^T` (one-sided Jacobi, `src/svd.rs`), complete whatever the
+/// rank: a lost direction, or one an arm of fewer than three joints never had, is an axis of
+/// length 0.
 pub fn velocity_ellipsoid(j: &DMatrix<f64>) -> VelocityEllipsoid {
     let svd = crate::svd::svd(&j.rows(0, 3).transpose());
     let mut axes = Matrix3::zeros();
