@@ -92,8 +92,16 @@ pub fn nearest_rotation(m: &Matrix3<f64>) -> Result<Rotation3<f64>> {
     if m.iter().any(|v| !v.is_finite()) {
         return Err(Error::new("R", "contains a non-finite number"));
     }
-    // the Jacobians' SVD (crate::svd): values largest first, V complete
-    let svd = crate::svd::svd(&nalgebra::DMatrix::from_column_slice(3, 3, m.as_slice()));
+    // the Jacobians' SVD (crate::svd): values largest first, V complete; of m over its largest
+    // entry (the nearest rotation does not depend on a positive scale), so that no singular value
+    // of a matrix near f64::MAX overflows
+    let top = m.amax();
+    let scaled = if top > 0.0 { m / top } else { *m };
+    let svd = crate::svd::svd(&nalgebra::DMatrix::from_column_slice(
+        3,
+        3,
+        scaled.as_slice(),
+    ));
     let sv = &svd.singular_values;
     if sv[1] <= 1e-12 * sv[0] {
         return Err(Error::new("R", "rank below 2: no unique nearest rotation"));
@@ -263,6 +271,20 @@ mod tests {
             .unwrap_err()
             .message
             .contains("rank below 2"));
+        // the same at the ends of the f64 range: a rotation times 1.7e308, 1e-300 or 1e-310 (subnormal)
+        for scale in [1.7e308, 1e-300, 1e-310] {
+            let got = nearest_rotation(&(r.matrix() * scale)).unwrap();
+            assert!(close(got.matrix(), r.matrix(), 1e-12), "{scale}");
+        }
+        // singular values beyond f64::MAX (sqrt 2 x 1.7e308): a turn by -45 degrees about z
+        let big = 1.7e308;
+        let m = Matrix3::new(big, big, 0.0, -big, big, 0.0, 0.0, 0.0, big);
+        let got = nearest_rotation(&m).unwrap();
+        assert!(close(
+            got.matrix(),
+            rot_z(-std::f64::consts::FRAC_PI_4).matrix(),
+            1e-15
+        ));
     }
 
     #[test]
