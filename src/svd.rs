@@ -9,8 +9,10 @@
 //! singular values span the null space: what the singularity report's null motions need.
 //!
 //! Why not nalgebra's `SVD`: its bidiagonalisation and implicit-shift QR, with the `hypot` and
-//! software `fma` they bring, were about 7.8 KB of the lean package's gzipped wasm (this file
-//! costs a fraction of that), and for matrices this small the rotations are no slower.
+//! software `fma` they bring, were about 7.8 KB of the lean package's gzipped wasm; this file is
+//! about 1.2 KB. The price: natively about 1.3x the instructions of nalgebra's on a
+//! 6 x 6 Jacobian (about six sweeps, a few microseconds); from JS in the lean package
+//! `singularity(q)` takes 1.03-1.18x and `state(q)` the same time.
 
 use nalgebra::DMatrix;
 
@@ -18,8 +20,9 @@ use nalgebra::DMatrix;
 /// number of rows (the rounding of a dot product of that length).
 const ORTHOGONAL: f64 = f64::EPSILON;
 
-/// Sweeps over all pairs of columns at most; 6 x 7 Jacobians take 4 to 7 (the convergence is
-/// quadratic once the columns are nearly orthogonal), so this bound is never reached in practice.
+/// Sweeps over all pairs of columns at most. The presets' 6 x 6 and 6 x 7 Jacobians take about
+/// six, the last of which only confirms (the convergence is quadratic once the columns are nearly
+/// orthogonal), so this bound is there for inputs that are not finite.
 const MAX_SWEEPS: usize = 40;
 
 /// The decomposition `A V = U S` of an m x n matrix `A` (see [`svd`]).
@@ -100,15 +103,7 @@ pub fn svd(a: &DMatrix<f64>) -> Svd {
             break;
         }
     }
-    let norms: Vec<f64> = (0..n)
-        .map(|j| {
-            w[j * m..(j + 1) * m]
-                .iter()
-                .map(|x| x * x)
-                .sum::<f64>()
-                .sqrt()
-        })
-        .collect();
+    let norms: Vec<f64> = (0..n).map(|j| squared_norm(&w, j).sqrt()).collect();
     // largest first: an insertion sort of the column indices (at most a dozen; the standard
     // library's sort costs KBs of wasm)
     let mut order: Vec<usize> = (0..n).collect();
