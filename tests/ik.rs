@@ -649,6 +649,28 @@ fn fewer_than_six_joints_with_a_full_pose_target_fail_unless_masked() {
         .unwrap();
     assert!(!rep.success);
     assert!(rep.reason.contains("mask"), "{}", rep.reason);
+    // a two-joint arm asked for a position (3 components) out of its plane: the advice names a
+    // mask it can meet (two components), not the position-only one it was given
+    let two = preset("planar2").unwrap();
+    let mut p = two.fkine(&[0.4, 0.9]).unwrap();
+    p[(2, 3)] += 0.1;
+    let rep = two
+        .ikine(
+            &p,
+            &IkOptions {
+                mask: [1.0, 1.0, 1.0, 0.0, 0.0, 0.0],
+                max_restarts: 3,
+                ..Default::default()
+            },
+        )
+        .unwrap();
+    assert!(!rep.success);
+    assert!(
+        rep.reason.contains("at most 2, e.g. [1, 1, 0, 0, 0, 0]")
+            && !rep.reason.contains("[1, 1, 1"),
+        "{}",
+        rep.reason
+    );
     let rep = r
         .ikine(
             &t,

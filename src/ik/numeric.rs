@@ -1411,8 +1411,14 @@ pub(crate) fn solve(
         )
     };
     if n < task {
+        // masks the arm can meet: no more components than joints
+        let example = match n {
+            1 => "[1, 0, 0, 0, 0, 0] for x",
+            2 => "[1, 1, 0, 0, 0, 0] for x and y",
+            _ => "[1, 1, 1, 0, 0, 0] for position only or [1, 1, 0, 0, 0, 1] for planar x, y, phi",
+        };
         reason.push_str(&format!(
-            "; the arm has {n} joints but the task has {task} components, so most such targets are out of reach: pass a mask, e.g. [1, 1, 1, 0, 0, 0] for position only or [1, 1, 0, 0, 0, 1] for planar x, y, phi"
+            "; the arm has {n} joints but the task has {task} components, so most such targets are out of reach: pass a mask of at most {n}, e.g. {example}"
         ));
     }
     let status = if timed_out {

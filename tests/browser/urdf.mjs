@@ -338,7 +338,7 @@ await check('a tree whose longest chain runs through a mimic finger (as the PR2\
   return `tip ${s.urdf.tip}, joints ${s.urdf.jointNames.join(', ')} (the fingertip's chain, 4 movable joints, goes through a mimic joint)`;
 });
 
-await check('a mobile manipulator whose arm ends in a hand (as the TIAGo\'s and Baxter\'s do) loads to the hand, not a fingertip; a torso\'s arms keep their hands', async () => {
+await check('a mobile manipulator whose arm ends in a hand (as the TIAGo\'s and Baxter\'s do) loads to the hand, not a fingertip; so does a palm whose fingers mimic (the PR2\'s), not its LED frame; a torso\'s arms keep their hands', async () => {
   // base -> wheel, and base -> lift -> shoulder -> elbow -> wrist -> hand; the elbow also carries
   // a fixed camera frame (a fixed branch is no hand); the hand carries two fingers, one of two
   // joints: the longest chain (7 movable joints) ends at that fingertip, the hand is 5 deep
@@ -356,10 +356,20 @@ await check('a mobile manipulator whose arm ends in a hand (as the TIAGo\'s and 
   const arm = (side) => `${joint(`${side}_1`, 'revolute', 'chest', `${side}_upper`)}${joint(`${side}_2`, 'revolute', `${side}_upper`, `${side}_fore`)}${joint(`${side}_3`, 'revolute', `${side}_fore`, `${side}_hand`, '1 0 0')}`;
   const torso = `<robot name="two_arms">${links(['base', 'wheel', 'chest', 'left_upper', 'left_fore', 'left_hand', 'right_upper', 'right_fore', 'right_hand'])}
     ${joint('wheel_joint', 'continuous', 'base', 'wheel')}${joint('waist', 'revolute', 'base', 'chest', '0 0 1')}${arm('left')}${arm('right')}</robot>`;
+  // a palm whose two fingers end in mimic joints (as the PR2's do: the library reads neither) and
+  // that carries a fixed LED frame, the longest chain it can read: the chain ends at the palm
+  const mimicTip = (name, parent, child) => `<joint name="${name}" type="revolute"><parent link="${parent}"/><child link="${child}"/><origin xyz="0 0 0.05"/><axis xyz="0 1 0"/><limit lower="-1" upper="1"/><mimic joint="finger_l_joint"/></joint>`;
+  const pr2 = `<robot name="mimic_palm">${links(['base', 'wheel', 'upper', 'fore', 'palm', 'led', 'finger_l', 'tip_l', 'finger_r', 'tip_r'])}
+    ${joint('wheel_joint', 'continuous', 'base', 'wheel')}${joint('shoulder', 'revolute', 'base', 'upper')}
+    ${joint('elbow', 'revolute', 'upper', 'fore')}${joint('wrist_joint', 'revolute', 'fore', 'palm', '1 0 0')}
+    ${joint('led_joint', 'fixed', 'palm', 'led')}
+    ${joint('finger_l_joint', 'revolute', 'palm', 'finger_l')}${mimicTip('tip_l_joint', 'finger_l', 'tip_l')}
+    ${mimicTip('finger_r_joint', 'palm', 'finger_r')}${mimicTip('tip_r_joint', 'finger_r', 'tip_r')}</robot>`;
   const out = [];
-  for (const [text, file, tip, joints] of [
-    [mobile, 'mobile_hand.urdf', 'hand', 'lift_joint,shoulder,elbow,wrist_joint,hand_joint'],
-    [torso, 'two_arms.urdf', 'left_hand', 'waist,left_1,left_2,left_3'],
+  for (const [text, file, tip, joints, why] of [
+    [mobile, 'mobile_hand.urdf', 'hand', 'lift_joint,shoulder,elbow,wrist_joint,hand_joint', 'the chain ends at the hand'],
+    [torso, 'two_arms.urdf', 'left_hand', 'waist,left_1,left_2,left_3', 'the longest chain'],
+    [pr2, 'mimic_palm.urdf', 'palm', 'shoulder,elbow,wrist_joint', 'the chain ends at the hand'],
   ]) {
     const page = await openPage();
     await dropFile(page, text, file);
@@ -367,9 +377,48 @@ await check('a mobile manipulator whose arm ends in a hand (as the TIAGo\'s and 
     const s = await shown(page);
     await page.close();
     assert(s.urdf.tip === tip && s.urdf.jointNames.join() === joints, `${file}: ${JSON.stringify(s.urdf)}`);
+    // the note says which rule chose the chain
+    assert(s.note.includes(why), `${file}: note "${s.note}"`);
     out.push(`${file}: tip ${s.urdf.tip} (${s.dof} joints)`);
   }
   return out.join('; ');
+});
+
+await check('a pose a few microradians off what the arm can hold (a lift axis tilted 5e-6 rad, as the Stretch\'s) says how near the solver came, and the arm stays', async () => {
+  const text = `<robot name="tilted_lift"><link name="base"/><link name="carriage"/><link name="tool"/>
+    <joint name="lift" type="prismatic"><parent link="base"/><child link="carriage"/><origin xyz="0 0 0.2"/><axis xyz="0.000005 0 1"/><limit lower="0" upper="1"/></joint>
+    <joint name="tool_joint" type="fixed"><parent link="carriage"/><child link="tool"/><origin xyz="0.3 0 0"/></joint></robot>`;
+  const page = await openPage();
+  await dropFile(page, text, 'tilted_lift.urdf');
+  await urdfShown(page, 'tilted_lift.urdf');
+  await page.click('#ik-current');
+  const z = Number(await page.inputValue('#ik-z'));
+  await page.fill('#ik-z', String(z + 0.02));
+  await page.click('#ik-solve');
+  await settle(page);
+  const r = await page.evaluate(() => ({
+    status: document.getElementById('ik-status').textContent,
+    branches: document.getElementById('ik-branches').textContent,
+    q: Array.from(window.__armature.q),
+  }));
+  await page.close();
+  // 0.02 m along an axis 5e-6 rad off: 1e-7 m off the vertical target, 1e-4 mm
+  assert(/^Not reached exactly: the closest pose the solver found is \d\.\de−\d mm and [\d.e−]+° away\./.test(r.status), r.status);
+  assert(r.q[0] === 0, `the arm moved: ${r.q}`);
+  // an arm with no closed form (five joints) solved to its own pose: the list below says so in
+  // the page's words, without the library's argument name and its advice to callers
+  const rev = (k, axis) => `<joint name="j${k}" type="revolute"><parent link="l${k - 1}"/><child link="l${k}"/><origin xyz="0.1 0 0.2"/><axis xyz="${axis}"/><limit lower="-2" upper="2"/></joint>`;
+  const five = `<robot name="five"><link name="l0"/>${[1, 2, 3, 4, 5].map((k) => `<link name="l${k}"/>`).join('')}${rev(1, '0 0 1')}${rev(2, '0 1 0')}${rev(3, '1 0 0')}${rev(4, '0 1 0')}${rev(5, '0 0 1')}</robot>`;
+  const second = await openPage();
+  await dropFile(second, five, 'five.urdf');
+  await urdfShown(second, 'five.urdf');
+  await second.click('#ik-current');
+  await second.click('#ik-solve');
+  await settle(second);
+  const list = await second.$eval('#ik-branches', (e) => e.textContent);
+  await second.close();
+  assert(/^No closed form for this 5-joint arm: .*\. The solve above is numerical\.$/.test(list) && !/robot: |use ikine/.test(list), list);
+  return `${r.status} | ${list.slice(0, 60)}…`;
 });
 
 await check('a quadruped as pybullet ships it (<?xml version="0.0"?>, knee axes 4.6e-5 rad from antiparallel) loads with a leg as the chain and the others offered', async () => {

@@ -173,10 +173,22 @@ export const FORMULA = {
   modified: 'Modified DH (Craig): Aᵢ = Rx(αᵢ₋₁) · Tx(aᵢ₋₁) · Rz(θᵢ) · Tz(dᵢ)',
 };
 
-/** One plain sentence for an IK solve that did not reach its target, by the core's status. */
-export function unreachedSentence(status) {
+/** A small positive number for a sentence: fixed digits down to 0.001, then powers of ten. */
+const tiny = (x) => (x === 0 || x >= 1e-3 ? fmt(x, 4) : x.toExponential(1).replace('-', '−'));
+
+/**
+ * One plain sentence for an IK solve that did not reach its target, by the core's status and its
+ * closest `residual` ({ position, orientation } in metres and radians): when the solver came
+ * within a millimetre and a milliradian (an arm that cannot hold this orientation here, as a lift
+ * axis a few microradians off vertical), how near, rather than "no way".
+ */
+export function unreachedSentence(status, residual) {
   if (status === 'unreachable') return 'Out of reach: the arm cannot get the tool to this target.';
   if (status === 'outsideLimits') return 'Out of reach within the joint limits.';
+  const { position, orientation } = residual ?? {};
+  if (position < 1e-3 && orientation < 1e-3) {
+    return `Not reached exactly: the closest pose the solver found is ${tiny(position * 1000)} mm and ${tiny(orientation / DEG)}° away.`;
+  }
   return 'Not reached: the solver found no way to this target.';
 }
 

@@ -243,7 +243,7 @@ export function createIkPanel(els, app) {
       }
       // joints beyond their limits said in the page's units (the core's reason gives radians)
       const breaches = r.status === 'outsideLimits' ? limitBreaches(r.q, app.desc.links, app.units, app.urdf?.jointNames) : [];
-      setStatus('fail', `${unreachedSentence(r.status)}${breaches.length ? ` Nearest solution: ${breaches.join('; ')}.` : ''}`, r.reason ?? '');
+      setStatus('fail', `${unreachedSentence(r.status, r.residual)}${breaches.length ? ` Nearest solution: ${breaches.join('; ')}.` : ''}`, r.reason ?? '');
     },
     /**
      * Lists closed-form solutions (or says why there are none); for a 7-joint arm, those with its
@@ -262,17 +262,23 @@ export function createIkPanel(els, app) {
       // a 7-joint arm: every solution with joint 7 at its current value, and the self-motion slider
       const redundant = app.robot.dof === 7;
       const solveAll = (robot) => (redundant ? robot.ikineAll(T, { free: app.q[6], q0: app.q }) : robot.ikineAll(T, app.q));
+      // the library's "why not" for this page: without its argument name ("robot: ") and its
+      // advice to callers ("use ikine (numerical)"), which the Solve above already is
+      const noClosedForm = (e) => {
+        const words = e.message.replace(/^robot: /, '').replace(/; use ikine \(numerical\)$/, '');
+        return `${/^no closed form/.test(words) ? words[0].toUpperCase() + words.slice(1) : `No closed form: ${words}`}. The solve above is numerical.`;
+      };
       const say = (text) => { const p = document.createElement('p'); p.className = 'muted'; p.textContent = text; els.branches.textContent = ''; els.branches.appendChild(p); };
       const token = ++branchesToken;
       let list;
       try { list = solveAll(app.robot); } catch (e) {
         // a general 6R arm: its solver is in the full build, loaded on first need (as for motion)
-        if (!/full build/.test(e.message)) { say(`No closed form: ${e.message}`); return; }
+        if (!/full build/.test(e.message)) { say(noClosedForm(e)); return; }
         say('This arm is solved by the full build (general 6R, or axes 2-4 parallel with a skew wrist): loading it…');
         fullCore().then((core) => {
           if (token !== branchesToken) return; // the arm or the target changed meanwhile
           let all;
-          try { all = withFullRobot(core, app.desc, solveAll); } catch (e2) { say(`No closed form: ${e2.message}`); return; }
+          try { all = withFullRobot(core, app.desc, solveAll); } catch (e2) { say(noClosedForm(e2)); return; }
           els.branches.textContent = '';
           show(all, T, words);
         }, () => { if (token === branchesToken) say(`No closed form here: ${e.message}`); });

@@ -321,6 +321,7 @@ function solveAndShow(Tt, listBranches, interactive, edit) {
   app.target.reachable = !!r.success;
   app.target.reason = r.reason;
   app.target.status = r.status;
+  app.target.residual = r.residual;
   // revolute joints without limits shown in (-180°, 180°], as their sliders are
   if (r.success) app.q = wrapToRange(r.q, app.desc.links);
   ik.report(r);
@@ -382,7 +383,7 @@ function renderFrame() {
 function viewStatus(sing) {
   const failed = app.target && !app.target.reachable;
   let text = '', why = '';
-  if (failed) { text = `✖ ${unreachedSentence(app.target.status)}`; why = app.target.reason ?? ''; }
+  if (failed) { text = `✖ ${unreachedSentence(app.target.status, app.target.residual)}`; why = app.target.reason ?? ''; }
   else if (sing.singular) { text = '⚠ Singular: the tool cannot move in every direction here.'; why = sing.causes.length ? sing.causes.join('. ') : `rank ${sing.rank} of ${sing.full}`; }
   const el = $('view-status');
   if ($('view-status-text').textContent !== text) {
@@ -715,7 +716,8 @@ function syncUrdfNote() {
     sel.addEventListener('change', () => chooseTip(sel.value));
     label.appendChild(sel);
     p.append(label, ' ', msg);
-    if (u.leaves.length > 1) p.append(` ${u.leaves.length} leaves; ${u.tipChosen ? 'chosen' : 'the chain ends where the tree branches'}.`);
+    const why = { branch: 'the chain ends where the tree branches', hand: 'the chain ends at the hand that carries the fingers', longest: 'the longest chain' };
+    if (u.leaves.length > 1) p.append(` ${u.leaves.length} leaves; ${u.tipChosen ? 'chosen' : (why[u.tipRule] ?? why.branch)}.`);
     note.appendChild(p);
     if (hadFocus) sel.focus();
   }

@@ -99,25 +99,27 @@ export function urdfOutline(text, base) {
 }
 
 /**
- * The tip the page picks when the tree has several leaves: the link where the tree first branches
- * (the Panda's hand, which carries its fingers; the PincherX's ee_arm_link, before its gripper), so
- * the arm ends where its end effector is mounted; when it branches at the base (or before any
- * movable joint), the longest chain (most movable joints) that the library can read (none through a
- * mimic, floating or planar joint), the first such leaf. When that leaf is a fingertip (a mobile
- * manipulator's arm ending in a hand, as the TIAGo's, or a torso's arm in a gripper, as Baxter's),
- * the chain ends at the hand instead: the nearest link above the leaf from which two or more
- * branches move, when fewer movable joints lie between them (the finger) than above it (the arm).
+ * The tip the page picks when the tree has several leaves, as { name, rule }: the link where the
+ * tree first branches (rule "branch": the Panda's hand, which carries its fingers; the PincherX's
+ * ee_arm_link, before its gripper), so the arm ends where its end effector is mounted; when it
+ * branches at the base (or before any movable joint), the longest chain (most movable joints) that
+ * the library can read (none through a mimic, floating or planar joint), the first such leaf (rule
+ * "longest"). When that leaf is a fingertip, or a fixed frame on a hand whose fingers the library
+ * cannot read (a mobile manipulator's arm ending in a hand, as the TIAGo's; Baxter's gripper; the
+ * PR2's, whose fingers mimic each other), the chain ends at the hand instead (rule "hand"): the
+ * nearest link above the leaf from which two or more branches move, when fewer movable joints lie
+ * between them (the finger, or none) than above it (the arm).
  */
 export function defaultTip(outline) {
-  if (outline.branch && outline.branch.name !== outline.root && outline.branch.movable > 0) return outline.branch.name;
+  if (outline.branch && outline.branch.name !== outline.root && outline.branch.movable > 0) return { name: outline.branch.name, rule: 'branch' };
   // a chain the library would refuse (through a mimic, floating or planar joint) only when every
   // chain is one (then its error says why)
   const readable = outline.leaves.filter((l) => !l.refused);
   const leaves = readable.length ? readable : outline.leaves;
   let best = leaves[0];
   for (const l of leaves) if (l.movable > best.movable) best = l;
-  const finger = best.hand ? best.movable - best.hand.movable : 0;
-  return finger >= 1 && finger < best.hand.movable ? best.hand.name : best.name;
+  if (best.hand && best.movable - best.hand.movable < best.hand.movable) return { name: best.hand.name, rule: 'hand' };
+  return { name: best.name, rule: 'longest' };
 }
 
 /**
@@ -126,7 +128,7 @@ export function defaultTip(outline) {
  * chain's ends (optional). When the tree has several leaves and no tip is given, the chain to the
  * link where the tree branches is taken (defaultTip) (and the leaves are offered for a choice). Throws the library's Error (it names the line
  * and the element of a bad URDF). The record is plain data, kept by the undo history:
- * { text, source, fileName, robotName, base, tip, tipChosen, root, leaves, links, jointNames,
+ * { text, source, fileName, robotName, base, tip, tipChosen, tipRule (defaultTip's rule, or null), root, leaves, links, jointNames,
  *   derived: { standard, modified } }.
  */
 export function readUrdf(core, text, { source, base, tip } = {}) {
@@ -134,7 +136,7 @@ export function readUrdf(core, text, { source, base, tip } = {}) {
   const options = {};
   if (base) options.base = base;
   if (tip) options.tip = tip;
-  let robot, outline = null, tipChosen = Boolean(tip);
+  let robot, outline = null, tipChosen = Boolean(tip), tipRule = null;
   try {
     robot = core.Robot.fromUrdf(text, options);
   } catch (e) {
@@ -142,7 +144,7 @@ export function readUrdf(core, text, { source, base, tip } = {}) {
     if (tip || !/^options\.tip: missing/.test(e.message)) throw e;
     outline = urdfOutline(text, base);
     if (!outline || !outline.leaves.length) throw e;
-    options.tip = defaultTip(outline);
+    ({ name: options.tip, rule: tipRule } = defaultTip(outline));
     robot = core.Robot.fromUrdf(text, options);
   }
   try {
@@ -155,7 +157,7 @@ export function readUrdf(core, text, { source, base, tip } = {}) {
     for (const convention of ['standard', 'modified']) derived[convention] = { ...robot.dhDescription(convention), name };
     const leaves = outline?.leaves ?? [];
     return {
-      text, source, fileName, robotName, base: base ?? null, tip: options.tip ?? (leaves.length === 1 ? leaves[0].name : null), tipChosen,
+      text, source, fileName, robotName, base: base ?? null, tip: options.tip ?? (leaves.length === 1 ? leaves[0].name : null), tipChosen, tipRule,
       root: outline?.root ?? base ?? null, leaves, links: outline?.links ?? [], jointNames, derived,
     };
   } finally {
