@@ -221,13 +221,18 @@ await check('px150 by link: the tip chooser lists the leaves; the chosen tip goe
   return `default tip ${first.urdf.tip} (${first.dof} joints, where the tree branches); leaves ${leaves.join(', ')}`;
 });
 
-await check('a dropped file has no URL: Copy link gives the derived DH table as #desc= and says so beside Copy link', async () => {
+await check('a dropped file has no URL: Copy link gives the derived DH table as #desc= and says so beside Copy link and in the Embed dialog', async () => {
   const robot = byName('Puma560');
   const page = await openPage();
   await dropFile(page, robot.urdf, robot.file);
   await urdfShown(page, robot.file);
   const s = await shown(page);
   const noteText = await page.$eval('#share-note', (e) => e.textContent);
+  // the Embed dialog says the same before its HTML is copied
+  await page.click('#embed-code');
+  const embedNote = await page.$eval('#embed-urdf-note', (e) => (e.hidden ? '' : e.textContent));
+  await page.keyboard.press('Escape');
+  assert(/derived DH table/.test(embedNote) && /#urdf=/.test(embedNote), `embed dialog: "${embedNote}"`);
   await page.evaluate((q) => window.__armature.setQ(q), robot.samples[2].q);
   await page.click('#share');
   await settle(page);

@@ -100,6 +100,8 @@ export function createEmbedDialog(app) {
 
   return {
     open() {
+      // a dropped or pasted URDF has no address for the embed to load: it gets the derived table
+      $('embed-urdf-note').hidden = !app.urdf || Boolean(app.urdf.source.url);
       dialog.showModal();
       update();
     },
