@@ -445,8 +445,18 @@ await check('a quadruped as pybullet ships it (<?xml version="0.0"?>, knee axes 
   const pose = await page.evaluate(() => Array.from(window.__armature.robot.fkine([0.3, -0.4])));
   await page.close();
   assert(s.urdf.tip === 'lower_left' && s.dof === 2 && s.urdf.jointNames.join() === 'motor_left_joint,knee_left', JSON.stringify(s.urdf));
+  assert(!/no range/.test(s.note), `a note of stuck joints where there is none: ${s.note}`);
   assert(pose.every(Number.isFinite), `pose ${pose}`);
-  return `tip ${s.urdf.tip} of 2 leaves, joints ${s.urdf.jointNames.join(', ')}`;
+  // as pybullet ships it, the knee's <limit> has only effort and velocity: URDF reads its range as
+  // [0, 0], and the note says so beside the table
+  const stuckText = text.replaceAll('<limit lower="-2" upper="2" effort="100" velocity="100"/>', '<limit effort="100" velocity="100"/>');
+  const again = await openPage();
+  await dropFile(again, stuckText, 'quadruped-stuck.urdf');
+  await urdfShown(again, 'quadruped-stuck.urdf');
+  const s2 = await shown(again);
+  await again.close();
+  assert(/Joint knee_left has no range: lower = upper in the file/.test(s2.note), s2.note);
+  return `tip ${s.urdf.tip} of 2 leaves, joints ${s.urdf.jointNames.join(', ')}; without lower and upper: "${/Joint knee_left[^.]*\./.exec(s2.note)?.[0]}"`;
 });
 
 await check('a URDF with Drake\'s undeclared prefixes (drake:acceleration, <drake:member>), as airo-models\' UR3e has, loads with a default tip', async () => {

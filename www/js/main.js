@@ -687,6 +687,15 @@ function syncUrdfNote() {
   const where = u.source.url ? `loaded from ${clip(u.source.url, 120)}` : `file ${clip(u.fileName, 80)}`;
   head.append(strong, `${clip(u.robotName, 80)} (${where}). The chain from ${clip(u.root ?? 'the root link', 60)} to ${clip(u.tip ?? 'its tip', 60)}, ${u.jointNames.length} joints (${u.jointNames.map((n) => clip(n, 30)).join(', ')}), re-expressed as a ${app.desc.convention} DH table (the library's dhDescription): the same tool pose for every q. Meshes and visuals are not drawn: the view shows the skeleton.`);
   note.appendChild(head);
+  // joints whose <limit> gives no range (the URDF default for a missing lower and upper is 0, as
+  // the minitaur's knees have it): their sliders cannot move until the table's limits are set
+  const stuck = app.desc.links.map((l, i) => (l.qlim && l.qlim[0] === l.qlim[1] ? u.jointNames[i] : null)).filter(Boolean);
+  if (stuck.length) {
+    const p = document.createElement('p');
+    p.className = 'warn';
+    p.textContent = `${stuck.length === 1 ? 'Joint' : 'Joints'} ${stuck.slice(0, 6).map((n) => clip(n, 40)).join(', ')}${stuck.length > 6 ? ` and ${stuck.length - 6} more` : ''} ${stuck.length === 1 ? 'has' : 'have'} no range: lower = upper in the file (URDF reads a <limit> without lower and upper as 0 and 0). Set q min and q max in the table to move ${stuck.length === 1 ? 'it' : 'them'}.`;
+    note.appendChild(p);
+  }
   if (u.links.length > 1) {
     const p = document.createElement('p');
     const label = document.createElement('label');
