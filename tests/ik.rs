@@ -495,6 +495,38 @@ fn unreachable_target_fails_with_a_reason_that_gives_the_distances() {
         "{}",
         rep.reason
     );
+    // a torso lift as joint 1 (as the TIAGo's and the PR2's): the distance is across its axis,
+    // and the reason does not call it a shoulder
+    let lift = Robot::new(
+        "lift and arm",
+        Convention::Standard,
+        vec![
+            Link::prismatic(0.0, 0.0, 0.0, 0.0).with_qlim(0.0, 0.35),
+            Link::revolute(0.4, 0.0, 0.0, 0.0).with_qlim(-2.0, 2.0),
+            Link::revolute(0.3, 0.0, 0.0, 0.0).with_qlim(-2.0, 2.0),
+        ],
+        Matrix4::identity(),
+        Matrix4::identity(),
+    )
+    .unwrap();
+    let mut far = lift.fkine(&[0.1, 0.2, 0.3]).unwrap();
+    far[(0, 3)] = 2.0;
+    let rep = lift
+        .ikine(
+            &far,
+            &IkOptions {
+                mask: [1.0, 1.0, 1.0, 0.0, 0.0, 0.0],
+                ..Default::default()
+            },
+        )
+        .unwrap();
+    assert!(
+        !rep.success
+            && rep.reason.contains("from joint 1's sliding axis")
+            && !rep.reason.contains("shoulder"),
+        "{}",
+        rep.reason
+    );
     // inside the bounding sphere but still out of reach: an honest failure after the search
     let mut t = r.fkine(&[0.0; 6]).unwrap();
     t[(0, 3)] = 0.95;

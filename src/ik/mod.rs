@@ -366,6 +366,12 @@ impl Reach {
     pub fn most(&self) -> f64 {
         self.most
     }
+
+    /// True when joint 1 slides (a torso lift, a linear axis): [`Reach::distance`] is then taken
+    /// across its axis, not from a shoulder point.
+    pub fn slides(&self) -> bool {
+        self.slide.is_some()
+    }
 }
 
 /// A closed-form solver recognised from a robot's joint axes.

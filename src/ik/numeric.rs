@@ -1251,7 +1251,10 @@ pub(crate) fn solve(
                 IkStatus::Unreachable,
                 0,
                 0,
-                format!("target is {dist:.3} m from the shoulder (joint 1's axis); the links reach at most {most:.3} m from there, so it is out of reach"),
+                format!(
+                    "target is {dist:.3} m from {}; the links reach at most {most:.3} m from there, so it is out of reach",
+                    if reach.slides() { "joint 1's sliding axis" } else { "the shoulder (joint 1's axis)" }
+                ),
             );
         }
     }
