@@ -593,7 +593,7 @@ await check('typing 1e400 key by key into a degrees cell: 1e4 and 1e40 (on the w
   return seen.map((x, k) => `"${'1e400'.slice(0, k + 1)}": ${x.msg || `q1 = ${(x.q1 / DEG).toFixed(1)}°`}`).join('; ');
 });
 
-await check('IK "position only": the closed-form list is that of the pose reached, and holds the arm\'s own branch', async () => {
+await check('IK "position only": the orientation fields are not offered; the closed-form list is that of the pose reached, and holds the arm\'s own branch', async () => {
   const page = await openPage('#robot=puma560');
   await page.check('input[name=ik-mode][value=position]');
   await page.fill('#ik-x', '0.7');
@@ -606,10 +606,15 @@ await check('IK "position only": the closed-form list is that of the pose reache
     head: document.querySelector('#ik-branches p')?.textContent ?? '',
     pressed: [...document.querySelectorAll('#ik-branches button')].filter((b) => b.getAttribute('aria-pressed') === 'true').map((b) => b.textContent),
     p: Array.from(window.__armature.state.position),
+    // the orientation is not asked for: its fields are not offered
+    hidden: ['roll', 'pitch', 'yaw'].map((n) => document.getElementById(`ik-${n}`).closest('label').hidden),
   }));
   await page.$eval('#panel-ik', (e) => e.scrollIntoView());
   await shot(page, '42-ik-position-only');
+  await page.check('input[name=ik-mode][value=pose]');
+  const back = await page.evaluate(() => ['roll', 'pitch', 'yaw'].map((n) => document.getElementById(`ik-${n}`).closest('label').hidden));
   await page.close();
+  assert(s.hidden.every(Boolean) && !back.some(Boolean), `orientation fields hidden in position mode ${s.hidden}, in pose mode ${back}`);
   assert(/^Reached/.test(s.status) && Math.hypot(s.p[0] - 0.7, s.p[1], s.p[2] - 1.0) < 1e-6, `${s.status} at ${s.p}`);
   const branch = /branch: ([^)]+)\)/.exec(s.status)?.[1];
   assert(branch && s.pressed.length === 1 && s.pressed[0].startsWith(branch), `status branch "${branch}", pressed ${JSON.stringify(s.pressed)}`);

@@ -81,14 +81,22 @@ export function createIkPanel(els, app) {
   why.innerHTML = '<summary>Details</summary><p></p>';
   els.status.after(why);
 
-  /** The fields this arm and mode use: x, y (and φ) for a planar arm, else the whole pose. */
+  /** The fields this arm and mode use: x, y (and φ) for a planar arm, else the whole pose (x, y, z only in position-only mode, where the orientation is not asked for). */
   function shownFields() {
-    if (!app.planar) return fields.filter((f) => f.name !== 'phi');
+    if (!app.planar) return fields.filter((f) => f.name !== 'phi' && !(f.angle && app.ikMode() === 'position'));
     return fields.filter((f) => f.name === 'x' || f.name === 'y' || (f.name === 'phi' && app.ikMode() === 'planar'));
   }
   function showFields() {
     const shown = new Set(shownFields());
     for (const f of fields) f.label.hidden = !shown.has(f);
+    const note = els.form.querySelector('#ik-solver');
+    if (note) {
+      note.textContent = app.planar
+        ? 'A planar arm: the target lies in its xy plane (z stays the tool\'s); φ is the tool\'s angle about z. Solver: the core\'s robot.ikine.'
+        : app.ikMode() === 'position'
+          ? 'Position only: the solver chooses the orientation. Solver: the core\'s robot.ikine.'
+          : `Orientation typed as roll-pitch-yaw, order ${app.rpyOrder} (see Tool pose). Solver: the core's robot.ikine.`;
+    }
   }
 
   const modeInputs = els.form.querySelectorAll('input[name=ik-mode]');
@@ -112,7 +120,8 @@ export function createIkPanel(els, app) {
       app.solveTarget(R, [v.x, v.y, app.state.position[2]]);
       return;
     }
-    const R = app.core.rpyToMatrix([v.roll, v.pitch, v.yaw], app.rpyOrder);
+    // position only: the orientation is not asked for (the tool's own stands in)
+    const R = 'roll' in v ? app.core.rpyToMatrix([v.roll, v.pitch, v.yaw], app.rpyOrder) : app.state.rotation;
     app.solveTarget(R, [v.x, v.y, v.z]);
   });
 
@@ -217,9 +226,6 @@ export function createIkPanel(els, app) {
         }
       });
       showFields();
-      els.form.querySelector('#ik-solver').textContent = app.planar
-        ? 'A planar arm: the target lies in its xy plane (z stays the tool\'s); φ is the tool\'s angle about z. Solver: the core\'s robot.ikine.'
-        : `Orientation typed as roll-pitch-yaw, order ${app.rpyOrder} (see Tool pose). Solver: the core's robot.ikine.`;
       if (app.state) fillFromPose(app.state);
       branchesToken++;
       els.branches.textContent = '';
