@@ -9,17 +9,22 @@
 #[cfg(not(target_arch = "wasm32"))]
 const EXACT_BELOW: f64 = 2_251_799_813_685_248.0; // 2^51
 
+/// `x` rounded to the nearest integer, ties to even, for `|x| < 2^51` (not checked): adding and
+/// subtracting 1.5 * 2^52 leaves no fraction bits. A zero comes out as +0. For hot paths whose
+/// argument is known to be small, in wasm too (`chain::sincos`).
+#[inline(always)]
+pub(crate) fn nearest_small(x: f64) -> f64 {
+    const ROUND: f64 = 6_755_399_441_055_744.0; // 1.5 * 2^52
+    (x + ROUND) - ROUND
+}
+
 /// `x` rounded to the nearest integer, ties to even (as `f64::round_ties_even`).
 #[inline]
 pub(crate) fn nearest(x: f64) -> f64 {
     #[cfg(not(target_arch = "wasm32"))]
-    {
-        const ROUND: f64 = 6_755_399_441_055_744.0; // 1.5 * 2^52
-        if x.abs() < EXACT_BELOW {
-            // no fraction bits are left at this magnitude; the sign of a zero is kept as the
-            // standard library keeps it
-            return ((x + ROUND) - ROUND).copysign(x);
-        }
+    if x.abs() < EXACT_BELOW {
+        // the sign of a zero kept as the standard library keeps it
+        return nearest_small(x).copysign(x);
     }
     x.round_ties_even()
 }

@@ -39,11 +39,9 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     if x.is_nan() || x.abs() >= 1.0e6 {
         return x.sin_cos();
     }
-    // round to the nearest integer, ties to even: adding and subtracting 1.5 * 2^52 leaves no
-    // fraction bits (exact for |x * 2/pi| < 2^51; here below 1e6). The same as round_ties_even,
-    // which is an instruction in wasm but a libm call on x86-64 without SSE4.1.
-    const ROUND: f64 = 6_755_399_441_055_744.0;
-    let n = (x * TWO_OVER_PI + ROUND) - ROUND;
+    // the nearest integer, ties to even (|x * 2/pi| is below 1e6 here): the same as
+    // round_ties_even, which is an instruction in wasm but a libm call on x86-64 without SSE4.1
+    let n = crate::rounding::nearest_small(x * TWO_OVER_PI);
     let y = ((x - n * P1) - n * P2) - n * P3;
     let z = y * y;
     let s = y + y * z * (S1 + z * (S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)))));

@@ -73,15 +73,8 @@ impl Robot {
 /// length 0.
 pub fn velocity_ellipsoid(j: &DMatrix<f64>) -> VelocityEllipsoid {
     let svd = crate::svd::svd(&j.rows(0, 3).transpose());
-    let mut axes = Matrix3::zeros();
-    let mut lengths = Vector3::zeros();
-    for c in 0..3 {
-        axes.set_column(
-            c,
-            &Vector3::new(svd.v[(0, c)], svd.v[(1, c)], svd.v[(2, c)]),
-        );
-        lengths[c] = svd.singular_values[c];
-    }
+    let mut axes = Matrix3::from_fn(|r, c| svd.v[(r, c)]);
+    let lengths = Vector3::from_fn(|i, _| svd.singular_values[i]);
     // a right-handed frame (each axis is fixed only up to sign)
     if axes.determinant() < 0.0 {
         axes.set_column(2, &(-axes.column(2)));

@@ -71,12 +71,12 @@ export function urdfOutline(text, base) {
   // a hand: a link from which two or more branches move (fingers), not just fixed frames hang
   // (sensors, markers, skin); children come after their parents in `links`, so backwards each
   // link is done before its parent
-  const moving = new Set(), movingBranches = new Map();
+  // (a link counted there has motion below it)
+  const movingBranches = new Map();
   for (let i = links.length - 1; i >= 0; i--) {
     const { name } = links[i];
-    if (!moves.get(name) && !moving.has(name)) continue;
+    if (!moves.get(name) && !movingBranches.has(name)) continue;
     const up = parent.get(name);
-    moving.add(up);
     movingBranches.set(up, (movingBranches.get(up) ?? 0) + 1);
   }
   // for each leaf: the nearest such link above it, below the root
