@@ -27,7 +27,7 @@ wasmModule.catch(() => {}); // each element says so inside itself if it fails
 // still loads through its importer, only later; tests/browser/element.mjs checks the list.
 export const ELEMENT_MODULES = [
   'js/arm-element.js', 'js/camera.js', 'js/draw.js', 'js/view.js', 'js/joints.js', 'js/dh-readout.js',
-  'js/panels.js', 'js/ik.js', 'js/full-core.js', 'js/url-state.js', 'js/format.js', 'pkg/index.js', 'pkg/armature.js', 'pkg/freed.js',
+  'js/panels.js', 'js/ik.js', 'js/urdf.js', 'js/full-core.js', 'js/url-state.js', 'js/format.js', 'pkg/index.js', 'pkg/armature.js', 'pkg/freed.js',
 ];
 const element = import('./js/arm-element.js');
 for (const m of ELEMENT_MODULES.slice(1)) import(new URL(`./${m}`, import.meta.url).href).catch(() => {}); // (a failure shows in arm-element.js's import)

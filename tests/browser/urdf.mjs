@@ -426,18 +426,20 @@ await check('a pose a few microradians off what the arm can hold (a lift axis ti
   return `${r.status} | ${list.slice(0, 60)}…`;
 });
 
-await check('a quadruped as pybullet ships it (<?xml version="0.0"?>, knee axes 4.6e-5 rad from antiparallel) loads with a leg as the chain and the others offered', async () => {
-  // the browser's XML parser refuses version "0.0" (the page's outline of the tree came back
-  // empty, so only the library's "options.tip: missing" was shown); the legs' derived DH tables
-  // were refused until the common normal was taken from the cross product
-  // a front leg of pybullet_data's quadruped/minitaur.urdf, its numbers as there (rpy 1.57075
-  // for pi/2 leaves the knee's axis 4.6e-5 rad from antiparallel to the motor's), and its mirror
-  const leg = (side, y, yaw) => `<link name="chassis_${side}"/><link name="motor_${side}"/><link name="upper_${side}"/><link name="lower_${side}"/>
+// a front leg of pybullet_data's quadruped/minitaur.urdf, its numbers as there (rpy 1.57075 for
+// pi/2 leaves the knee's axis 4.6e-5 rad from antiparallel to the motor's), and its mirror
+const quadrupedLeg = (side, y, yaw) => `<link name="chassis_${side}"/><link name="motor_${side}"/><link name="upper_${side}"/><link name="lower_${side}"/>
     <joint name="chassis_${side}_joint" type="fixed"><parent link="body"/><child link="chassis_${side}"/><origin rpy="0.0872665 0 0" xyz="0.0 ${y} 0.0"/></joint>
     <joint name="motor_${side}_joint" type="continuous"><axis xyz="0 0 1"/><parent link="chassis_${side}"/><child link="motor_${side}"/><origin rpy="1.57075 0 ${yaw}" xyz="0.21 0.025 0"/></joint>
     <joint name="upper_${side}_joint" type="fixed"><parent link="motor_${side}"/><child link="upper_${side}"/><origin rpy="-1.57075 0 0" xyz="0.0 0.06 -0.015"/></joint>
     <joint name="knee_${side}" type="revolute"><axis xyz="0 1 0"/><parent link="upper_${side}"/><child link="lower_${side}"/><origin rpy="0 0 0" xyz="0.0 0.01 .055"/><limit lower="-2" upper="2" effort="100" velocity="100"/></joint>`;
-  const text = `<?xml version="0.0" ?>\n<robot name="quadruped"><link name="body"/>${leg('left', 0.1, 3.141592)}${leg('right', -0.1, 0)}</robot>`;
+const quadruped = `<?xml version="0.0" ?>\n<robot name="quadruped"><link name="body"/>${quadrupedLeg('left', 0.1, 3.141592)}${quadrupedLeg('right', -0.1, 0)}</robot>`;
+
+await check('a quadruped as pybullet ships it (<?xml version="0.0"?>, knee axes 4.6e-5 rad from antiparallel) loads with a leg as the chain and the others offered', async () => {
+  // the browser's XML parser refuses version "0.0" (the page's outline of the tree came back
+  // empty, so only the library's "options.tip: missing" was shown); the legs' derived DH tables
+  // were refused until the common normal was taken from the cross product
+  const text = quadruped;
   const page = await openPage();
   await dropFile(page, text, 'quadruped.urdf');
   await urdfShown(page, 'quadruped.urdf');
@@ -457,6 +459,113 @@ await check('a quadruped as pybullet ships it (<?xml version="0.0"?>, knee axes 
   await again.close();
   assert(/Joint knee_left has no range: lower = upper in the file/.test(s2.note), s2.note);
   return `tip ${s.urdf.tip} of 2 leaves, joints ${s.urdf.jointNames.join(', ')}; without lower and upper: "${/Joint knee_left[^.]*\./.exec(s2.note)?.[0]}"`;
+});
+
+// --- a URDF robot drawn through its own joint origins ------------------------------------------
+// The test's own URDF forward kinematics (4x4 row-major): origin = translation xyz, rotation
+// Rz(yaw) Ry(pitch) Rx(roll); a joint's motion is Rodrigues' rotation about its axis, or a slide.
+const matMul = (A, B) => A.map((row) => [0, 1, 2, 3].map((j) => row.reduce((sum, a, k) => sum + a * B[k][j], 0)));
+function originMatrix(xyz, [r, p, y]) {
+  const [cr, sr, cp, sp, cy, sy] = [Math.cos(r), Math.sin(r), Math.cos(p), Math.sin(p), Math.cos(y), Math.sin(y)];
+  return [
+    [cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr, xyz[0]],
+    [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr, xyz[1]],
+    [-sp, cp * sr, cp * cr, xyz[2]],
+    [0, 0, 0, 1],
+  ];
+}
+function motionMatrix([x, y, z], q, prismatic) {
+  if (prismatic) return [[1, 0, 0, x * q], [0, 1, 0, y * q], [0, 0, 1, z * q], [0, 0, 0, 1]];
+  const c = Math.cos(q), s = Math.sin(q), v = 1 - c;
+  return [
+    [c + x * x * v, x * y * v - z * s, x * z * v + y * s, 0],
+    [y * x * v + z * s, c + y * y * v, y * z * v - x * s, 0],
+    [z * x * v - y * s, z * y * v + x * s, c + z * z * v, 0],
+    [0, 0, 0, 1],
+  ];
+}
+/** Each movable joint's origin and axis in the world at q, for a chain given as [{ xyz, rpy, axis, prismatic }] (axis null: fixed). */
+function jointOrigins(chain, q) {
+  let T = [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]];
+  const out = [];
+  let k = 0;
+  for (const j of chain) {
+    T = matMul(T, originMatrix(j.xyz, j.rpy));
+    if (!j.axis) continue;
+    out.push({ p: [T[0][3], T[1][3], T[2][3]], axis: [0, 1, 2].map((r) => T[r][0] * j.axis[0] + T[r][1] * j.axis[1] + T[r][2] * j.axis[2]) });
+    T = matMul(T, motionMatrix(j.axis, q[k++], j.prismatic));
+  }
+  return { joints: out, tip: [T[0][3], T[1][3], T[2][3]] };
+}
+
+await check('URDF robots are drawn through their own joint origins, not along the DH path: the quadruped\'s leg (its derived DH frame 2.5 km off) and a lift with a sliding joint, in both conventions; the note says which frame lies far off and why', async () => {
+  const lift = `<?xml version="1.0"?><robot name="lift"><link name="base"/><link name="mast"/><link name="carriage"/><link name="arm"/><link name="hand"/>
+    <joint name="mast_fixed" type="fixed"><parent link="base"/><child link="mast"/><origin xyz="0.1 -0.05 0.2" rpy="0 0 0.3"/></joint>
+    <joint name="lift" type="prismatic"><parent link="mast"/><child link="carriage"/><origin xyz="0 0.04 0.1"/><axis xyz="0 0 1"/><limit lower="0" upper="0.8" effort="1" velocity="1"/></joint>
+    <joint name="shoulder" type="revolute"><parent link="carriage"/><child link="arm"/><origin xyz="0.15 0 0.05" rpy="0.2 0 0"/><axis xyz="0 1 0"/><limit lower="-2" upper="2" effort="1" velocity="1"/></joint>
+    <joint name="hand_fixed" type="fixed"><parent link="arm"/><child link="hand"/><origin xyz="0.3 0 0"/></joint></robot>`;
+  const robots = [
+    {
+      text: quadruped, file: 'quadruped.urdf', q: [0.3, -0.4],
+      chain: [{ xyz: [0, 0.1, 0], rpy: [0.0872665, 0, 0] }, { xyz: [0.21, 0.025, 0], rpy: [1.57075, 0, 3.141592], axis: [0, 0, 1] },
+        { xyz: [0, 0.06, -0.015], rpy: [-1.57075, 0, 0] }, { xyz: [0, 0.01, 0.055], rpy: [0, 0, 0], axis: [0, 1, 0] }],
+    },
+    {
+      text: lift, file: 'lift.urdf', q: [0.45, 0.7],
+      chain: [{ xyz: [0.1, -0.05, 0.2], rpy: [0, 0, 0.3] }, { xyz: [0, 0.04, 0.1], rpy: [0, 0, 0], axis: [0, 0, 1], prismatic: true },
+        { xyz: [0.15, 0, 0.05], rpy: [0.2, 0, 0], axis: [0, 1, 0] }, { xyz: [0.3, 0, 0], rpy: [0, 0, 0] }],
+    },
+  ];
+  const summary = [];
+  for (const robot of robots) {
+    const page = await openPage();
+    await dropFile(page, robot.text, robot.file);
+    await urdfShown(page, robot.file);
+    const want = jointOrigins(robot.chain, robot.q);
+    for (const convention of ['standard', 'modified']) {
+      if (convention === 'modified') { await page.click('input[name=convention][value=modified]'); await settle(page); }
+      const got = await page.evaluate((q) => {
+        const app = window.__armature;
+        app.setQ(q);
+        app.renderNow();
+        const labels = app.lastScene.filter((it) => it.kind === 'label' && /^J\d$/.test(it.text)).map((it) => it.p);
+        const lines = app.lastScene.filter((it) => it.kind === 'line').flatMap((it) => [it.a, it.b]);
+        const far = app.robot.state(app.q).frames;
+        let farthest = 0;
+        for (let k = 0; k < far.length / 16; k++) farthest = Math.max(farthest, Math.hypot(far[16 * k + 12], far[16 * k + 13], far[16 * k + 14]));
+        return { labels, lines, size: app.size, dist: app.cam.dist, convention: app.desc.convention, farthest, note: document.getElementById('urdf-note').textContent };
+      }, robot.q);
+      assert(got.convention === convention, got.convention);
+      // joint i's label sits 0.07 arm sizes along its axis from where the joint is drawn
+      got.labels.forEach((p, i) => {
+        const o = want.joints[i].p, a = want.joints[i].axis;
+        const err = Math.max(...[0, 1, 2].map((r) => Math.abs(p[r] - 0.07 * got.size * a[r] - o[r])));
+        assert(err < 1e-9, `${robot.file} ${convention}: joint ${i + 1} drawn ${err} m from its URDF origin`);
+      });
+      assert(got.labels.length === want.joints.length, `${got.labels.length} joint labels`);
+      // the links run from the base through the joints (a slider's from its origin out by q) to the tool
+      const ends = got.lines.map((p) => Math.hypot(...p));
+      const reach = Math.hypot(...want.tip) + 0.5;
+      assert(ends.every((r) => r < reach), `${robot.file} ${convention}: a link drawn ${Math.max(...ends)} m out`);
+      const close = (p, o) => Math.max(...[0, 1, 2].map((r) => Math.abs(p[r] - o[r]))) < 1e-9;
+      assert(got.lines.some((p) => close(p, want.tip)), `${robot.file} ${convention}: no link ends at the tool ${want.tip}`);
+      if (robot.chain[1].prismatic) {
+        const slid = want.joints[0].p.map((v, r) => v + robot.q[0] * want.joints[0].axis[r]);
+        assert(got.lines.some((p) => close(p, slid)), `${robot.file}: no link starts where the slider has moved its child to`);
+      }
+      assert(got.size < 2 && got.dist < 10, `${robot.file} ${convention}: arm size ${got.size} m, camera ${got.dist} m away`);
+      if (robot.file === 'quadruped.urdf') {
+        const said = /DH frame (\d) lies (\d+) m from the links: axes 1 and 2 are 0\.0027° from parallel/.exec(got.note);
+        assert(got.farthest > 1000 && said && Number(said[2]) > 1000, `${convention}: farthest frame ${got.farthest} m; note: ${got.note}`);
+        if (convention === 'standard') await shot(page, 'urdf-quadruped-leg', { clip: await clipOf(page, '#panel-view') });
+        summary.push(`${convention}: ${said[0]}`);
+      } else {
+        assert(!/from the links/.test(got.note), `a far-frame note where there is none: ${got.note}`);
+      }
+    }
+    await page.close();
+  }
+  return summary.join('; ');
 });
 
 await check('a URDF with Drake\'s undeclared prefixes (drake:acceleration, <drake:member>), as airo-models\' UR3e has, loads with a default tip', async () => {

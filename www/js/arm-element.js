@@ -19,7 +19,8 @@
 
 import init, * as core from '../pkg/index.js';
 import { defaultCamera } from './camera.js';
-import { buildScene, drawScene, drawGrid, armSize } from './draw.js';
+import { buildScene, drawScene, drawGrid, armSize, armPoints } from './draw.js';
+import { skeletonsOf } from './urdf.js';
 import { createView } from './view.js';
 import { createJoints } from './joints.js';
 import { createDhReadout } from './dh-readout.js';
@@ -420,7 +421,9 @@ export class ArmatureArm extends HTMLElement {
       const named = new core.Robot({ ...desc, name: desc.name ?? url.split('/').pop() });
       const normal = named.description();
       named.free();
-      return { key, desc: normal, jointNames };
+      let skeleton = null; // (should it fail, the arm is drawn along its DH path)
+      try { skeleton = skeletonsOf(core, robot, { standard: normal }).standard; } catch { skeleton = null; }
+      return { key, desc: normal, jointNames, skeleton };
     } catch (e) {
       throw new AttributeProblem(`urdf: ${clip(e.message, 300)}`);
     } finally {
@@ -438,7 +441,8 @@ export class ArmatureArm extends HTMLElement {
     app.desc = robot.description();
     app.base = robot.base();
     app.tool = robot.tool();
-    app.size = armSize(app.desc, app.tool);
+    app.skeleton = this.#arm.skeleton ?? null;
+    app.size = armSize(app.desc, app.tool, app.skeleton);
     app.planar = isPlanar(app.desc);
     app.target = null;
     if (app.q.length !== robot.dof) app.q = new Float64Array(robot.dof);
@@ -477,11 +481,8 @@ export class ArmatureArm extends HTMLElement {
       this.#problems.delete('view');
       if (text !== null) mode = text;
     }
-    // Fit the box around the frames and the tool, as the page does.
-    const { frames, position } = app.robot.state(app.q);
-    const pts = [];
-    for (let k = 0; k < frames.length / 16; k++) pts.push(frames.subarray(16 * k + 12, 16 * k + 15));
-    pts.push(position);
+    // Fit the box around the frames (a URDF robot's joints) and the tool, as the page does.
+    const pts = armPoints(app.robot.state(app.q), app.skeleton);
     const lo = [0, 1, 2].map((i) => Math.min(...pts.map((p) => p[i])));
     const hi = [0, 1, 2].map((i) => Math.max(...pts.map((p) => p[i])));
     const centre = lo.map((l, i) => (l + hi[i]) / 2);
@@ -553,7 +554,7 @@ export class ArmatureArm extends HTMLElement {
     const app = {
       core, robot: null, desc: null, q: new Float64Array(0), units: 'deg', cam: null, frames: 'ends', selected: -1,
       rpyOrder: 'zyx', target: null, ikPositionOnly: false, state: null, lastT: null, base: null, tool: null, size: 1,
-      planar: false, shownFrames: new Set(),
+      planar: false, shownFrames: new Set(), skeleton: null,
       requestRender: () => element.#requestRender(),
       /** The user moved the arm (a slider, a number, a named configuration, a branch). */
       setQ(q, opts = {}) {
@@ -662,7 +663,7 @@ export class ArmatureArm extends HTMLElement {
       const target = !shown.has('ik') ? null : app.target ? { p: app.target.p, reachable: app.target.reachable } : { p: s.position, reachable: true };
       // the velocity ellipsoid belongs with the Jacobian: drawn when that panel explains it
       const ellipsoid = shown.has('jacobian') ? s.ellipsoid : null;
-      const items = buildScene(s, app.desc, app.q, { frames: app.frames, shown: app.shownFrames, selected: -1, ellipsoid, ellipsoidScale: 0.25, target, size: app.size });
+      const items = buildScene(s, app.desc, app.q, { frames: app.frames, shown: app.shownFrames, selected: -1, ellipsoid, ellipsoidScale: 0.25, target, size: app.size, skeleton: app.skeleton });
       this.#view.gridFor(app.cam, app.size, drawGrid);
       drawScene(this.#view.ctx, w, h, app.cam, items);
       this.#viewStatus(s.singularity);

@@ -1,7 +1,8 @@
 // Drawing the arm on a 2D canvas. `buildScene` turns the core's `robot.state(q)` (frames, tool
 // pose, velocity ellipsoid) into a list of world-space primitives; `drawScene` projects them with a
 // camera, orders them back to front and paints them. Nothing here computes kinematics or linear
-// algebra: every frame, axis and length comes from the wasm core; this file only reads them out.
+// algebra: every frame, axis and length comes from the wasm core; this file only reads them out
+// (and places a URDF robot's joint origins, which `skeletonOf` gives in those frames' coordinates).
 
 import { projector, depthOrder, dot } from './camera.js';
 import { subscript } from './format.js';
@@ -26,15 +27,61 @@ function toolFrame({ rotation: R, position: p }) {
   return { p: [p[0], p[1], p[2]], x: [R[0], R[1], R[2]], y: [R[3], R[4], R[5]], z: [R[6], R[7], R[8]] };
 }
 
-/** A characteristic length of the arm (metres): the sum of its offsets, for sizing the drawing. */
-export function armSize(desc, tool) {
-  let s = 0;
+/**
+ * A characteristic length of the arm (metres), for sizing the drawing: the sum of its offsets, or
+ * for a URDF robot drawn through its joint origins (`skeleton`, see skeletonOf) the length of that
+ * path; plus the prismatic joints' ranges.
+ */
+export function armSize(desc, tool, skeleton = null) {
+  let s = skeleton ? skeleton.length : 0;
   for (const l of desc.links) {
-    s += Math.abs(l.a) + Math.abs(l.d);
+    if (!skeleton) s += Math.abs(l.a) + Math.abs(l.d);
     if (l.joint === 'P' && l.qlim) s += Math.max(Math.abs(l.qlim[0]), Math.abs(l.qlim[1]));
   }
-  if (tool) s += Math.hypot(tool[12], tool[13], tool[14]); // the tool's offset (column-major)
+  if (tool && !skeleton) s += Math.hypot(tool[12], tool[13], tool[14]); // the tool's offset (column-major)
   return Math.max(s, 0.1);
+}
+
+/** The point whose coordinates in frame `f` are `v`. */
+const pointIn = (f, v) => add(f.p, add(mul(f.x, v[0]), add(mul(f.y, v[1]), mul(f.z, v[2]))));
+
+/**
+ * How to draw a URDF robot through its own joint origins rather than along its derived DH table's
+ * path: the DH rules put frame i-1 where the common normal of axes i-1 and i meets axis i, which
+ * for axes almost but not exactly parallel is far off (pybullet's minitaur writes pi/2 as 1.57075:
+ * its frame 0 sits 2.5 km from the leg). At one q (zeros), `urdfFrames` is the URDF robot's
+ * fkineAll (its base, then each movable joint's child link, whose origin at q = 0 is the joint's
+ * origin, on its axis), `dhFrames` the derived DH robot's fkineAll and `tip` the tool's position.
+ * Gives { root, joints, length }: the base link's origin in DH frame 0's coordinates, joint i's
+ * origin in frame i-1's (both constant: each rides on the link its frame is fixed to, in either
+ * convention), and the length of the path base, joint 1, ..., joint n, tool (metres), all plain
+ * arrays.
+ */
+export function skeletonOf(urdfFrames, dhFrames, tip) {
+  const n = urdfFrames.length / 16 - 1;
+  const local = (f, p) => { const d = sub(p, f.p); return [dot(d, f.x), dot(d, f.y), dot(d, f.z)]; };
+  const origin = (k) => frameAt(urdfFrames, 16 * k).p;
+  const joints = [];
+  let length = 0;
+  for (let i = 1; i <= n; i++) {
+    joints.push(local(frameAt(dhFrames, 16 * (i - 1)), origin(i)));
+    length += len(sub(origin(i), origin(i - 1)));
+  }
+  length += len(sub([tip[0], tip[1], tip[2]], origin(n)));
+  return { root: local(frameAt(dhFrames, 0), origin(0)), joints, length };
+}
+
+/** The points the arm is drawn through (frame origins, or a URDF robot's joint origins) and the tool, for fitting a camera to it. */
+export function armPoints(state, skeleton = null) {
+  const { frames, position } = state;
+  const pts = [Array.from(position)];
+  if (skeleton) {
+    pts.push(pointIn(frameAt(frames, 0), skeleton.root));
+    skeleton.joints.forEach((v, i) => pts.push(pointIn(frameAt(frames, 16 * i), v)));
+  } else {
+    for (let k = 0; k < frames.length / 16; k++) pts.push(Array.from(frames.subarray(16 * k + 12, 16 * k + 15)));
+  }
+  return pts;
 }
 
 /**
@@ -45,7 +92,8 @@ export function armSize(desc, tool) {
  *  - `opts`: { frames: 'none' | 'ends' | 'all', selected: row index or -1, ellipsoid: the state's
  *    velocity ellipsoid { axes, lengths } or null (not drawn), ellipsoidScale (metres per m/s),
  *    target: { p, reachable } or null, size, shown: a Set of frame numbers whose triads are drawn
- *    whatever `frames` says }
+ *    whatever `frames` says, skeleton: a URDF robot's joint origins (skeletonOf) to draw its
+ *    links and joints through instead of the DH path, or null }
  */
 export function buildScene(state, desc, q, opts) {
   const { frames } = state;
@@ -57,17 +105,22 @@ export function buildScene(state, desc, q, opts) {
   const linkWidth = 0.022 * L;
 
   const segment = (a, b, width, colour) => {
-    // Long segments are split so that depth order stays right against nearby joints.
+    // Long segments are split so that depth order stays right against nearby joints (into at
+    // most 64: a URDF robot's DH path can run kilometres beyond its links).
     const ab = sub(b, a);
-    const pieces = Math.max(1, Math.ceil(len(ab) / (0.25 * L)));
+    const pieces = Math.min(64, Math.max(1, Math.ceil(len(ab) / (0.25 * L))));
     for (let k = 0; k < pieces; k++) {
       items.push({ kind: 'line', a: add(a, mul(ab, k / pieces)), b: add(a, mul(ab, (k + 1) / pieces)), width, colour });
     }
   };
 
-  // Base pedestal: a flat disc under frame 0.
+  const skeleton = opts.skeleton ?? null;
+  // Base pedestal: a flat disc under frame 0 (a URDF robot's: under its base link's origin).
   const f0 = F(0);
-  cylinder(items, f0.p, f0.x, f0.y, f0.z, 0.06 * L, 0.008 * L, COLOURS.base, -0.008 * L);
+  const root = skeleton ? pointIn(f0, skeleton.root) : f0.p;
+  cylinder(items, root, f0.x, f0.y, f0.z, 0.06 * L, 0.008 * L, COLOURS.base, -0.008 * L);
+  // a URDF robot's path so far: the origin of the last joint's child link
+  let reached = root;
 
   for (let i = 1; i <= n; i++) {
     const link = desc.links[i - 1];
@@ -76,11 +129,25 @@ export function buildScene(state, desc, q, opts) {
     // The DH path from frame i-1 to frame i: standard goes along z_{i-1} by d_i then x_i by a_i;
     // modified goes along x_{i-1} by a_{i-1} then z_i by d_i.
     const mid = modified ? add(prev.p, mul(prev.x, link.a)) : sub(cur.p, mul(cur.x, link.a));
-    // The row being edited shows its two lengths: d along z, a along x, each labelled.
+    // The row being edited shows its two lengths: d along z, a along x, each labelled (on a URDF
+    // robot as a thin path beside the links).
     const editing = opts.selected === i - 1;
     const [first, second] = modified ? ['a', 'd'] : ['d', 'a'];
-    segment(prev.p, mid, linkWidth, editing ? COLOURS.edited : COLOURS.link);
-    segment(mid, cur.p, linkWidth, editing ? COLOURS.edited : COLOURS.link);
+    // Joint i moves about / along z_{i-1} at frame i-1 (standard) or z_i at frame i (modified); a
+    // URDF robot's joint is drawn at its origin on that axis.
+    const jf = modified ? cur : prev;
+    const at = skeleton ? pointIn(prev, skeleton.joints[i - 1]) : jf.p;
+    if (skeleton) {
+      segment(reached, at, linkWidth, COLOURS.link);
+      reached = link.joint === 'P' ? add(at, mul(jf.z, q[i - 1])) : at;
+      if (editing) {
+        segment(prev.p, mid, linkWidth * 0.4, COLOURS.edited);
+        segment(mid, cur.p, linkWidth * 0.4, COLOURS.edited);
+      }
+    } else {
+      segment(prev.p, mid, linkWidth, editing ? COLOURS.edited : COLOURS.link);
+      segment(mid, cur.p, linkWidth, editing ? COLOURS.edited : COLOURS.link);
+    }
     if (editing) {
       const value = { a: link.a, d: di };
       const name = { a: modified ? `a${subscript(i - 1)}` : `a${subscript(i)}`, d: `d${subscript(i)}` };
@@ -88,21 +155,22 @@ export function buildScene(state, desc, q, opts) {
         if (len(sub(b, a)) > 1e-9) items.push({ kind: 'label', p: mul(add(a, b), 0.5), text: `${name[key]} = ${value[key].toFixed(4)} m`, colour: '#8a4b00', strong: true });
       }
     }
-    // Joint i moves about / along z_{i-1} at frame i-1 (standard) or z_i at frame i (modified).
-    const jf = modified ? cur : prev;
     const colour = link.joint === 'P' ? COLOURS.prismatic : COLOURS.revolute;
     if (link.joint === 'P') {
-      const start = modified ? sub(cur.p, mul(cur.z, di)) : prev.p;
-      // A fixed sleeve where the joint starts, and the sliding rod out to the current d_i.
+      // A fixed sleeve where the joint starts, and the sliding rod out to the current d_i (a URDF
+      // joint's: out by q from its origin).
+      const start = skeleton ? at : modified ? sub(cur.p, mul(cur.z, di)) : prev.p;
+      const out = skeleton ? q[i - 1] : di;
       box(items, start, jf.x, jf.y, jf.z, 0.036 * L, 0.045 * L, colour);
-      if (Math.abs(di) > 1e-9) box(items, add(start, mul(jf.z, di / 2)), jf.x, jf.y, jf.z, 0.018 * L, Math.abs(di) / 2, COLOURS.prismaticRod);
+      if (Math.abs(out) > 1e-9) box(items, add(start, mul(jf.z, out / 2)), jf.x, jf.y, jf.z, 0.018 * L, Math.abs(out) / 2, COLOURS.prismaticRod);
     } else {
-      cylinder(items, jf.p, jf.x, jf.y, jf.z, 0.032 * L, 0.05 * L, colour, 0);
+      cylinder(items, at, jf.x, jf.y, jf.z, 0.032 * L, 0.05 * L, colour, 0);
     }
-    items.push({ kind: 'label', p: add(jf.p, mul(jf.z, 0.07 * L)), text: `J${i}`, colour: '#333', strong: false });
+    items.push({ kind: 'label', p: add(at, mul(jf.z, 0.07 * L)), text: `J${i}`, colour: '#333', strong: false });
   }
   const fn = F(n), ft = toolFrame(state);
-  if (len(sub(ft.p, fn.p)) > 1e-9) segment(fn.p, ft.p, linkWidth * 0.7, COLOURS.link);
+  const last = skeleton ? reached : fn.p;
+  if (len(sub(ft.p, last)) > 1e-9) segment(last, ft.p, linkWidth * 0.7, COLOURS.link);
 
   const triadLength = 0.12 * L;
   const show = (k) => opts.frames === 'all' || (opts.frames === 'ends' && (k === 0 || k === n)) || (opts.shown && opts.shown.has(k));

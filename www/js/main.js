@@ -5,7 +5,7 @@
 // The package entry (the generated glue with the freed-object guard), as users of the package get it.
 import init, * as core from '../pkg/index.js';
 import { defaultCamera, projector } from './camera.js';
-import { buildScene, drawScene, drawGrid, armSize } from './draw.js';
+import { buildScene, drawScene, drawGrid, armSize, armPoints } from './draw.js';
 import { createView } from './view.js';
 import { createDhTable, FORMULA } from './dh-table.js';
 import { createJoints } from './joints.js';
@@ -48,10 +48,14 @@ const app = {
   // urdf: for a robot read from a URDF, the page's record of it (urdf.js readUrdf: the derived
   // tables, the joint names, the source), else null; the arm itself is its derived DH table
   urdf: null,
+  // skeleton: a URDF robot's joint origins in its DH frames, to draw it through (draw.js
+  // skeletonOf), or null
+  skeleton: null,
   units: 'deg', cam: null, frames: 'ends', ellipsoid: true, selected: -1, rpyOrder: 'zyx',
-  // state: the core's robot.state(q) of the last frame drawn; lastT: its pose (kept for the tests
+  // state: the core's robot.state(q) of the last frame drawn; lastT: its pose, lastScene: its
+  // drawing (draw.js buildScene's items) (kept for the tests
   // and the console); base, tool: the robot's base and tool transforms (column-major).
-  target: null, ikPositionOnly: false, state: null, lastT: null, base: null, tool: null, size: 1, shownFrames: new Set(),
+  target: null, ikPositionOnly: false, state: null, lastT: null, lastScene: null, base: null, tool: null, size: 1, shownFrames: new Set(),
   timings: [], firstDrawMs: null,
 };
 window.__armature = app; // for the browser tests and for curious students in the console
@@ -105,10 +109,13 @@ app.applyDescription = function applyDescription(desc, opts = {}) {
   app.presetName = opts.presetName ?? null;
   app.urdf = opts.urdf ?? null;
   const n = robot.dof;
+  // a URDF robot is drawn through its own joint origins (draw.js skeletonOf)
+  const skeleton = app.urdf?.skeleton?.[app.desc.convention];
+  app.skeleton = skeleton?.joints.length === n ? skeleton : null;
   let q = opts.q ? Float64Array.from(opts.q) : Float64Array.from(app.q);
   if (q.length !== n) { const r = new Float64Array(n); r.set(q.subarray(0, Math.min(n, q.length))); q = r; }
   app.q = q;
-  app.size = armSize(app.desc, app.tool);
+  app.size = armSize(app.desc, app.tool, app.skeleton);
   app.planar = isPlanar(app.desc);
   if (app.selected >= n) app.selected = -1;
   for (const k of app.shownFrames) if (k > n) app.shownFrames.delete(k);
@@ -196,11 +203,8 @@ function hasOwnUndo(el) {
  */
 function resetCamera(mode, { keepAngles = false } = {}) {
   const m = mode ?? (app.planar ? 'xy' : '3d');
-  // Fit the arm as it stands now: the box around its frames and tool.
-  const { frames, position } = app.robot.state(app.q);
-  const pts = [];
-  for (let k = 0; k < frames.length / 16; k++) pts.push(frames.subarray(16 * k + 12, 16 * k + 15));
-  pts.push(position);
+  // Fit the arm as it stands now: the box around its frames (a URDF robot's joints) and tool.
+  const pts = armPoints(app.robot.state(app.q), app.skeleton);
   const lo = [0, 1, 2].map((i) => Math.min(...pts.map((p) => p[i])));
   const hi = [0, 1, 2].map((i) => Math.max(...pts.map((p) => p[i])));
   const centre = lo.map((l, i) => (l + hi[i]) / 2);
@@ -213,10 +217,8 @@ function resetCamera(mode, { keepAngles = false } = {}) {
 /** True when every frame origin and the tool project inside the canvas, and the arm is not a speck (under 2% of the canvas: a camera fitted to a degenerate size). */
 function armInView() {
   const [w, h] = view.size();
-  const { frames, position } = app.robot.state(app.q);
   const P = projector(app.cam, w, h);
-  const pts = [position];
-  for (let k = 0; k < frames.length / 16; k++) pts.push(frames.subarray(16 * k + 12, 16 * k + 15));
+  const pts = armPoints(app.robot.state(app.q), app.skeleton);
   const xy = pts.map((p) => P.project(p));
   const extent = Math.max(Math.max(...xy.map((p) => p[0])) - Math.min(...xy.map((p) => p[0])), Math.max(...xy.map((p) => p[1])) - Math.min(...xy.map((p) => p[1])));
   const speck = pts.length > 1 && extent < 0.02 * Math.min(w, h) && app.size > 0;
@@ -357,7 +359,8 @@ function renderFrame() {
   const t1 = performance.now();
   const [w, h] = view.size();
   const target = app.target ? { p: app.target.p, reachable: app.target.reachable } : { p: s.position, reachable: true };
-  const items = buildScene(s, app.desc, app.q, { frames: app.frames, shown: app.shownFrames, selected: app.selected, ellipsoid: app.ellipsoid ? s.ellipsoid : null, ellipsoidScale: 0.25, target, size: app.size });
+  const items = buildScene(s, app.desc, app.q, { frames: app.frames, shown: app.shownFrames, selected: app.selected, ellipsoid: app.ellipsoid ? s.ellipsoid : null, ellipsoidScale: 0.25, target, size: app.size, skeleton: app.skeleton });
+  app.lastScene = items;
   view.gridFor(app.cam, app.size, drawGrid);
   drawScene(view.ctx, w, h, app.cam, items);
   const t2 = performance.now();
@@ -696,6 +699,14 @@ function syncUrdfNote() {
     p.textContent = `${stuck.length === 1 ? 'Joint' : 'Joints'} ${stuck.slice(0, 6).map((n) => clip(n, 40)).join(', ')}${stuck.length > 6 ? ` and ${stuck.length - 6} more` : ''} ${stuck.length === 1 ? 'has' : 'have'} no range: lower = upper in the file (URDF reads a <limit> without lower and upper as 0 and 0). Set q min and q max in the table to move ${stuck.length === 1 ? 'it' : 'them'}.`;
     note.appendChild(p);
   }
+  const far = farDhFrame();
+  if (far) {
+    const p = document.createElement('p');
+    p.className = 'warn';
+    const axes = far.pairs.slice(0, 3).map(([i, deg]) => `axes ${i} and ${i + 1} are ${deg.toPrecision(2)}° from parallel`).join(', ');
+    p.textContent = `DH frame ${far.k} lies ${far.distance < 100 ? far.distance.toPrecision(3) : Math.round(far.distance)} m from the links${axes ? `: ${axes}` : ''}. The DH rules put each frame where the common normal of two consecutive axes meets them, and almost parallel axes have theirs far off (a file that writes pi/2 as 1.5708 makes such axes). The view draws the links through the URDF's joint origins${far.k === 0 || far.k === app.desc.links.length ? '; that frame\'s triad is out of view' : ''}.`;
+    note.appendChild(p);
+  }
   if (u.links.length > 1) {
     const p = document.createElement('p');
     const label = document.createElement('label');
@@ -734,6 +745,33 @@ function syncUrdfNote() {
   edit.className = 'muted';
   edit.textContent = 'Editing a cell makes it an ordinary DH robot (Undo brings the URDF robot back).';
   note.appendChild(edit);
+}
+
+/**
+ * For a URDF robot drawn through its joint origins: the DH frame farthest from them and the tool,
+ * when it is more than five arm sizes away, as { k, distance (metres), pairs: [[i, degrees]]: the
+ * consecutive axes i and i + 1 that are almost but not exactly parallel (under 0.06°) }; else
+ * null.
+ */
+function farDhFrame() {
+  if (!app.skeleton) return null;
+  const state = app.robot.state(app.q);
+  const pts = armPoints(state, app.skeleton);
+  let worst = null;
+  for (let k = 0; k < state.frames.length / 16; k++) {
+    const o = state.frames.subarray(16 * k + 12, 16 * k + 15);
+    const distance = Math.min(...pts.map((p) => Math.hypot(p[0] - o[0], p[1] - o[1], p[2] - o[2])));
+    if (!worst || distance > worst.distance) worst = { k, distance };
+  }
+  if (!worst || worst.distance <= 5 * app.size) return null;
+  // the angle between axes i and i + 1: link i's alpha in standard DH, link i + 1's in modified
+  const links = app.desc.links, modified = app.desc.convention === 'modified';
+  const pairs = [];
+  for (let i = 1; i < links.length; i++) {
+    const s = Math.abs(Math.sin(links[modified ? i : i - 1].alpha));
+    if (s > 1e-12 && s < 1e-3) pairs.push([i, (Math.asin(s) * 180) / Math.PI]);
+  }
+  return { ...worst, pairs };
 }
 
 /** Ends the URDF robot's chain at link `tip` (an undoable step). */

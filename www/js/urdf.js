@@ -1,8 +1,11 @@
 // URDF robots on the page. The library does the parsing and the kinematics (Robot.fromUrdf,
 // jointNames, dhDescription); this file only turns a URDF text into what the page keeps: the
 // derived DH tables in both conventions (the page draws and edits those, and their fkine equals
-// the URDF chain's for every q), the joint names, and, from a small DOMParser pass over the XML,
+// the URDF chain's for every q), the joint names, where its joint origins are in those tables'
+// frames (the view draws the links through them), and, from a small DOMParser pass over the XML,
 // the robot's name and the links a user can choose as the chain's tip.
+
+import { skeletonOf } from './draw.js';
 
 /** The most bytes the page reads from a file (the library itself takes at most 8 388 608 characters). */
 export const MAX_URDF_FILE_BYTES = 32 * 1024 * 1024;
@@ -129,7 +132,7 @@ export function defaultTip(outline) {
  * link where the tree branches is taken (defaultTip) (and the leaves are offered for a choice). Throws the library's Error (it names the line
  * and the element of a bad URDF). The record is plain data, kept by the undo history:
  * { text, source, fileName, robotName, base, tip, tipChosen, tipRule (defaultTip's rule, or null), root, leaves, links, jointNames,
- *   derived: { standard, modified } }.
+ *   derived: { standard, modified }, skeleton: { standard, modified } (skeletonsOf) or null }.
  */
 export function readUrdf(core, text, { source, base, tip } = {}) {
   if (typeof core.Robot.fromUrdf !== 'function') throw new Error('this build of the library has no Robot.fromUrdf');
@@ -155,14 +158,32 @@ export function readUrdf(core, text, { source, base, tip } = {}) {
     const name = `${robotName} (from ${fileName})`;
     const derived = {};
     for (const convention of ['standard', 'modified']) derived[convention] = { ...robot.dhDescription(convention), name };
+    // (should it fail, the view draws the DH path instead)
+    let skeleton = null;
+    try { skeleton = skeletonsOf(core, robot, derived); } catch { skeleton = null; }
     const leaves = outline?.leaves ?? [];
     return {
       text, source, fileName, robotName, base: base ?? null, tip: options.tip ?? (leaves.length === 1 ? leaves[0].name : null), tipChosen, tipRule,
-      root: outline?.root ?? base ?? null, leaves, links: outline?.links ?? [], jointNames, derived,
+      root: outline?.root ?? base ?? null, leaves, links: outline?.links ?? [], jointNames, derived, skeleton,
     };
   } finally {
     robot.free();
   }
+}
+
+/**
+ * The URDF `robot`'s joint origins in the frames of each of its derived DH tables (`derived`:
+ * { standard, modified }), for drawing it through them (draw.js skeletonOf): { standard, modified }.
+ */
+export function skeletonsOf(core, robot, derived) {
+  const q0 = new Float64Array(robot.dof);
+  const urdfFrames = robot.fkineAll(q0), tip = robot.fkine(q0).subarray(12, 15);
+  const out = {};
+  for (const [convention, desc] of Object.entries(derived)) {
+    const dh = new core.Robot(desc);
+    try { out[convention] = skeletonOf(urdfFrames, dh.fkineAll(q0), tip); } finally { dh.free(); }
+  }
+  return out;
 }
 
 /** The last part of a URL's path ("robots/panda.urdf" -> "panda.urdf"). */
