@@ -342,16 +342,11 @@ fn diagnose(
     // the right singular vectors of the directions lost among the first min(k, n)
     for c in rank..full {
         let v: Vec<f64> = svd.v.column(c).iter().copied().collect();
-        let joints: Vec<String> = v
-            .iter()
-            .enumerate()
-            .filter(|(_, c)| c.abs() > 0.05)
-            .map(|(i, _)| (i + 1).to_string())
+        let joints: Vec<usize> = (0..n)
+            .filter(|&i| v[i].abs() > 0.05)
+            .map(|i| i + 1)
             .collect();
-        causes.push(format!(
-            "joints {} can move together without moving the tool (a lost direction)",
-            joints.join(", ")
-        ));
+        causes.push(lost_direction(&joints));
         null_motions.push(v);
     }
     if singular {
@@ -370,6 +365,20 @@ fn diagnose(
         null_motions,
         causes,
     }
+}
+
+/// The cause of a lost direction whose null motion moves `joints` (1-based): "joint 2 moves
+/// without moving the tool", "joints 1, 2 and 4 can move together without moving the tool".
+fn lost_direction(joints: &[usize]) -> String {
+    let words = match joints {
+        [j] => format!("joint {j} moves"),
+        [init @ .., last] => {
+            let init: Vec<String> = init.iter().map(|j| j.to_string()).collect();
+            format!("joints {} and {last} can move together", init.join(", "))
+        }
+        [] => "the joints can move".to_string(),
+    };
+    format!("{words} without moving the tool (a lost direction)")
 }
 
 fn lines_collinear(a: &JointAxis, b: &JointAxis) -> bool {
@@ -548,6 +557,37 @@ mod tests {
         // the lost motion turns joints 4 and 6 against each other
         let v = &rep.null_motions[0];
         assert!((v[3] + v[5]).abs() < 1e-8 && v[3].abs() > 0.5);
+        assert!(
+            rep.causes.iter().any(|c| c
+                == "joints 4 and 6 can move together without moving the tool (a lost direction)"),
+            "{:?}",
+            rep.causes
+        );
+    }
+
+    #[test]
+    fn a_lost_direction_of_one_joint_is_said_in_the_singular() {
+        // a leg whose tool point lies on its knee's axis (as a URDF tip link's origin does):
+        // turning the knee does not move the point
+        let i = Matrix4::identity();
+        let links = vec![
+            Link::revolute(0.2, 0.0, 0.0, 0.0),
+            Link::revolute(0.0, 0.0, 0.0, 0.0),
+        ];
+        let r = Robot::new("leg", crate::chain::Convention::Standard, links, i, i).unwrap();
+        let rep = r.singularity(&[0.3, -0.4]).unwrap();
+        assert!(rep.singular && rep.rank == 1, "{rep:?}");
+        assert!(
+            rep.causes
+                .iter()
+                .any(|c| c == "joint 2 moves without moving the tool (a lost direction)"),
+            "{:?}",
+            rep.causes
+        );
+        assert_eq!(
+            lost_direction(&[1, 2, 4]),
+            "joints 1, 2 and 4 can move together without moving the tool (a lost direction)"
+        );
     }
 
     #[test]
