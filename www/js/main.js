@@ -704,7 +704,7 @@ function syncUrdfNote() {
     const p = document.createElement('p');
     p.className = 'warn';
     const axes = far.pairs.slice(0, 3).map(([i, deg]) => `axes ${i} and ${i + 1} are ${deg.toPrecision(2)}° from parallel`).join(', ');
-    p.textContent = `DH frame ${far.k} lies ${far.distance < 100 ? far.distance.toPrecision(3) : Math.round(far.distance)} m from the links${axes ? `: ${axes}` : ''}. The DH rules put each frame where the common normal of two consecutive axes meets them, and almost parallel axes have theirs far off (a file that writes pi/2 as 1.5708 makes such axes). The view draws the links through the URDF's joint origins${far.k === 0 || far.k === app.desc.links.length ? '; that frame\'s triad is out of view' : ''}.`;
+    p.textContent = `DH frame ${far.k} lies ${far.distance < 100 ? far.distance.toPrecision(3) : Math.round(far.distance)} m from the links${axes ? `: ${axes}` : ''}. The DH rules put each frame where the common normal of two consecutive axes meets them, and almost parallel axes have theirs far off (a file that writes pi/2 as 1.5708 makes such axes). The view draws the links through the URDF's joint origins; that frame's triad lies out of view.`;
     note.appendChild(p);
   }
   if (u.links.length > 1) {
