@@ -389,6 +389,39 @@ await check('a mobile manipulator whose arm ends in a hand (as the TIAGo\'s and 
   return out.join('; ');
 });
 
+await check('a URDF robot that is singular at q = 0 and at the middle of its ranges (the Puma: its wrist) starts an eighth of each range past the middle and says so, and a first 2 cm nudge of the IK target is reached; the Panda and the PincherX start at q = 0 (within limits)', async () => {
+  const out = [];
+  for (const robot of robots) {
+    const page = await openPage();
+    await dropFile(page, robot.urdf, robot.file);
+    await urdfShown(page, robot.file);
+    const s = await page.evaluate(() => {
+      const app = window.__armature;
+      const zero = app.desc.links.map((l) => (l.qlim ? Math.min(Math.max(0, l.qlim[0]), l.qlim[1]) : 0));
+      const ranged = (f) => app.desc.links.map((l, i) => (l.qlim && l.qlim[0] < l.qlim[1] ? f(l.qlim[0], l.qlim[1]) : zero[i]));
+      const poses = [zero, ranged((lo, hi) => (lo + hi) / 2), ranged((lo, hi) => 0.625 * hi + 0.375 * lo)];
+      return { q: Array.from(app.q), poses, singular: poses.map((q) => app.robot.singularity(q).singular), singularHere: app.robot.singularity(app.q).singular, note: document.getElementById('urdf-note').textContent };
+    });
+    const which = Math.max(0, s.singular.indexOf(false));
+    assert(s.q.every((v, i) => Math.abs(v - s.poses[which][i]) < 1e-12), `${robot.file}: starts at ${s.q} (want ${s.poses[which]}; singular at zero, middle, an eighth past: ${s.singular})`);
+    const said = ['', 'at the middle of its range', 'an eighth of its range past the middle'][which];
+    assert(which ? s.note.includes(said) : !/It starts with each joint/.test(s.note), `${robot.file}: note "${s.note}"`);
+    assert(robot.name !== 'Puma560' || which === 2, `the Puma starts at pose ${which}`);
+    assert(!s.singularHere || which === 0, `${robot.file}: singular at its start`);
+    // the student's first move: the IK target 2 cm along x from the tool, orientation kept
+    await page.click('#ik-current');
+    const x = Number(await page.inputValue('#ik-x'));
+    await page.fill('#ik-x', String(x + 0.02));
+    await page.click('#ik-solve');
+    await settle(page);
+    const status = await page.$eval('#ik-status', (e) => e.textContent);
+    await page.close();
+    if (!s.singularHere) assert(/^Reached/.test(status), `${robot.file}: a 2 cm nudge from the start: ${status}`);
+    out.push(`${robot.name}: ${['zero', 'middle', 'an eighth past the middle'][which]} (${status.slice(0, 40)}…)`);
+  }
+  return out.join('; ');
+});
+
 await check('a pose a few microradians off what the arm can hold (a lift axis tilted 5e-6 rad, as the Stretch\'s) says how near the solver came, and the arm stays', async () => {
   const text = `<robot name="tilted_lift"><link name="base"/><link name="carriage"/><link name="tool"/>
     <joint name="lift" type="prismatic"><parent link="base"/><child link="carriage"/><origin xyz="0 0 0.2"/><axis xyz="0.000005 0 1"/><limit lower="0" upper="1"/></joint>

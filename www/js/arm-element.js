@@ -20,7 +20,7 @@
 import init, * as core from '../pkg/index.js';
 import { defaultCamera } from './camera.js';
 import { buildScene, drawScene, drawGrid, armSize, armPoints } from './draw.js';
-import { skeletonsOf } from './urdf.js';
+import { skeletonsOf, startOf } from './urdf.js';
 import { createView } from './view.js';
 import { createJoints } from './joints.js';
 import { createDhReadout } from './dh-readout.js';
@@ -423,7 +423,7 @@ export class ArmatureArm extends HTMLElement {
       named.free();
       let skeleton = null; // (should it fail, the arm is drawn along its DH path)
       try { skeleton = skeletonsOf(core, robot, { standard: normal }).standard; } catch { skeleton = null; }
-      return { key, desc: normal, jointNames, skeleton };
+      return { key, desc: normal, jointNames, skeleton, start: startOf(robot, normal).q };
     } catch (e) {
       throw new AttributeProblem(`urdf: ${clip(e.message, 300)}`);
     } finally {
@@ -448,7 +448,7 @@ export class ArmatureArm extends HTMLElement {
     if (app.q.length !== robot.dof) app.q = new Float64Array(robot.dof);
   }
 
-  /** The q attribute; for a new arm without a usable one, its first named configuration (qn, qr, qz) or zeros. */
+  /** The q attribute; for a new arm without a usable one, its first named configuration (qn, qr, qz), a URDF robot's start as the page's (urdf.js startOf), or zeros. */
   #readQ(newArm) {
     const app = this.#app;
     const n = app.robot.dof;
@@ -467,7 +467,7 @@ export class ArmatureArm extends HTMLElement {
     if (q) app.q = q;
     else if (newArm) {
       const configs = app.robot.configurations();
-      app.q = Float64Array.from(configs.qn ?? configs.qr ?? configs.qz ?? new Float64Array(n));
+      app.q = Float64Array.from(configs.qn ?? configs.qr ?? configs.qz ?? this.#arm.start ?? new Float64Array(n));
     }
   }
 

@@ -444,7 +444,7 @@ async function loadFromFragment(fragment) {
       const desc = meta.derived[s.urdf.convention ?? 'standard'];
       if (s.q && s.q.length !== desc.links.length) throw new Error(`q: ${s.q.length} values for a ${desc.links.length}-joint URDF chain`);
       table.reset();
-      const err = app.applyDescription(desc, { q: s.q ?? startingQ(desc), urdf: meta, resetView: true, mode: s.cam?.mode ?? s.mode, edit: { label: 'link' } });
+      const err = app.applyDescription(desc, { q: s.q ?? meta.start?.q ?? startingQ(desc), urdf: meta, resetView: true, mode: s.cam?.mode ?? s.mode, edit: { label: 'link' } });
       if (err) throw new Error(`urdf: ${err}`);
       clearUrdfMessages();
     } else {
@@ -630,7 +630,7 @@ function applyUrdf(meta, say, { convention, q, edit } = {}) {
   table.reset();
   app.selected = -1;
   app.shownFrames = new Set();
-  const err = app.applyDescription(desc, { q: q ?? startingQ(desc), urdf: meta, resetView: true, edit: edit ?? { label: `URDF ${meta.fileName}` } });
+  const err = app.applyDescription(desc, { q: q ?? meta.start?.q ?? startingQ(desc), urdf: meta, resetView: true, edit: edit ?? { label: `URDF ${meta.fileName}` } });
   if (err) {
     Object.assign(app, previous);
     say(`Could not show ${meta.fileName}: ${sentence(clip(err, 300))} The arm on screen is unchanged.`);
@@ -697,6 +697,12 @@ function syncUrdfNote() {
     const p = document.createElement('p');
     p.className = 'warn';
     p.textContent = `${stuck.length === 1 ? 'Joint' : 'Joints'} ${stuck.slice(0, 6).map((n) => clip(n, 40)).join(', ')}${stuck.length > 6 ? ` and ${stuck.length - 6} more` : ''} ${stuck.length === 1 ? 'has' : 'have'} no range: lower = upper in the file (URDF reads a <limit> without lower and upper as 0 and 0). Set q min and q max in the table to move ${stuck.length === 1 ? 'it' : 'them'}.`;
+    note.appendChild(p);
+  }
+  const start = { middle: 'at the middle of its range', eighth: 'an eighth of its range past the middle' }[u.start?.rule];
+  if (start) {
+    const p = document.createElement('p');
+    p.textContent = `It starts with each joint ${start}, where the arm is not singular. At q = 0 (within the limits)${u.start.rule === 'eighth' ? ' and at the middle of the ranges' : ''} it is${u.start.cause ? `: ${u.start.cause}` : ''}. Set the joints to 0 to see that pose.`;
     note.appendChild(p);
   }
   const far = farDhFrame();

@@ -132,7 +132,8 @@ export function defaultTip(outline) {
  * link where the tree branches is taken (defaultTip) (and the leaves are offered for a choice). Throws the library's Error (it names the line
  * and the element of a bad URDF). The record is plain data, kept by the undo history:
  * { text, source, fileName, robotName, base, tip, tipChosen, tipRule (defaultTip's rule, or null), root, leaves, links, jointNames,
- *   derived: { standard, modified }, skeleton: { standard, modified } (skeletonsOf) or null }.
+ *   derived: { standard, modified }, skeleton: { standard, modified } (skeletonsOf) or null,
+ *   start: where it starts (startOf) }.
  */
 export function readUrdf(core, text, { source, base, tip } = {}) {
   if (typeof core.Robot.fromUrdf !== 'function') throw new Error('this build of the library has no Robot.fromUrdf');
@@ -158,13 +159,14 @@ export function readUrdf(core, text, { source, base, tip } = {}) {
     const name = `${robotName} (from ${fileName})`;
     const derived = {};
     for (const convention of ['standard', 'modified']) derived[convention] = { ...robot.dhDescription(convention), name };
+    const start = startOf(robot, derived.standard);
     // (should it fail, the view draws the DH path instead)
     let skeleton = null;
     try { skeleton = skeletonsOf(core, robot, derived); } catch { skeleton = null; }
     const leaves = outline?.leaves ?? [];
     return {
       text, source, fileName, robotName, base: base ?? null, tip: options.tip ?? (leaves.length === 1 ? leaves[0].name : null), tipChosen, tipRule,
-      root: outline?.root ?? base ?? null, leaves, links: outline?.links ?? [], jointNames, derived, skeleton,
+      root: outline?.root ?? base ?? null, leaves, links: outline?.links ?? [], jointNames, derived, skeleton, start,
     };
   } finally {
     robot.free();
@@ -196,4 +198,26 @@ export function fileNameOf(url) {
 /** Joint values to start a URDF robot at: 0, or the nearer limit where 0 is outside them. */
 export function startingQ(desc) {
   return desc.links.map((l) => (l.qlim ? Math.min(Math.max(0, l.qlim[0]), l.qlim[1]) : 0));
+}
+
+/**
+ * Where a URDF robot starts, as { q, rule, cause }: at startingQ (rule "zero"), unless the arm is
+ * singular there, as the Puma is (its wrist: joints 4 and 6 in line), so that the view would open
+ * on a singularity warning and a degenerate velocity ellipsoid, and IK near it swings joints far.
+ * Then at the first pose that is not singular of: each joint at the middle of its range (rule
+ * "middle"), or an eighth of its range past the middle (rule "eighth": the Puma's ranges are
+ * symmetric, so their middle is q = 0 again). A joint without a range stays at 0; when all three
+ * are singular (an arm that is singular everywhere), "zero". `cause`: the first cause of the
+ * singularity at startingQ, when the rule is not "zero".
+ */
+export function startOf(robot, desc) {
+  const zero = startingQ(desc);
+  const ranged = (f) => desc.links.map((l, i) => (l.qlim && l.qlim[0] < l.qlim[1] ? f(l.qlim[0], l.qlim[1]) : zero[i]));
+  const poses = [
+    ['zero', zero],
+    ['middle', ranged((lo, hi) => (lo + hi) / 2)],
+    ['eighth', ranged((lo, hi) => (lo + hi) / 2 + (hi - lo) / 8)],
+  ];
+  const [rule, q] = poses.find(([, q]) => !robot.singularity(q).singular) ?? poses[0];
+  return { q, rule, cause: rule === 'zero' ? null : robot.singularity(zero).causes[0] ?? null };
 }
