@@ -353,6 +353,9 @@ fn diagnose(
         causes.splice(0..0, geometric_causes(robot, axes, tool));
     }
     let determinant = if n == k { Some(jr.determinant()) } else { None };
+    // Yoshikawa's sqrt(det(J_r J_r^T)): the product of the values when k <= n (what
+    // manipulability_rows computes by a second decomposition), 0 for a tall J_r
+    let manipulability = if k <= n { sv.iter().product() } else { 0.0 };
     SingularityReport {
         rows,
         full,
@@ -360,7 +363,7 @@ fn diagnose(
         rank,
         singular_values: sv,
         condition,
-        manipulability: manipulability_rows(j, rows),
+        manipulability,
         determinant,
         null_motions,
         causes,
@@ -533,6 +536,19 @@ mod tests {
                     lost += 1;
                 }
                 assert_eq!(rep.null_motions.len(), rep.full - rep.rank, "{name}");
+                // Yoshikawa's measure sqrt(det(J_r J_r^T)), the product of the reference values
+                // (0 for a tall J_r), against the report's product of its own values
+                let k = jr.nrows();
+                let w = if k > jr.ncols() {
+                    0.0
+                } else {
+                    want.iter().product()
+                };
+                assert!(
+                    (rep.manipulability - w).abs() <= 1e-12 * smax.powi(k as i32).max(1e-300),
+                    "{name} {q:?}: manipulability {} vs {w}",
+                    rep.manipulability
+                );
             }
         }
         assert!(
