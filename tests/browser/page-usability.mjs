@@ -553,6 +553,25 @@ await check('undo / redo every kind of edit: DH cell, joint value, convention, r
 });
 
 // --- found by a walk through the page as a student and an instructor (stop 16) ---------------------
+await check('Copy link says "Link copied" under its button without moving the header\'s other buttons, at 1280 and at 360 px', async () => {
+  const out = [];
+  for (const width of [1280, 360]) {
+    const page = await openPage('', { width, height: 800 });
+    await page.context().grantPermissions(['clipboard-read', 'clipboard-write']).catch(() => {});
+    const boxes = () => page.$$eval('header button', (bs) => bs.map((b) => { const r = b.getBoundingClientRect(); return [b.id, Math.round(r.x), Math.round(r.y)]; }));
+    const before = await boxes();
+    await page.click('#share');
+    await page.waitForFunction(() => document.getElementById('share-msg').textContent !== '');
+    const after = await boxes();
+    const msg = await page.$eval('#share-msg', (e) => { const r = e.getBoundingClientRect(); return { text: e.textContent, right: r.right, width: innerWidth }; });
+    await page.close();
+    assert(JSON.stringify(after) === JSON.stringify(before), `${width} px: buttons moved: ${JSON.stringify(before)} -> ${JSON.stringify(after)}`);
+    assert(msg.right <= msg.width + 1, `${width} px: the message runs off the page (${msg.right} of ${msg.width})`);
+    out.push(`${width} px: "${msg.text}"`);
+  }
+  return out.join('; ');
+});
+
 await check('a link with a 200 000-character robot name: the name is shown cut to 60 characters and the page stays its width', async () => {
   const desc = { name: 'n'.repeat(200000), convention: 'standard', links: [{ joint: 'R', a: 1 }, { joint: 'R', a: 1 }] };
   const page = await openPage(`#desc=${encodeURIComponent(JSON.stringify(desc))}&view=xy`);

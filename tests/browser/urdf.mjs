@@ -478,7 +478,11 @@ await check('a quadruped as pybullet ships it (<?xml version="0.0"?>, knee axes 
   await urdfShown(page, 'quadruped.urdf');
   const s = await shown(page);
   const pose = await page.evaluate(() => Array.from(window.__armature.robot.fkine([0.3, -0.4])));
+  // the joint names (16 characters and more) are shown whole, each on a line above its slider
+  const cut = await page.$$eval('#joints .joint label', (ls) => ls.filter((l) => l.scrollWidth > l.clientWidth + 1).map((l) => l.textContent));
+  await shot(page, 'urdf-quadruped-joints', { clip: await clipOf(page, '#panel-joints') });
   await page.close();
+  assert(cut.length === 0, `joint names cut: ${cut}`);
   assert(s.urdf.tip === 'lower_left' && s.dof === 2 && s.urdf.jointNames.join() === 'motor_left_joint,knee_left', JSON.stringify(s.urdf));
   assert(!/no range/.test(s.note), `a note of stuck joints where there is none: ${s.note}`);
   assert(pose.every(Number.isFinite), `pose ${pose}`);

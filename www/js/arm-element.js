@@ -22,7 +22,7 @@ import { defaultCamera } from './camera.js';
 import { buildScene, drawScene, drawGrid, armSize, armPoints } from './draw.js';
 import { skeletonsOf, startOf } from './urdf.js';
 import { createView } from './view.js';
-import { createJoints } from './joints.js';
+import { createJoints, LONG_NAME } from './joints.js';
 import { createDhReadout } from './dh-readout.js';
 import { createTransformsPanel, createPosePanel, createJacobianPanel } from './panels.js';
 import { createIkPanel, solveIk } from './ik.js';
@@ -125,6 +125,10 @@ TEMPLATE.innerHTML = `
   .joint .num .cell-msg:not([hidden]) { grid-column: 2 / 4; order: 1; text-align: right; }
   .joint .num input { width: 100%; text-align: right; font-variant-numeric: tabular-nums; }
   .joint .range-ends { grid-column: 2; display: flex; justify-content: space-between; font-size: 11px; color: var(--muted); margin-top: -4px; }
+  .joints-long .joint { grid-template-columns: minmax(0, 1fr) 5.5em; }
+  .joints-long .joint label { grid-column: 1 / -1; white-space: normal; overflow-wrap: anywhere; max-width: none; }
+  .joints-long .joint .range-ends { grid-column: 1; }
+  .joints-long .joint .num .cell-msg:not([hidden]) { grid-column: 1 / 3; }
   .cell-msg { display: block; color: var(--err); font-size: 11px; }
   .cell-msg.note { color: var(--muted); }
   .formula { font-family: ui-monospace, Menlo, Consolas, monospace; font-size: 12.5px; background: #f3f6fc; border-radius: 4px; padding: 3px 6px; overflow-wrap: anywhere; }
@@ -622,7 +626,10 @@ export class ArmatureArm extends HTMLElement {
       this.#joints.render();
       const names = this.#arm.jointNames;
       if (names) {
-        this.#els.sections.find((s) => s.dataset.panel === 'joints').querySelectorAll('.joint label').forEach((label, i) => {
+        const section = this.#els.sections.find((s) => s.dataset.panel === 'joints');
+        // names longer than the label column holds get a line of their own above their slider
+        section.classList.toggle('joints-long', names.some((n) => n.length > LONG_NAME));
+        section.querySelectorAll('.joint label').forEach((label, i) => {
           label.textContent = names[i] ?? label.textContent;
           label.title = `q${subscript(i + 1)}: ${names[i]}`;
         });

@@ -3,6 +3,9 @@
 
 import { DEG, readCell, subscript, markInvalid, markNote } from './format.js';
 
+/** The longest joint name (characters) that the label column beside the sliders shows whole. */
+export const LONG_NAME = 13;
+
 /** Slider bounds of a joint in radians or metres (a joint without limits gets ±180° / ±1 m). */
 export function sliderBounds(link) {
   if (link.qlim && Number.isFinite(link.qlim[0]) && Number.isFinite(link.qlim[1])) return link.qlim;
@@ -44,6 +47,8 @@ export function createJoints(els, app) {
     const desc = app.desc;
     els.joints.textContent = '';
     els.joints.classList.toggle('joints-named', Boolean(names()));
+    // names longer than the label column holds get a line of their own above their slider
+    els.joints.classList.toggle('joints-long', Boolean(names()?.some((n) => n.length > LONG_NAME)));
     rows = desc.links.map((link, i) => {
       const [lo, hi] = sliderBounds(link);
       const div = document.createElement('div');
