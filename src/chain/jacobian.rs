@@ -373,15 +373,18 @@ fn diagnose(
 /// The cause of a lost direction whose null motion moves `joints` (1-based): "joint 2 moves
 /// without moving the tool", "joints 1, 2 and 4 can move together without moving the tool".
 fn lost_direction(joints: &[usize]) -> String {
-    let words = match joints {
-        [j] => format!("joint {j} moves"),
-        [init @ .., last] => {
-            let init: Vec<String> = init.iter().map(|j| j.to_string()).collect();
-            format!("joints {} and {last} can move together", init.join(", "))
+    // pushed piece by piece: each format! costs the lean wasm about 50 B
+    let one = joints.len() == 1;
+    let mut s = String::from(if one { "joint " } else { "joints " });
+    for (k, j) in joints.iter().enumerate() {
+        if k > 0 {
+            s.push_str(if k + 1 == joints.len() { " and " } else { ", " });
         }
-        [] => "the joints can move".to_string(),
-    };
-    format!("{words} without moving the tool (a lost direction)")
+        s.push_str(&j.to_string());
+    }
+    s.push_str(if one { " moves" } else { " can move together" });
+    s.push_str(" without moving the tool (a lost direction)");
+    s
 }
 
 fn lines_collinear(a: &JointAxis, b: &JointAxis) -> bool {
