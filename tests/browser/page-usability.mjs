@@ -572,6 +572,22 @@ await check('Copy link says "Link copied" under its button without moving the he
   return out.join('; ');
 });
 
+await check('a URDF robot in a view and joints embed keeps usable sliders beside its joint names, at 720 x 620 and 600 x 500', async () => {
+  const out = [];
+  for (const [width, height] of [[720, 620], [600, 500]]) {
+    const page = await openPage('?embed&panels=view,joints#urdf=robots/puma560.urdf', { width, height });
+    await page.waitForFunction(() => window.__armature.urdf?.fileName === 'puma560.urdf', null, { timeout: 10000 });
+    await settle(page);
+    const widths = await page.$$eval('#joints .joint input[type=range]', (rs) => rs.map((r) => Math.round(r.getBoundingClientRect().width)));
+    const names = await page.$$eval('#joints .joint label', (ls) => ls.map((l) => l.textContent));
+    await page.close();
+    assert(widths.length === 6 && widths.every((w) => w >= 60), `${width} x ${height}: slider widths ${widths} px`);
+    assert(names.join() === 'j1,j2,j3,j4,j5,j6', `${names}`);
+    out.push(`${width} x ${height}: sliders ${Math.min(...widths)}-${Math.max(...widths)} px`);
+  }
+  return out.join('; ');
+});
+
 await check('a link with a 200 000-character robot name: the name is shown cut to 60 characters and the page stays its width', async () => {
   const desc = { name: 'n'.repeat(200000), convention: 'standard', links: [{ joint: 'R', a: 1 }, { joint: 'R', a: 1 }] };
   const page = await openPage(`#desc=${encodeURIComponent(JSON.stringify(desc))}&view=xy`);

@@ -389,7 +389,7 @@ await check('a mobile manipulator whose arm ends in a hand (as the TIAGo\'s and 
   return out.join('; ');
 });
 
-await check('a URDF robot that is singular at q = 0 and at the middle of its ranges (the Puma: its wrist) starts an eighth of each range past the middle and says so, and a first 2 cm nudge of the IK target is reached; the Panda and the PincherX start at q = 0 (within limits)', async () => {
+await check('a URDF robot that is singular at q = 0 and at the middle of its ranges (the Puma: its wrist) starts past the middle by an eighth of each range (at most 30°) and says so, and a first 2 cm nudge of the IK target is reached; the PincherX starts at q = 0, the Panda too but for joint 4, whose range [-176°, -4°] does not hold 0: at its middle', async () => {
   const out = [];
   for (const robot of robots) {
     const page = await openPage();
@@ -397,16 +397,20 @@ await check('a URDF robot that is singular at q = 0 and at the middle of its ran
     await urdfShown(page, robot.file);
     const s = await page.evaluate(() => {
       const app = window.__armature;
-      const zero = app.desc.links.map((l) => (l.qlim ? Math.min(Math.max(0, l.qlim[0]), l.qlim[1]) : 0));
-      const ranged = (f) => app.desc.links.map((l, i) => (l.qlim && l.qlim[0] < l.qlim[1] ? f(l.qlim[0], l.qlim[1]) : zero[i]));
-      const poses = [zero, ranged((lo, hi) => (lo + hi) / 2), ranged((lo, hi) => 0.625 * hi + 0.375 * lo)];
+      const zero = app.desc.links.map((l) => (l.qlim && (l.qlim[0] > 0 || l.qlim[1] < 0) ? 0.5 * l.qlim[0] + 0.5 * l.qlim[1] : 0));
+      const ranged = (f) => app.desc.links.map((l, i) => (l.qlim && l.qlim[0] < l.qlim[1] ? f(l.qlim[0], l.qlim[1], l.joint) : zero[i]));
+      const poses = [zero, ranged((lo, hi) => (lo + hi) / 2), ranged((lo, hi, j) => (lo + hi) / 2 + Math.min(0.125 * (hi - lo), j === 'R' ? (30 * Math.PI) / 180 : Infinity))];
       return { q: Array.from(app.q), poses, singular: poses.map((q) => app.robot.singularity(q).singular), singularHere: app.robot.singularity(app.q).singular, note: document.getElementById('urdf-note').textContent };
     });
     const which = Math.max(0, s.singular.indexOf(false));
     assert(s.q.every((v, i) => Math.abs(v - s.poses[which][i]) < 1e-12), `${robot.file}: starts at ${s.q} (want ${s.poses[which]}; singular at zero, middle, an eighth past: ${s.singular})`);
-    const said = ['', 'at the middle of its range', 'an eighth of its range past the middle'][which];
+    const said = ['', 'at the middle of its range', 'past the middle of its range by an eighth of it (at most 30°)'][which];
     assert(which ? s.note.includes(said) : !/It starts with each joint/.test(s.note), `${robot.file}: note "${s.note}"`);
     assert(robot.name !== 'Puma560' || which === 2, `the Puma starts at pose ${which}`);
+    if (robot.name === 'Panda') {
+      assert(Math.abs(s.q[3] - (-1.5708)) < 0.01 && s.q.every((v, i) => i === 3 || v === 0), `the Panda starts at ${s.q}`);
+      assert(/Joint 4 \(panda_joint4\) starts at the middle of its range: 0 is outside it\./.test(s.note), s.note);
+    }
     assert(!s.singularHere || which === 0, `${robot.file}: singular at its start`);
     // the student's first move: the IK target 2 cm along x from the tool, orientation kept
     await page.click('#ik-current');
@@ -417,7 +421,7 @@ await check('a URDF robot that is singular at q = 0 and at the middle of its ran
     const status = await page.$eval('#ik-status', (e) => e.textContent);
     await page.close();
     if (!s.singularHere) assert(/^Reached/.test(status), `${robot.file}: a 2 cm nudge from the start: ${status}`);
-    out.push(`${robot.name}: ${['zero', 'middle', 'an eighth past the middle'][which]} (${status.slice(0, 40)}…)`);
+    out.push(`${robot.name}: ${['zero', 'middle', 'past the middle'][which]} (${status.slice(0, 40)}…)`);
   }
   return out.join('; ');
 });
@@ -485,6 +489,8 @@ await check('a quadruped as pybullet ships it (<?xml version="0.0"?>, knee axes 
   assert(cut.length === 0, `joint names cut: ${cut}`);
   assert(s.urdf.tip === 'lower_left' && s.dof === 2 && s.urdf.jointNames.join() === 'motor_left_joint,knee_left', JSON.stringify(s.urdf));
   assert(!/no range/.test(s.note), `a note of stuck joints where there is none: ${s.note}`);
+  // the tip lies on the knee's axis: singular at every start, and the note says why
+  assert(/The arm is singular where it starts, as at the middle of its joints' ranges and past it: joint 2 moves without moving the tool/.test(s.note), s.note);
   assert(pose.every(Number.isFinite), `pose ${pose}`);
   // as pybullet ships it, the knee's <limit> has only effort and velocity: URDF reads its range as
   // [0, 0], and the note says so beside the table
@@ -570,7 +576,15 @@ await check('URDF robots are drawn through their own joint origins, not along th
         const far = app.robot.state(app.q).frames;
         let farthest = 0;
         for (let k = 0; k < far.length / 16; k++) farthest = Math.max(farthest, Math.hypot(far[16 * k + 12], far[16 * k + 13], far[16 * k + 14]));
-        return { labels, lines, size: app.size, dist: app.cam.dist, convention: app.desc.convention, farthest, note: document.getElementById('urdf-note').textContent };
+        // each row selected in turn: its DH path is drawn in amber where it lies near the links
+        const rowLines = app.desc.links.map((_, row) => {
+          app.selected = row;
+          app.renderNow();
+          return app.lastScene.filter((it) => it.kind === 'line').flatMap((it) => [it.a, it.b]);
+        });
+        app.selected = -1;
+        app.renderNow();
+        return { labels, lines, rowLines, size: app.size, dist: app.cam.dist, convention: app.desc.convention, farthest, note: document.getElementById('urdf-note').textContent };
       }, robot.q);
       assert(got.convention === convention, got.convention);
       // joint i's label sits 0.07 arm sizes along its axis from where the joint is drawn
@@ -584,6 +598,11 @@ await check('URDF robots are drawn through their own joint origins, not along th
       const ends = got.lines.map((p) => Math.hypot(...p));
       const reach = Math.hypot(...want.tip) + 0.5;
       assert(ends.every((r) => r < reach), `${robot.file} ${convention}: a link drawn ${Math.max(...ends)} m out`);
+      got.rowLines.forEach((ls, row) => {
+        const far = Math.max(...ls.map((p) => Math.hypot(...p)));
+        assert(far < reach, `${robot.file} ${convention}: row ${row + 1} selected draws a line ${far} m out (its DH path)`);
+      });
+      if (robot.file === 'lift.urdf') assert(got.rowLines.every((ls) => ls.length > got.lines.length), `${robot.file} ${convention}: a selected row's DH path not drawn`);
       const close = (p, o) => Math.max(...[0, 1, 2].map((r) => Math.abs(p[r] - o[r]))) < 1e-9;
       assert(got.lines.some((p) => close(p, want.tip)), `${robot.file} ${convention}: no link ends at the tool ${want.tip}`);
       if (robot.chain[1].prismatic) {
@@ -592,7 +611,7 @@ await check('URDF robots are drawn through their own joint origins, not along th
       }
       assert(got.size < 2 && got.dist < 10, `${robot.file} ${convention}: arm size ${got.size} m, camera ${got.dist} m away`);
       if (robot.file === 'quadruped.urdf') {
-        const said = /DH frame (\d) lies (\d+) m from the links: axes 1 and 2 are 0\.0027° from parallel/.exec(got.note);
+        const said = /DH frames? ([\d, and]+) lie(?:s| up to) (\d+) m from the links: axes 1 and 2 are 0\.0027° from parallel/.exec(got.note);
         assert(got.farthest > 1000 && said && Number(said[2]) > 1000, `${convention}: farthest frame ${got.farthest} m; note: ${got.note}`);
         if (convention === 'standard') await shot(page, 'urdf-quadruped-leg', { clip: await clipOf(page, '#panel-view') });
         summary.push(`${convention}: ${said[0]}`);

@@ -137,10 +137,14 @@ export function buildScene(state, desc, q, opts) {
     // URDF robot's joint is drawn at its origin on that axis.
     const jf = modified ? cur : prev;
     const at = skeleton ? pointIn(prev, skeleton.joints[i - 1]) : jf.p;
+    // the edited row's DH path, but on a URDF robot not where its DH frames lie far off (a d of
+    // 2.5 km would be a band across the view; the URDF note says where they are)
+    const near = (p) => len(sub(p, at)) < 5 * L;
+    const pathShown = editing && (!skeleton || (near(prev.p) && near(mid) && near(cur.p)));
     if (skeleton) {
       segment(reached, at, linkWidth, COLOURS.link);
       reached = link.joint === 'P' ? add(at, mul(jf.z, q[i - 1])) : at;
-      if (editing) {
+      if (pathShown) {
         segment(prev.p, mid, linkWidth * 0.4, COLOURS.edited);
         segment(mid, cur.p, linkWidth * 0.4, COLOURS.edited);
       }
@@ -148,7 +152,7 @@ export function buildScene(state, desc, q, opts) {
       segment(prev.p, mid, linkWidth, editing ? COLOURS.edited : COLOURS.link);
       segment(mid, cur.p, linkWidth, editing ? COLOURS.edited : COLOURS.link);
     }
-    if (editing) {
+    if (pathShown) {
       const value = { a: link.a, d: di };
       const name = { a: modified ? `a${subscript(i - 1)}` : `a${subscript(i)}`, d: `d${subscript(i)}` };
       for (const [key, a, b] of [[first, prev.p, mid], [second, mid, cur.p]]) {

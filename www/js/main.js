@@ -699,10 +699,10 @@ function syncUrdfNote() {
     p.textContent = `${stuck.length === 1 ? 'Joint' : 'Joints'} ${stuck.slice(0, 6).map((n) => clip(n, 40)).join(', ')}${stuck.length > 6 ? ` and ${stuck.length - 6} more` : ''} ${stuck.length === 1 ? 'has' : 'have'} no range: lower = upper in the file (URDF reads a <limit> without lower and upper as 0 and 0). Set q min and q max in the table to move ${stuck.length === 1 ? 'it' : 'them'}.`;
     note.appendChild(p);
   }
-  const start = { middle: 'at the middle of its range', eighth: 'an eighth of its range past the middle' }[u.start?.rule];
-  if (start) {
+  const startNote = startSentence(u);
+  if (startNote) {
     const p = document.createElement('p');
-    p.textContent = `It starts with each joint ${start}, where the arm is not singular. At q = 0 (within the limits)${u.start.rule === 'eighth' ? ' and at the middle of the ranges' : ''} it is${u.start.cause ? `: ${u.start.cause}` : ''}. Set the joints to 0 to see that pose.`;
+    p.textContent = startNote;
     note.appendChild(p);
   }
   const far = farDhFrame();
@@ -710,7 +710,8 @@ function syncUrdfNote() {
     const p = document.createElement('p');
     p.className = 'warn';
     const axes = far.pairs.slice(0, 3).map(([i, deg]) => `axes ${i} and ${i + 1} are ${deg.toPrecision(2)}° from parallel`).join(', ');
-    p.textContent = `DH frame ${far.k} lies ${far.distance < 100 ? far.distance.toPrecision(3) : Math.round(far.distance)} m from the links${axes ? `: ${axes}` : ''}. The DH rules put each frame where the common normal of two consecutive axes meets them, and almost parallel axes have theirs far off (a file that writes pi/2 as 1.5708 makes such axes). The view draws the links through the URDF's joint origins; that frame's triad lies out of view.`;
+    const frames = far.frames.length === 1 ? `DH frame ${far.frames[0]} lies` : `DH frames ${far.frames.slice(0, -1).join(', ')} and ${far.frames.at(-1)} lie up to`;
+    p.textContent = `${frames} ${far.distance < 100 ? far.distance.toPrecision(3) : Math.round(far.distance)} m from the links${axes ? `: ${axes}` : ''}. The DH rules put each frame where the common normal of two consecutive axes meets them, and almost parallel axes have theirs far off (a file that writes pi/2 as 1.5708 makes such axes). The view draws the links through the URDF's joint origins; ${far.frames.length === 1 ? 'that frame\'s triad lies' : 'those frames\' triads (and the DH paths of their rows) lie'} out of view.`;
     note.appendChild(p);
   }
   if (u.links.length > 1) {
@@ -753,23 +754,42 @@ function syncUrdfNote() {
   note.appendChild(edit);
 }
 
+/** What the URDF note says of where the robot `u` started (urdf.js startOf), or '' for q = 0. */
+function startSentence(u) {
+  const start = u.start;
+  if (!start) return '';
+  const name = (i) => `${i + 1} (${clip(u.jointNames[i] ?? '', 30)})`;
+  const outside = start.outside.length
+    ? `${start.outside.length === 1 ? 'Joint' : 'Joints'} ${start.outside.map(name).join(', ')} ${start.outside.length === 1 ? 'starts' : 'start'} at the middle of ${start.outside.length === 1 ? 'its range: 0 is' : 'their ranges: 0 is'} outside it. `
+    : '';
+  const zero = start.outside.length ? 'At q = 0 (or the middle of a range without 0)' : 'At q = 0';
+  const cause = start.cause ? `: ${start.cause}` : '';
+  switch (start.rule) {
+    case 'middle': return `${outside}It starts with each joint at the middle of its range, where the arm is not singular. ${zero} it is${cause}.`;
+    case 'offset': return `${outside}It starts with each joint past the middle of its range by an eighth of it (at most 30°), where the arm is not singular. ${zero} and at the middle of the ranges it is${cause}.`;
+    case 'singular': return `${outside}The arm is singular where it starts, as at the middle of its joints' ranges and past it${cause}.`;
+    default: return outside.trim();
+  }
+}
+
 /**
- * For a URDF robot drawn through its joint origins: the DH frame farthest from them and the tool,
- * when it is more than five arm sizes away, as { k, distance (metres), pairs: [[i, degrees]]: the
- * consecutive axes i and i + 1 that are almost but not exactly parallel (under 0.06°) }; else
- * null.
+ * For a URDF robot drawn through its joint origins: the DH frames more than five arm sizes from
+ * them and the tool, as { frames: their numbers, distance: the farthest one's (metres), pairs:
+ * [[i, degrees]]: the consecutive axes i and i + 1 that are almost but not exactly parallel
+ * (under 0.06°) }; null when there are none.
  */
 function farDhFrame() {
   if (!app.skeleton) return null;
   const state = app.robot.state(app.q);
   const pts = armPoints(state, app.skeleton);
-  let worst = null;
+  const frames = [];
+  let distance = 0;
   for (let k = 0; k < state.frames.length / 16; k++) {
     const o = state.frames.subarray(16 * k + 12, 16 * k + 15);
-    const distance = Math.min(...pts.map((p) => Math.hypot(p[0] - o[0], p[1] - o[1], p[2] - o[2])));
-    if (!worst || distance > worst.distance) worst = { k, distance };
+    const d = Math.min(...pts.map((p) => Math.hypot(p[0] - o[0], p[1] - o[1], p[2] - o[2])));
+    if (d > 5 * app.size) { frames.push(k); distance = Math.max(distance, d); }
   }
-  if (!worst || worst.distance <= 5 * app.size) return null;
+  if (!frames.length) return null;
   // the angle between axes i and i + 1: link i's alpha in standard DH, link i + 1's in modified
   const links = app.desc.links, modified = app.desc.convention === 'modified';
   const pairs = [];
@@ -777,7 +797,7 @@ function farDhFrame() {
     const s = Math.abs(Math.sin(links[modified ? i : i - 1].alpha));
     if (s > 1e-12 && s < 1e-3) pairs.push([i, (Math.asin(s) * 180) / Math.PI]);
   }
-  return { ...worst, pairs };
+  return { frames, distance, pairs };
 }
 
 /** Ends the URDF robot's chain at link `tip` (an undoable step). */

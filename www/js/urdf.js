@@ -195,29 +195,39 @@ export function fileNameOf(url) {
   try { return decodeURIComponent(last) || String(url); } catch { return last || String(url); }
 }
 
-/** Joint values to start a URDF robot at: 0, or the nearer limit where 0 is outside them. */
+/**
+ * Joint values to start a URDF robot at: 0, or the middle of a joint's range where 0 is outside it
+ * (the Panda's joint 4, [-176°, -4°]: at its limit the arm was nearly stretched, and a joint at a
+ * limit can turn one way only).
+ */
 export function startingQ(desc) {
-  return desc.links.map((l) => (l.qlim ? Math.min(Math.max(0, l.qlim[0]), l.qlim[1]) : 0));
+  return desc.links.map((l) => (l.qlim && (l.qlim[0] > 0 || l.qlim[1] < 0) ? (l.qlim[0] + l.qlim[1]) / 2 : 0));
 }
 
+/** The most a revolute joint starts past the middle of its range (rule "offset" of startOf), radians. */
+const START_OFFSET = Math.PI / 6;
+
 /**
- * Where a URDF robot starts, as { q, rule, cause }: at startingQ (rule "zero"), unless the arm is
- * singular there, as the Puma is (its wrist: joints 4 and 6 in line), so that the view would open
- * on a singularity warning and a degenerate velocity ellipsoid, and IK near it swings joints far.
- * Then at the first pose that is not singular of: each joint at the middle of its range (rule
- * "middle"), or an eighth of its range past the middle (rule "eighth": the Puma's ranges are
- * symmetric, so their middle is q = 0 again). A joint without a range stays at 0; when all three
- * are singular (an arm that is singular everywhere), "zero". `cause`: the first cause of the
- * singularity at startingQ, when the rule is not "zero".
+ * Where a URDF robot starts, as { q, rule, cause, outside }: at startingQ (rule "zero"), unless
+ * the arm is singular there, as the Puma is (its wrist: joints 4 and 6 in line), so that the view
+ * would open on a singularity warning and a flat velocity ellipsoid, and IK near it swings joints
+ * far. Then at the first pose that is not singular of: each joint at the middle of its range (rule
+ * "middle"), or past the middle by an eighth of its range, a revolute joint by at most 30° (rule
+ * "offset": the Puma's ranges are symmetric, so their middle is q = 0 again; a UR5's are ±360°,
+ * and an eighth of them would hang the arm below its base). A joint without a range stays at 0.
+ * When all three are singular (an arm singular everywhere, as the Stretch's telescoping lift),
+ * rule "singular" at startingQ. `cause`: the first cause of the singularity at startingQ, unless
+ * the rule is "zero"; `outside`: the joints (0-based) whose range does not hold 0.
  */
 export function startOf(robot, desc) {
   const zero = startingQ(desc);
-  const ranged = (f) => desc.links.map((l, i) => (l.qlim && l.qlim[0] < l.qlim[1] ? f(l.qlim[0], l.qlim[1]) : zero[i]));
+  const ranged = (f) => desc.links.map((l, i) => (l.qlim && l.qlim[0] < l.qlim[1] ? f(l.qlim[0], l.qlim[1], l) : zero[i]));
   const poses = [
     ['zero', zero],
     ['middle', ranged((lo, hi) => (lo + hi) / 2)],
-    ['eighth', ranged((lo, hi) => (lo + hi) / 2 + (hi - lo) / 8)],
+    ['offset', ranged((lo, hi, l) => (lo + hi) / 2 + Math.min((hi - lo) / 8, l.joint === 'R' ? START_OFFSET : Infinity))],
   ];
-  const [rule, q] = poses.find(([, q]) => !robot.singularity(q).singular) ?? poses[0];
-  return { q, rule, cause: rule === 'zero' ? null : robot.singularity(zero).causes[0] ?? null };
+  const [rule, q] = poses.find(([, q]) => !robot.singularity(q).singular) ?? ['singular', zero];
+  const outside = desc.links.flatMap((l, i) => (l.qlim && (l.qlim[0] > 0 || l.qlim[1] < 0) ? [i] : []));
+  return { q, rule, cause: rule === 'zero' ? null : robot.singularity(zero).causes[0] ?? null, outside };
 }
