@@ -389,7 +389,7 @@ await check('a mobile manipulator whose arm ends in a hand (as the TIAGo\'s and 
   return out.join('; ');
 });
 
-await check('a URDF robot that is singular at q = 0 and at the middle of its ranges (the Puma: its wrist) starts past the middle by an eighth of each range (at most 30°) and says so, and a first 2 cm nudge of the IK target is reached; the PincherX starts at q = 0, the Panda too but for joint 4, whose range [-176°, -4°] does not hold 0: at its middle', async () => {
+await check('a URDF robot that is singular at q = 0 and at the middle of its ranges (the Puma: its wrist) starts off the middle by an eighth of each range (at most 30°, on the side that puts the tool higher) and says so, and a first 2 cm nudge of the IK target is reached; the PincherX starts at q = 0, the Panda too but for joint 4, whose range [-176°, -4°] does not hold 0: at its middle', async () => {
   const out = [];
   for (const robot of robots) {
     const page = await openPage();
@@ -399,14 +399,19 @@ await check('a URDF robot that is singular at q = 0 and at the middle of its ran
       const app = window.__armature;
       const zero = app.desc.links.map((l) => (l.qlim && (l.qlim[0] > 0 || l.qlim[1] < 0) ? 0.5 * l.qlim[0] + 0.5 * l.qlim[1] : 0));
       const ranged = (f) => app.desc.links.map((l, i) => (l.qlim && l.qlim[0] < l.qlim[1] ? f(l.qlim[0], l.qlim[1], l.joint) : zero[i]));
-      const poses = [zero, ranged((lo, hi) => (lo + hi) / 2), ranged((lo, hi, j) => (lo + hi) / 2 + Math.min(0.125 * (hi - lo), j === 'R' ? (30 * Math.PI) / 180 : Infinity))];
+      const off = (sign) => ranged((lo, hi, j) => (lo + hi) / 2 + sign * Math.min(0.125 * (hi - lo), j === 'R' ? (30 * Math.PI) / 180 : Infinity));
+      const [plus, minus] = [off(1), off(-1)];
+      // of the two offset poses, the one with the tool higher first
+      const higher = app.robot.fkine(minus)[14] > app.robot.fkine(plus)[14];
+      const poses = [zero, ranged((lo, hi) => (lo + hi) / 2), higher ? minus : plus, higher ? plus : minus];
       return { q: Array.from(app.q), poses, singular: poses.map((q) => app.robot.singularity(q).singular), singularHere: app.robot.singularity(app.q).singular, note: document.getElementById('urdf-note').textContent };
     });
     const which = Math.max(0, s.singular.indexOf(false));
+    const rule = Math.min(which, 2);
     assert(s.q.every((v, i) => Math.abs(v - s.poses[which][i]) < 1e-12), `${robot.file}: starts at ${s.q} (want ${s.poses[which]}; singular at zero, middle, an eighth past: ${s.singular})`);
-    const said = ['', 'at the middle of its range', 'past the middle of its range by an eighth of it (at most 30°)'][which];
-    assert(which ? s.note.includes(said) : !/It starts with each joint/.test(s.note), `${robot.file}: note "${s.note}"`);
-    assert(robot.name !== 'Puma560' || which === 2, `the Puma starts at pose ${which}`);
+    const said = ['', 'at the middle of its range', 'off the middle of its range by an eighth of it (at most 30°)'][rule];
+    assert(rule ? s.note.includes(said) : !/It starts with each joint/.test(s.note), `${robot.file}: note "${s.note}"`);
+    assert(robot.name !== 'Puma560' || which >= 2, `the Puma starts at pose ${which}`);
     if (robot.name === 'Panda') {
       assert(Math.abs(s.q[3] - (-1.5708)) < 0.01 && s.q.every((v, i) => i === 3 || v === 0), `the Panda starts at ${s.q}`);
       assert(/Joint 4 \(panda_joint4\) starts at the middle of its range: 0 is outside it\./.test(s.note), s.note);
@@ -421,7 +426,7 @@ await check('a URDF robot that is singular at q = 0 and at the middle of its ran
     const status = await page.$eval('#ik-status', (e) => e.textContent);
     await page.close();
     if (!s.singularHere) assert(/^Reached/.test(status), `${robot.file}: a 2 cm nudge from the start: ${status}`);
-    out.push(`${robot.name}: ${['zero', 'middle', 'past the middle'][which]} (${status.slice(0, 40)}…)`);
+    out.push(`${robot.name}: ${['zero', 'middle', 'off the middle', 'off the middle'][which]} (${status.slice(0, 40)}…)`);
   }
   return out.join('; ');
 });

@@ -766,7 +766,7 @@ function startSentence(u) {
   const cause = start.cause ? `: ${start.cause}` : '';
   switch (start.rule) {
     case 'middle': return `${outside}It starts with each joint at the middle of its range, where the arm is not singular. ${zero} it is${cause}.`;
-    case 'offset': return `${outside}It starts with each joint past the middle of its range by an eighth of it (at most 30°), where the arm is not singular. ${zero} and at the middle of the ranges it is${cause}.`;
+    case 'offset': return `${outside}It starts with each joint off the middle of its range by an eighth of it (at most 30°), where the arm is not singular. ${zero} and at the middle of the ranges it is${cause}.`;
     case 'singular': return `${outside}The arm is singular where it starts, as at the middle of its joints' ranges and past it${cause}.`;
     default: return outside.trim();
   }

@@ -212,9 +212,11 @@ const START_OFFSET = Math.PI / 6;
  * the arm is singular there, as the Puma is (its wrist: joints 4 and 6 in line), so that the view
  * would open on a singularity warning and a flat velocity ellipsoid, and IK near it swings joints
  * far. Then at the first pose that is not singular of: each joint at the middle of its range (rule
- * "middle"), or past the middle by an eighth of its range, a revolute joint by at most 30° (rule
- * "offset": the Puma's ranges are symmetric, so their middle is q = 0 again; a UR5's are ±360°,
- * and an eighth of them would hang the arm below its base). A joint without a range stays at 0.
+ * "middle"), or every joint past the middle by an eighth of its range, a revolute joint by at most
+ * 30°, or every joint before it by as much, the one with the tool higher first (rule "offset": the
+ * Puma's ranges are symmetric, so their middle is q = 0 again; a UR5's are ±360°, an eighth of
+ * which hung the arm below its base, and 30° past the middle still does). A joint without a range
+ * stays at 0.
  * When all three are singular (an arm singular everywhere, as the Stretch's telescoping lift),
  * rule "singular" at startingQ. `cause`: the first cause of the singularity at startingQ, unless
  * the rule is "zero"; `outside`: the joints (0-based) whose range does not hold 0.
@@ -222,10 +224,14 @@ const START_OFFSET = Math.PI / 6;
 export function startOf(robot, desc) {
   const zero = startingQ(desc);
   const ranged = (f) => desc.links.map((l, i) => (l.qlim && l.qlim[0] < l.qlim[1] ? f(l.qlim[0], l.qlim[1], l) : zero[i]));
+  const offset = (sign) => ranged((lo, hi, l) => (lo + hi) / 2 + sign * Math.min((hi - lo) / 8, l.joint === 'R' ? START_OFFSET : Infinity));
+  // past the middle or before it: whichever puts the tool higher (an arm stands on its base)
+  const height = (q) => robot.fkine(q)[14];
+  const [plus, minus] = [offset(1), offset(-1)];
   const poses = [
     ['zero', zero],
     ['middle', ranged((lo, hi) => (lo + hi) / 2)],
-    ['offset', ranged((lo, hi, l) => (lo + hi) / 2 + Math.min((hi - lo) / 8, l.joint === 'R' ? START_OFFSET : Infinity))],
+    ...(height(minus) > height(plus) ? [['offset', minus], ['offset', plus]] : [['offset', plus], ['offset', minus]]),
   ];
   const [rule, q] = poses.find(([, q]) => !robot.singularity(q).singular) ?? ['singular', zero];
   const outside = desc.links.flatMap((l, i) => (l.qlim && (l.qlim[0] > 0 || l.qlim[1] < 0) ? [i] : []));
