@@ -431,6 +431,26 @@ await check('a URDF robot that is singular at q = 0 and at the middle of its ran
   return out.join('; ');
 });
 
+await check('a joint slider reaches its limits exactly with End and Home (the Puma URDF\'s +-1.570796325 rad, not a step short at 89.9°), in degrees and radians', async () => {
+  const page = await openPage('#urdf=robots/puma560.urdf');
+  await page.waitForFunction(() => window.__armature.urdf?.fileName === 'puma560.urdf', null, { timeout: 10000 });
+  await settle(page);
+  const out = [];
+  for (const units of ['deg', 'rad']) {
+    if (units === 'rad') { await page.click('input[name=units][value=rad]'); await settle(page); }
+    for (const [key, end] of [['End', 1], ['Home', 0]]) {
+      await page.focus('#q-range-1');
+      await page.keyboard.press(key);
+      await settle(page);
+      const r = await page.evaluate((end) => ({ q: window.__armature.q[1], lim: window.__armature.desc.links[1].qlim[end], num: document.querySelector('#joints .joint:nth-child(2) input[type=text]')?.value }), end);
+      assert(r.q === r.lim, `${units} ${key}: q2 = ${r.q}, limit ${r.lim}`);
+      out.push(`${units} ${key}: ${r.num}`);
+    }
+  }
+  await page.close();
+  return out.join(', ');
+});
+
 await check('a pose a few microradians off what the arm can hold (a lift axis tilted 5e-6 rad, as the Stretch\'s) says how near the solver came, and the arm stays', async () => {
   const text = `<robot name="tilted_lift"><link name="base"/><link name="carriage"/><link name="tool"/>
     <joint name="lift" type="prismatic"><parent link="base"/><child link="carriage"/><origin xyz="0 0 0.2"/><axis xyz="0.000005 0 1"/><limit lower="0" upper="1"/></joint>

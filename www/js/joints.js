@@ -63,9 +63,14 @@ export function createJoints(els, app) {
       const range = document.createElement('input');
       range.type = 'range';
       range.id = id;
-      range.min = String(display(lo, link));
-      range.max = String(display(hi, link));
-      range.step = link.joint === 'R' && app.units === 'deg' ? '0.1' : '0.001';
+      // the slider's steps count down from the upper limit, so that its end (End, or a drag all
+      // the way) is that limit exactly (from the lower one, a Puma joint's +-1.570796325 rad ended
+      // at 89.9°); its first step, at or just below the lower limit, is held at it (input below)
+      const step = link.joint === 'R' && app.units === 'deg' ? 0.1 : 0.001;
+      const top = display(hi, link);
+      range.min = String(top - step * Math.ceil((top - display(lo, link)) / step - 1e-9));
+      range.max = String(top + step * 1e-6); // (a hair above: the browser counts the steps in floating point)
+      range.step = String(step);
       range.setAttribute('aria-label', `Joint ${i + 1}${name ? ` ${name}` : ''} (${kind}) in ${link.joint === 'P' ? 'metres' : app.units === 'deg' ? 'degrees' : 'radians'}`);
       const num = document.createElement('input');
       num.type = 'text';
@@ -87,7 +92,8 @@ export function createJoints(els, app) {
       const row = { range, num, msg, link, rangeText: null, numText: null };
       range.addEventListener('input', () => {
         const q = Float64Array.from(app.q);
-        q[i] = internal(Number(range.value), link);
+        const v = Number(range.value);
+        q[i] = v > top - step / 2 ? hi : Math.min(Math.max(internal(v, link), lo), hi);
         // the slider stands at q[i] now (its own rounding of the same value)
         row.rangeText = String(display(q[i], link));
         app.setQ(q, { edit: { label: `joint ${i + 1}`, group: `q${i}` } });
