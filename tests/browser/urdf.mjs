@@ -515,7 +515,7 @@ await check('a quadruped as pybullet ships it (<?xml version="0.0"?>, knee axes 
   assert(s.urdf.tip === 'lower_left' && s.dof === 2 && s.urdf.jointNames.join() === 'motor_left_joint,knee_left', JSON.stringify(s.urdf));
   assert(!/no range/.test(s.note), `a note of stuck joints where there is none: ${s.note}`);
   // the tip lies on the knee's axis: singular at every start, and the note says why
-  assert(/The arm is singular where it starts, as at the middle of its joints' ranges and past it: joint 2 moves without moving the tool/.test(s.note), s.note);
+  assert(/The arm is singular where it starts, as at the middle of its joints' ranges and off it: joint 2 moves without moving the tool/.test(s.note), s.note);
   assert(pose.every(Number.isFinite), `pose ${pose}`);
   // as pybullet ships it, the knee's <limit> has only effort and velocity: URDF reads its range as
   // [0, 0], and the note says so beside the table

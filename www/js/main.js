@@ -760,14 +760,14 @@ function startSentence(u) {
   if (!start) return '';
   const name = (i) => `${i + 1} (${clip(u.jointNames[i] ?? '', 30)})`;
   const outside = start.outside.length
-    ? `${start.outside.length === 1 ? 'Joint' : 'Joints'} ${start.outside.map(name).join(', ')} ${start.outside.length === 1 ? 'starts' : 'start'} at the middle of ${start.outside.length === 1 ? 'its range: 0 is' : 'their ranges: 0 is'} outside it. `
+    ? `${start.outside.length === 1 ? 'Joint' : 'Joints'} ${start.outside.map(name).join(', ')} ${start.outside.length === 1 ? 'starts' : 'start'} at the middle of ${start.outside.length === 1 ? 'its range: 0 is outside it' : 'their ranges: 0 is outside them'}. `
     : '';
   const zero = start.outside.length ? 'At q = 0 (or the middle of a range without 0)' : 'At q = 0';
   const cause = start.cause ? `: ${start.cause}` : '';
   switch (start.rule) {
     case 'middle': return `${outside}It starts with each joint at the middle of its range, where the arm is not singular. ${zero} it is${cause}.`;
     case 'offset': return `${outside}It starts with each joint off the middle of its range by an eighth of it (at most 30°), where the arm is not singular. ${zero} and at the middle of the ranges it is${cause}.`;
-    case 'singular': return `${outside}The arm is singular where it starts, as at the middle of its joints' ranges and past it${cause}.`;
+    case 'singular': return `${outside}The arm is singular where it starts, as at the middle of its joints' ranges and off it${cause}.`;
     default: return outside.trim();
   }
 }
