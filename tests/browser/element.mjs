@@ -538,6 +538,27 @@ await check('urdf attribute with the real Robot.fromUrdf: the Panda (urdf-tip pa
   return out.join('; ');
 });
 
+await check('urdf attribute without q: the arm starts where the page starts it (the Puma URDF, singular at q = 0 and at the middle of its ranges: off the middle, 30° and 22.5°)', async () => {
+  const has = await (async () => { const p = await openPage({ name: 'element-urdf-probe', body: '<armature-arm id="a" robot="planar2"></armature-arm>' }); const h = await p.evaluate(async () => typeof (await import('./pkg/index.js')).Robot.fromUrdf === 'function'); await p.close(); return h; })();
+  if (!has) throw new Skip('this package has no Robot.fromUrdf');
+  const page = await openPage({ name: 'element-urdf-start', body: '<armature-arm id="a" urdf="robots/puma560.urdf" panels="view,joints"></armature-arm>' });
+  const q = await qOf(page, 'a');
+  const singular = await page.evaluate(async (q) => {
+    const core = await import('./pkg/index.js');
+    const text = await (await fetch('robots/puma560.urdf')).text();
+    const r = core.Robot.fromUrdf(text);
+    try { return [r.singularity(new Float64Array(6)).singular, r.singularity(q).singular]; } finally { r.free(); }
+  }, q);
+  await page.close();
+  const deg = q.map((v) => +(v * 180 / Math.PI).toFixed(6));
+  // ranges [-180°, 180°] for joint 1 and [-90°, 90°] for the others: the middle is 0, and an eighth
+  // is 45° (at most 30°) and 22.5°, on the side that puts the tool higher
+  const want = [30, 22.5, 22.5, 22.5, 22.5, 22.5];
+  const side = Math.sign(deg[0]);
+  assert(singular[0] && !singular[1] && deg.every((v, i) => Math.abs(v - side * want[i]) < 1e-6), `q ${deg} (singular at 0 and here: ${singular})`);
+  return `q ${deg.join(', ')}°`;
+});
+
 // --- embedding ----------------------------------------------------------------------------------
 
 await check('removed and re-added, the element works again (same arm, same q, sliders live)', async () => {
