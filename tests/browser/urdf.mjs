@@ -649,6 +649,58 @@ await check('URDF robots are drawn through their own joint origins, not along th
   return summary.join('; ');
 });
 
+/** The chain from the root to `tip` of a URDF text, as jointOrigins takes it (the test's own reading of <joint> elements with a type). */
+function chainTo(text, tip) {
+  const joints = new Map();
+  for (const m of text.matchAll(/<joint\s+name="([^"]*)"\s+type="([^"]*)"\s*>([\s\S]*?)<\/joint>/g)) {
+    const body = m[3];
+    const attr = (tag, key, fallback) => {
+      const t = new RegExp(`<${tag}\\b[^>]*\\b${key}="([^"]*)"`).exec(body);
+      return t ? t[1] : fallback;
+    };
+    const nums = (v) => v.trim().split(/\s+/).map(Number);
+    joints.set(attr('child', 'link'), {
+      parent: attr('parent', 'link'), xyz: nums(attr('origin', 'xyz', '0 0 0')), rpy: nums(attr('origin', 'rpy', '0 0 0')),
+      axis: m[2] === 'fixed' ? null : nums(attr('axis', 'xyz', '1 0 0')), prismatic: m[2] === 'prismatic',
+    });
+  }
+  const chain = [];
+  for (let link = tip; joints.has(link); link = joints.get(link).parent) chain.unshift(joints.get(link));
+  return chain;
+}
+
+await check('the toolbox\'s Panda and PincherX 150 are drawn with each joint at its origin in the file (the test reads the <joint> elements and composes them itself), in standard and modified DH', async () => {
+  const out = [];
+  for (const robot of [byName('Panda'), byName('px150')]) {
+    const page = await openPage();
+    await dropFile(page, robot.urdf, robot.file);
+    await urdfShown(page, robot.file);
+    const tip = (await shown(page)).urdf.tip;
+    const chain = chainTo(robot.urdf, tip);
+    const q = robot.samples[3].q.slice(0, chain.filter((j) => j.axis).length);
+    const want = jointOrigins(chain, q);
+    let worst = 0;
+    for (const convention of ['standard', 'modified']) {
+      if (convention === 'modified') { await page.click('input[name=convention][value=modified]'); await settle(page); }
+      const got = await page.evaluate((q) => {
+        const app = window.__armature;
+        app.setQ(q);
+        app.renderNow();
+        return { size: app.size, labels: app.lastScene.filter((it) => it.kind === 'label' && /^J\d$/.test(it.text)).map((it) => it.p) };
+      }, q);
+      assert(got.labels.length === want.joints.length, `${robot.file}: ${got.labels.length} joints drawn, the file's chain to ${tip} has ${want.joints.length}`);
+      got.labels.forEach((p, i) => {
+        const o = want.joints[i].p, a = want.joints[i].axis;
+        worst = Math.max(worst, ...[0, 1, 2].map((r) => Math.abs(p[r] - 0.07 * got.size * a[r] - o[r])));
+      });
+    }
+    await page.close();
+    assert(worst < 1e-9, `${robot.file}: a joint drawn ${worst} m from its origin in the file`);
+    out.push(`${robot.name} (tip ${tip}, ${want.joints.length} joints): within ${worst.toExponential(1)} m`);
+  }
+  return out.join('; ');
+});
+
 await check('a URDF with Drake\'s undeclared prefixes (drake:acceleration, <drake:member>), as airo-models\' UR3e has, loads with a default tip', async () => {
   // the browser's parser refuses an undeclared prefix; the library reads it as a plain name
   const text = `<?xml version="1.0" ?><robot name="drake_arm"><link name="base_link"/><link name="base"/><link name="upper"/><link name="tool0"/>
