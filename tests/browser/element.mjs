@@ -559,6 +559,20 @@ await check('urdf attribute without q: the arm starts where the page starts it (
   return `q ${deg.join(', ')}°`;
 });
 
+await check('urdf attribute in a 360 px column: the sliders beside the joint names stay usable (the Panda\'s panda_joint1, ...)', async () => {
+  const has = await (async () => { const p = await openPage({ name: 'element-urdf-probe', body: '<armature-arm id="a" robot="planar2"></armature-arm>' }); const h = await p.evaluate(async () => typeof (await import('./pkg/index.js')).Robot.fromUrdf === 'function'); await p.close(); return h; })();
+  if (!has) throw new Skip('this package has no Robot.fromUrdf');
+  const page = await openPage({ name: 'element-urdf-narrow', css: 'body { margin: 0; } .column { width: 360px; }', body: '<div class="column"><armature-arm id="a" urdf="robots/panda.urdf" urdf-tip="panda_hand" panels="view,joints"></armature-arm></div>' }, { viewport: { width: 360, height: 800 } });
+  const r = await page.evaluate(() => {
+    const root = document.getElementById('a').shadowRoot;
+    return { widths: [...root.querySelectorAll('.joint input[type=range]')].map((x) => Math.round(x.getBoundingClientRect().width)), labels: [...root.querySelectorAll('.joint label')].map((l) => l.textContent) };
+  });
+  await page.close();
+  assert(r.labels.length === 7 && r.labels[0] === 'panda_joint1', `labels ${r.labels}`);
+  assert(r.widths.every((w) => w >= 60), `slider widths ${r.widths} px`);
+  return `sliders ${Math.min(...r.widths)}-${Math.max(...r.widths)} px`;
+});
+
 // --- embedding ----------------------------------------------------------------------------------
 
 await check('removed and re-added, the element works again (same arm, same q, sliders live)', async () => {
