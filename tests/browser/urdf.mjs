@@ -566,6 +566,18 @@ function jointOrigins(chain, q) {
   return { joints: out, tip: [T[0][3], T[1][3], T[2][3]] };
 }
 
+/** What the page draws at `q`: its arm size, where the joints' labels are and the links' end points. */
+const drawnAt = (page, q) => page.evaluate((q) => {
+  const app = window.__armature;
+  app.setQ(q);
+  app.renderNow();
+  return {
+    size: app.size,
+    labels: app.lastScene.filter((it) => it.kind === 'label' && /^J\d$/.test(it.text)).map((it) => it.p),
+    lines: app.lastScene.filter((it) => it.kind === 'line').flatMap((it) => [it.a, it.b]),
+  };
+}, q);
+
 await check('URDF robots are drawn through their own joint origins, not along the DH path: the quadruped\'s leg (its derived DH frame 2.5 km off) and a lift with a sliding joint, in both conventions; the note says which frame lies far off and why', async () => {
   const lift = `<?xml version="1.0"?><robot name="lift"><link name="base"/><link name="mast"/><link name="carriage"/><link name="arm"/><link name="hand"/>
     <joint name="mast_fixed" type="fixed"><parent link="base"/><child link="mast"/><origin xyz="0.1 -0.05 0.2" rpy="0 0 0.3"/></joint>
@@ -592,12 +604,9 @@ await check('URDF robots are drawn through their own joint origins, not along th
     const want = jointOrigins(robot.chain, robot.q);
     for (const convention of ['standard', 'modified']) {
       if (convention === 'modified') { await page.click('input[name=convention][value=modified]'); await settle(page); }
-      const got = await page.evaluate((q) => {
+      const drawn = await drawnAt(page, robot.q);
+      const more = await page.evaluate(() => {
         const app = window.__armature;
-        app.setQ(q);
-        app.renderNow();
-        const labels = app.lastScene.filter((it) => it.kind === 'label' && /^J\d$/.test(it.text)).map((it) => it.p);
-        const lines = app.lastScene.filter((it) => it.kind === 'line').flatMap((it) => [it.a, it.b]);
         const far = app.robot.state(app.q).frames;
         let farthest = 0;
         for (let k = 0; k < far.length / 16; k++) farthest = Math.max(farthest, Math.hypot(far[16 * k + 12], far[16 * k + 13], far[16 * k + 14]));
@@ -609,8 +618,9 @@ await check('URDF robots are drawn through their own joint origins, not along th
         });
         app.selected = -1;
         app.renderNow();
-        return { labels, lines, rowLines, size: app.size, dist: app.cam.dist, convention: app.desc.convention, farthest, note: document.getElementById('urdf-note').textContent };
-      }, robot.q);
+        return { rowLines, dist: app.cam.dist, convention: app.desc.convention, farthest, note: document.getElementById('urdf-note').textContent };
+      });
+      const got = { ...drawn, ...more };
       assert(got.convention === convention, got.convention);
       // joint i's label sits 0.07 arm sizes along its axis from where the joint is drawn
       got.labels.forEach((p, i) => {
@@ -682,12 +692,7 @@ await check('the toolbox\'s Panda and PincherX 150 are drawn with each joint at 
     let worst = 0;
     for (const convention of ['standard', 'modified']) {
       if (convention === 'modified') { await page.click('input[name=convention][value=modified]'); await settle(page); }
-      const got = await page.evaluate((q) => {
-        const app = window.__armature;
-        app.setQ(q);
-        app.renderNow();
-        return { size: app.size, labels: app.lastScene.filter((it) => it.kind === 'label' && /^J\d$/.test(it.text)).map((it) => it.p) };
-      }, q);
+      const got = await drawnAt(page, q);
       assert(got.labels.length === want.joints.length, `${robot.file}: ${got.labels.length} joints drawn, the file's chain to ${tip} has ${want.joints.length}`);
       got.labels.forEach((p, i) => {
         const o = want.joints[i].p, a = want.joints[i].axis;
