@@ -690,29 +690,26 @@ function syncUrdfNote() {
   const where = u.source.url ? `loaded from ${clip(u.source.url, 120)}` : `file ${clip(u.fileName, 80)}`;
   head.append(strong, `${clip(u.robotName, 80)} (${where}). The chain from ${clip(u.root ?? 'the root link', 60)} to ${clip(u.tip ?? 'its tip', 60)}, ${u.jointNames.length} joints (${u.jointNames.map((n) => clip(n, 30)).join(', ')}), re-expressed as a ${app.desc.convention} DH table (the library's dhDescription): the same tool pose for every q. Meshes and visuals are not drawn: the view shows the skeleton.`);
   note.appendChild(head);
+  /** Appends a paragraph of `text` to the note. */
+  const paragraph = (text, className = '') => {
+    const p = document.createElement('p');
+    p.className = className;
+    p.textContent = text;
+    note.appendChild(p);
+  };
   // joints whose <limit> gives no range (the URDF default for a missing lower and upper is 0, as
   // the minitaur's knees have it): their sliders cannot move until the table's limits are set
   const stuck = app.desc.links.map((l, i) => (l.qlim && l.qlim[0] === l.qlim[1] ? u.jointNames[i] : null)).filter(Boolean);
   if (stuck.length) {
-    const p = document.createElement('p');
-    p.className = 'warn';
-    p.textContent = `${stuck.length === 1 ? 'Joint' : 'Joints'} ${stuck.slice(0, 6).map((n) => clip(n, 40)).join(', ')}${stuck.length > 6 ? ` and ${stuck.length - 6} more` : ''} ${stuck.length === 1 ? 'has' : 'have'} no range: lower = upper in the file (URDF reads a <limit> without lower and upper as 0 and 0). Set q min and q max in the table to move ${stuck.length === 1 ? 'it' : 'them'}.`;
-    note.appendChild(p);
+    paragraph(`${stuck.length === 1 ? 'Joint' : 'Joints'} ${stuck.slice(0, 6).map((n) => clip(n, 40)).join(', ')}${stuck.length > 6 ? ` and ${stuck.length - 6} more` : ''} ${stuck.length === 1 ? 'has' : 'have'} no range: lower = upper in the file (URDF reads a <limit> without lower and upper as 0 and 0). Set q min and q max in the table to move ${stuck.length === 1 ? 'it' : 'them'}.`, 'warn');
   }
   const startNote = startSentence(u);
-  if (startNote) {
-    const p = document.createElement('p');
-    p.textContent = startNote;
-    note.appendChild(p);
-  }
+  if (startNote) paragraph(startNote);
   const far = farDhFrame();
   if (far) {
-    const p = document.createElement('p');
-    p.className = 'warn';
     const axes = far.pairs.slice(0, 3).map(([i, deg]) => `axes ${i} and ${i + 1} are ${deg.toPrecision(2)}° from parallel`).join(', ');
     const frames = far.frames.length === 1 ? `DH frame ${far.frames[0]} lies` : `DH frames ${far.frames.slice(0, -1).join(', ')} and ${far.frames.at(-1)} lie up to`;
-    p.textContent = `${frames} ${far.distance < 100 ? far.distance.toPrecision(3) : Math.round(far.distance)} m from the links${axes ? `: ${axes}` : ''}. The DH rules put each frame where the common normal of two consecutive axes meets them, and almost parallel axes have theirs far off (a file that writes pi/2 as 1.5708 makes such axes). The view draws the links through the URDF's joint origins; ${far.frames.length === 1 ? 'that frame\'s triad lies' : 'those frames\' triads (and the DH paths of their rows) lie'} out of view.`;
-    note.appendChild(p);
+    paragraph(`${frames} ${far.distance < 100 ? far.distance.toPrecision(3) : Math.round(far.distance)} m from the links${axes ? `: ${axes}` : ''}. The DH rules put each frame where the common normal of two consecutive axes meets them, and almost parallel axes have theirs far off (a file that writes pi/2 as 1.5708 makes such axes). The view draws the links through the URDF's joint origins; ${far.frames.length === 1 ? 'that frame\'s triad lies' : 'those frames\' triads (and the DH paths of their rows) lie'} out of view.`, 'warn');
   }
   if (u.links.length > 1) {
     const p = document.createElement('p');

@@ -201,8 +201,11 @@ export function fileNameOf(url) {
  * limit can turn one way only).
  */
 export function startingQ(desc) {
-  return desc.links.map((l) => (l.qlim && (l.qlim[0] > 0 || l.qlim[1] < 0) ? (l.qlim[0] + l.qlim[1]) / 2 : 0));
+  return desc.links.map((l) => (excludesZero(l) ? (l.qlim[0] + l.qlim[1]) / 2 : 0));
 }
+
+/** True when a link's joint range does not hold 0. */
+const excludesZero = (l) => Boolean(l.qlim) && (l.qlim[0] > 0 || l.qlim[1] < 0);
 
 /** The most a revolute joint starts past the middle of its range (rule "offset" of startOf), radians. */
 const START_OFFSET = Math.PI / 6;
@@ -223,17 +226,18 @@ const START_OFFSET = Math.PI / 6;
  */
 export function startOf(robot, desc) {
   const zero = startingQ(desc);
+  const outside = desc.links.flatMap((l, i) => (excludesZero(l) ? [i] : []));
+  const atZero = robot.singularity(zero);
+  if (!atZero.singular) return { q: zero, rule: 'zero', cause: null, outside };
   const ranged = (f) => desc.links.map((l, i) => (l.qlim && l.qlim[0] < l.qlim[1] ? f(l.qlim[0], l.qlim[1], l) : zero[i]));
   const offset = (sign) => ranged((lo, hi, l) => (lo + hi) / 2 + sign * Math.min((hi - lo) / 8, l.joint === 'R' ? START_OFFSET : Infinity));
   // past the middle or before it: whichever puts the tool higher (an arm stands on its base)
   const height = (q) => robot.fkine(q)[14];
   const [plus, minus] = [offset(1), offset(-1)];
   const poses = [
-    ['zero', zero],
     ['middle', ranged((lo, hi) => (lo + hi) / 2)],
     ...(height(minus) > height(plus) ? [['offset', minus], ['offset', plus]] : [['offset', plus], ['offset', minus]]),
   ];
   const [rule, q] = poses.find(([, q]) => !robot.singularity(q).singular) ?? ['singular', zero];
-  const outside = desc.links.flatMap((l, i) => (l.qlim && (l.qlim[0] > 0 || l.qlim[1] < 0) ? [i] : []));
-  return { q, rule, cause: rule === 'zero' ? null : robot.singularity(zero).causes[0] ?? null, outside };
+  return { q, rule, cause: atZero.causes[0] ?? null, outside };
 }
