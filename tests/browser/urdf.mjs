@@ -13,7 +13,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { startHarness, assert, settle, shot, clipOf, root } from './lib/harness.mjs';
 
-const { base, check, openPage, finish } = await startHarness();
+const { base, check, openPage, openHost, finish } = await startHarness();
 console.log('browser tests (URDF on the page): Chromium at /usr/bin/chromium');
 
 const data = JSON.parse(fs.readFileSync(path.join(root, 'tests/data/urdf.json'), 'utf8'));
@@ -219,35 +219,6 @@ await check('px150 by link: the tip chooser lists the leaves; the chosen tip goe
   assert(JSON.stringify(s.labels) === JSON.stringify(robot.joints) && err < 1e-6, `${s.labels}, err ${err}`);
   assert(first.urdf.tip === '/ee_arm_link' && first.dof === 5, `default tip ${first.urdf.tip} (${first.dof} joints)`);
   return `default tip ${first.urdf.tip} (${first.dof} joints, where the tree branches); leaves ${leaves.join(', ')}`;
-});
-
-await check('a dropped file has no URL: Copy link gives the derived DH table as #desc= and says so beside Copy link and in the Embed dialog', async () => {
-  const robot = byName('Puma560');
-  const page = await openPage();
-  await dropFile(page, robot.urdf, robot.file);
-  await urdfShown(page, robot.file);
-  const s = await shown(page);
-  const noteText = await page.$eval('#share-note', (e) => e.textContent);
-  // the Embed dialog says the same before its HTML is copied
-  await page.click('#embed-code');
-  const embedNote = await page.$eval('#embed-urdf-note', (e) => (e.hidden ? '' : e.textContent));
-  await page.keyboard.press('Escape');
-  assert(/derived DH table/.test(embedNote) && /#urdf=/.test(embedNote), `embed dialog: "${embedNote}"`);
-  await page.evaluate((q) => window.__armature.setQ(q), robot.samples[2].q);
-  await page.click('#share');
-  await settle(page);
-  const hash = await page.evaluate(() => location.hash);
-  const T = await page.evaluate(() => Array.from(window.__armature.lastT));
-  await page.close();
-  const p = new URLSearchParams(hash.slice(1));
-  assert(s.shareNote && /the link holds the derived DH table/.test(noteText), noteText);
-  assert(p.has('desc') && !p.has('urdf') && JSON.parse(p.get('desc')).links.length === 6, hash.slice(0, 120));
-  const again = await openPage(hash);
-  const T2 = await again.evaluate(() => Array.from(window.__armature.lastT));
-  const s2 = await shown(again);
-  await again.close();
-  assert(T2.every((x, k) => Math.abs(x - T[k]) < 1e-9) && s2.urdf === null, 'the #desc= link shows another arm');
-  return `"${noteText}"; the link reopens the same pose`;
 });
 
 await check('the file picker (setInputFiles) loads a URDF; the paste dialog loads another', async () => {
@@ -722,13 +693,119 @@ await check('a URDF with Drake\'s undeclared prefixes (drake:acceleration, <drak
   return `tip ${s.urdf.tip}, joints ${s.urdf.jointNames.join(', ')}`;
 });
 
+/** The <joint> elements of a URDF text, as the test reads them (name, type and its parts' attributes, in order). */
+const jointsOf = (text) => [...text.matchAll(/<joint\b[^>]*>[\s\S]*?<\/joint>/g)].map((m) => {
+  const body = m[0];
+  const attrs = (tag) => { const t = new RegExp(`<${tag}\\b([^>]*?)/?>`).exec(body); return t ? [...t[1].matchAll(/([\w-]+)="([^"]*)"/g)].map((a) => `${a[1]}=${a[2]}`).sort().join(' ') : ''; };
+  return ['joint', 'parent', 'child', 'origin', 'axis', 'limit', 'mimic'].map(attrs).join(' | ');
+});
+
+await check('a dropped file travels in Copy link as #urdf=data:... (its links and joints only: no meshes or inertia), and the link, the embed and an <armature-arm> with that address show the URDF robot: its joint names, drawn through the file\'s joint origins, at the same pose', async () => {
+  const robot = byName('Panda');
+  const page = await openPage();
+  await dropFile(page, robot.urdf, robot.file);
+  await urdfShown(page, robot.file);
+  const s = await shown(page);
+  await page.click('#embed-code');
+  const embedNoteShown = await page.$eval('#embed-urdf-note', (e) => !e.hidden);
+  const embedSrc = await page.$eval('#embed-snippet', (e) => /src="([^"]*)"/.exec(e.value)[1].replace(/&amp;/g, '&'));
+  await page.keyboard.press('Escape');
+  const q = robot.samples[2].q.slice(0, s.dof);
+  await page.evaluate((q) => window.__armature.setQ(q), q);
+  await page.click('#share');
+  await settle(page);
+  const hash = await page.evaluate(() => location.hash);
+  const T = await page.evaluate(() => Array.from(window.__armature.lastT));
+  await page.close();
+  assert(!s.shareNote && !embedNoteShown, `a note still says the link holds the derived table (beside Copy link ${s.shareNote}, in the Embed dialog ${embedNoteShown})`);
+  const p = new URLSearchParams(hash.slice(1));
+  const address = p.get('urdf') ?? '';
+  const head = 'data:application/xml;name=panda.urdf;base64,';
+  assert(address.startsWith(head) && !p.has('desc') && new URLSearchParams(embedSrc.split('#')[1]).get('urdf') === address, `link ${hash.slice(0, 160)}`);
+  // what the link carries, read here: every <joint> of the file with the same attributes, and no visuals
+  const carried = Buffer.from(address.slice(head.length), 'base64').toString('utf8');
+  const fileJoints = jointsOf(robot.urdf), carriedJoints = jointsOf(carried);
+  assert(JSON.stringify(carriedJoints) === JSON.stringify(fileJoints), `joints differ:\n${fileJoints.join('\n')}\n--\n${carriedJoints.join('\n')}`);
+  assert(!/<(visual|collision|inertial|mesh)\b/.test(carried) && /<robot name="panda"/.test(carried), carried.slice(0, 300));
+  // the reopened link: the URDF robot, named joints, the same pose, joints drawn at the file's origins
+  const chain = chainTo(robot.urdf, s.urdf.tip);
+  const want = jointOrigins(chain, q);
+  const reopen = async (url, viewport) => {
+    const again = await openPage(url, viewport);
+    await urdfShown(again, robot.file);
+    const r = { s: await shown(again), T: await again.evaluate(() => Array.from(window.__armature.lastT)), drawn: await drawnAt(again, q) };
+    // every name shows whole (a 720 px embed's label column had cut all seven to "panda_…")
+    const cut = await again.$$eval('#joints .joint label', (ls) => ls.filter((l) => l.scrollWidth > l.clientWidth + 1 || l.getBoundingClientRect().width < 8).map((l) => l.textContent));
+    await shot(again, `urdf-data-link-${viewport ? 'embed' : 'page'}`);
+    await again.close();
+    const worst = Math.max(...r.drawn.labels.map((pt, i) => Math.max(...[0, 1, 2].map((k) => Math.abs(pt[k] - 0.07 * r.drawn.size * want.joints[i].axis[k] - want.joints[i].p[k])))));
+    assert(JSON.stringify(r.s.labels) === JSON.stringify(robot.joints.slice(0, s.dof)) && !cut.length, `${url.slice(0, 30)}: labels ${r.s.labels}, cut short: ${cut}`);
+    assert(r.T.every((x, k) => Math.abs(x - T[k]) < 1e-12), `${url.slice(0, 30)}: another pose`);
+    assert(r.drawn.labels.length === want.joints.length && worst < 1e-9, `${url.slice(0, 30)}: ${r.drawn.labels.length} joints drawn, worst ${worst} m from the file's origins`);
+    return r;
+  };
+  const link = await reopen(hash);
+  assert(link.s.note.includes('panda.urdf, carried in the link') && !link.s.shareNote, link.s.note.slice(0, 200));
+  await reopen(`?embed&panels=view,joints${hash}`, { width: 720, height: 620 });
+  // the element, given the same address
+  const host = await openHost(`<script type="module" src="armature-arm.js"></script><armature-arm id="a" urdf="${address}" urdf-tip="${s.urdf.tip}" q="${q.join(',')}" panels="view,joints,pose"></armature-arm>`, { width: 800, height: 700 });
+  await host.waitForFunction(() => document.getElementById('a').shadowRoot?.querySelectorAll('.joint label').length > 0, null, { timeout: 10000 });
+  const labels = await host.evaluate(() => [...document.getElementById('a').shadowRoot.querySelectorAll('.joint label')].map((l) => l.textContent));
+  const elementCut = await host.evaluate(() => [...document.getElementById('a').shadowRoot.querySelectorAll('.joint label')].filter((l) => l.scrollWidth > l.clientWidth + 1).map((l) => l.textContent));
+  assert(!elementCut.length, `element: names cut short: ${elementCut}`);
+  await host.close();
+  assert(JSON.stringify(labels) === JSON.stringify(robot.joints.slice(0, s.dof)), `element labels ${labels}`);
+  return `the link's URDF ${carried.length} characters (the file ${robot.urdf.length}), the whole hash ${hash.length}; link, embed and element show ${labels.length} named joints`;
+});
+
+await check('a dropped URDF whose links and joints would need over 64 KB in the link travels as its derived DH table (#desc=), and the page says so beside Copy link and in the Embed dialog', async () => {
+  const robot = byName('Puma560');
+  // the Puma with 600 fixed sensor frames on its base link, each with a long name
+  const sensors = Array.from({ length: 600 }, (_, k) => `<link name="skin_sensor_frame_number_${k}"/><joint name="skin_sensor_mount_joint_number_${k}" type="fixed"><parent link="${robot.urdf.match(/<parent link="([^"]*)"/)[1]}"/><child link="skin_sensor_frame_number_${k}"/><origin xyz="0.0${k % 10} 0.1 0.2" rpy="0 0 0"/></joint>`).join('');
+  const big = robot.urdf.replace(/<\/robot>\s*$/, `${sensors}</robot>`);
+  const page = await openPage();
+  await dropFile(page, big, 'puma-skin.urdf');
+  await urdfShown(page, 'puma-skin.urdf');
+  const s = await shown(page);
+  const noteText = await page.$eval('#share-note', (e) => e.textContent);
+  await page.click('#embed-code');
+  const embedNote = await page.$eval('#embed-urdf-note', (e) => (e.hidden ? '' : e.textContent));
+  await page.keyboard.press('Escape');
+  assert(/over 64 KB/.test(embedNote) && /derived DH table/.test(embedNote) && /#urdf=/.test(embedNote), `embed dialog: "${embedNote}"`);
+  await page.evaluate((q) => window.__armature.setQ(q), robot.samples[2].q);
+  await page.click('#share');
+  await settle(page);
+  const hash = await page.evaluate(() => location.hash);
+  const T = await page.evaluate(() => Array.from(window.__armature.lastT));
+  await page.close();
+  const p = new URLSearchParams(hash.slice(1));
+  assert(s.shareNote && /the link holds the derived DH table/.test(noteText), noteText);
+  assert(p.has('desc') && !p.has('urdf') && JSON.parse(p.get('desc')).links.length === 6, hash.slice(0, 120));
+  const again = await openPage(hash);
+  const T2 = await again.evaluate(() => Array.from(window.__armature.lastT));
+  const s2 = await shown(again);
+  await again.close();
+  assert(T2.every((x, k) => Math.abs(x - T[k]) < 1e-9) && s2.urdf === null, 'the #desc= link shows another arm');
+  return `"${noteText}"; the link (${hash.length} characters) reopens the same pose`;
+});
+
 await check('a #urdf= link that cannot be fetched at start shows the default arm and says why', async () => {
   const page = await openPage('#urdf=robots/nothing-here.urdf', undefined, EXPECTED_404);
   const msg = await page.$eval('#message-text', (e) => e.textContent);
   const s = await shown(page);
   await page.close();
   assert(/HTTP 404/.test(msg) && /default/.test(msg) && s.urdf === null && s.dof === 6, msg);
-  return msg.slice(0, 100);
+  // a link whose carried URDF was damaged in transit (not base64), and one that is not a URDF
+  const damaged = await openPage('#urdf=data%3Aapplication%2Fxml%3Bname%3Dpanda.urdf%3Bbase64%2C%40%40%40not-base64', undefined, { allowConsole: [/Failed to load resource|net::ERR_INVALID_URL/] });
+  const msg2 = await damaged.$eval('#message-text', (e) => e.textContent);
+  const s2 = await shown(damaged);
+  await damaged.close();
+  assert(/URDF text is damaged/.test(msg2) && s2.urdf === null && s2.dof === 6, msg2);
+  const notUrdf = await openPage(`#urdf=${encodeURIComponent(`data:application/xml;name=x.urdf;base64,${Buffer.from('<html></html>').toString('base64')}`)}`);
+  const msg3 = await notUrdf.$eval('#message-text', (e) => e.textContent);
+  await notUrdf.close();
+  assert(/x\.urdf/.test(msg3) && /default/.test(msg3), msg3);
+  return `${msg.slice(0, 100)} | ${msg2.slice(0, 100)} | ${msg3.slice(0, 100)}`;
 });
 
 await finish();

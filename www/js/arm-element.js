@@ -20,9 +20,9 @@
 import init, * as core from '../pkg/index.js';
 import { defaultCamera } from './camera.js';
 import { buildScene, drawScene, drawGrid, armSize, armPoints } from './draw.js';
-import { skeletonsOf, startOf } from './urdf.js';
+import { skeletonsOf, startOf, fileNameOf } from './urdf.js';
 import { createView } from './view.js';
-import { createJoints, LONG_NAME } from './joints.js';
+import { createJoints, layOutNames, LONG_NAME } from './joints.js';
 import { createDhReadout } from './dh-readout.js';
 import { createTransformsPanel, createPosePanel, createJacobianPanel } from './panels.js';
 import { createIkPanel, solveIk } from './ik.js';
@@ -422,7 +422,7 @@ export class ArmatureArm extends HTMLElement {
     try {
       const jointNames = robot.jointNames();
       const desc = robot.dhDescription('standard');
-      const named = new core.Robot({ ...desc, name: desc.name ?? url.split('/').pop() });
+      const named = new core.Robot({ ...desc, name: desc.name ?? fileNameOf(url) });
       const normal = named.description();
       named.free();
       let skeleton = null; // (should it fail, the arm is drawn along its DH path)
@@ -627,12 +627,12 @@ export class ArmatureArm extends HTMLElement {
       const names = this.#arm.jointNames;
       if (names) {
         const section = this.#els.sections.find((s) => s.dataset.panel === 'joints');
-        // names longer than the label column holds get a line of their own above their slider
-        section.classList.toggle('joints-long', names.some((n) => n.length > LONG_NAME));
         section.querySelectorAll('.joint label').forEach((label, i) => {
           label.textContent = names[i] ?? label.textContent;
           label.title = `q${subscript(i + 1)}: ${names[i]}`;
         });
+        // names the label column cannot show whole get a line of their own above their slider
+        layOutNames(section, true, names.some((n) => n.length > LONG_NAME));
       }
     });
     build('table', () => this.#table.build(app.desc, app.units));

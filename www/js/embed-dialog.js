@@ -100,8 +100,8 @@ export function createEmbedDialog(app) {
 
   return {
     open() {
-      // a dropped or pasted URDF has no address for the embed to load: it gets the derived table
-      $('embed-urdf-note').hidden = !app.urdf || Boolean(app.urdf.source.url);
+      // a dropped or pasted URDF too big to travel in the embed's address: it gets the derived table
+      $('embed-urdf-note').hidden = !app.urdf || Boolean(app.urdf.address);
       dialog.showModal();
       update();
     },

@@ -32,6 +32,34 @@ export function wrapToRange(q, links) {
   });
 }
 
+/**
+ * Lays out the URDF joint names of `panel` (a joints panel, its rows `.joint` with a `label`):
+ * beside their sliders while each shows whole there, else each on a line of its own above its
+ * slider (class `joints-long`). `named`: whether the labels are URDF names (q₁, q₂, ... always fit);
+ * `long`: whether a name is too long to try beside (over LONG_NAME characters). Checked again
+ * whenever the panel's width changes: a 720 px embed's column cut the Panda's seven names to
+ * "panda_…" alike.
+ */
+export function layOutNames(panel, named, long) {
+  panel.namesLayout = { named, long };
+  const check = () => {
+    const { named, long } = panel.namesLayout;
+    panel.classList.remove('joints-long');
+    const cut = named && (long || [...panel.querySelectorAll('.joint label')].some((l) => l.scrollWidth > l.clientWidth + 1));
+    panel.classList.toggle('joints-long', cut);
+  };
+  check();
+  if (!panel.namesObserver && typeof ResizeObserver === 'function') {
+    let width = panel.clientWidth;
+    panel.namesObserver = new ResizeObserver(() => {
+      if (panel.clientWidth === width) return; // (its own height changes when the names move)
+      width = panel.clientWidth;
+      check();
+    });
+    panel.namesObserver.observe(panel);
+  }
+}
+
 export function createJoints(els, app) {
   let rows = [];
 
@@ -47,8 +75,6 @@ export function createJoints(els, app) {
     const desc = app.desc;
     els.joints.textContent = '';
     els.joints.classList.toggle('joints-named', Boolean(names()));
-    // names longer than the label column holds get a line of their own above their slider
-    els.joints.classList.toggle('joints-long', Boolean(names()?.some((n) => n.length > LONG_NAME)));
     rows = desc.links.map((link, i) => {
       const [lo, hi] = sliderBounds(link);
       const div = document.createElement('div');
@@ -112,6 +138,8 @@ export function createJoints(els, app) {
       els.joints.appendChild(div);
       return row;
     });
+    // names the label column cannot show whole get a line of their own above their slider
+    layOutNames(els.joints, Boolean(names()), Boolean(names()?.some((n) => n.length > LONG_NAME)));
     renderConfigs();
   }
 

@@ -612,6 +612,7 @@ async function fetchUrdf(url) {
   try {
     response = await fetch(new URL(url, document.baseURI));
   } catch (e) {
+    if (/^\s*data:/i.test(url)) throw new Error(`urdf: the link's URDF text is damaged (${e.message}: a data: address needs base64 after its comma)`);
     throw new Error(`urdf: could not fetch "${clip(url, 120)}" (${e.message}; a file on another site must allow this page by CORS)`);
   }
   if (!response.ok) throw new Error(`urdf: could not fetch "${clip(url, 120)}" (HTTP ${response.status})`);
@@ -682,12 +683,12 @@ function syncUrdfNote() {
   note.textContent = '';
   $('dh').classList.toggle('derived', Boolean(u));
   $('dh').querySelector('caption').textContent = u ? `DH parameters derived from the URDF ${u.fileName}, one row per joint` : 'DH parameters, one row per link';
-  $('share-note').hidden = !u || Boolean(u.source.url);
+  $('share-note').hidden = !u || Boolean(u.address);
   if (!u) return;
   const head = document.createElement('p');
   const strong = document.createElement('strong');
   strong.textContent = 'Derived from URDF: ';
-  const where = u.source.url ? `loaded from ${clip(u.source.url, 120)}` : `file ${clip(u.fileName, 80)}`;
+  const where = !u.source.url ? `file ${clip(u.fileName, 80)}` : /^data:/i.test(u.source.url) ? `${clip(u.fileName, 80)}, carried in the link` : `loaded from ${clip(u.source.url, 120)}`;
   head.append(strong, `${clip(u.robotName, 80)} (${where}). The chain from ${clip(u.root ?? 'the root link', 60)} to ${clip(u.tip ?? 'its tip', 60)}, ${u.jointNames.length} joints (${u.jointNames.map((n) => clip(n, 30)).join(', ')}), re-expressed as a ${app.desc.convention} DH table (the library's dhDescription): the same tool pose for every q. Meshes and visuals are not drawn: the view shows the skeleton.`);
   note.appendChild(head);
   /** Appends a paragraph of `text` to the note. */

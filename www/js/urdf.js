@@ -10,6 +10,12 @@ import { skeletonOf } from './draw.js';
 /** The most bytes the page reads from a file (the library itself takes at most 8 388 608 characters). */
 export const MAX_URDF_FILE_BYTES = 32 * 1024 * 1024;
 
+/**
+ * The longest address a link or embed gives a dropped or pasted URDF (`data:`, see
+ * linkAddressOf); a robot whose joints need more travels as its derived DH table instead.
+ */
+export const MAX_LINK_URDF_CHARS = 64 * 1024;
+
 /** The browser's XML document of `text`, or null when it does not parse. */
 function parseXml(text) {
   const doc = new DOMParser().parseFromString(text, 'application/xml');
@@ -24,6 +30,88 @@ function declarePrefixes(text) {
   return text.replace(/<robot\b/, (tag) => `${tag}${missing.map((p) => ` xmlns:${p}="urn:undeclared:${p}"`).join('')}`);
 }
 
+/** The browser's XML document of a URDF text, or null: as urdfOutline reads it (see there). */
+function parseUrdfXml(text) {
+  // without its XML declaration: the browser's parser refuses one it does not know (pybullet's
+  // quadrupeds say version="0.0"), which the library reads past; the outline needs none of it
+  const body = String(text).replace(/^\uFEFF?\s*<\?xml[^>]*\?>/, '');
+  // prefixes used without a declaration (Drake's `drake:acceleration`, `<drake:member>`), which
+  // the browser's parser refuses and the library reads as plain names: declared on <robot>
+  return parseXml(body) ?? parseXml(declarePrefixes(body));
+}
+
+/** The elements of a <joint> the library reads (the rest, such as <dynamics> and <safety_controller>, it skips). */
+const JOINT_PARTS = ['parent', 'child', 'origin', 'axis', 'limit', 'mimic'];
+
+/**
+ * `text` cut down to what the library reads of a URDF: the robot's name, each <link>'s name, and
+ * each <joint> with its attributes and its parent, child, origin, axis, limit and mimic elements
+ * (their attributes as written in the file: the same numbers). No meshes, inertia, collision
+ * shapes, transmissions or comments. Null when the XML does not parse.
+ */
+export function kinematicUrdf(text) {
+  const doc = parseUrdfXml(text);
+  if (!doc) return null;
+  const robot = doc.documentElement;
+  const out = document.implementation.createDocument(null, 'robot', null);
+  const copy = (from, tag) => {
+    const e = out.createElement(tag);
+    // attributes without a namespace prefix: the library reads name, type, link, xyz, rpy, ...
+    for (const a of from.attributes) if (!a.name.includes(':')) e.setAttribute(a.name, a.value);
+    return e;
+  };
+  const top = out.documentElement;
+  if (robot.hasAttribute('name')) top.setAttribute('name', robot.getAttribute('name'));
+  for (const child of robot.children) {
+    if (child.tagName === 'link') {
+      const link = out.createElement('link');
+      if (child.hasAttribute('name')) link.setAttribute('name', child.getAttribute('name'));
+      top.appendChild(link);
+    } else if (child.tagName === 'joint') {
+      const joint = copy(child, 'joint');
+      for (const part of child.children) if (JOINT_PARTS.includes(part.tagName)) joint.appendChild(copy(part, part.tagName));
+      top.appendChild(joint);
+    }
+  }
+  return new XMLSerializer().serializeToString(out);
+}
+
+/** A `data:` URL of `text` (UTF-8, base64) named `fileName`: fileNameOf reads the name back. */
+export function urdfDataUrl(text, fileName) {
+  const bytes = new TextEncoder().encode(text);
+  let binary = '';
+  for (let i = 0; i < bytes.length; i += 0x8000) binary += String.fromCharCode(...bytes.subarray(i, i + 0x8000));
+  return `data:application/xml;name=${encodeURIComponent(fileName)};base64,${btoa(binary)}`;
+}
+
+/**
+ * The address a link or embed gives the URDF robot read from `text` with `options` ({ base, tip },
+ * as Robot.fromUrdf takes them) as `robot`: its URL when it was loaded from one; for a dropped or
+ * pasted file, a `data:` URL of its kinematicUrdf, when that is at most MAX_LINK_URDF_CHARS long
+ * and the library reads from it the same joints and the same tool pose (checked here at q = 0 and
+ * at two other q, to 1e-12); else null (the link then carries the derived DH table).
+ */
+function linkAddressOf(core, text, source, options, robot) {
+  if (source.url) return source.url;
+  const joints = kinematicUrdf(text);
+  if (joints === null) return null;
+  const address = urdfDataUrl(joints, source.fileName);
+  if (address.length > MAX_LINK_URDF_CHARS) return null;
+  let again;
+  try { again = core.Robot.fromUrdf(joints, options); } catch { return null; }
+  try {
+    if (JSON.stringify(again.jointNames()) !== JSON.stringify(robot.jointNames())) return null;
+    const n = robot.dof;
+    for (const q of [new Float64Array(n), Float64Array.from({ length: n }, (_, i) => 0.3 + 0.2 * i), Float64Array.from({ length: n }, (_, i) => -0.7 + 0.1 * i)]) {
+      const a = robot.fkine(q), b = again.fkine(q);
+      if (a.some((x, k) => !(Math.abs(x - b[k]) <= 1e-12))) return null;
+    }
+    return address;
+  } finally {
+    again.free();
+  }
+}
+
 /**
  * What the page's controls need from the XML: { name, root, leaves: [{ name, movable, refused }], links }
  * (`links`: every link below the root, depth first, as { name, movable }; `movable`: the movable
@@ -31,13 +119,7 @@ function declarePrefixes(text) {
  * reads the file for real, with line numbers in its errors.
  */
 export function urdfOutline(text, base) {
-  // without its XML declaration: the browser's parser refuses one it does not know (pybullet's
-  // quadrupeds say version="0.0"), which the library reads past; the outline needs none of it
-  const body = String(text).replace(/^\uFEFF?\s*<\?xml[^>]*\?>/, '');
-  let doc = parseXml(body);
-  // prefixes used without a declaration (Drake's `drake:acceleration`, `<drake:member>`), which
-  // the browser's parser refuses and the library reads as plain names: declared on <robot>
-  if (!doc) doc = parseXml(declarePrefixes(body));
+  const doc = parseUrdfXml(text);
   if (!doc) return null;
   const robot = doc.documentElement;
   const elements = (tag) => [...robot.children].filter((e) => e.tagName === tag);
@@ -131,7 +213,7 @@ export function defaultTip(outline) {
  * chain's ends (optional). When the tree has several leaves and no tip is given, the chain to the
  * link where the tree branches is taken (defaultTip) (and the leaves are offered for a choice). Throws the library's Error (it names the line
  * and the element of a bad URDF). The record is plain data, kept by the undo history:
- * { text, source, fileName, robotName, base, tip, tipChosen, tipRule (defaultTip's rule, or null), root, leaves, links, jointNames,
+ * { text, source, address (the URL a link or embed loads it from: linkAddressOf), fileName, robotName, base, tip, tipChosen, tipRule (defaultTip's rule, or null), root, leaves, links, jointNames,
  *   derived: { standard, modified }, skeleton: { standard, modified } (skeletonsOf) or null,
  *   start: where it starts (startOf) }.
  */
@@ -165,7 +247,7 @@ export function readUrdf(core, text, { source, base, tip } = {}) {
     try { skeleton = skeletonsOf(core, robot, derived); } catch { skeleton = null; }
     const leaves = outline?.leaves ?? [];
     return {
-      text, source, fileName, robotName, base: base ?? null, tip: options.tip ?? (leaves.length === 1 ? leaves[0].name : null), tipChosen, tipRule,
+      text, source, address: linkAddressOf(core, text, source, options, robot), fileName, robotName, base: base ?? null, tip: options.tip ?? (leaves.length === 1 ? leaves[0].name : null), tipChosen, tipRule,
       root: outline?.root ?? base ?? null, leaves, links: outline?.links ?? [], jointNames, derived, skeleton, start,
     };
   } finally {
@@ -188,8 +270,14 @@ export function skeletonsOf(core, robot, derived) {
   return out;
 }
 
-/** The last part of a URL's path ("robots/panda.urdf" -> "panda.urdf"). */
+/**
+ * The last part of a URL's path ("robots/panda.urdf" -> "panda.urdf"); for a `data:` URL
+ * (urdfDataUrl) the name it carries.
+ */
 export function fileNameOf(url) {
+  const data = /^data:[^,]*?;name=([^;,]*)/i.exec(String(url));
+  if (data) { try { return decodeURIComponent(data[1]); } catch { return data[1]; } }
+  if (/^data:/i.test(String(url))) return 'URDF text';
   const path = String(url).split(/[?#]/)[0];
   const last = path.split('/').filter(Boolean).pop() ?? path;
   try { return decodeURIComponent(last) || String(url); } catch { return last || String(url); }

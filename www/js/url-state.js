@@ -3,8 +3,9 @@
 // `show=1,3` adds the triads of chosen frames. `robot=` names an unmodified preset; an edited arm travels whole as `desc=<JSON description>`.
 // A URDF robot loaded from a URL travels as `urdf=<url>` (relative to the page, or any URL the page
 // may fetch), with `base=` and `tip=` (the chain's ends, when given or chosen) and `dh=standard|modified`
-// (the convention its derived table is shown in); one from a file or pasted text has no URL, so
-// its derived DH table travels as `desc=`.
+// (the convention its derived table is shown in); one from a file or pasted text travels as
+// `urdf=data:application/xml;name=<file>;base64,...`, the file cut down to its links and joints
+// (urdf.js kinematicUrdf), or, when that would be too long, as its derived DH table in `desc=`.
 // Numbers are written with String(x), which reads back to the same double.
 // The query string chooses embed mode: ?embed&panels=view,joints (for an <iframe>); `&lock` leaves
 // out the robot chooser.
@@ -17,8 +18,8 @@ export const PANELS = ['view', 'joints', 'table', 'pose', 'jacobian', 'ik', 'tra
 export function encodeState(s) {
   const p = new URLSearchParams();
   if (s.presetName) p.set('robot', s.presetName);
-  else if (s.urdf?.source.url) {
-    p.set('urdf', s.urdf.source.url);
+  else if (s.urdf?.address) {
+    p.set('urdf', s.urdf.address);
     if (s.urdf.base) p.set('base', s.urdf.base);
     if (s.urdf.tip && (s.urdf.tipChosen || s.urdf.leaves.length > 1)) p.set('tip', s.urdf.tip);
     p.set('dh', s.desc.convention);
