@@ -70,6 +70,72 @@ fn an_srs_arm_with_q7_given_gets_every_solution_and_the_generating_one() {
     );
 }
 
+/// The labels of an arm solved as its inverse chain say what they are in the arm's own terms: two
+/// solutions whose labels differ in the shoulder part only are the spherical shoulder's double
+/// cover, (q1 + pi, -q2, q3 + pi) with the other joints the same, read here from the joint values
+/// (the page had called the Panda's q1 = 0 and q1 = 180 degrees both "left arm").
+#[test]
+fn a_spherical_shoulders_double_cover_is_labelled_shoulder_flip() {
+    let wrap = |x: f64| (x + PI).rem_euclid(2.0 * PI) - PI;
+    for robot in [preset("panda").unwrap(), iiwa()] {
+        let mut rng = Rng(31);
+        let mut pairs = 0;
+        for _ in 0..100 {
+            let q = rng.q(&robot);
+            let t = robot.fkine(&q).unwrap();
+            let sols = robot.ikine_all_free(&t, q[6], Some(&q)).unwrap();
+            for a in &sols {
+                let parts: Vec<&str> = a.branch.split(", ").collect();
+                assert_eq!(parts.len(), 3, "label {}", a.branch);
+                assert!(
+                    parts[0].starts_with("wrist ")
+                        && parts[1].starts_with("elbow ")
+                        && parts[2].ends_with("shoulder flip"),
+                    "label {}",
+                    a.branch
+                );
+                let other = if parts[2] == "shoulder flip" {
+                    "no shoulder flip"
+                } else {
+                    "shoulder flip"
+                };
+                let twin = format!("{}, {}, {other}", parts[0], parts[1]);
+                let Some(b) = sols.iter().find(|s| s.branch == twin) else {
+                    continue;
+                };
+                pairs += 1;
+                assert!(
+                    wrap(a.q[0] - b.q[0] - PI).abs() < 1e-6,
+                    "{} / {}: q1 {} and {}",
+                    a.branch,
+                    b.branch,
+                    a.q[0],
+                    b.q[0]
+                );
+                assert!(
+                    wrap(a.q[1] + b.q[1]).abs() < 1e-6,
+                    "q2 {} and {}",
+                    a.q[1],
+                    b.q[1]
+                );
+                assert!(
+                    wrap(a.q[2] - b.q[2] - PI).abs() < 1e-6,
+                    "q3 {} and {}",
+                    a.q[2],
+                    b.q[2]
+                );
+                assert!(
+                    same_angles(&a.q[3..], &b.q[3..], 1e-6),
+                    "joints 4-7 {:?} and {:?}",
+                    &a.q[3..],
+                    &b.q[3..]
+                );
+            }
+        }
+        assert!(pairs > 200, "{}: {pairs} labelled pairs", robot.name);
+    }
+}
+
 #[test]
 fn sweeping_the_free_value_traces_a_continuous_self_motion() {
     for robot in [preset("panda").unwrap(), iiwa()] {

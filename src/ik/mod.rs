@@ -406,6 +406,22 @@ pub(crate) struct Candidate {
     pub branch: [&'static str; 3],
 }
 
+/// A branch label part of an inverse chain's solver ([`ClosedForm::Reversed`]) in the arm's own
+/// terms: the inverse chain's first joints are the arm's last, so its "right/left arm" (the two
+/// roots of its joint 1) is the arm's wrist end, `"wrist right"` / `"wrist left"`, and its wrist
+/// flip the arm's shoulder, `"shoulder flip"` / `"no shoulder flip"` (a spherical shoulder's
+/// double cover). The elbow's part is the same in both: the sign of the elbow's bend (or the
+/// slider's root). On the page the Panda's q1 = 0 and q1 = 180 degrees had both read "left arm".
+pub(crate) fn reversed_part(part: &'static str) -> &'static str {
+    match part {
+        "right arm" => "wrist right",
+        "left arm" => "wrist left",
+        "flip" => "shoulder flip",
+        "no flip" => "no shoulder flip",
+        other => other,
+    }
+}
+
 /// A branch label from its parts, the empty ones left out: `"right arm, elbow up, no flip"`.
 pub(crate) fn label(parts: &[&str; 3]) -> String {
     let mut out = String::with_capacity(32);
@@ -553,22 +569,28 @@ impl ClosedForm {
 
     /// The branch label of a joint configuration (whole turns do not matter).
     pub fn branch(&self, q: &[f64]) -> String {
-        let parts = match self {
+        match self.parts(q) {
+            Some(parts) => label(&parts),
+            // the solvers whose solutions are numbered: the name they are numbered under
+            None => self.numbered().unwrap_or_default().to_string(),
+        }
+    }
+
+    /// The branch label's parts of a joint configuration; `None` for the solvers whose solutions
+    /// are numbered instead.
+    fn parts(&self, q: &[f64]) -> Option<[&'static str; 3]> {
+        Some(match self {
             ClosedForm::Planar(p) => p.labels(q),
             ClosedForm::SphericalWrist(s) => s.labels(q),
             ClosedForm::ParallelAxes(p) => p.labels(q),
             ClosedForm::Reversed(inner) => {
                 let mut r = q.to_vec();
                 r.reverse();
-                return inner.branch(&r);
+                return inner.parts(&r).map(|p| p.map(reversed_part));
             }
-            // the solvers whose solutions are numbered: the name they are numbered under
             #[cfg(feature = "extras")]
-            ClosedForm::General(_) | ClosedForm::ParallelSkewWrist(_) => {
-                return self.numbered().unwrap_or_default().to_string()
-            }
-        };
-        label(&parts)
+            ClosedForm::General(_) | ClosedForm::ParallelSkewWrist(_) => return None,
+        })
     }
 
     /// Raw candidates (no limit handling, no verification). `reference` (one value per joint)
@@ -596,6 +618,7 @@ impl ClosedForm {
                 );
                 for c in &mut out[from..] {
                     c.q.reverse();
+                    c.branch = c.branch.map(reversed_part);
                 }
                 return complete;
             }

@@ -339,6 +339,37 @@ await check('five-bar: typed end point, drag, keyboard nudge, typed motor angles
   return st.slice(0, 90);
 });
 
+await check('five-bar: a refused typed end point\'s message goes once a button writes good numbers there; Delta FK at motor angles beyond the limits says so; a refused dimension is named as its field is; the workspace chooser says a convention once', async () => {
+  await page.locator('#sec-fivebar').scrollIntoViewIfNeeded();
+  await typeInto(page, '#fb-x', '0,1');
+  await page.click('#fivebar-form button[type=submit]');
+  const refused = await page.textContent('#fb-msg');
+  await page.click('#fb-singular');
+  const after = await page.evaluate(() => ({ msg: document.getElementById('fb-msg').hidden ? '' : document.getElementById('fb-msg').textContent, x: document.getElementById('fb-x').value }));
+  assert(/0,1/.test(refused) && after.msg === '', `before "${refused}", after the button "${after.msg}" (x ${after.x})`);
+  await page.locator('#sec-delta').scrollIntoViewIfNeeded();
+  for (const id of ['delta-t1', 'delta-t2', 'delta-t3']) await typeInto(page, `#${id}`, '120');
+  await page.click('#delta-angles-form button[type=submit]');
+  const fk = await page.evaluate(() => ({ text: document.getElementById('delta-ik-status').textContent, cls: document.getElementById('delta-ik-status').className }));
+  assert(/Outside the motor limits \[−?-?40\.0°, 100\.0°\]: motor 1 at 120\.0°, motor 2 at 120\.0°, motor 3 at 120\.0°/.test(fk.text) && /warn/.test(fk.cls), JSON.stringify(fk));
+  for (const id of ['delta-t1', 'delta-t2', 'delta-t3']) await typeInto(page, `#${id}`, '20');
+  await page.click('#delta-angles-form button[type=submit]');
+  const inside = await page.evaluate(() => ({ text: document.getElementById('delta-ik-status').textContent, cls: document.getElementById('delta-ik-status').className }));
+  assert(!/Outside/.test(inside.text) && /ok/.test(inside.cls), JSON.stringify(inside));
+  const forearm = await page.$('#delta-params-form input[name=forearm]');
+  const old = await forearm.inputValue();
+  await forearm.fill('-1');
+  await page.click('#delta-params-form button[type=submit]');
+  const dim = await page.textContent('#delta-params-msg');
+  await forearm.fill(old);
+  await page.click('#delta-params-form button[type=submit]');
+  assert(/^forearm: /.test(dim) && !/params\./.test(dim), dim);
+  const options = await page.$$eval('#ws-preset option', (os) => os.map((o) => o.textContent));
+  const twice = options.filter((o) => /modified DH.*modified DH/.test(o));
+  assert(!twice.length && options.some((o) => /modified DH/.test(o)), `workspace chooser: ${options.join(' | ')}`);
+  return `"${refused}" then cleared; "${fk.text.slice(0, 140)}…"; "${dim}"`;
+});
+
 await check('mobility counts: five-bar 2, Delta (3-RSS) 9, Stewart 6; a bad count is flagged', async () => {
   const mob = async (ex) => { await page.selectOption('#gk-example', ex); return page.evaluate(() => document.querySelector('#gk-out dd').textContent); };
   const five = await mob('fivebar'), delta = await mob('delta'), stewart = await mob('stewart');

@@ -623,9 +623,94 @@ await check('typing 1e400 key by key into a degrees cell: 1e4 and 1e40 (on the w
   await page.close();
   const most = Math.max(...seen.map((x) => Math.abs(x.q1)));
   assert(Math.abs(seen[4].q1 - DEG) < 1e-12 && most <= DEG + 1e-12, `q1 went to ${most / DEG}° (${seen.map((x) => x.q1 / DEG).join(', ')})`);
-  assert(/too large/.test(seen[2].msg) && /too large/.test(seen[3].msg) && /finite/.test(seen[4].msg), JSON.stringify(seen.map((x) => x.msg)));
+  assert(/too large/.test(seen[2].msg) && /too large/.test(seen[3].msg) && /too large: beyond the largest number/.test(seen[4].msg), JSON.stringify(seen.map((x) => x.msg)));
   assert(!/e\+/.test(url), `the link holds ${url}`);
   return seen.map((x, k) => `"${'1e400'.slice(0, k + 1)}": ${x.msg || `q1 = ${(x.q1 / DEG).toFixed(1)}°`}`).join('; ');
+});
+
+await check('after a solve, moving the IK target (a drag in the view, shift + arrow keys) puts the target in the IK fields and drops the last target\'s solutions: a drag out of reach lists none, so none can move the tool back; each key press lists the new target\'s, and choosing one keeps the tool there', async () => {
+  const page = await openPage('#robot=puma560');
+  await page.click('#ik-current');
+  await page.click('#ik-solve');
+  await page.waitForSelector('#ik-branches .branch');
+  await page.$eval('#canvas', (c) => c.scrollIntoView({ block: 'center' }));
+  const fields = () => page.evaluate(() => ['x', 'y', 'z'].map((n) => Number(document.getElementById(`ik-${n}`).value)));
+  // drag the target far out of reach, in the view
+  const screen = await page.evaluate(async () => {
+    const { projector } = await import('./js/camera.js');
+    const c = document.getElementById('canvas').getBoundingClientRect();
+    const s = projector(window.__armature.cam, c.width, c.height).project(window.__armature.targetPoint());
+    return [s[0] + c.x, s[1] + c.y];
+  });
+  await page.mouse.move(screen[0], screen[1]);
+  await page.mouse.down();
+  for (let k = 1; k <= 12; k++) await page.mouse.move(screen[0] + 30 * k, screen[1] - 25 * k);
+  await page.mouse.up();
+  await settle(page);
+  const far = await page.evaluate(() => ({ target: window.__armature.target, listed: document.querySelectorAll('#ik-branches .branch').length, status: document.getElementById('ik-status').textContent }));
+  const typed = await fields();
+  assert(far.target && !far.target.reachable, `the drag was not out of reach: ${far.status}`);
+  assert(far.listed === 0, `${far.listed} solutions of the earlier target still listed after an unreachable drag`);
+  assert(typed.every((x, i) => Math.abs(x - far.target.p[i]) < 1e-6), `IK fields ${typed}, target ${far.target.p}`);
+  // back to a reachable target, by keys: each press lists its solutions
+  await page.click('#ik-current');
+  await page.click('#ik-solve');
+  await page.focus('#canvas');
+  for (let k = 0; k < 3; k++) await page.keyboard.press('Shift+ArrowLeft');
+  await settle(page);
+  const keys = await page.evaluate(() => ({ target: window.__armature.target, listed: document.querySelectorAll('#ik-branches .branch').length }));
+  const typed2 = await fields();
+  assert(keys.target.reachable && keys.listed >= 2, `after the keys: reachable ${keys.target.reachable}, ${keys.listed} listed`);
+  assert(typed2.every((x, i) => Math.abs(x - keys.target.p[i]) < 1e-6), `IK fields ${typed2}, target ${keys.target.p}`);
+  await page.click('#ik-branches .branch:nth-of-type(2) button');
+  await settle(page);
+  const T = await page.evaluate(() => Array.from(window.__armature.lastT));
+  const gap = Math.hypot(T[12] - keys.target.p[0], T[13] - keys.target.p[1], T[14] - keys.target.p[2]);
+  await page.close();
+  assert(gap < 1e-6, `the chosen solution puts the tool ${gap} m from the target`);
+  return `out of reach: ${far.listed} listed, fields at the target; after 3 key presses ${keys.listed} listed for the new target, one chosen: tool ${gap.toExponential(1)} m from it`;
+});
+
+await check('the Motion panel on a 7-joint arm offers the IK branches with q7 held (the row had shown empty, with a note that no closed form exists)', async () => {
+  const page = await openPage('#robot=panda');
+  await page.click('a[href="#panel-motion"]').catch(() => {});
+  await page.focus('#motion-branch').catch(() => {});
+  await settle(page);
+  const m = await page.evaluate(() => ({
+    shown: getComputedStyle(document.getElementById('motion-branch-row')).display !== 'none',
+    options: [...document.querySelectorAll('#motion-branch option')].map((o) => o.textContent),
+    note: document.getElementById('motion-branch-note').textContent,
+  }));
+  // and a hidden row is hidden whatever its class says
+  const hiddenRow = await page.evaluate(() => { const r = document.getElementById('motion-branch-row'); r.hidden = true; const d = getComputedStyle(r).display; r.hidden = false; return d; });
+  await page.close();
+  assert(m.shown && m.options.length >= 2 && /held/.test(m.note) && !/No closed form/.test(m.note), JSON.stringify(m));
+  assert(hiddenRow === 'none', `a hidden row displays as ${hiddenRow}`);
+  return `${m.options.length} branches ("${m.options[0]}", ...); "${m.note}"`;
+});
+
+await check('a newcomer\'s typing gets words about what is wrong: a decimal comma ("0,5": write 0.5), 5000 nested parentheses (no "Maximum call stack size exceeded"), 0/0, and pi in a length cell is said to be a length; the arm stays', async () => {
+  const page = await openPage('#robot=puma560');
+  const q0 = await page.evaluate(() => Array.from(window.__armature.q));
+  const said = async (sel, text, msgSel, enter = false) => {
+    await page.fill(sel, text);
+    if (enter) await page.press(sel, 'Enter');
+    await settle(page);
+    return page.$eval(msgSel, (e) => (e.hidden ? '' : e.textContent));
+  };
+  const joint = '#joints .joint:nth-child(1) .num input';
+  const comma = await said(joint, '0,5', '#q-msg-0');
+  const deep = await said(joint, `${'('.repeat(5000)}1${')'.repeat(5000)}`, '#q-msg-0');
+  const nothing = await said('#ik-x', '0/0', '#ik-x-msg', true);
+  const q1 = await page.evaluate(() => Array.from(window.__armature.q));
+  const length = await said('#dh-body input[data-row="1"][data-field="a"]', 'pi/8', '#msg-1-a');
+  await page.close();
+  assert(/write decimals with a point \(0\.5\)/.test(comma), comma);
+  assert(/more than 50 parentheses/.test(deep) && !/stack/i.test(deep), deep);
+  assert(/division by zero/.test(nothing), nothing);
+  assert(/= 0\.392699 \(a length\)/.test(length), length);
+  assert(q1.every((x, i) => x === q0[i]), `the arm moved: ${q1}`);
+  return [comma, deep, nothing, length].map((t) => `"${t}"`).join('; ');
 });
 
 await check('IK "position only": the orientation fields are not offered; the closed-form list is that of the pose reached, and holds the arm\'s own branch', async () => {

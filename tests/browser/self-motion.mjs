@@ -49,4 +49,32 @@ for (const robot of ['panda', 'iiwa14']) {
   });
 }
 
+await check('a pose whose q7 has solutions on two stretches of its range (the Panda here: about -166° to -80° and -8° to 100°): the page says where, and Sweep runs along the stretch the arm is on, never holding still over a gap and then jumping', async () => {
+  const page = await openPage('#robot=panda&q=0,-0.3,0,-2.2,0,2,0.8');
+  await page.click('#ik-current');
+  await page.click('#ik-solve');
+  await page.waitForSelector('#self-motion-q7', { timeout: 10000 });
+  await settle(page);
+  const text = await page.$eval('.self-motion-range', (e) => e.textContent);
+  const stretches = [...text.matchAll(/from (−?-?[\d.]+)° to (−?-?[\d.]+)°/g)].map((m) => [m[1], m[2]].map((x) => Number(x.replace('−', '-'))));
+  assert(stretches.length === 2 && stretches[1][0] < 0 && stretches[1][1] > 90 && stretches[0][1] < -70, text);
+  const before = Array.from(await page.evaluate(() => window.__armature.lastT));
+  await page.click('.self-motion button');
+  const seen = [];
+  for (let t = 0; t < 6200; t += 100) {
+    await page.waitForTimeout(100);
+    seen.push(await page.evaluate(() => ({ q7: window.__armature.q[6] * 180 / Math.PI, note: document.querySelector('.self-motion-note').textContent, T: Array.from(window.__armature.lastT) })));
+  }
+  await page.close();
+  const [a, b] = stretches[1];
+  const outside = seen.filter((s) => s.q7 < a - 3.1 || s.q7 > b + 3.1);
+  const stuck = seen.filter((s) => /No solution/.test(s.note));
+  const moved = Math.max(...seen.map((s) => Math.max(...s.T.map((x, k) => Math.abs(x - before[k])))));
+  assert(!outside.length && !stuck.length, `q7 left its stretch [${a}, ${b}]: ${outside.map((s) => s.q7.toFixed(1))}; held over a gap: ${stuck.length} samples ("${stuck[0]?.note}")`);
+  assert(moved < 1e-9, `the tool moved by ${moved}`);
+  const q7s = seen.map((s) => s.q7);
+  assert(Math.max(...q7s) > b - 10 && Math.min(...q7s) < a + 10, `the sweep went from ${Math.min(...q7s).toFixed(1)}° to ${Math.max(...q7s).toFixed(1)}°`);
+  return `"${text}"; q7 swept ${Math.min(...q7s).toFixed(1)}° to ${Math.max(...q7s).toFixed(1)}° in ${seen.length} samples, tool kept`;
+});
+
 await finish();

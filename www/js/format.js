@@ -60,13 +60,17 @@ export function parseNumber(text) {
   if (src === '') return { error: 'empty: type a number' };
   // "--1" or "+-1" is a typo far more often than a double negation: say so instead of guessing
   if (/[-+]\s*[-+]/.test(src)) return { error: `two signs in a row in "${clip(String(text).trim(), 40)}": keep one` };
-  let i = 0;
+  let i = 0, depth = 0;
   const peek = () => src[i];
   const skip = () => { while (src[i] === ' ') i++; };
   const fail = (msg) => { throw new Error(msg); };
   function atom() {
     skip();
-    if (peek() === '(') { i++; const v = sum(); skip(); if (peek() !== ')') fail('missing ")"'); i++; return v; }
+    if (peek() === '(') {
+      // (a page of "(((…" had overflowed the call stack: "Maximum call stack size exceeded")
+      if (++depth > MAX_PARENTHESES) fail(`more than ${MAX_PARENTHESES} parentheses inside one another`);
+      i++; const v = sum(); skip(); if (peek() !== ')') fail('missing ")"'); i++; depth--; return v;
+    }
     if (peek() === '-') { i++; return -atom(); }
     if (peek() === '+') { i++; return atom(); }
     if (src.startsWith('pi', i)) { i += 2; return Math.PI; }
@@ -79,7 +83,12 @@ export function parseNumber(text) {
     let v = atom();
     for (;;) {
       skip();
-      if (peek() === '*') { i++; v *= atom(); } else if (peek() === '/') { i++; v /= atom(); } else if (src.startsWith('pi', i)) { v *= atom(); } else return v;
+      if (peek() === '*') { i++; v *= atom(); } else if (peek() === '/') {
+        i++;
+        const d = atom();
+        if (d === 0) fail('division by zero');
+        v /= d;
+      } else if (src.startsWith('pi', i)) { v *= atom(); } else return v;
     }
   }
   function sum() {
@@ -93,12 +102,17 @@ export function parseNumber(text) {
     const v = sum();
     skip();
     if (i < src.length) fail(`not a number: "${clip(String(text).trim(), 40)}"`);
-    if (!Number.isFinite(v)) fail('must be finite');
+    if (!Number.isFinite(v)) fail(Number.isNaN(v) ? 'not a number (the expression has no value)' : 'too large: beyond the largest number (about 1.8e308)');
     return { value: v };
   } catch (e) {
+    // "0,5": a decimal comma, as many locales write it
+    if (/^[-+]?\d*,\d+$/.test(src)) return { error: `not a number: "${clip(String(text).trim(), 40)}": write decimals with a point (${src.replace(',', '.')})` };
     return { error: e.message };
   }
 }
+
+/** The most parentheses inside one another that a cell's expression may have. */
+const MAX_PARENTHESES = 50;
 
 /** The largest angle a cell takes, in radians: ten turns (beyond, it is surely a typo). */
 export const MAX_CELL_ANGLE = 20 * Math.PI;
@@ -117,7 +131,9 @@ export function readCell(text, angle, units) {
   const r = parseNumber(text);
   if (r.error) return r;
   if (!angle) {
-    return Math.abs(r.value) > MAX_CELL_LENGTH ? { error: `too large: at most ${MAX_CELL_LENGTH} (the robot's length unit, metres or millimetres)` } : r;
+    if (Math.abs(r.value) > MAX_CELL_LENGTH) return { error: `too large: at most ${MAX_CELL_LENGTH} (the robot's length unit, metres or millimetres)` };
+    // pi in a length is the number 3.14159…: said, as an angle cell says its degrees
+    return /pi|π/i.test(String(text)) ? { value: r.value, note: `= ${cellText(r.value)} (a length)` } : r;
   }
   const pi = /pi|π/i.test(String(text));
   const value = pi || units !== 'deg' ? r.value : r.value * DEG;

@@ -118,11 +118,13 @@ export function createIkPanel(els, app) {
       // the plane's z stays the tool's; the rotation is Rz(φ), or the tool's own when only x, y count
       const R = 'phi' in v ? app.core.rotZ(v.phi) : app.state.rotation;
       app.solveTarget(R, [v.x, v.y, app.state.position[2]]);
-      return;
+    } else {
+      // position only: the orientation is not asked for (the tool's own stands in)
+      const R = 'roll' in v ? app.core.rpyToMatrix([v.roll, v.pitch, v.yaw], app.rpyOrder) : app.state.rotation;
+      app.solveTarget(R, [v.x, v.y, v.z]);
     }
-    // position only: the orientation is not asked for (the tool's own stands in)
-    const R = 'roll' in v ? app.core.rpyToMatrix([v.roll, v.pitch, v.yaw], app.rpyOrder) : app.state.rotation;
-    app.solveTarget(R, [v.x, v.y, v.z]);
+    // the result in sight (a 360 x 620 embed's panel column had left it below the fold)
+    els.status.scrollIntoView({ block: 'nearest' });
   });
 
   /** Fills the fields with the tool pose of `state` (the core's robot.state(q)). */
@@ -180,6 +182,24 @@ export function createIkPanel(els, app) {
       listed(sols, v);
       return true;
     };
+    // where along joint 7's range this pose has solutions, sampled: the sweep stays on the
+    // stretch the arm is on (over the whole range it had held still over the gaps, then jumped)
+    const SAMPLES = 120;
+    const stretches = [];
+    for (let k = 0, open = null; k <= SAMPLES; k++) {
+      const v = lo + ((hi - lo) * k) / SAMPLES;
+      let some = false;
+      try { some = app.robot.ikineAll(T, { free: v, q0: app.q }).length > 0; } catch { some = false; }
+      if (some) { if (open) open[1] = v; else stretches.push((open = [v, v])); } else open = null;
+    }
+    const sampleStep = (hi - lo) / SAMPLES;
+    const here = stretches.find(([a, b]) => app.q[6] >= a - sampleStep && app.q[6] <= b + sampleStep) ?? [lo, hi];
+    const range = document.createElement('p');
+    range.className = 'muted small self-motion-range';
+    const full = stretches.length === 1 && stretches[0][0] === lo && stretches[0][1] === hi;
+    range.textContent = full
+      ? `Every ${name} in its range has solutions for this pose.`
+      : `${name} has solutions for this pose ${stretches.map(([a, b]) => `from ${show(a)} to ${show(b)}`).join(', and ')} (sampled every ${show(sampleStep)}); Sweep runs along the stretch the arm is on.`;
     let followed = true;
     slider.addEventListener('input', () => { followed = follow(Number(slider.value), `self-motion ${name}`); });
     // let go where no solution is: the slider goes back to where the arm is (the note says why)
@@ -187,13 +207,14 @@ export function createIkPanel(els, app) {
     let playing = 0;
     sweep.addEventListener('click', () => {
       if (playing) { cancelAnimationFrame(playing); playing = 0; sweep.textContent = 'Sweep'; return; }
-      // from the current value up to the upper limit, down to the lower, and back, in about 6 s
-      const start = app.q[6], span = hi - lo, t0 = performance.now(), period = 6000;
+      // from the current value up to the stretch's upper end, down to its lower, and back, in about 6 s
+      const [a, b] = here;
+      const start = Math.min(b, Math.max(a, app.q[6])), span = b - a || 1e-9, t0 = performance.now(), period = 6000;
       sweep.textContent = 'Stop';
       const step = (now) => {
         const u = Math.min(1, (now - t0) / period);
-        const phase = (((start - lo) / span + 2 * u) % 2);
-        const v = lo + span * (phase <= 1 ? phase : 2 - phase);
+        const phase = (((start - a) / span + 2 * u) % 2);
+        const v = a + span * (phase <= 1 ? phase : 2 - phase);
         slider.value = String(v);
         follow(v, `self-motion sweep ${name}`);
         if (u < 1) playing = requestAnimationFrame(step);
@@ -201,7 +222,7 @@ export function createIkPanel(els, app) {
       };
       playing = requestAnimationFrame(step);
     });
-    box.append(label, slider, sweep, note);
+    box.append(label, slider, sweep, range, note);
     return box;
   }
 
@@ -230,6 +251,16 @@ export function createIkPanel(els, app) {
       branchesToken++;
       els.branches.textContent = '';
       setStatus('', '');
+    },
+    /**
+     * The target was moved in the view (dragged, or by the keys) to rotation `R` and position `p`:
+     * its pose goes into the fields (Solve then solves for it, not for the last typed one) and the
+     * listed solutions, which solve the last target, go (choosing one had moved the tool back there).
+     */
+    targetMoved(R, p) {
+      fillFromPose({ rotation: R, position: p });
+      branchesToken++;
+      if (els.branches.firstChild) els.branches.textContent = '';
     },
     /** Forgets the last report and branches (the arm was moved by hand: they no longer apply). */
     clear() {

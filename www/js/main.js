@@ -24,7 +24,7 @@ const DEFAULT_PRESET = 'puma560';
 // checked before the core or any DOM sees a description, so a huge one cannot hang the tab.
 export const MAX_PAGE_LINKS = 100;
 const PRESET_LABELS = {
-  puma560: 'Puma 560 (standard DH)', puma560_modified: 'Puma 560 (modified DH)', panda: 'Franka Panda (7 DOF)', ur5: 'UR5', irb140: 'ABB IRB 140',
+  puma560: 'Puma 560 (standard DH)', puma560_modified: 'Puma 560 (modified DH)', panda: 'Franka Panda (7 DOF)', iiwa14: 'KUKA LBR iiwa 14 (7 DOF)', ur5: 'UR5', irb140: 'ABB IRB 140',
   stanford: 'Stanford arm (RRPRRR)', cobra600: 'SCARA: Adept Cobra 600', planar2: 'Planar 2R', planar3: 'Planar 3R', rrp: 'RRP (planar + slider)',
 };
 const $ = (id) => document.getElementById(id);
@@ -302,6 +302,7 @@ app.startTargetDrag = () => {
 };
 app.dragTarget = (p) => {
   app.target.p = p;
+  ik.targetMoved(app.target.R, p);
   solveAndShow(core.transformFromParts(app.target.R, p), false, true, { label: 'IK target drag', group: `ik-drag-${targetMoves}` });
 };
 /** Moves the IK target by `dp` (metres, world frame) and solves: the keyboard's drag. */
@@ -309,7 +310,9 @@ app.nudgeTarget = (dp) => {
   if (!app.target) app.target = { p: Array.from(app.state.position), R: app.state.rotation, reachable: true };
   const p = app.target.p.map((x, i) => x + dp[i]);
   app.target.p = p;
-  solveAndShow(core.transformFromParts(app.target.R, p), false, true, { label: 'IK target moved by keys', group: 'ik-keys' });
+  ik.targetMoved(app.target.R, p);
+  // each press is a new target: its solutions listed at once (a drag lists them when it ends)
+  solveAndShow(core.transformFromParts(app.target.R, p), true, true, { label: 'IK target moved by keys', group: 'ik-keys' });
 };
 app.endTargetDrag = () => { if (app.target?.reachable) ik.branches(app.lastT); };
 /** Solves for the tool pose with rotation `R` (9, column-major) at position `p` (3). */

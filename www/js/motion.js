@@ -257,15 +257,19 @@ export function createMotionPanel(els, app) {
     sel.textContent = '';
     branches = [];
     let note = '';
+    // a 7-joint arm: the branches with joint 7 held where it is (the IK panel's list)
+    const redundant = app.robot.dof === 7;
+    const solveAll = (robot) => (redundant ? robot.ikineAll(app.lastT, { free: app.q[6], q0: app.q }) : robot.ikineAll(app.lastT, app.q));
     try {
-      branches = app.robot.ikineAll(app.lastT, app.q);
+      branches = solveAll(app.robot);
+      if (redundant && branches.length) note = `Branches with ${app.urdf?.jointNames?.[6] ?? 'q₇'} held where it is.`;
     } catch (e) {
-      note = 'No closed form for this arm, so no branches to move between.';
+      note = `No closed form for this arm (${e.message.replace(/^robot: /, '').replace(/; use ikine \(numerical\)$/, '')}), so no branches to move between.`;
       // a general 6R arm: its solutions come from the full build (loaded once, then listed again)
       if (/full build/.test(e.message)) {
         const core = loadedFullCore();
         if (!core) { note = 'This arm is solved by the full build (general 6R, or axes 2-4 parallel with a skew wrist): loading it…'; fullCore().then(() => listBranches(), () => {}); } else {
-          try { branches = withFullRobot(core, app.desc, (robot) => robot.ikineAll(app.lastT, app.q)); note = ''; } catch (e2) { note = `No closed form: ${e2.message}`; }
+          try { branches = withFullRobot(core, app.desc, solveAll); note = ''; } catch (e2) { note = `No closed form: ${e2.message}`; }
         }
       }
     }

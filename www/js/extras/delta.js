@@ -201,8 +201,11 @@ export function createDelta(core) {
     state.target = Array.from(fk.position);
     state.unreachable = null;
     writeNumbers(targetInputs, state.target, 1, 5);
-    status.className = 'ik-status ok';
-    status.textContent = `FK: platform at ${fmtPoint(fk.position)} (${fk.solutions.length / 3} real root(s)).`;
+    // FK holds at any angles, but a motor beyond its limits cannot get there: said, not hidden
+    const [lo, hi] = state.delta.params().limits;
+    const beyond = r.values.flatMap((a, i) => (a < lo - 1e-12 || a > hi + 1e-12 ? [`motor ${i + 1} at ${fmtDeg(a, 1)}`] : []));
+    status.className = beyond.length ? 'ik-status warn' : 'ik-status ok';
+    status.textContent = `FK: platform at ${fmtPoint(fk.position)} (${fk.solutions.length / 3} real root(s)).${beyond.length ? ` Outside the motor limits [${fmtDeg(lo, 1)}, ${fmtDeg(hi, 1)}]: ${beyond.join(', ')}; the robot itself cannot reach this pose.` : ''}`;
     view.redraw();
   });
 
@@ -223,7 +226,9 @@ export function createDelta(core) {
     try {
       d = new core.Delta({ baseRadius, effectorRadius, upperArm, forearm, limits: [lo * DEG, hi * DEG] });
     } catch (err) {
-      say($('delta-params-msg'), `${err.message} — the robot is unchanged.`);
+      // the core names its field (params.forearm): said as the form labels it
+      const words = { baseRadius: 'base radius', effectorRadius: 'effector radius', upperArm: 'upper arm', forearm: 'forearm', limits: 'motor limits' };
+      say($('delta-params-msg'), `${err.message.replace(/^params\.(\w+)/, (m, f) => words[f] ?? f)} — the robot is unchanged.`);
       return;
     }
     say($('delta-params-msg'), '');

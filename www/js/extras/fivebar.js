@@ -79,6 +79,7 @@ export function createFiveBar(core) {
     say($('fb-fk-msg'), '');
     state.target = Array.from(fk.position);
     writeNumbers(inputs, state.target, 1, 5);
+    say($('fb-msg'), ''); // the end-point fields now hold this pose's point: their old complaint goes
     state.solutions = null;
     show(a, fk);
     status.className = 'ik-status ok';

@@ -54,7 +54,9 @@ async function main() {
   say($('load-message'), '');
   const presets = core.Robot.presets().map((name) => {
     const r = core.Robot.preset(name);
-    const label = `${r.name} (${r.convention === 'modified' ? 'modified DH' : 'standard DH'}, ${r.dof} joints)`;
+    const convention = r.convention === 'modified' ? 'modified DH' : 'standard DH';
+    // (a name that already says its convention, "Puma 560 (modified DH)", does not say it twice)
+    const label = r.name.includes(convention) ? `${r.name} (${r.dof} joints)` : `${r.name} (${convention}, ${r.dof} joints)`;
     r.free();
     return { name, label };
   });
