@@ -7,7 +7,7 @@
 // usage: node tests/browser/page-usability.mjs   (after scripts/build.sh web)
 
 import path from 'node:path';
-import { startHarness, assert, settle, shot, clipOf, contrast, shots } from './lib/harness.mjs';
+import { startHarness, assert, settle, shot, clipOf, contrast, shots, targetOnScreen } from './lib/harness.mjs';
 
 const { base, check, openPage, openHost, finish } = await startHarness();
 console.log('browser tests (page usability): Chromium at /usr/bin/chromium');
@@ -636,12 +636,7 @@ await check('after a solve, moving the IK target (a drag in the view, shift + ar
   await page.$eval('#canvas', (c) => c.scrollIntoView({ block: 'center' }));
   const fields = () => page.evaluate(() => ['x', 'y', 'z'].map((n) => Number(document.getElementById(`ik-${n}`).value)));
   // drag the target far out of reach, in the view
-  const screen = await page.evaluate(async () => {
-    const { projector } = await import('./js/camera.js');
-    const c = document.getElementById('canvas').getBoundingClientRect();
-    const s = projector(window.__armature.cam, c.width, c.height).project(window.__armature.targetPoint());
-    return [s[0] + c.x, s[1] + c.y];
-  });
+  const screen = await targetOnScreen(page);
   await page.mouse.move(screen[0], screen[1]);
   await page.mouse.down();
   for (let k = 1; k <= 12; k++) await page.mouse.move(screen[0] + 30 * k, screen[1] - 25 * k);

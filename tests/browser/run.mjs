@@ -10,6 +10,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { serve } from '../../scripts/serve.mjs';
+import { targetOnScreen } from './lib/harness.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const root = path.resolve(here, '../..');
@@ -380,12 +381,7 @@ await check('IK: dragging the target reaches a reachable target', async () => {
   await shot(page, '05-ik-reached-view');
   // far away: honest failure, target red, reason shown, arm keeps a valid state
   await page.mouse.move(screen[0] - 40, screen[1] + 30);
-  const cur = await page.evaluate(async () => {
-    const { projector } = await import('./js/camera.js');
-    const c = document.getElementById('canvas').getBoundingClientRect();
-    const s = projector(window.__armature.cam, c.width, c.height).project(window.__armature.targetPoint());
-    return [s[0] + c.x, s[1] + c.y];
-  });
+  const cur = await targetOnScreen(page);
   await page.mouse.move(cur[0], cur[1]);
   await page.mouse.down();
   for (let k = 1; k <= 10; k++) await page.mouse.move(cur[0] + 60 * k, cur[1] - 10 * k);
@@ -467,12 +463,7 @@ await check('IK on the planar 3R holds x, y and the angle in the plane', async (
   const T0 = await toolPose(page);
   const phi0 = Math.atan2(T0[1], T0[0]);
   await page.$eval('#canvas', (c) => c.scrollIntoView({ block: 'center' }));
-  const screen = await page.evaluate(async () => {
-    const { projector } = await import('./js/camera.js');
-    const c = document.getElementById('canvas').getBoundingClientRect();
-    const s = projector(window.__armature.cam, c.width, c.height).project(window.__armature.targetPoint());
-    return [s[0] + c.x, s[1] + c.y];
-  });
+  const screen = await targetOnScreen(page);
   await page.mouse.move(screen[0], screen[1]);
   await page.mouse.down();
   await page.mouse.move(screen[0] - 30, screen[1] + 20, { steps: 6 });

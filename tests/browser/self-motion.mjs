@@ -77,4 +77,41 @@ await check('a pose whose q7 has solutions on two stretches of its range (the Pa
   return `"${text}"; q7 swept ${Math.min(...q7s).toFixed(1)}° to ${Math.max(...q7s).toFixed(1)}° in ${seen.length} samples, tool kept`;
 });
 
+/** The iiwa's arm angle at q, computed here from its frames (as tests/ik_reduced.rs does): S, E, W the origins of frames 1, 3 and 5; the angle about S->W from the plane of S->W and z to that of S->W and E. */
+const iiwaArmAngle = (page) => page.evaluate(() => {
+  const f = window.__armature.robot.fkineAll(window.__armature.q);
+  const o = (i) => [f[16 * i + 12], f[16 * i + 13], f[16 * i + 14]];
+  const sub = (a, b) => a.map((x, i) => x - b[i]), dot = (a, b) => a.reduce((t, x, i) => t + x * b[i], 0);
+  const cross = (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+  const [S, E, W] = [o(1), o(3), o(5)];
+  const n = Math.hypot(...sub(W, S)), u = sub(W, S).map((x) => x / n);
+  const perp = (v) => { const w = sub(v, u.map((x) => x * dot(u, v))); const m = Math.hypot(...w); return w.map((x) => x / m); };
+  const r = perp([0, 0, 1]), el = perp(sub(E, S));
+  return Math.atan2(dot(u, cross(r, el)), dot(r, el));
+});
+
+await check('iiwa14 (S-R-S): the arm angle can be the free parameter instead of q7; its slider starts at the arm\'s arm angle, and moving it by keyboard swings the elbow to that arm angle (measured here from the frames) with the tool kept', async () => {
+  const page = await openPage('#robot=iiwa14&q=0.3,-0.4,0.2,-1.6,0.5,1.4,0.2');
+  await page.click('#ik-current');
+  await page.click('#ik-solve');
+  await page.waitForSelector('input[name=self-motion-param][value=armAngle]', { timeout: 10000 });
+  const before = await page.evaluate(() => ({ T: Array.from(window.__armature.lastT), q: Array.from(window.__armature.q) }));
+  const psi0 = await iiwaArmAngle(page);
+  await page.click('input[name=self-motion-param][value=armAngle]');
+  await page.waitForFunction(() => /arm angle/.test(document.querySelector('label[for=self-motion-q7]').textContent), null, { timeout: 20000 });
+  const start = await page.evaluate(() => Number(document.getElementById('self-motion-q7').value));
+  assert(Math.abs(start - psi0) < 0.01, `the slider starts at ${start}, the arm angle is ${psi0}`);
+  await page.focus('#self-motion-q7');
+  for (let i = 0; i < 40; i++) await page.keyboard.press('ArrowRight');
+  await settle(page);
+  const after = await page.evaluate(() => ({ T: Array.from(window.__armature.lastT), q: Array.from(window.__armature.q), v: Number(document.getElementById('self-motion-q7').value), note: document.querySelector('.self-motion-note').textContent, heading: document.querySelector('#ik-branches .branches').previousElementSibling.textContent }));
+  const psi = await iiwaArmAngle(page);
+  await shot(page, 'self-motion-iiwa14-arm-angle');
+  await page.close();
+  assert(maxdiff(after.T, before.T) < 1e-9, `the tool moved by ${maxdiff(after.T, before.T)}`);
+  assert(Math.abs(psi - after.v) < 1e-9 && Math.abs(after.v - start) > 0.2, `arm angle ${psi} at the slider's ${after.v} (from ${start})`);
+  assert(maxdiff(after.q, before.q) > 1e-3 && /arm angle ψ = /.test(after.note) && /with arm angle ψ = /.test(after.heading), JSON.stringify(after));
+  return `arm angle ${psi0.toFixed(4)} -> ${psi.toFixed(4)} rad (slider ${after.v.toFixed(4)}); "${after.heading}"`;
+});
+
 await finish();

@@ -79,7 +79,8 @@ export function createDhTable(els, app) {
       }
       const ang = link.joint === 'R';
       const r = readCell(text, ang, app.units);
-      if (r.error) return invalid(input, msg, key, text, r.error);
+      // one limit emptied: the way to no limits said with it
+      if (r.error) return invalid(input, msg, key, text, text.trim() === '' ? 'empty: type a limit, or clear both q min and q max for no limits' : r.error);
       const other = field === 'qlo' ? hi : lo;
       const ro = readCell(other.input.value, ang, app.units);
       if (ro.error) return invalid(input, msg, key, text, null, 'set the other limit too (or clear both for no limits)');

@@ -149,79 +149,147 @@ export function createIkPanel(els, app) {
   }
 
   /**
-   * The self-motion of a 7-joint arm at the tool pose T: a slider for joint 7 (the free joint of
-   * robot.ikineAll(T, { free })); moving it, or Sweep, puts the arm on the solution with that q7
-   * nearest the current q, so the tool stays where it is while the elbow swings; `listed(sols, v)`
-   * then lists the solutions with joint 7 at v.
+   * The self-motion of a 7-joint arm at the tool pose T: a slider for its free parameter, joint 7
+   * (robot.ikineAll(T, { free })) or, on an S-R-S arm (the iiwa), its arm angle if chosen (the
+   * elbow's angle about the shoulder-wrist line: ikineAll(T, { armAngle })). Moving the slider, or
+   * Sweep, puts the arm on the solution with that value nearest the current q, so the tool stays
+   * where it is while the elbow swings; `listed(sols, at)` then lists the solutions (`at`: the
+   * words for the value, "with q₇ = 30°").
    */
   function selfMotion(T, listed) {
     const box = document.createElement('div');
     box.className = 'self-motion';
     const link = app.desc.links[6] ?? {};
-    const [lo, hi] = link.qlim ?? [-Math.PI, Math.PI];
-    const name = app.urdf?.jointNames?.[6] ?? 'q₇';
+    const jointName = app.urdf?.jointNames?.[6] ?? 'q₇';
+    const angle = (v) => jointValue(v, { joint: 'R' }, app.units);
+    /** The free parameters: joint 7, and the arm angle where the arm is S-R-S (the core says). */
+    const joint7 = {
+      key: 'free', name: jointName, what: 'the free joint', range: link.qlim ?? [-Math.PI, Math.PI], show: (v) => jointValue(v, link, app.units),
+      value: () => app.q[6], solve: (v) => app.robot.ikineAll(T, { free: v, q0: app.q }),
+    };
+    const armAngle = {
+      key: 'armAngle', name: 'arm angle ψ', what: 'the elbow about the shoulder-wrist line', range: [-Math.PI, Math.PI], show: angle,
+      // read from the current q by the full build (robot.armAngle; the lean package has no room for it)
+      value: () => armAngle.now, now: null, solve: (v) => app.robot.ikineAll(T, { armAngle: v, q0: app.q }),
+    };
+    let srs = true;
+    try { app.robot.ikineAll(T, { armAngle: 0, q0: app.q }); } catch { srs = false; }
+    let param = joint7;
     const label = document.createElement('label');
     label.htmlFor = 'self-motion-q7';
-    label.textContent = `Self-motion: ${name} (the free joint; the tool stays put) `;
     const slider = document.createElement('input');
-    Object.assign(slider, { type: 'range', id: 'self-motion-q7', min: String(lo), max: String(hi), step: String((hi - lo) / 1000), value: String(app.q[6]) });
+    Object.assign(slider, { type: 'range', id: 'self-motion-q7' });
     const sweep = document.createElement('button');
     sweep.type = 'button';
     sweep.textContent = 'Sweep';
+    const range = document.createElement('p');
+    range.className = 'muted small self-motion-range';
     const note = document.createElement('p');
     note.className = 'muted self-motion-note';
     note.setAttribute('role', 'status');
-    const show = (v) => jointValue(v, link, app.units);
-    /** Moves the arm to the nearest solution with joint 7 at v; false if there is none. */
+    const at = (v) => ` with ${param.name} = ${param.show(v)}`;
+    /** Moves the arm to the nearest solution with the parameter at v; false if there is none. */
     const follow = (v, editLabel) => {
       let sols;
-      try { sols = app.robot.ikineAll(T, { free: v, q0: app.q }); } catch (e) { note.textContent = e.message; return false; }
-      if (!sols.length) { note.textContent = `No solution with ${name} = ${show(v)}: the pose is out of reach with that value, so the arm stays at ${name} = ${show(app.q[6])}.`; return false; }
+      try { sols = param.solve(v); } catch (e) { note.textContent = e.message; return false; }
+      if (!sols.length) { note.textContent = `No solution with ${param.name} = ${param.show(v)}: the pose is out of reach with that value, so the arm stays where it is.`; return false; }
       app.setQ(wrapToRange(sols[0].q, app.desc.links), { keepTarget: true, edit: { label: editLabel } });
-      note.textContent = `${name} = ${show(v)}: ${sols.length} solution${sols.length === 1 ? '' : 's'}, the nearest shown.`;
-      listed(sols, v);
+      if (param === armAngle) armAngle.now = v;
+      note.textContent = `${param.name} = ${param.show(v)}: ${sols.length} solution${sols.length === 1 ? '' : 's'}, the nearest shown.`;
+      listed(sols, at(v));
       return true;
     };
-    // where along joint 7's range this pose has solutions, sampled: the sweep stays on the
+    // where along the parameter's range this pose has solutions, sampled: the sweep stays on the
     // stretch the arm is on (over the whole range it had held still over the gaps, then jumped)
     const SAMPLES = 120;
-    const stretches = [];
-    for (let k = 0, open = null; k <= SAMPLES; k++) {
-      const v = lo + ((hi - lo) * k) / SAMPLES;
-      let some = false;
-      try { some = app.robot.ikineAll(T, { free: v, q0: app.q }).length > 0; } catch { some = false; }
-      if (some) { if (open) open[1] = v; else stretches.push((open = [v, v])); } else open = null;
+    let here = null;
+    /** Sets the slider up for `param` at its current value: its range, the stretches with solutions. */
+    function setUp() {
+      const [lo, hi] = param.range;
+      label.textContent = `Self-motion: ${param.name} (${param.what}; the tool stays put) `;
+      Object.assign(slider, { min: String(lo), max: String(hi), step: String((hi - lo) / 1000) });
+      slider.value = String(param.value());
+      const stretches = [];
+      for (let k = 0, open = null; k <= SAMPLES; k++) {
+        const v = k === SAMPLES ? hi : lo + ((hi - lo) * k) / SAMPLES;
+        let some = false;
+        try { some = param.solve(v).length > 0; } catch { some = false; }
+        if (some) { if (open) open[1] = v; else stretches.push((open = [v, v])); } else open = null;
+      }
+      const sampleStep = (hi - lo) / SAMPLES;
+      const now = param.value();
+      here = stretches.find(([a, b]) => now >= a - sampleStep && now <= b + sampleStep) ?? [lo, hi];
+      const full = stretches.length === 1 && stretches[0][0] === lo && stretches[0][1] === hi;
+      range.textContent = full
+        ? `Every ${param.name} in its range has solutions for this pose.`
+        : `${param.name} has solutions for this pose ${stretches.map(([a, b]) => `from ${param.show(a)} to ${param.show(b)}`).join(', and ')} (sampled every ${param.show(sampleStep)}); Sweep runs along the stretch the arm is on.`;
     }
-    const sampleStep = (hi - lo) / SAMPLES;
-    const here = stretches.find(([a, b]) => app.q[6] >= a - sampleStep && app.q[6] <= b + sampleStep) ?? [lo, hi];
-    const range = document.createElement('p');
-    range.className = 'muted small self-motion-range';
-    const full = stretches.length === 1 && stretches[0][0] === lo && stretches[0][1] === hi;
-    range.textContent = full
-      ? `Every ${name} in its range has solutions for this pose.`
-      : `${name} has solutions for this pose ${stretches.map(([a, b]) => `from ${show(a)} to ${show(b)}`).join(', and ')} (sampled every ${show(sampleStep)}); Sweep runs along the stretch the arm is on.`;
     let followed = true;
-    slider.addEventListener('input', () => { followed = follow(Number(slider.value), `self-motion ${name}`); });
+    slider.addEventListener('input', () => { followed = follow(Number(slider.value), `self-motion ${param.name}`); });
     // let go where no solution is: the slider goes back to where the arm is (the note says why)
-    slider.addEventListener('change', () => { if (!followed) { slider.value = String(app.q[6]); followed = true; } });
+    slider.addEventListener('change', () => { if (!followed) { slider.value = String(param.value()); followed = true; } });
     let playing = 0;
+    const stop = () => { if (playing) { cancelAnimationFrame(playing); playing = 0; sweep.textContent = 'Sweep'; } };
     sweep.addEventListener('click', () => {
-      if (playing) { cancelAnimationFrame(playing); playing = 0; sweep.textContent = 'Sweep'; return; }
+      if (playing) { stop(); return; }
       // from the current value up to the stretch's upper end, down to its lower, and back, in about 6 s
       const [a, b] = here;
-      const start = Math.min(b, Math.max(a, app.q[6])), span = b - a || 1e-9, t0 = performance.now(), period = 6000;
+      const start = Math.min(b, Math.max(a, param.value())), span = b - a || 1e-9, t0 = performance.now(), period = 6000;
       sweep.textContent = 'Stop';
       const step = (now) => {
         const u = Math.min(1, (now - t0) / period);
         const phase = (((start - a) / span + 2 * u) % 2);
         const v = a + span * (phase <= 1 ? phase : 2 - phase);
         slider.value = String(v);
-        follow(v, `self-motion sweep ${name}`);
+        follow(v, `self-motion sweep ${param.name}`);
         if (u < 1) playing = requestAnimationFrame(step);
         else { playing = 0; sweep.textContent = 'Sweep'; }
       };
       playing = requestAnimationFrame(step);
     });
+    if (srs) {
+      // an S-R-S arm: the arm angle as the free parameter instead, if chosen
+      const choice = document.createElement('fieldset');
+      choice.className = 'inline self-motion-choice';
+      const legend = document.createElement('legend');
+      legend.textContent = 'Free parameter';
+      choice.appendChild(legend);
+      const chooseMsg = document.createElement('span');
+      chooseMsg.className = 'cell-msg';
+      chooseMsg.hidden = true;
+      for (const p of [joint7, armAngle]) {
+        const l = document.createElement('label');
+        const r = document.createElement('input');
+        Object.assign(r, { type: 'radio', name: 'self-motion-param', value: p.key, checked: p === joint7 });
+        r.addEventListener('change', async () => {
+          if (!r.checked) return;
+          stop();
+          if (p === armAngle && armAngle.now === null) {
+            chooseMsg.hidden = false;
+            chooseMsg.textContent = 'reading the arm angle (the full build)…';
+            try {
+              const core = await fullCore();
+              armAngle.now = withFullRobot(core, app.desc, (robot) => robot.armAngle(app.q)) ?? null;
+            } catch (e) { armAngle.now = null; chooseMsg.textContent = e.message; }
+            if (armAngle.now === null) {
+              chooseMsg.textContent = 'this pose has no arm angle (the elbow lies on the shoulder-wrist line): joint 7 stays the free parameter';
+              choice.querySelector('input[value=free]').checked = true;
+              return;
+            }
+            chooseMsg.hidden = true;
+          }
+          param = p;
+          if (p === joint7) armAngle.now = null; // the arm may have moved since: read again when chosen
+          setUp();
+          note.textContent = '';
+        });
+        l.append(r, ` ${p === joint7 ? `${jointName} (joint 7)` : 'arm angle ψ'}`);
+        choice.appendChild(l);
+      }
+      choice.appendChild(chooseMsg);
+      box.appendChild(choice);
+    }
+    setUp();
     box.append(label, slider, sweep, range, note);
     return box;
   }
@@ -333,20 +401,19 @@ export function createIkPanel(els, app) {
   function show(list, T, words) {
     const solutions = document.createElement('div');
     if (app.robot.dof === 7) {
-      els.branches.appendChild(selfMotion(T, (sols, v) => fillSolutions(solutions, sols, words, v)));
-      fillSolutions(solutions, list, words, app.q[6]);
+      els.branches.appendChild(selfMotion(T, (sols, at) => fillSolutions(solutions, sols, words, at)));
+      fillSolutions(solutions, list, words, ` with ${app.urdf?.jointNames?.[6] ?? 'q₇'} = ${jointValue(app.q[6], app.desc.links[6], app.units)}`);
     } else {
       fillSolutions(solutions, list, words);
     }
     els.branches.append(solutions);
   }
 
-  /** Fills `container` with the solutions in `list` (a 7-joint arm's with joint 7 at `free`). */
-  function fillSolutions(container, list, words, free) {
+  /** Fills `container` with the solutions in `list` (a 7-joint arm's with its free parameter as `at` says: " with q₇ = 30°"). */
+  function fillSolutions(container, list, words, at = '') {
     container.textContent = '';
     const current = Array.from(app.q);
     const h = document.createElement('p');
-    const at = free === undefined ? '' : ` with ${app.urdf?.jointNames?.[6] ?? 'q₇'} = ${jointValue(free, app.desc.links[6], app.units)}`;
     h.textContent = list.length ? `Closed-form solutions${words}${at} (${list.length}); choose one:` : `The closed form finds no solution for this pose${at}.`;
     const box = document.createElement('div');
     box.className = 'branches';

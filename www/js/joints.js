@@ -14,7 +14,7 @@ export function sliderBounds(link) {
 
 /**
  * Joint values as the page shows them: a revolute joint with limits turned by whole turns into
- * them where that is possible, one without limits wrapped into (-pi, pi], so that its slider
+ * them where that is possible (else to the turn nearest them), one without limits wrapped into (-pi, pi], so that its slider
  * (±180°) can show it; prismatic joints as they are. The same pose (a revolute joint is periodic).
  */
 export function wrapToRange(q, links) {
@@ -25,10 +25,11 @@ export function wrapToRange(q, links) {
     if (!link.qlim) return x - turn * Math.ceil((x - Math.PI) / turn);
     const [lo, hi] = link.qlim;
     if (x >= lo && x <= hi) return x;
-    // the whole turn that lands inside [lo, hi], if there is one; otherwise leave it
+    // the whole turn that lands inside [lo, hi], if there is one; otherwise the turn nearest
+    // the range (a Panda solution's q4 beyond its limits read -281.9° where 78.1° is nearer)
     const y = x + turn * Math.ceil((lo - x) / turn);
     if (y <= hi) return y;
-    return x;
+    return lo - (y - turn) < y - hi ? y - turn : y;
   });
 }
 

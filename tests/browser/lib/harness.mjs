@@ -98,6 +98,14 @@ export const settle = (page) => page.evaluate(() => new Promise((r) => requestAn
 export const shot = (page, name, opts = {}) => page.screenshot({ path: path.join(shots, `${name}.png`), ...(opts.clip ? { fullPage: true } : {}), ...opts });
 
 /** The bounding box of `selector` on `page` as a screenshot clip (page coordinates). */
+/** Where the IK target (app.targetPoint()) is drawn on the screen: page coordinates [x, y] of the view's canvas. */
+export const targetOnScreen = (page) => page.evaluate(async () => {
+  const { projector } = await import('./js/camera.js');
+  const c = document.getElementById('canvas').getBoundingClientRect();
+  const s = projector(window.__armature.cam, c.width, c.height).project(window.__armature.targetPoint());
+  return [s[0] + c.x, s[1] + c.y];
+});
+
 export const clipOf = (page, selector) => page.$eval(selector, (e) => { const r = e.getBoundingClientRect(); return { x: r.x + scrollX, y: r.y + scrollY, width: r.width, height: r.height }; });
 
 /** [r, g, b] of a CSS colour "rgb(r, g, b)" / "rgba(...)" / "#rrggbb". */
