@@ -410,12 +410,17 @@ pub(crate) struct Candidate {
 /// terms: the inverse chain's first joints are the arm's last, so its "right/left arm" (the two
 /// roots of its joint 1) is the arm's wrist end, `"wrist right"` / `"wrist left"`, and its wrist
 /// flip the arm's shoulder, `"shoulder flip"` / `"no shoulder flip"` (a spherical shoulder's
-/// double cover). The elbow's part is the same in both: the sign of the elbow's bend (or the
-/// slider's root). On the page the Panda's q1 = 0 and q1 = 180 degrees had both read "left arm".
+/// double cover). Its "elbow up/down" is measured along the inverse chain's axes ("up" along its
+/// joint 1, the arm's last, or the bend about its joint 3), which say nothing of up or down on
+/// the arm: `"elbow bend +"` / `"elbow bend -"`, the two roots told apart by that sign. (On the
+/// page the Panda's q1 = 0 and q1 = 180 degrees had both read "left arm", and four solutions
+/// whose elbows lay above and below the shoulder-wrist line all read "elbow down".)
 pub(crate) fn reversed_part(part: &'static str) -> &'static str {
     match part {
         "right arm" => "wrist right",
         "left arm" => "wrist left",
+        "elbow up" => "elbow bend +",
+        "elbow down" => "elbow bend -",
         "flip" => "shoulder flip",
         "no flip" => "no shoulder flip",
         other => other,

@@ -77,6 +77,42 @@ await check('a pose whose q7 has solutions on two stretches of its range (the Pa
   return `"${text}"; q7 swept ${Math.min(...q7s).toFixed(1)}° to ${Math.max(...q7s).toFixed(1)}° in ${seen.length} samples, tool kept`;
 });
 
+await check('Sweep stops when the target moves (it had kept moving the arm on the old pose, 0.12 m from the new target), runs along the stretch the slider took the arm to (the iiwa: Home puts q7 on another stretch), and an unreachable pose offers no slider; twins the view draws alike are said', async () => {
+  const page = await openPage('#robot=iiwa14&q=0.3,-0.4,0.2,-1.6,0.5,1.4,0.2');
+  await page.click('#ik-current');
+  await page.click('#ik-solve');
+  await page.waitForSelector('#self-motion-q7');
+  const twinsNote = await page.$eval('.branch-twins', (e) => e.textContent).catch(() => '');
+  // Home: q7 at its lower limit, on the first stretch; Sweep must stay on that one
+  const text = await page.$eval('.self-motion-range', (e) => e.textContent);
+  const first = [...text.matchAll(/from (−?-?[\d.]+)° to (−?-?[\d.]+)°/g)].map((m) => [m[1], m[2]].map((x) => Number(x.replace('−', '-'))))[0];
+  await page.focus('#self-motion-q7');
+  await page.keyboard.press('Home');
+  await settle(page);
+  await page.click('.self-motion button:text("Sweep")');
+  const q7s = [];
+  for (let t = 0; t < 2000; t += 100) { await page.waitForTimeout(100); q7s.push(await page.evaluate(() => window.__armature.q[6] * 180 / Math.PI)); }
+  // the target moves by keys while the sweep runs: the sweep stops, the arm is at the new target
+  await page.focus('#canvas');
+  for (let k = 0; k < 8; k++) await page.keyboard.press('Shift+PageDown');
+  await page.waitForTimeout(1500);
+  const after = await page.evaluate(() => ({ target: window.__armature.target, T: Array.from(window.__armature.lastT), q: Array.from(window.__armature.q) }));
+  await page.waitForTimeout(300);
+  const later = await page.evaluate(() => Array.from(window.__armature.q));
+  const gap = Math.hypot(after.T[12] - after.target.p[0], after.T[13] - after.target.p[1], after.T[14] - after.target.p[2]);
+  // far out of reach: no slider, and a sentence that says so
+  await page.fill('#ik-x', '2.5');
+  await page.press('#ik-x', 'Enter');
+  await page.waitForSelector('.self-motion-range');
+  const far = await page.evaluate(() => ({ text: document.querySelector('.self-motion-range').textContent, slider: !document.getElementById('self-motion-q7').hidden }));
+  await page.close();
+  assert(q7s.every((v) => v >= first[0] - 0.5 && v <= first[1] + 0.5), `after Home the sweep left the stretch [${first}]: ${q7s.map((v) => v.toFixed(1))}`);
+  assert(after.target.reachable && gap < 1e-6 && later.every((x, i) => x === after.q[i]), `after the target moved: tool ${gap} m from it, q still changing ${later.some((x, i) => x !== after.q[i])}`);
+  assert(/out of reach/.test(far.text) && !far.slider, JSON.stringify(far));
+  assert(/drawn alike|draws them alike/.test(twinsNote), `twins note: "${twinsNote}"`);
+  return `stretch [${first}]: sweep ${Math.min(...q7s).toFixed(1)}..${Math.max(...q7s).toFixed(1)}°; target moved: tool ${gap.toExponential(1)} m from it, arm still; far: "${far.text}"; "${twinsNote.slice(0, 60)}…"`;
+});
+
 /** The iiwa's arm angle at q, computed here from its frames (as tests/ik_reduced.rs does): S, E, W the origins of frames 1, 3 and 5; the angle about S->W from the plane of S->W and z to that of S->W and E. */
 const iiwaArmAngle = (page) => page.evaluate(() => {
   const f = window.__armature.robot.fkineAll(window.__armature.q);

@@ -745,6 +745,8 @@ await check('a dropped file travels in Copy link as #urdf=data:... (its links an
     return r;
   };
   const link = await reopen(hash);
+  // the same link after a mail program turned its %2B into '+' (which reads back as a space)
+  await reopen(hash.replace(/%2B/g, '+'));
   assert(link.s.note.includes('panda.urdf, carried in the link') && !link.s.shareNote, link.s.note.slice(0, 200));
   await reopen(`?embed&panels=view,joints${hash}`, { width: 720, height: 620 });
   // the element, given the same address
@@ -787,6 +789,17 @@ await check('a dropped URDF whose links and joints would need over 64 KB in the 
   await again.close();
   assert(T2.every((x, k) => Math.abs(x - T[k]) < 1e-9) && s2.urdf === null, 'the #desc= link shows another arm');
   return `"${noteText}"; the link (${hash.length} characters) reopens the same pose`;
+});
+
+await check('<armature-arm urdf=...> without urdf-tip, on trees with several leaves (the Panda, the PincherX 150), ends where the page ends them: at the hand, at the link before the gripper', async () => {
+  const robot = byName('Panda');
+  // <armature-arm urdf=...> with no urdf-tip on trees with several leaves: the page's tip
+  const host = await openHost(`<script type="module" src="armature-arm.js"></script><armature-arm id="a" urdf="robots/panda.urdf"></armature-arm><armature-arm id="b" urdf="robots/px150.urdf"></armature-arm>`, { width: 900, height: 1400 });
+  await host.waitForFunction(() => ['a', 'b'].every((id) => document.getElementById(id).shadowRoot?.querySelectorAll('.joint label').length > 0), null, { timeout: 10000 });
+  const labels = await host.evaluate(() => ['a', 'b'].map((id) => [...document.getElementById(id).shadowRoot.querySelectorAll('.joint label')].map((l) => l.textContent)));
+  await host.close();
+  assert(JSON.stringify(labels[0]) === JSON.stringify(robot.joints) && labels[1].length === 5, `element labels ${JSON.stringify(labels)}`);
+  return `element without urdf-tip: Panda ${labels[0].length} joints, PincherX ${labels[1].length}`;
 });
 
 await check('a #urdf= link that cannot be fetched at start shows the default arm and says why', async () => {

@@ -6,7 +6,8 @@
 // (`robot.state(q)`).
 //
 // Attributes: robot (a preset name), desc (a JSON description), urdf (a URL; with urdf-base and
-// urdf-tip for Robot.fromUrdf's base and tip links), q (comma-separated radians, metres for
+// urdf-tip for Robot.fromUrdf's base and tip links; without urdf-tip, a tree with several leaves
+// ends where the page ends it, urdf.js defaultTip), q (comma-separated radians, metres for
 // prismatic joints), panels (view, joints, table, pose, jacobian, ik, transforms; default
 // view,joints), view (3d, xy, xz, yz; default xy for a planar arm, 3d otherwise), frames (none,
 // ends, all; default ends), units (deg, rad: how angles are shown; default deg).
@@ -20,7 +21,7 @@
 import init, * as core from '../pkg/index.js';
 import { defaultCamera } from './camera.js';
 import { buildScene, drawScene, drawGrid, armSize, armPoints } from './draw.js';
-import { skeletonsOf, startOf, fileNameOf } from './urdf.js';
+import { skeletonsOf, startOf, fileNameOf, urdfOutline, defaultTip } from './urdf.js';
 import { createView } from './view.js';
 import { createJoints, layOutNames, LONG_NAME } from './joints.js';
 import { createDhReadout } from './dh-readout.js';
@@ -415,10 +416,20 @@ export class ArmatureArm extends HTMLElement {
       if (!response.ok) throw new Error(`HTTP ${response.status}`);
       text = await response.text();
     } catch (e) {
+      if (/^\s*data:/i.test(url)) throw new AttributeProblem(`urdf: the URDF text in this data: address is damaged (${e.message}: it needs base64 after its comma)`);
       throw new AttributeProblem(`urdf: could not fetch "${clip(url, 120)}" (${e.message})`);
     }
+    // the library's messages already begin "urdf: " (not said twice)
+    const problem = (e) => new AttributeProblem(`urdf: ${clip(e.message.replace(/^urdf: /, ''), 300)}`);
     let robot;
-    try { robot = core.Robot.fromUrdf(text, options); } catch (e) { throw new AttributeProblem(`urdf: ${clip(e.message, 300)}`); }
+    try {
+      robot = core.Robot.fromUrdf(text, options);
+    } catch (e) {
+      // a tree with several leaves and no urdf-tip: the tip the page takes (urdf.js defaultTip)
+      const outline = !options.tip && /^options\.tip: missing/.test(e.message) ? urdfOutline(text, options.base) : null;
+      if (!outline?.leaves.length) throw problem(e);
+      try { robot = core.Robot.fromUrdf(text, { ...options, tip: defaultTip(outline).name }); } catch (e2) { throw problem(e2); }
+    }
     try {
       const jointNames = robot.jointNames();
       const desc = robot.dhDescription('standard');
@@ -429,7 +440,7 @@ export class ArmatureArm extends HTMLElement {
       try { skeleton = skeletonsOf(core, robot, { standard: normal }).standard; } catch { skeleton = null; }
       return { key, desc: normal, jointNames, skeleton, start: startOf(robot, normal).q };
     } catch (e) {
-      throw new AttributeProblem(`urdf: ${clip(e.message, 300)}`);
+      throw problem(e);
     } finally {
       robot.free();
     }

@@ -202,27 +202,49 @@ export function createIkPanel(els, app) {
     // where along the parameter's range this pose has solutions, sampled: the sweep stays on the
     // stretch the arm is on (over the whole range it had held still over the gaps, then jumped)
     const SAMPLES = 120;
-    let here = null;
+    let stretches = [];
+    /** Whether the pose has a solution with the parameter at v. */
+    const solvable = (v) => { try { return param.solve(v).length > 0; } catch { return false; } };
+    /** Between a value with solutions (`good`) and one without (`bad`): the last with, to 1/256 of the gap. */
+    const edge = (good, bad) => {
+      for (let i = 0; i < 8; i++) { const m = 0.5 * (good + bad); if (solvable(m)) good = m; else bad = m; }
+      return good;
+    };
+    /** The stretch of `stretches` the arm is on now (or the nearest), as [from, to]. */
+    const stretchNow = () => {
+      const now = param.value();
+      let best = null, gap = Infinity;
+      for (const [a, b] of stretches) {
+        const d = now < a ? a - now : now > b ? now - b : 0;
+        if (d < gap) { gap = d; best = [a, b]; }
+      }
+      return best;
+    };
     /** Sets the slider up for `param` at its current value: its range, the stretches with solutions. */
     function setUp() {
       const [lo, hi] = param.range;
       label.textContent = `Self-motion: ${param.name} (${param.what}; the tool stays put) `;
       Object.assign(slider, { min: String(lo), max: String(hi), step: String((hi - lo) / 1000) });
       slider.value = String(param.value());
-      const stretches = [];
-      for (let k = 0, open = null; k <= SAMPLES; k++) {
-        const v = k === SAMPLES ? hi : lo + ((hi - lo) * k) / SAMPLES;
-        let some = false;
-        try { some = param.solve(v).length > 0; } catch { some = false; }
-        if (some) { if (open) open[1] = v; else stretches.push((open = [v, v])); } else open = null;
+      const at = (k) => (k === SAMPLES ? hi : lo + ((hi - lo) * k) / SAMPLES);
+      const has = Array.from({ length: SAMPLES + 1 }, (_, k) => solvable(at(k)));
+      // each stretch's ends found between their samples (a sample step short, the sweep stopped short)
+      stretches = [];
+      for (let k = 0; k <= SAMPLES; k++) {
+        if (!has[k] || (k > 0 && has[k - 1])) continue;
+        let e = k;
+        while (e < SAMPLES && has[e + 1]) e++;
+        stretches.push([k > 0 ? edge(at(k), at(k - 1)) : lo, e < SAMPLES ? edge(at(e), at(e + 1)) : hi]);
+        k = e;
       }
-      const sampleStep = (hi - lo) / SAMPLES;
-      const now = param.value();
-      here = stretches.find(([a, b]) => now >= a - sampleStep && now <= b + sampleStep) ?? [lo, hi];
+      const none = !stretches.length;
+      slider.hidden = sweep.hidden = none;
       const full = stretches.length === 1 && stretches[0][0] === lo && stretches[0][1] === hi;
-      range.textContent = full
-        ? `Every ${param.name} in its range has solutions for this pose.`
-        : `${param.name} has solutions for this pose ${stretches.map(([a, b]) => `from ${param.show(a)} to ${param.show(b)}`).join(', and ')} (sampled every ${param.show(sampleStep)}); Sweep runs along the stretch the arm is on.`;
+      range.textContent = none
+        ? `No ${param.name} in its range gives a solution for this pose (sampled every ${param.show((hi - lo) / SAMPLES)}): it is out of reach.`
+        : full
+          ? `Every ${param.name} in its range has solutions for this pose.`
+          : `${param.name} has solutions for this pose ${stretches.map(([a, b]) => `from ${param.show(a)} to ${param.show(b)}`).join(', and ')}; Sweep runs along the stretch the arm is on.`;
     }
     let followed = true;
     slider.addEventListener('input', () => { followed = follow(Number(slider.value), `self-motion ${param.name}`); });
@@ -232,11 +254,15 @@ export function createIkPanel(els, app) {
     const stop = () => { if (playing) { cancelAnimationFrame(playing); playing = 0; sweep.textContent = 'Sweep'; } };
     sweep.addEventListener('click', () => {
       if (playing) { stop(); return; }
-      // from the current value up to the stretch's upper end, down to its lower, and back, in about 6 s
-      const [a, b] = here;
+      // from the current value up to the stretch's upper end, down to its lower, and back, in about
+      // 6 s: the stretch the arm is on now (the slider may have taken it to another since)
+      const [a, b] = stretchNow() ?? param.range;
       const start = Math.min(b, Math.max(a, param.value())), span = b - a || 1e-9, t0 = performance.now(), period = 6000;
       sweep.textContent = 'Stop';
       const step = (now) => {
+        // the list this slider belongs to is gone (a new target, a solve, a hand-moved joint): stop
+        // (a sweep left running had kept moving the arm on the old pose, 0.12 m from the new target)
+        if (!box.isConnected) { playing = 0; return; }
         const u = Math.min(1, (now - t0) / period);
         const phase = (((start - a) / span + 2 * u) % 2);
         const v = a + span * (phase <= 1 ? phase : 2 - phase);
@@ -282,6 +308,8 @@ export function createIkPanel(els, app) {
           if (p === joint7) armAngle.now = null; // the arm may have moved since: read again when chosen
           setUp();
           note.textContent = '';
+          // the list says the solutions with this parameter where the arm is (it had kept the other's)
+          try { listed(param.solve(param.value()), at(param.value())); } catch { /* the list stays */ }
         });
         l.append(r, ` ${p === joint7 ? `${jointName} (joint 7)` : 'arm angle ψ'}`);
         choice.appendChild(l);
@@ -446,5 +474,22 @@ export function createIkPanel(els, app) {
       box.appendChild(row);
     });
     container.append(h, box);
+    const alike = twins(list);
+    if (alike) {
+      const p = document.createElement('p');
+      p.className = 'muted small branch-twins';
+      p.textContent = `${alike} of these put every joint at the same point as another one does: their joint values differ by half turns about axes that meet (as q + 180°, −q, q + 180° on three joints through one point), so the view draws them alike.`;
+      container.appendChild(p);
+    }
+  }
+
+  /** How many solutions in `list` have every joint's origin (robot.fkineAll) where another solution has it, to 1e-9 m. */
+  function twins(list) {
+    const origins = list.map((s) => {
+      const f = app.robot.fkineAll(s.q);
+      return Array.from({ length: f.length / 16 }, (_, i) => [f[16 * i + 12], f[16 * i + 13], f[16 * i + 14]]);
+    });
+    const same = (a, b) => a.every((p, i) => Math.hypot(p[0] - b[i][0], p[1] - b[i][1], p[2] - b[i][2]) < 1e-9);
+    return origins.filter((o, k) => origins.some((other, j) => j !== k && same(o, other))).length;
   }
 }

@@ -56,7 +56,10 @@ export function decodeState(fragment) {
   else if (p.has('desc')) {
     try { out.desc = JSON.parse(p.get('desc')); } catch (e) { throw new Error(`desc: not valid JSON (${clip(e.message)})`); }
   } else if (p.has('urdf')) {
-    out.urdf = { url: p.get('urdf'), base: p.get('base') || undefined, tip: p.get('tip') || undefined };
+    // a data: address's base64 has no spaces: a space there is a '+' that a mail or chat program
+    // decoded (a copied link's %2B written back as '+')
+    const url = p.get('urdf');
+    out.urdf = { url: /^data:/i.test(url) ? url.replace(/ /g, '+') : url, base: p.get('base') || undefined, tip: p.get('tip') || undefined };
     if (out.urdf.url.trim() === '') throw new Error('urdf: an empty URL');
     if (p.has('dh')) {
       out.urdf.convention = p.get('dh');
