@@ -794,12 +794,15 @@ await check('a dropped URDF whose links and joints would need over 64 KB in the 
 await check('<armature-arm urdf=...> without urdf-tip, on trees with several leaves (the Panda, the PincherX 150), ends where the page ends them: at the hand, at the link before the gripper', async () => {
   const robot = byName('Panda');
   // <armature-arm urdf=...> with no urdf-tip on trees with several leaves: the page's tip
-  const host = await openHost(`<script type="module" src="armature-arm.js"></script><armature-arm id="a" urdf="robots/panda.urdf"></armature-arm><armature-arm id="b" urdf="robots/px150.urdf"></armature-arm>`, { width: 900, height: 1400 });
+  const host = await openHost(`<script type="module" src="armature-arm.js"></script><armature-arm id="a" urdf="robots/panda.urdf"></armature-arm><armature-arm id="b" urdf="robots/px150.urdf" q="0,3,3,3,0"></armature-arm>`, { width: 900, height: 1400 });
   await host.waitForFunction(() => ['a', 'b'].every((id) => document.getElementById(id).shadowRoot?.querySelectorAll('.joint label').length > 0), null, { timeout: 10000 });
   const labels = await host.evaluate(() => ['a', 'b'].map((id) => [...document.getElementById(id).shadowRoot.querySelectorAll('.joint label')].map((l) => l.textContent)));
+  // beyond its limits the element names the joints as the page does ("shoulder (q₂)"), not q₂ alone
+  const limits = await host.evaluate(() => document.getElementById('b').shadowRoot.querySelector('.limits').textContent);
   await host.close();
   assert(JSON.stringify(labels[0]) === JSON.stringify(robot.joints) && labels[1].length === 5, `element labels ${JSON.stringify(labels)}`);
-  return `element without urdf-tip: Panda ${labels[0].length} joints, PincherX ${labels[1].length}`;
+  assert(new RegExp(`${labels[1][1]} \\(q₂\\) = `).test(limits), `limits note: "${limits}"`);
+  return `element without urdf-tip: Panda ${labels[0].length} joints, PincherX ${labels[1].length}; "${limits.slice(0, 90)}…"`;
 });
 
 await check('a #urdf= link that cannot be fetched at start shows the default arm and says why', async () => {

@@ -457,6 +457,9 @@ export class ArmatureArm extends HTMLElement {
     app.base = robot.base();
     app.tool = robot.tool();
     app.skeleton = this.#arm.skeleton ?? null;
+    // a URDF robot's joint names, where the shared modules look for them (the limits note, the IK
+    // solutions' tooltips: "torso_lift_joint (q₁)", as on the page)
+    app.urdf = this.#arm.jointNames ? { jointNames: this.#arm.jointNames } : null;
     app.size = armSize(app.desc, app.tool, app.skeleton);
     app.planar = isPlanar(app.desc);
     app.target = null;
@@ -569,7 +572,7 @@ export class ArmatureArm extends HTMLElement {
     const app = {
       core, robot: null, desc: null, q: new Float64Array(0), units: 'deg', cam: null, frames: 'ends', selected: -1,
       rpyOrder: 'zyx', target: null, ikPositionOnly: false, state: null, lastT: null, base: null, tool: null, size: 1,
-      planar: false, shownFrames: new Set(), skeleton: null,
+      planar: false, shownFrames: new Set(), skeleton: null, urdf: null,
       requestRender: () => element.#requestRender(),
       /** The user moved the arm (a slider, a number, a named configuration, a branch). */
       setQ(q, opts = {}) {
