@@ -791,6 +791,23 @@ await check('a dropped URDF whose links and joints would need over 64 KB in the 
   return `"${noteText}"; the link (${hash.length} characters) reopens the same pose`;
 });
 
+await check('a sensor\'s fixed frame on a link mid-arm (a wrist camera on the Panda\'s link 6, an IMU on link 3) is no branch: the chain still ends at the hand, 7 joints; a fixed frame with another name still is one (the PincherX\'s chain ends before its gripper)', async () => {
+  const robot = byName('Panda');
+  const out = [];
+  for (const [link, frame] of [['panda_link6', 'wrist_camera_optical_frame'], ['panda_link3', 'elbow_imu_link']]) {
+    const camera = `<link name="${frame}"/><joint name="${frame}_joint" type="fixed"><parent link="${link}"/><child link="${frame}"/><origin xyz="0.05 0 0.02" rpy="0 0 0"/></joint>`;
+    const text = robot.urdf.replace(/<\/robot>\s*$/, `${camera}</robot>`);
+    const page = await openPage();
+    await dropFile(page, text, `panda-${frame}.urdf`);
+    await urdfShown(page, `panda-${frame}.urdf`);
+    const s = await shown(page);
+    await page.close();
+    assert(s.urdf.tip === 'panda_hand' && s.dof === 7, `${frame} on ${link}: tip ${s.urdf.tip}, ${s.dof} joints`);
+    out.push(`${frame} on ${link}: tip ${s.urdf.tip}, ${s.dof} joints`);
+  }
+  return out.join('; ');
+});
+
 await check('<armature-arm urdf=...> without urdf-tip, on trees with several leaves (the Panda, the PincherX 150), ends where the page ends them: at the hand, at the link before the gripper', async () => {
   const robot = byName('Panda');
   // <armature-arm urdf=...> with no urdf-tip on trees with several leaves: the page's tip

@@ -16,6 +16,9 @@ export const MAX_URDF_FILE_BYTES = 32 * 1024 * 1024;
  */
 export const MAX_LINK_URDF_CHARS = 64 * 1024;
 
+/** The link names of sensors' frames (cameras, IMUs, lidars, ...), which a default chain passes by. */
+const SENSOR_NAME = /camera|optical|depth|rgb|imu|lidar|laser|scan|sonar|sensor|_cam\b|_cam_|ft_frame|marker/i;
+
 /** The browser's XML document of `text`, or null when it does not parse. */
 function parseXml(text) {
   const doc = new DOMParser().parseFromString(text, 'application/xml');
@@ -171,12 +174,24 @@ export function urdfOutline(text, base) {
     while (up !== undefined && up !== root && (movingBranches.get(up) ?? 0) < 2) up = parent.get(up);
     if (up !== undefined && up !== root) leaf.hand = { name: up, movable: movableOf.get(up) };
   }
-  // where the tree first branches, walking down from the root through only children: a hand
-  // that carries fingers, the link before a gripper
+  // whether a link's joint or any joint below it moves (children come after their parents in
+  // `links`, so backwards each link is done before its parent)
+  const motion = new Map();
+  for (let i = links.length - 1; i >= 0; i--) {
+    const { name } = links[i];
+    if (moves.get(name) || motion.get(name)) motion.set(parent.get(name), true);
+  }
+  // a sensor's frame: fixed, nothing moving below it, named as cameras, IMUs, lidars are
+  const sensor = (k) => !k.movable && !motion.get(k.child) && SENSOR_NAME.test(k.child);
+  // where the tree first branches, walking down from the root through only children (a sensor's
+  // frame beside the arm's next link is no branch: a wrist camera on the Panda's link 6 had ended
+  // the chain there, at 6 joints): a hand that carries fingers, the link before a gripper
   let branch = root;
   const walked = new Set([root]);
-  while ((children.get(branch) ?? []).length === 1 && !walked.has(children.get(branch)[0].child)) {
-    branch = children.get(branch)[0].child;
+  for (;;) {
+    const kids = (children.get(branch) ?? []).filter((k) => !walked.has(k.child) && !sensor(k));
+    if (kids.length !== 1) break;
+    branch = kids[0].child;
     walked.add(branch);
   }
   const branchMovable = links.find((l) => l.name === branch)?.movable ?? 0;
