@@ -758,9 +758,16 @@ await check('an edited preset is named so: the view heading says "(edited)" once
   await page.fill('#dh-body input[data-row="0"][data-field="a"]', '0.8');
   await settle(page);
   const after = await page.$eval('#robot-name', (e) => e.textContent);
+  const chooser = await page.$eval('#preset option[value=""]', (o) => o.textContent);
   await page.close();
-  assert(!/edited/.test(before) && /Planar 2R \(edited\)/.test(after), `${before} -> ${after}`);
-  return `"${before}" -> "${after}"`;
+  assert(!/edited/.test(before) && /Planar 2R \(edited\)/.test(after) && chooser === '(edited arm)', `${before} -> ${after}; chooser "${chooser}"`);
+  // an arm from a #desc= link that is no preset is named in the chooser, not called edited
+  const desc = { name: 'two-link demo', convention: 'standard', links: [{ joint: 'R', a: 0.5, alpha: 0, d: 0, theta: 0 }, { joint: 'R', a: 0.3, alpha: 0, d: 0, theta: 0 }] };
+  const linked = await openPage(`#desc=${encodeURIComponent(JSON.stringify(desc))}`);
+  const named = await linked.$eval('#preset option[value=""]', (o) => o.textContent);
+  await linked.close();
+  assert(named === '(two-link demo)', `chooser for a #desc= arm: "${named}"`);
+  return `"${before}" -> "${after}", chooser "${chooser}"; a #desc= arm: "${named}"`;
 });
 
 // --- as a person would -----------------------------------------------------------------------------

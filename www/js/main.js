@@ -31,15 +31,18 @@ const $ = (id) => document.getElementById(id);
 
 // the presets' own names (their descriptions'), read once when first needed
 let presetNames = null;
+/** Whether `name` is a preset's own name (so an arm of that name and no preset is an edited one). */
+function isPresetName(name) {
+  presetNames ??= new Set(core.Robot.presets().map((key) => { const r = core.Robot.preset(key); const n = r.description().name; r.free(); return n; }));
+  return presetNames.has(name);
+}
+
 /**
  * The arm's name as the page shows it (format.js robotName), and "(edited)" after a preset's name
  * once the table no longer is that preset (as the chooser says).
  */
 function shownName() {
-  if (!presetNames) {
-    presetNames = new Set(core.Robot.presets().map((key) => { const r = core.Robot.preset(key); const name = r.description().name; r.free(); return name; }));
-  }
-  const edited = !app.presetName && !app.urdf && presetNames.has(app.desc.name);
+  const edited = !app.presetName && !app.urdf && isPresetName(app.desc.name);
   return `${robotName(app.desc.name)}${edited ? ' (edited)' : ''}`;
 }
 
@@ -256,7 +259,10 @@ function syncConventionControls() {
   // a URDF robot's switch shows its table derived in the other convention (the same arm)
   $('convention-group').querySelector('legend').textContent = app.urdf ? 'Convention (the URDF chain derived in either: the same arm)' : 'Convention (reinterprets the numbers)';
   const custom = $('preset').querySelector('option[value=""]');
-  if (custom) custom.textContent = app.urdf ? `(URDF: ${clip(app.urdf.robotName, 40)})` : '(edited arm)';
+  // an arm from a description that is no edited preset (a #desc= link, a URDF's derived table
+  // in an embed) is named, not called edited
+  const named = !app.urdf && app.desc.name && !isPresetName(app.desc.name);
+  if (custom) custom.textContent = app.urdf ? `(URDF: ${clip(app.urdf.robotName, 40)})` : named ? `(${clip(robotName(app.desc.name), 40)})` : '(edited arm)';
 }
 
 app.setQ = function setQ(q, opts = {}) {
