@@ -708,6 +708,73 @@ await check('a newcomer\'s typing gets words about what is wrong: a decimal comm
   return [comma, deep, nothing, length].map((t) => `"${t}"`).join('; ');
 });
 
+await check('from a walk-through of the panels: small singular values read in scientific form at a singularity (they read NaN); the tool pose says gimbal lock at the Puma\'s qn; a bad motion duration is said and starts nothing (it became 2 s); a joint speed of pi/2 counts and junk is said; Undo clears a convention note; R to P starts the joint at 0; a table edit or a named configuration that takes the arm out of the view refits it', async () => {
+  const page = await openPage('#robot=puma560&q=0.2,0.5,-0.5,0.3,0,0.2');
+  const values = await page.$$eval('#jac-stats dt', (dts) => dts.find((d) => d.textContent === 'singular values').nextElementSibling.textContent);
+  // the pose panel at qn: pitch exactly 90°
+  await page.click('button[data-config="qn"]');
+  await settle(page);
+  const rpyNote = await page.$eval('#rpy-formula', (e) => e.textContent);
+  // Motion: a bad duration, then a good one
+  await page.fill('#motion-duration', 'abc');
+  await page.click('#motion-go-config');
+  await settle(page);
+  const bad = await page.evaluate(() => ({ msg: document.getElementById('motion-duration-msg').hidden ? '' : document.getElementById('motion-duration-msg').textContent, label: document.getElementById('motion-time-label').value ?? document.getElementById('motion-time-label').textContent }));
+  await page.fill('#motion-duration', '0');
+  const zero = await page.$eval('#motion-duration-msg', (e) => (e.hidden ? '' : e.textContent));
+  await page.fill('#motion-duration', '1.5');
+  const good = await page.$eval('#motion-duration-msg', (e) => (e.hidden ? '' : e.textContent));
+  // joint speeds: pi/2 rad/s on joint 1 counts; junk is said and leaves the last good speed
+  await page.fill('#motion-qd-0', 'pi/2');
+  await settle(page);
+  const J = await page.evaluate(() => Array.from(window.__armature.robot.jacob0(window.__armature.q)));
+  const v = await page.$$eval('#motion-velocity tr td:nth-child(2)', (tds) => tds.map((td) => Number(td.dataset.value ?? td.textContent)));
+  await page.fill('#motion-qd-0', 'abc');
+  const junk = await page.$eval('#motion-qd-0-msg', (e) => (e.hidden ? '' : e.textContent));
+  // convention: switch, then undo: the note goes
+  await page.click('input[name=convention][value=modified]');
+  await settle(page);
+  const noteBefore = await page.$eval('#convention-msg', (e) => (e.hidden ? '' : e.textContent));
+  await page.click('#undo');
+  await settle(page);
+  const noteAfter = await page.$eval('#convention-msg', (e) => (e.hidden ? '' : e.textContent));
+  // R to P
+  await page.selectOption('#dh-body tr[data-row="1"] select', 'P');
+  await settle(page);
+  const q2 = await page.evaluate(() => window.__armature.q[1]);
+  await page.close();
+  // the planar 2R with a₁ = 3: the arm stays in the view
+  const inViewOf = (p) => p.evaluate(async () => {
+    const { projector } = await import('./js/camera.js');
+    const app = window.__armature;
+    const c = document.getElementById('canvas').getBoundingClientRect();
+    const P = projector(app.cam, c.width, c.height);
+    const f = app.robot.fkineAll(app.q), T = app.lastT;
+    const pts = [...Array.from({ length: f.length / 16 }, (_, i) => [f[16 * i + 12], f[16 * i + 13], f[16 * i + 14]]), [T[12], T[13], T[14]]];
+    return pts.map((p) => P.project(p)).every(([x, y]) => x >= 0 && x <= c.width && y >= 0 && y <= c.height);
+  });
+  const planar = await openPage('#robot=planar2&view=xy');
+  await planar.fill('#dh-body input[data-row="0"][data-field="a"]', '3');
+  await settle(planar);
+  const inView = await inViewOf(planar);
+  await planar.close();
+  // the Puma's own named configuration qr (its wrist had stood off the top of the view)
+  const puma = await openPage('#robot=puma560');
+  await puma.click('button[data-config="qr"]');
+  await settle(puma);
+  const qrInView = await inViewOf(puma);
+  await puma.close();
+  assert(!/NaN/.test(values) && /e−\d/.test(values), `singular values "${values}"`);
+  assert(/gimbal lock/.test(rpyNote), `at qn: "${rpyNote}"`);
+  assert(/duration: not a number/.test(bad.msg) && /positive/.test(zero) && good === '', JSON.stringify({ bad, zero, good }));
+  const want = J.slice(0, 6).map((x) => x * Math.PI / 2);
+  assert(v.length >= 6 && want.every((x, r) => Math.abs(v[r] - x) < 1e-4), `J q̇ ${v} want ${want}`);
+  assert(/not a number/.test(junk), `junk speed: "${junk}"`);
+  assert(/different arm/.test(noteBefore) && noteAfter === '', `note "${noteBefore}" then "${noteAfter}"`);
+  assert(q2 === 0 && inView && qrInView, `q2 after R to P ${q2}; planar 2R with a1 = 3 in view: ${inView}; the Puma at qr: ${qrInView}`);
+  return `σ ${values.trim()}; "${rpyNote.slice(-60)}"; duration "${bad.msg}", "${zero}"; speed "${junk}"`;
+});
+
 await check('IK "position only": the orientation fields are not offered; the closed-form list is that of the pose reached, and holds the arm\'s own branch', async () => {
   const page = await openPage('#robot=puma560');
   await page.check('input[name=ik-mode][value=position]');

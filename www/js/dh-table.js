@@ -133,7 +133,10 @@ export function createDhTable(els, app) {
     // A limit in radians means nothing for a slider in metres (and back): start from a default.
     link.qlim = link.joint === 'P' ? [0, 0.5] : [-Math.PI, Math.PI];
     pending.delete(`${i}:qlo`); pending.delete(`${i}:qhi`);
-    const err = app.applyDescription(desc, { edit: { label: `link ${i + 1} joint type ${link.joint}` } });
+    // and the joint's value likewise: 45° had become 0.785 m, beyond the slider's [0, 0.5] m
+    const q = Array.from(app.q);
+    q[i] = 0;
+    const err = app.applyDescription(desc, { q, edit: { label: `link ${i + 1} joint type ${link.joint}` } });
     showError(err ? `${err}. The arm keeps its last valid state.` : '');
   }
 

@@ -25,7 +25,8 @@ export function fmtSci(x, digits = 3) {
   if (x === 0) return '0';
   const a = Math.abs(x);
   if (a >= 1e-3 && a < 1e5) return fmt(x, digits + 1);
-  return x.toExponential(digits - 1).replace('-', '−');
+  // every minus sign, the mantissa's and the exponent's, as the typographic one
+  return x.toExponential(digits - 1).replace(/-/g, '−');
 }
 
 /** A robot's name as the page and the element show it: at most 60 characters (a link may carry any). */

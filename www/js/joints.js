@@ -159,7 +159,7 @@ export function createJoints(els, app) {
       b.textContent = name;
       b.dataset.config = name;
       b.title = `q = [${Array.from(configs[name], (x) => +x.toFixed(4)).join(', ')}] (rad / m)`;
-      b.addEventListener('click', () => app.setQ(Float64Array.from(configs[name]), { edit: { label: `configuration ${name}` } }));
+      b.addEventListener('click', () => app.setQ(Float64Array.from(configs[name]), { fitIfOutside: true, edit: { label: `configuration ${name}` } }));
       els.configs.appendChild(b);
     }
   }

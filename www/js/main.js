@@ -129,7 +129,8 @@ app.applyDescription = function applyDescription(desc, opts = {}) {
   jacobian.rebuild(app.desc);
   app.target = null;
   if (opts.resetView || !app.cam) resetCamera(opts.mode);
-  else if (opts.fitView) resetCamera(app.cam.mode, { keepAngles: true });
+  // (an edit that takes the arm out of the view, a₁ = 3 on the planar 2R, refits it too)
+  else if (opts.fitView || !armInView()) resetCamera(app.cam.mode, { keepAngles: true });
   $('robot-name').textContent = `— ${shownName()}${app.urdf ? ' · URDF skeleton (meshes are not drawn)' : ''}`;
   syncUrdfNote();
   $('bar-robot-name').textContent = shownName();
@@ -180,6 +181,7 @@ function undo() {
   const step = undoHistory.undo();
   if (!step) return;
   restoreState(step.state);
+  conventionNote(''); // it spoke of the step undone ("Converted to modified DH: ...")
   $('history-msg').textContent = `Undone: ${step.label}`;
   syncHistoryButtons();
 }
@@ -187,6 +189,7 @@ function redo() {
   const step = undoHistory.redo();
   if (!step) return;
   restoreState(step.state);
+  conventionNote('');
   $('history-msg').textContent = `Redone: ${step.label}`;
   syncHistoryButtons();
 }
@@ -270,6 +273,9 @@ app.setQ = function setQ(q, opts = {}) {
   app.q = Float64Array.from(q);
   // moved by hand (slider, field, named configuration): the last IK report and branches are stale
   if (!opts.keepTarget) { app.target = null; ik.clear(); }
+  // a jump (a named configuration) that takes the arm out of the view refits it (the Puma's qr
+  // had put its wrist off the top); a slider's drag keeps the camera still
+  if (opts.fitIfOutside && app.cam && !armInView()) resetCamera(app.cam.mode, { keepAngles: true });
   app.requestRender();
   scheduleUrl();
   commitEdit(opts.edit ?? { label: 'joint values' });

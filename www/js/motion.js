@@ -19,6 +19,8 @@ import { fullCore, loadedFullCore, withFullRobot } from './full-core.js';
 
 /** Samples of a motion (odd, so that the middle of the slider is a sample). */
 export const SAMPLES = 201;
+/** The longest motion the panel plays (s): beyond, a typed duration is surely a typo. */
+const MAX_DURATION = 600;
 /** A stretch whose manipulability falls below this fraction of the path's largest is "near a singularity". */
 export const NEAR_SINGULAR = 0.1;
 const SLIDER_MAX = 1000;
@@ -36,7 +38,7 @@ export function createMotionPanel(els, app) {
           <div class="bt-grid" id="motion-fields"></div>
           <div class="row-actions"><button type="submit" id="motion-go-line">Move along the line</button><button type="button" id="motion-from-ik">Use the IK fields</button><button type="button" id="motion-from-tool">Use the current tool pose</button></div>
         </form>
-        <div class="row-actions"><label>Duration (s) <input type="text" id="motion-duration" value="2" size="4" autocomplete="off"></label></div>
+        <div class="row-actions"><label>Duration (s) <input type="text" id="motion-duration" value="2" size="4" autocomplete="off" aria-describedby="motion-duration-msg"></label><span class="cell-msg" id="motion-duration-msg" hidden></span></div>
         <div class="player row-actions"><button type="button" id="motion-play" aria-disabled="true" title="Start a motion first">▶ Play</button>
           <input type="range" id="motion-time" min="0" max="${SLIDER_MAX}" step="1" value="0" aria-disabled="true" aria-label="Time along the motion">
           <output id="motion-time-label" for="motion-time">no motion</output></div>
@@ -85,7 +87,21 @@ export function createMotionPanel(els, app) {
   let busy = 0;
   const state = { get anim() { return anim; }, get playing() { return playing; }, get busy() { return busy > 0; } };
   /** Runs `action` (async) with `busy` set while it runs. */
-  const computing = async (action) => { busy++; try { await action(); } finally { busy--; } };
+  // the arm (its description) the typed joint speeds are for: kept through a units switch
+  let speedsOf = null;
+  /** Whether the typed duration is good; a bad one is said beside it (it had silently become 2 s). */
+  const durationOk = () => {
+    const d = readDuration();
+    markInvalid($('motion-duration'), $('motion-duration-msg'), d.error ?? null);
+    if (d.error) $('motion-duration').focus();
+    return !d.error;
+  };
+  // a motion starts only with a good duration
+  const computing = async (action) => {
+    if (!durationOk()) return;
+    busy++;
+    try { await action(); } finally { busy--; }
+  };
 
   function fillFromPose(T) {
     const rpy = app.core.matrixToRpy(T.subarray ? rot(T) : T, app.rpyOrder);
@@ -94,9 +110,17 @@ export function createMotionPanel(els, app) {
   }
   const rot = (T) => Float64Array.from([T[0], T[1], T[2], T[4], T[5], T[6], T[8], T[9], T[10]]);
 
-  function duration() {
+  /** The typed duration (s) as { value } or { error }: a positive number of seconds, at most 600. */
+  function readDuration() {
     const r = readCell($('motion-duration').value, false, app.units);
-    return r.error || !(r.value > 0) ? 2 : Math.min(r.value, 600);
+    if (r.error) return { error: `duration: ${r.error}` };
+    if (!(r.value > 0)) return { error: 'duration: a positive number of seconds' };
+    if (r.value > MAX_DURATION) return { error: `duration: at most ${MAX_DURATION} s` };
+    return { value: r.value };
+  }
+  /** The duration of a motion about to start (a bad one is refused before, by `computing`). */
+  function duration() {
+    return readDuration().value ?? 2;
   }
 
   /** The joint values at time t, linear between samples. */
@@ -222,6 +246,7 @@ export function createMotionPanel(els, app) {
   $('motion-from-tool').addEventListener('click', () => fillFromPose(app.lastT));
   $('motion-line').addEventListener('submit', async (e) => {
     e.preventDefault();
+    if (!durationOk()) return;
     const v = [];
     for (const f of fields) {
       const r = readCell(f.input.value, f.angle, app.units);
@@ -240,6 +265,8 @@ export function createMotionPanel(els, app) {
     const r = withFullRobot(core, app.desc, (robot) => robot.ikinePath(poses, app.q));
     start(r.q, r, 'along a line', `Straight line (ctraj: trapezoidal speed, slerp for the rotation), ${SAMPLES} poses, then ikinePath (${r.solver}) from the current q: ${r.reached} of ${SAMPLES} poses reached.`);
   });
+  // a bad duration said as it is typed (and refused when a motion would start)
+  $('motion-duration').addEventListener('input', () => { const d = readDuration(); markInvalid($('motion-duration'), $('motion-duration-msg'), d.error ?? null); });
   $('motion-play').addEventListener('click', () => { if (anim) setPlaying(!playing); });
   $('motion-time').addEventListener('input', () => {
     if (!anim) { $('motion-time').value = '0'; return; }
@@ -317,19 +344,34 @@ export function createMotionPanel(els, app) {
       fields.forEach((f) => { f.span.textContent = `${f.name} (${f.angle ? u : 'm'})`; });
       if (app.lastT) fillFromPose(app.lastT);
       const box = $('motion-qd');
+      const kept = speedsOf === app.desc ? qdInputs.map((input) => input.value) : [];
+      speedsOf = app.desc;
       box.textContent = '';
       qdInputs = app.desc.links.map((l, i) => {
         const label = document.createElement('label');
         const span = document.createElement('span');
         span.textContent = `q̇${subscript(i + 1)} (${l.joint === 'P' ? 'm/s' : 'rad/s'})`;
         const input = document.createElement('input');
-        input.type = 'text'; input.id = `motion-qd-${i}`; input.value = '0'; input.autocomplete = 'off';
-        input.addEventListener('input', () => { const x = Number(input.value); qd[i] = Number.isFinite(x) ? x : 0; update(); });
-        label.append(span, input);
+        // the speed typed before a rebuild (a units switch: speeds are rad/s or m/s either way)
+        input.type = 'text'; input.id = `motion-qd-${i}`; input.value = kept[i] ?? '0'; input.autocomplete = 'off';
+        const msg = document.createElement('span');
+        msg.className = 'cell-msg'; msg.id = `motion-qd-${i}-msg`; msg.hidden = true;
+        input.setAttribute('aria-describedby', msg.id);
+        // read as the other cells are (pi/2 and 1e-3 too); a bad one is said beside it and its
+        // last good speed stays (junk had silently counted as 0)
+        input.addEventListener('input', () => {
+          const r = readCell(input.value, false, app.units);
+          const bad = r.error ?? (Math.abs(r.value) > 1e4 ? 'too large: at most 10000 (rad/s or m/s)' : null);
+          markInvalid(input, msg, bad);
+          if (bad) return;
+          qd[i] = r.value;
+          update();
+        });
+        label.append(span, input, msg);
         box.appendChild(label);
         return input;
       });
-      qd = qdInputs.map(() => 0);
+      qd = qdInputs.map((input) => { const r = readCell(input.value, false, app.units); return r.error ? 0 : r.value; });
       listBranches();
       update();
     },

@@ -124,7 +124,7 @@ export function createPosePanel(container, app) {
         <span id="pose-rpy"></span></dd>
       <dt></dt><dd class="muted" id="rpy-formula"></dd>
       <dt>Euler ZYZ [φ, θ, ψ]</dt><dd id="pose-zyz"></dd>
-      <dt></dt><dd class="muted">intrinsic: R = Rz(φ)·Ry′(θ)·Rz″(ψ), θ in [0, 180°]</dd>
+      <dt></dt><dd class="muted" id="zyz-formula">intrinsic: R = Rz(φ)·Ry′(θ)·Rz″(ψ), θ in [0, 180°]</dd>
       <dt>quaternion [w, x, y, z]</dt><dd id="pose-quat"></dd>
       <dt></dt><dd class="muted">scalar first, unit norm, w ≥ 0</dd>
       <dt>axis-angle [x, y, z], θ</dt><dd id="pose-aa"></dd>
@@ -133,7 +133,7 @@ export function createPosePanel(container, app) {
   const $ = (id) => container.querySelector(id);
   const order = $('#rpy-order');
   order.addEventListener('change', () => app.setRpyOrder(order.value));
-  const els = { formula: $('#rpy-formula'), p: $('#pose-p'), rpy: $('#pose-rpy'), zyz: $('#pose-zyz'), quat: $('#pose-quat'), aa: $('#pose-aa') };
+  const els = { formula: $('#rpy-formula'), p: $('#pose-p'), rpy: $('#pose-rpy'), zyz: $('#pose-zyz'), zyzFormula: $('#zyz-formula'), quat: $('#pose-quat'), aa: $('#pose-aa') };
   // the rotation, order and units the orientation texts were made for: while the view orbits or
   // only the position changes (a prismatic joint) the core's conversions are not asked again
   const shownR = new Float64Array(9).fill(NaN);
@@ -142,7 +142,6 @@ export function createPosePanel(container, app) {
     /** `state`: the core's robot.state(q) (its tool `rotation` and `position`). */
     update(state, core, units) {
       if (order.value !== app.rpyOrder) order.value = app.rpyOrder;
-      setText(els.formula, RPY_TEXT[app.rpyOrder]);
       const R = state.rotation, p = state.position;
       setText(els.p, `[${fmt(p[0])}, ${fmt(p[1])}, ${fmt(p[2])}] m`);
       const key = `${app.rpyOrder} ${units}`;
@@ -154,8 +153,15 @@ export function createPosePanel(container, app) {
       const at = RPY_OFFSET[app.rpyOrder];
       const rpy = at === undefined ? core.matrixToRpy(R, app.rpyOrder) : o.subarray(at, at + 3);
       setText(els.rpy, ` [${a(rpy[0])}, ${a(rpy[1])}, ${a(rpy[2])}]`);
+      // gimbal lock (pitch ±90°, or θ = 0 or 180°): the first and third angle turn about the same
+      // axis, so only their combination is fixed, and the core shows the third as 0 (the default
+      // Puma pose is exactly there, and nothing had said so)
+      const rpyLock = Math.abs(Math.cos(rpy[1])) < 1e-9;
+      setText(els.formula, `${RPY_TEXT[app.rpyOrder]}${rpyLock ? ' — gimbal lock: at pitch ±90° roll and yaw turn about the same axis, so only their combination is fixed; yaw is shown as 0' : ''}`);
       const zyz = o.subarray(9, 12);
       setText(els.zyz, `[${a(zyz[0])}, ${a(zyz[1])}, ${a(zyz[2])}]`);
+      const zyzLock = Math.abs(Math.sin(zyz[1])) < 1e-9;
+      setText(els.zyzFormula, `intrinsic: R = Rz(φ)·Ry′(θ)·Rz″(ψ), θ in [0, 180°]${zyzLock ? ' — gimbal lock: at θ = 0 or 180° φ and ψ turn about the same axis, so only their combination is fixed; ψ is shown as 0' : ''}`);
       const qt = o.subarray(12, 16);
       setText(els.quat, `[${fmt(qt[0], 5)}, ${fmt(qt[1], 5)}, ${fmt(qt[2], 5)}, ${fmt(qt[3], 5)}]`);
       const aa = o.subarray(16, 20);
@@ -209,7 +215,9 @@ export function createJacobianPanel(els) {
         ['det J', s.determinant === null || s.determinant === undefined ? `— (${k} rows × ${n} joints, not square)` : fmtSci(s.determinant)],
         ['manipulability √det(J Jᵀ)', k > n ? `0 (${k} rows, ${n} joints)` : fmtSci(s.manipulability)],
         ['condition number σmax/σmin', s.condition === null ? '∞ (singular)' : fmtSci(s.condition)],
-        ['singular values', s.singularValues.map((x) => fmtSci(x)).join(', ')],
+        // (Array.from: a Float64Array's own map would turn the text back into numbers, and
+        // "5.41e−5" with its minus sign into NaN)
+        ['singular values', Array.from(s.singularValues, (x) => fmtSci(x)).join(', ')],
       ];
       const dl = els.stats;
       if (dl.children.length !== rows.length * 2) {
