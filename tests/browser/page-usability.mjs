@@ -775,6 +775,43 @@ await check('from a walk-through of the panels: small singular values read in sc
   return `σ ${values.trim()}; "${rpyNote.slice(-60)}"; duration "${bad.msg}", "${zero}"; speed "${junk}"`;
 });
 
+await check('a typed IK target and Motion line end survive a units switch, re-expressed (pitch 45° typed reads 0.785398 rad, and 45 again), and an order switch keeps the rotation; a JSON import starts at its own configuration', async () => {
+  const page = await openPage('#robot=puma560');
+  await page.fill('#ik-pitch', '45');
+  await page.fill('#ik-roll', '20');
+  await page.fill('#ik-yaw', '10');
+  await page.fill('#ik-x', '0.4');
+  await page.fill('#motion-pitch', '30');
+  await page.click('input[name=units][value=rad]');
+  await settle(page);
+  const rad = await page.evaluate(() => ({ pitch: document.getElementById('ik-pitch').value, x: document.getElementById('ik-x').value, line: document.getElementById('motion-pitch').value }));
+  await page.click('input[name=units][value=deg]');
+  await settle(page);
+  const deg = await page.evaluate(() => ({ pitch: document.getElementById('ik-pitch').value, line: document.getElementById('motion-pitch').value }));
+  // the order: the same rotation read in xyz
+  const before = await page.evaluate(() => ['roll', 'pitch', 'yaw'].map((n) => Number(document.getElementById(`ik-${n}`).value) * Math.PI / 180));
+  await page.selectOption('#rpy-order', 'xyz');
+  await settle(page);
+  const after = await page.evaluate(() => ['roll', 'pitch', 'yaw'].map((n) => Number(document.getElementById(`ik-${n}`).value) * Math.PI / 180));
+  const same = await page.evaluate(({ before, after }) => {
+    const c = window.__armature.core;
+    const a = c.rpyToMatrix(before, 'zyx'), b = c.rpyToMatrix(after, 'xyz');
+    return Math.max(...Array.from(a, (x, i) => Math.abs(x - b[i])));
+  }, { before, after });
+  // JSON import of a 3R with only a "home" configuration
+  await page.evaluate(() => { document.getElementById('json-io').open = true; });
+  await page.fill('#json-text', JSON.stringify({ name: 'three', convention: 'standard', links: [0, 1, 2].map(() => ({ joint: 'R', a: 0.3, alpha: 0, d: 0, theta: 0 })), configurations: { home: [0.1, 0.2, 0.3] } }));
+  await page.click('#json-import');
+  await settle(page);
+  const q = await page.evaluate(() => Array.from(window.__armature.q));
+  await page.close();
+  assert(rad.pitch === '0.785398' && rad.x === '0.4' && rad.line === '0.523599', JSON.stringify(rad));
+  assert(deg.pitch === '45' && deg.line === '30', JSON.stringify(deg));
+  assert(same < 1e-6 && Math.abs(after[0] - before[0]) > 0.01, `the order switch changed the rotation by ${same} (roll ${before[0]} -> ${after[0]})`);
+  assert(q.every((x, i) => Math.abs(x - [0.1, 0.2, 0.3][i]) < 1e-12), `imported arm at q ${q}`);
+  return `rad ${JSON.stringify(rad)}, deg ${JSON.stringify(deg)}; order switch keeps R to ${same.toExponential(1)}; imported at [${q}]`;
+});
+
 await check('IK "position only": the orientation fields are not offered; the closed-form list is that of the pose reached, and holds the arm\'s own branch', async () => {
   const page = await openPage('#robot=puma560');
   await page.check('input[name=ik-mode][value=position]');

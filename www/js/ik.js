@@ -127,12 +127,43 @@ export function createIkPanel(els, app) {
     els.status.scrollIntoView({ block: 'nearest' });
   });
 
+  /** The arm, units and roll-pitch-yaw order the fields' text was written for. */
+  let typedFor = null;
+  /**
+   * Rewrites the fields' target, typed for `old` ({ units, order }), in the page's units and order
+   * now; false (nothing written) when a field does not read as a number.
+   */
+  function retype(old) {
+    const v = {};
+    for (const f of fields) {
+      // a value this page wrote and nobody retyped: its exact value (switching back and forth
+      // through 6 decimals had drifted 45° to 44.999991°)
+      const r = f.written && f.written.text === f.input.value ? { value: f.written.value } : readCell(f.input.value, f.angle, old.units);
+      if (r.error) return false;
+      v[f.name] = r.value; // radians for the angles
+    }
+    if (old.order !== app.rpyOrder) {
+      const R = app.core.rpyToMatrix([v.roll, v.pitch, v.yaw], old.order);
+      [v.roll, v.pitch, v.yaw] = app.core.matrixToRpy(R, app.rpyOrder);
+    }
+    writeFields(v);
+    return true;
+  }
+
+  /** Writes `v` (name -> value, radians for the angles) into the fields, 6 decimals in the page's units. */
+  function writeFields(v) {
+    fields.forEach((f) => {
+      f.input.value = String(+(f.angle && app.units === 'deg' ? v[f.name] / DEG : v[f.name]).toFixed(6));
+      f.written = { text: f.input.value, value: v[f.name] };
+      markInvalid(f.input, f.msg, null);
+    });
+  }
+
   /** Fills the fields with the tool pose of `state` (the core's robot.state(q)). */
   function fillFromPose(state) {
     const rpy = app.core.matrixToRpy(state.rotation, app.rpyOrder);
     const phi = app.core.matrixToRpy(state.rotation, 'zyx')[2]; // about z, for a planar arm
-    const vals = { x: state.position[0], y: state.position[1], z: state.position[2], roll: rpy[0], pitch: rpy[1], yaw: rpy[2], phi };
-    fields.forEach((f) => { f.input.value = String(+(f.angle && app.units === 'deg' ? vals[f.name] / DEG : vals[f.name]).toFixed(6)); markInvalid(f.input, f.msg, null); });
+    writeFields({ x: state.position[0], y: state.position[1], z: state.position[2], roll: rpy[0], pitch: rpy[1], yaw: rpy[2], phi });
   }
 
   /** Joint values as text: revolute in the page's angle unit, prismatic in metres; `named` puts a URDF's joint names before them. */
@@ -343,7 +374,11 @@ export function createIkPanel(els, app) {
         }
       });
       showFields();
-      if (app.state) fillFromPose(app.state);
+      // a units or roll-pitch-yaw order switch on the same arm keeps the typed target, re-expressed
+      // (it had been replaced by the tool pose: pitch 45 typed in degrees came back as 0)
+      const same = typedFor && typedFor.desc === app.desc && (typedFor.units !== app.units || typedFor.order !== app.rpyOrder);
+      if (!(same && retype(typedFor)) && app.state) fillFromPose(app.state);
+      typedFor = { desc: app.desc, units: app.units, order: app.rpyOrder };
       branchesToken++;
       els.branches.textContent = '';
       setStatus('', '');

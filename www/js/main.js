@@ -566,7 +566,16 @@ function wireControls() {
     let desc;
     try { desc = JSON.parse($('json-text').value); } catch (e) { box.hidden = false; box.textContent = `Not valid JSON: ${e.message}`; $('json-text').setAttribute('aria-invalid', 'true'); return; }
     table.reset();
-    const err = app.applyDescription(desc, { resetView: true, edit: { label: 'JSON import' } });
+    // the imported arm starts at its own named configuration (qn, qr, qz or its first), else at
+    // zeros, as a preset does (it had kept the last arm's joint values, joint by joint)
+    let q;
+    try {
+      const r = new core.Robot(desc);
+      const c = r.configurations();
+      q = c.qn ?? c.qr ?? c.qz ?? Object.values(c)[0] ?? new Float64Array(r.dof);
+      r.free();
+    } catch { q = undefined; /* the description is refused below, with its reason */ }
+    const err = app.applyDescription(desc, { q, resetView: true, edit: { label: 'JSON import' } });
     box.hidden = !err;
     box.textContent = err ? `${sentence(clip(err, 300))} The arm is unchanged.` : '';
     if (err) $('json-text').setAttribute('aria-invalid', 'true'); else $('json-text').removeAttribute('aria-invalid');

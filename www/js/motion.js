@@ -105,10 +105,32 @@ export function createMotionPanel(els, app) {
 
   function fillFromPose(T) {
     const rpy = app.core.matrixToRpy(T.subarray ? rot(T) : T, app.rpyOrder);
-    const vals = [T[12], T[13], T[14], ...rpy];
-    fields.forEach((f, i) => { f.input.value = String(+(f.angle && app.units === 'deg' ? vals[i] / DEG : vals[i]).toFixed(6)); markInvalid(f.input, f.msg, null); });
+    writeLine([T[12], T[13], T[14], ...rpy]);
   }
   const rot = (T) => Float64Array.from([T[0], T[1], T[2], T[4], T[5], T[6], T[8], T[9], T[10]]);
+  /** The arm, units and roll-pitch-yaw order the line's fields were written for. */
+  let lineFor = null;
+  /** Rewrites the line's end, typed for `old` ({ units, order }), in the units and order now; false when a field does not read. */
+  function retypeLine(old) {
+    const v = [];
+    for (const f of fields) {
+      // a value this page wrote and nobody retyped: its exact value (6 decimals would drift)
+      const r = f.written && f.written.text === f.input.value ? { value: f.written.value } : readCell(f.input.value, f.angle, old.units);
+      if (r.error) return false;
+      v.push(r.value);
+    }
+    const rpy = old.order === app.rpyOrder ? v.slice(3) : Array.from(app.core.matrixToRpy(app.core.rpyToMatrix(v.slice(3), old.order), app.rpyOrder));
+    writeLine([...v.slice(0, 3), ...rpy]);
+    return true;
+  }
+  /** Writes the line's end `vals` ([x, y, z, roll, pitch, yaw], radians) into its fields, 6 decimals in the page's units. */
+  function writeLine(vals) {
+    fields.forEach((f, i) => {
+      f.input.value = String(+(f.angle && app.units === 'deg' ? vals[i] / DEG : vals[i]).toFixed(6));
+      f.written = { text: f.input.value, value: vals[i] };
+      markInvalid(f.input, f.msg, null);
+    });
+  }
 
   /** The typed duration (s) as { value } or { error }: a positive number of seconds, at most 600. */
   function readDuration() {
@@ -342,7 +364,10 @@ export function createMotionPanel(els, app) {
       sel.closest('.row-actions').hidden = !sel.options.length;
       const u = app.units === 'deg' ? '°' : 'rad';
       fields.forEach((f) => { f.span.textContent = `${f.name} (${f.angle ? u : 'm'})`; });
-      if (app.lastT) fillFromPose(app.lastT);
+      // a units or roll-pitch-yaw order switch on the same arm keeps the typed line's end, re-expressed
+      const same = lineFor && lineFor.desc === app.desc && (lineFor.units !== app.units || lineFor.order !== app.rpyOrder);
+      if (!(same && retypeLine(lineFor)) && app.lastT) fillFromPose(app.lastT);
+      lineFor = { desc: app.desc, units: app.units, order: app.rpyOrder };
       const box = $('motion-qd');
       const kept = speedsOf === app.desc ? qdInputs.map((input) => input.value) : [];
       speedsOf = app.desc;
