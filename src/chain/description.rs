@@ -22,10 +22,17 @@ fn number(v: &Value, arg: &str) -> Result<f64> {
     match v.as_f64() {
         Some(x) if x.is_finite() => Ok(x),
         Some(x) => Err(Error::new(arg, format!("is {x} (must be a finite number)"))),
-        None => Err(Error::new(
-            arg,
-            format!("must be a number, got {}", kind(v)),
-        )),
+        // JS hands NaN and the infinities over as these words (a number, 1e999 in the page's JSON,
+        // had read "got the string \"Infinity\"")
+        None => match v {
+            Value::String(s) if matches!(s.as_str(), "NaN" | "Infinity" | "-Infinity") => {
+                Err(Error::new(arg, format!("is {s} (must be a finite number)")))
+            }
+            _ => Err(Error::new(
+                arg,
+                format!("must be a number, got {}", kind(v)),
+            )),
+        },
     }
 }
 
@@ -317,6 +324,17 @@ mod tests {
         assert!((r.tool[(2, 3)] - 0.1).abs() < 1e-15);
         let again = Robot::from_value(&r.to_value()).unwrap();
         assert_eq!(again, r);
+    }
+
+    #[test]
+    fn a_non_finite_number_from_js_is_said_as_one() {
+        // (boundary.js hands NaN and the infinities to the reader as these words)
+        for word in ["Infinity", "-Infinity", "NaN"] {
+            let text = format!(r#"{{"convention":"standard","links":[{{"a":"{word}"}}]}}"#);
+            let e = Robot::from_json(&text).unwrap_err();
+            assert_eq!(e.arg, "links[0].a");
+            assert_eq!(e.message, format!("is {word} (must be a finite number)"));
+        }
     }
 
     #[test]
