@@ -21,7 +21,7 @@
 import init, * as core from '../pkg/index.js';
 import { defaultCamera } from './camera.js';
 import { buildScene, drawScene, drawGrid, armSize, armPoints } from './draw.js';
-import { skeletonsOf, startOf, fileNameOf, urdfOutline, defaultTip } from './urdf.js';
+import { skeletonsOf, startOf, fileNameOf, urdfOutline, defaultTip, isDataAddress } from './urdf.js';
 import { createView } from './view.js';
 import { createJoints, layOutNames, LONG_NAME } from './joints.js';
 import { createDhReadout } from './dh-readout.js';
@@ -416,7 +416,7 @@ export class ArmatureArm extends HTMLElement {
       if (!response.ok) throw new Error(`HTTP ${response.status}`);
       text = await response.text();
     } catch (e) {
-      if (/^\s*data:/i.test(url)) throw new AttributeProblem(`urdf: the URDF text in this data: address is damaged (${e.message}: it needs base64 after its comma)`);
+      if (isDataAddress(url)) throw new AttributeProblem(`urdf: the URDF text in this data: address is damaged (${e.message}: it needs base64 after its comma)`);
       throw new AttributeProblem(`urdf: could not fetch "${clip(url, 120)}" (${e.message})`);
     }
     // the library's messages already begin "urdf: " (not said twice)

@@ -146,6 +146,25 @@ export function readCell(text, angle, units) {
   return { value, note: units === 'deg' ? `= ${cellText(value / DEG)}°` : `= ${cellText(value)} rad` };
 }
 
+/**
+ * Writes `value` (radians for an angle) into a form field `f` ({ input, msg, angle }) at 6
+ * decimals in `units`, clearing its mark, and remembers the exact value for readField.
+ */
+export function writeField(f, value, units) {
+  f.input.value = String(+(f.angle && units === 'deg' ? value / DEG : value).toFixed(6));
+  f.written = { text: f.input.value, value };
+  markInvalid(f.input, f.msg, null);
+}
+
+/**
+ * A form field's value as readCell reads its text in `units`; while the text is what writeField
+ * wrote, the exact value written (a units switch back and forth through 6 decimals had drifted 45°
+ * to 44.999991°).
+ */
+export function readField(f, units) {
+  return f.written && f.written.text === f.input.value ? { value: f.written.value } : readCell(f.input.value, f.angle, units);
+}
+
 /** Shows `note` (a reading of the cell, not an error) in `msg` beside `input`, or clears it. */
 export function markNote(input, msg, note) {
   if (!note) return markInvalid(input, msg, null);

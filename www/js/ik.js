@@ -1,7 +1,7 @@
 // Inverse kinematics for the page: the core's `robot.ikine` / `robot.ikineAll`. The panel: a typed target pose, the solver status (honest about
 // unreachable targets) and, for arms with a closed form, every solution by branch.
 
-import { DEG, fmt, fmtAngle, readCell, markInvalid, markNote, unreachedSentence } from './format.js';
+import { DEG, fmt, fmtAngle, readCell, readField, writeField, markInvalid, markNote, unreachedSentence } from './format.js';
 import { wrapToRange } from './joints.js';
 import { fullCore, withFullRobot } from './full-core.js';
 
@@ -136,9 +136,7 @@ export function createIkPanel(els, app) {
   function retype(old) {
     const v = {};
     for (const f of fields) {
-      // a value this page wrote and nobody retyped: its exact value (switching back and forth
-      // through 6 decimals had drifted 45° to 44.999991°)
-      const r = f.written && f.written.text === f.input.value ? { value: f.written.value } : readCell(f.input.value, f.angle, old.units);
+      const r = readField(f, old.units);
       if (r.error) return false;
       v[f.name] = r.value; // radians for the angles
     }
@@ -150,14 +148,8 @@ export function createIkPanel(els, app) {
     return true;
   }
 
-  /** Writes `v` (name -> value, radians for the angles) into the fields, 6 decimals in the page's units. */
-  function writeFields(v) {
-    fields.forEach((f) => {
-      f.input.value = String(+(f.angle && app.units === 'deg' ? v[f.name] / DEG : v[f.name]).toFixed(6));
-      f.written = { text: f.input.value, value: v[f.name] };
-      markInvalid(f.input, f.msg, null);
-    });
-  }
+  /** Writes `v` (name -> value, radians for the angles) into the fields, in the page's units. */
+  const writeFields = (v) => fields.forEach((f) => writeField(f, v[f.name], app.units));
 
   /** Fills the fields with the tool pose of `state` (the core's robot.state(q)). */
   function fillFromPose(state) {
@@ -184,10 +176,10 @@ export function createIkPanel(els, app) {
    * (robot.ikineAll(T, { free })) or, on an S-R-S arm (the iiwa), its arm angle if chosen (the
    * elbow's angle about the shoulder-wrist line: ikineAll(T, { armAngle })). Moving the slider, or
    * Sweep, puts the arm on the solution with that value nearest the current q, so the tool stays
-   * where it is while the elbow swings; `listed(sols, at)` then lists the solutions (`at`: the
-   * words for the value, "with q₇ = 30°").
+   * where it is while the elbow swings; `listed(sols, at)` lists the solutions (`at`: the words
+   * for the value, "with q₇ = 30°"): first `list`, those with joint 7 where it is.
    */
-  function selfMotion(T, listed) {
+  function selfMotion(T, list, listed) {
     const box = document.createElement('div');
     box.className = 'self-motion';
     const link = app.desc.links[6] ?? {};
@@ -257,15 +249,15 @@ export function createIkPanel(els, app) {
       label.textContent = `Self-motion: ${param.name} (${param.what}; the tool stays put) `;
       Object.assign(slider, { min: String(lo), max: String(hi), step: String((hi - lo) / 1000) });
       slider.value = String(param.value());
-      const at = (k) => (k === SAMPLES ? hi : lo + ((hi - lo) * k) / SAMPLES);
-      const has = Array.from({ length: SAMPLES + 1 }, (_, k) => solvable(at(k)));
+      const sample = (k) => (k === SAMPLES ? hi : lo + ((hi - lo) * k) / SAMPLES);
+      const has = Array.from({ length: SAMPLES + 1 }, (_, k) => solvable(sample(k)));
       // each stretch's ends found between their samples (a sample step short, the sweep stopped short)
       stretches = [];
       for (let k = 0; k <= SAMPLES; k++) {
         if (!has[k] || (k > 0 && has[k - 1])) continue;
         let e = k;
         while (e < SAMPLES && has[e + 1]) e++;
-        stretches.push([k > 0 ? edge(at(k), at(k - 1)) : lo, e < SAMPLES ? edge(at(e), at(e + 1)) : hi]);
+        stretches.push([k > 0 ? edge(sample(k), sample(k - 1)) : lo, e < SAMPLES ? edge(sample(e), sample(e + 1)) : hi]);
         k = e;
       }
       const none = !stretches.length;
@@ -350,6 +342,7 @@ export function createIkPanel(els, app) {
     }
     setUp();
     box.append(label, slider, sweep, range, note);
+    listed(list, at(param.value()));
     return box;
   }
 
@@ -463,12 +456,8 @@ export function createIkPanel(els, app) {
    */
   function show(list, T, words) {
     const solutions = document.createElement('div');
-    if (app.robot.dof === 7) {
-      els.branches.appendChild(selfMotion(T, (sols, at) => fillSolutions(solutions, sols, words, at)));
-      fillSolutions(solutions, list, words, ` with ${app.urdf?.jointNames?.[6] ?? 'q₇'} = ${jointValue(app.q[6], app.desc.links[6], app.units)}`);
-    } else {
-      fillSolutions(solutions, list, words);
-    }
+    if (app.robot.dof === 7) els.branches.appendChild(selfMotion(T, list, (sols, at) => fillSolutions(solutions, sols, words, at)));
+    else fillSolutions(solutions, list, words);
     els.branches.append(solutions);
   }
 

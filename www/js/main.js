@@ -17,7 +17,7 @@ import { clip, sentence, robotName, unreachedSentence, descriptionJson } from '.
 import { createHistory, snapshotOf } from './history.js';
 import { createEmbedDialog } from './embed-dialog.js';
 import { wrapToRange } from './joints.js';
-import { readUrdf, startingQ, fileNameOf as fileNameOfUrl, MAX_URDF_FILE_BYTES } from './urdf.js';
+import { readUrdf, startingQ, fileNameOf as fileNameOfUrl, isDataAddress, MAX_URDF_FILE_BYTES } from './urdf.js';
 
 const DEFAULT_PRESET = 'puma560';
 // The most links the page builds controls for (about 70 DOM nodes each, and a drawing per frame):
@@ -89,7 +89,8 @@ function isPlanar(desc) {
 
 /**
  * Makes `desc` the robot (through the core). Returns null, or the core's error message (the
- * previous robot then stays). Options: q (joint values), presetName, keepTable, resetView (fit
+ * previous robot then stays). Options: q (joint values), atConfiguration (without q: start at the
+ * arm's own named configuration, startConfiguration), presetName, keepTable, resetView (fit
  * the camera anew), fitView (fit the camera to the arm, keeping the view's angles), edit: { label,
  * group } naming the edit for undo (see history.js), urdf: the URDF record `desc` is derived from
  * (without it the arm is an ordinary DH robot: editing a URDF robot's cell makes it one).
@@ -115,7 +116,7 @@ app.applyDescription = function applyDescription(desc, opts = {}) {
   // a URDF robot is drawn through its own joint origins (draw.js skeletonOf)
   const skeleton = app.urdf?.skeleton?.[app.desc.convention];
   app.skeleton = skeleton?.joints.length === n ? skeleton : null;
-  let q = opts.q ? Float64Array.from(opts.q) : Float64Array.from(app.q);
+  let q = opts.q ? Float64Array.from(opts.q) : opts.atConfiguration ? startConfiguration(robot) : Float64Array.from(app.q);
   if (q.length !== n) { const r = new Float64Array(n); r.set(q.subarray(0, Math.min(n, q.length))); q = r; }
   app.q = q;
   app.size = armSize(app.desc, app.tool, app.skeleton);
@@ -238,16 +239,23 @@ app.onViewResize = function onViewResize() {
   scheduleUrl();
 };
 
+/**
+ * Where an arm loaded whole (a preset, a JSON import) starts: its named configuration qn, qr or
+ * qz, else its first one, else zeros.
+ */
+function startConfiguration(robot) {
+  const c = robot.configurations();
+  return Float64Array.from(c.qn ?? c.qr ?? c.qz ?? Object.values(c)[0] ?? new Float64Array(robot.dof));
+}
+
 function loadPreset(name, opts = {}) {
   const robot = core.Robot.preset(name);
   const desc = robot.description();
-  const configs = robot.configurations();
   robot.free();
-  const q = opts.q ?? configs.qn ?? configs.qr ?? configs.qz ?? new Array(desc.links.length).fill(0);
   table.reset();
   app.selected = -1;
   if (!opts.keepShown) app.shownFrames = new Set();
-  const err = app.applyDescription(desc, { q, presetName: name, resetView: true, edit: opts.edit ?? { label: `robot ${PRESET_LABELS[name] ?? name}` } });
+  const err = app.applyDescription(desc, { q: opts.q, atConfiguration: true, presetName: name, resetView: true, edit: opts.edit ?? { label: `robot ${PRESET_LABELS[name] ?? name}` } });
   if (err) throw new Error(err);
   $('preset').value = name;
 }
@@ -566,16 +574,9 @@ function wireControls() {
     let desc;
     try { desc = JSON.parse($('json-text').value); } catch (e) { box.hidden = false; box.textContent = `Not valid JSON: ${e.message}`; $('json-text').setAttribute('aria-invalid', 'true'); return; }
     table.reset();
-    // the imported arm starts at its own named configuration (qn, qr, qz or its first), else at
-    // zeros, as a preset does (it had kept the last arm's joint values, joint by joint)
-    let q;
-    try {
-      const r = new core.Robot(desc);
-      const c = r.configurations();
-      q = c.qn ?? c.qr ?? c.qz ?? Object.values(c)[0] ?? new Float64Array(r.dof);
-      r.free();
-    } catch { q = undefined; /* the description is refused below, with its reason */ }
-    const err = app.applyDescription(desc, { q, resetView: true, edit: { label: 'JSON import' } });
+    // the imported arm starts at its own named configuration, as a preset does (it had kept the
+    // last arm's joint values, joint by joint)
+    const err = app.applyDescription(desc, { atConfiguration: true, resetView: true, edit: { label: 'JSON import' } });
     box.hidden = !err;
     box.textContent = err ? `${sentence(clip(err, 300))} The arm is unchanged.` : '';
     if (err) $('json-text').setAttribute('aria-invalid', 'true'); else $('json-text').removeAttribute('aria-invalid');
@@ -636,7 +637,7 @@ async function fetchUrdf(url) {
   try {
     response = await fetch(new URL(url, document.baseURI));
   } catch (e) {
-    if (/^\s*data:/i.test(url)) throw new Error(`urdf: the link's URDF text is damaged (${e.message}: a data: address needs base64 after its comma)`);
+    if (isDataAddress(url)) throw new Error(`urdf: the link's URDF text is damaged (${e.message}: a data: address needs base64 after its comma)`);
     throw new Error(`urdf: could not fetch "${clip(url, 120)}" (${e.message}; a file on another site must allow this page by CORS)`);
   }
   if (!response.ok) throw new Error(`urdf: could not fetch "${clip(url, 120)}" (HTTP ${response.status})`);
@@ -712,7 +713,7 @@ function syncUrdfNote() {
   const head = document.createElement('p');
   const strong = document.createElement('strong');
   strong.textContent = 'Derived from URDF: ';
-  const where = !u.source.url ? `file ${clip(u.fileName, 80)}` : /^data:/i.test(u.source.url) ? `${clip(u.fileName, 80)}, carried in the link` : `loaded from ${clip(u.source.url, 120)}`;
+  const where = !u.source.url ? `file ${clip(u.fileName, 80)}` : isDataAddress(u.source.url) ? `${clip(u.fileName, 80)}, carried in the link` : `loaded from ${clip(u.source.url, 120)}`;
   head.append(strong, `${clip(u.robotName, 80)} (${where}). The chain from ${clip(u.root ?? 'the root link', 60)} to ${clip(u.tip ?? 'its tip', 60)}, ${u.jointNames.length} joints (${u.jointNames.map((n) => clip(n, 30)).join(', ')}), re-expressed as a ${app.desc.convention} DH table (the library's dhDescription): the same tool pose for every q. Meshes and visuals are not drawn: the view shows the skeleton.`);
   note.appendChild(head);
   /** Appends a paragraph of `text` to the note. */

@@ -13,7 +13,7 @@
 // is committed as one step ("motion to qr"), so Undo puts the arm back where the motion started.
 // Pausing or scrubbing commits nothing (the next edit records wherever the arm then stands).
 
-import { DEG, fmt, fmtSci, readCell, markInvalid, subscript } from './format.js';
+import { fmt, fmtSci, readCell, readField, writeField, markInvalid, subscript } from './format.js';
 import { limitBreaches } from './ik.js';
 import { fullCore, loadedFullCore, withFullRobot } from './full-core.js';
 
@@ -114,8 +114,7 @@ export function createMotionPanel(els, app) {
   function retypeLine(old) {
     const v = [];
     for (const f of fields) {
-      // a value this page wrote and nobody retyped: its exact value (6 decimals would drift)
-      const r = f.written && f.written.text === f.input.value ? { value: f.written.value } : readCell(f.input.value, f.angle, old.units);
+      const r = readField(f, old.units);
       if (r.error) return false;
       v.push(r.value);
     }
@@ -123,14 +122,8 @@ export function createMotionPanel(els, app) {
     writeLine([...v.slice(0, 3), ...rpy]);
     return true;
   }
-  /** Writes the line's end `vals` ([x, y, z, roll, pitch, yaw], radians) into its fields, 6 decimals in the page's units. */
-  function writeLine(vals) {
-    fields.forEach((f, i) => {
-      f.input.value = String(+(f.angle && app.units === 'deg' ? vals[i] / DEG : vals[i]).toFixed(6));
-      f.written = { text: f.input.value, value: vals[i] };
-      markInvalid(f.input, f.msg, null);
-    });
-  }
+  /** Writes the line's end `vals` ([x, y, z, roll, pitch, yaw], radians) into its fields, in the page's units. */
+  const writeLine = (vals) => fields.forEach((f, i) => writeField(f, vals[i], app.units));
 
   /** The typed duration (s) as { value } or { error }: a positive number of seconds, at most 600. */
   function readDuration() {
@@ -386,9 +379,8 @@ export function createMotionPanel(els, app) {
         // last good speed stays (junk had silently counted as 0)
         input.addEventListener('input', () => {
           const r = readCell(input.value, false, app.units);
-          const bad = r.error ?? (Math.abs(r.value) > 1e4 ? 'too large: at most 10000 (rad/s or m/s)' : null);
-          markInvalid(input, msg, bad);
-          if (bad) return;
+          markInvalid(input, msg, r.error ?? null);
+          if (r.error) return;
           qd[i] = r.value;
           update();
         });

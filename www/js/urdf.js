@@ -50,10 +50,10 @@ const JOINT_PARTS = ['parent', 'child', 'origin', 'axis', 'limit', 'mimic'];
  * `text` cut down to what the library reads of a URDF: the robot's name, each <link>'s name, and
  * each <joint> with its attributes and its parent, child, origin, axis, limit and mimic elements
  * (their attributes as written in the file: the same numbers). No meshes, inertia, collision
- * shapes, transmissions or comments. Null when the XML does not parse.
+ * shapes, transmissions or comments. Null when the XML does not parse. `doc`: its XML document
+ * (parseUrdfXml), when the caller has it already.
  */
-export function kinematicUrdf(text) {
-  const doc = parseUrdfXml(text);
+export function kinematicUrdf(text, doc = parseUrdfXml(text)) {
   if (!doc) return null;
   const robot = doc.documentElement;
   const out = document.implementation.createDocument(null, 'robot', null);
@@ -79,6 +79,9 @@ export function kinematicUrdf(text) {
   return new XMLSerializer().serializeToString(out);
 }
 
+/** Whether `url` is a `data:` address (a URDF that travels in its link: urdfDataUrl). */
+export const isDataAddress = (url) => /^\s*data:/i.test(String(url));
+
 /** A `data:` URL of `text` (UTF-8, base64) named `fileName`: fileNameOf reads the name back. */
 export function urdfDataUrl(text, fileName) {
   const bytes = new TextEncoder().encode(text);
@@ -92,11 +95,12 @@ export function urdfDataUrl(text, fileName) {
  * as Robot.fromUrdf takes them) as `robot`: its URL when it was loaded from one; for a dropped or
  * pasted file, a `data:` URL of its kinematicUrdf, when that is at most MAX_LINK_URDF_CHARS long
  * and the library reads from it the same joints and the same tool pose (checked here at q = 0 and
- * at two other q, to 1e-12); else null (the link then carries the derived DH table).
+ * at two other q, to 1e-12); else null (the link then carries the derived DH table). `doc`: the
+ * text's XML document (parseUrdfXml).
  */
-function linkAddressOf(core, text, source, options, robot) {
+function linkAddressOf(core, text, source, options, robot, doc) {
   if (source.url) return source.url;
-  const joints = kinematicUrdf(text);
+  const joints = kinematicUrdf(text, doc);
   if (joints === null) return null;
   const address = urdfDataUrl(joints, source.fileName);
   if (address.length > MAX_LINK_URDF_CHARS) return null;
@@ -119,10 +123,10 @@ function linkAddressOf(core, text, source, options, robot) {
  * What the page's controls need from the XML: { name, root, leaves: [{ name, movable, refused }], links }
  * (`links`: every link below the root, depth first, as { name, movable }; `movable`: the movable
  * joints on the way from the root to that link), or null when the XML does not parse. Only for the UI: the library
- * reads the file for real, with line numbers in its errors.
+ * reads the file for real, with line numbers in its errors. `doc`: the text's XML document
+ * (parseUrdfXml), when the caller has it already.
  */
-export function urdfOutline(text, base) {
-  const doc = parseUrdfXml(text);
+export function urdfOutline(text, base, doc = parseUrdfXml(text)) {
   if (!doc) return null;
   const robot = doc.documentElement;
   const elements = (tag) => [...robot.children].filter((e) => e.tagName === tag);
@@ -238,19 +242,22 @@ export function readUrdf(core, text, { source, base, tip } = {}) {
   if (base) options.base = base;
   if (tip) options.tip = tip;
   let robot, outline = null, tipChosen = Boolean(tip), tipRule = null;
+  // the browser's reading of the XML, made once for the outline and the link's address
+  let xml;
+  const docOf = () => (xml === undefined ? (xml = parseUrdfXml(text)) : xml);
   try {
     robot = core.Robot.fromUrdf(text, options);
   } catch (e) {
     // several leaves and no tip: take the link where the tree branches, and let the user choose another
     if (tip || !/^options\.tip: missing/.test(e.message)) throw e;
-    outline = urdfOutline(text, base);
+    outline = urdfOutline(text, base, docOf());
     if (!outline || !outline.leaves.length) throw e;
     ({ name: options.tip, rule: tipRule } = defaultTip(outline));
     robot = core.Robot.fromUrdf(text, options);
   }
   try {
     const jointNames = robot.jointNames();
-    outline ??= urdfOutline(text, base);
+    outline ??= urdfOutline(text, base, docOf());
     const fileName = source.fileName ?? fileNameOf(source.url);
     const robotName = outline?.name || fileName;
     const name = `${robotName} (from ${fileName})`;
@@ -262,7 +269,7 @@ export function readUrdf(core, text, { source, base, tip } = {}) {
     try { skeleton = skeletonsOf(core, robot, derived); } catch { skeleton = null; }
     const leaves = outline?.leaves ?? [];
     return {
-      text, source, address: linkAddressOf(core, text, source, options, robot), fileName, robotName, base: base ?? null, tip: options.tip ?? (leaves.length === 1 ? leaves[0].name : null), tipChosen, tipRule,
+      text, source, address: linkAddressOf(core, text, source, options, robot, docOf()), fileName, robotName, base: base ?? null, tip: options.tip ?? (leaves.length === 1 ? leaves[0].name : null), tipChosen, tipRule,
       root: outline?.root ?? base ?? null, leaves, links: outline?.links ?? [], jointNames, derived, skeleton, start,
     };
   } finally {
@@ -290,9 +297,9 @@ export function skeletonsOf(core, robot, derived) {
  * (urdfDataUrl) the name it carries.
  */
 export function fileNameOf(url) {
-  const data = /^data:[^,]*?;name=([^;,]*)/i.exec(String(url));
+  const data = /^\s*data:[^,]*?;name=([^;,]*)/i.exec(String(url));
   if (data) { try { return decodeURIComponent(data[1]); } catch { return data[1]; } }
-  if (/^data:/i.test(String(url))) return 'URDF text';
+  if (isDataAddress(url)) return 'URDF text';
   const path = String(url).split(/[?#]/)[0];
   const last = path.split('/').filter(Boolean).pop() ?? path;
   try { return decodeURIComponent(last) || String(url); } catch { return last || String(url); }
